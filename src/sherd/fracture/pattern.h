@@ -1,0 +1,34 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "sherd/vec3.h"
+
+namespace sherd {
+
+//! One fragment of a fracture pattern: a simple spherical polygon on the unit
+//! sphere. Edges are great-circle arcs between consecutive vertices.
+struct Fragment {
+  //! Unit vectors, counter-clockwise seen from outside the sphere, closed
+  //! implicitly (last vertex joins the first), no duplicate vertices.
+  std::vector<Vec3> outline;
+  //! A unit vector strictly inside the fragment (Voronoi: its centroid).
+  Vec3 site;
+  //! Indices of fragments that share a boundary arc with this one.
+  std::vector<int> neighbours;
+};
+
+//! A partition of the unit sphere into fragments, with what made it.
+struct Pattern {
+  std::string kind;              //!< "voronoi" or "hierarchical"
+  std::uint64_t seed = 0;        //!< seed of the Rng that made it
+  Mat3 rotation;                 //!< rotation applied to the pattern after generation
+  nlohmann::json parameters;     //!< generator parameters, as the user gave them
+  std::vector<Fragment> fragments;
+};
+
+}  // namespace sherd

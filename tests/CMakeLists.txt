@@ -1,0 +1,15 @@
+# One GoogleTest executable with every stage's tests (each stage lists its own
+# test files in its sherd_stage() call), discovered case by case for ctest.
+get_property(test_objects GLOBAL PROPERTY SHERD_TEST_OBJECTS)
+set(objects "")
+foreach(t IN LISTS test_objects)
+  list(APPEND objects $<TARGET_OBJECTS:${t}>)
+endforeach()
+add_executable(sherd_tests ${objects})
+target_link_libraries(sherd_tests PRIVATE ${test_objects} GTest::gtest_main)
+gtest_discover_tests(sherd_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+# CLI tests: what a user sees (see tests/cli/).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
+  add_subdirectory(cli)
+endif()
