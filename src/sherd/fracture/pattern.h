@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <fmt/format.h>
 #include <string>
 #include <vector>
 
@@ -30,5 +31,11 @@ struct Pattern {
   nlohmann::json parameters;     //!< generator parameters, as the user gave them
   std::vector<Fragment> fragments;
 };
+
+//! File stem of the piece cut from fragment `index` (0-based) of `count`:
+//! "piece_01" ... "piece_16"; three digits from 100 pieces on.
+inline std::string piece_name(int index, int count) {
+  return fmt::format("piece_{:0{}}", index + 1, count >= 100 ? 3 : 2);
+}
 
 }  // namespace sherd
