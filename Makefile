@@ -1,0 +1,37 @@
+# sherd: the two commands a user needs.
+#   make demo   build sherd, then a 16-piece Voronoi puzzle of the bundled urn in out/saltdean-urn
+#   make test   build sherd and run the whole test suite
+# Both install what is missing first (scripts/bootstrap.sh).
+
+BUILD ?= build
+JOBS ?= $(shell nproc 2>/dev/null || echo 2)
+CMAKE_FLAGS ?=
+SHERD := $(BUILD)/src/app/sherd
+
+.PHONY: all bootstrap build demo test bench paper-patterns clean
+
+all: build
+
+bootstrap:
+	@bash scripts/bootstrap.sh
+
+$(BUILD)/CMakeCache.txt: | bootstrap
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release $(CMAKE_FLAGS)
+
+build: bootstrap $(BUILD)/CMakeCache.txt
+	cmake --build $(BUILD) -j $(JOBS)
+
+demo: build
+	$(SHERD) build examples/saltdean-urn/puzzle.json
+
+test: build
+	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+bench: build
+	bash scripts/bench/run.sh
+
+paper-patterns: build
+	bash scripts/paper-patterns.sh
+
+clean:
+	rm -rf $(BUILD)

@@ -1,0 +1,294 @@
+#include "sherd/pipeline/config.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <functional>
+
+#include <fmt/format.h>
+
+#include "sherd/errors.h"
+
+namespace sherd {
+namespace {
+
+using nlohmann::json;
+
+const json kAuto = "auto";
+
+std::vector<ConfigKey> make_keys() {
+  return {
+      {"name", "", "Puzzle name; default: the input file's stem. Names the output folder."},
+      {"input", "", "Artefact: a closed mesh (STL, OBJ, PLY, OFF, glTF...), or an urn profile .json "
+                    "(procedural artefact). Relative to the config file."},
+      {"output", "", "Output folder; default out/NAME. Relative to the current directory."},
+      {"mesh.up", "z", "Up axis of the input: x, y or z (scans often come y-up)."},
+      {"mesh.height", 300.0, "Height the artefact is scaled to, in mm (paper: 300)."},
+      {"mesh.centre", kAuto,
+       "Sphere centre O: \"auto\" (bounding-box centre), \"interior\" (the interior point farthest "
+       "from the surface) or [x, y, z] in mm in the scaled frame."},
+      {"mesh.triangles", 60000, "Triangle count when the input is a procedural urn profile."},
+      {"pattern.kind", "voronoi", "Fracture pattern: voronoi or hierarchical."},
+      {"pattern.pieces", 16, "Number of pieces N, 2 to 1000 (paper: 16)."},
+      {"pattern.seed", 1, "Random seed; the same seed gives the same pattern on every machine."},
+      {"pattern.rotation", "none",
+       "Rotation of the pattern: \"none\", \"random\" (drawn from the seed) or [rx, ry, rz] degrees."},
+      {"pattern.hierarchical.m", 6, "Sides of the initial fracture polygon (paper Table 1)."},
+      {"pattern.hierarchical.n", 6, "Recursive bisections of the fracture curve."},
+      {"pattern.hierarchical.R", 0.3, "Random jitter along the curve, in edge lengths."},
+      {"pattern.hierarchical.A", 0.1, "Lateral displacement amplitude, in edge lengths."},
+      {"pattern.hierarchical.rho", 0.5, "Fractal decay of R and A per level, 0 < rho <= 1."},
+      {"pattern.hierarchical.sigma", 0.0, "Smoothing strength of the final curve, 0 to 1."},
+      {"pattern.hierarchical.r", 4.0, "Largest area ratio of the two halves of a split (paper: 4)."},
+      {"pattern.hierarchical.max_attempts", 2000, "Attempts per split before giving up."},
+      {"sector.kerf", 0.0, "Gap between neighbouring pieces in mm, for print tolerance."},
+      {"sector.near", kAuto, "Near radius of the sectors in mm (\"auto\": inside the shell)."},
+      {"sector.far", kAuto, "Far radius of the sectors in mm (\"auto\": beyond the artefact)."},
+      {"render.engine", "auto", "OpenSCAD engine: auto, manifold or cgal."},
+      {"render.openscad", "", "Path of an openscad executable to use instead of searching."},
+      {"render.jobs", 0, "Parallel render jobs; 0 = number of cores."},
+      {"render.timeout", 900.0, "Time-out per render job, in seconds."},
+      {"verify.volume_tolerance", 0.001, "Largest relative difference of the pieces' summed volume "
+                                         "from the shell's volume (kerf 0)."},
+      {"verify.sector_tolerance", 0.01, "How far (mm) a piece's vertex may lie outside its sector."},
+  };
+}
+
+void set_dotted(json& tree, const std::string& dotted, const json& value) {
+  json* node = &tree;
+  std::size_t start = 0;
+  while (true) {
+    auto dot = dotted.find('.', start);
+    std::string part = dotted.substr(start, dot - start);
+    if (dot == std::string::npos) {
+      (*node)[part] = value;
+      return;
+    }
+    node = &(*node)[part];
+    start = dot + 1;
+  }
+}
+
+const json* find_dotted(const json& tree, const std::string& dotted) {
+  const json* node = &tree;
+  std::size_t start = 0;
+  while (true) {
+    auto dot = dotted.find('.', start);
+    std::string part = dotted.substr(start, dot - start);
+    if (!node->is_object() || !node->contains(part)) return nullptr;
+    node = &(*node)[part];
+    if (dot == std::string::npos) return node;
+    start = dot + 1;
+  }
+}
+
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diag = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+bool is_known_prefix(const std::string& dotted) {
+  for (const auto& k : config_keys())
+    if (k.key.rfind(dotted + ".", 0) == 0) return true;
+  return false;
+}
+
+// Walks the user's tree: every leaf must be a known key; objects only where
+// known keys live below.
+void check_unknown(const json& node, const std::string& prefix, const std::string& source) {
+  for (const auto& [name, value] : node.items()) {
+    std::string dotted = prefix.empty() ? name : prefix + "." + name;
+    if (value.is_object() && is_known_prefix(dotted)) {
+      check_unknown(value, dotted, source);
+      continue;
+    }
+    bool known = std::any_of(config_keys().begin(), config_keys().end(),
+                             [&](const ConfigKey& k) { return k.key == dotted; });
+    if (!known)
+      throw ConfigError(fmt::format("{}: unknown key \"{}\"; did you mean \"{}\"? (`sherd config` lists every key)",
+                                    source, dotted, nearest_config_key(dotted)));
+  }
+}
+
+[[noreturn]] void bad(const std::string& source, const std::string& key, const json& v,
+                      const std::string& what) {
+  throw ConfigError(fmt::format("{}: {} = {} {}", source, key, v.dump(), what));
+}
+
+double number(const std::string& source, const std::string& key, const json& v) {
+  if (!v.is_number()) bad(source, key, v, "must be a number");
+  return v.get<double>();
+}
+
+long long integer(const std::string& source, const std::string& key, const json& v) {
+  if (!v.is_number_integer() && !(v.is_number() && v.get<double>() == std::floor(v.get<double>())))
+    bad(source, key, v, "must be a whole number");
+  return v.get<long long>();
+}
+
+void check_range(const std::string& source, const std::string& key, const json& v, double lo,
+                 double hi, bool lo_open, const std::string& unit) {
+  double x = number(source, key, v);
+  bool ok = (lo_open ? x > lo : x >= lo) && x <= hi;
+  if (!ok)
+    bad(source, key, v,
+        lo_open && hi >= 1e300 ? fmt::format("must be > {}{}", lo, unit)
+                               : fmt::format("is out of range: use {}{} to {}{}", lo, unit, hi, unit));
+}
+
+// Value checks beyond the type: the messages name the key and what to use.
+void check_values(const json& tree, const std::string& src) {
+  auto get = [&](const char* k) -> const json& { return *find_dotted(tree, k); };
+  auto one_of = [&](const char* k, std::initializer_list<const char*> opts) {
+    const json& v = get(k);
+    if (v.is_string())
+      for (auto o : opts)
+        if (v.get<std::string>() == o) return;
+    std::string list;
+    for (auto o : opts) list += (list.empty() ? "" : ", ") + std::string(o);
+    bad(src, k, v, "is not one of: " + list);
+  };
+  auto auto_or_number = [&](const char* k) {
+    const json& v = get(k);
+    if (v == kAuto) return;
+    check_range(src, k, v, 0, 1e300, true, " mm");
+  };
+  for (const char* k : {"name", "input", "output", "render.openscad"})
+    if (!get(k).is_string()) bad(src, k, get(k), "must be a string");
+  one_of("mesh.up", {"x", "y", "z", "+x", "+y", "+z", "-x", "-y", "-z"});
+  check_range(src, "mesh.height", get("mesh.height"), 0, 1e300, true, " mm");
+  const json& c = get("mesh.centre");
+  if (!(c == kAuto || c == "interior" ||
+        (c.is_array() && c.size() == 3 && std::all_of(c.begin(), c.end(), [](const json& x) { return x.is_number(); }))))
+    bad(src, "mesh.centre", c, "must be \"auto\", \"interior\" or [x, y, z]");
+  integer(src, "mesh.triangles", get("mesh.triangles"));
+  check_range(src, "mesh.triangles", get("mesh.triangles"), 100, 20e6, false, "");
+  one_of("pattern.kind", {"voronoi", "hierarchical"});
+  integer(src, "pattern.pieces", get("pattern.pieces"));
+  check_range(src, "pattern.pieces", get("pattern.pieces"), 2, 1000, false, "");
+  const json& seed = get("pattern.seed");
+  if (!seed.is_number_unsigned() && !(seed.is_number_integer() && seed.get<long long>() >= 0))
+    bad(src, "pattern.seed", seed, "must be a whole number >= 0");
+  const json& rot = get("pattern.rotation");
+  if (!(rot == "none" || rot == "random" ||
+        (rot.is_array() && rot.size() == 3 && std::all_of(rot.begin(), rot.end(), [](const json& x) { return x.is_number(); }))))
+    bad(src, "pattern.rotation", rot, "must be \"none\", \"random\" or [rx, ry, rz] in degrees");
+  for (const char* k : {"pattern.hierarchical.m", "pattern.hierarchical.n", "pattern.hierarchical.max_attempts"})
+    integer(src, k, get(k));
+  for (const char* k : {"pattern.hierarchical.R", "pattern.hierarchical.A", "pattern.hierarchical.rho",
+                        "pattern.hierarchical.sigma", "pattern.hierarchical.r"})
+    number(src, k, get(k));
+  check_range(src, "sector.kerf", get("sector.kerf"), 0, 10, false, " mm");
+  auto_or_number("sector.near");
+  auto_or_number("sector.far");
+  one_of("render.engine", {"auto", "manifold", "cgal"});
+  integer(src, "render.jobs", get("render.jobs"));
+  check_range(src, "render.jobs", get("render.jobs"), 0, 256, false, "");
+  check_range(src, "render.timeout", get("render.timeout"), 0, 1e300, true, " s");
+  check_range(src, "verify.volume_tolerance", get("verify.volume_tolerance"), 0, 1, true, "");
+  check_range(src, "verify.sector_tolerance", get("verify.sector_tolerance"), 0, 1e300, true, " mm");
+}
+
+json parse_override_value(const std::string& text) {
+  try {
+    return json::parse(text);
+  } catch (const json::parse_error&) {
+    return text;  // a bare word: take it as a string
+  }
+}
+
+}  // namespace
+
+const std::vector<ConfigKey>& config_keys() {
+  static const std::vector<ConfigKey> keys = make_keys();
+  return keys;
+}
+
+json default_config_json() {
+  json tree = json::object();
+  for (const auto& k : config_keys()) set_dotted(tree, k.key, k.default_value);
+  return tree;
+}
+
+std::string nearest_config_key(const std::string& key) {
+  std::string best;
+  std::size_t best_d = SIZE_MAX;
+  // Compare with the full key and with its last part, so "pattern.piece" and
+  // "pieces" both find "pattern.pieces".
+  std::string leaf = key.substr(key.rfind('.') == std::string::npos ? 0 : key.rfind('.') + 1);
+  for (const auto& k : config_keys()) {
+    std::string kleaf = k.key.substr(k.key.rfind('.') == std::string::npos ? 0 : k.key.rfind('.') + 1);
+    std::size_t d = std::min(edit_distance(key, k.key), edit_distance(leaf, kleaf) + 1);
+    if (d < best_d) best_d = d, best = k.key;
+  }
+  return best;
+}
+
+const json& Config::at(const std::string& dotted) const {
+  const json* v = find_dotted(values, dotted);
+  if (!v) throw ConfigError(fmt::format("internal: configuration has no key \"{}\"", dotted));
+  return *v;
+}
+
+std::filesystem::path Config::input() const {
+  std::filesystem::path p = at("input").get<std::string>();
+  return p.is_absolute() ? p : std::filesystem::absolute(base_dir / p).lexically_normal();
+}
+
+std::filesystem::path Config::output() const {
+  return std::filesystem::absolute(at("output").get<std::string>()).lexically_normal();
+}
+
+Config resolve_config(const json& user, const std::filesystem::path& base_dir,
+                      const std::string& source_name,
+                      const std::vector<std::pair<std::string, std::string>>& overrides) {
+  if (!user.is_object())
+    throw ConfigError(fmt::format("{}: the configuration must be a JSON object {{...}}", source_name));
+  check_unknown(user, "", source_name);
+  json tree = default_config_json();
+  tree.merge_patch(user);
+  for (const auto& [key, text] : overrides) {
+    bool known = std::any_of(config_keys().begin(), config_keys().end(),
+                             [&](const ConfigKey& k) { return k.key == key; });
+    if (!known)
+      throw ConfigError(fmt::format("--set {}: unknown key; did you mean \"{}\"?", key, nearest_config_key(key)));
+    set_dotted(tree, key, parse_override_value(text));
+  }
+  check_values(tree, source_name);
+  if (tree["input"].get<std::string>().empty())
+    throw ConfigError(fmt::format("{}: \"input\" is missing: give the artefact mesh, e.g. \"input\": \"urn.stl\"", source_name));
+  if (tree["name"].get<std::string>().empty())
+    tree["name"] = std::filesystem::path(tree["input"].get<std::string>()).stem().string();
+  if (tree["output"].get<std::string>().empty())
+    tree["output"] = (std::filesystem::path("out") / tree["name"].get<std::string>()).string();
+  Config c;
+  c.base_dir = base_dir;
+  c.values = std::move(tree);
+  return c;
+}
+
+Config load_config(const std::filesystem::path& file,
+                   const std::vector<std::pair<std::string, std::string>>& overrides) {
+  std::ifstream in(file);
+  if (!in)
+    throw InputError(fmt::format("{}: cannot open the configuration file (does it exist?)", file.string()));
+  json user;
+  try {
+    user = json::parse(in);
+  } catch (const json::parse_error& e) {
+    throw ConfigError(fmt::format("{}: not valid JSON: {}", file.string(), e.what()));
+  }
+  return resolve_config(user, std::filesystem::absolute(file).parent_path(), file.string(), overrides);
+}
+
+}  // namespace sherd

@@ -1,0 +1,76 @@
+#include "sherd/pipeline/config.h"
+
+#include <gtest/gtest.h>
+
+#include "sherd/errors.h"
+
+namespace sherd {
+namespace {
+
+using nlohmann::json;
+
+std::string error_of(const json& user, std::vector<std::pair<std::string, std::string>> overrides = {}) {
+  try {
+    resolve_config(user, "/tmp", "puzzle.json", overrides);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Config, DefaultsFillEveryKey) {
+  Config c = resolve_config(json{{"input", "urn.stl"}}, "/data", "puzzle.json");
+  EXPECT_EQ(c.at("pattern.pieces"), 16);
+  EXPECT_EQ(c.at("mesh.height"), 300.0);
+  EXPECT_EQ(c.name(), "urn");
+  EXPECT_EQ(c.input(), std::filesystem::path("/data/urn.stl"));
+  EXPECT_EQ(c.at("output"), "out/urn");
+  for (const auto& k : config_keys()) EXPECT_NO_THROW(c.at(k.key)) << k.key;
+}
+
+TEST(Config, EveryKeyIsDocumented) {
+  for (const auto& k : config_keys()) EXPECT_FALSE(k.doc.empty()) << k.key;
+}
+
+TEST(Config, FileValuesThenOverridesWin) {
+  json user = {{"input", "a.stl"}, {"pattern", {{"pieces", 8}, {"seed", 5}}}};
+  Config c = resolve_config(user, "/tmp", "p.json", {{"pattern.pieces", "12"}, {"pattern.kind", "hierarchical"}});
+  EXPECT_EQ(c.at("pattern.pieces"), 12);
+  EXPECT_EQ(c.at("pattern.seed"), 5);
+  EXPECT_EQ(c.at("pattern.kind"), "hierarchical");
+}
+
+TEST(Config, UnknownKeyNamesItAndSuggestsTheNearest) {
+  std::string e = error_of(json{{"input", "a.stl"}, {"pattern", {{"piece", 8}}}});
+  EXPECT_NE(e.find("pattern.piece"), std::string::npos) << e;
+  EXPECT_NE(e.find("did you mean \"pattern.pieces\""), std::string::npos) << e;
+  e = error_of(json{{"input", "a.stl"}, {"hieght", 3}});
+  EXPECT_NE(e.find("mesh.height"), std::string::npos) << e;
+}
+
+TEST(Config, UnknownOverrideIsAnError) {
+  std::string e = error_of(json{{"input", "a.stl"}}, {{"render.job", "2"}});
+  EXPECT_NE(e.find("render.jobs"), std::string::npos) << e;
+}
+
+TEST(Config, OutOfRangeValuesNameTheFieldAndTheFix) {
+  EXPECT_NE(error_of(json{{"input", "a.stl"}, {"pattern", {{"pieces", 1}}}}).find("pattern.pieces = 1 is out of range: use 2 to 1000"),
+            std::string::npos);
+  EXPECT_NE(error_of(json{{"input", "a.stl"}, {"pattern", {{"pieces", 1001}}}}).find("pattern.pieces"), std::string::npos);
+  EXPECT_NE(error_of(json{{"input", "a.stl"}, {"mesh", {{"height", 0}}}}).find("mesh.height = 0 must be > 0"), std::string::npos);
+  EXPECT_NE(error_of(json{{"input", "a.stl"}, {"mesh", {{"height", -5}}}}).find("mesh.height"), std::string::npos);
+  EXPECT_NE(error_of(json{{"input", "a.stl"}, {"mesh", {{"up", "w"}}}}).find("mesh.up"), std::string::npos);
+  EXPECT_NE(error_of(json{{"input", "a.stl"}, {"render", {{"engine", "blender"}}}}).find("render.engine"), std::string::npos);
+  EXPECT_NE(error_of(json{{"input", "a.stl"}, {"pattern", {{"pieces", "many"}}}}).find("must be a whole number"), std::string::npos);
+}
+
+TEST(Config, MissingInputSaysWhatToAdd) {
+  EXPECT_NE(error_of(json::object()).find("\"input\" is missing"), std::string::npos);
+}
+
+TEST(Config, MissingFileIsAnInputError) {
+  EXPECT_THROW(load_config("/nonexistent/puzzle.json"), InputError);
+}
+
+}  // namespace
+}  // namespace sherd
