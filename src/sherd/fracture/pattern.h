@@ -32,6 +32,16 @@ struct Pattern {
   std::vector<Fragment> fragments;
 };
 
+//! The pattern turned by q: every outline vertex and site, and the recorded rotation.
+inline Pattern rotated(Pattern p, const Mat3& q) {
+  for (auto& f : p.fragments) {
+    for (auto& v : f.outline) v = q * v;
+    f.site = q * f.site;
+  }
+  p.rotation = q * p.rotation;
+  return p;
+}
+
 //! File stem of the piece cut from fragment `index` (0-based) of `count`:
 //! "piece_01" ... "piece_16"; three digits from 100 pieces on.
 inline std::string piece_name(int index, int count) {

@@ -1,5 +1,10 @@
-# The orchestrator: configuration and the stages in order, for `sherd build`.
+# The orchestrator: configuration, the plan, and the stages in order for `sherd build`.
 sherd_stage(pipeline
-  SOURCES config.cpp
+  SOURCES config.cpp plan.cpp pipeline.cpp commands.cpp
   TESTS config_test.cpp
-  DEPS sherd_base nlohmann_json::nlohmann_json fmt::fmt)
+  DEPS sherd_base sherd_fracture sherd_mesh sherd_puzzle sherd_scad sherd_render sherd_verify
+       nlohmann_json::nlohmann_json fmt::fmt)
+
+# sherd_core: the whole library, as the CLI and the tests link it.
+add_library(sherd_core INTERFACE)
+target_link_libraries(sherd_core INTERFACE sherd_pipeline)

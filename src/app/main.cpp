@@ -1,0 +1,143 @@
+// sherd command line: parses flags into overrides of the puzzle configuration
+// and calls one stage of the pipeline, or all of them.
+#include <cstdio>
+#include <iostream>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "sherd/errors.h"
+#include "sherd/pipeline/commands.h"
+#include "sherd/pipeline/config.h"
+#include "sherd/pipeline/pipeline.h"
+
+#ifndef SHERD_VERSION
+#define SHERD_VERSION "0.0.0"
+#endif
+
+namespace {
+
+struct StageOptions {
+  std::string config;
+  std::vector<std::string> sets;
+  std::optional<std::string> input, output, kind, up, engine, openscad, centre;
+  std::optional<int> pieces, jobs;
+  std::optional<unsigned long long> seed;
+  std::optional<double> height, kerf, timeout;
+  bool force = false, allow_empty = false;
+};
+
+void add_stage_options(CLI::App* cmd, StageOptions& o) {
+  cmd->add_option("config", o.config, "Puzzle configuration (JSON); see `sherd config`")->required();
+  cmd->add_option("--set", o.sets, "Override any key: --set pattern.pieces=8 (repeatable)");
+  cmd->add_option("--input", o.input, "Artefact mesh or urn profile (input)");
+  cmd->add_option("-o,--output", o.output, "Output folder (output)");
+  cmd->add_option("-n,--pieces", o.pieces, "Number of pieces (pattern.pieces)");
+  cmd->add_option("--seed", o.seed, "Pattern seed (pattern.seed)");
+  cmd->add_option("--kind", o.kind, "voronoi or hierarchical (pattern.kind)");
+  cmd->add_option("--height", o.height, "Scale the artefact to this height in mm (mesh.height)");
+  cmd->add_option("--up", o.up, "Up axis of the input: x, y or z (mesh.up)");
+  cmd->add_option("--centre", o.centre, "auto, interior, or x,y,z (mesh.centre)");
+  cmd->add_option("--kerf", o.kerf, "Gap between pieces in mm (sector.kerf)");
+  cmd->add_option("--engine", o.engine, "auto, manifold or cgal (render.engine)");
+  cmd->add_option("--openscad", o.openscad, "Path of the openscad executable (render.openscad)");
+  cmd->add_option("-j,--jobs", o.jobs, "Parallel render jobs, 0 = cores (render.jobs)");
+  cmd->add_option("--timeout", o.timeout, "Time-out per render job in s (render.timeout)");
+  cmd->add_flag("--force", o.force, "Re-render pieces that are up to date");
+  cmd->add_flag("--allow-empty", o.allow_empty, "Go on when some sectors hold no material");
+}
+
+std::vector<std::pair<std::string, std::string>> overrides_of(const StageOptions& o) {
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const auto& s : o.sets) {
+    auto eq = s.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw sherd::ConfigError(fmt::format("--set {}: expected KEY=VALUE, e.g. --set pattern.pieces=8", s));
+    out.emplace_back(s.substr(0, eq), s.substr(eq + 1));
+  }
+  auto str = [](const std::string& v) { return nlohmann::json(v).dump(); };
+  if (o.input) out.emplace_back("input", str(*o.input));
+  if (o.output) out.emplace_back("output", str(*o.output));
+  if (o.kind) out.emplace_back("pattern.kind", str(*o.kind));
+  if (o.up) out.emplace_back("mesh.up", str(*o.up));
+  if (o.engine) out.emplace_back("render.engine", str(*o.engine));
+  if (o.openscad) out.emplace_back("render.openscad", str(*o.openscad));
+  if (o.centre) {
+    bool word = *o.centre == "auto" || *o.centre == "interior";
+    out.emplace_back("mesh.centre", word ? str(*o.centre) : "[" + *o.centre + "]");
+  }
+  if (o.pieces) out.emplace_back("pattern.pieces", std::to_string(*o.pieces));
+  if (o.jobs) out.emplace_back("render.jobs", std::to_string(*o.jobs));
+  if (o.seed) out.emplace_back("pattern.seed", std::to_string(*o.seed));
+  if (o.height) out.emplace_back("mesh.height", fmt::format("{}", *o.height));
+  if (o.kerf) out.emplace_back("sector.kerf", fmt::format("{}", *o.kerf));
+  if (o.timeout) out.emplace_back("render.timeout", fmt::format("{}", *o.timeout));
+  return out;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"sherd: turns a 3D scan of an artefact into a 3D-printable magnetic puzzle"};
+  app.set_version_flag("--version", std::string("sherd ") + SHERD_VERSION);
+  app.require_subcommand(1);
+
+  StageOptions o;
+  struct Stage {
+    const char* name;
+    const char* help;
+    std::function<bool(const sherd::Config&, const sherd::RunFlags&)> run;
+  };
+  auto ok = [](auto f) { return [f](const sherd::Config& c, const sherd::RunFlags& r) { f(c, r); return true; }; };
+  const std::vector<Stage> stages = {
+      {"build", "Run every stage: prepare, pattern, plan, scad, render, verify", sherd::run_build},
+      {"prepare", "Read, check, scale and centre the artefact; write mesh/", ok(sherd::run_prepare)},
+      {"pattern", "Generate the fracture pattern: pattern.json, pattern.svg", ok(sherd::run_pattern)},
+      {"plan", "Build the sector of every piece and check each holds material", ok(sherd::run_plan)},
+      {"scad", "Write the editable .scad files and the output folder's Makefile", ok(sherd::run_scad)},
+      {"render", "Render every piece's .scad to STL with OpenSCAD, in parallel", sherd::run_render},
+      {"verify", "Check the STLs (closed, inside their sectors, volumes add up); manifest.json",
+       sherd::run_verify},
+  };
+  const Stage* chosen = nullptr;
+  for (const auto& s : stages) {
+    auto* cmd = app.add_subcommand(s.name, s.help);
+    add_stage_options(cmd, o);
+    cmd->callback([&chosen, &s] { chosen = &s; });
+  }
+
+  sherd::UrnCommand urn;
+  auto* urn_cmd = app.add_subcommand("urn", "Generate the procedural urn (the bundled demo artefact) as STL");
+  urn_cmd->add_option("profile", urn.profile, "Urn profile JSON, e.g. examples/saltdean-urn/profile.json")->required();
+  urn_cmd->add_option("-o,--output", urn.output, "STL file to write")->required();
+  urn_cmd->add_option("-t,--triangles", urn.triangles, "Target triangle count (about 1 k to 1.3 M)");
+
+  sherd::ConfigCommand config_cmd;
+  auto* cfg = app.add_subcommand("config", "Print every configuration key with its default and meaning");
+  cfg->add_flag("--json", config_cmd.json, "Print the defaults as one JSON document");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+
+  try {
+    if (urn_cmd->parsed()) return sherd::run_urn_command(urn);
+    if (cfg->parsed()) return sherd::run_config_command(config_cmd);
+    sherd::Config config = sherd::load_config(o.config, overrides_of(o));
+    sherd::RunFlags flags;
+    flags.force = o.force;
+    flags.allow_empty = o.allow_empty;
+    return chosen->run(config, flags) ? 0 : 1;
+  } catch (const sherd::Error& e) {
+    std::fprintf(stderr, "sherd: error: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "sherd: internal error: %s\n", e.what());
+    return 3;
+  }
+}

@@ -1,0 +1,348 @@
+#include "sherd/pipeline/pipeline.h"
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+
+#include <fmt/format.h>
+
+#include "sherd/errors.h"
+#include "sherd/fracture/hierarchical.h"
+#include "sherd/fracture/pattern_io.h"
+#include "sherd/fracture/pattern_svg.h"
+#include "sherd/fracture/voronoi.h"
+#include "sherd/mesh/frame.h"
+#include "sherd/mesh/measure.h"
+#include "sherd/mesh/raycast.h"
+#include "sherd/mesh/read_mesh.h"
+#include "sherd/mesh/topology.h"
+#include "sherd/mesh/urn.h"
+#include "sherd/pipeline/layout.h"
+#include "sherd/pipeline/plan.h"
+#include "sherd/render/driver.h"
+#include "sherd/render/engine.h"
+#include "sherd/scad/emit.h"
+#include "sherd/scad/makefile.h"
+#include "sherd/verify/verify.h"
+
+namespace sherd {
+namespace {
+
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+void say(const RunFlags& flags, const std::string& line) {
+  if (flags.report)
+    flags.report(line);
+  else
+    std::fprintf(stderr, "%s\n", line.c_str());
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void write_json(const fs::path& path, const json& j) {
+  write_text_atomic(path, j.dump(2) + "\n");
+}
+
+// The artefact as a closed solid in millimetres, from a mesh file or an urn profile.
+TriMesh load_artefact(const Config& c, const RunFlags& flags) {
+  fs::path in = c.input();
+  if (in.extension() == ".json") {
+    auto t = c.at("mesh.triangles").get<std::size_t>();
+    say(flags, fmt::format("prepare: generating the procedural urn from {} ({} triangles)", in.string(), t));
+    return make_urn(read_urn_profile(in), t);
+  }
+  WeldStats stats;
+  TriMesh mesh = read_mesh(in, &stats);
+  say(flags, fmt::format("prepare: read {} ({} vertices welded to {}, {} degenerate triangles dropped)",
+                         in.string(), stats.vertices_in, stats.vertices_out, stats.degenerate_dropped));
+  return mesh;
+}
+
+FrameOptions frame_options(const Config& c) {
+  FrameOptions f;
+  f.up = parse_axis(c.at("mesh.up").get<std::string>());
+  f.height = c.at("mesh.height").get<double>();
+  const json& centre = c.at("mesh.centre");
+  if (centre.is_array()) f.centre = Vec3{centre[0].get<double>(), centre[1].get<double>(), centre[2].get<double>()};
+  return f;
+}
+
+}  // namespace
+
+void run_prepare(const Config& c, const RunFlags& flags) {
+  auto t0 = std::chrono::steady_clock::now();
+  Layout out(c.output());
+  fs::create_directories(out.mesh_dir());
+  TriMesh raw = load_artefact(c, flags);
+  TopologyReport report = analyze(raw);
+  say(flags, fmt::format("prepare: {}", report.summary()));
+  require_closed(report, c.input().filename().string());
+
+  Framed framed = put_in_frame(raw, frame_options(c));
+  if (c.at("mesh.centre") == "interior") {
+    Bvh bvh = build_bvh(framed.mesh);
+    Vec3 o = farthest_interior_point(framed.mesh, bvh);
+    for (auto& v : framed.mesh.vertices) v -= o;
+    framed.centre += o;
+    say(flags, fmt::format("prepare: centre O moved to the interior point farthest from the surface"));
+  }
+  write_stl(framed.mesh, out.artefact());
+  // Issue 2 takes an already thick-walled solid, so the shell is the artefact itself.
+  write_stl(framed.mesh, out.shell());
+  Box box = bounding_box(framed.mesh);
+  json rep = {{"input", c.input().string()},
+              {"triangles", report.triangles},
+              {"vertices", report.vertices},
+              {"boundary_edges", report.boundary_edges},
+              {"non_manifold_edges", report.non_manifold_edges},
+              {"components", report.components},
+              {"consistently_oriented", report.consistently_oriented},
+              {"scale", framed.scale},
+              {"centre_in_scaled_input", {framed.centre.x, framed.centre.y, framed.centre.z}},
+              {"volume_mm3", signed_volume(framed.mesh)},
+              {"size_mm", {box.size().x, box.size().y, box.size().z}}};
+  write_json(out.mesh_report(), rep);
+  json resolved = c.values;
+  resolved["input"] = c.input().string();
+  resolved["output"] = out.root.string();
+  write_json(out.config(), resolved);
+  say(flags, fmt::format("prepare: {:.0f} x {:.0f} x {:.0f} mm, scale {:.4g}, written to {} ({:.1f} s)",
+                         box.size().x, box.size().y, box.size().z, framed.scale, out.mesh_dir().string(),
+                         seconds_since(t0)));
+}
+
+Pattern make_pattern(const Config& c) {
+  auto seed = c.at("pattern.seed").get<std::uint64_t>();
+  int pieces = c.at("pattern.pieces").get<int>();
+  const json& rot = c.at("pattern.rotation");
+  Pattern p;
+  if (c.at("pattern.kind") == "voronoi") {
+    VoronoiOptions v;
+    v.cells = pieces;
+    p = voronoi_pattern(v, seed);
+  } else {
+    HierarchicalOptions h;
+    h.pieces = pieces;
+    const json& hp = c.at("pattern.hierarchical");
+    h.r = hp["r"].get<double>();
+    h.max_attempts_per_split = hp["max_attempts"].get<int>();
+    h.curve.m = hp["m"].get<int>();
+    h.curve.n = hp["n"].get<int>();
+    h.curve.R = hp["R"].get<double>();
+    h.curve.A = hp["A"].get<double>();
+    h.curve.rho = hp["rho"].get<double>();
+    h.curve.sigma = hp["sigma"].get<double>();
+    p = hierarchical_pattern(h, seed);
+  }
+  if (rot != "none") {
+    // A rotation drawn from its own stream, so rotating never changes the shapes.
+    Mat3 q = rot == "random" ? Rng(seed ^ 0x5eed0f5eedULL).rotation()
+                             : rotation_from_euler_degrees({rot[0].get<double>(), rot[1].get<double>(), rot[2].get<double>()});
+    p = rotated(p, q);
+  }
+  return p;
+}
+
+void run_pattern(const Config& c, const RunFlags& flags) {
+  auto t0 = std::chrono::steady_clock::now();
+  Layout out(c.output());
+  fs::create_directories(out.root);
+  Pattern p = make_pattern(c);
+  write_pattern_json(p, out.pattern_json());
+  SvgOptions svg;
+  svg.title = fmt::format("{}: {} pattern, {} pieces, seed {}", c.name(), p.kind, p.fragments.size(), p.seed);
+  write_text_atomic(out.pattern_svg(), pattern_svg(p, svg));
+  say(flags, fmt::format("pattern: {} {} fragments (seed {}) in {:.3f} s: {}", p.fragments.size(), p.kind,
+                         p.seed, seconds_since(t0), out.pattern_svg().string()));
+}
+
+void run_plan(const Config& c, const RunFlags& flags) {
+  Layout out(c.output());
+  Plan plan = make_plan(c, read_mesh(out.shell()), read_pattern_json(out.pattern_json()));
+  write_json(out.plan(), plan_to_json(plan));
+  std::vector<std::string> empty;
+  for (const auto& piece : plan.pieces)
+    if (!piece.holds_material) empty.push_back(piece.name);
+  say(flags, fmt::format("plan: {} sectors, near radius {:.2f} mm, far radius {:.1f} mm", plan.pieces.size(),
+                         plan.r_near, plan.r_far));
+  if (!empty.empty()) {
+    std::string names = fmt::format("{}", fmt::join(empty, ", "));
+    std::string msg = fmt::format(
+        "{} of {} sectors hold no material ({}): the centre O lies outside the solid; use --centre interior "
+        "(suggested O = [{:.1f}, {:.1f}, {:.1f}] mm) or --allow-empty",
+        empty.size(), plan.pieces.size(), names, plan.suggested_centre.x, plan.suggested_centre.y,
+        plan.suggested_centre.z);
+    if (!flags.allow_empty) throw GeometryError(msg);
+    say(flags, "plan: warning: " + msg);
+  }
+}
+
+}  // namespace sherd
+
+namespace sherd {
+namespace {
+
+json read_json(const fs::path& path, const char* stage) {
+  std::ifstream in(path);
+  if (!in) throw InputError(fmt::format("{} is missing: run `sherd {}` first", path.string(), stage));
+  try {
+    return json::parse(in);
+  } catch (const json::parse_error& e) {
+    throw InputError(fmt::format("{}: not valid JSON ({}); run `sherd {}` again", path.string(), e.what(), stage));
+  }
+}
+
+Plan read_plan(const Layout& out) { return plan_from_json(read_json(out.plan(), "plan"), out.plan().string()); }
+
+Engine engine_for(const Config& c) {
+  EngineRequest req;
+  req.engine = c.at("render.engine").get<std::string>();
+  req.openscad_path = c.at("render.openscad").get<std::string>();
+  return find_engine(req);
+}
+
+// The pieces that get a .scad and an STL: those whose sector holds material.
+std::vector<const PlannedPiece*> cut_pieces(const Plan& plan) {
+  std::vector<const PlannedPiece*> out;
+  for (const auto& p : plan.pieces)
+    if (p.holds_material) out.push_back(&p);
+  return out;
+}
+
+std::vector<std::string> shared_inputs() { return {"mesh/shell.stl", "scad/puzzle.scad", "scad/params.scad"}; }
+
+}  // namespace
+
+void run_scad(const Config& c, const RunFlags& flags) {
+  Layout out(c.output());
+  Plan plan = read_plan(out);
+  fs::create_directories(out.scad_dir());
+  write_text_atomic(out.scad("puzzle"), puzzle_library_scad());
+  ParamsScad params;
+  params.shell_file = "../mesh/shell.stl";
+  params.r_near = plan.r_near;
+  params.r_far = plan.r_far;
+  params.kerf = plan.kerf;
+  write_text_atomic(out.scad("params"), params_scad(params));
+  MakefileSpec mk;
+  for (const PlannedPiece* p : cut_pieces(plan)) {
+    PieceScad s;
+    s.name = p->name;
+    s.index = p->index;
+    s.count = static_cast<int>(plan.pieces.size());
+    s.pattern_kind = plan.pattern_kind;
+    s.seed = plan.seed;
+    s.outline = p->outline;
+    s.sector = p->sector;
+    s.kerf = plan.kerf;
+    s.shell_path = params.shell_file;
+    s.comment = fmt::format("{} of puzzle \"{}\"", p->name, c.name());
+    write_text_atomic(out.scad(p->name), piece_scad(s));
+    mk.targets.push_back(p->name);
+  }
+  mk.shared_inputs = shared_inputs();
+  try {
+    mk.engine_command = engine_for(c).make_command();
+  } catch (const EngineError& e) {
+    mk.engine_command = "openscad";  // the Makefile still works once one is installed
+    say(flags, fmt::format("scad: warning: {}", e.what()));
+  }
+  write_text_atomic(out.makefile(), output_makefile(mk));
+  say(flags, fmt::format("scad: {} pieces in {} (render without sherd: make -C {} -j2)", mk.targets.size(),
+                         out.scad_dir().string(), out.root.string()));
+}
+
+bool run_render(const Config& c, const RunFlags& flags) {
+  Layout out(c.output());
+  Plan plan = read_plan(out);
+  Engine engine = engine_for(c);
+  say(flags, fmt::format("render: engine {}", engine.name()));
+  std::vector<RenderJob> jobs;
+  for (const PlannedPiece* p : cut_pieces(plan)) {
+    RenderJob j;
+    j.name = p->name;
+    j.scad = out.scad(p->name);
+    if (!fs::exists(j.scad)) throw InputError(fmt::format("{} is missing: run `sherd scad` first", j.scad.string()));
+    j.output = out.stl(p->name);
+    for (const auto& rel : shared_inputs()) j.inputs.push_back(out.root / rel);
+    jobs.push_back(std::move(j));
+  }
+  fs::create_directories(out.stl_dir());
+  RenderOptions opt;
+  opt.jobs = c.at("render.jobs").get<int>();
+  opt.timeout_s = c.at("render.timeout").get<double>();
+  opt.log_dir = out.logs_dir();
+  opt.force = flags.force;
+  opt.on_line = flags.report;
+  auto t0 = std::chrono::steady_clock::now();
+  std::vector<JobResult> results = render_jobs(engine, jobs, opt);
+  double wall = seconds_since(t0);
+  json log = {{"engine", engine.name()}, {"wall_seconds", wall}, {"jobs", json::array()}};
+  // Keep the figures of pieces rendered by an earlier run when this one found them up to date.
+  json previous = fs::exists(out.render_log()) ? read_json(out.render_log(), "render") : json::object();
+  for (const auto& r : results) {
+    json entry = {{"name", r.name}, {"status", to_string(r.status)}, {"seconds", r.seconds}, {"engine", engine.name()},
+                  {"message", r.message}};
+    if (r.status == JobStatus::UpToDate && previous.contains("jobs"))
+      for (const auto& pj : previous["jobs"])
+        if (pj.value("name", "") == r.name && pj.value("status", "") == "rendered") entry = pj;
+    log["jobs"].push_back(entry);
+  }
+  fs::create_directories(out.logs_dir());
+  write_json(out.render_log(), log);
+  say(flags, fmt::format("render: {} in {:.1f} s", summary(results), wall));
+  return all_ok(results);
+}
+
+bool run_verify(const Config& c, const RunFlags& flags) {
+  Layout out(c.output());
+  Plan plan = read_plan(out);
+  Pattern pattern = read_pattern_json(out.pattern_json());
+  TriMesh shell = read_mesh(out.shell());
+  std::vector<PieceSpec> specs;
+  for (const auto& p : plan.pieces)
+    specs.push_back({p.name, out.stl(p.name), p.outline, pattern.fragments.at(p.index).site, p.holds_material});
+  VerifyOptions opt;
+  opt.sector_tolerance = c.at("verify.sector_tolerance").get<double>() + plan.kerf;
+  opt.volume_tolerance = c.at("verify.volume_tolerance").get<double>();
+  opt.check_volume_sum = plan.kerf == 0;
+  VerifyReport report = verify_pieces(specs, signed_volume(shell), opt);
+
+  json manifest = report_to_json(report);
+  json render_log = fs::exists(out.render_log()) ? read_json(out.render_log(), "render") : json::object();
+  for (auto& pm : manifest["pieces"]) {
+    pm["stl"] = (fs::path("stl") / (pm["name"].get<std::string>() + ".stl")).string();
+    pm["scad"] = (fs::path("scad") / (pm["name"].get<std::string>() + ".scad")).string();
+    for (const auto& j : render_log.value("jobs", json::array()))
+      if (j["name"] == pm["name"]) pm["render"] = {{"seconds", j["seconds"]}, {"engine", j["engine"]}};
+  }
+  manifest["puzzle"] = c.name();
+  manifest["pattern"] = {{"kind", plan.pattern_kind}, {"seed", plan.seed}, {"pieces", plan.pieces.size()}};
+  manifest["sectors"] = {{"r_near", plan.r_near}, {"r_far", plan.r_far}, {"kerf", plan.kerf}};
+  manifest["config"] = "puzzle.json";
+  write_json(out.manifest(), manifest);
+
+  for (const auto& p : report.pieces)
+    say(flags, fmt::format("verify: {} {:>10.0f} mm³ {:>7} triangles  {}", p.name, p.volume, p.triangles,
+                           p.ok() ? "ok" : p.problems.front()));
+  for (const auto& problem : report.problems) say(flags, "verify: " + problem);
+  say(flags, fmt::format("verify: {} — pieces {:.6g} mm³, shell {:.6g} mm³ ({:.4f} % apart); {}",
+                         report.ok() ? "PASS" : "FAIL", report.pieces_volume, report.shell_volume,
+                         100 * report.relative_volume_error, out.manifest().string()));
+  return report.ok();
+}
+
+bool run_build(const Config& c, const RunFlags& flags) {
+  run_prepare(c, flags);
+  run_pattern(c, flags);
+  run_plan(c, flags);
+  run_scad(c, flags);
+  bool rendered = run_render(c, flags);
+  bool verified = run_verify(c, flags);
+  return rendered && verified;
+}
+
+}  // namespace sherd

@@ -1,0 +1,35 @@
+#pragma once
+
+#include <functional>
+#include <string>
+
+#include "sherd/pipeline/config.h"
+
+namespace sherd {
+
+//! How a stage reports progress to the user (one line at a time).
+using Reporter = std::function<void(const std::string&)>;
+
+//! Flags of `sherd render` / `sherd build` that are not part of the puzzle.
+struct RunFlags {
+  bool force = false;          //!< re-render pieces that are up to date
+  bool allow_empty = false;    //!< go on when a sector holds no material
+  Reporter report;             //!< progress lines; null = stderr
+};
+
+//! Stage 1: read, check and frame the artefact; write mesh/*.stl and puzzle.json.
+void run_prepare(const Config& config, const RunFlags& flags);
+//! Stage 2: the fracture pattern: pattern.json and pattern.svg.
+void run_pattern(const Config& config, const RunFlags& flags);
+//! Stage 3: sectors per piece, and a check that every sector holds material: plan.json.
+void run_plan(const Config& config, const RunFlags& flags);
+//! Stage 4: editable OpenSCAD files and the output folder's Makefile.
+void run_scad(const Config& config, const RunFlags& flags);
+//! Stage 5: render every piece with OpenSCAD; false when a job failed.
+bool run_render(const Config& config, const RunFlags& flags);
+//! Stage 6: check the STLs and write manifest.json; false when a check failed.
+bool run_verify(const Config& config, const RunFlags& flags);
+//! All stages in order; false when rendering or verification failed.
+bool run_build(const Config& config, const RunFlags& flags);
+
+}  // namespace sherd

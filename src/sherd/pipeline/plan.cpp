@@ -1,0 +1,130 @@
+#include "sherd/pipeline/plan.h"
+
+#include <algorithm>
+
+#include <fmt/format.h>
+
+#include "sherd/errors.h"
+#include "sherd/mesh/raycast.h"
+
+namespace sherd {
+namespace {
+
+using nlohmann::json;
+
+json vec_json(const Vec3& v) { return json::array({v.x, v.y, v.z}); }
+Vec3 json_vec(const json& j) { return {j.at(0).get<double>(), j.at(1).get<double>(), j.at(2).get<double>()}; }
+
+// Directions spread over the fragment: its site and points in every cap
+// triangle (the cap triangulation covers the fragment with small triangles).
+std::vector<Vec3> sample_directions(const Fragment& f, const SectorGeometry& g) {
+  std::vector<Vec3> dirs{f.site};
+  for (const auto& t : g.cap_triangles) {
+    const Vec3 &a = g.cap_directions[t[0]], &b = g.cap_directions[t[1]], &c = g.cap_directions[t[2]];
+    dirs.push_back(normalized(a + b + c));
+    dirs.push_back(normalized(a * 4 + b + c));
+    dirs.push_back(normalized(a + b * 4 + c));
+    dirs.push_back(normalized(a + b + c * 4));
+  }
+  return dirs;
+}
+
+}  // namespace
+
+Plan make_plan(const Config& c, const TriMesh& shell, const Pattern& pattern) {
+  Plan plan;
+  plan.pattern_kind = pattern.kind;
+  plan.seed = pattern.seed;
+  plan.kerf = c.at("sector.kerf").get<double>();
+  Bvh bvh = build_bvh(shell);
+  for (const auto& v : shell.vertices) plan.artefact_radius = std::max(plan.artefact_radius, norm(v));
+
+  const Vec3 origin{};
+  if (c.at("sector.near").is_number()) {
+    plan.r_near = c.at("sector.near").get<double>();
+  } else {
+    // Inside the material the pieces meet at O: keep the hole at the apex negligible.
+    plan.r_near = is_inside(bvh, origin) ? 0.05 : std::max(0.05, 0.5 * distance_to_surface(bvh, origin));
+  }
+  if (plan.r_near >= plan.artefact_radius)
+    throw ConfigError(fmt::format("sector.near = {} mm lies beyond the artefact (radius {:.1f} mm): use a smaller value or \"auto\"",
+                                  plan.r_near, plan.artefact_radius));
+
+  SectorOptions opt;
+  opt.r_near = plan.r_near;
+  opt.r_far = 2 * plan.artefact_radius + 1;  // replaced below by one radius that suits every sector
+  opt.kerf = plan.kerf;
+  double r_far = 0;
+  for (std::size_t i = 0; i < pattern.fragments.size(); ++i) {
+    const Fragment& f = pattern.fragments[i];
+    PlannedPiece piece;
+    piece.name = piece_name(static_cast<int>(i), static_cast<int>(pattern.fragments.size()));
+    piece.index = static_cast<int>(i);
+    piece.outline = f.outline;
+    piece.sector = sector_geometry(f.outline, opt);
+    r_far = std::max(r_far, far_radius_for(piece.sector, plan.artefact_radius * 1.001 + 1.0));
+    for (const Vec3& d : sample_directions(f, piece.sector)) {
+      ++piece.rays;
+      auto hits = ray_hits(bvh, origin, d);
+      if (std::any_of(hits.begin(), hits.end(), [&](double t) { return t > plan.r_near; })) ++piece.rays_hit;
+    }
+    piece.holds_material = piece.rays_hit > 0;
+    plan.pieces.push_back(std::move(piece));
+  }
+  plan.r_far = c.at("sector.far").is_number() ? c.at("sector.far").get<double>() : r_far;
+  if (plan.r_far < r_far)
+    throw ConfigError(fmt::format("sector.far = {} mm does not reach beyond the artefact: use at least {:.1f} mm or \"auto\"",
+                                  plan.r_far, r_far));
+  for (auto& p : plan.pieces) p.sector.r_far = plan.r_far;
+  bool any_empty = std::any_of(plan.pieces.begin(), plan.pieces.end(), [](const PlannedPiece& p) { return !p.holds_material; });
+  if (any_empty) plan.suggested_centre = farthest_interior_point(shell, bvh);
+  return plan;
+}
+
+json plan_to_json(const Plan& plan) {
+  json pieces = json::array();
+  for (const auto& p : plan.pieces) {
+    json dirs = json::array(), tris = json::array(), outline = json::array();
+    for (const auto& v : p.outline) outline.push_back(vec_json(v));
+    for (const auto& v : p.sector.cap_directions) dirs.push_back(vec_json(v));
+    for (const auto& t : p.sector.cap_triangles) tris.push_back({t[0], t[1], t[2]});
+    pieces.push_back({{"name", p.name}, {"index", p.index}, {"holds_material", p.holds_material},
+                      {"rays", p.rays}, {"rays_hit", p.rays_hit}, {"outline", outline},
+                      {"cap_directions", dirs}, {"cap_triangles", tris}});
+  }
+  return {{"pattern_kind", plan.pattern_kind}, {"seed", plan.seed}, {"r_near", plan.r_near},
+          {"r_far", plan.r_far}, {"kerf", plan.kerf}, {"artefact_radius", plan.artefact_radius},
+          {"suggested_centre", vec_json(plan.suggested_centre)}, {"pieces", pieces}};
+}
+
+Plan plan_from_json(const json& j, const std::string& source) {
+  try {
+    Plan plan;
+    plan.pattern_kind = j.at("pattern_kind").get<std::string>();
+    plan.seed = j.at("seed").get<std::uint64_t>();
+    plan.r_near = j.at("r_near").get<double>();
+    plan.r_far = j.at("r_far").get<double>();
+    plan.kerf = j.at("kerf").get<double>();
+    plan.artefact_radius = j.at("artefact_radius").get<double>();
+    plan.suggested_centre = json_vec(j.at("suggested_centre"));
+    for (const auto& pj : j.at("pieces")) {
+      PlannedPiece p;
+      p.name = pj.at("name").get<std::string>();
+      p.index = pj.at("index").get<int>();
+      p.holds_material = pj.at("holds_material").get<bool>();
+      p.rays = pj.at("rays").get<int>();
+      p.rays_hit = pj.at("rays_hit").get<int>();
+      for (const auto& v : pj.at("outline")) p.outline.push_back(json_vec(v));
+      for (const auto& v : pj.at("cap_directions")) p.sector.cap_directions.push_back(json_vec(v));
+      for (const auto& t : pj.at("cap_triangles")) p.sector.cap_triangles.push_back({t.at(0).get<int>(), t.at(1).get<int>(), t.at(2).get<int>()});
+      p.sector.r_near = plan.r_near;
+      p.sector.r_far = plan.r_far;
+      plan.pieces.push_back(std::move(p));
+    }
+    return plan;
+  } catch (const json::exception& e) {
+    throw InputError(fmt::format("{}: not a plan written by `sherd plan` ({}); run `sherd plan` again", source, e.what()));
+  }
+}
+
+}  // namespace sherd

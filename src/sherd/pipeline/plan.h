@@ -1,0 +1,42 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "sherd/fracture/pattern.h"
+#include "sherd/mesh/mesh.h"
+#include "sherd/pipeline/config.h"
+#include "sherd/puzzle/sector.h"
+
+namespace sherd {
+
+//! One piece to cut: its fragment, its sector, and whether the sector holds material.
+struct PlannedPiece {
+  std::string name;  //!< piece_01 ...
+  int index = 0;     //!< fragment index in the pattern
+  std::vector<Vec3> outline;
+  SectorGeometry sector;
+  bool holds_material = true;  //!< some ray from O inside the fragment hits the shell
+  int rays = 0, rays_hit = 0;  //!< the sampling behind holds_material
+};
+
+//! Every piece of the puzzle, in the frame where O is the origin.
+struct Plan {
+  std::string pattern_kind;
+  std::uint64_t seed = 0;
+  double r_near = 0, r_far = 0, kerf = 0;
+  double artefact_radius = 0;  //!< largest distance from O to the shell
+  Vec3 suggested_centre;       //!< interior point farthest from the surface, in the O frame
+  std::vector<PlannedPiece> pieces;
+};
+
+//! Sectors for every fragment of `pattern`, sized to `shell`, with the empty-sector check.
+Plan make_plan(const Config& config, const TriMesh& shell, const Pattern& pattern);
+
+nlohmann::json plan_to_json(const Plan& plan);
+//! Reads plan.json written by plan_to_json; `source` names the file in errors.
+Plan plan_from_json(const nlohmann::json& j, const std::string& source);
+
+}  // namespace sherd

@@ -1,0 +1,134 @@
+#include "sherd/verify/verify.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "sherd/errors.h"
+#include "sherd/mesh/read_mesh.h"
+#include "sherd/mesh/topology.h"
+
+namespace sherd {
+namespace {
+
+// True if the minor arcs a-b and c-d cross (strictly).
+bool arcs_cross(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
+  Vec3 n1 = cross(a, b), n2 = cross(c, d);
+  double sc = dot(n1, c), sd = dot(n1, d), sa = dot(n2, a), sb = dot(n2, b);
+  if ((sc > 0) == (sd > 0) || (sa > 0) == (sb > 0)) return false;
+  // Both great circles are crossed; make sure it is on the minor arcs, not their antipodes.
+  Vec3 x = cross(n1, n2);
+  if (dot(x, a + b) < 0) x = -x;
+  return dot(x, c + d) > 0;
+}
+
+int crossings(const std::vector<Vec3>& outline, const Vec3& from, const Vec3& to) {
+  int n = 0;
+  for (std::size_t i = 0; i < outline.size(); ++i)
+    if (arcs_cross(from, to, outline[i], outline[(i + 1) % outline.size()])) ++n;
+  return n;
+}
+
+// Point-in-polygon by the parity of crossings on a path from a known inside
+// point; near the site's antipode the path goes through a waypoint, since the
+// arc between antipodes is not defined.
+bool fragment_contains(const std::vector<Vec3>& outline, const Vec3& site, const Vec3& d) {
+  if (dot(site, d) > -0.9) return crossings(outline, site, d) % 2 == 0;
+  Vec3 side = std::abs(site.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
+  Vec3 waypoint = normalized(cross(site, side));
+  return (crossings(outline, site, waypoint) + crossings(outline, waypoint, d)) % 2 == 0;
+}
+
+// Distance from p to the planar wall {s a + t b : s, t >= 0} spanned from O by edge a-b.
+double distance_to_wall(const Vec3& a, const Vec3& b, const Vec3& p) {
+  Vec3 n = normalized(cross(a, b));
+  Vec3 q = p - n * dot(p, n);  // projection into the wall's plane
+  bool in_wedge = dot(cross(a, q), n) >= 0 && dot(cross(q, b), n) >= 0;
+  if (in_wedge) return std::abs(dot(p, n));
+  auto to_ray = [&](const Vec3& u) { return norm(p - u * std::max(0.0, dot(p, u))); };
+  return std::min(to_ray(a), to_ray(b));
+}
+
+}  // namespace
+
+bool VerifyReport::ok() const {
+  return problems.empty() && std::all_of(pieces.begin(), pieces.end(), [](const PieceCheck& p) { return p.ok(); });
+}
+
+double distance_outside_sector(const std::vector<Vec3>& outline, const Vec3& site, const Vec3& p) {
+  double r = norm(p);
+  if (r < 1e-9) return 0;
+  if (fragment_contains(outline, site, p / r)) return 0;
+  double d = INFINITY;
+  for (std::size_t i = 0; i < outline.size(); ++i)
+    d = std::min(d, distance_to_wall(outline[i], outline[(i + 1) % outline.size()], p));
+  return d;
+}
+
+PieceCheck check_piece(const PieceSpec& spec, const VerifyOptions& opt) {
+  PieceCheck c;
+  c.name = spec.name;
+  if (!std::filesystem::exists(spec.stl)) {
+    if (spec.holds_material) c.problems.push_back(fmt::format("{} is missing: run `sherd render`", spec.stl.string()));
+    return c;
+  }
+  TriMesh mesh;
+  try {
+    mesh = read_mesh(spec.stl);
+  } catch (const InputError& e) {
+    c.problems.push_back(e.what());
+    return c;
+  }
+  c.present = true;
+  TopologyReport t = analyze(mesh);
+  c.triangles = t.triangles;
+  c.components = t.components;
+  c.closed = t.closed();
+  c.oriented = t.consistently_oriented;
+  c.volume = t.volume;
+  c.box = bounding_box(mesh);
+  if (!c.closed)
+    c.problems.push_back(fmt::format("not closed: {} boundary and {} non-manifold edges", t.boundary_edges, t.non_manifold_edges));
+  if (!c.oriented) c.problems.push_back(fmt::format("inconsistently oriented ({} edges)", t.misoriented_edges));
+  if (t.volume <= 0) c.problems.push_back(fmt::format("volume {:.3g} mm³ is not positive", t.volume));
+  for (const auto& v : mesh.vertices) c.max_outside = std::max(c.max_outside, distance_outside_sector(spec.outline, spec.site, v));
+  if (c.max_outside > opt.sector_tolerance)
+    c.problems.push_back(fmt::format("a vertex lies {:.3f} mm outside its sector (tolerance {} mm)", c.max_outside, opt.sector_tolerance));
+  return c;
+}
+
+VerifyReport verify_pieces(const std::vector<PieceSpec>& pieces, double shell_volume, const VerifyOptions& opt) {
+  VerifyReport r;
+  r.shell_volume = shell_volume;
+  for (const auto& spec : pieces) {
+    PieceCheck c = check_piece(spec, opt);
+    if (spec.holds_material && c.present && c.triangles == 0)
+      c.problems.push_back("came back empty although its sector holds material");
+    r.pieces_volume += c.volume;
+    r.pieces.push_back(std::move(c));
+  }
+  r.relative_volume_error = shell_volume > 0 ? std::abs(r.pieces_volume - shell_volume) / shell_volume : 0;
+  r.volume_checked = opt.check_volume_sum;
+  if (opt.check_volume_sum && r.relative_volume_error > opt.volume_tolerance)
+    r.problems.push_back(fmt::format("pieces add up to {:.6g} mm³ but the shell holds {:.6g} mm³ ({:.3f} % apart, tolerance {:.3f} %)",
+                                     r.pieces_volume, shell_volume, 100 * r.relative_volume_error, 100 * opt.volume_tolerance));
+  return r;
+}
+
+nlohmann::json report_to_json(const VerifyReport& r) {
+  using nlohmann::json;
+  json pieces = json::array();
+  for (const auto& c : r.pieces) {
+    json box = c.present ? json{{"min", {c.box.min.x, c.box.min.y, c.box.min.z}}, {"max", {c.box.max.x, c.box.max.y, c.box.max.z}}}
+                         : json(nullptr);
+    pieces.push_back({{"name", c.name}, {"present", c.present}, {"triangles", c.triangles}, {"components", c.components},
+                      {"closed", c.closed}, {"oriented", c.oriented}, {"volume_mm3", c.volume}, {"bounding_box", box},
+                      {"max_outside_sector_mm", c.max_outside}, {"ok", c.ok()}, {"problems", c.problems}});
+  }
+  return {{"ok", r.ok()}, {"shell_volume_mm3", r.shell_volume}, {"pieces_volume_mm3", r.pieces_volume},
+          {"relative_volume_error", r.relative_volume_error}, {"volume_checked", r.volume_checked},
+          {"problems", r.problems}, {"pieces", pieces}};
+}
+
+}  // namespace sherd

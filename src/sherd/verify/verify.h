@@ -1,0 +1,66 @@
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "sherd/mesh/measure.h"
+#include "sherd/vec3.h"
+
+namespace sherd {
+
+//! What a piece should be: its file and the sector it must lie in.
+struct PieceSpec {
+  std::string name;
+  std::filesystem::path stl;
+  std::vector<Vec3> outline;  //!< fragment outline, CCW unit vectors
+  Vec3 site;                  //!< a direction inside the fragment
+  bool holds_material = true; //!< the plan expects material in this sector
+};
+
+//! What verify measured on one piece.
+struct PieceCheck {
+  std::string name;
+  bool present = false;
+  std::size_t triangles = 0;
+  std::size_t components = 0;
+  bool closed = false, oriented = false;
+  double volume = 0;          //!< mm³
+  Box box;
+  double max_outside = 0;     //!< largest distance (mm) of a vertex outside its sector
+  std::vector<std::string> problems;  //!< one line each; empty when the piece passes
+  bool ok() const { return problems.empty(); }
+};
+
+//! The whole puzzle's verdict.
+struct VerifyReport {
+  std::vector<PieceCheck> pieces;
+  double shell_volume = 0, pieces_volume = 0;
+  double relative_volume_error = 0;
+  bool volume_checked = false;          //!< false with a kerf (volumes then do not add up)
+  std::vector<std::string> problems;    //!< puzzle-wide problems
+  bool ok() const;
+};
+
+struct VerifyOptions {
+  double sector_tolerance = 0.01;   //!< mm
+  double volume_tolerance = 0.001;  //!< relative
+  bool check_volume_sum = true;     //!< off when a kerf removes material
+};
+
+//! Distance (mm) by which point p lies outside the cone from O over the
+//! outline; 0 inside. `site` is a direction known to be inside.
+double distance_outside_sector(const std::vector<Vec3>& outline, const Vec3& site, const Vec3& p);
+
+//! Checks one STL against its spec.
+PieceCheck check_piece(const PieceSpec& spec, const VerifyOptions& opt);
+
+//! Checks every piece and that their volumes add up to the shell's.
+VerifyReport verify_pieces(const std::vector<PieceSpec>& pieces, double shell_volume, const VerifyOptions& opt);
+
+//! Per-piece and total figures, for manifest.json.
+nlohmann::json report_to_json(const VerifyReport& report);
+
+}  // namespace sherd
