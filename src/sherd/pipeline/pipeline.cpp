@@ -256,9 +256,9 @@ void run_scad(const Config& c, const RunFlags& flags) {
 }
 
 bool run_render(const Config& c, const RunFlags& flags) {
+  Engine engine = engine_for(c);
   Layout out(c.output());
   Plan plan = read_plan(out);
-  Engine engine = engine_for(c);
   say(flags, fmt::format("render: engine {}", engine.name()));
   std::vector<RenderJob> jobs;
   for (const PlannedPiece* p : cut_pieces(plan)) {

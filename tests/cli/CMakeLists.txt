@@ -1,0 +1,36 @@
+# What a user sees: the sherd command line, run as a user would.
+set(SHERD $<TARGET_FILE:sherd>)
+set(CLI ${CMAKE_CURRENT_SOURCE_DIR})
+
+add_test(NAME cli.help COMMAND ${SHERD} --help)
+set_tests_properties(cli.help PROPERTIES PASS_REGULAR_EXPRESSION "build.*prepare.*pattern")
+add_test(NAME cli.version COMMAND ${SHERD} --version)
+set_tests_properties(cli.version PROPERTIES PASS_REGULAR_EXPRESSION "^sherd [0-9]+\\.[0-9]+")
+add_test(NAME cli.config-lists-defaults COMMAND ${SHERD} config)
+set_tests_properties(cli.config-lists-defaults PROPERTIES PASS_REGULAR_EXPRESSION "pattern.pieces +16")
+
+# Bad input: a one-line error naming the file or field, and a non-zero exit (tests/cli/expect_error.sh).
+function(sherd_cli_error name regex)
+  add_test(NAME cli.error.${name} COMMAND bash ${CLI}/expect_error.sh "${regex}" ${ARGN})
+endfunction()
+sherd_cli_error(missing-config "missing.json: cannot open" ${SHERD} build ${CLI}/missing.json)
+sherd_cli_error(missing-input "nope.stl: .*(not|no such|missing)" ${SHERD} prepare ${CLI}/data/missing_input.json -o ${CMAKE_CURRENT_BINARY_DIR}/out-missing)
+sherd_cli_error(corrupt-input "corrupt.stl" ${SHERD} prepare ${CLI}/data/corrupt.json -o ${CMAKE_CURRENT_BINARY_DIR}/out-corrupt)
+sherd_cli_error(unknown-format "cube.xyz" ${SHERD} prepare ${CLI}/data/unknown_format.json -o ${CMAKE_CURRENT_BINARY_DIR}/out-fmt)
+sherd_cli_error(empty-mesh "empty.stl" ${SHERD} prepare ${CLI}/data/empty.json -o ${CMAKE_CURRENT_BINARY_DIR}/out-empty)
+sherd_cli_error(open-mesh "open_box.stl is not closed: [0-9]+ boundary edges" ${SHERD} prepare ${CLI}/data/open.json -o ${CMAKE_CURRENT_BINARY_DIR}/out-open)
+sherd_cli_error(too-few-pieces "pattern.pieces = 1 is out of range: use 2 to 1000" ${SHERD} pattern ${CLI}/data/cube.json -n 1)
+sherd_cli_error(too-many-pieces "pattern.pieces = 1001 is out of range" ${SHERD} pattern ${CLI}/data/cube.json -n 1001)
+sherd_cli_error(zero-height "mesh.height = 0 must be > 0" ${SHERD} prepare ${CLI}/data/cube.json --height 0)
+sherd_cli_error(negative-height "mesh.height = -3 must be > 0" ${SHERD} prepare ${CLI}/data/cube.json --height=-3)
+sherd_cli_error(unknown-key "unknown key \"pattern.piece\"; did you mean \"pattern.pieces\"" ${SHERD} build ${CLI}/data/typo.json)
+sherd_cli_error(bad-set "--set pattern: expected KEY=VALUE" ${SHERD} build ${CLI}/data/cube.json --set pattern)
+sherd_cli_error(no-engine "no OpenSCAD engine found: .*bootstrap" env PATH=/nonexistent ${SHERD} render ${CLI}/data/cube.json)
+
+# End-to-end: a real 8-piece puzzle of a low-resolution urn with the default
+# engine, and a 4-piece one of a tiny urn with the CGAL engine, checked on the STLs.
+add_test(NAME e2e.voronoi-8-default-engine
+         COMMAND bash ${CLI}/e2e.sh ${SHERD} ${CMAKE_CURRENT_BINARY_DIR}/e2e-default 8 3000 auto)
+add_test(NAME e2e.voronoi-4-cgal
+         COMMAND bash ${CLI}/e2e.sh ${SHERD} ${CMAKE_CURRENT_BINARY_DIR}/e2e-cgal 4 600 cgal)
+set_tests_properties(e2e.voronoi-8-default-engine e2e.voronoi-4-cgal PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)

@@ -1,0 +1,50 @@
+#!/usr/bin/env bash
+# End-to-end: a real small puzzle, rendered with a real engine, checked on its STLs.
+#   e2e.sh SHERD WORKDIR PIECES TRIANGLES ENGINE [KIND]
+set -euo pipefail
+sherd=$1 work=$2 pieces=$3 triangles=$4 engine=$5 kind=${6:-voronoi}
+root=$(cd "$(dirname "$0")/../.." && pwd)
+rm -rf "$work"; mkdir -p "$work"
+cat > "$work/puzzle.json" <<JSON
+{ "name": "e2e", "input": "$root/examples/saltdean-urn/profile.json", "output": "$work/out",
+  "mesh": { "triangles": $triangles }, "pattern": { "kind": "$kind", "pieces": $pieces, "seed": 7 },
+  "render": { "engine": "$engine", "jobs": 2 } }
+JSON
+"$sherd" build "$work/puzzle.json" 2> "$work/build.log" || { cat "$work/build.log"; exit 1; }
+out=$work/out
+python3 - "$out" "$pieces" <<'PY'
+import json, struct, sys, os
+out, pieces = sys.argv[1], int(sys.argv[2])
+m = json.load(open(os.path.join(out, "manifest.json")))
+assert m["ok"], m["problems"]
+assert len(m["pieces"]) == pieces, len(m["pieces"])
+total = 0.0
+for p in m["pieces"]:
+    assert p["ok"] and p["closed"] and p["oriented"], p
+    path = os.path.join(out, p["stl"])
+    data = open(path, "rb").read()
+    # Independent of sherd's reader: a binary or ASCII STL with triangles, and its signed volume.
+    tris = []
+    if data[:5] == b"solid" and b"facet" in data[:400]:
+        vs = [tuple(map(float, l.split()[1:4])) for l in data.decode().splitlines() if l.strip().startswith("vertex")]
+        tris = [vs[i:i+3] for i in range(0, len(vs), 3)]
+    else:
+        n = struct.unpack("<I", data[80:84])[0]
+        assert len(data) == 84 + 50 * n, "truncated STL " + path
+        for i in range(n):
+            f = struct.unpack("<12f", data[84 + 50*i: 84 + 50*i + 48])
+            tris.append([f[3:6], f[6:9], f[9:12]])
+    assert tris, "empty STL " + path
+    v = sum(a[0]*(b[1]*c[2]-b[2]*c[1]) - a[1]*(b[0]*c[2]-b[2]*c[0]) + a[2]*(b[0]*c[1]-b[1]*c[0]) for a, b, c in tris) / 6
+    assert abs(v - p["volume_mm3"]) <= 1e-3 * abs(v) + 1e-6, (path, v, p["volume_mm3"])
+    total += v
+assert abs(total - m["shell_volume_mm3"]) / m["shell_volume_mm3"] < 1e-3, (total, m["shell_volume_mm3"])
+print("pieces ok:", pieces, "total volume", round(total), "shell", round(m["shell_volume_mm3"]))
+PY
+# A re-run renders nothing; after deleting one STL it renders only that one.
+"$sherd" render "$work/puzzle.json" 2> "$work/rerun.log"
+grep -q "0 rendered\|${pieces} up to date" "$work/rerun.log" || { echo "re-run rendered again:"; cat "$work/rerun.log"; exit 1; }
+rm "$out/stl/piece_02.stl"
+"$sherd" render "$work/puzzle.json" 2> "$work/rerun2.log"
+grep -q "1 rendered" "$work/rerun2.log" || { echo "re-run did not render exactly one:"; cat "$work/rerun2.log"; exit 1; }
+echo "e2e ok"
