@@ -1,0 +1,298 @@
+#include "sherd/mesh/raycast.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+namespace sherd {
+namespace {
+
+constexpr std::size_t kLeafSize = 4;
+
+void grow(Vec3& lo, Vec3& hi, const Vec3& p) {
+  lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
+  hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
+}
+
+struct Builder {
+  const std::vector<Bvh::Tri>& src;
+  std::vector<Vec3> centroid;
+  std::vector<std::uint32_t> order;
+  std::vector<Bvh::Node>& nodes;
+
+  void build(std::uint32_t node, std::uint32_t begin, std::uint32_t end) {
+    Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
+    Vec3 clo = lo, chi = hi;
+    for (std::uint32_t i = begin; i < end; ++i) {
+      const Bvh::Tri& t = src[order[i]];
+      grow(lo, hi, t.a);
+      grow(lo, hi, t.b);
+      grow(lo, hi, t.c);
+      grow(clo, chi, centroid[order[i]]);
+    }
+    nodes[node].lo = lo;
+    nodes[node].hi = hi;
+    Vec3 ext = chi - clo;
+    if (end - begin <= kLeafSize || (ext.x <= 0 && ext.y <= 0 && ext.z <= 0)) {
+      nodes[node].first = begin;
+      nodes[node].count = end - begin;
+      return;
+    }
+    int axis = ext.x >= ext.y && ext.x >= ext.z ? 0 : (ext.y >= ext.z ? 1 : 2);
+    std::uint32_t mid = begin + (end - begin) / 2;
+    std::nth_element(order.begin() + begin, order.begin() + mid, order.begin() + end,
+                     [&](std::uint32_t a, std::uint32_t b) { return centroid[a][axis] < centroid[b][axis]; });
+    auto left = static_cast<std::uint32_t>(nodes.size());
+    nodes.push_back({});
+    nodes.push_back({});
+    nodes[node].first = left;
+    nodes[node].count = 0;
+    build(left, begin, mid);
+    build(left + 1, mid, end);
+  }
+};
+
+// Slab test; returns the entry distance or +inf when the ray misses.
+double hit_box(const Bvh::Node& n, const Vec3& o, const Vec3& inv, double tmax) {
+  double t0 = 0, t1 = tmax;
+  for (int k = 0; k < 3; ++k) {
+    double a = (n.lo[k] - o[k]) * inv[k], b = (n.hi[k] - o[k]) * inv[k];
+    if (a > b) std::swap(a, b);
+    // NaN (0 * inf on a slab plane) must not shrink the interval.
+    if (a > t0) t0 = a;
+    if (b < t1) t1 = b;
+    if (t0 > t1) return std::numeric_limits<double>::infinity();
+  }
+  return t0;
+}
+
+// Möller-Trumbore, both faces; t of the hit or a negative value.
+double hit_triangle(const Bvh::Tri& t, const Vec3& o, const Vec3& d) {
+  Vec3 e1 = t.b - t.a, e2 = t.c - t.a;
+  Vec3 p = cross(d, e2);
+  double det = dot(e1, p);
+  if (det == 0) return -1;
+  double inv = 1 / det;
+  Vec3 s = o - t.a;
+  double u = dot(s, p) * inv;
+  if (u < 0 || u > 1) return -1;
+  Vec3 q = cross(s, e1);
+  double v = dot(d, q) * inv;
+  if (v < 0 || u + v > 1) return -1;
+  return dot(e2, q) * inv;
+}
+
+// Closest point on triangle abc to p (Ericson, Real-Time Collision Detection 5.1.5).
+Vec3 closest_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
+  Vec3 ab = b - a, ac = c - a, ap = p - a;
+  double d1 = dot(ab, ap), d2 = dot(ac, ap);
+  if (d1 <= 0 && d2 <= 0) return a;
+  Vec3 bp = p - b;
+  double d3 = dot(ab, bp), d4 = dot(ac, bp);
+  if (d3 >= 0 && d4 <= d3) return b;
+  double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return a + ab * (d1 / (d1 - d3));
+  Vec3 cp = p - c;
+  double d5 = dot(ab, cp), d6 = dot(ac, cp);
+  if (d6 >= 0 && d5 <= d6) return c;
+  double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return a + ac * (d2 / (d2 - d6));
+  double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) return b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6)));
+  double denom = 1 / (va + vb + vc);
+  return a + ab * (vb * denom) + ac * (vc * denom);
+}
+
+double box_distance2(const Bvh::Node& n, const Vec3& p) {
+  double s = 0;
+  for (int k = 0; k < 3; ++k) {
+    double d = std::max({n.lo[k] - p[k], 0.0, p[k] - n.hi[k]});
+    s += d * d;
+  }
+  return s;
+}
+
+// Parity of the crossings along one direction, with double hits on shared
+// edges counted once.
+bool odd_crossings(const Bvh& bvh, const Vec3& p, const Vec3& dir, double tol) {
+  auto hits = ray_hits(bvh, p, dir);
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < hits.size(); ++i)
+    if (i == 0 || hits[i] - hits[i - 1] > tol) ++n;
+  return n % 2 == 1;
+}
+
+}  // namespace
+
+Box Bvh::bounds() const {
+  Box b;
+  if (!nodes.empty()) b.min = nodes[0].lo, b.max = nodes[0].hi;
+  return b;
+}
+
+Bvh build_bvh(const TriMesh& mesh) {
+  Bvh bvh;
+  if (mesh.triangles.empty()) return bvh;
+  std::vector<Bvh::Tri> src(mesh.triangles.size());
+  Builder b{src, std::vector<Vec3>(src.size()), std::vector<std::uint32_t>(src.size()), bvh.nodes};
+  for (std::size_t i = 0; i < src.size(); ++i) {
+    const auto& t = mesh.triangles[i];
+    src[i] = {mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]]};
+    b.centroid[i] = (src[i].a + src[i].b + src[i].c) / 3.0;
+    b.order[i] = static_cast<std::uint32_t>(i);
+  }
+  bvh.nodes.reserve(2 * src.size() / kLeafSize + 2);
+  bvh.nodes.push_back({});
+  b.build(0, 0, static_cast<std::uint32_t>(src.size()));
+  bvh.tris.resize(src.size());
+  for (std::size_t i = 0; i < src.size(); ++i) bvh.tris[i] = src[b.order[i]];
+  bvh.ids = std::move(b.order);
+  return bvh;
+}
+
+std::vector<double> ray_hits(const Bvh& bvh, Vec3 origin, Vec3 dir) {
+  std::vector<double> hits;
+  if (bvh.empty()) return hits;
+  const double inf = std::numeric_limits<double>::infinity();
+  Vec3 inv{1 / dir.x, 1 / dir.y, 1 / dir.z};
+  std::array<std::uint32_t, 128> stack{};
+  std::size_t top = 0;
+  stack[top++] = 0;
+  while (top > 0) {
+    const Bvh::Node& n = bvh.nodes[stack[--top]];
+    if (hit_box(n, origin, inv, inf) == inf) continue;
+    if (n.count > 0) {
+      for (std::uint32_t i = n.first; i < n.first + n.count; ++i) {
+        double t = hit_triangle(bvh.tris[i], origin, dir);
+        if (t > 0) hits.push_back(t);
+      }
+    } else {
+      stack[top++] = n.first;
+      stack[top++] = n.first + 1;
+    }
+  }
+  std::sort(hits.begin(), hits.end());
+  return hits;
+}
+
+bool is_inside(const Bvh& bvh, Vec3 p) {
+  if (bvh.empty()) return false;
+  Box b = bvh.bounds();
+  for (int k = 0; k < 3; ++k)
+    if (p[k] < b.min[k] || p[k] > b.max[k]) return false;
+  // Directions with irrational-looking components rarely line up with the
+  // edges of scanned or generated meshes.
+  static const std::array<Vec3, 5> dirs = {
+      Vec3{0.5773502691896258, 0.5773502691896257, 0.5773502691896259},
+      Vec3{-0.2672612419124244, 0.8017837257372732, 0.5345224838248488},
+      Vec3{0.7071067811865476, -0.1796053020267749, -0.6837634587578276},
+      Vec3{-0.4082482904638631, -0.8164965809277261, 0.4082482904638630},
+      Vec3{0.1301889109808991, 0.3450504526313046, -0.9295165178043389}};
+  double tol = 1e-9 * (1 + norm(b.size()));
+  int in = 0, out = 0;
+  for (const Vec3& d : dirs) {
+    (odd_crossings(bvh, p, d, tol) ? in : out) += 1;
+    if (in >= 3) return true;  // a majority of the five settles it
+    if (out >= 3) return false;
+  }
+  return in > out;
+}
+
+Vec3 closest_point(const Bvh& bvh, Vec3 p) {
+  Vec3 best_point = p;
+  if (bvh.empty()) return best_point;
+  double best = std::numeric_limits<double>::infinity();
+  std::array<std::uint32_t, 128> stack{};
+  std::size_t top = 0;
+  stack[top++] = 0;
+  while (top > 0) {
+    const Bvh::Node& n = bvh.nodes[stack[--top]];
+    if (box_distance2(n, p) >= best) continue;
+    if (n.count > 0) {
+      for (std::uint32_t i = n.first; i < n.first + n.count; ++i) {
+        const Bvh::Tri& t = bvh.tris[i];
+        Vec3 q = closest_on_triangle(p, t.a, t.b, t.c);
+        double d = squared_norm(q - p);
+        if (d < best) best = d, best_point = q;
+      }
+    } else {
+      // Visit the nearer child first (pushed last) so pruning bites early.
+      std::uint32_t l = n.first, r = n.first + 1;
+      if (box_distance2(bvh.nodes[l], p) < box_distance2(bvh.nodes[r], p)) std::swap(l, r);
+      stack[top++] = l;
+      stack[top++] = r;
+    }
+  }
+  return best_point;
+}
+
+double distance_to_surface(const Bvh& bvh, Vec3 p) {
+  if (bvh.empty()) return std::numeric_limits<double>::infinity();
+  return distance(closest_point(bvh, p), p);
+}
+
+Vec3 farthest_interior_point(const TriMesh& mesh, const Bvh& bvh) {
+  Box box = bounding_box(mesh);
+  if (box.empty() || bvh.empty()) return box.empty() ? Vec3{} : box.centre();
+  const int grid = 24;
+  const double diag = norm(box.size());
+  const double tol = 1e-9 * (1 + diag);
+  // Interior intervals of axis-parallel lines: exact, and they find thin walls
+  // that a point grid would step over.
+  std::vector<Vec3> candidates;
+  for (int axis = 0; axis < 3; ++axis) {
+    int u = (axis + 1) % 3, v = (axis + 2) % 3;
+    Vec3 dir;
+    dir[axis] = 1;
+    for (int i = 0; i < grid; ++i)
+      for (int j = 0; j < grid; ++j) {
+        Vec3 o;
+        // Irrational-looking offsets keep the lines off symmetry axes and edges.
+        o[u] = box.min[u] + box.size()[u] * (i + 0.5 + 0.0618034) / grid;
+        o[v] = box.min[v] + box.size()[v] * (j + 0.5 + 0.0414214) / grid;
+        o[axis] = box.min[axis] - 0.01 * diag - 1;
+        auto raw = ray_hits(bvh, o, dir);
+        std::vector<double> hits;
+        for (double t : raw)
+          if (hits.empty() || t - hits.back() > tol) hits.push_back(t);
+        if (hits.size() % 2 != 0) continue;  // grazed an edge: parity unknown
+        for (std::size_t k = 0; k + 1 < hits.size(); k += 2) candidates.push_back(o + dir * (0.5 * (hits[k] + hits[k + 1])));
+      }
+  }
+  struct Scored {
+    double d;
+    Vec3 p;
+  };
+  std::vector<Scored> scored;
+  for (const Vec3& c : candidates) scored.push_back({distance_to_surface(bvh, c), c});
+  std::sort(scored.begin(), scored.end(), [](const Scored& a, const Scored& b) { return a.d > b.d; });
+  std::vector<Vec3> dirs;
+  for (int x = -1; x <= 1; ++x)
+    for (int y = -1; y <= 1; ++y)
+      for (int z = -1; z <= 1; ++z)
+        if (x || y || z) dirs.push_back(normalized(Vec3{double(x), double(y), double(z)}));
+  Scored best{-1, box.centre()};
+  const std::size_t starts = std::min<std::size_t>(scored.size(), 6);
+  for (std::size_t s = 0; s < starts; ++s) {
+    if (!is_inside(bvh, scored[s].p)) continue;
+    Scored cur = scored[s];
+    double step = std::max(cur.d, diag / grid) * 0.5;
+    for (int iter = 0; iter < 400 && step > 1e-4 * diag; ++iter) {
+      Scored next = cur;
+      for (const Vec3& d : dirs) {
+        Vec3 q = cur.p + d * step;
+        double dq = distance_to_surface(bvh, q);
+        if (dq > next.d && is_inside(bvh, q)) next = {dq, q};
+      }
+      if (next.d > cur.d)
+        cur = next;
+      else
+        step *= 0.5;
+    }
+    if (cur.d > best.d) best = cur;
+  }
+  return best.p;
+}
+
+}  // namespace sherd

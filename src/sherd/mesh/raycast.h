@@ -1,0 +1,55 @@
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "sherd/mesh/measure.h"
+#include "sherd/mesh/mesh.h"
+
+namespace sherd {
+
+//! Bounding volume hierarchy over a mesh's triangles (median split, up to 4
+//! triangles a leaf). Keeps its own copy of the triangles, so it does not
+//! depend on the mesh's lifetime.
+struct Bvh {
+  struct Node {
+    Vec3 lo, hi;            //!< box of everything below
+    std::uint32_t first;    //!< leaf: first entry in tris; inner: index of the left child (right = left + 1)
+    std::uint32_t count;    //!< leaf: number of triangles; 0 for inner nodes
+  };
+  struct Tri {
+    Vec3 a, b, c;
+  };
+  std::vector<Node> nodes;  //!< nodes[0] is the root
+  std::vector<Tri> tris;    //!< triangles in leaf order
+  std::vector<std::uint32_t> ids;  //!< original triangle index of each entry in tris
+  bool empty() const { return tris.empty(); }
+  //! Box of the whole mesh.
+  Box bounds() const;
+};
+
+//! Builds the hierarchy; O(n log n), about half a second for 1.3 M triangles.
+Bvh build_bvh(const TriMesh& mesh);
+
+//! Distances t > 0 at which origin + t * dir meets a triangle, sorted; dir need
+//! not be unit (t is then in units of |dir|). A ray through a shared edge can
+//! report the same t twice.
+std::vector<double> ray_hits(const Bvh& bvh, Vec3 origin, Vec3 dir);
+
+//! Whether p lies inside the closed mesh: crossing parity along several fixed
+//! directions, decided by majority, so one ray grazing an edge does not decide.
+bool is_inside(const Bvh& bvh, Vec3 p);
+
+//! Unsigned distance from p to the nearest point of any triangle.
+double distance_to_surface(const Bvh& bvh, Vec3 p);
+
+//! Nearest point of the surface to p.
+Vec3 closest_point(const Bvh& bvh, Vec3 p);
+
+//! The interior point (approximately) farthest from the surface: candidates on
+//! the interior intervals of a grid of axis-parallel lines, refined by a
+//! pattern search. Used to suggest a sphere centre inside the solid. Returns
+//! the bounding-box centre when no interior point is found (an open mesh).
+Vec3 farthest_interior_point(const TriMesh& mesh, const Bvh& bvh);
+
+}  // namespace sherd

@@ -1,0 +1,150 @@
+#include "sherd/mesh/read_mesh.h"
+
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+#include <fmt/format.h>
+
+#include <assimp/Importer.hpp>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <system_error>
+
+#include <unistd.h>
+
+#include "sherd/errors.h"
+
+namespace sherd {
+namespace {
+
+std::string formats_hint() { return "export it as STL, OBJ, PLY, OFF or glb"; }
+
+// A binary STL is exactly 84 + 50 n bytes; ascii STL practically never is.
+// Read by hand: it is the common scan format and avoids assimp's copies.
+bool read_binary_stl(const std::filesystem::path& path, TriMesh& out) {
+  std::error_code ec;
+  auto size = std::filesystem::file_size(path, ec);
+  if (ec || size < 84) return false;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return false;
+  char header[84];
+  if (!in.read(header, 84)) return false;
+  std::uint32_t n = 0;
+  std::memcpy(&n, header + 80, 4);
+  if (size != 84 + 50ull * n) return false;
+  std::vector<char> buf(static_cast<std::size_t>(size - 84));
+  if (!in.read(buf.data(), static_cast<std::streamsize>(buf.size()))) return false;
+  out.vertices.resize(3ull * n);
+  out.triangles.resize(n);
+  for (std::uint32_t t = 0; t < n; ++t) {
+    const char* rec = buf.data() + 50ull * t + 12;  // skip the facet normal
+    float f[9];
+    std::memcpy(f, rec, sizeof f);
+    for (std::uint32_t k = 0; k < 3; ++k) {
+      out.vertices[3ull * t + k] = {f[3 * k], f[3 * k + 1], f[3 * k + 2]};
+      out.triangles[t][k] = 3 * t + k;
+    }
+  }
+  return true;
+}
+
+aiMatrix4x4 world_transform(const aiNode* node) {
+  aiMatrix4x4 m;
+  for (; node; node = node->mParent) m = node->mTransformation * m;
+  return m;
+}
+
+void append_node(const aiScene* scene, const aiNode* node, TriMesh& out) {
+  aiMatrix4x4 xf = world_transform(node);
+  for (unsigned i = 0; i < node->mNumMeshes; ++i) {
+    const aiMesh* mesh = scene->mMeshes[node->mMeshes[i]];
+    auto base = static_cast<std::uint32_t>(out.vertices.size());
+    for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
+      aiVector3D p = xf * mesh->mVertices[v];
+      out.vertices.push_back({p.x, p.y, p.z});
+    }
+    for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
+      const aiFace& face = mesh->mFaces[f];
+      if (face.mNumIndices != 3) continue;  // points and lines
+      out.triangles.push_back({base + face.mIndices[0], base + face.mIndices[1], base + face.mIndices[2]});
+    }
+  }
+  for (unsigned c = 0; c < node->mNumChildren; ++c) append_node(scene, node->mChildren[c], out);
+}
+
+TriMesh read_with_assimp(const std::filesystem::path& path) {
+  Assimp::Importer importer;
+  // No aiProcess_JoinIdenticalVertices: slow and it compares normals too,
+  // which leaves a scan open. weld() joins by position afterwards.
+  const aiScene* scene = importer.ReadFile(path.string(), aiProcess_Triangulate);
+  if (!scene || !scene->mRootNode)
+    throw InputError(fmt::format("{}: cannot read the mesh ({}); {}", path.string(),
+                                 importer.GetErrorString(), formats_hint()));
+  TriMesh out;
+  append_node(scene, scene->mRootNode, out);
+  return out;
+}
+
+}  // namespace
+
+TriMesh read_mesh(const std::filesystem::path& path, WeldStats* stats) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec))
+    throw InputError(fmt::format("{}: no such file; check the path (mesh.input)", path.string()));
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError(fmt::format("{}: is a folder, not a mesh file; give the path of the scan", path.string()));
+  if (std::filesystem::file_size(path, ec) == 0)
+    throw InputError(fmt::format("{}: the file is empty; {}", path.string(), formats_hint()));
+  TriMesh raw;
+  if (!read_binary_stl(path, raw)) raw = read_with_assimp(path);
+  for (const Vec3& v : raw.vertices)
+    if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z))
+      throw InputError(fmt::format("{}: has vertices with NaN or infinite coordinates; repair it in a mesh editor",
+                                   path.string()));
+  TriMesh mesh = weld(raw, stats);
+  if (mesh.triangles.empty())
+    throw InputError(fmt::format("{}: contains no triangles; {} with faces, not only points or lines",
+                                 path.string(), formats_hint()));
+  return mesh;
+}
+
+void write_stl(const TriMesh& mesh, const std::filesystem::path& path) {
+  auto dir = path.parent_path().empty() ? std::filesystem::path(".") : path.parent_path();
+  auto tmp = dir / fmt::format(".{}.tmp{}", path.filename().string(), static_cast<unsigned>(::getpid()));
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out)
+      throw OutputError(fmt::format("{}: cannot write (folder missing or not writable); check the output folder",
+                                    path.string()));
+    std::vector<char> buf(84 + 50 * mesh.triangles.size(), 0);
+    const char header[] = "binary STL written by sherd";
+    std::memcpy(buf.data(), header, sizeof header - 1);
+    auto n = static_cast<std::uint32_t>(mesh.triangles.size());
+    std::memcpy(buf.data() + 80, &n, 4);
+    char* p = buf.data() + 84;
+    for (const auto& t : mesh.triangles) {
+      const Vec3 &a = mesh.vertices[t[0]], &b = mesh.vertices[t[1]], &c = mesh.vertices[t[2]];
+      Vec3 nrm = normalized(cross(b - a, c - a));
+      float f[12] = {float(nrm.x), float(nrm.y), float(nrm.z), float(a.x), float(a.y), float(a.z),
+                     float(b.x),   float(b.y),   float(b.z),   float(c.x), float(c.y), float(c.z)};
+      std::memcpy(p, f, sizeof f);
+      p += 50;  // two attribute bytes stay zero
+    }
+    out.write(buf.data(), static_cast<std::streamsize>(buf.size()));
+    out.close();
+    if (!out) {
+      std::error_code ignored;
+      std::filesystem::remove(tmp, ignored);
+      throw OutputError(fmt::format("{}: write failed (disk full?); free space and run again", path.string()));
+    }
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::filesystem::remove(tmp, ec);
+    throw OutputError(fmt::format("{}: cannot replace the file ({}); check permissions", path.string(), ec.message()));
+  }
+}
+
+}  // namespace sherd

@@ -1,0 +1,116 @@
+#include "sherd/mesh/read_mesh.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include <unistd.h>
+
+#include "sherd/errors.h"
+#include "sherd/mesh/measure.h"
+#include "sherd/mesh/topology.h"
+#include "sherd/mesh/weld.h"
+
+namespace sherd {
+namespace {
+
+namespace fs = std::filesystem;
+const fs::path kData = SHERD_TEST_DATA;
+
+fs::path temp_dir() {
+  fs::path d = fs::temp_directory_path() / ("sherd_mesh_io_" + std::to_string(::getpid()) + "_" +
+                                            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  fs::create_directories(d);
+  return d;
+}
+
+void expect_unit_cube(const TriMesh& m) {
+  TopologyReport r = analyze(m);
+  EXPECT_EQ(r.vertices, 8u);
+  EXPECT_EQ(r.triangles, 12u);
+  EXPECT_TRUE(r.closed());
+  EXPECT_TRUE(r.consistently_oriented);
+  EXPECT_NEAR(r.volume, 1.0, 1e-6);
+}
+
+std::string message_of(const fs::path& p) {
+  try {
+    read_mesh(p);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(MeshIo, ReadsCubeInEveryTextFormat) {
+  for (const char* name : {"cube_ascii.stl", "cube.obj", "cube.ply", "cube.off"}) {
+    SCOPED_TRACE(name);
+    expect_unit_cube(read_mesh(kData / name));
+  }
+}
+
+TEST(MeshIo, BinaryStlRoundTripWelds) {
+  fs::path dir = temp_dir();
+  TriMesh cube = read_mesh(kData / "cube.ply");
+  write_stl(cube, dir / "cube.stl");
+  EXPECT_EQ(fs::file_size(dir / "cube.stl"), 84u + 50u * 12u);
+  WeldStats stats;
+  TriMesh back = read_mesh(dir / "cube.stl", &stats);
+  expect_unit_cube(back);
+  EXPECT_EQ(stats.vertices_in, 36u);
+  EXPECT_EQ(stats.vertices_out, 8u);
+  // Nothing but the result is left in the folder (the temporary was renamed).
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);
+  fs::remove_all(dir);
+}
+
+TEST(MeshIo, MissingFileNamesThePath) {
+  std::string msg = message_of(kData / "no_such_scan.stl");
+  EXPECT_NE(msg.find("no_such_scan.stl"), std::string::npos);
+  EXPECT_NE(msg.find("no such file"), std::string::npos);
+}
+
+TEST(MeshIo, EmptyFileIsInputError) {
+  std::string msg = message_of(kData / "empty.stl");
+  EXPECT_NE(msg.find("empty.stl"), std::string::npos);
+  EXPECT_NE(msg.find("empty"), std::string::npos);
+}
+
+TEST(MeshIo, CorruptAndUnknownFilesAreInputErrors) {
+  for (const char* name : {"corrupt.stl", "not_a_mesh.xyz123"}) {
+    std::string msg = message_of(kData / name);
+    EXPECT_NE(msg.find(name), std::string::npos) << msg;
+    EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+  }
+}
+
+TEST(MeshIo, WriteToMissingFolderIsOutputError) {
+  TriMesh cube = read_mesh(kData / "cube.off");
+  EXPECT_THROW(write_stl(cube, "/nonexistent_sherd_dir/x.stl"), OutputError);
+}
+
+TEST(Weld, MergesExactDuplicatesAndDropsDegenerates) {
+  TriMesh m;
+  m.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 0, 0}, {-0.0, 1, 0}, {1, 1, 0}, {5, 5, 5}, {1, 0, 1e-12}};
+  m.triangles = {{0, 1, 2}, {3, 5, 4}, {1, 3, 6}, {0, 7, 2}};
+  WeldStats s;
+  TriMesh w = weld(m, &s);
+  EXPECT_EQ(w.triangles.size(), 3u);  // {1, 3, 6} collapses: 1 and 3 are one position
+  EXPECT_EQ(s.degenerate_dropped, 1u);
+  // 0,1(=3),2(=4),5,7 remain; 6 was used only by the dropped triangle.
+  EXPECT_EQ(w.vertices.size(), 5u);
+  EXPECT_EQ(s.vertices_out, 5u);
+  for (const auto& t : w.triangles)
+    for (auto i : t) EXPECT_LT(i, w.vertices.size());
+}
+
+TEST(Weld, KeepsNearButDistinctPositions) {
+  TriMesh m;
+  m.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1e-12, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  m.triangles = {{0, 1, 2}, {3, 4, 5}};
+  EXPECT_EQ(weld(m).vertices.size(), 4u);
+}
+
+}  // namespace
+}  // namespace sherd

@@ -1,0 +1,155 @@
+#include "sherd/mesh/raycast.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "sherd/mesh/measure.h"
+#include "sherd/mesh/topology.h"
+#include "sherd/mesh/urn.h"
+#include "sherd/rng.h"
+
+namespace sherd {
+namespace {
+
+TriMesh cube(Vec3 o = {}, double s = 1) {
+  TriMesh m;
+  for (int i = 0; i < 8; ++i) m.vertices.push_back(o + Vec3{double(i & 1), double((i >> 1) & 1), double((i >> 2) & 1)} * s);
+  m.triangles = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
+                 {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
+  return m;
+}
+
+// An L-shaped solid (three unit cubes' worth) made of a 2 x 2 x 1 block minus
+// one quarter: its bounding-box centre (1, 1, 0.5) lies on the notch's edge;
+// we shift the notch so the centre is strictly outside.
+TriMesh l_shape() {
+  // Union of two boxes [0,3]x[0,1]x[0,1] and [0,1]x[0,3]x[0,1], as a closed polyhedron.
+  TriMesh m;
+  const double xy[6][2] = {{0, 0}, {3, 0}, {3, 1}, {1, 1}, {1, 3}, {0, 3}};
+  for (int z = 0; z < 2; ++z)
+    for (auto& p : xy) m.vertices.push_back({p[0], p[1], double(z)});
+  // Bottom (z = 0, facing down) and top, as fans of the two convex parts.
+  const std::uint32_t quads[2][4] = {{0, 1, 2, 3}, {0, 3, 4, 5}};
+  for (auto& q : quads) {
+    m.triangles.push_back({q[0], q[2], q[1]});
+    m.triangles.push_back({q[0], q[3], q[2]});
+    m.triangles.push_back({q[0] + 6, q[1] + 6, q[2] + 6});
+    m.triangles.push_back({q[0] + 6, q[2] + 6, q[3] + 6});
+  }
+  for (std::uint32_t i = 0; i < 6; ++i) {
+    std::uint32_t j = (i + 1) % 6;
+    m.triangles.push_back({i, j, j + 6});
+    m.triangles.push_back({i, j + 6, i + 6});
+  }
+  return m;
+}
+
+TEST(Raycast, LShapeIsClosedSolid) {
+  TopologyReport r = analyze(l_shape());
+  EXPECT_TRUE(r.closed());
+  EXPECT_TRUE(r.consistently_oriented);
+  EXPECT_NEAR(r.volume, 5.0, 1e-12);
+}
+
+TEST(Raycast, HitsThroughCubeAreSorted) {
+  Bvh bvh = build_bvh(cube());
+  auto hits = ray_hits(bvh, {0.3, 0.4, -2}, {0, 0, 1});
+  ASSERT_EQ(hits.size(), 2u);
+  EXPECT_NEAR(hits[0], 2, 1e-12);
+  EXPECT_NEAR(hits[1], 3, 1e-12);
+  EXPECT_TRUE(ray_hits(bvh, {0.3, 0.4, -2}, {0, 0, -1}).empty());
+  EXPECT_TRUE(ray_hits(bvh, {5, 5, -2}, {0, 0, 1}).empty());
+}
+
+TEST(Raycast, InsideMatchesBoxTestOnRandomPoints) {
+  TriMesh m = cube({-1, -2, -3}, 2);
+  Bvh bvh = build_bvh(m);
+  Rng rng(7);
+  int inside = 0;
+  for (int i = 0; i < 2000; ++i) {
+    Vec3 p{-1.5 + 3 * rng.uniform(), -2.5 + 3 * rng.uniform(), -3.5 + 3 * rng.uniform()};
+    bool want = p.x > -1 && p.x < 1 && p.y > -2 && p.y < 0 && p.z > -3 && p.z < -1;
+    EXPECT_EQ(is_inside(bvh, p), want) << p.x << " " << p.y << " " << p.z;
+    inside += want;
+  }
+  EXPECT_GT(inside, 100);
+}
+
+TEST(Raycast, InsideOnGridAlignedWithEdges) {
+  // Points on the cube's diagonal planes send rays through shared edges.
+  Bvh bvh = build_bvh(cube());
+  EXPECT_TRUE(is_inside(bvh, {0.5, 0.5, 0.5}));
+  EXPECT_TRUE(is_inside(bvh, {0.25, 0.25, 0.25}));
+  EXPECT_FALSE(is_inside(bvh, {1.5, 0.5, 0.5}));
+  EXPECT_FALSE(is_inside(bvh, {-0.5, -0.5, -0.5}));
+}
+
+TEST(Raycast, DistanceToSurface) {
+  Bvh bvh = build_bvh(cube());
+  EXPECT_NEAR(distance_to_surface(bvh, {0.5, 0.5, 0.5}), 0.5, 1e-12);
+  EXPECT_NEAR(distance_to_surface(bvh, {0.5, 0.5, 3}), 2, 1e-12);
+  EXPECT_NEAR(distance_to_surface(bvh, {2, 2, 0.5}), std::sqrt(2.0), 1e-12);
+  EXPECT_NEAR(distance_to_surface(bvh, {2, 2, 2}), std::sqrt(3.0), 1e-12);
+  Vec3 q = closest_point(bvh, {0.2, 0.9, 0.5});
+  EXPECT_NEAR(q.y, 1, 1e-12);
+}
+
+TEST(Raycast, DistanceMatchesBruteForceOnUrn) {
+  UrnProfile p;
+  p.outer = {{40, 0}, {60, 50}, {45, 100}};
+  TriMesh m = make_urn(p, 3000);
+  Bvh bvh = build_bvh(m);
+  Rng rng(3);
+  for (int i = 0; i < 50; ++i) {
+    Vec3 q{-80 + 160 * rng.uniform(), -80 + 160 * rng.uniform(), -20 + 140 * rng.uniform()};
+    double brute = 1e300;
+    for (const auto& t : m.triangles) {
+      // Sample the brute force through the BVH-free closest point of a one-triangle mesh.
+      TriMesh one;
+      one.vertices = {m.vertices[t[0]], m.vertices[t[1]], m.vertices[t[2]]};
+      one.triangles = {{0, 1, 2}};
+      brute = std::min(brute, distance_to_surface(build_bvh(one), q));
+    }
+    EXPECT_NEAR(distance_to_surface(bvh, q), brute, 1e-9);
+  }
+}
+
+TEST(Raycast, FarthestInteriorPointOfCubeIsItsCentre) {
+  TriMesh m = cube({10, 20, 30}, 4);
+  Vec3 c = farthest_interior_point(m, build_bvh(m));
+  EXPECT_NEAR(c.x, 12, 0.05);
+  EXPECT_NEAR(c.y, 22, 0.05);
+  EXPECT_NEAR(c.z, 32, 0.05);
+}
+
+TEST(Raycast, FarthestInteriorPointOfLShapeIsInside) {
+  TriMesh m = l_shape();
+  Bvh bvh = build_bvh(m);
+  Box b = bounding_box(m);
+  EXPECT_FALSE(is_inside(bvh, b.centre()));  // (1.5, 1.5, 0.5) is in the notch
+  Vec3 c = farthest_interior_point(m, bvh);
+  EXPECT_TRUE(is_inside(bvh, c));
+  // The best any point of the L can do is 0.5 (half its thickness).
+  EXPECT_NEAR(distance_to_surface(bvh, c), 0.5, 0.02);
+}
+
+TEST(Raycast, FarthestInteriorPointOfUrnIsInTheWall) {
+  UrnProfile p;
+  p.outer = {{60, 0}, {80, 60}, {60, 120}};
+  TriMesh m = make_urn(p, 20000);
+  Bvh bvh = build_bvh(m);
+  EXPECT_FALSE(is_inside(bvh, bounding_box(m).centre()));  // the cavity
+  Vec3 c = farthest_interior_point(m, bvh);
+  EXPECT_TRUE(is_inside(bvh, c));
+  EXPECT_GT(distance_to_surface(bvh, c), 4.5);  // about half the 10 mm wall or more
+}
+
+TEST(Raycast, EmptyMesh) {
+  Bvh bvh = build_bvh(TriMesh{});
+  EXPECT_TRUE(ray_hits(bvh, {}, {0, 0, 1}).empty());
+  EXPECT_FALSE(is_inside(bvh, {}));
+}
+
+}  // namespace
+}  // namespace sherd

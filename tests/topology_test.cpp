@@ -1,0 +1,143 @@
+#include "sherd/mesh/topology.h"
+
+#include <gtest/gtest.h>
+
+#include "sherd/errors.h"
+#include "sherd/mesh/weld.h"
+
+namespace sherd {
+namespace {
+
+TriMesh cube(Vec3 o = {}, double s = 1) {
+  TriMesh m;
+  for (int i = 0; i < 8; ++i) m.vertices.push_back(o + Vec3{double(i & 1), double((i >> 1) & 1), double((i >> 2) & 1)} * s);
+  m.triangles = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
+                 {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
+  return m;
+}
+
+TriMesh tetrahedron() {
+  TriMesh m;
+  m.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  m.triangles = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
+  return m;
+}
+
+TriMesh append(TriMesh a, const TriMesh& b) {
+  auto base = static_cast<std::uint32_t>(a.vertices.size());
+  a.vertices.insert(a.vertices.end(), b.vertices.begin(), b.vertices.end());
+  for (auto t : b.triangles) a.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+  return a;
+}
+
+TEST(Topology, CubeIsClosedOrientedAndOnePart) {
+  TopologyReport r = analyze(cube());
+  EXPECT_TRUE(r.closed());
+  EXPECT_TRUE(r.consistently_oriented);
+  EXPECT_EQ(r.components, 1u);
+  EXPECT_EQ(r.triangles, 12u);
+  EXPECT_EQ(r.vertices, 8u);
+  EXPECT_NEAR(r.volume, 1.0, 1e-12);
+  EXPECT_NO_THROW(require_closed(r, "cube"));
+  EXPECT_NE(r.summary().find("closed"), std::string::npos);
+}
+
+TEST(Topology, TetrahedronVolumeIsOneSixth) {
+  TopologyReport r = analyze(tetrahedron());
+  EXPECT_TRUE(r.closed());
+  EXPECT_TRUE(r.consistently_oriented);
+  EXPECT_NEAR(r.volume, 1.0 / 6.0, 1e-12);
+}
+
+TEST(Topology, OpenBoxHasFourBoundaryEdges) {
+  TriMesh m = cube();
+  m.triangles.erase(m.triangles.begin() + 2, m.triangles.begin() + 4);  // remove the top face
+  TopologyReport r = analyze(m);
+  EXPECT_FALSE(r.closed());
+  EXPECT_EQ(r.boundary_edges, 4u);
+  EXPECT_EQ(r.non_manifold_edges, 0u);
+  EXPECT_TRUE(r.consistently_oriented);
+  ASSERT_FALSE(r.sample_bad_edges.empty());
+  try {
+    require_closed(r, "box.stl");
+    FAIL() << "an open box passed";
+  } catch (const GeometryError& e) {
+    std::string msg = e.what();
+    EXPECT_NE(msg.find("box.stl is not closed: 4 boundary edges, 0 non-manifold edges"), std::string::npos) << msg;
+    EXPECT_EQ(msg.find('\n'), std::string::npos);
+  }
+}
+
+TEST(Topology, TwoCubesAreTwoComponentsAndSplit) {
+  TriMesh m = append(cube(), cube({3, 0, 0}, 2));
+  TopologyReport r = analyze(m);
+  EXPECT_EQ(r.components, 2u);
+  EXPECT_TRUE(r.closed());
+  EXPECT_NEAR(r.volume, 9.0, 1e-9);
+  auto parts = split_components(m);
+  ASSERT_EQ(parts.size(), 2u);
+  EXPECT_EQ(parts[0].vertices.size(), 8u);
+  EXPECT_NEAR(analyze(parts[0]).volume, 1.0, 1e-12);
+  EXPECT_NEAR(analyze(parts[1]).volume, 8.0, 1e-12);
+  EXPECT_TRUE(analyze(parts[1]).closed());
+}
+
+TEST(Topology, CubesTouchingAtAVertexSplitIntoClosedParts) {
+  TriMesh m = weld(append(cube(), cube({1, 1, 1})));
+  ASSERT_EQ(m.vertices.size(), 15u);
+  auto parts = split_components(m);
+  ASSERT_EQ(parts.size(), 2u);
+  for (const auto& p : parts) {
+    EXPECT_EQ(p.vertices.size(), 8u);
+    EXPECT_TRUE(analyze(p).closed());
+  }
+}
+
+TEST(Topology, FlippedFaceIsMisoriented) {
+  TriMesh m = cube();
+  std::swap(m.triangles[5][1], m.triangles[5][2]);
+  TopologyReport r = analyze(m);
+  EXPECT_TRUE(r.closed());
+  EXPECT_FALSE(r.consistently_oriented);
+  EXPECT_EQ(r.misoriented_edges, 3u);
+  EXPECT_THROW(require_closed(r, "cube"), GeometryError);
+}
+
+TEST(Topology, InsideOutCubeIsOrientedWithNegativeVolume) {
+  TriMesh m = cube();
+  for (auto& t : m.triangles) std::swap(t[1], t[2]);
+  TopologyReport r = analyze(m);
+  EXPECT_TRUE(r.consistently_oriented);
+  EXPECT_NEAR(r.volume, -1.0, 1e-12);
+}
+
+TEST(Topology, FinMakesNonManifoldEdge) {
+  TriMesh m = cube();
+  // A fin: one extra triangle hanging off the edge 0-1 of the closed cube.
+  m.vertices.push_back({0.5, -1, -1});
+  m.triangles.push_back({0, 1, 8});
+  TopologyReport r = analyze(m);
+  EXPECT_EQ(r.non_manifold_edges, 1u);
+  EXPECT_EQ(r.boundary_edges, 2u);
+  EXPECT_FALSE(r.closed());
+  EXPECT_EQ(r.components, 1u);
+  bool found = false;
+  for (auto [a, b] : r.sample_bad_edges) found |= (a == 0 && b == 1);
+  EXPECT_TRUE(found);
+}
+
+TEST(Topology, UnweldedCubeIsOpen) {
+  TriMesh soup;
+  TriMesh c = cube();
+  for (auto t : c.triangles) {
+    auto base = static_cast<std::uint32_t>(soup.vertices.size());
+    for (auto i : t) soup.vertices.push_back(c.vertices[i]);
+    soup.triangles.push_back({base, base + 1, base + 2});
+  }
+  EXPECT_EQ(analyze(soup).components, 12u);
+  EXPECT_EQ(analyze(soup).boundary_edges, 36u);
+  EXPECT_TRUE(analyze(weld(soup)).closed());
+}
+
+}  // namespace
+}  // namespace sherd
