@@ -1,0 +1,92 @@
+// puzzle.scad: the modules every piece_NN.scad written by sherd calls.
+//
+// A piece is the artefact's shell intersected with a spherical sector: the
+// cone from the centre O (the origin) over one fragment of the fracture
+// pattern, between a near radius inside the core and a far radius beyond the
+// artefact. Runs on OpenSCAD 2021.01 and 2025 (list comprehensions only, no
+// newer built-ins).
+//
+// OpenSCAD wants polyhedron faces clockwise seen from outside; sherd stores
+// triangles counter-clockwise seen from outside, so faces are reversed here.
+
+// The sector polyhedron.
+//   dirs:      unit vectors from O; the first n_outline are the fragment's
+//              outline (counter-clockwise seen from outside), the rest are
+//              Steiner points inside it.
+//   cap:       triangles over dirs, counter-clockwise seen from outside; used
+//              for the near cap (radius r_near) and the far cap (r_far). The
+//              caps are flat between points, so r_far must leave room
+//              (sherd chooses it so every flat triangle clears the artefact).
+module sector(dirs, cap, n_outline, r_near, r_far) {
+  n = len(dirs);
+  near_cap = [for (t = cap) [t[0], t[1], t[2]]];
+  far_cap = [for (t = cap) [n + t[0], n + t[2], n + t[1]]];
+  // One planar quad per outline edge (in the plane through O and the edge's
+  // great circle), as two triangles so rounding cannot make it non-planar.
+  walls = [for (i = [0 : n_outline - 1], k = [0 : 1])
+             let (j = (i + 1) % n_outline)
+             k == 0 ? [i, n + i, n + j] : [i, n + j, j]];
+  polyhedron(points = concat([for (d = dirs) r_near * d], [for (d = dirs) r_far * d]),
+             faces = concat(near_cap, far_cap, walls));
+}
+
+// Corner order of a kerf slab, like a unit cube's (x + 2y + 4z): x radial
+// (near, far), y along the edge (start, end), z across the wall.
+_box_faces = [[1, 3, 2, 0], [6, 7, 5, 4], [4, 5, 1, 0], [3, 7, 6, 2], [2, 6, 4, 0], [5, 7, 3, 1]];
+
+// The gap between neighbouring pieces: everything within kerf/2 of the
+// fracture surface (the walls of all outline edges). Each wall becomes a slab
+// that ends exactly at its two radial corner lines, so it never notches the
+// piece at a reflex corner; at reflex corners a post (a prism circumscribing a
+// cylinder of radius kerf/2 around the corner line) rounds the gap, so the gap
+// stays kerf wide along ragged fracture lines too. Neighbours cut the same
+// slabs from their side.
+module kerf_walls(outline, r_near, r_far, kerf, sides = 12) {
+  m = len(outline);
+  h = kerf / 2;
+  r0 = 0.5 * r_near;   // past the near cap, inside the core
+  r1 = 1.05 * r_far;   // past the far cap
+  for (i = [0 : m - 1]) {
+    a = outline[i];
+    b = outline[(i + 1) % m];
+    nrm = cross(a, b) / norm(cross(a, b));
+    polyhedron(points = [for (k = [0 : 7])
+                           (k % 2 == 1 ? r1 : r0) * (floor(k / 2) % 2 == 1 ? b : a)
+                           + (k >= 4 ? h : -h) * nrm],
+               faces = _box_faces);
+  }
+  for (i = [0 : m - 1]) {
+    p = outline[(i + m - 1) % m];
+    q = outline[i];
+    r = outline[(i + 1) % m];
+    // p . (q x r) < 0: the outline turns right at q, a reflex corner. Convex
+    // corners need no post: the two slabs already cover them.
+    if (p * cross(q, r) < 0) kerf_post(q, r0, r1, h, sides);
+  }
+}
+
+// A prism around the radial line through unit vector axis, from radius r0 to
+// r1, circumscribing a cylinder of radius h.
+module kerf_post(axis, r0, r1, h, sides) {
+  u0 = cross(axis, abs(axis[0]) < 0.9 ? [1, 0, 0] : [0, 1, 0]);
+  u = u0 / norm(u0);
+  w = cross(axis, u);
+  rho = h / cos(180 / sides);
+  points = [for (ring = [0 : 1], j = [0 : sides - 1])
+              (ring == 0 ? r0 : r1) * axis + rho * (cos(360 * j / sides) * u + sin(360 * j / sides) * w)];
+  faces = concat([[for (j = [0 : sides - 1]) j]],
+                 [[for (j = [sides - 1 : -1 : 0]) sides + j]],
+                 [for (j = [0 : sides - 1]) [j, sides + j, sides + (j + 1) % sides, (j + 1) % sides]]);
+  polyhedron(points = points, faces = faces);
+}
+
+// One piece: the shell inside the sector, minus the kerf.
+module piece(shell_file, dirs, cap, n_outline, r_near, r_far, kerf = 0) {
+  difference() {
+    intersection() {
+      import(shell_file);
+      sector(dirs, cap, n_outline, r_near, r_far);
+    }
+    if (kerf > 0) kerf_walls([for (i = [0 : n_outline - 1]) dirs[i]], r_near, r_far, kerf);
+  }
+}
