@@ -15,41 +15,57 @@ void grow(Vec3& lo, Vec3& hi, const Vec3& p) {
   hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
 }
 
+// Centroids travel with their triangle ids, so the median splits move small
+// records through memory in order instead of chasing indices.
+struct Item {
+  float c[3];
+  std::uint32_t id;
+};
+
 struct Builder {
   const std::vector<Bvh::Tri>& src;
-  std::vector<Vec3> centroid;
-  std::vector<std::uint32_t> order;
+  std::vector<Item> items;
   std::vector<Bvh::Node>& nodes;
 
   void build(std::uint32_t node, std::uint32_t begin, std::uint32_t end) {
-    Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
-    Vec3 clo = lo, chi = hi;
-    for (std::uint32_t i = begin; i < end; ++i) {
-      const Bvh::Tri& t = src[order[i]];
-      grow(lo, hi, t.a);
-      grow(lo, hi, t.b);
-      grow(lo, hi, t.c);
-      grow(clo, chi, centroid[order[i]]);
-    }
-    nodes[node].lo = lo;
-    nodes[node].hi = hi;
-    Vec3 ext = chi - clo;
-    if (end - begin <= kLeafSize || (ext.x <= 0 && ext.y <= 0 && ext.z <= 0)) {
-      nodes[node].first = begin;
-      nodes[node].count = end - begin;
+    float lo[3] = {1e30f, 1e30f, 1e30f}, hi[3] = {-1e30f, -1e30f, -1e30f};
+    for (std::uint32_t i = begin; i < end; ++i)
+      for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], items[i].c[k]), hi[k] = std::max(hi[k], items[i].c[k]);
+    float ext[3] = {hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]};
+    if (end - begin <= kLeafSize || (ext[0] <= 0 && ext[1] <= 0 && ext[2] <= 0)) {
+      Vec3 blo{1e300, 1e300, 1e300}, bhi{-1e300, -1e300, -1e300};
+      for (std::uint32_t i = begin; i < end; ++i) {
+        const Bvh::Tri& t = src[items[i].id];
+        grow(blo, bhi, t.a);
+        grow(blo, bhi, t.b);
+        grow(blo, bhi, t.c);
+      }
+      nodes[node] = {blo, bhi, begin, end - begin};
       return;
     }
-    int axis = ext.x >= ext.y && ext.x >= ext.z ? 0 : (ext.y >= ext.z ? 1 : 2);
-    std::uint32_t mid = begin + (end - begin) / 2;
-    std::nth_element(order.begin() + begin, order.begin() + mid, order.begin() + end,
-                     [&](std::uint32_t a, std::uint32_t b) { return centroid[a][axis] < centroid[b][axis]; });
+    int axis = ext[0] >= ext[1] && ext[0] >= ext[2] ? 0 : (ext[1] >= ext[2] ? 1 : 2);
+    // Split at the middle of the centroid box (one linear pass); fall back to
+    // the median when that leaves too lopsided a split.
+    float cut = lo[axis] + 0.5f * ext[axis];
+    auto split = std::partition(items.begin() + begin, items.begin() + end,
+                                [axis, cut](const Item& it) { return it.c[axis] < cut; });
+    auto mid = static_cast<std::uint32_t>(split - items.begin());
+    std::uint32_t n = end - begin;
+    if (mid - begin < n / 8 || end - mid < n / 8) {
+      mid = begin + n / 2;
+      std::nth_element(items.begin() + begin, items.begin() + mid, items.begin() + end,
+                       [axis](const Item& a, const Item& b) { return a.c[axis] < b.c[axis]; });
+    }
     auto left = static_cast<std::uint32_t>(nodes.size());
     nodes.push_back({});
     nodes.push_back({});
-    nodes[node].first = left;
-    nodes[node].count = 0;
     build(left, begin, mid);
     build(left + 1, mid, end);
+    // Bounds bottom-up: children are done, no second pass over the triangles.
+    Vec3 blo = nodes[left].lo, bhi = nodes[left].hi;
+    grow(blo, bhi, nodes[left + 1].lo);
+    grow(blo, bhi, nodes[left + 1].hi);
+    nodes[node] = {blo, bhi, left, 0};
   }
 };
 
@@ -135,19 +151,22 @@ Bvh build_bvh(const TriMesh& mesh) {
   Bvh bvh;
   if (mesh.triangles.empty()) return bvh;
   std::vector<Bvh::Tri> src(mesh.triangles.size());
-  Builder b{src, std::vector<Vec3>(src.size()), std::vector<std::uint32_t>(src.size()), bvh.nodes};
+  Builder b{src, std::vector<Item>(src.size()), bvh.nodes};
   for (std::size_t i = 0; i < src.size(); ++i) {
     const auto& t = mesh.triangles[i];
     src[i] = {mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]]};
-    b.centroid[i] = (src[i].a + src[i].b + src[i].c) / 3.0;
-    b.order[i] = static_cast<std::uint32_t>(i);
+    Vec3 c = (src[i].a + src[i].b + src[i].c) / 3.0;
+    b.items[i] = {{float(c.x), float(c.y), float(c.z)}, static_cast<std::uint32_t>(i)};
   }
-  bvh.nodes.reserve(2 * src.size() / kLeafSize + 2);
+  bvh.nodes.reserve(4 * src.size() / kLeafSize + 2);
   bvh.nodes.push_back({});
   b.build(0, 0, static_cast<std::uint32_t>(src.size()));
   bvh.tris.resize(src.size());
-  for (std::size_t i = 0; i < src.size(); ++i) bvh.tris[i] = src[b.order[i]];
-  bvh.ids = std::move(b.order);
+  bvh.ids.resize(src.size());
+  for (std::size_t i = 0; i < src.size(); ++i) {
+    bvh.ids[i] = b.items[i].id;
+    bvh.tris[i] = src[b.items[i].id];
+  }
   return bvh;
 }
 

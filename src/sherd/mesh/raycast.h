@@ -8,7 +8,7 @@
 
 namespace sherd {
 
-//! Bounding volume hierarchy over a mesh's triangles (median split, up to 4
+//! Bounding volume hierarchy over a mesh's triangles (midpoint split, up to 4
 //! triangles a leaf). Keeps its own copy of the triangles, so it does not
 //! depend on the mesh's lifetime.
 struct Bvh {

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <memory>
 #include <system_error>
 
 #include <unistd.h>
@@ -21,31 +22,43 @@ namespace {
 std::string formats_hint() { return "export it as STL, OBJ, PLY, OFF or glb"; }
 
 // A binary STL is exactly 84 + 50 n bytes; ascii STL practically never is.
-// Read by hand: it is the common scan format and avoids assimp's copies.
-bool read_binary_stl(const std::filesystem::path& path, TriMesh& out) {
+// Read by hand and welded on the fly: the common scan format, and no
+// triangle soup is ever built.
+bool read_binary_stl(const std::filesystem::path& path, TriMesh& out, WeldStats* stats) {
   std::error_code ec;
   auto size = std::filesystem::file_size(path, ec);
   if (ec || size < 84) return false;
   std::ifstream in(path, std::ios::binary);
-  if (!in) return false;
   char header[84];
-  if (!in.read(header, 84)) return false;
+  if (!in || !in.read(header, 84)) return false;
   std::uint32_t n = 0;
   std::memcpy(&n, header + 80, 4);
   if (size != 84 + 50ull * n) return false;
-  std::vector<char> buf(static_cast<std::size_t>(size - 84));
-  if (!in.read(buf.data(), static_cast<std::streamsize>(buf.size()))) return false;
-  out.vertices.resize(3ull * n);
-  out.triangles.resize(n);
+  std::unique_ptr<char[]> buf(new char[size - 84]);  // uninitialised: no page is touched twice
+  if (!in.read(buf.get(), static_cast<std::streamsize>(size - 84))) return false;
+  Welder welder(3ull * n);
+  out.triangles.reserve(n);
+  std::size_t dropped = 0;
   for (std::uint32_t t = 0; t < n; ++t) {
-    const char* rec = buf.data() + 50ull * t + 12;  // skip the facet normal
     float f[9];
-    std::memcpy(f, rec, sizeof f);
-    for (std::uint32_t k = 0; k < 3; ++k) {
-      out.vertices[3ull * t + k] = {f[3 * k], f[3 * k + 1], f[3 * k + 2]};
-      out.triangles[t][k] = 3 * t + k;
+    std::memcpy(f, buf.get() + 50ull * t + 12, sizeof f);  // skip the facet normal
+    std::array<std::uint32_t, 3> tri{};
+    for (int k = 0; k < 3; ++k) {
+      Vec3 p{f[3 * k], f[3 * k + 1], f[3 * k + 2]};
+      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+        throw InputError(fmt::format("{}: has vertices with NaN or infinite coordinates; repair it in a mesh editor",
+                                     path.string()));
+      tri[k] = welder.add(p);
     }
+    if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2])
+      ++dropped;
+    else
+      out.triangles.push_back(tri);
   }
+  out.vertices = std::move(welder.vertices());
+  // Positions only degenerate triangles used go away, as weld() does.
+  if (dropped > 0) out = weld(out);
+  if (stats) *stats = {3ull * n, out.vertices.size(), dropped};
   return true;
 }
 
@@ -96,13 +109,15 @@ TriMesh read_mesh(const std::filesystem::path& path, WeldStats* stats) {
     throw InputError(fmt::format("{}: is a folder, not a mesh file; give the path of the scan", path.string()));
   if (std::filesystem::file_size(path, ec) == 0)
     throw InputError(fmt::format("{}: the file is empty; {}", path.string(), formats_hint()));
-  TriMesh raw;
-  if (!read_binary_stl(path, raw)) raw = read_with_assimp(path);
-  for (const Vec3& v : raw.vertices)
-    if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z))
-      throw InputError(fmt::format("{}: has vertices with NaN or infinite coordinates; repair it in a mesh editor",
-                                   path.string()));
-  TriMesh mesh = weld(raw, stats);
+  TriMesh mesh;
+  if (!read_binary_stl(path, mesh, stats)) {
+    TriMesh raw = read_with_assimp(path);
+    for (const Vec3& v : raw.vertices)
+      if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z))
+        throw InputError(fmt::format("{}: has vertices with NaN or infinite coordinates; repair it in a mesh editor",
+                                     path.string()));
+    mesh = weld(raw, stats);
+  }
   if (mesh.triangles.empty())
     throw InputError(fmt::format("{}: contains no triangles; {} with faces, not only points or lines",
                                  path.string(), formats_hint()));
