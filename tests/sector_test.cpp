@@ -200,5 +200,106 @@ TEST(Sector, RejectsBadOutlines) {
                GeometryError);
 }
 
+
+//! Distance from x to the fracture surface: the wall wedges (plane through O
+//! and an outline edge, between the edge's two radial lines).
+double fracture_distance(const std::vector<Vec3>& p, const Vec3& x) {
+  double best = 1e300;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Vec3 &a = p[i], &b = p[(i + 1) % p.size()];
+    const Vec3 n = normalized(cross(a, b));
+    const Vec3 xp = x - n * dot(x, n);
+    if (dot(cross(a, xp), n) >= 0 && dot(cross(xp, b), n) >= 0) best = std::min(best, std::abs(dot(x, n)));
+    for (const Vec3* e : {&a, &b}) best = std::min(best, dot(x, *e) > 0 ? norm(x - *e * dot(x, *e)) : norm(x));
+  }
+  return best;
+}
+
+//! Inside a closed convex outward-oriented mesh: behind every face plane.
+bool inside_convex(const TriMesh& m, const Vec3& x) {
+  for (const auto& t : m.triangles) {
+    const Vec3 &a = m.vertices[t[0]], &b = m.vertices[t[1]], &c = m.vertices[t[2]];
+    if (dot(cross(b - a, c - a), x - a) > 0) return false;
+  }
+  return true;
+}
+
+TriMesh post_mesh(const std::vector<Vec3>& post) {
+  TriMesh m;
+  m.vertices = post;
+  const auto s = static_cast<std::uint32_t>(post.size() / 2);
+  for (std::uint32_t j = 1; j + 1 < s; ++j) {
+    m.triangles.push_back({0, j + 1, j});
+    m.triangles.push_back({s, s + j, s + j + 1});
+  }
+  for (std::uint32_t j = 0; j < s; ++j) {
+    const std::uint32_t k = (j + 1) % s;
+    m.triangles.push_back({j, k, s + k});
+    m.triangles.push_back({j, s + k, s + j});
+  }
+  return m;
+}
+
+void check_constant_gap(const std::vector<Vec3>& outline, const std::string& what) {
+  SCOPED_TRACE(what);
+  SectorOptions opt;
+  opt.r_near = 20;
+  SectorGeometry g = sector_geometry(outline, opt);
+  const double artefact_radius = 150, kerf = 3, h = kerf / 2;
+  g.r_far = far_radius_for(g, artefact_radius);
+  std::vector<TriMesh> cutters;
+  for (const auto& slab : kerf_slabs(outline, g.r_near, g.r_far, kerf)) {
+    cutters.push_back(slab_mesh(slab));
+    EXPECT_EQ(bad_edges(cutters.back()), 0);
+    EXPECT_GT(signed_volume(cutters.back()), 0);
+  }
+  for (const auto& post : kerf_posts(outline, g.r_near, g.r_far, kerf)) {
+    cutters.push_back(post_mesh(post));
+    EXPECT_EQ(bad_edges(cutters.back()), 0);
+    EXPECT_GT(signed_volume(cutters.back()), 0);
+  }
+  const double slack = h * (1 / std::cos(kPi / 12) - 1);  // the posts are 12-gons around round corners
+  Rng rng(5);
+  int near_kept = 0, far_cut = 0, near_samples = 0;
+  for (int i = 0; i < 20000; ++i) {
+    // A point of the sector: a random cap triangle, a random direction in it, a random radius.
+    const auto& t = g.cap_triangles[rng.below(g.cap_triangles.size())];
+    double u = rng.uniform(), v = rng.uniform();
+    if (u + v > 1) u = 1 - u, v = 1 - v;
+    const Vec3 &a = g.cap_directions[t[0]], &b = g.cap_directions[t[1]], &c = g.cap_directions[t[2]];
+    const Vec3 dir = normalized(a + (b - a) * u + (c - a) * v);
+    const Vec3 x = dir * rng.uniform(g.r_near + 3 * kerf, artefact_radius);
+    const double dist = fracture_distance(outline, x);
+    bool cut = false;
+    for (const auto& m : cutters) cut = cut || inside_convex(m, x);
+    if (dist < h * (1 - 1e-9)) {
+      ++near_samples;
+      near_kept += !cut;
+    }
+    if (dist > (h + slack) * (1 + 1e-9)) far_cut += cut;
+  }
+  EXPECT_GT(near_samples, 20) << "the test must sample the gap";
+  EXPECT_EQ(near_kept, 0) << "material within kerf/2 of a fracture line stays";
+  EXPECT_EQ(far_cut, 0) << "material farther than kerf/2 from every fracture line is cut";
+}
+
+TEST(Kerf, GapIsConstantAlongConvexOutlines) {
+  check_constant_gap(octant(), "octant");
+  Rng rng(3);
+  for (int i = 0; i < 5; ++i) check_constant_gap(convex_cell(rng, 40 * kDeg), "cell " + std::to_string(i));
+}
+
+TEST(Kerf, GapIsConstantAlongRaggedOutlines) {
+  Rng rng(13);
+  check_constant_gap(ragged_star(rng, 60), "ragged star");
+  check_constant_gap(comb(3, 0.2), "comb");
+}
+
+TEST(Kerf, PostsOnlyAtReflexCorners) {
+  EXPECT_TRUE(kerf_posts(octant(), 10, 100, 1).empty());
+  // The comb turns right at the foot of every gap between teeth: 2 per gap.
+  EXPECT_EQ(kerf_posts(comb(4, 0), 10, 100, 1).size(), 6u);
+}
+
 }  // namespace
 }  // namespace sherd
