@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace sherd {
 namespace {
 
@@ -27,6 +29,22 @@ TEST(Measure, FlippedCubeHasNegativeVolume) {
   TriMesh m = unit_cube_far_away();
   for (auto& t : m.triangles) std::swap(t[1], t[2]);
   EXPECT_NEAR(signed_volume(m), -1.0, 1e-9);
+}
+
+}  // namespace
+}  // namespace sherd
+
+namespace sherd {
+namespace {
+
+TEST(Measure, TetrahedronAreaAndEmptyBox) {
+  TriMesh m;
+  m.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  m.triangles = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
+  EXPECT_NEAR(surface_area(m), 1.5 + std::sqrt(3.0) / 2, 1e-12);
+  EXPECT_NEAR(signed_volume(m), 1.0 / 6.0, 1e-12);
+  EXPECT_TRUE(bounding_box(TriMesh{}).empty());
+  EXPECT_FALSE(bounding_box(m).empty());
 }
 
 }  // namespace

@@ -1,6 +1,9 @@
 #include "sherd/mesh/read_mesh.h"
 
+#include <assimp/scene.h>
 #include <gtest/gtest.h>
+
+#include <assimp/Exporter.hpp>
 
 #include <filesystem>
 #include <fstream>
@@ -62,6 +65,43 @@ TEST(MeshIo, BinaryStlRoundTripWelds) {
   EXPECT_EQ(stats.vertices_out, 8u);
   // Nothing but the result is left in the folder (the temporary was renamed).
   EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);
+  fs::remove_all(dir);
+}
+
+// Writes the cube as glb with assimp's exporter, under a node that moves it
+// by (10, 0, 0), so the reader must apply node transforms.
+bool export_glb(const TriMesh& cube, const fs::path& path) {
+  aiScene scene;
+  scene.mRootNode = new aiNode();
+  scene.mRootNode->mTransformation = aiMatrix4x4(1, 0, 0, 10, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1);
+  scene.mMaterials = new aiMaterial*[1]{new aiMaterial()};
+  scene.mNumMaterials = 1;
+  auto* mesh = new aiMesh();
+  scene.mMeshes = new aiMesh*[1]{mesh};
+  scene.mNumMeshes = 1;
+  scene.mRootNode->mMeshes = new unsigned[1]{0};
+  scene.mRootNode->mNumMeshes = 1;
+  mesh->mNumVertices = static_cast<unsigned>(cube.vertices.size());
+  mesh->mVertices = new aiVector3D[cube.vertices.size()];
+  for (std::size_t i = 0; i < cube.vertices.size(); ++i)
+    mesh->mVertices[i] = aiVector3D(float(cube.vertices[i].x), float(cube.vertices[i].y), float(cube.vertices[i].z));
+  mesh->mNumFaces = static_cast<unsigned>(cube.triangles.size());
+  mesh->mFaces = new aiFace[cube.triangles.size()];
+  mesh->mPrimitiveTypes = aiPrimitiveType_TRIANGLE;
+  for (std::size_t f = 0; f < cube.triangles.size(); ++f) {
+    mesh->mFaces[f].mNumIndices = 3;
+    mesh->mFaces[f].mIndices = new unsigned[3]{cube.triangles[f][0], cube.triangles[f][1], cube.triangles[f][2]};
+  }
+  Assimp::Exporter exporter;
+  return exporter.Export(&scene, "glb2", path.string()) == AI_SUCCESS;
+}
+
+TEST(MeshIo, ReadsGlbWithNodeTransform) {
+  fs::path dir = temp_dir();
+  ASSERT_TRUE(export_glb(read_mesh(kData / "cube.off"), dir / "cube.glb"));
+  TriMesh m = read_mesh(dir / "cube.glb");
+  expect_unit_cube(m);
+  EXPECT_NEAR(bounding_box(m).min.x, 10, 1e-6);
   fs::remove_all(dir);
 }
 

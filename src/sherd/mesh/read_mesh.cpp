@@ -91,9 +91,14 @@ TriMesh read_with_assimp(const std::filesystem::path& path) {
   // No aiProcess_JoinIdenticalVertices: slow and it compares normals too,
   // which leaves a scan open. weld() joins by position afterwards.
   const aiScene* scene = importer.ReadFile(path.string(), aiProcess_Triangulate);
-  if (!scene || !scene->mRootNode)
-    throw InputError(fmt::format("{}: cannot read the mesh ({}); {}", path.string(),
-                                 importer.GetErrorString(), formats_hint()));
+  if (!scene || !scene->mRootNode) {
+    // assimp's text may hold line breaks and ends with a full stop; keep one line.
+    std::string why = importer.GetErrorString();
+    for (char& c : why)
+      if (c == '\n' || c == '\r') c = ' ';
+    while (!why.empty() && (why.back() == '.' || why.back() == ' ')) why.pop_back();
+    throw InputError(fmt::format("{}: cannot read the mesh ({}); {}", path.string(), why, formats_hint()));
+  }
   TriMesh out;
   append_node(scene, scene->mRootNode, out);
   return out;
