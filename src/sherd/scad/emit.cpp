@@ -1,0 +1,124 @@
+#include "sherd/scad/emit.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
+#include <fmt/format.h>
+#include <fstream>
+#include <sstream>
+#include <unistd.h>
+
+#include "sherd/errors.h"
+#include "sherd/puzzle/cap_triangulation.h"
+#include "sherd/scad/escape.h"
+
+namespace sherd {
+namespace {
+
+std::string vec(const Vec3& v, int digits) {
+  if (digits == 9) return fmt::format("[{}, {}, {}]", scad_number(v.x), scad_number(v.y), scad_number(v.z));
+  return fmt::format("[{:.17g}, {:.17g}, {:.17g}]", v.x, v.y, v.z);
+}
+
+//! Every line of text as a `// ` comment line.
+std::string comment_lines(const std::string& text) {
+  std::string out;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) out += line.empty() ? "//\n" : "// " + line + "\n";
+  return out;
+}
+
+//! Nine digits read well, but a sliver cap triangle of a ragged outline may
+//! flip when its points are rounded; then the piece keeps every digit.
+int digits_for(const SectorGeometry& g) {
+  std::vector<Vec3> rounded;
+  for (const Vec3& d : g.cap_directions) {
+    Vec3 r;
+    for (int k = 0; k < 3; ++k) r[k] = std::stod(scad_number(d[k]));
+    rounded.push_back(r);
+  }
+  for (const auto& t : g.cap_triangles)
+    if (orient(rounded[t[0]], rounded[t[1]], rounded[t[2]]) <= 0) return 17;
+  return 9;
+}
+
+}  // namespace
+
+std::string piece_scad(const PieceScad& p) {
+  const SectorGeometry& g = p.sector;
+  const int n = g.outline_size;
+  if (n < 3 || static_cast<int>(g.cap_directions.size()) < n || g.cap_triangles.empty())
+    throw GeometryError(fmt::format("{}: sector has no cap triangulation; run sector_geometry() first", p.name));
+  const int digits = digits_for(g);
+  std::string s;
+  s += fmt::format("// {}: fragment {} of {} of a {} pattern, seed {}.\n", p.name, p.index + 1, p.count,
+                   p.pattern_kind, p.seed);
+  s += fmt::format("// Made with r_near = {}, r_far = {}, kerf = {}, shell {}.\n", scad_number(g.r_near),
+                   scad_number(g.r_far), scad_number(p.kerf), scad_string_literal(p.shell_path));
+  s += comment_lines(p.comment);
+  s += "// Edit the points and re-render with `make stl/" + p.name + ".stl` in the output folder.\n\n";
+  s += "use <puzzle.scad>\ninclude <params.scad>\n\n";
+  s += "// Fragment outline: unit vectors from the centre O, counter-clockwise seen from outside.\n";
+  for (int i = 0; i < n; ++i) s += fmt::format("p{} = {};\n", i, vec(g.cap_directions[i], digits));
+  s += "outline = [";
+  for (int i = 0; i < n; ++i) s += fmt::format("{}p{}", i ? ", " : "", i);
+  s += "];\n\n";
+  s += "// Steiner points inside the outline, so the flat caps stay close to spheres.\n";
+  s += "steiner = [";
+  for (std::size_t i = n; i < g.cap_directions.size(); ++i)
+    s += fmt::format("{}\n  {}", i > static_cast<std::size_t>(n) ? "," : "", vec(g.cap_directions[i], digits));
+  s += g.cap_directions.size() > static_cast<std::size_t>(n) ? "\n];\n" : "];\n";
+  s += "// Cap triangles over concat(outline, steiner), counter-clockwise seen from outside.\n";
+  s += "cap = [";
+  for (std::size_t i = 0; i < g.cap_triangles.size(); ++i) {
+    const auto& t = g.cap_triangles[i];
+    s += fmt::format("{}[{}, {}, {}]", i == 0 ? "" : (i % 8 == 0 ? ",\n  " : ", "), t[0], t[1], t[2]);
+  }
+  s += "];\n\n";
+  s += "piece(shell_file, concat(outline, steiner), cap, len(outline), r_near, r_far, kerf);\n";
+  return s;
+}
+
+std::string params_scad(const ParamsScad& p) {
+  if (!(p.r_near > 0 && p.r_far > p.r_near))
+    throw ConfigError(fmt::format("params.scad: need 0 < r_near < r_far, got r_near = {}, r_far = {}", p.r_near,
+                                  p.r_far));
+  if (!(p.kerf >= 0)) throw ConfigError(fmt::format("params.scad: kerf = {} must be 0 or more", p.kerf));
+  std::string s = "// params.scad: parameters shared by every piece; edit here to change them all.\n";
+  s += comment_lines(p.comment);
+  s += "\n// The shell (the artefact's 10 mm skin), relative to this folder.\n";
+  s += fmt::format("shell_file = {};\n", scad_string_literal(p.shell_path));
+  s += "// Sectors run from r_near (inside the core) to r_far (beyond the artefact), mm from O.\n";
+  s += fmt::format("r_near = {};\nr_far = {};\n", scad_number(p.r_near), scad_number(p.r_far));
+  s += "// Gap between neighbouring pieces, mm (0: pieces fit exactly).\n";
+  s += fmt::format("kerf = {};\n", scad_number(p.kerf));
+  for (const auto& [name, value] : p.extra) {
+    const bool ok = !name.empty() && !std::isdigit(static_cast<unsigned char>(name[0])) &&
+                    std::all_of(name.begin(), name.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
+    if (!ok) throw ConfigError(fmt::format("params.scad: \"{}\" is not an OpenSCAD variable name", name));
+    s += fmt::format("{} = {};\n", name, scad_number(value));
+  }
+  return s;
+}
+
+void write_text_atomic(const std::filesystem::path& path, const std::string& text) {
+  const std::filesystem::path tmp = path.string() + fmt::format(".tmp{}", static_cast<long>(::getpid()));
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw OutputError(fmt::format("cannot write {}: check that its folder exists and is writable", tmp.string()));
+    out << text;
+    out.close();
+    if (!out) {
+      std::remove(tmp.c_str());
+      throw OutputError(fmt::format("writing {} failed (disk full?)", tmp.string()));
+    }
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::remove(tmp.c_str());
+    throw OutputError(fmt::format("cannot rename {} to {}: {}", tmp.string(), path.string(), ec.message()));
+  }
+}
+
+}  // namespace sherd

@@ -1,0 +1,53 @@
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "sherd/puzzle/sector.h"
+#include "sherd/vec3.h"
+
+namespace sherd {
+
+//! Everything that goes into one scad/piece_NN.scad.
+struct PieceScad {
+  std::string name;          //!< file stem, e.g. "piece_01"
+  int index = 0;             //!< 0-based fragment index in the pattern
+  int count = 0;             //!< number of fragments in the pattern
+  std::string pattern_kind;  //!< "voronoi" or "hierarchical"
+  std::uint64_t seed = 0;    //!< the pattern's seed
+  std::vector<Vec3> outline; //!< the fragment outline, as in the pattern
+  SectorGeometry sector;     //!< its cap triangulation (outline first)
+  double kerf = 0;           //!< recorded in the header; the call uses params.scad's kerf
+  std::string shell_path;    //!< recorded in the header; the call uses params.scad's shell_file
+  std::string comment;       //!< more header lines (parameters that made it), may be empty
+};
+
+//! The global parameters in scad/params.scad, shared by every piece.
+struct ParamsScad {
+  std::string shell_path;  //!< as written into the .scad, relative to scad/, e.g. "../mesh/shell.stl"
+  double r_near = 0;       //!< near radius of every sector, mm
+  double r_far = 0;        //!< far radius of every sector, mm (the largest any piece needs)
+  double kerf = 0;         //!< gap between neighbouring pieces, mm
+  std::string comment;     //!< header lines, may be empty
+  //! More named numbers (magnet sizes, ...), written as `name = value;`.
+  std::vector<std::pair<std::string, double>> extra;
+};
+
+//! Text of scad/piece_NN.scad: a header saying what made it, `use <puzzle.scad>`,
+//! `include <params.scad>`, the named outline and cap points, and the piece() call.
+std::string piece_scad(const PieceScad& piece);
+
+//! Text of scad/params.scad.
+std::string params_scad(const ParamsScad& params);
+
+//! Text of scad/puzzle.scad (scad-templates/puzzle.scad, embedded at build time).
+std::string puzzle_library_scad();
+
+//! Writes text to path through a temporary file in the same folder and a
+//! rename, so a reader never sees half a file. Throws OutputError.
+void write_text_atomic(const std::filesystem::path& path, const std::string& text);
+
+}  // namespace sherd

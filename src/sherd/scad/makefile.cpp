@@ -1,0 +1,71 @@
+#include "sherd/scad/makefile.h"
+
+#include <algorithm>
+#include <cctype>
+#include <string_view>
+#include <fmt/format.h>
+
+#include "sherd/errors.h"
+
+namespace sherd {
+namespace {
+
+//! Make splits prerequisites on white space and gives $ # : % \ ; meanings,
+//! so only plain relative names go into rules.
+void check_make_word(const std::string& word, const char* what) {
+  const bool ok = !word.empty() && word.find("..") == std::string::npos && word.front() != '/' &&
+                  std::all_of(word.begin(), word.end(), [](char c) {
+                    return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.' ||
+                           c == '/' || c == '+';
+                  });
+  if (!ok)
+    throw OutputError(fmt::format("Makefile: {} \"{}\" must be a relative name of letters, digits and _ - . / +",
+                                  what, word));
+}
+
+}  // namespace
+
+std::string shell_quote(const std::string& word) {
+  const bool plain = !word.empty() && std::all_of(word.begin(), word.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || std::string_view("_-./=+:,@%").find(c) != std::string_view::npos;
+  });
+  if (plain) return word;
+  std::string out = "'";
+  for (char c : word) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+std::string output_makefile(const MakefileSpec& spec) {
+  if (spec.targets.empty()) throw OutputError("Makefile: no targets to render");
+  for (const auto& t : spec.targets) check_make_word(t, "target");
+  for (const auto& s : spec.shared_inputs) check_make_word(s, "shared input");
+  if (spec.engine_command.find('\n') != std::string::npos)
+    throw OutputError("Makefile: the engine command must be one line");
+  // In a make variable, $ starts a reference and # a comment.
+  std::string engine;
+  for (char c : spec.engine_command) engine += c == '$' ? std::string("$$") : c == '#' ? std::string("\\#") : std::string(1, c);
+
+  std::string s;
+  s += "# Renders every scad/X.scad to stl/X.stl; written by sherd, runs without it:\n";
+  s += "#   make -C <this folder> -j2            all pieces\n";
+  s += "#   make stl/piece_01.stl                one piece after editing scad/piece_01.scad\n";
+  s += "#   make OPENSCAD=openscad               another engine (any OpenSCAD command line)\n";
+  s += "# Each STL is written to a temporary file and renamed, so an interrupted or\n";
+  s += "# failed render never leaves a half-written STL; logs/X.log keeps the output.\n\n";
+  s += "OPENSCAD ?= " + engine + "\n\n";
+  s += "TARGETS :=";
+  for (const auto& t : spec.targets) s += " " + t;
+  s += "\nSHARED :=";
+  for (const auto& i : spec.shared_inputs) s += " " + i;
+  s += "\n\n.PHONY: all clean\n.DELETE_ON_ERROR:\n\n";
+  s += "all: $(TARGETS:%=stl/%.stl)\n\n";
+  s += "stl/%.stl: scad/%.scad $(SHARED) | stl logs\n";
+  s += "\t@echo \"render $*\"\n";
+  s += "\t@$(OPENSCAD) -o stl/$*.tmp.stl scad/$*.scad > logs/$*.log 2>&1 && mv -f stl/$*.tmp.stl $@ \\\n";
+  s += "\t  || { rm -f stl/$*.tmp.stl; echo \"failed: $* (see logs/$*.log)\" >&2; exit 1; }\n\n";
+  s += "stl logs:\n\tmkdir -p $@\n\n";
+  s += "clean:\n\trm -f $(TARGETS:%=stl/%.stl) $(TARGETS:%=stl/%.tmp.stl)\n";
+  return s;
+}
+
+}  // namespace sherd

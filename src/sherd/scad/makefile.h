@@ -1,0 +1,24 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace sherd {
+
+//! What the output folder's own Makefile renders, and with what.
+struct MakefileSpec {
+  std::vector<std::string> targets;        //!< stems: "piece_01", ..., "core"; scad/X.scad -> stl/X.stl
+  std::string engine_command;              //!< shell words, already quoted, e.g. from shell_quote()
+  std::vector<std::string> shared_inputs;  //!< relative to the output folder: "mesh/shell.stl", "scad/puzzle.scad", ...
+};
+
+//! Text of the output folder's Makefile: `make -C out/NAME -j2` renders every
+//! scad/X.scad to stl/X.stl without sherd, atomically (temp file, then
+//! rename), logging to logs/X.log; `make OPENSCAD=...` picks another engine.
+//! Throws OutputError for names make cannot handle (spaces, $, #, :, ...).
+std::string output_makefile(const MakefileSpec& spec);
+
+//! A word for /bin/sh: plain when it is safe, else in single quotes.
+std::string shell_quote(const std::string& word);
+
+}  // namespace sherd
