@@ -295,7 +295,10 @@ std::vector<JobResult> Batch::run() {
   int parallel = std::clamp(opt_.jobs > 0 ? opt_.jobs : cores, 1, std::max<int>(1, static_cast<int>(queue_.size())));
   budget_gb_ = opt_.memory_budget_gb > 0 ? opt_.memory_budget_gb : 0.75 * physical_memory_gb();
   progress_ = std::make_unique<Progress>(static_cast<int>(queue_.size()), opt_.on_line);
-  if (queue_.empty()) return results_;
+  if (queue_.empty()) {
+    if (!jobs_.empty()) progress_->note(fmt::format("render: all {} output(s) up to date", jobs_.size()));
+    return results_;
+  }
   progress_->note(fmt::format("render: {} job(s) with {}, {} at a time{}", queue_.size(), engine_.name(), parallel,
                               queue_.size() < jobs_.size()
                                   ? fmt::format(" ({} up to date)", jobs_.size() - queue_.size())

@@ -43,7 +43,8 @@ struct RenderOptions {
 
 //! Runs the jobs in parallel with the engine and returns a status per job;
 //! never throws for a failing job. SIGINT/SIGTERM during the call stop the
-//! children and mark unfinished jobs Cancelled.
+//! children and mark unfinished jobs Cancelled. One call at a time per process
+//! (it owns the SIGINT/SIGTERM handlers while it runs).
 std::vector<JobResult> render_jobs(const Engine& engine, const std::vector<RenderJob>& jobs,
                                    const RenderOptions& opt = {});
 

@@ -44,9 +44,13 @@ void Progress::finished(const std::string& text) {
 void Progress::note(const std::string& text) { print(text); }
 
 void Progress::tick(const std::vector<std::string>& running) {
+  auto now = std::chrono::steady_clock::now();
+  bool changed = running != running_;
   running_ = running;
   if (!tty_ || total_ == 0) return;
-  double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  if (bar_shown_ && !changed && now - last_draw_ < std::chrono::milliseconds(250)) return;
+  last_draw_ = now;
+  double elapsed = std::chrono::duration<double>(now - start_).count();
   constexpr int width = 24;
   int filled = done_ * width / total_;
   std::string eta = done_ > 0 ? "ETA " + clock_text(elapsed / done_ * (total_ - done_)) : "ETA --:--";

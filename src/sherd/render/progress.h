@@ -32,6 +32,7 @@ class Progress {
   bool bar_shown_ = false;
   std::vector<std::string> running_;
   std::chrono::steady_clock::time_point start_;
+  std::chrono::steady_clock::time_point last_draw_;
   std::function<void(const std::string&)> on_line_;
 };
 
