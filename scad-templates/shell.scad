@@ -1,0 +1,66 @@
+// sherd shell and core library: OpenSCAD 2021.01 and 2025.
+// shell.scad, core.scad and core_section_K.scad `use` this file; the offset
+// surfaces (outer, inner, core) come from sherd as STL. Edit freely.
+
+// The shell: the outer solid minus the cavity (the inward offset at t). At an
+// open mouth the cavity surface pokes out through the outer cap, so the
+// difference leaves the mouth open with a rim of width t.
+module sherd_shell(outer, inner) {
+  difference() {
+    import(outer, convexity = 10);
+    import(inner, convexity = 10);
+  }
+}
+
+// The half-space below a plane: `frame` maps +z to the plane's normal and the
+// origin to a point of the plane; `size` exceeds the model's extent.
+module sherd_below(frame, size) {
+  multmatrix(frame) translate([-size, -size, -2 * size]) cube(2 * size);
+}
+
+// The core: the offset at t + clearance, clipped below the mouth plane (open
+// vessels: it fills the cavity up to the rim), minus the spindle hole along z
+// and, optionally, everything below z = bottom_z (a flat bottom).
+module sherd_core(core, spindle_d, size, frame = undef, bottom_z = undef) {
+  difference() {
+    if (is_undef(frame)) import(core, convexity = 10);
+    else intersection() {
+      import(core, convexity = 10);
+      sherd_below(frame, size);
+    }
+    if (spindle_d > 0) cylinder(d = spindle_d, h = 4 * size, center = true, $fn = 64);
+    if (!is_undef(bottom_z)) translate([-size, -size, bottom_z - 2 * size]) cube(2 * size);
+  }
+}
+
+// The wedge between the vertical half-planes at angles a0 < a1 (degrees) through the z axis.
+module sherd_wedge(a0, a1, size) {
+  n = max(2, ceil((a1 - a0) / 10));
+  translate([0, 0, -2 * size]) linear_extrude(height = 4 * size)
+    polygon(concat([[0, 0]], [for (i = [0 : n]) 2 * size * [cos(a0 + (a1 - a0) * i / n), sin(a0 + (a1 - a0) * i / n)]]));
+}
+
+// Alignment-pin holes centred on the half-plane at angle a; each site is
+// [radius, z]; a hole reaches len / 2 into each neighbouring section.
+module sherd_pin_holes(a, sites, d, len) {
+  for (s = sites)
+    rotate([0, 0, a]) translate([s[0], 0, s[1]]) rotate([-90, 0, 0])
+      cylinder(d = d, h = len, center = true, $fn = 24);
+}
+
+// Section k of K (the wedge from 360 k / K to 360 (k + 1) / K degrees) with
+// the pin holes of both cut faces, laid on its first cut face (z = 0) for
+// printing. sites[j] holds the pin sites of the face at 360 j / K degrees.
+module sherd_core_section(core, k, K, spindle_d, size, sites, pin_d, pin_len, frame = undef, bottom_z = undef) {
+  a0 = 360 * k / K;
+  a1 = 360 * (k + 1) / K;
+  rotate([90, 0, 0]) rotate([0, 0, -a0])
+    difference() {
+      intersection() {
+        sherd_core(core, spindle_d, size, frame, bottom_z);
+        sherd_wedge(a0, a1, size);
+      }
+      sherd_pin_holes(a0, sites[k], pin_d, pin_len);
+      sherd_pin_holes(a1, sites[(k + 1) % K], pin_d, pin_len);
+    }
+}

@@ -1,0 +1,29 @@
+# shell: solid, shell and core from a raw scan (OpenVDB level sets), scan
+# repairs, preview LOD (meshoptimizer) and the .scad of shell, core, sections.
+#
+# OpenVDB: Debian's FindOpenVDB.cmake insists on the boost_iostreams CMake
+# package (libboost-iostreams-dev), which only its delayed file loading needs;
+# sherd reads no .vdb files, so the library is imported directly.
+find_package(TBB REQUIRED CONFIG)
+find_package(Imath REQUIRED CONFIG)
+find_package(meshoptimizer REQUIRED)
+if(NOT TARGET OpenVDB::openvdb)
+  find_library(SHERD_OPENVDB_LIBRARY NAMES openvdb REQUIRED)
+  find_path(SHERD_OPENVDB_INCLUDE openvdb/openvdb.h REQUIRED)
+  add_library(OpenVDB::openvdb SHARED IMPORTED)
+  set_target_properties(OpenVDB::openvdb PROPERTIES
+    IMPORTED_LOCATION ${SHERD_OPENVDB_LIBRARY}
+    INTERFACE_INCLUDE_DIRECTORIES ${SHERD_OPENVDB_INCLUDE}
+    INTERFACE_LINK_LIBRARIES "TBB::tbb;Imath::Imath")
+endif()
+
+# The library template is embedded at configure time, like scad/puzzle.scad.
+set(shell_scad_template ${CMAKE_CURRENT_SOURCE_DIR}/../../../scad-templates/shell.scad)
+file(READ ${shell_scad_template} SHERD_SHELL_SCAD)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${shell_scad_template})
+configure_file(shell_library.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/shell_library.cpp @ONLY)
+
+sherd_stage(shell
+  SOURCES offset.cpp shell.cpp shell_scad.cpp ${CMAKE_CURRENT_BINARY_DIR}/shell_library.cpp
+  TESTS shell_test.cpp
+  DEPS sherd_mesh sherd_scad OpenVDB::openvdb TBB::tbb meshoptimizer::meshoptimizer fmt::fmt)

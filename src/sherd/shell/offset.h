@@ -1,0 +1,26 @@
+#pragma once
+
+#include <vector>
+
+#include "sherd/mesh/mesh.h"
+
+namespace sherd {
+
+//! Level sets of one closed solid's signed distance, meshed.
+struct LevelSetOffsets {
+  std::vector<TriMesh> surfaces;  //!< one per requested depth, outward oriented (may be empty)
+  double deepest = 0;             //!< largest interior distance seen (capped by the band), mm
+  bool deepest_capped = false;    //!< true when the interior is deeper than the band reaches
+};
+
+//! The surfaces {d = -depth} of the signed distance d of a closed mesh, on a
+//! grid of `voxel` mm with an interior band reaching past the largest depth
+//! (OpenVDB meshToSignedDistanceField + volumeToMesh). The only place that
+//! includes OpenVDB. `adaptivity` in [0, 1] merges flat regions (0: uniform).
+LevelSetOffsets level_set_offsets(const TriMesh& closed, double voxel,
+                                  const std::vector<double>& depths, double adaptivity);
+
+//! Largest interior distance of a closed mesh (full interior fill), mm.
+double deepest_interior_distance(const TriMesh& closed, double voxel);
+
+}  // namespace sherd

@@ -1,0 +1,172 @@
+#include "sherd/shell/shell.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <unordered_map>
+
+#include "sherd/errors.h"
+#include "sherd/mesh/measure.h"
+#include "sherd/mesh/topology.h"
+#include "sherd/shell/offset.h"
+
+namespace sherd {
+namespace {
+
+void check_options(const ShellOptions& opt) {
+  if (!(opt.thickness > 0))
+    throw ConfigError(fmt::format("shell.thickness is {} mm; it must be > 0 (default 10)", opt.thickness));
+  if (!(opt.clearance >= 0))
+    throw ConfigError(fmt::format("shell.clearance is {} mm; it must be >= 0 (default 0.5)", opt.clearance));
+  if (!(opt.voxel >= 0) || opt.voxel > opt.thickness / 2)
+    throw ConfigError(fmt::format("shell.voxel is {} mm; use 0 (auto) or a value in (0, thickness/2 = {}]",
+                                  opt.voxel, opt.thickness / 2));
+  if (!(opt.adaptivity >= 0 && opt.adaptivity <= 1))
+    throw ConfigError(fmt::format("shell.adaptivity is {}; it must be in [0, 1]", opt.adaptivity));
+}
+
+// Appends a fan over `loop` (boundary order) around a new centre vertex at `centre`.
+void add_fan(TriMesh& mesh, const std::vector<std::uint32_t>& loop, Vec3 centre) {
+  auto c = static_cast<std::uint32_t>(mesh.vertices.size());
+  mesh.vertices.push_back(centre);
+  for (std::size_t i = 0; i < loop.size(); ++i) {
+    std::uint32_t a = loop[i], b = loop[(i + 1) % loop.size()];
+    mesh.triangles.push_back({b, a, c});  // the scan uses a->b, the cap b->a
+  }
+}
+
+MouthLoop describe_mouth(const TriMesh& mesh, const std::vector<std::uint32_t>& loop) {
+  MouthLoop m;
+  for (std::uint32_t v : loop) {
+    m.points.push_back(mesh.vertices[v]);
+    m.centre += mesh.vertices[v];
+  }
+  m.centre = m.centre / static_cast<double>(loop.size());
+  Vec3 n;
+  for (std::size_t i = 0; i < loop.size(); ++i) {
+    Vec3 a = mesh.vertices[loop[i]] - m.centre, b = mesh.vertices[loop[(i + 1) % loop.size()]] - m.centre;
+    n += cross(b, a);  // the cap's winding, so the normal points out of the solid
+  }
+  if (norm(n) == 0) throw GeometryError("the scan's open boundary loop (the mouth) is degenerate: it encloses no area");
+  m.normal = normalized(n);
+  for (const Vec3& p : m.points) m.radius = std::max(m.radius, distance(p, m.centre));
+  return m;
+}
+
+// The capped solid extended through the mouth by a prism of height h along the mouth normal.
+TriMesh extend_through_mouth(const TriMesh& scan, const std::vector<std::uint32_t>& loop,
+                             const MouthLoop& mouth, double h) {
+  TriMesh out = scan;
+  auto base = static_cast<std::uint32_t>(out.vertices.size());
+  std::vector<std::uint32_t> lifted(loop.size());
+  for (std::size_t i = 0; i < loop.size(); ++i) {
+    lifted[i] = base + static_cast<std::uint32_t>(i);
+    out.vertices.push_back(scan.vertices[loop[i]] + mouth.normal * h);
+  }
+  for (std::size_t i = 0; i < loop.size(); ++i) {
+    std::size_t j = (i + 1) % loop.size();
+    std::uint32_t a = loop[i], b = loop[j], a2 = lifted[i], b2 = lifted[j];
+    out.triangles.push_back({b, a, a2});
+    out.triangles.push_back({b, a2, b2});
+  }
+  add_fan(out, lifted, mouth.centre + mouth.normal * h);
+  return out;
+}
+
+TriMesh largest_part(const TriMesh& mesh) {
+  auto parts = split_components(mesh);
+  if (parts.size() <= 1) return mesh;
+  std::size_t best = 0;
+  double best_volume = -1;
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    double v = signed_volume(parts[i]);
+    if (v > best_volume) best_volume = v, best = i;
+  }
+  return parts[best];
+}
+
+}  // namespace
+
+std::vector<std::vector<std::uint32_t>> boundary_loops(const TriMesh& mesh) {
+  std::unordered_map<std::uint64_t, int> uses;
+  auto key = [](std::uint32_t a, std::uint32_t b) {
+    return (static_cast<std::uint64_t>(std::min(a, b)) << 32) | std::max(a, b);
+  };
+  for (const auto& t : mesh.triangles)
+    for (int k = 0; k < 3; ++k) ++uses[key(t[k], t[(k + 1) % 3])];
+  std::unordered_multimap<std::uint32_t, std::uint32_t> next;
+  for (const auto& t : mesh.triangles)
+    for (int k = 0; k < 3; ++k)
+      if (uses[key(t[k], t[(k + 1) % 3])] == 1) next.emplace(t[k], t[(k + 1) % 3]);
+  std::vector<std::vector<std::uint32_t>> loops;
+  while (!next.empty()) {
+    std::vector<std::uint32_t> loop;
+    std::uint32_t start = next.begin()->first, v = start;
+    while (true) {
+      auto it = next.find(v);
+      if (it == next.end()) break;  // an open chain at a non-manifold vertex: stop here
+      loop.push_back(v);
+      v = it->second;
+      next.erase(it);
+      if (v == start) break;
+    }
+    if (loop.size() >= 3) loops.push_back(std::move(loop));
+  }
+  return loops;
+}
+
+double shell_voxel(const TriMesh& scan_outer, const ShellOptions& opt) {
+  if (opt.voxel > 0) return opt.voxel;
+  double diagonal = norm(bounding_box(scan_outer).size());
+  return std::max(std::min(opt.thickness / 10, diagonal / 150), diagonal / 1500);
+}
+
+ShellSurfaces make_shell_surfaces(const TriMesh& scan_outer, const ShellOptions& opt) {
+  check_options(opt);
+  TopologyReport topo = analyze(scan_outer);
+  if (topo.non_manifold_edges > 0)
+    throw GeometryError(fmt::format("the scan has {} non-manifold edges; repair it first (repair_scan)",
+                                    topo.non_manifold_edges));
+  auto loops = boundary_loops(scan_outer);
+  if (loops.size() > 1)
+    throw GeometryError(fmt::format(
+        "the scan has {} open boundary loops; only one (the mouth) may stay open: fill the others "
+        "with repair_scan (repair.max_hole_edges)", loops.size()));
+
+  ShellSurfaces out;
+  out.voxel = shell_voxel(scan_outer, opt);
+  const double t = opt.thickness, tc = opt.thickness + opt.clearance;
+  out.outer = scan_outer;
+  TriMesh solid = scan_outer;
+  if (loops.size() == 1) {
+    out.mouth = describe_mouth(scan_outer, loops[0]);
+    add_fan(out.outer, loops[0], out.mouth->centre);
+    solid = extend_through_mouth(scan_outer, loops[0], *out.mouth, tc + 4 * out.voxel);
+  }
+  if (signed_volume(out.outer) <= 0)
+    throw GeometryError("the scan encloses no volume or faces inward; orient it outward (repair_scan)");
+
+  LevelSetOffsets sets = level_set_offsets(solid, out.voxel, {t, tc}, opt.adaptivity);
+  out.deepest = sets.deepest;
+  out.inner = std::move(sets.surfaces[0]);
+  out.core = std::move(sets.surfaces[1]);
+  if (out.core.triangles.empty() || (!sets.deepest_capped && sets.deepest < tc + out.voxel)) {
+    double largest = std::floor((sets.deepest - opt.clearance - out.voxel) * 10) / 10;
+    if (largest <= 0)
+      throw GeometryError(fmt::format(
+          "shell.thickness {} mm is too large: the model is at most {:.1f} mm deep, too thin for a core",
+          t, sets.deepest));
+    throw GeometryError(fmt::format(
+        "shell.thickness {} mm is too large for this model: its deepest interior point is {:.1f} mm "
+        "from the surface; use shell.thickness <= {:.1f} (with clearance {} mm)",
+        t, sets.deepest, largest, opt.clearance));
+  }
+  if (opt.keep_largest_cavity) {
+    out.inner = largest_part(out.inner);
+    out.core = largest_part(out.core);
+  }
+  return out;
+}
+
+}  // namespace sherd

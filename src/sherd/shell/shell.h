@@ -1,0 +1,54 @@
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <vector>
+
+#include "sherd/mesh/mesh.h"
+
+namespace sherd {
+
+//! How to solidify a scan into shell and core.
+struct ShellOptions {
+  double thickness = 10;     //!< wall thickness t of the shell, mm
+  double clearance = 0.5;    //!< gap between the shell's inner face and the core, mm
+  double voxel = 0;          //!< level-set voxel, mm; 0 = auto: min(t / 10, diagonal / 150), at least diagonal / 1500
+  double adaptivity = 0;     //!< OpenVDB meshing adaptivity in [0, 1]; 0 = uniform quads
+  bool keep_largest_cavity = true;  //!< drop isolated inner pockets (a thick handle stays solid)
+};
+
+//! The open mouth of a vessel: the scan's remaining boundary loop.
+struct MouthLoop {
+  std::vector<Vec3> points;  //!< the loop in the scan's boundary order
+  Vec3 centre;               //!< centroid of the loop
+  Vec3 normal;               //!< unit normal of the loop's plane, pointing out of the solid
+  double radius = 0;         //!< largest distance of a loop point from the centre
+};
+
+//! Offset surfaces from which OpenSCAD makes shell and core.
+struct ShellSurfaces {
+  TriMesh outer;   //!< closed outer solid at scan resolution; an open mouth capped by a fan
+  TriMesh inner;   //!< level set at -t, closed, outward; at an open mouth it pokes out through the cap
+  TriMesh core;    //!< level set at -(t + clearance); at an open mouth clip it below the mouth plane
+  std::optional<MouthLoop> mouth;  //!< set when the scan was open
+  double voxel = 0;                //!< the voxel used, mm
+  double deepest = 0;              //!< largest interior distance seen (at least t + clearance), mm
+};
+
+//! Boundary loops (edges used by one triangle) of a welded mesh, each in the
+//! direction its triangle traverses it.
+std::vector<std::vector<std::uint32_t>> boundary_loops(const TriMesh& mesh);
+
+//! The voxel make_shell_surfaces uses for this mesh and options.
+double shell_voxel(const TriMesh& scan_outer, const ShellOptions& opt);
+
+//! Solidifies a scan's outer surface: closed, or open along exactly one loop
+//! (the mouth; fill scanning holes first with repair_scan). The cavity is the
+//! level set at -t of the signed distance of the solid extended through the
+//! mouth by a prism along the mouth's normal, so shell = outer - inner leaves
+//! the mouth open with a rim of width t, and thin parts (thinner than 2t) stay
+//! solid. Throws ConfigError for bad options, GeometryError for a scan with
+//! several open loops or a thickness too large (naming the largest that works).
+ShellSurfaces make_shell_surfaces(const TriMesh& scan_outer, const ShellOptions& opt);
+
+}  // namespace sherd

@@ -1,0 +1,151 @@
+#include "sherd/shell/shell.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <numbers>
+#include <regex>
+#include <string>
+
+#include "sherd/errors.h"
+#include "sherd/mesh/measure.h"
+#include "sherd/mesh/raycast.h"
+#include "sherd/mesh/topology.h"
+#include "sherd/mesh/urn.h"
+#include "shell_fixtures.h"
+
+namespace sherd {
+namespace {
+
+using testing::box_with_fin;
+using testing::sphere_directions;
+using testing::urn_outer_surface;
+using testing::uv_sphere;
+
+double ball(double r) { return 4.0 / 3.0 * std::numbers::pi * r * r * r; }
+
+void expect_closed(const TriMesh& m, const char* what) {
+  TopologyReport r = analyze(m);
+  EXPECT_TRUE(r.closed()) << what << ": " << r.summary();
+  EXPECT_TRUE(r.consistently_oriented) << what << ": " << r.summary();
+  EXPECT_GT(r.volume, 0) << what;
+}
+
+TEST(Shell, SphereOffsetsAreClosedAtTheRightDepth) {
+  TriMesh scan = uv_sphere(40, 64, 128);
+  ShellOptions opt;
+  opt.thickness = 5;
+  opt.voxel = 0.5;
+  ShellSurfaces s = make_shell_surfaces(scan, opt);
+  EXPECT_FALSE(s.mouth);
+  expect_closed(s.outer, "outer");
+  expect_closed(s.inner, "inner");
+  expect_closed(s.core, "core");
+  EXPECT_NEAR(signed_volume(s.outer), ball(40), 0.005 * ball(40));
+  EXPECT_NEAR(signed_volume(s.inner), ball(35), 0.01 * ball(35));
+  EXPECT_NEAR(signed_volume(s.core), ball(34.5), 0.01 * ball(34.5));
+  // Wall thickness along rays from O, within one voxel of t.
+  Bvh outer = build_bvh(s.outer), inner = build_bvh(s.inner);
+  int good = 0, total = 0;
+  for (Vec3 d : sphere_directions(400)) {
+    auto ho = ray_hits(outer, {}, d), hi = ray_hits(inner, {}, d);
+    ASSERT_FALSE(ho.empty());
+    ASSERT_FALSE(hi.empty());
+    ++total;
+    if (std::abs(ho.front() - hi.front() - opt.thickness) <= s.voxel) ++good;
+  }
+  EXPECT_GE(good, 0.95 * total);
+  // The inner surface lies strictly inside the outer one.
+  for (const Vec3& v : s.inner.vertices) ASSERT_TRUE(is_inside(outer, v));
+}
+
+TEST(Shell, FinThinnerThanTwiceTheWallStaysSolid) {
+  TriMesh scan = box_with_fin(4);
+  ShellOptions opt;
+  opt.thickness = 10;
+  opt.voxel = 1;
+  ShellSurfaces s = make_shell_surfaces(scan, opt);
+  expect_closed(s.inner, "inner");
+  expect_closed(s.core, "core");
+  Box b = bounding_box(s.inner);
+  EXPECT_LT(b.max.x, 50 + s.voxel) << "the cavity reaches into the 4 mm fin";
+  EXPECT_NEAR(b.min.x, 10, s.voxel);
+  // Nowhere does the offset fold over: every inner point is t from the outer surface.
+  Bvh outer = build_bvh(s.outer);
+  for (const Vec3& v : s.inner.vertices) ASSERT_NEAR(distance_to_surface(outer, v), 10, s.voxel);
+  EXPECT_NEAR(signed_volume(s.inner), 40.0 * 40 * 40, 0.02 * 40 * 40 * 40);
+}
+
+TEST(Shell, OpenUrnKeepsItsMouthOpen) {
+  UrnProfile profile = read_urn_profile(SHERD_SOURCE_DIR "/examples/saltdean-urn/profile.json");
+  TriMesh scan = urn_outer_surface(profile, 96, 3);
+  ASSERT_EQ(boundary_loops(scan).size(), 1u);
+  ShellOptions opt;
+  opt.voxel = 2;
+  ShellSurfaces s = make_shell_surfaces(scan, opt);
+  ASSERT_TRUE(s.mouth);
+  EXPECT_NEAR(s.mouth->normal.z, 1, 1e-9);
+  EXPECT_NEAR(s.mouth->centre.z, profile.height(), 1e-9);
+  expect_closed(s.outer, "outer");
+  expect_closed(s.inner, "inner");
+  expect_closed(s.core, "core");
+  double rim = profile.height();
+  EXPECT_GT(bounding_box(s.inner).max.z, rim + s.voxel) << "the cavity must open through the mouth";
+  EXPECT_GT(bounding_box(s.core).max.z, rim) << "the core must reach the rim";
+  // Wall thickness where the wall exists (below the rim), from O inside the pot.
+  Bvh outer = build_bvh(s.outer), inner = build_bvh(s.inner);
+  Vec3 o{0, 0, 150};
+  int good = 0, total = 0;
+  for (Vec3 d : sphere_directions(600)) {
+    auto hi = ray_hits(inner, o, d);
+    if (hi.empty()) continue;
+    Vec3 p = o + d * hi.front();
+    if (p.z > rim - opt.thickness - 2 * s.voxel) continue;  // the mouth: no wall above
+    ++total;
+    if (std::abs(distance_to_surface(outer, p) - opt.thickness) <= s.voxel) ++good;
+  }
+  EXPECT_GT(total, 400);
+  EXPECT_GE(good, 0.95 * total);
+}
+
+TEST(Shell, TooThickSaysTheLargestThatWorks) {
+  TriMesh scan = uv_sphere(20, 32, 64);
+  ShellOptions opt;
+  opt.thickness = 25;
+  opt.voxel = 0.5;
+  std::string message;
+  try {
+    make_shell_surfaces(scan, opt);
+  } catch (const GeometryError& e) {
+    message = e.what();
+  }
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(message, m, std::regex("use shell.thickness <= ([0-9.]+)"))) << message;
+  double largest = std::stod(m[1]);
+  EXPECT_GT(largest, 17);
+  EXPECT_LT(largest, 20);
+  opt.thickness = largest;
+  ShellSurfaces s = make_shell_surfaces(scan, opt);
+  EXPECT_FALSE(s.core.triangles.empty());
+}
+
+TEST(Shell, SeveralOpenLoopsAreRefused) {
+  TriMesh scan = uv_sphere(20, 16, 32);
+  scan.triangles.erase(scan.triangles.begin() + 100);
+  scan.triangles.erase(scan.triangles.begin() + 10);
+  EXPECT_EQ(boundary_loops(scan).size(), 2u);
+  EXPECT_THROW(make_shell_surfaces(scan, ShellOptions{}), GeometryError);
+}
+
+TEST(Shell, BadOptionsAreConfigErrors) {
+  TriMesh scan = uv_sphere(20, 16, 32);
+  ShellOptions opt;
+  opt.thickness = -1;
+  EXPECT_THROW(make_shell_surfaces(scan, opt), ConfigError);
+  opt = {};
+  opt.voxel = 6;
+  EXPECT_THROW(make_shell_surfaces(scan, opt), ConfigError);
+}
+
+}  // namespace
+}  // namespace sherd
