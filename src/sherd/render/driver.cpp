@@ -1,6 +1,5 @@
 #include "sherd/render/driver.h"
 
-#include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -20,54 +19,13 @@
 #include "sherd/render/job_files.h"
 #include "sherd/render/process.h"
 #include "sherd/render/progress.h"
+#include "sherd/render/stop_signals.h"
 
 namespace sherd {
 namespace {
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
-
-// --- signals: a self-pipe that wakes the poll loop ---------------------------
-
-int g_wake_fd = -1;
-
-extern "C" void on_stop_signal(int) {
-  if (g_wake_fd >= 0) {
-    char c = 1;
-    [[maybe_unused]] auto n = ::write(g_wake_fd, &c, 1);
-  }
-}
-
-class SignalGuard {
- public:
-  SignalGuard() {
-    if (::pipe2(fds_, O_CLOEXEC | O_NONBLOCK) != 0) throw EngineError("cannot create a pipe for signal handling");
-    g_wake_fd = fds_[1];
-    struct sigaction sa {};
-    sa.sa_handler = on_stop_signal;
-    sigemptyset(&sa.sa_mask);
-    ::sigaction(SIGINT, &sa, &old_int_);
-    ::sigaction(SIGTERM, &sa, &old_term_);
-    struct sigaction ignore {};
-    ignore.sa_handler = SIG_IGN;  // a worker that died must not kill us when we write its stdin
-    ::sigaction(SIGPIPE, &ignore, &old_pipe_);
-  }
-  ~SignalGuard() {
-    ::sigaction(SIGINT, &old_int_, nullptr);
-    ::sigaction(SIGTERM, &old_term_, nullptr);
-    ::sigaction(SIGPIPE, &old_pipe_, nullptr);
-    g_wake_fd = -1;
-    ::close(fds_[0]);
-    ::close(fds_[1]);
-  }
-  SignalGuard(const SignalGuard&) = delete;
-  SignalGuard& operator=(const SignalGuard&) = delete;
-  int read_fd() const { return fds_[0]; }
-
- private:
-  int fds_[2] = {-1, -1};
-  struct sigaction old_int_ {}, old_term_ {}, old_pipe_ {};
-};
 
 // --- one parallel slot: a native child per job, or a long-lived worker -------
 
@@ -304,7 +262,7 @@ std::vector<JobResult> Batch::run() {
                                   ? fmt::format(" ({} up to date)", jobs_.size() - queue_.size())
                                   : ""));
   slots_.resize(static_cast<size_t>(parallel));
-  SignalGuard signals;
+  StopSignals signals;
   bool cancelled = false;
   while (!cancelled) {
     for (Slot& s : slots_) {
@@ -317,7 +275,7 @@ std::vector<JobResult> Batch::run() {
     }
     if (std::none_of(slots_.begin(), slots_.end(), [](const Slot& s) { return s.busy(); })) break;
 
-    std::vector<pollfd> fds{{signals.read_fd(), POLLIN, 0}};
+    std::vector<pollfd> fds{{signals.fd(), POLLIN, 0}};
     auto wake = Clock::now() + std::chrono::milliseconds(100);
     for (const Slot& s : slots_) {
       if (!s.busy()) continue;
@@ -327,8 +285,7 @@ std::vector<JobResult> Batch::run() {
     }
     auto ms = std::chrono::duration_cast<std::chrono::milliseconds>(wake - Clock::now()).count();
     ::poll(fds.data(), fds.size(), static_cast<int>(std::max<long>(0, ms)));
-    char drain[16];
-    if (::read(signals.read_fd(), drain, sizeof drain) > 0) cancelled = true;
+    cancelled = signals.stopped();
 
     std::vector<std::string> running;
     for (Slot& s : slots_) {
