@@ -8,6 +8,9 @@
 #include <utility>
 
 #include "sherd/errors.h"
+#include "sherd/fracture/hierarchical.h"
+#include "sherd/fracture/sphere.h"
+#include "sherd/fracture/voronoi.h"
 #include "sherd/mesh/measure.h"
 #include "sherd/puzzle/cap_triangulation.h"
 #include "sherd/rng.h"
@@ -299,6 +302,52 @@ TEST(Kerf, PostsOnlyAtReflexCorners) {
   EXPECT_TRUE(kerf_posts(octant(), 10, 100, 1).empty());
   // The comb turns right at the foot of every gap between teeth: 2 per gap.
   EXPECT_EQ(kerf_posts(comb(4, 0), 10, 100, 1).size(), 6u);
+}
+
+//! Sectors of every fragment of real patterns: closed, oriented, the caps
+//! cover each fragment exactly (area from the fracture stage's kernel).
+void check_pattern(const Pattern& pattern, const std::string& what) {
+  SCOPED_TRACE(what);
+  SectorOptions opt;
+  opt.r_near = 30;
+  double total = 0;
+  for (std::size_t i = 0; i < pattern.fragments.size(); ++i) {
+    const auto& outline = pattern.fragments[i].outline;
+    SectorGeometry g = sector_geometry(outline, opt);
+    g.r_far = far_radius_for(g, 200);
+    TriMesh m = sector_mesh(g);
+    ASSERT_EQ(bad_edges(m), 0) << "fragment " << i;
+    double cap_area = 0;
+    for (const auto& t : g.cap_triangles) {
+      const Vec3 &a = g.cap_directions[t[0]], &b = g.cap_directions[t[1]], &c = g.cap_directions[t[2]];
+      ASSERT_GT(orient(a, b, c), 0) << "fragment " << i;
+      cap_area += solid_angle(a, b, c);
+    }
+    EXPECT_NEAR(cap_area, spherical_polygon_area(outline), 1e-9) << "fragment " << i;
+    EXPECT_NEAR(signed_volume(m), sector_mesh_volume(g), 1e-9 * signed_volume(m));
+    total += cap_area;
+  }
+  EXPECT_NEAR(total, 4 * kPi, 1e-6);
+}
+
+TEST(SectorOnPatterns, VoronoiFromTwoToAThousandCells) {
+  for (int cells : {2, 3, 4, 5, 16, 100, 1000}) {
+    VoronoiOptions opt;
+    opt.cells = cells;
+    for (std::uint64_t seed : {1u, 2u, 3u}) check_pattern(voronoi_pattern(opt, seed), "voronoi " + std::to_string(cells));
+  }
+}
+
+TEST(SectorOnPatterns, HierarchicalRaggedFragments) {
+  HierarchicalOptions opt;
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) check_pattern(hierarchical_pattern(opt, seed), "fig 10 seed " + std::to_string(seed));
+  opt.curve.amplitude = 0.4;  // Fig. 6e-like: ragged
+  opt.curve.jitter = 0.1;
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) check_pattern(hierarchical_pattern(opt, seed), "ragged seed " + std::to_string(seed));
+  opt.pieces = 2;
+  check_pattern(hierarchical_pattern(opt, 1), "two halves");
+  opt.pieces = 3;
+  check_pattern(hierarchical_pattern(opt, 1), "three");
 }
 
 }  // namespace

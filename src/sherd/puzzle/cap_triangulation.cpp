@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <fmt/format.h>
 #include <numbers>
+#include <queue>
 #include <unordered_map>
 
 #include "sherd/errors.h"
@@ -143,32 +144,36 @@ void refine_cap(CapTriangulation& cap, int outline_size, double max_edge_rad) {
     if (u >= outline_size || v >= outline_size) return false;
     return (u + 1) % outline_size == v || (v + 1) % outline_size == u;
   };
-  for (int splits = 0; splits < 200000; ++splits) {
-    double best_len = max_edge_rad;
-    std::uint64_t best_key = 0;
-    bool found = false;
-    for (const auto& [key, list] : adjacent) {
-      if (list.size() != 2) continue;
-      int u = static_cast<int>(key >> 32), v = static_cast<int>(key & 0xffffffffu);
-      if (is_outline_edge(u, v)) continue;
-      double len = arc(d[u], d[v]);
-      if (len <= max_edge_rad) continue;
-      // Ties are broken by key so the result does not depend on hash order.
-      if (found && (len < best_len - 1e-12 || (len <= best_len + 1e-12 && key > best_key))) continue;
-      bool ok = true;
-      for (int t : list)
-        if (longest_edge(t) > len * (1 + 1e-12) && std::abs(solid_angle(d[tris[t][0]], d[tris[t][1]], d[tris[t][2]])) < min_area)
-          ok = false;
-      if (!ok) continue;
-      best_len = len;
-      best_key = key;
-      found = true;
+  // Longest edge first; ties by key, so the result never depends on hash
+  // order. Entries go stale when their edge is split; they are checked when
+  // popped, and every new triangle pushes its edges again.
+  using Entry = std::pair<double, std::uint64_t>;
+  auto later = [](const Entry& a, const Entry& b) { return a.first < b.first || (a.first == b.first && a.second > b.second); };
+  std::priority_queue<Entry, std::vector<Entry>, decltype(later)> queue(later);
+  auto push_edges = [&](int t) {
+    for (int k = 0; k < 3; ++k) {
+      const int u = tris[t][k], v = tris[t][(k + 1) % 3];
+      const double len = arc(d[u], d[v]);
+      if (len > max_edge_rad && !is_outline_edge(u, v)) queue.push({len, edge_key(u, v)});
     }
-    if (!found) return;
-    int u = static_cast<int>(best_key >> 32), v = static_cast<int>(best_key & 0xffffffffu);
+  };
+  for (int t = 0; t < static_cast<int>(tris.size()); ++t) push_edges(t);
+  for (int splits = 0; splits < 200000 && !queue.empty();) {
+    const auto [len, key] = queue.top();
+    queue.pop();
+    auto it = adjacent.find(key);
+    if (it == adjacent.end() || it->second.size() != 2) continue;
+    bool ok = true;
+    for (int t : it->second)
+      if (longest_edge(t) > len * (1 + 1e-12) &&
+          std::abs(solid_angle(d[tris[t][0]], d[tris[t][1]], d[tris[t][2]])) < min_area)
+        ok = false;
+    if (!ok) continue;
+    ++splits;
+    const int u = static_cast<int>(key >> 32), v = static_cast<int>(key & 0xffffffffu);
     const int m = static_cast<int>(d.size());
     d.push_back(normalized(d[u] + d[v]));
-    const std::vector<int> list = adjacent[best_key];
+    const std::vector<int> list = it->second;
     for (int t : list) {
       unlink(t);
       auto tri = tris[t];
@@ -176,10 +181,13 @@ void refine_cap(CapTriangulation& cap, int outline_size, double max_edge_rad) {
       while (!((tri[0] == u && tri[1] == v) || (tri[0] == v && tri[1] == u))) tri = {tri[1], tri[2], tri[0]};
       tris[t] = {tri[0], m, tri[2]};
       tris.push_back({m, tri[1], tri[2]});
+      const int t2 = static_cast<int>(tris.size()) - 1;
       link(t);
-      link(static_cast<int>(tris.size()) - 1);
+      link(t2);
+      push_edges(t);
+      push_edges(t2);
     }
-    adjacent.erase(best_key);
+    adjacent.erase(key);
   }
 }
 
