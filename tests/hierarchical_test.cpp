@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <fstream>
 #include <map>
 #include <numbers>
 #include <string>
@@ -184,6 +185,23 @@ TEST(Hierarchical, OptionsFromJson) {
                ConfigError);
   EXPECT_THROW(hierarchical_options_from_json(nlohmann::json::parse(R"({"hierarchical": {"A": "x"}})")),
                ConfigError);
+}
+
+TEST(Hierarchical, PaperPresetsLoadAndGenerate) {
+  for (const char* name : {"fig6b", "fig6e", "fig10"}) {
+    SCOPED_TRACE(name);
+    std::ifstream in(std::string(SHERD_SOURCE_DIR) + "/examples/patterns/" + name + ".json");
+    ASSERT_TRUE(in.good());
+    const auto j = nlohmann::json::parse(in);
+    const auto& pattern = j.at("pattern");
+    EXPECT_EQ(pattern.at("kind"), "hierarchical");
+    const auto opt = hierarchical_options_from_json(pattern);
+    EXPECT_EQ(opt.pieces, 16);
+    EXPECT_DOUBLE_EQ(opt.r, 4);
+    std::vector<SplitRecord> splits;
+    const auto seed = pattern.at("seed").get<std::uint64_t>();
+    check_pattern(hierarchical_pattern(opt, seed, &splits), splits, opt, seed, 200);
+  }
 }
 
 TEST(FractalCurve, HasMTimesTwoToTheNUnitVertices) {

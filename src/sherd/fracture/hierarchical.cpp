@@ -192,8 +192,8 @@ Pattern hierarchical_pattern(const HierarchicalOptions& opt, std::uint64_t seed,
       // The two sides of the first curve span near-antipodal points, and so
       // do the halves they split into (near-lunes); every later half must
       // fit an open hemisphere, as the paper requires.
-      const bool fits_in = hemisphere_centre(split->inside, kHemisphereMargin).has_value();
-      const bool fits_out = hemisphere_centre(split->outside, kHemisphereMargin).has_value();
+      const bool fits_in = hemisphere_centre(split->inside, kHemisphereMargin, a_in).has_value();
+      const bool fits_out = hemisphere_centre(split->outside, kHemisphereMargin, a_out).has_value();
       if (!first_sides[f] && !(fits_in && fits_out)) continue;
       // Accept: the crossings also split the neighbours' edges, so that every
       // boundary stays shared vertex for vertex.

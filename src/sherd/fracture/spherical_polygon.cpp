@@ -32,7 +32,7 @@ class EdgeSet {
       for (int i = first; i <= last; ++i) lowest = std::min(lowest, dot(c, v_[i % n_]));
       // A cap under a hemisphere is convex, so it holds the arcs too.
       const double r = lowest > 0.02 ? std::acos(lowest) + 1e-9 : kPi;
-      runs_.push_back({first, last, c, r});
+      runs_.push_back({first, last, c, r, std::cos(r), std::sin(r)});
     }
   }
   const Vec3& start(int i) const { return v_[i]; }
@@ -48,7 +48,9 @@ class EdgeSet {
       for (std::size_t b = upper_only ? a : 0; b < other.runs_.size(); ++b) {
         const Run& ra = runs_[a];
         const Run& rb = other.runs_[b];
-        if (ra.radius + rb.radius < kPi && arc_length(ra.centre, rb.centre) > ra.radius + rb.radius)
+        // Caps apart: the angle between centres exceeds the sum of radii.
+        if (ra.radius + rb.radius < kPi &&
+            dot(ra.centre, rb.centre) < ra.cos_r * rb.cos_r - ra.sin_r * rb.sin_r)
           continue;
         for (int i = ra.first; i < ra.last; ++i)
           for (int j = rb.first; j < rb.last; ++j)
@@ -61,7 +63,7 @@ class EdgeSet {
   struct Run {
     int first, last;  // edges [first, last)
     Vec3 centre;
-    double radius;
+    double radius, cos_r, sin_r;
   };
   const std::vector<Vec3>& v_;
   int n_, edges_;
@@ -88,15 +90,19 @@ bool chain_is_simple(const std::vector<Vec3>& v, bool closed, const SphericalTol
   for (int i = 0; i < edges; ++i) {
     const Vec3& a = v[i];
     const Vec3& b = v[(i + 1) % n];
-    if (arc_length(a, b) < tol.vertex) return false;
+    // Chord and arc agree to far below tol.vertex at that length.
+    if (squared_norm(a - b) < tol.vertex * tol.vertex) return false;
     if (dot(a, b) < 0 && norm(cross(a, b)) < tol.orientation) return false;  // spans pi
   }
-  // Consecutive edges must not fold back onto each other.
+  // Consecutive edges must not fold back onto each other: the next vertex
+  // near the great circle of an edge, on its way back.
   for (int i = 0; i + 1 < edges || (closed && i < edges); ++i) {
     const Vec3& a = v[i];
     const Vec3& b = v[(i + 1) % n];
     const Vec3& c = v[(i + 2) % n];
-    if (distance_to_arc(c, a, b) < tol.vertex || distance_to_arc(a, b, c) < tol.vertex) return false;
+    const Vec3 nab = normalized(cross(a, b)), nbc = normalized(cross(b, c));
+    if (std::abs(dot(nab, c)) < tol.vertex && dot(cross(b, c), nab) <= 0) return false;
+    if (std::abs(dot(nbc, a)) < tol.vertex && dot(cross(b, a), nbc) >= 0) return false;
   }
   if (closed && n == 3) return true;
   EdgeSet set(v, closed);
@@ -105,6 +111,9 @@ bool chain_is_simple(const std::vector<Vec3>& v, bool closed, const SphericalTol
     if (j <= i) return true;
     const bool adjacent = j == i + 1 || (closed && i == 0 && j == edges - 1);
     if (adjacent) return true;
+    const double e = 2 * std::max(tol.orientation, tol.vertex);
+    const double sc = dot(set.normal(i), set.start(j)), sd = dot(set.normal(i), set.end(j));
+    if ((sc > e && sd > e) || (sc < -e && sd < -e)) return true;
     if (arcs_cross(set.start(i), set.end(i), set.start(j), set.end(j), tol) != ArcCrossing::kNone) {
       simple = false;
       return false;
@@ -187,7 +196,13 @@ std::optional<std::vector<Crossing>> find_crossings(const std::vector<Vec3>& pol
   EdgeSet p(polygon, true), c(curve, true);
   std::vector<Crossing> out;
   bool degenerate = false;
+  const double e = 2 * std::max(tol.orientation, tol.vertex);
   p.for_each_candidate_pair(c, [&](int i, int j) {
+    // Cheap rejection with the stored normals: one arc wholly on one side.
+    const double sc = dot(p.normal(i), c.start(j)), sd = dot(p.normal(i), c.end(j));
+    if ((sc > e && sd > e) || (sc < -e && sd < -e)) return true;
+    const double sa = dot(c.normal(j), p.start(i)), sb = dot(c.normal(j), p.end(i));
+    if ((sa > e && sb > e) || (sa < -e && sb < -e)) return true;
     const ArcCrossing k = arcs_cross(p.start(i), p.end(i), c.start(j), c.end(j), tol);
     if (k == ArcCrossing::kDegenerate) {
       degenerate = true;
@@ -348,7 +363,11 @@ std::vector<Vec3> remove_near_duplicates(const std::vector<Vec3>& outline, doubl
 }
 
 std::optional<Vec3> hemisphere_centre(const std::vector<Vec3>& outline, double margin) {
-  if (outline.size() < 3) return std::nullopt;
+  return hemisphere_centre(outline, margin, spherical_polygon_area(outline));
+}
+
+std::optional<Vec3> hemisphere_centre(const std::vector<Vec3>& outline, double margin, double area) {
+  if (outline.size() < 3 || area >= 2 * kPi) return std::nullopt;
   // The smallest ball around points of the unit sphere has radius below 1
   // exactly when they fit an open hemisphere, and its centre's direction is
   // then the centre of the smallest cap around them.
@@ -357,7 +376,6 @@ std::optional<Vec3> hemisphere_centre(const std::vector<Vec3>& outline, double m
   const Vec3 u = normalized(b.centre);
   for (const Vec3& v : outline)
     if (dot(u, v) < margin) return std::nullopt;
-  if (spherical_polygon_area(outline) >= 2 * kPi) return std::nullopt;
   return u;
 }
 
@@ -514,16 +532,27 @@ Vec3 interior_point(const std::vector<Vec3>& outline) {
   Vec3 best = outline.empty() ? Vec3{0, 0, 1} : outline.front();
   const auto centre = hemisphere_centre(outline, 1e-6);
   if (!centre) {
-    // Larger than a hemisphere: the antipode of the complement's centre, or
-    // failing that a cube direction inside.
+    // No hemisphere holds it (near-lunes, near-hemispheres): step inwards
+    // from points spread along the boundary and keep the candidate farthest
+    // from the boundary.
     const PolygonLocator locator(outline);
-    if (const auto c = hemisphere_centre(reversed(outline), 0.0); c && locator.contains(-*c)) return -*c;
-    for (int axis = 0; axis < 3; ++axis)
-      for (double s : {-1.0, 1.0}) {
-        Vec3 p{};
-        p[axis] = s;
-        if (locator.contains(p)) return p;
+    const std::size_t n = outline.size();
+    double best_distance = -1;
+    for (std::size_t k = 0; k < 32; ++k) {
+      const std::size_t i = k * n / 32;
+      const Vec3& a = outline[i];
+      const Vec3& b = outline[(i + 1) % n];
+      const Vec3 mid = normalized(a + b);
+      const Vec3 left = normalized(cross(a, b));
+      for (double step : {1.0, 0.5, 0.25, 0.1, 0.03}) {
+        const Vec3 p = normalized(mid * std::cos(step) + left * std::sin(step));
+        if (!locator.contains(p)) continue;
+        double d = std::numeric_limits<double>::max();
+        for (std::size_t j = 0; j < n && d > best_distance; ++j)
+          d = std::min(d, distance_to_arc(p, outline[j], outline[(j + 1) % n]));
+        if (d > best_distance) best_distance = d, best = p;
       }
+    }
     return best;
   }
   // In the gnomonic projection around the centre (great arcs become segments,
@@ -552,12 +581,12 @@ Vec3 interior_point(const std::vector<Vec3>& outline) {
     if (planar_contains(poly, q)) best_d2 = d2, best2 = q;
   };
   Point2 mid{0.5 * (lo_x + hi_x), 0.5 * (lo_y + hi_y)};
-  double sx = (hi_x - lo_x) / 6, sy = (hi_y - lo_y) / 6;
+  double sx = (hi_x - lo_x) / 5, sy = (hi_y - lo_y) / 5;
   for (int round = 0; round < 3; ++round) {
-    for (int i = -3; i <= 3; ++i)
-      for (int j = -3; j <= 3; ++j) consider({mid.x + i * sx, mid.y + j * sy});
+    for (int i = -2; i <= 2; ++i)
+      for (int j = -2; j <= 2; ++j) consider({mid.x + i * sx, mid.y + j * sy});
     if (best_d2 >= 0) mid = best2;
-    sx /= 3, sy /= 3;
+    sx /= 2.5, sy /= 2.5;
   }
   if (best_d2 < 0) return best;
   return normalized(c + u * best2.x + w * best2.y);

@@ -55,6 +55,8 @@ std::vector<Vec3> remove_near_duplicates(const std::vector<Vec3>& outline, doubl
 //! lies on c's side (area below 2 pi), if one exists; then the region lies in
 //! the open hemisphere around c.
 std::optional<Vec3> hemisphere_centre(const std::vector<Vec3>& outline, double margin = 1e-3);
+//! The same for an outline whose region's area is already known.
+std::optional<Vec3> hemisphere_centre(const std::vector<Vec3>& outline, double margin, double area);
 
 //! Point-in-polygon queries on one simple outline of any size: counts the
 //! crossings of a path from a reference point of known side (the antipode of

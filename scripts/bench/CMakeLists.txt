@@ -1,0 +1,4 @@
+# Google Benchmark programs (not tests): run with
+#   fracture_bench --benchmark_repetitions=10 --benchmark_report_aggregates_only=true
+add_executable(fracture_bench fracture_bench.cpp)
+target_link_libraries(fracture_bench PRIVATE sherd_fracture benchmark::benchmark)
