@@ -24,6 +24,6 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${shell_scad_temp
 configure_file(shell_library.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/shell_library.cpp @ONLY)
 
 sherd_stage(shell
-  SOURCES offset.cpp shell.cpp shell_scad.cpp ${CMAKE_CURRENT_BINARY_DIR}/shell_library.cpp
-  TESTS shell_test.cpp
+  SOURCES offset.cpp shell.cpp shell_scad.cpp repair.cpp self_intersection.cpp ${CMAKE_CURRENT_BINARY_DIR}/shell_library.cpp
+  TESTS shell_test.cpp core_test.cpp repair_test.cpp
   DEPS sherd_mesh sherd_scad OpenVDB::openvdb TBB::tbb meshoptimizer::meshoptimizer fmt::fmt)

@@ -1,0 +1,221 @@
+#include "sherd/shell/repair.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <numeric>
+#include <unordered_map>
+#include <unordered_set>
+
+#include "sherd/errors.h"
+#include "sherd/mesh/measure.h"
+#include "sherd/mesh/raycast.h"
+#include "sherd/mesh/weld.h"
+#include "sherd/shell/shell.h"
+
+namespace sherd {
+namespace {
+
+using Tri = std::array<std::uint32_t, 3>;
+
+std::uint64_t edge_key(std::uint32_t a, std::uint32_t b) {
+  return (static_cast<std::uint64_t>(std::min(a, b)) << 32) | std::max(a, b);
+}
+
+// Triangles of each undirected edge.
+std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> edge_triangles(const std::vector<Tri>& tris) {
+  std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> m;
+  m.reserve(tris.size() * 2);
+  for (std::uint32_t t = 0; t < tris.size(); ++t)
+    for (int k = 0; k < 3; ++k) m[edge_key(tris[t][k], tris[t][(k + 1) % 3])].push_back(t);
+  return m;
+}
+
+// Whether triangle t traverses a->b.
+bool traverses(const Tri& t, std::uint32_t a, std::uint32_t b) {
+  for (int k = 0; k < 3; ++k)
+    if (t[k] == a && t[(k + 1) % 3] == b) return true;
+  return false;
+}
+
+void flip(Tri& t) { std::swap(t[1], t[2]); }
+
+double area(const TriMesh& m, const Tri& t) {
+  return 0.5 * norm(cross(m.vertices[t[1]] - m.vertices[t[0]], m.vertices[t[2]] - m.vertices[t[0]]));
+}
+
+void drop_duplicates(TriMesh& m, ScanReport& r) {
+  std::unordered_set<std::string> seen;
+  std::vector<Tri> kept;
+  for (const Tri& t : m.triangles) {
+    if (area(m, t) == 0) ++r.zero_area_triangles;
+    Tri s = t;
+    std::sort(s.begin(), s.end());
+    if (seen.insert(std::string(reinterpret_cast<const char*>(s.data()), sizeof(s))).second) kept.push_back(t);
+    else ++r.duplicate_triangles;
+  }
+  m.triangles = std::move(kept);
+}
+
+// Keeps triangles in order while each of their edges has fewer than two kept uses.
+void drop_non_manifold(TriMesh& m, ScanReport& r) {
+  auto edges = edge_triangles(m.triangles);
+  for (const auto& [key, ts] : edges)
+    if (ts.size() > 2) ++r.non_manifold_edges;
+  if (r.non_manifold_edges == 0) return;
+  std::unordered_map<std::uint64_t, int> uses;
+  std::vector<Tri> kept;
+  for (const Tri& t : m.triangles) {
+    bool ok = true;
+    for (int k = 0; k < 3; ++k) ok = ok && uses[edge_key(t[k], t[(k + 1) % 3])] < 2;
+    if (!ok) {
+      ++r.non_manifold_dropped;
+      continue;
+    }
+    for (int k = 0; k < 3; ++k) ++uses[edge_key(t[k], t[(k + 1) % 3])];
+    kept.push_back(t);
+  }
+  m.triangles = std::move(kept);
+}
+
+// Breadth-first orientation; returns the component label of each triangle.
+std::vector<std::uint32_t> orient(TriMesh& m, ScanReport& r, std::size_t& count) {
+  auto edges = edge_triangles(m.triangles);
+  std::vector<std::uint32_t> label(m.triangles.size(), UINT32_MAX);
+  count = 0;
+  for (std::uint32_t seed = 0; seed < m.triangles.size(); ++seed) {
+    if (label[seed] != UINT32_MAX) continue;
+    std::vector<std::uint32_t> queue{seed};
+    label[seed] = static_cast<std::uint32_t>(count);
+    for (std::size_t q = 0; q < queue.size(); ++q) {
+      Tri t = m.triangles[queue[q]];
+      for (int k = 0; k < 3; ++k) {
+        std::uint32_t a = t[k], b = t[(k + 1) % 3];
+        for (std::uint32_t n : edges[edge_key(a, b)]) {
+          if (n == queue[q]) continue;
+          bool agrees = traverses(m.triangles[n], b, a);
+          if (label[n] == UINT32_MAX) {
+            if (!agrees) flip(m.triangles[n]);
+            label[n] = static_cast<std::uint32_t>(count);
+            queue.push_back(n);
+          } else if (!agrees && n > queue[q]) {
+            ++r.orientation_conflicts;
+          }
+        }
+      }
+    }
+    ++count;
+  }
+  return label;
+}
+
+// Fills a loop (boundary order) with a fan around its centroid.
+void fill(TriMesh& m, const std::vector<std::uint32_t>& loop) {
+  Vec3 c;
+  for (std::uint32_t v : loop) c += m.vertices[v];
+  auto centre = static_cast<std::uint32_t>(m.vertices.size());
+  m.vertices.push_back(c / static_cast<double>(loop.size()));
+  for (std::size_t i = 0; i < loop.size(); ++i)
+    m.triangles.push_back({loop[(i + 1) % loop.size()], loop[i], centre});
+}
+
+double loop_length(const TriMesh& m, const std::vector<std::uint32_t>& loop) {
+  double len = 0;
+  for (std::size_t i = 0; i < loop.size(); ++i)
+    len += distance(m.vertices[loop[i]], m.vertices[loop[(i + 1) % loop.size()]]);
+  return len;
+}
+
+TriMesh compact(const TriMesh& m) {
+  TriMesh out;
+  std::vector<std::uint32_t> map(m.vertices.size(), UINT32_MAX);
+  for (Tri t : m.triangles) {
+    for (auto& v : t) {
+      if (map[v] == UINT32_MAX) {
+        map[v] = static_cast<std::uint32_t>(out.vertices.size());
+        out.vertices.push_back(m.vertices[v]);
+      }
+      v = map[v];
+    }
+    out.triangles.push_back(t);
+  }
+  return out;
+}
+
+}  // namespace
+
+TriMesh repair_scan(const TriMesh& scan, const RepairOptions& opt, ScanReport* report) {
+  ScanReport local;
+  ScanReport& r = report ? *report : local;
+  r = {};
+  r.triangles_in = scan.triangles.size();
+  WeldStats ws;
+  TriMesh m = weld(scan, &ws);
+  r.vertices_merged = ws.vertices_in - ws.vertices_out;
+  r.degenerate_triangles = ws.degenerate_dropped;
+  drop_duplicates(m, r);
+  drop_non_manifold(m, r);
+  if (m.triangles.empty()) throw GeometryError("the scan has no usable triangles left after removing degenerate ones");
+  std::vector<Tri> before = m.triangles;
+
+  std::size_t parts = 0;
+  std::vector<std::uint32_t> label = orient(m, r, parts);
+  r.components_found = parts;
+  std::vector<double> part_area(parts, 0);
+  for (std::size_t t = 0; t < m.triangles.size(); ++t) part_area[label[t]] += area(m, m.triangles[t]);
+  std::size_t largest = std::max_element(part_area.begin(), part_area.end()) - part_area.begin();
+  if (!opt.keep_all_components && parts > 1) {
+    std::vector<Tri> kept, kept_before;
+    for (std::size_t t = 0; t < m.triangles.size(); ++t)
+      if (label[t] == largest) kept.push_back(m.triangles[t]), kept_before.push_back(before[t]);
+    m.triangles = std::move(kept);
+    before = std::move(kept_before);
+    double total = std::accumulate(part_area.begin(), part_area.end(), 0.0);
+    r.notes.push_back(fmt::format("kept the largest of {} parts ({:.1f} % of the area); repair.keep_all_components keeps all",
+                                  parts, 100 * part_area[largest] / total));
+  } else if (parts > 1) {
+    r.notes.push_back(fmt::format("kept all {} parts (repair.keep_all_components)", parts));
+  }
+  r.components_kept = opt.keep_all_components ? parts : 1;
+
+  auto loops = boundary_loops(m);
+  r.boundary_loops = loops.size();
+  double diagonal = norm(bounding_box(m).size());
+  std::size_t first_fill = m.triangles.size();
+  for (const auto& loop : loops) {
+    if (opt.fill_all_holes || loop_length(m, loop) <= opt.max_hole_size * diagonal) {
+      fill(m, loop);
+      ++r.holes_filled;
+    } else {
+      ++r.loops_left_open;
+    }
+  }
+  // Face outward: the volume with the open loops capped must be positive.
+  TriMesh capped = m;
+  for (const auto& loop : boundary_loops(m)) fill(capped, loop);
+  if (signed_volume(capped) < 0) {
+    for (auto& t : m.triangles) flip(t);
+    r.notes.push_back("the scan faced inward; turned it outward");
+  }
+  for (std::size_t t = 0; t < before.size(); ++t)
+    if (!traverses(m.triangles[t], before[t][0], before[t][1])) ++r.flipped_triangles;
+  (void)first_fill;
+
+  m = compact(m);
+  r.self_intersections = count_self_intersections(m, opt.intersection_samples, &r.triangles_tested);
+  r.triangles_out = m.triangles.size();
+  if (r.degenerate_triangles) r.notes.push_back(fmt::format("dropped {} degenerate triangles", r.degenerate_triangles));
+  if (r.duplicate_triangles) r.notes.push_back(fmt::format("dropped {} duplicate triangles", r.duplicate_triangles));
+  if (r.non_manifold_edges)
+    r.notes.push_back(fmt::format("{} non-manifold edges: dropped {} triangles", r.non_manifold_edges, r.non_manifold_dropped));
+  if (r.flipped_triangles) r.notes.push_back(fmt::format("turned {} triangles to a consistent orientation", r.flipped_triangles));
+  if (r.orientation_conflicts) r.notes.push_back(fmt::format("{} edges cannot be oriented consistently (a non-orientable part)", r.orientation_conflicts));
+  if (r.holes_filled) r.notes.push_back(fmt::format("filled {} holes", r.holes_filled));
+  if (r.loops_left_open) r.notes.push_back(fmt::format("left {} large open loop(s) open (the mouth)", r.loops_left_open));
+  if (r.self_intersections)
+    r.notes.push_back(fmt::format("{} self-intersecting triangle pairs among {} tested (not fixed; the level set tolerates them)",
+                                  r.self_intersections, r.triangles_tested));
+  return m;
+}
+
+}  // namespace sherd
