@@ -145,6 +145,28 @@ TEST(Raycast, FarthestInteriorPointOfUrnIsInTheWall) {
   EXPECT_GT(distance_to_surface(bvh, c), 4.5);  // about half the 10 mm wall or more
 }
 
+TEST(Raycast, ClusteredTrianglesAllFound) {
+  // Triangles crowded towards x = 0 (geometric spacing) make midpoint splits
+  // lopsided; every one must still be hit by a ray through it.
+  TriMesh m;
+  for (std::uint32_t k = 0; k < 400; ++k) {
+    double x = std::pow(0.95, k);
+    auto b = static_cast<std::uint32_t>(m.vertices.size());
+    m.vertices.push_back({x, -1, -1});
+    m.vertices.push_back({x, 1, -1});
+    m.vertices.push_back({x, 0, 1});
+    m.triangles.push_back({b, b + 1, b + 2});
+  }
+  Bvh bvh = build_bvh(m);
+  EXPECT_EQ(ray_hits(bvh, {-1, 0.01, 0.02}, {1, 0, 0}).size(), 400u);
+  for (std::uint32_t k = 0; k < 400; k += 37) {
+    double x = std::pow(0.95, k);
+    auto hits = ray_hits(bvh, {0.99 * x, 0.01, 0.02}, {1, 0, 0});
+    ASSERT_EQ(hits.size(), k + 1);  // triangles 0..k lie at or beyond x
+    EXPECT_NEAR(hits.front(), 0.01 * x, 1e-12);
+  }
+}
+
 TEST(Raycast, EmptyMesh) {
   Bvh bvh = build_bvh(TriMesh{});
   EXPECT_TRUE(ray_hits(bvh, {}, {0, 0, 1}).empty());

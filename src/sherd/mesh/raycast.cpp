@@ -27,7 +27,7 @@ struct Builder {
   std::vector<Item> items;
   std::vector<Bvh::Node>& nodes;
 
-  void build(std::uint32_t node, std::uint32_t begin, std::uint32_t end) {
+  void build(std::uint32_t node, std::uint32_t begin, std::uint32_t end, int depth) {
     float lo[3] = {1e30f, 1e30f, 1e30f}, hi[3] = {-1e30f, -1e30f, -1e30f};
     for (std::uint32_t i = begin; i < end; ++i)
       for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], items[i].c[k]), hi[k] = std::max(hi[k], items[i].c[k]);
@@ -51,7 +51,8 @@ struct Builder {
                                 [axis, cut](const Item& it) { return it.c[axis] < cut; });
     auto mid = static_cast<std::uint32_t>(split - items.begin());
     std::uint32_t n = end - begin;
-    if (mid - begin < n / 8 || end - mid < n / 8) {
+    // Past depth 48 only medians, so the tree stays under the traversal stacks' 128.
+    if (mid - begin < n / 8 || end - mid < n / 8 || depth > 48) {
       mid = begin + n / 2;
       std::nth_element(items.begin() + begin, items.begin() + mid, items.begin() + end,
                        [axis](const Item& a, const Item& b) { return a.c[axis] < b.c[axis]; });
@@ -59,8 +60,8 @@ struct Builder {
     auto left = static_cast<std::uint32_t>(nodes.size());
     nodes.push_back({});
     nodes.push_back({});
-    build(left, begin, mid);
-    build(left + 1, mid, end);
+    build(left, begin, mid, depth + 1);
+    build(left + 1, mid, end, depth + 1);
     // Bounds bottom-up: children are done, no second pass over the triangles.
     Vec3 blo = nodes[left].lo, bhi = nodes[left].hi;
     grow(blo, bhi, nodes[left + 1].lo);
@@ -160,7 +161,7 @@ Bvh build_bvh(const TriMesh& mesh) {
   }
   bvh.nodes.reserve(4 * src.size() / kLeafSize + 2);
   bvh.nodes.push_back({});
-  b.build(0, 0, static_cast<std::uint32_t>(src.size()));
+  b.build(0, 0, static_cast<std::uint32_t>(src.size()), 0);
   bvh.tris.resize(src.size());
   bvh.ids.resize(src.size());
   for (std::size_t i = 0; i < src.size(); ++i) {
