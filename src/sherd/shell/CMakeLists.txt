@@ -24,6 +24,12 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${shell_scad_temp
 configure_file(shell_library.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/shell_library.cpp @ONLY)
 
 sherd_stage(shell
-  SOURCES offset.cpp shell.cpp shell_scad.cpp repair.cpp self_intersection.cpp ${CMAKE_CURRENT_BINARY_DIR}/shell_library.cpp
-  TESTS shell_test.cpp core_test.cpp repair_test.cpp
+  SOURCES offset.cpp shell.cpp shell_scad.cpp repair.cpp self_intersection.cpp lod.cpp ${CMAKE_CURRENT_BINARY_DIR}/shell_library.cpp
+  TESTS shell_test.cpp core_test.cpp repair_test.cpp lod_test.cpp
   DEPS sherd_mesh sherd_scad OpenVDB::openvdb TBB::tbb meshoptimizer::meshoptimizer fmt::fmt)
+
+# Times make_shell_surfaces on a 1.3 M-triangle urn wall (scripts/bench/shell_bench.sh);
+# it borrows the test fixtures' surface of revolution.
+add_executable(sherd_shell_bench shell_bench_main.cpp)
+target_include_directories(sherd_shell_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(sherd_shell_bench PRIVATE sherd_shell sherd_warnings)
