@@ -15,7 +15,7 @@ packages=(
   libassimp-dev libqhull-dev
   libopenvdb-dev libboost-dev libtbb-dev libmeshoptimizer-dev libpolyclipping-dev
   openscad nodejs npm
-  python3 bc time
+  python3 bc time librsvg2-bin
 )
 
 missing=()

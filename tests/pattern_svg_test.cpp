@@ -1,0 +1,178 @@
+#include "sherd/fracture/pattern_svg.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <numbers>
+#include <regex>
+#include <sstream>
+
+#include "sherd/fracture/sphere.h"
+#include "sherd/fracture/voronoi.h"
+
+namespace sherd {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+Vec3 from_lon_lat(double lon, double lat) {
+  return {std::cos(lat) * std::cos(lon), std::cos(lat) * std::sin(lon), std::sin(lat)};
+}
+
+// Signed shoelace area of an SVG path made of "M x,y x,y ... Z" rings.
+double path_area(const std::string& d) {
+  double total = 0;
+  std::vector<std::pair<double, double>> ring;
+  auto close = [&] {
+    for (std::size_t i = 0; i < ring.size(); ++i) {
+      const auto& p = ring[i];
+      const auto& q = ring[(i + 1) % ring.size()];
+      total += (p.first * q.second - q.first * p.second) / 2;
+    }
+    ring.clear();
+  };
+  std::istringstream in(d);
+  std::string tok;
+  while (in >> tok) {
+    if (tok == "M") continue;
+    if (tok == "Z") {
+      close();
+      continue;
+    }
+    const auto comma = tok.find(',');
+    EXPECT_NE(comma, std::string::npos) << tok;
+    ring.push_back({std::stod(tok.substr(0, comma)), std::stod(tok.substr(comma + 1))});
+  }
+  close();
+  return total;
+}
+
+// Well-formedness: every tag closes in order, one root <svg>.
+void expect_well_formed(const std::string& svg) {
+  std::vector<std::string> open;
+  int roots = 0;
+  const std::regex tag(R"(<(/?)([a-zA-Z?][\w:-]*)([^<>]*?)(/?)>)");
+  std::string rest;
+  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), tag); it != std::sregex_iterator(); ++it) {
+    const auto& m = *it;
+    const std::string name = m[2];
+    if (name[0] == '?') continue;
+    if (m[1] == "/") {
+      ASSERT_FALSE(open.empty()) << "stray </" << name << ">";
+      ASSERT_EQ(open.back(), name);
+      open.pop_back();
+    } else if (m[4] != "/") {
+      if (open.empty()) ++roots;
+      open.push_back(name);
+    }
+  }
+  EXPECT_TRUE(open.empty());
+  EXPECT_EQ(roots, 1);
+  // No raw '<' or '&' outside tags and entities.
+  const std::string text = std::regex_replace(svg, tag, "");
+  EXPECT_EQ(text.find('<'), std::string::npos);
+  EXPECT_TRUE(std::regex_replace(text, std::regex("&(amp|lt|gt|quot|apos);"), "").find('&') == std::string::npos);
+}
+
+// Map area of each fragment (by data-piece) from the SVG, in units of the
+// map's own area / 4 pi, i.e. comparable with spherical areas.
+std::map<std::string, double> fragment_areas(const std::string& svg) {
+  std::smatch m;
+  EXPECT_TRUE(std::regex_search(svg, m, std::regex(R"re(<ellipse [^>]*rx="([\d.]+)")re")));
+  const double scale = std::stod(m[1]) / (2 * std::sqrt(2.0));
+  std::map<std::string, double> areas;
+  const std::regex path(R"re(<path class="fragment" data-piece="(\d+)"[^>]* d="([^"]*)"/>)re");
+  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), path); it != std::sregex_iterator(); ++it)
+    areas[(*it)[1]] = std::abs(path_area((*it)[2])) / (scale * scale);
+  return areas;
+}
+
+void expect_areas_match(const Pattern& p, double rel_tol) {
+  const std::string svg = pattern_svg(p);
+  expect_well_formed(svg);
+  EXPECT_EQ(svg.find("nan"), std::string::npos);
+  const auto areas = fragment_areas(svg);
+  ASSERT_EQ(areas.size(), p.fragments.size());
+  for (int i = 0; i < static_cast<int>(p.fragments.size()); ++i) {
+    const std::string label = piece_name(i, static_cast<int>(p.fragments.size())).substr(6);
+    const double expected = spherical_polygon_area(p.fragments[i].outline);
+    EXPECT_NEAR(areas.at(label), expected, rel_tol * expected + 1e-4) << "piece " << label;
+  }
+}
+
+Pattern two_piece(std::vector<Vec3> outline) {
+  Pattern p;
+  p.kind = "test";
+  Fragment a, b;
+  a.outline = outline;
+  a.site = normalized(outline[0] + outline[1] + outline[2]);
+  std::reverse(outline.begin(), outline.end());
+  b.outline = outline;
+  b.site = -a.site;
+  a.neighbours = {1};
+  b.neighbours = {0};
+  p.fragments = {a, b};
+  return p;
+}
+
+TEST(PatternSvg, PolarCapAndItsComplementHaveTheirAreas) {
+  std::vector<Vec3> cap;
+  for (int k = 0; k < 7; ++k) cap.push_back(from_lon_lat(0.3 + 2 * kPi * k / 7, 1.0));
+  expect_areas_match(two_piece(cap), 0.02);
+}
+
+TEST(PatternSvg, FragmentAcrossTheSeamHasItsArea) {
+  // A square centred on longitude 180 degrees, straddling the seam.
+  std::vector<Vec3> square{from_lon_lat(kPi - 0.4, -0.3), from_lon_lat(kPi + 0.4, -0.3),
+                           from_lon_lat(kPi + 0.4, 0.3), from_lon_lat(kPi - 0.4, 0.3)};
+  expect_areas_match(two_piece(square), 0.02);
+  // And one that also covers the south pole while crossing the seam twice.
+  std::vector<Vec3> south{from_lon_lat(2.0, -0.2), from_lon_lat(-2.5, -0.1), from_lon_lat(-1.0, -1.2),
+                          from_lon_lat(0.5, -1.3)};
+  expect_areas_match(two_piece(south), 0.02);
+}
+
+TEST(PatternSvg, VoronoiPatternsHaveTheirAreas) {
+  for (int cells : {2, 3, 16, 100}) {
+    for (std::uint64_t seed : {1u, 2u, 3u}) {
+      VoronoiOptions opt;
+      opt.cells = cells;
+      opt.rotation = "random";
+      SCOPED_TRACE(testing::Message() << cells << " cells, seed " << seed);
+      expect_areas_match(voronoi_pattern(opt, seed), 0.03);
+    }
+  }
+}
+
+TEST(PatternSvg, TitleNotesAndHighlightsAreEscapedAndDrawn) {
+  VoronoiOptions opt;
+  opt.cells = 16;
+  SvgOptions svg_opt;
+  svg_opt.title = "Urn <A&B> \"test\"";
+  svg_opt.notes.assign(16, "");
+  svg_opt.notes[3] = "base & magnets";
+  svg_opt.highlight.assign(16, false);
+  svg_opt.highlight[3] = true;
+  const std::string svg = pattern_svg(voronoi_pattern(opt, 8), svg_opt);
+  expect_well_formed(svg);
+  EXPECT_NE(svg.find("Urn &lt;A&amp;B&gt; &quot;test&quot;"), std::string::npos);
+  EXPECT_NE(svg.find("base &amp; magnets"), std::string::npos);
+  EXPECT_NE(svg.find(">16</text>"), std::string::npos);
+  EXPECT_NE(svg.find("stroke=\"#b00\""), std::string::npos);
+}
+
+TEST(PatternSvg, HammerProjectionIsEqualAreaOnKnownPoints) {
+  const auto [x0, y0] = hammer_projection({1, 0, 0});
+  EXPECT_NEAR(x0, 0, 1e-15);
+  EXPECT_NEAR(y0, 0, 1e-15);
+  const auto [xn, yn] = hammer_projection({0, 0, 1});
+  EXPECT_NEAR(xn, 0, 1e-15);
+  EXPECT_NEAR(yn, std::sqrt(2.0), 1e-15);
+  const auto [xe, ye] = hammer_projection({-1, 1e-300, 0});
+  EXPECT_NEAR(xe, 2 * std::sqrt(2.0), 1e-12);
+  EXPECT_NEAR(ye, 0, 1e-15);
+}
+
+}  // namespace
+}  // namespace sherd
