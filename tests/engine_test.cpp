@@ -149,10 +149,10 @@ TEST(FindEngine, UnknownEngineNameIsConfigError) {
   EXPECT_THROW(find_engine(request("blender", "")), ConfigError);
 }
 
-TEST(Engine, MakeCommandQuotesWordsAndDoublesDollars) {
+TEST(Engine, MakeCommandQuotesWordsForTheShell) {
   Engine e;
   e.argv_prefix = {"/opt/my tools/openscad", "--backend=manifold", "$HOME"};
-  EXPECT_EQ(e.make_command(), "'/opt/my tools/openscad' --backend=manifold '$$HOME'");
+  EXPECT_EQ(e.make_command(), "'/opt/my tools/openscad' --backend=manifold '$HOME'");
 }
 
 TEST(Engine, NameSaysKindAndVersion) {

@@ -131,11 +131,7 @@ std::string Engine::name() const {
   return "openscad";
 }
 
-std::string Engine::make_command() const {
-  std::string out;
-  for (char c : command_line(argv_prefix)) out += c == '$' ? std::string("$$") : std::string(1, c);
-  return out;
-}
+std::string Engine::make_command() const { return command_line(argv_prefix); }
 
 Engine find_engine(const EngineRequest& r) {
   const std::string want = lower(r.engine);
