@@ -133,6 +133,14 @@ TEST(PatternSvg, FragmentAcrossTheSeamHasItsArea) {
   expect_areas_match(two_piece(south), 0.02);
 }
 
+TEST(PatternSvg, ComplementOfAnInlandFragmentIsTheMapWithAHole) {
+  // The second piece is everything but a square at longitude 0: on the map a
+  // clockwise ring that never meets the seam.
+  std::vector<Vec3> square{from_lon_lat(-0.4, -0.3), from_lon_lat(0.4, -0.3), from_lon_lat(0.4, 0.3),
+                           from_lon_lat(-0.4, 0.3)};
+  expect_areas_match(two_piece(square), 0.02);
+}
+
 TEST(PatternSvg, VoronoiPatternsHaveTheirAreas) {
   for (int cells : {2, 3, 16, 100}) {
     for (std::uint64_t seed : {1u, 2u, 3u}) {

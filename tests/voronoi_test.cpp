@@ -175,7 +175,7 @@ TEST(Voronoi, SitesOnOneCircleGiveLunes) {
 
 TEST(Voronoi, CoCircularCubeCornersShareMergedVertices) {
   // The hull of a cube's corners has square faces: four sites per circle.
-  for (double jitter : {0.0, 1e-14}) {
+  for (double jitter : {0.0, 1e-14, 1e-13, 2e-12}) {
     std::vector<Vec3> sites;
     int k = 0;
     for (int x : {-1, 1})
