@@ -17,7 +17,8 @@
 // process serves many jobs: newline-delimited JSON on stdin,
 //   {"id": 7, "args": ["--backend=manifold", "-o", "/abs/out.stl", "/abs/in.scad"], "cwd": "/abs"}
 // and one JSON line per job on stdout,
-//   {"id": 7, "code": 0, "stdout": "...", "stderr": "...", "seconds": 0.42}
+//   {"id": 7, "code": 0, "stdout": "...", "stderr": "...", "seconds": 0.42, "memory_mb": 64}
+// (memory_mb: the size the job's WebAssembly heap grew to).
 import fs from "node:fs";
 import os from "node:os";
 import path from "node:path";
@@ -207,6 +208,8 @@ function parseArgs(args) {
   return { outputs, inputs, rest };
 }
 
+let jobsSinceGc = 0;
+
 async function runJob(engine, args, cwd) {
   const started = process.hrtime.bigint();
   let stdout = "";
@@ -220,6 +223,7 @@ async function runJob(engine, args, cwd) {
   const absIn = inputs.map((p) => path.resolve(base, p));
   const absOut = outputs.map((p) => path.resolve(base, p));
   let code;
+  let memory = null;
   try {
     for (const p of absIn) if (!isFile(p)) throw new Error(`Can't open input file '${p}'!`);
     const files = absIn.flatMap(dependencies);
@@ -229,7 +233,10 @@ async function runJob(engine, args, cwd) {
       print: (t) => { stdout += `${t}\n`; },
       printErr: log,
       instantiateWasm(imports, receive) {
-        WebAssembly.instantiate(engine.compiled, imports).then((instance) => receive(instance));
+        WebAssembly.instantiate(engine.compiled, imports).then((instance) => {
+          memory = Object.values(instance.exports).find((v) => v instanceof WebAssembly.Memory) || null;
+          receive(instance);
+        });
         return {};
       },
     });
@@ -263,8 +270,15 @@ async function runJob(engine, args, cwd) {
     code = 1;
   }
   const seconds = Number(process.hrtime.bigint() - started) / 1e9;
-  if (typeof globalThis.gc === "function") globalThis.gc();
-  return { code, stdout, stderr, seconds };
+  const memoryMb = memory ? memory.buffer.byteLength / (1024 * 1024) : 0;
+  // A finished instance's heap is garbage; with --expose-gc free a big one now
+  // rather than when V8 gets round to it (small ones: every 16 jobs).
+  jobsSinceGc += 1;
+  if (typeof globalThis.gc === "function" && (memoryMb > 128 || jobsSinceGc >= 16)) {
+    globalThis.gc();
+    jobsSinceGc = 0;
+  }
+  return { code, stdout, stderr, seconds, memory_mb: Math.round(memoryMb) };
 }
 
 // --- --version and --help (cached: starting the module only to print them costs a second) ---
