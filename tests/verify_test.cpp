@@ -12,7 +12,10 @@ namespace {
 namespace fs = std::filesystem;
 
 const std::vector<Vec3> kOctant = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
-const Vec3 kOctantSite = normalized({1, 1, 1});
+
+double outside(const std::vector<Vec3>& outline, const Vec3& p) {
+  return distance_outside_sector(outline, PolygonLocator(outline), p);
+}
 
 // A closed, outward tetrahedron with corners at a, b, c, d (d on the positive side of abc).
 TriMesh tetrahedron(Vec3 a, Vec3 b, Vec3 c, Vec3 d) {
@@ -29,33 +32,32 @@ fs::path temp_dir() {
 }
 
 TEST(Verify, PointsInsideAnOctantAreNotOutside) {
-  EXPECT_EQ(distance_outside_sector(kOctant, kOctantSite, {1, 2, 3}), 0.0);
-  EXPECT_EQ(distance_outside_sector(kOctant, kOctantSite, {5, 0.001, 0.001}), 0.0);
+  EXPECT_EQ(outside(kOctant, {1, 2, 3}), 0.0);
+  EXPECT_EQ(outside(kOctant, {5, 0.001, 0.001}), 0.0);
 }
 
 TEST(Verify, DistanceOutsideIsTheDistanceToTheNearestWall) {
-  EXPECT_NEAR(distance_outside_sector(kOctant, kOctantSite, {3, 2, -0.5}), 0.5, 1e-12);
-  EXPECT_NEAR(distance_outside_sector(kOctant, kOctantSite, {-0.25, 4, 4}), 0.25, 1e-12);
+  EXPECT_NEAR(outside(kOctant, {3, 2, -0.5}), 0.5, 1e-12);
+  EXPECT_NEAR(outside(kOctant, {-0.25, 4, 4}), 0.25, 1e-12);
   // Beyond two walls: the distance to the edge ray along +z.
-  EXPECT_NEAR(distance_outside_sector(kOctant, kOctantSite, {-3, -4, 10}), 5.0, 1e-12);
+  EXPECT_NEAR(outside(kOctant, {-3, -4, 10}), 5.0, 1e-12);
   // Near the antipode of the site.
-  EXPECT_GT(distance_outside_sector(kOctant, kOctantSite, {-1, -1, -1}), 1.0);
+  EXPECT_GT(outside(kOctant, {-1, -1, -1}), 1.0);
 }
 
 TEST(Verify, NonConvexOutlineContainment) {
   // An L-shaped fragment around the north pole: a notch cut out of a square.
   std::vector<Vec3> l = {normalized({-1, -1, 3}), normalized({1, -1, 3}), normalized({1, 0, 3}),
                          normalized({0, 0, 3}),   normalized({0, 1, 3}),  normalized({-1, 1, 3})};
-  Vec3 site = normalized({-0.5, -0.5, 3});
-  EXPECT_EQ(distance_outside_sector(l, site, {-0.5, 0.5, 3}), 0.0);
-  EXPECT_EQ(distance_outside_sector(l, site, {0.5, -0.5, 3}), 0.0);
-  EXPECT_GT(distance_outside_sector(l, site, {0.5, 0.5, 3}), 0.1);  // in the notch
+  EXPECT_EQ(outside(l, {-0.5, 0.5, 3}), 0.0);
+  EXPECT_EQ(outside(l, {0.5, -0.5, 3}), 0.0);
+  EXPECT_GT(outside(l, {0.5, 0.5, 3}), 0.1);  // in the notch
 }
 
 TEST(Verify, GoodPieceInsideItsSectorPasses) {
   fs::path stl = temp_dir() / "good.stl";
   write_stl(tetrahedron({1, 0.1, 0.1}, {0.1, 1, 0.1}, {0.1, 0.1, 1}, {2, 2, 2}), stl);
-  PieceCheck c = check_piece({"piece_01", stl, kOctant, kOctantSite, true}, {});
+  PieceCheck c = check_piece({"piece_01", stl, kOctant, true}, {});
   EXPECT_TRUE(c.ok()) << (c.problems.empty() ? "" : c.problems[0]);
   EXPECT_TRUE(c.closed);
   EXPECT_EQ(c.components, 1u);
@@ -65,7 +67,7 @@ TEST(Verify, GoodPieceInsideItsSectorPasses) {
 TEST(Verify, PieceStickingOutOfItsSectorFails) {
   fs::path stl = temp_dir() / "out.stl";
   write_stl(tetrahedron({1, 0.1, 0.1}, {0.1, 1, 0.1}, {0.1, 0.1, 1}, {2, 2, -1}), stl);
-  PieceCheck c = check_piece({"piece_01", stl, kOctant, kOctantSite, true}, {});
+  PieceCheck c = check_piece({"piece_01", stl, kOctant, true}, {});
   EXPECT_FALSE(c.ok());
   EXPECT_NEAR(c.max_outside, 1.0, 1e-6);
 }
@@ -75,8 +77,8 @@ TEST(Verify, OpenPieceFailsAndMissingPieceIsReported) {
   TriMesh t = tetrahedron({1, 0.1, 0.1}, {0.1, 1, 0.1}, {0.1, 0.1, 1}, {2, 2, 2});
   t.triangles.pop_back();
   write_stl(t, stl);
-  EXPECT_FALSE(check_piece({"piece_01", stl, kOctant, kOctantSite, true}, {}).closed);
-  PieceCheck missing = check_piece({"piece_02", temp_dir() / "nope.stl", kOctant, kOctantSite, true}, {});
+  EXPECT_FALSE(check_piece({"piece_01", stl, kOctant, true}, {}).closed);
+  PieceCheck missing = check_piece({"piece_02", temp_dir() / "nope.stl", kOctant, true}, {});
   ASSERT_FALSE(missing.ok());
   EXPECT_NE(missing.problems[0].find("missing"), std::string::npos);
 }
@@ -85,9 +87,9 @@ TEST(Verify, VolumesMustAddUpToTheShell) {
   fs::path stl = temp_dir() / "vol.stl";
   TriMesh t = tetrahedron({1, 0.1, 0.1}, {0.1, 1, 0.1}, {0.1, 0.1, 1}, {2, 2, 2});
   write_stl(t, stl);
-  double v = check_piece({"p", stl, kOctant, kOctantSite, true}, {}).volume;
-  EXPECT_TRUE(verify_pieces({{"p", stl, kOctant, kOctantSite, true}}, v * 1.0005, {}).ok());
-  VerifyReport bad = verify_pieces({{"p", stl, kOctant, kOctantSite, true}}, v * 1.01, {});
+  double v = check_piece({"p", stl, kOctant, true}, {}).volume;
+  EXPECT_TRUE(verify_pieces({{"p", stl, kOctant, true}}, v * 1.0005, {}).ok());
+  VerifyReport bad = verify_pieces({{"p", stl, kOctant, true}}, v * 1.01, {});
   EXPECT_FALSE(bad.ok());
   EXPECT_NEAR(bad.relative_volume_error, 0.01 / 1.01, 1e-9);
 }

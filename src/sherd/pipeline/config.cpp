@@ -40,7 +40,7 @@ std::vector<ConfigKey> make_keys() {
       {"pattern.hierarchical.rho", 0.5, "Fractal decay of R and A per level, 0 < rho <= 1."},
       {"pattern.hierarchical.sigma", 0.0, "Smoothing strength of the final curve, 0 to 1."},
       {"pattern.hierarchical.r", 4.0, "Largest area ratio of the two halves of a split (paper: 4)."},
-      {"pattern.hierarchical.max_attempts", 2000, "Attempts per split before giving up."},
+      {"pattern.hierarchical.max_attempts_per_split", 2000, "Attempts per split before giving up."},
       {"sector.kerf", 0.0, "Gap between neighbouring pieces in mm, for print tolerance."},
       {"sector.near", kAuto, "Near radius of the sectors in mm (\"auto\": inside the shell)."},
       {"sector.far", kAuto, "Far radius of the sectors in mm (\"auto\": beyond the artefact)."},
@@ -165,7 +165,7 @@ void check_values(const json& tree, const std::string& src) {
   };
   for (const char* k : {"name", "input", "output", "render.openscad"})
     if (!get(k).is_string()) bad(src, k, get(k), "must be a string");
-  one_of("mesh.up", {"x", "y", "z", "+x", "+y", "+z", "-x", "-y", "-z"});
+  one_of("mesh.up", {"x", "y", "z", "+x", "+y", "+z"});
   check_range(src, "mesh.height", get("mesh.height"), 0, 1e300, true, " mm");
   const json& c = get("mesh.centre");
   if (!(c == kAuto || c == "interior" ||
@@ -183,7 +183,7 @@ void check_values(const json& tree, const std::string& src) {
   if (!(rot == "none" || rot == "random" ||
         (rot.is_array() && rot.size() == 3 && std::all_of(rot.begin(), rot.end(), [](const json& x) { return x.is_number(); }))))
     bad(src, "pattern.rotation", rot, "must be \"none\", \"random\" or [rx, ry, rz] in degrees");
-  for (const char* k : {"pattern.hierarchical.m", "pattern.hierarchical.n", "pattern.hierarchical.max_attempts"})
+  for (const char* k : {"pattern.hierarchical.m", "pattern.hierarchical.n", "pattern.hierarchical.max_attempts_per_split"})
     integer(src, k, get(k));
   for (const char* k : {"pattern.hierarchical.R", "pattern.hierarchical.A", "pattern.hierarchical.rho",
                         "pattern.hierarchical.sigma", "pattern.hierarchical.r"})

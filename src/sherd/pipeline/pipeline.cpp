@@ -10,6 +10,7 @@
 #include "sherd/fracture/hierarchical.h"
 #include "sherd/fracture/pattern_io.h"
 #include "sherd/fracture/pattern_svg.h"
+#include "sherd/fracture/sphere.h"
 #include "sherd/fracture/voronoi.h"
 #include "sherd/mesh/frame.h"
 #include "sherd/mesh/measure.h"
@@ -124,17 +125,7 @@ Pattern make_pattern(const Config& c) {
     v.cells = pieces;
     p = voronoi_pattern(v, seed);
   } else {
-    HierarchicalOptions h;
-    h.pieces = pieces;
-    const json& hp = c.at("pattern.hierarchical");
-    h.r = hp["r"].get<double>();
-    h.max_attempts_per_split = hp["max_attempts"].get<int>();
-    h.curve.m = hp["m"].get<int>();
-    h.curve.n = hp["n"].get<int>();
-    h.curve.R = hp["R"].get<double>();
-    h.curve.A = hp["A"].get<double>();
-    h.curve.rho = hp["rho"].get<double>();
-    h.curve.sigma = hp["sigma"].get<double>();
+    HierarchicalOptions h = hierarchical_options_from_json(c.at("pattern"));
     p = hierarchical_pattern(h, seed);
   }
   if (rot != "none") {
@@ -222,7 +213,7 @@ void run_scad(const Config& c, const RunFlags& flags) {
   fs::create_directories(out.scad_dir());
   write_text_atomic(out.scad("puzzle"), puzzle_library_scad());
   ParamsScad params;
-  params.shell_file = "../mesh/shell.stl";
+  params.shell_path = "../mesh/shell.stl";
   params.r_near = plan.r_near;
   params.r_far = plan.r_far;
   params.kerf = plan.kerf;
@@ -238,7 +229,7 @@ void run_scad(const Config& c, const RunFlags& flags) {
     s.outline = p->outline;
     s.sector = p->sector;
     s.kerf = plan.kerf;
-    s.shell_path = params.shell_file;
+    s.shell_path = params.shell_path;
     s.comment = fmt::format("{} of puzzle \"{}\"", p->name, c.name());
     write_text_atomic(out.scad(p->name), piece_scad(s));
     mk.targets.push_back(p->name);
@@ -300,11 +291,10 @@ bool run_render(const Config& c, const RunFlags& flags) {
 bool run_verify(const Config& c, const RunFlags& flags) {
   Layout out(c.output());
   Plan plan = read_plan(out);
-  Pattern pattern = read_pattern_json(out.pattern_json());
   TriMesh shell = read_mesh(out.shell());
   std::vector<PieceSpec> specs;
   for (const auto& p : plan.pieces)
-    specs.push_back({p.name, out.stl(p.name), p.outline, pattern.fragments.at(p.index).site, p.holds_material});
+    specs.push_back({p.name, out.stl(p.name), p.outline, p.holds_material});
   VerifyOptions opt;
   opt.sector_tolerance = c.at("verify.sector_tolerance").get<double>() + plan.kerf;
   opt.volume_tolerance = c.at("verify.volume_tolerance").get<double>();

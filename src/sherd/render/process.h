@@ -1,5 +1,7 @@
 #pragma once
 
+#include "sherd/shell_quote.h"
+
 #include <sys/types.h>
 
 #include <filesystem>
@@ -50,8 +52,6 @@ CaptureResult run_capture(const std::vector<std::string>& argv, double timeout_s
 //! The absolute path of an executable `name` on $PATH, if there is one.
 std::optional<std::filesystem::path> find_on_path(const std::string& name);
 
-//! `word` quoted for a POSIX shell (unchanged when it needs no quoting).
-std::string shell_quote(const std::string& word);
 
 //! argv as one shell command line.
 std::string command_line(const std::vector<std::string>& argv);

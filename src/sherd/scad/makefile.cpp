@@ -1,3 +1,4 @@
+#include "sherd/shell_quote.h"
 #include "sherd/scad/makefile.h"
 
 #include <algorithm>
@@ -25,15 +26,6 @@ void check_make_word(const std::string& word, const char* what) {
 
 }  // namespace
 
-std::string shell_quote(const std::string& word) {
-  const bool plain = !word.empty() && std::all_of(word.begin(), word.end(), [](char c) {
-    return std::isalnum(static_cast<unsigned char>(c)) || std::string_view("_-./=+:,@%").find(c) != std::string_view::npos;
-  });
-  if (plain) return word;
-  std::string out = "'";
-  for (char c : word) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
 
 std::string output_makefile(const MakefileSpec& spec) {
   if (spec.targets.empty()) throw OutputError("Makefile: no targets to render");

@@ -1,5 +1,7 @@
 #pragma once
 
+#include "sherd/shell_quote.h"
+
 #include <string>
 #include <vector>
 
@@ -18,7 +20,5 @@ struct MakefileSpec {
 //! Throws OutputError for names make cannot handle (spaces, $, #, :, ...).
 std::string output_makefile(const MakefileSpec& spec);
 
-//! A word for /bin/sh: plain when it is safe, else in single quotes.
-std::string shell_quote(const std::string& word);
 
 }  // namespace sherd

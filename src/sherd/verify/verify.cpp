@@ -6,39 +6,12 @@
 #include <fmt/format.h>
 
 #include "sherd/errors.h"
+#include "sherd/fracture/spherical_polygon.h"
 #include "sherd/mesh/read_mesh.h"
 #include "sherd/mesh/topology.h"
 
 namespace sherd {
 namespace {
-
-// True if the minor arcs a-b and c-d cross (strictly).
-bool arcs_cross(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
-  Vec3 n1 = cross(a, b), n2 = cross(c, d);
-  double sc = dot(n1, c), sd = dot(n1, d), sa = dot(n2, a), sb = dot(n2, b);
-  if ((sc > 0) == (sd > 0) || (sa > 0) == (sb > 0)) return false;
-  // Both great circles are crossed; make sure it is on the minor arcs, not their antipodes.
-  Vec3 x = cross(n1, n2);
-  if (dot(x, a + b) < 0) x = -x;
-  return dot(x, c + d) > 0;
-}
-
-int crossings(const std::vector<Vec3>& outline, const Vec3& from, const Vec3& to) {
-  int n = 0;
-  for (std::size_t i = 0; i < outline.size(); ++i)
-    if (arcs_cross(from, to, outline[i], outline[(i + 1) % outline.size()])) ++n;
-  return n;
-}
-
-// Point-in-polygon by the parity of crossings on a path from a known inside
-// point; near the site's antipode the path goes through a waypoint, since the
-// arc between antipodes is not defined.
-bool fragment_contains(const std::vector<Vec3>& outline, const Vec3& site, const Vec3& d) {
-  if (dot(site, d) > -0.9) return crossings(outline, site, d) % 2 == 0;
-  Vec3 side = std::abs(site.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
-  Vec3 waypoint = normalized(cross(site, side));
-  return (crossings(outline, site, waypoint) + crossings(outline, waypoint, d)) % 2 == 0;
-}
 
 // Distance from p to the planar wall {s a + t b : s, t >= 0} spanned from O by edge a-b.
 double distance_to_wall(const Vec3& a, const Vec3& b, const Vec3& p) {
@@ -56,10 +29,10 @@ bool VerifyReport::ok() const {
   return problems.empty() && std::all_of(pieces.begin(), pieces.end(), [](const PieceCheck& p) { return p.ok(); });
 }
 
-double distance_outside_sector(const std::vector<Vec3>& outline, const Vec3& site, const Vec3& p) {
+double distance_outside_sector(const std::vector<Vec3>& outline, const PolygonLocator& locator, const Vec3& p) {
   double r = norm(p);
   if (r < 1e-9) return 0;
-  if (fragment_contains(outline, site, p / r)) return 0;
+  if (locator.contains(p / r)) return 0;
   double d = INFINITY;
   for (std::size_t i = 0; i < outline.size(); ++i)
     d = std::min(d, distance_to_wall(outline[i], outline[(i + 1) % outline.size()], p));
@@ -92,7 +65,8 @@ PieceCheck check_piece(const PieceSpec& spec, const VerifyOptions& opt) {
     c.problems.push_back(fmt::format("not closed: {} boundary and {} non-manifold edges", t.boundary_edges, t.non_manifold_edges));
   if (!c.oriented) c.problems.push_back(fmt::format("inconsistently oriented ({} edges)", t.misoriented_edges));
   if (t.volume <= 0) c.problems.push_back(fmt::format("volume {:.3g} mm³ is not positive", t.volume));
-  for (const auto& v : mesh.vertices) c.max_outside = std::max(c.max_outside, distance_outside_sector(spec.outline, spec.site, v));
+  PolygonLocator locator(spec.outline);
+  for (const auto& v : mesh.vertices) c.max_outside = std::max(c.max_outside, distance_outside_sector(spec.outline, locator, v));
   if (c.max_outside > opt.sector_tolerance)
     c.problems.push_back(fmt::format("a vertex lies {:.3f} mm outside its sector (tolerance {} mm)", c.max_outside, opt.sector_tolerance));
   return c;

@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "sherd/fracture/spherical_polygon.h"
 #include "sherd/mesh/measure.h"
 #include "sherd/vec3.h"
 
@@ -16,7 +17,6 @@ struct PieceSpec {
   std::string name;
   std::filesystem::path stl;
   std::vector<Vec3> outline;  //!< fragment outline, CCW unit vectors
-  Vec3 site;                  //!< a direction inside the fragment
   bool holds_material = true; //!< the plan expects material in this sector
 };
 
@@ -51,8 +51,8 @@ struct VerifyOptions {
 };
 
 //! Distance (mm) by which point p lies outside the cone from O over the
-//! outline; 0 inside. `site` is a direction known to be inside.
-double distance_outside_sector(const std::vector<Vec3>& outline, const Vec3& site, const Vec3& p);
+//! outline; 0 inside. `locator` answers point-in-polygon for the same outline.
+double distance_outside_sector(const std::vector<Vec3>& outline, const PolygonLocator& locator, const Vec3& p);
 
 //! Checks one STL against its spec.
 PieceCheck check_piece(const PieceSpec& spec, const VerifyOptions& opt);
