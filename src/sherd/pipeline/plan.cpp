@@ -117,6 +117,7 @@ Plan plan_from_json(const json& j, const std::string& source) {
       for (const auto& v : pj.at("outline")) p.outline.push_back(json_vec(v));
       for (const auto& v : pj.at("cap_directions")) p.sector.cap_directions.push_back(json_vec(v));
       for (const auto& t : pj.at("cap_triangles")) p.sector.cap_triangles.push_back({t.at(0).get<int>(), t.at(1).get<int>(), t.at(2).get<int>()});
+      p.sector.outline_size = static_cast<int>(p.outline.size());
       p.sector.r_near = plan.r_near;
       p.sector.r_far = plan.r_far;
       plan.pieces.push_back(std::move(p));
