@@ -43,6 +43,8 @@ std::vector<ConfigKey> make_keys() {
       {"pattern.hierarchical.max_attempts_per_split", 2000, "Attempts per split before giving up."},
       {"sector.kerf", 0.0, "Gap between neighbouring pieces in mm, for print tolerance."},
       {"sector.near", kAuto, "Near radius of the sectors in mm (\"auto\": inside the shell)."},
+      {"sector.cap_edge_deg", 45.0, "Longest edge of the sectors' cap triangulation, degrees of arc; "
+                                    "smaller: more points in each .scad, caps closer to spheres."},
       {"sector.far", kAuto, "Far radius of the sectors in mm (\"auto\": beyond the artefact)."},
       {"render.engine", "auto", "OpenSCAD engine: auto, manifold or cgal."},
       {"render.openscad", "", "Path of an openscad executable to use instead of searching."},
@@ -189,6 +191,7 @@ void check_values(const json& tree, const std::string& src) {
                         "pattern.hierarchical.sigma", "pattern.hierarchical.r"})
     number(src, k, get(k));
   check_range(src, "sector.kerf", get("sector.kerf"), 0, 10, false, " mm");
+  check_range(src, "sector.cap_edge_deg", get("sector.cap_edge_deg"), 1, 90, false, " degrees");
   auto_or_number("sector.near");
   auto_or_number("sector.far");
   one_of("render.engine", {"auto", "manifold", "cgal"});

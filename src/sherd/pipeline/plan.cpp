@@ -54,6 +54,7 @@ Plan make_plan(const Config& c, const TriMesh& shell, const Pattern& pattern) {
   opt.r_near = plan.r_near;
   opt.r_far = 2 * plan.artefact_radius + 1;  // replaced below by one radius that suits every sector
   opt.kerf = plan.kerf;
+  opt.max_cap_edge_deg = c.at("sector.cap_edge_deg").get<double>();
   double r_far = 0;
   for (std::size_t i = 0; i < pattern.fragments.size(); ++i) {
     const Fragment& f = pattern.fragments[i];
