@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdlib>
 #include <optional>
 #include <regex>
 
@@ -30,16 +31,17 @@ struct Probe {
   bool manifold = false;
 };
 
-// Runs `command --version` and `command --help`; nullopt if it does not behave like openscad.
-std::optional<Probe> probe(const std::vector<std::string>& command) {
-  auto with = [&](const char* flag) {
+// Runs `command --version` and `command --help` (the launcher answers both in one
+// run, saving a Node start); nullopt if it does not behave like openscad.
+std::optional<Probe> probe(const std::vector<std::string>& command, bool one_run = false) {
+  auto with = [&](std::vector<std::string> flags) {
     auto argv = command;
-    argv.emplace_back(flag);
+    argv.insert(argv.end(), flags.begin(), flags.end());
     return run_capture(argv, kProbeTimeout);
   };
   CaptureResult v;
   try {
-    v = with("--version");
+    v = one_run ? with({"--version", "--help"}) : with({"--version"});
   } catch (const EngineError&) {
     return std::nullopt;
   }
@@ -47,8 +49,10 @@ std::optional<Probe> probe(const std::vector<std::string>& command) {
   static const std::regex version_re(R"(OpenSCAD version (\S+))");
   if (v.exit_code != 0 || !std::regex_search(v.output, m, version_re)) return std::nullopt;
   Probe p{command, m[1].str(), false};
-  CaptureResult h = with("--help");
-  p.manifold = lower(h.output).find("manifold") != std::string::npos;
+  // Releases before 2023 (Debian's 2021.01) predate the Manifold backend: no need to ask.
+  if (!one_run && std::atoi(p.version.c_str()) < 2023) return p;
+  const std::string help = one_run ? v.output : with({"--help"}).output;
+  p.manifold = lower(help).find("manifold") != std::string::npos;
   return p;
 }
 
@@ -78,7 +82,7 @@ Engine wasm(const Probe& p, bool manifold) {
 std::optional<Probe> probe_wasm(const fs::path& launcher) {
   auto node = find_on_path("node");
   if (!node || !fs::is_regular_file(launcher)) return std::nullopt;
-  return probe({node->string(), fs::absolute(launcher).lexically_normal().string()});
+  return probe({node->string(), fs::absolute(launcher).lexically_normal().string()}, true);
 }
 
 std::optional<Probe> probe_wasm_package(const fs::path& root) {
