@@ -5,7 +5,7 @@
 #include <cmath>
 #include <map>
 #include <numbers>
-#include <regex>
+#include <algorithm>
 #include <sstream>
 
 #include "sherd/fracture/sphere.h"
@@ -48,43 +48,63 @@ double path_area(const std::string& d) {
   return total;
 }
 
-// Well-formedness: every tag closes in order, one root <svg>.
+// Well-formedness: every tag closes in order, one root <svg>, no raw '<'
+// or '&' in text or attributes. (A scanner: std::regex recurses per character
+// and overflows the stack on long path data.)
 void expect_well_formed(const std::string& svg) {
   std::vector<std::string> open;
   int roots = 0;
-  const std::regex tag(R"(<(/?)([a-zA-Z?][\w:-]*)([^<>]*?)(/?)>)");
-  std::string rest;
-  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), tag); it != std::sregex_iterator(); ++it) {
-    const auto& m = *it;
-    const std::string name = m[2];
-    if (name[0] == '?') continue;
-    if (m[1] == "/") {
+  std::size_t pos = 0;
+  while (true) {
+    const std::size_t lt = svg.find('<', pos);
+    const std::string text = svg.substr(pos, lt == std::string::npos ? std::string::npos : lt - pos);
+    for (std::size_t amp = text.find('&'); amp != std::string::npos; amp = text.find('&', amp + 1)) {
+      const std::string entity = text.substr(amp, text.find(';', amp) - amp + 1);
+      EXPECT_TRUE(entity == "&amp;" || entity == "&lt;" || entity == "&gt;" || entity == "&quot;" ||
+                  entity == "&apos;") << entity;
+    }
+    if (lt == std::string::npos) break;
+    const std::size_t gt = svg.find('>', lt);
+    ASSERT_NE(gt, std::string::npos);
+    const std::string tag = svg.substr(lt + 1, gt - lt - 1);
+    ASSERT_EQ(tag.find('<'), std::string::npos) << "'<' inside a tag";
+    ASSERT_EQ(std::count(tag.begin(), tag.end(), '"') % 2, 0) << "unbalanced quotes in <" << tag.substr(0, 40);
+    pos = gt + 1;
+    if (tag.front() == '?') continue;
+    const bool closing = tag.front() == '/', self_closing = tag.back() == '/';
+    const std::size_t name_begin = closing ? 1 : 0;
+    const std::string name = tag.substr(name_begin, tag.find_first_of(" /", name_begin) - name_begin);
+    if (closing) {
       ASSERT_FALSE(open.empty()) << "stray </" << name << ">";
       ASSERT_EQ(open.back(), name);
       open.pop_back();
-    } else if (m[4] != "/") {
+    } else if (!self_closing) {
       if (open.empty()) ++roots;
       open.push_back(name);
     }
   }
   EXPECT_TRUE(open.empty());
   EXPECT_EQ(roots, 1);
-  // No raw '<' or '&' outside tags and entities.
-  const std::string text = std::regex_replace(svg, tag, "");
-  EXPECT_EQ(text.find('<'), std::string::npos);
-  EXPECT_TRUE(std::regex_replace(text, std::regex("&(amp|lt|gt|quot|apos);"), "").find('&') == std::string::npos);
+}
+
+// The value of attribute `name` in the first tag at or after pos.
+std::string attribute(const std::string& svg, std::size_t pos, const std::string& name) {
+  const std::size_t a = svg.find(" " + name + "=\"", pos);
+  if (a == std::string::npos || a > svg.find('>', pos)) return "";
+  const std::size_t begin = a + name.size() + 3;
+  return svg.substr(begin, svg.find('"', begin) - begin);
 }
 
 // Map area of each fragment (by data-piece) from the SVG, in units of the
 // map's own area / 4 pi, i.e. comparable with spherical areas.
 std::map<std::string, double> fragment_areas(const std::string& svg) {
-  std::smatch m;
-  EXPECT_TRUE(std::regex_search(svg, m, std::regex(R"re(<ellipse [^>]*rx="([\d.]+)")re")));
-  const double scale = std::stod(m[1]) / (2 * std::sqrt(2.0));
+  const std::size_t ellipse = svg.find("<ellipse ");
+  EXPECT_NE(ellipse, std::string::npos);
+  const double scale = std::stod(attribute(svg, ellipse, "rx")) / (2 * std::sqrt(2.0));
   std::map<std::string, double> areas;
-  const std::regex path(R"re(<path class="fragment" data-piece="(\d+)"[^>]* d="([^"]*)"/>)re");
-  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), path); it != std::sregex_iterator(); ++it)
-    areas[(*it)[1]] = std::abs(path_area((*it)[2])) / (scale * scale);
+  const std::string marker = "<path class=\"fragment\"";
+  for (std::size_t p = svg.find(marker); p != std::string::npos; p = svg.find(marker, p + 1))
+    areas[attribute(svg, p, "data-piece")] = std::abs(path_area(attribute(svg, p, "d"))) / (scale * scale);
   return areas;
 }
 
