@@ -1,0 +1,50 @@
+#include "sherd/puzzle/base.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <limits>
+#include <numeric>
+
+#include "sherd/errors.h"
+
+namespace sherd {
+
+std::vector<int> pick_base_pieces(const Pattern& pattern, const BaseOptions& opt) {
+  const int n = static_cast<int>(pattern.fragments.size());
+  std::vector<int> out;
+  if (!opt.numbers.empty()) {
+    for (int number : opt.numbers) {
+      if (number < 1 || number > n)
+        throw ConfigError(fmt::format("base.pieces lists piece {}; pieces are numbered 1 to {}", number, n));
+      if (std::find(out.begin(), out.end(), number - 1) != out.end())
+        throw ConfigError(fmt::format("base.pieces lists piece {} twice", number));
+      out.push_back(number - 1);
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+  }
+  if (opt.count < 0 || opt.count > n)
+    throw ConfigError(fmt::format("base.pieces is {}; it must be between 0 and the {} pieces", opt.count, n));
+  std::vector<int> order(static_cast<std::size_t>(n));
+  std::iota(order.begin(), order.end(), 0);
+  auto lowest_vertex = [&](int i) {
+    double z = std::numeric_limits<double>::infinity();
+    for (const Vec3& v : pattern.fragments[static_cast<std::size_t>(i)].outline) z = std::min(z, v.z);
+    return z;
+  };
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+    const double za = pattern.fragments[static_cast<std::size_t>(a)].site.z, zb = pattern.fragments[static_cast<std::size_t>(b)].site.z;
+    if (za != zb) return za < zb;
+    return lowest_vertex(a) < lowest_vertex(b);
+  });
+  out.assign(order.begin(), order.begin() + opt.count);
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+bool is_base_piece(const std::vector<int>& base, int index) {
+  return std::binary_search(base.begin(), base.end(), index);
+}
+
+}  // namespace sherd

@@ -1,0 +1,129 @@
+#include "sherd/puzzle/engrave.h"
+
+#include <fmt/format.h>
+
+#include <array>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "sherd/errors.h"
+#include "sherd/fracture/spherical_polygon.h"
+
+namespace sherd {
+namespace {
+
+// Segments a..g of a seven-segment digit, as bits (a = 1, b = 2, ... g = 64).
+constexpr int kDigits[10] = {0x3f, 0x06, 0x5b, 0x4f, 0x66, 0x6d, 0x7d, 0x07, 0x7f, 0x6f};
+
+std::string num(double x) { return std::abs(x) < 1e-12 ? "0" : fmt::format("{:.11g}", x); }
+
+//! First material entry along the line o + t d after t = from; NaN if none.
+double face_along(const Bvh& bvh, const Vec3& o, const Vec3& d, double from) {
+  std::vector<double> h = ray_hits(bvh, o - 1e4 * d, d);
+  for (std::size_t i = 0; i < h.size(); i += 2)
+    if (h[i] - 1e4 > from) return h[i] - 1e4;
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+}  // namespace
+
+std::vector<std::array<double, 4>> seven_segment_boxes(const std::string& text, double height, double stroke) {
+  const double w = 0.55 * height, gap = 0.35 * height, s = stroke;
+  const double total = static_cast<double>(text.size()) * w + static_cast<double>(text.size() - 1) * gap;
+  std::vector<std::array<double, 4>> out;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (text[i] < '0' || text[i] > '9') throw ConfigError(fmt::format("engraving \"{}\": only digits can be engraved", text));
+    const int bits = kDigits[text[i] - '0'];
+    const double x0 = -total / 2 + static_cast<double>(i) * (w + gap), x1 = x0 + w, y0 = -height / 2, y1 = height / 2, ym = 0;
+    const std::array<std::array<double, 4>, 7> seg = {{
+        {x0, y1 - s, x1, y1},            // a top
+        {x1 - s, ym, x1, y1},            // b upper right
+        {x1 - s, y0, x1, ym},            // c lower right
+        {x0, y0, x1, y0 + s},            // d bottom
+        {x0, y0, x0 + s, ym},            // e lower left
+        {x0, ym, x0 + s, y1},            // f upper left
+        {x0, ym - s / 2, x1, ym + s / 2} // g middle
+    }};
+    for (int k = 0; k < 7; ++k)
+      if (bits & (1 << k)) out.push_back(seg[static_cast<std::size_t>(k)]);
+  }
+  return out;
+}
+
+std::optional<Engraving> engrave_number(int number, const std::vector<Vec3>& outline, const Bvh& shell,
+                                        const std::vector<HoleCylinder>& holes, double kerf, const EngraveOptions& opt) {
+  Engraving e;
+  e.text = std::to_string(number);
+  const auto boxes = seven_segment_boxes(e.text, opt.height, opt.stroke);
+  const double half_w = (static_cast<double>(e.text.size()) * 0.9 * opt.height) / 2, half_h = opt.height / 2;
+  const double reach = std::hypot(half_w, half_h);
+  const Vec3 c0 = interior_point(outline);
+  std::vector<double> h0 = ray_hits(shell, {0, 0, 0}, c0);
+  if (h0.empty()) return std::nullopt;
+  PolygonLocator locator(outline);
+  // Candidates: a Fibonacci grid of directions inside the outline; keep the one with the most room.
+  const double step = opt.grid_step / h0.front();
+  const int n = static_cast<int>(std::min(4e6, std::ceil(4 * std::numbers::pi / (step * step))));
+  const double golden = std::numbers::pi * (3 - std::sqrt(5.0));
+  double best = 0;
+  Vec3 best_d;
+  double best_r = 0;
+  for (int i = 0; i < n; ++i) {
+    const double z = 1 - (2 * i + 1.0) / n, r = std::sqrt(std::max(0.0, 1 - z * z));
+    const Vec3 d{r * std::cos(golden * i), r * std::sin(golden * i), z};
+    if (!locator.contains(d)) continue;
+    std::vector<double> h = ray_hits(shell, {0, 0, 0}, d);
+    if (h.empty()) continue;
+    const Vec3 p = h.front() * d;
+    double room = distance_to_walls(outline, p) - reach - opt.edge_margin - kerf / 2;
+    for (const HoleCylinder& hc : holes)
+      room = std::min(room, norm(p - dot(p, hc.axis) * hc.axis) - prism_radius(hc.radius, 32) - reach - opt.hole_gap);
+    if (room > best) best = room, best_d = d, best_r = h.front();
+  }
+  if (!(best > 0)) return std::nullopt;
+  const Vec3 d = best_d;
+  const Vec3 up0 = std::abs(d.z) < 0.95 ? Vec3{0, 0, 1} : Vec3{0, 1, 0};
+  const Vec3 up = normalized(up0 - dot(up0, d) * d);
+  const Vec3 right = cross(d, up);  // seen from O looking along d, x right, y up
+  e.centre = best_r * d;
+  for (const auto& b : boxes) {
+    TriMesh m;
+    const double xs[2] = {b[0], b[2]}, ys[2] = {b[1], b[3]};
+    // Corners like a unit cube (x + 2y + 4z), z along d: air side, then depth beyond the face.
+    for (int k = 0; k < 8; ++k) {
+      const Vec3 o = xs[k & 1] * right + ys[(k >> 1) & 1] * up;
+      const double t = face_along(shell, o + e.centre - dot(e.centre, d) * d, d, 0.5 * best_r);
+      if (std::isnan(t)) return std::nullopt;
+      m.vertices.push_back(o + e.centre - dot(e.centre, d) * d + (k >= 4 ? t + opt.depth : t - 1.0) * d);
+    }
+    const std::array<std::array<std::uint32_t, 3>, 12> tris = {{{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6},
+                                                                {0, 1, 4}, {1, 5, 4}, {2, 6, 3}, {3, 6, 7},
+                                                                {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}}};
+    m.triangles.assign(tris.begin(), tris.end());
+    double vol = 0;  // the frame (right, up, d) is left-handed: orient by the sign of the volume
+    for (const auto& t : m.triangles) vol += dot(m.vertices[t[0]], cross(m.vertices[t[1]], m.vertices[t[2]]));
+    if (vol < 0)
+      for (auto& t : m.triangles) std::swap(t[1], t[2]);
+    for (const Vec3& v : m.vertices) e.radius = std::max(e.radius, distance(v, e.centre));
+    e.solids.push_back(std::move(m));
+  }
+  return e;
+}
+
+std::string engraving_scad(const Engraving& e) {
+  std::string s = "[";
+  for (std::size_t i = 0; i < e.solids.size(); ++i) {
+    const TriMesh& m = e.solids[i];
+    s += i ? ",\n  [[" : "[[";
+    for (std::size_t k = 0; k < m.vertices.size(); ++k)
+      s += fmt::format("{}[{}, {}, {}]", k ? ", " : "", num(m.vertices[k].x), num(m.vertices[k].y), num(m.vertices[k].z));
+    s += "], [";
+    for (std::size_t k = 0; k < m.triangles.size(); ++k)  // reversed: OpenSCAD wants clockwise
+      s += fmt::format("{}[{}, {}, {}]", k ? ", " : "", m.triangles[k][0], m.triangles[k][2], m.triangles[k][1]);
+    s += "]]";
+  }
+  return s + "]";
+}
+
+}  // namespace sherd

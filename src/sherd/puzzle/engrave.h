@@ -1,0 +1,45 @@
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sherd/mesh/mesh.h"
+#include "sherd/mesh/raycast.h"
+#include "sherd/puzzle/magnets.h"
+
+namespace sherd {
+
+//! The piece number cut into the inner face, in a seven-segment font made here
+//! (no OpenSCAD text(): fonts differ between OpenSCAD builds).
+struct EngraveOptions {
+  double height = 7;        //!< digit height, mm
+  double stroke = 1.0;      //!< segment width, mm
+  double depth = 0.6;       //!< engraving depth below the inner face, mm
+  double hole_gap = 2;      //!< least gap to a magnet hole, mm
+  double edge_margin = 3;   //!< least gap to a fracture wall (plus kerf/2), mm
+  double grid_step = 2;     //!< candidate spacing, mm
+};
+
+//! The engraved number of one piece: one closed box per lit segment.
+struct Engraving {
+  std::string text;
+  Vec3 centre;                 //!< on the inner face
+  double radius = 0;           //!< every engraving vertex lies within this of centre
+  std::vector<TriMesh> solids; //!< outward-oriented, counter-clockwise seen from outside
+};
+
+//! Segment rectangles of `text` (digits only) in a plane: x right, y up, centred
+//! on the origin; each as [x0, y0, x1, y1]. Throws ConfigError for a non-digit.
+std::vector<std::array<double, 4>> seven_segment_boxes(const std::string& text, double height, double stroke);
+
+//! Places the number on the inner face of the fragment: readable from O looking
+//! out, upright (z up), away from holes and walls. Empty when there is no room.
+std::optional<Engraving> engrave_number(int number, const std::vector<Vec3>& outline, const Bvh& shell,
+                                        const std::vector<HoleCylinder>& holes, double kerf, const EngraveOptions& opt);
+
+//! OpenSCAD literal [[points, faces], ...] of the solids (faces clockwise seen from outside).
+std::string engraving_scad(const Engraving& e);
+
+}  // namespace sherd

@@ -1,0 +1,188 @@
+#include "sherd/puzzle/magnet_check.h"
+
+#include <fmt/format.h>
+
+#include <array>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+namespace sherd {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+//! Sorted hits of the whole line origin + t dir, duplicates (shared edges) merged.
+std::vector<double> line_hits(const Bvh& bvh, const Vec3& origin, const Vec3& dir) {
+  const double back = 1e4;
+  std::vector<double> out;
+  for (double x : ray_hits(bvh, origin - back * dir, dir))
+    if (out.empty() || std::abs(x - back - out.back()) > 1e-7) out.push_back(x - back);
+  return out;
+}
+
+//! Length of material (between entering and leaving hits) within [lo, hi].
+double material(const std::vector<double>& hits, double lo, double hi) {
+  double len = 0;
+  for (std::size_t i = 0; i + 1 < hits.size(); i += 2)
+    len += std::max(0.0, std::min(hi, hits[i + 1]) - std::max(lo, hits[i]));
+  return len;
+}
+
+struct Frame {
+  Vec3 u, w;
+};
+
+Frame frame_of(const Vec3& axis) {
+  Frame f;
+  f.u = normalized(cross(axis, std::abs(axis.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0}));
+  f.w = cross(axis, f.u);
+  return f;
+}
+
+using Tri2 = std::array<std::array<double, 2>, 3>;
+
+//! Integral over the 2D triangle of f(x, y): s x s sub-triangles, edge-midpoint rule each.
+template <class F>
+double integrate(const Tri2& t, int s, F&& f) {
+  auto at = [&](double a, double b) {  // barycentric a, b along edges 0-1, 0-2
+    return std::array<double, 2>{t[0][0] + a * (t[1][0] - t[0][0]) + b * (t[2][0] - t[0][0]),
+                                 t[0][1] + a * (t[1][1] - t[0][1]) + b * (t[2][1] - t[0][1])};
+  };
+  const double area = std::abs((t[1][0] - t[0][0]) * (t[2][1] - t[0][1]) - (t[2][0] - t[0][0]) * (t[1][1] - t[0][1])) / 2;
+  const double sub = area / (s * s);
+  double sum = 0;
+  for (int i = 0; i < s; ++i)
+    for (int j = 0; i + j < s; ++j)
+      for (int up = 0; up < (i + j + 1 < s ? 2 : 1); ++up) {
+        std::array<std::array<double, 2>, 3> c;
+        if (up == 0) c = {at(double(i) / s, double(j) / s), at(double(i + 1) / s, double(j) / s), at(double(i) / s, double(j + 1) / s)};
+        else c = {at(double(i + 1) / s, double(j) / s), at(double(i + 1) / s, double(j + 1) / s), at(double(i) / s, double(j + 1) / s)};
+        for (int k = 0; k < 3; ++k) {
+          const auto& p = c[k];
+          const auto& q = c[(k + 1) % 3];
+          sum += sub / 3 * f((p[0] + q[0]) / 2, (p[1] + q[1]) / 2);
+        }
+      }
+  return sum;
+}
+
+}  // namespace
+
+MagnetCheck check_magnets(const std::string& name, const TriMesh& piece, const Bvh& shell,
+                          const std::vector<Vec3>& outline, double kerf, const std::vector<HoleCylinder>& holes,
+                          const std::vector<HoleCylinder>& core_holes, const MagnetOptions& opt,
+                          const MagnetCheckOptions& check) {
+  MagnetCheck out;
+  out.name = name;
+  out.planned = static_cast<int>(holes.size());
+  const Bvh piece_bvh = build_bvh(piece);
+  const int n = opt.sides;
+  for (std::size_t hi = 0; hi < holes.size(); ++hi) {
+    const HoleCylinder& h = holes[hi];
+    const Frame f = frame_of(h.axis);
+    const double rho = prism_radius(h.radius, n), rho2 = rho + 1;
+    const double lo = h.r0 - 1, top = h.r1 + 3;
+    HoleMeasure m;
+    auto shell_len = [&](double x, double y, double a, double b) {
+      return material(line_hits(shell, x * f.u + y * f.w, h.axis), a, b);
+    };
+    auto diff = [&](double x, double y) {
+      const Vec3 o = x * f.u + y * f.w;
+      return material(line_hits(shell, o, h.axis), lo, top) - material(line_hits(piece_bvh, o, h.axis), lo, top);
+    };
+    for (int j = 0; j < n; ++j) {
+      const double a0 = 2 * std::numbers::pi * j / n, a1 = 2 * std::numbers::pi * (j + 1) / n;
+      const std::array<double, 2> p0{rho * std::cos(a0), rho * std::sin(a0)}, p1{rho * std::cos(a1), rho * std::sin(a1)};
+      const std::array<double, 2> q0{rho2 * std::cos(a0), rho2 * std::sin(a0)}, q1{rho2 * std::cos(a1), rho2 * std::sin(a1)};
+      const Tri2 inner{{{0, 0}, p0, p1}};
+      m.designed_volume += integrate(inner, 3, [&](double x, double y) { return shell_len(x, y, h.r0, h.r1); });
+      m.removed_volume += integrate(inner, 3, diff);
+      m.removed_volume += integrate(Tri2{{p0, q0, q1}}, 2, diff) + integrate(Tri2{{p0, q1, p1}}, 2, diff);
+    }
+    std::vector<double> axis = line_hits(shell, {0, 0, 0}, h.axis);
+    double face = h.r0;
+    for (double t : axis)
+      if (t > h.r0) { face = t; break; }
+    m.nominal_volume = std::numbers::pi * h.radius * h.radius * (h.r1 - face);
+    m.edge_distance = distance_to_walls(outline, face * h.axis) - rho;
+    std::vector<double> ph = line_hits(piece_bvh, {0, 0, 0}, h.axis);
+    m.skin = -1;
+    for (std::size_t i = 0; i + 1 < ph.size(); i += 2)
+      if (ph[i + 1] > h.r1) { m.skin = ph[i + 1] - std::max(ph[i], h.r1); break; }
+    for (int j = 0; j < 16; ++j) {
+      const double a = 2 * std::numbers::pi * (j + 0.5) / 16;
+      const Vec3 o = (rho + 0.5) * (std::cos(a) * f.u + std::sin(a) * f.w);
+      if (material(line_hits(piece_bvh, o, h.axis), h.r0, h.r1) <= 0) ++m.open_rim_lines;
+    }
+    for (const HoleCylinder& c : core_holes)
+      if (dot(c.axis, h.axis) > 0) {
+        const double off = norm(cross(c.axis, h.axis)) * h.r1;
+        if (m.core_offset < 0 || off < m.core_offset) m.core_offset = off;
+      }
+    m.found = m.designed_volume > 0 &&
+              std::abs(m.removed_volume - m.designed_volume) <= check.volume_tolerance * m.designed_volume;
+    const std::string label = fmt::format("{} hole {}", name, hi + 1);
+    if (!m.found)
+      out.problems.push_back(fmt::format("{}: removed {:.2f} mm³, designed {:.2f} mm³ (more than {:.0f} % apart)", label,
+                                         m.removed_volume, m.designed_volume, 100 * check.volume_tolerance));
+    if (m.edge_distance < opt.edge_margin + kerf / 2 - 1e-6)
+      out.problems.push_back(fmt::format("{}: {:.2f} mm from a fracture edge, need {}", label, m.edge_distance,
+                                         opt.edge_margin + kerf / 2));
+    if (m.skin < opt.skin - 0.01)
+      out.problems.push_back(fmt::format("{}: {:.2f} mm of skin beyond the bottom, need {}", label, m.skin, opt.skin));
+    if (m.open_rim_lines > 0)
+      out.problems.push_back(fmt::format("{}: no material beside the hole on {} of 16 lines (breaks out)", label, m.open_rim_lines));
+    if (m.core_offset < 0 || m.core_offset > check.axis_tolerance)
+      out.problems.push_back(m.core_offset < 0 ? fmt::format("{}: no core hole on its radial line", label)
+                                               : fmt::format("{}: nearest core hole axis {:.3f} mm away, need <= {}",
+                                                             label, m.core_offset, check.axis_tolerance));
+    if (m.found) ++out.found;
+    out.holes.push_back(m);
+  }
+  // Every vertex must lie on the shell, a fracture wall (kerf slabs and posts), a planned hole or an allowed region.
+  const double wall = kerf / 2 / std::cos(std::numbers::pi / 12) + check.surface_tolerance;
+  for (const Vec3& v : piece.vertices) {
+    bool ok = false;
+    for (const HoleCylinder& h : holes) {
+      const double t = dot(v, h.axis);
+      ok |= t >= h.r0 - check.surface_tolerance && t <= h.r1 + check.surface_tolerance &&
+            norm(v - t * h.axis) <= prism_radius(h.radius, n) + check.surface_tolerance;
+    }
+    for (const auto& [c, r] : check.allowed) ok |= distance(v, c) <= r;
+    if (!ok && distance_to_walls(outline, v) <= wall) ok = true;
+    if (!ok && distance_to_surface(shell, v) <= check.surface_tolerance) ok = true;
+    if (!ok) ++out.unexplained_vertices;
+  }
+  if (out.unexplained_vertices > 0)
+    out.problems.push_back(fmt::format("{}: {} vertices lie on no shell face, wall or planned hole (an unplanned hole?)",
+                                       name, out.unexplained_vertices));
+  return out;
+}
+
+std::vector<std::string> check_core_holes(const std::vector<HoleCylinder>& core_holes, const MagnetOptions& opt) {
+  std::vector<std::string> problems;
+  for (std::size_t i = 0; i < core_holes.size(); ++i) {
+    const HoleCylinder& h = core_holes[i];
+    const std::vector<Vec3> pts = hole_prism_points(h, opt.sides);
+    if (opt.spindle_diameter > 0) {
+      // The prism is convex and lies on one side of O's radial line; its nearest point to the
+      // z axis is a corner or lies on the near ring, whose distance is at least r0 |d_xy| - rho.
+      const double near = h.r0 * std::hypot(h.axis.x, h.axis.y) - prism_radius(h.radius, opt.sides);
+      if (near < opt.spindle_diameter / 2)
+        problems.push_back(fmt::format("core hole {}: opens into the spindle hole ({:.2f} mm from the axis, spindle radius {})",
+                                       i + 1, near, opt.spindle_diameter / 2));
+    }
+    for (int k = 0; k < opt.sections; ++k) {
+      const double a = 2 * std::numbers::pi * k / opt.sections;
+      const Vec3 along{std::cos(a), std::sin(a), 0}, nrm{-std::sin(a), std::cos(a), 0};
+      double lo = kInf, hi = -kInf, reach = -kInf;
+      for (const Vec3& p : pts) lo = std::min(lo, dot(p, nrm)), hi = std::max(hi, dot(p, nrm)), reach = std::max(reach, dot(p, along));
+      if (reach > 0 && lo < 0 && hi > 0)
+        problems.push_back(fmt::format("core hole {}: crosses the section cut at {:.0f} deg", i + 1, 360.0 * k / opt.sections));
+    }
+  }
+  return problems;
+}
+
+}  // namespace sherd

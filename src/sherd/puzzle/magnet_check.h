@@ -1,0 +1,56 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "sherd/mesh/mesh.h"
+#include "sherd/mesh/raycast.h"
+#include "sherd/puzzle/magnets.h"
+
+namespace sherd {
+
+//! What the mesh says about one planned piece hole.
+struct HoleMeasure {
+  double designed_volume = 0;  //!< mm³: the hole prism within the shell (what the hole should remove)
+  double removed_volume = 0;   //!< mm³: shell minus piece, measured around the hole
+  double nominal_volume = 0;   //!< mm³: pi r² (r1 - axis face), for the report
+  double edge_distance = 0;    //!< mm from the rim to the nearest fracture wall
+  double skin = 0;             //!< mm of piece material beyond the bottom, on the axis
+  int open_rim_lines = 0;      //!< lines just outside the rim with no piece material (a breakout)
+  double core_offset = -1;     //!< mm between this hole's axis and the nearest core hole's, at the face; -1 = none
+  bool found = false;          //!< removed within the volume tolerance of designed
+};
+
+//! The magnet checks of one piece.
+struct MagnetCheck {
+  std::string name;
+  int planned = 0, found = 0;
+  std::vector<HoleMeasure> holes;
+  std::size_t unexplained_vertices = 0;  //!< vertices on no shell face, wall or planned hole
+  std::vector<std::string> problems;     //!< one line each; empty when the piece passes
+  bool ok() const { return problems.empty(); }
+};
+
+//! Tolerances of check_magnets.
+struct MagnetCheckOptions {
+  double volume_tolerance = 0.01;  //!< relative, removed vs designed
+  double axis_tolerance = 0.05;    //!< mm, piece vs core hole axis at the piece face
+  double surface_tolerance = 1e-3; //!< mm, a vertex "on" the shell or a wall
+  //! Regions (centre, radius) where other features (the engraved number) may add vertices.
+  std::vector<std::pair<Vec3, double>> allowed;
+};
+
+//! Checks a rendered piece against its planned holes: count, removed volume
+//! (line integrals of shell minus piece over the hole's cross-section and a
+//! 1 mm ring around it, so the hole-free piece need not be rendered), margin
+//! from the fracture walls, skin, a core hole on the same axis, and no
+//! vertices unexplained by shell, walls (kerf) or planned holes.
+MagnetCheck check_magnets(const std::string& name, const TriMesh& piece, const Bvh& shell,
+                          const std::vector<Vec3>& outline, double kerf, const std::vector<HoleCylinder>& holes,
+                          const std::vector<HoleCylinder>& core_holes, const MagnetOptions& opt,
+                          const MagnetCheckOptions& check = {});
+
+//! Problems of core holes: opening into the spindle hole or crossing a section cut.
+std::vector<std::string> check_core_holes(const std::vector<HoleCylinder>& core_holes, const MagnetOptions& opt);
+
+}  // namespace sherd

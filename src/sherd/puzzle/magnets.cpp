@@ -1,0 +1,408 @@
+#include "sherd/puzzle/magnets.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <numbers>
+#include <sstream>
+
+#include "sherd/errors.h"
+#include "sherd/fracture/sphere.h"
+#include "sherd/fracture/spherical_polygon.h"
+
+namespace sherd {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+//! A number as OpenSCAD reads it back to within 1e-10 relative.
+std::string scad_number(double x) {
+  if (std::abs(x) < 1e-12) return "0";
+  return fmt::format("{:.11g}", x);
+}
+
+void check_options(const MagnetOptions& o) {
+  if (!(o.diameter > 0) || !(o.height > 0))
+    throw ConfigError(fmt::format("magnets.diameter ({}) and magnets.height ({}) must be > 0 mm", o.diameter, o.height));
+  if (!(o.diameter_clearance >= 0) || !(o.depth_clearance >= 0) || !(o.edge_margin >= 0) || !(o.skin >= 0))
+    throw ConfigError("magnets.diameter_clearance, depth_clearance, edge_margin and skin must be >= 0 mm");
+  if (o.k_min < 0 || o.k_max < o.k_min)
+    throw ConfigError(fmt::format("magnets.k_min ({}) and k_max ({}) need 0 <= k_min <= k_max", o.k_min, o.k_max));
+  if (!(o.area_per_magnet > 0)) throw ConfigError("magnets.area_per_magnet must be > 0 mm²");
+  if (!(o.grid_step > 0) || o.sides < 6) throw ConfigError("magnets.grid_step must be > 0 and magnets.sides >= 6");
+}
+
+//! Unit vectors u, w perpendicular to axis, chosen as puzzle.scad's magnet_hole and kerf_post do.
+void hole_frame(const Vec3& axis, Vec3& u, Vec3& w) {
+  u = normalized(cross(axis, std::abs(axis.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0}));
+  w = cross(axis, u);
+}
+
+//! Sorted hits of the line origin + t dir (t any sign) with the mesh, from far before origin.
+std::vector<double> line_hits(const Bvh& bvh, const Vec3& origin, const Vec3& dir) {
+  const double back = 1e4;
+  std::vector<double> t = ray_hits(bvh, origin - back * dir, dir);
+  std::vector<double> out;
+  for (double x : t) {
+    x -= back;
+    if (out.empty() || std::abs(x - out.back()) > 1e-7) out.push_back(x);
+  }
+  return out;
+}
+
+//! The material interval [in, out] of a line that contains axial coordinate x,
+//! or the first one starting after x; empty (in > out) when there is none.
+std::pair<double, double> interval_at_or_after(const std::vector<double>& hits, double x) {
+  for (std::size_t i = 0; i + 1 < hits.size(); i += 2)
+    if (hits[i + 1] >= x) return {hits[i], hits[i + 1]};
+  return {kInf, -kInf};
+}
+
+struct Candidate {
+  Magnet magnet;
+  double face_min = 0, face_max = 0;  // inner-face axial range over the hole disc
+  std::string failure;                // empty when the hole fits
+};
+
+//! Evaluates a hole on direction d: faces over the disc, skin, edges, core room.
+Candidate evaluate(const Vec3& d, const std::vector<Vec3>& outline, const Bvh& shell, const Bvh* core,
+                   const MagnetOptions& opt, double kerf) {
+  Candidate c;
+  Magnet& m = c.magnet;
+  m.direction = d;
+  m.hole_diameter = opt.diameter + opt.diameter_clearance;
+  const double rh = prism_radius(m.hole_diameter / 2, opt.sides);
+  Vec3 u, w;
+  hole_frame(d, u, w);
+  std::vector<Vec3> offsets{{0, 0, 0}};
+  for (int k = 0; k < 8; ++k) {
+    const double a = 2 * std::numbers::pi * k / 8;
+    offsets.push_back(rh * (std::cos(a) * u + std::sin(a) * w));
+  }
+  // Inner face: the first shell interval of the axis ray from O.
+  std::vector<double> axis_hits = ray_hits(shell, {0, 0, 0}, d);
+  if (axis_hits.size() < 2) {
+    c.failure = "the ray from O misses the shell";
+    return c;
+  }
+  m.piece_face_r = axis_hits[0];
+  std::vector<std::pair<double, double>> walls;
+  c.face_min = kInf, c.face_max = -kInf;
+  for (const Vec3& o : offsets) {
+    auto iv = interval_at_or_after(line_hits(shell, o, d), 0.5 * m.piece_face_r);
+    if (!(iv.first <= iv.second) || std::abs(iv.first - m.piece_face_r) > 2 * rh) {
+      c.failure = "the inner face is broken or too steep over the hole";
+      return c;
+    }
+    walls.push_back(iv);
+    c.face_min = std::min(c.face_min, iv.first);
+    c.face_max = std::max(c.face_max, iv.first);
+  }
+  const double bottom = c.face_max + opt.height + opt.depth_clearance;
+  m.hole_depth = bottom - m.piece_face_r;
+  m.skin = kInf;
+  for (const auto& iv : walls) m.skin = std::min(m.skin, iv.second - bottom);
+  if (m.skin < opt.skin) {
+    c.failure = fmt::format("wall too thin: {:.2f} mm left beyond the hole, need {}", m.skin, opt.skin);
+    return c;
+  }
+  m.edge_distance = distance_to_walls(outline, c.face_min * d) - rh;
+  if (m.edge_distance < opt.edge_margin + kerf / 2) {
+    c.failure = fmt::format("{:.2f} mm from a fracture edge, need {}", m.edge_distance, opt.edge_margin + kerf / 2);
+    return c;
+  }
+  // Core face: the last core surface crossing before the piece face, per line.
+  double core_min = kInf, core_max = -kInf, core_floor = -kInf;
+  for (std::size_t i = 0; i < offsets.size(); ++i) {
+    double face = walls[i].first, top = -kInf, below = -kInf;
+    if (core) {
+      std::vector<double> h = line_hits(*core, offsets[i], d);
+      for (std::size_t j = 0; j < h.size(); ++j)
+        if (h[j] < face && j % 2 == 1) top = h[j], below = h[j - 1];
+      if (!(top > -kInf)) {
+        c.failure = "no core surface under the piece face";
+        return c;
+      }
+    } else {
+      top = face - opt.clearance;
+    }
+    core_min = std::min(core_min, top), core_max = std::max(core_max, top);
+    core_floor = std::max(core_floor, below);
+  }
+  const double axis_core = core ? core_min : m.piece_face_r - opt.clearance;
+  m.core_face_r = axis_core;
+  {  // the axis line's own core face
+    if (core) {
+      std::vector<double> h = line_hits(*core, {0, 0, 0}, d);
+      for (std::size_t j = 1; j < h.size(); j += 2)
+        if (h[j] < m.piece_face_r) m.core_face_r = h[j];
+    }
+  }
+  const double core_bottom = core_min - opt.height - opt.depth_clearance;
+  m.core_hole_depth = m.core_face_r - core_bottom;
+  if (core_bottom - core_floor < opt.skin) {
+    c.failure = "core too thin under the hole";
+    return c;
+  }
+  // Spindle and section cuts: the core hole (from its bottom out to the face) keeps skin from them.
+  const HoleCylinder ch = core_hole(m, opt);
+  if (opt.spindle_diameter > 0) {
+    const double dxy = std::hypot(d.x, d.y);
+    if (ch.r0 * dxy - rh < opt.spindle_diameter / 2 + opt.skin) {
+      c.failure = "the core hole would open into the spindle hole";
+      return c;
+    }
+  }
+  if (opt.sections > 0) {
+    const std::vector<Vec3> pts = hole_prism_points(ch, opt.sides);
+    for (int k = 0; k < opt.sections; ++k) {
+      const double a = 2 * std::numbers::pi * k / opt.sections;
+      const Vec3 along{std::cos(a), std::sin(a), 0}, n{-std::sin(a), std::cos(a), 0};
+      double lo = kInf, hi = -kInf, reach = -kInf;
+      for (const Vec3& p : pts) lo = std::min(lo, dot(p, n)), hi = std::max(hi, dot(p, n)), reach = std::max(reach, dot(p, along));
+      if (reach > 0 && lo < opt.skin && hi > -opt.skin) {
+        c.failure = fmt::format("the core hole would cross the section cut at {:.0f} deg", 360.0 * k / opt.sections);
+        return c;
+      }
+    }
+  }
+  return c;
+}
+
+//! Directions on a Fibonacci sphere with about `step` radians between neighbours.
+std::vector<Vec3> fibonacci_directions(double step) {
+  const int n = static_cast<int>(std::min(4e6, std::ceil(4 * std::numbers::pi / (step * step))));
+  std::vector<Vec3> out;
+  out.reserve(static_cast<std::size_t>(n));
+  const double golden = std::numbers::pi * (3 - std::sqrt(5.0));
+  for (int i = 0; i < n; ++i) {
+    const double z = 1 - (2 * i + 1.0) / n, r = std::sqrt(std::max(0.0, 1 - z * z));
+    out.push_back({r * std::cos(golden * i), r * std::sin(golden * i), z});
+  }
+  return out;
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+  return v[v.size() / 2];
+}
+
+}  // namespace
+
+int magnets_for_area(double area, const MagnetOptions& opt) {
+  const double extra = std::floor(std::max(0.0, area) / opt.area_per_magnet);
+  return static_cast<int>(std::clamp(opt.k_min + extra, double(opt.k_min), double(opt.k_max)));
+}
+
+double prism_radius(double radius, int sides) { return radius / std::cos(std::numbers::pi / sides); }
+
+double distance_to_walls(const std::vector<Vec3>& outline, const Vec3& p) {
+  double best = kInf;
+  auto to_ray = [&](const Vec3& c) {
+    const double t = dot(p, c);
+    return t > 0 ? norm(p - t * c) : norm(p);
+  };
+  for (std::size_t i = 0; i < outline.size(); ++i) {
+    const Vec3& a = outline[i];
+    const Vec3& b = outline[(i + 1) % outline.size()];
+    const Vec3 n = normalized(cross(a, b));
+    const Vec3 q = p - dot(p, n) * n;
+    double dist;
+    if (dot(cross(a, q), n) >= 0 && dot(cross(q, b), n) >= 0 && dot(q, a + b) > 0) dist = std::abs(dot(p, n));
+    else dist = std::min(to_ray(a), to_ray(b));
+    best = std::min(best, dist);
+  }
+  return best;
+}
+
+HoleCylinder piece_hole(const Magnet& m, const MagnetOptions& opt) {
+  // Open past the nearest face point over the disc: a steep face is up to a radius closer.
+  const double rh = prism_radius(m.hole_diameter / 2, opt.sides);
+  return {m.direction, m.piece_face_r - rh - opt.overshoot, m.piece_face_r + m.hole_depth, m.hole_diameter / 2};
+}
+
+HoleCylinder core_hole(const Magnet& m, const MagnetOptions& opt) {
+  const double rh = prism_radius(m.hole_diameter / 2, opt.sides);
+  // Stop short of the piece face so the core hole never reaches the piece.
+  const double top = std::min(m.core_face_r + rh + opt.overshoot, m.piece_face_r - 0.01);
+  return {m.direction, m.core_face_r - m.core_hole_depth, std::max(top, m.core_face_r), m.hole_diameter / 2};
+}
+
+std::vector<Vec3> hole_prism_points(const HoleCylinder& h, int sides) {
+  Vec3 u, w;
+  hole_frame(h.axis, u, w);
+  const double rho = prism_radius(h.radius, sides);
+  std::vector<Vec3> pts;
+  for (int ring = 0; ring < 2; ++ring)
+    for (int j = 0; j < sides; ++j) {
+      const double a = 2 * std::numbers::pi * j / sides;
+      pts.push_back((ring == 0 ? h.r0 : h.r1) * h.axis + rho * (std::cos(a) * u + std::sin(a) * w));
+    }
+  return pts;
+}
+
+MagnetPlacement place_magnets(const std::vector<Vec3>& outline, const Bvh& shell, const Bvh* core,
+                              const MagnetOptions& opt, double kerf) {
+  check_options(opt);
+  MagnetPlacement out;
+  const Vec3 centre = interior_point(outline);
+  std::vector<double> centre_hits = ray_hits(shell, {0, 0, 0}, centre);
+  const double r_est = centre_hits.empty() ? 100.0 : centre_hits.front();
+  PolygonLocator locator(outline);
+  std::vector<Candidate> good;
+  std::vector<double> faces;
+  std::size_t tried = 0;
+  std::string last_failure;
+  for (const Vec3& d : fibonacci_directions(opt.grid_step / r_est)) {
+    if (!locator.contains(d)) continue;
+    ++tried;
+    Candidate c = evaluate(d, outline, shell, core, opt, kerf);
+    if (c.magnet.piece_face_r > 0) faces.push_back(c.magnet.piece_face_r);
+    if (c.failure.empty()) good.push_back(std::move(c));
+    else last_failure = c.failure;
+  }
+  const double r_face = faces.empty() ? r_est : median(faces);
+  out.inner_area = spherical_polygon_area(outline) * r_face * r_face;
+  out.planned = magnets_for_area(out.inner_area, opt);
+  if (good.empty()) {
+    if (out.planned > 0)
+      out.problems.push_back(fmt::format("no room for a magnet among {} candidates (last: {})", tried,
+                                         last_failure.empty() ? "none inside the outline" : last_failure));
+    return out;
+  }
+  auto first = std::max_element(good.begin(), good.end(), [](const Candidate& a, const Candidate& b) {
+    return a.magnet.edge_distance < b.magnet.edge_distance;
+  });
+  std::vector<Vec3> chosen;
+  auto face_point = [](const Magnet& m) { return m.piece_face_r * m.direction; };
+  if (out.planned > 0) out.magnets.push_back(first->magnet), chosen.push_back(face_point(first->magnet));
+  const double spacing = opt.diameter + opt.diameter_clearance + 2 * opt.skin;
+  while (static_cast<int>(out.magnets.size()) < out.planned) {
+    double best = 0;
+    const Candidate* pick = nullptr;
+    for (const Candidate& c : good) {
+      double nearest = kInf;
+      for (const Vec3& p : chosen) nearest = std::min(nearest, distance(p, face_point(c.magnet)));
+      if (nearest > best) best = nearest, pick = &c;
+    }
+    if (!pick || best < spacing) {
+      out.problems.push_back(fmt::format("room for only {} of {} magnets", out.magnets.size(), out.planned));
+      break;
+    }
+    out.magnets.push_back(pick->magnet);
+    chosen.push_back(face_point(pick->magnet));
+  }
+  return out;
+}
+
+MagnetPlacement magnets_at(const std::vector<Vec3>& points, const std::vector<Vec3>& outline, const Bvh& shell,
+                           const Bvh* core, const MagnetOptions& opt, double kerf) {
+  check_options(opt);
+  MagnetPlacement out;
+  PolygonLocator locator(outline);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const Vec3 d = normalized(points[i]);
+    if (!locator.contains(d)) continue;
+    Candidate c = evaluate(d, outline, shell, core, opt, kerf);
+    if (c.failure.empty()) {
+      bool overlaps = false;
+      for (const Magnet& m : out.magnets)
+        overlaps |= distance(m.piece_face_r * m.direction, c.magnet.piece_face_r * d) < opt.diameter + opt.diameter_clearance + opt.skin;
+      if (overlaps) out.problems.push_back(fmt::format("magnet point {}: overlaps an earlier point's hole", i + 1));
+      else out.magnets.push_back(c.magnet);
+    } else {
+      out.problems.push_back(fmt::format("magnet point {}: {}", i + 1, c.failure));
+    }
+  }
+  out.planned = static_cast<int>(out.magnets.size());
+  return out;
+}
+
+std::vector<MagnetPlacement> magnets_from_points(const std::vector<Vec3>& points,
+                                                 const std::vector<std::vector<Vec3>>& outlines,
+                                                 const std::vector<int>& base_pieces, const Bvh& shell,
+                                                 const Bvh* core, const MagnetOptions& opt, double kerf) {
+  std::vector<MagnetPlacement> out(outlines.size());
+  std::vector<PolygonLocator> locators;
+  for (const auto& o : outlines) locators.emplace_back(o);
+  std::vector<int> owner(points.size(), -1);
+  for (std::size_t i = 0; i < points.size(); ++i)
+    for (std::size_t f = 0; f < outlines.size() && owner[i] < 0; ++f)
+      if (locators[f].contains(normalized(points[i]))) owner[i] = static_cast<int>(f);
+  for (std::size_t f = 0; f < outlines.size(); ++f) {
+    const bool base = std::find(base_pieces.begin(), base_pieces.end(), static_cast<int>(f)) != base_pieces.end();
+    std::vector<Vec3> mine;
+    for (std::size_t i = 0; i < points.size(); ++i)
+      if (owner[i] == static_cast<int>(f)) {
+        if (base) out[f].problems.push_back(fmt::format("magnet point {} lies in base piece {}; base pieces get no magnets", i + 1, f + 1));
+        else mine.push_back(points[i]);
+      }
+    if (!base) {
+      // Keep the file's numbering in the messages.
+      MagnetPlacement p = magnets_at(mine, outlines[f], shell, core, opt, kerf);
+      std::size_t j = 0;
+      for (std::size_t i = 0; i < points.size(); ++i)
+        if (owner[i] == static_cast<int>(f)) {
+          const std::string local = fmt::format("magnet point {}:", ++j);
+          for (auto& msg : p.problems)
+            if (msg.rfind(local, 0) == 0) msg = fmt::format("magnet point {}:", i + 1) + msg.substr(local.size());
+        }
+      out[f].magnets = std::move(p.magnets);
+      out[f].problems.insert(out[f].problems.end(), p.problems.begin(), p.problems.end());
+      out[f].planned = static_cast<int>(out[f].magnets.size());
+    }
+  }
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (owner[i] < 0 && !outlines.empty())
+      out[0].problems.push_back(fmt::format("magnet point {} lies in no fragment", i + 1));
+  return out;
+}
+
+std::vector<Vec3> read_magnet_points(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(fmt::format("{}: cannot open the magnet points file; check magnets.points", path));
+  std::vector<Vec3> out;
+  int line_no = 0;
+  for (std::string line; std::getline(in, line);) {
+    ++line_no;
+    line = line.substr(0, line.find('#'));
+    std::replace(line.begin(), line.end(), ',', ' ');
+    std::istringstream s(line);
+    Vec3 p;
+    if (!(s >> p.x)) continue;
+    if (!(s >> p.y >> p.z) || norm(p) == 0)
+      throw InputError(fmt::format("{}:{}: need three numbers x y z (not all 0) a line", path, line_no));
+    out.push_back(p);
+  }
+  return out;
+}
+
+std::string holes_scad(const std::vector<HoleCylinder>& holes) {
+  std::string s = "[";
+  for (std::size_t i = 0; i < holes.size(); ++i) {
+    const HoleCylinder& h = holes[i];
+    s += fmt::format("{}[[{}, {}, {}], {}, {}, {}]", i ? ",\n  " : "", scad_number(h.axis.x), scad_number(h.axis.y),
+                     scad_number(h.axis.z), scad_number(h.r0), scad_number(h.r1), scad_number(h.radius));
+  }
+  return s + "]";
+}
+
+std::string paper_holes_scad(const std::vector<Magnet>& magnets, const MagnetOptions& opt, const Bvh& shell) {
+  std::string s = "[";
+  for (std::size_t i = 0; i < magnets.size(); ++i) {
+    const Magnet& m = magnets[i];
+    std::vector<double> h = ray_hits(shell, {0, 0, 0}, m.direction);
+    const double outer = h.size() >= 2 ? h[1] : m.piece_face_r + m.hole_depth + opt.skin;
+    const double offset = (outer - m.piece_face_r) - m.hole_depth;
+    s += fmt::format("{}[[{}, {}, {}], {}, {}, {}]", i ? ",\n  " : "", scad_number(m.direction.x),
+                     scad_number(m.direction.y), scad_number(m.direction.z), scad_number(m.hole_diameter / 2),
+                     scad_number(offset), scad_number(2 * outer + 10));
+  }
+  return s + "]";
+}
+
+}  // namespace sherd

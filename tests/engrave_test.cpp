@@ -1,0 +1,59 @@
+#include "sherd/puzzle/engrave.h"
+
+#include <gtest/gtest.h>
+
+#include "magnet_fixtures.h"
+#include "sherd/errors.h"
+#include "sherd/fracture/spherical_polygon.h"
+#include "sherd/mesh/measure.h"
+
+namespace sherd {
+namespace {
+
+TEST(SevenSegment, SegmentCountsOfDigits) {
+  // 8 lights every segment, 1 two, 0 six.
+  EXPECT_EQ(seven_segment_boxes("8", 7, 1).size(), 7u);
+  EXPECT_EQ(seven_segment_boxes("1", 7, 1).size(), 2u);
+  EXPECT_EQ(seven_segment_boxes("10", 7, 1).size(), 8u);
+  EXPECT_THROW(seven_segment_boxes("1a", 7, 1), ConfigError);
+}
+
+TEST(SevenSegment, TextIsCentredAndAsTallAsAsked) {
+  auto boxes = seven_segment_boxes("808", 7, 1);  // lit from the left edge to the right edge
+  double x0 = 1e9, x1 = -1e9, y0 = 1e9, y1 = -1e9;
+  for (const auto& b : boxes) x0 = std::min(x0, b[0]), y0 = std::min(y0, b[1]), x1 = std::max(x1, b[2]), y1 = std::max(y1, b[3]);
+  EXPECT_NEAR(x0 + x1, 0, 1e-12);
+  EXPECT_NEAR(y1 - y0, 7, 1e-12);
+}
+
+TEST(Engrave, NumberSitsOnTheInnerFaceAwayFromHolesAndIsShallow) {
+  const TriMesh shell = testing::sphere_shell(100, 110, 90);
+  const Bvh bvh = build_bvh(shell);
+  const auto outline = testing::ragged_fragment({1, 0.2, 0.3}, 0.4);
+  const Vec3 c = normalized(interior_point(outline));
+  std::vector<HoleCylinder> holes{{c, 98, 104.5, 3.1}};
+  EngraveOptions opt;
+  auto e = engrave_number(12, outline, bvh, holes, 0.4, opt);
+  ASSERT_TRUE(e.has_value());
+  EXPECT_EQ(e->text, "12");
+  EXPECT_EQ(e->solids.size(), 7u);  // 1: two segments, 2: five
+  EXPECT_NEAR(norm(e->centre), 100, 0.1);
+  for (const TriMesh& m : e->solids) {
+    EXPECT_GT(signed_volume(m), 0);  // outward
+    for (const Vec3& v : m.vertices) {
+      EXPECT_LE(norm(v), 100 + opt.depth + 0.05);   // never deeper than the engraving depth
+      EXPECT_GE(norm(v), 100 - 1.2);
+      const double off_axis = norm(v - dot(v, c) * c);
+      EXPECT_GT(off_axis, 3.1 + opt.hole_gap - 0.01);  // clear of the hole
+    }
+  }
+  EXPECT_FALSE(engraving_scad(*e).empty());
+}
+
+TEST(Engrave, NoRoomGivesNothing) {
+  const Bvh bvh = build_bvh(testing::sphere_shell(100, 110, 60));
+  EXPECT_FALSE(engrave_number(5, testing::ragged_fragment({1, 0, 0}, 0.03), bvh, {}, 0, EngraveOptions{}).has_value());
+}
+
+}  // namespace
+}  // namespace sherd

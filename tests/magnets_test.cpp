@@ -1,0 +1,186 @@
+#include "sherd/puzzle/magnets.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+
+#include "magnet_fixtures.h"
+#include "sherd/errors.h"
+#include "sherd/fracture/spherical_polygon.h"
+#include "sherd/mesh/raycast.h"
+#include "sherd/puzzle/magnet_check.h"
+
+namespace sherd {
+namespace {
+
+using testing::ragged_fragment;
+using testing::sphere;
+using testing::sphere_shell;
+
+class SphereShell : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    shell_ = new Bvh(build_bvh(sphere_shell(100, 110)));
+    core_ = new Bvh(build_bvh(sphere(99.5)));
+  }
+  static void TearDownTestSuite() {
+    delete shell_;
+    delete core_;
+  }
+  static Bvh* shell_;
+  static Bvh* core_;
+};
+Bvh* SphereShell::shell_ = nullptr;
+Bvh* SphereShell::core_ = nullptr;
+
+//! The hole rim at the inner face stays inside the outline, edge_margin + kerf/2 from every wall.
+void expect_inside_with_margin(const std::vector<Vec3>& outline, const Magnet& m, const MagnetOptions& opt, double kerf) {
+  PolygonLocator loc(outline);
+  for (const Vec3& p : hole_prism_points(piece_hole(m, opt), opt.sides)) {
+    const Vec3 q = normalized(p);
+    EXPECT_TRUE(loc.contains(q));
+    EXPECT_GE(distance_to_walls(outline, normalized(p) * (m.piece_face_r - 0.2)), opt.edge_margin + kerf / 2 - 0.05);
+  }
+}
+
+TEST(MagnetRule, MoreMagnetsForLargerFacesUpToKMax) {
+  MagnetOptions opt;
+  EXPECT_EQ(magnets_for_area(100, opt), 1);
+  EXPECT_EQ(magnets_for_area(2600, opt), 2);
+  EXPECT_EQ(magnets_for_area(6000, opt), 3);
+  EXPECT_EQ(magnets_for_area(1e6, opt), 4);
+  opt.k_min = 2;
+  EXPECT_EQ(magnets_for_area(0, opt), 2);
+}
+
+TEST_F(SphereShell, RaggedFragmentGetsSpreadHolesInsideWithMargin) {
+  const auto outline = ragged_fragment({1, 0.2, 0.3}, 0.45);
+  MagnetOptions opt;
+  const double kerf = 0.4;
+  MagnetPlacement p = place_magnets(outline, *shell_, nullptr, opt, kerf);
+  EXPECT_TRUE(p.problems.empty()) << p.problems.front();
+  EXPECT_EQ(p.planned, magnets_for_area(p.inner_area, opt));
+  EXPECT_GE(p.planned, 2);
+  ASSERT_EQ(static_cast<int>(p.magnets.size()), p.planned);
+  for (const Magnet& m : p.magnets) {
+    EXPECT_NEAR(m.piece_face_r, 100, 0.1);
+    EXPECT_NEAR(m.core_face_r, m.piece_face_r - opt.clearance, 1e-9);
+    EXPECT_NEAR(m.hole_diameter, 6.2, 1e-12);
+    EXPECT_GE(m.hole_depth, 4.3 - 1e-9);
+    EXPECT_LE(m.hole_depth, 4.5);
+    EXPECT_GE(m.skin, opt.skin);
+    expect_inside_with_margin(outline, m, opt, kerf);
+  }
+  for (std::size_t i = 0; i < p.magnets.size(); ++i)
+    for (std::size_t j = i + 1; j < p.magnets.size(); ++j)
+      EXPECT_GT(distance(p.magnets[i].piece_face_r * p.magnets[i].direction,
+                         p.magnets[j].piece_face_r * p.magnets[j].direction),
+                2 * opt.diameter);
+}
+
+TEST_F(SphereShell, CoreHoleSharesTheRadialLine) {
+  const auto outline = ragged_fragment({0.3, 1, -0.2}, 0.3);
+  MagnetOptions opt;
+  MagnetPlacement p = place_magnets(outline, *shell_, core_, opt, 0);
+  ASSERT_FALSE(p.magnets.empty());
+  for (const Magnet& m : p.magnets) {
+    EXPECT_NEAR(m.core_face_r, 99.5, 0.1);
+    const HoleCylinder a = piece_hole(m, opt), b = core_hole(m, opt);
+    EXPECT_LT(norm(cross(a.axis, b.axis)) * a.r1, 1e-9);
+    EXPECT_LT(b.r1, m.piece_face_r);        // the core hole never reaches the piece
+    EXPECT_GT(a.r0 + 1e-9, b.r1 - 10);      // both start near the gap
+    EXPECT_GE(b.r1 - b.r0, opt.height + opt.depth_clearance);
+  }
+  EXPECT_TRUE(check_core_holes({core_hole(p.magnets[0], opt)}, opt).empty());
+}
+
+TEST_F(SphereShell, ThinWallIsReportedNotHoled) {
+  const Bvh thin = build_bvh(sphere_shell(100, 104, 60));
+  MagnetPlacement p = place_magnets(ragged_fragment({1, 0, 0}, 0.3), thin, nullptr, MagnetOptions{}, 0);
+  EXPECT_TRUE(p.magnets.empty());
+  ASSERT_EQ(p.problems.size(), 1u);
+  EXPECT_NE(p.problems[0].find("wall too thin"), std::string::npos) << p.problems[0];
+}
+
+TEST_F(SphereShell, CoreHolesAvoidSpindleAndSectionCuts) {
+  // A fragment straddling the cut plane y = 0 near the x axis, and one at the top around the spindle.
+  MagnetOptions opt;
+  for (Vec3 c : {Vec3{1, 0, 0.1}, Vec3{0.05, 0.02, 1}}) {
+    const auto outline = ragged_fragment(c, 0.35);
+    MagnetPlacement p = place_magnets(outline, *shell_, core_, opt, 0);
+    std::vector<HoleCylinder> holes;
+    for (const Magnet& m : p.magnets) holes.push_back(core_hole(m, opt));
+    EXPECT_TRUE(check_core_holes(holes, opt).empty());
+    EXPECT_FALSE(p.magnets.empty());
+  }
+  // The check itself: a hole on the cut plane and one along the spindle.
+  HoleCylinder cut{{1, 0, 0}, 90, 99, 3.1}, spindle{normalized(Vec3{0.01, 0, 1}), 90, 99, 3.1};
+  auto problems = check_core_holes({cut}, opt);
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_NE(problems[0].find("section cut at 0 deg"), std::string::npos) << problems[0];
+  opt.sections = 0;
+  problems = check_core_holes({spindle, cut}, opt);
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_NE(problems[0].find("core hole 1: opens into the spindle"), std::string::npos) << problems[0];
+}
+
+TEST_F(SphereShell, GivenPointsAreCheckedAndFailuresNamed) {
+  const auto outline = ragged_fragment({1, 0.2, 0.3}, 0.4);
+  const Vec3 centre = interior_point(outline);
+  const Vec3 near_edge = normalized(outline[0] * 0.98 + centre * 0.02);
+  const Vec3 elsewhere{-1, 0, 0};
+  MagnetPlacement p = magnets_at({centre * 50, near_edge, elsewhere}, outline, *shell_, nullptr, MagnetOptions{}, 0);
+  ASSERT_EQ(p.magnets.size(), 1u);
+  EXPECT_LT(distance(p.magnets[0].direction, normalized(centre)), 1e-12);
+  ASSERT_EQ(p.problems.size(), 1u);
+  EXPECT_NE(p.problems[0].find("magnet point 2"), std::string::npos) << p.problems[0];
+  EXPECT_NE(p.problems[0].find("fracture edge"), std::string::npos) << p.problems[0];
+}
+
+TEST_F(SphereShell, PointsInBasePiecesAreReported) {
+  // Two hemispheres: z >= 0 (piece 1, a base piece) and z <= 0 (piece 2).
+  std::vector<Vec3> top, bottom;
+  for (int i = 0; i < 8; ++i) {
+    const double a = 2 * std::numbers::pi * i / 8;
+    top.push_back({std::cos(a), std::sin(a), 0});
+  }
+  bottom.assign(top.rbegin(), top.rend());
+  auto placements = magnets_from_points({{0, 0, 1}, {0.3, 0.1, -1}}, {top, bottom}, {0}, *shell_, nullptr,
+                                        MagnetOptions{}, 0);
+  ASSERT_EQ(placements.size(), 2u);
+  EXPECT_TRUE(placements[0].magnets.empty());
+  ASSERT_EQ(placements[0].problems.size(), 1u);
+  EXPECT_NE(placements[0].problems[0].find("magnet point 1 lies in base piece 1"), std::string::npos);
+  EXPECT_EQ(placements[1].magnets.size(), 1u);
+  EXPECT_TRUE(placements[1].problems.empty());
+}
+
+TEST(MagnetPoints, ReadsThreeNumbersALineAndNamesBadLines) {
+  const auto path = std::filesystem::temp_directory_path() / "sherd_magnet_points.txt";
+  { std::ofstream(path) << "# directions\n1 0 0\n0, 1, 0  # comma separated\n\n"; }
+  auto pts = read_magnet_points(path.string());
+  ASSERT_EQ(pts.size(), 2u);
+  EXPECT_EQ(pts[1].y, 1);
+  { std::ofstream(path) << "1 0\n"; }
+  EXPECT_THROW(read_magnet_points(path.string()), InputError);
+  std::filesystem::remove(path);
+  EXPECT_THROW(read_magnet_points(path.string()), InputError);
+}
+
+TEST(MagnetOptionsCheck, RejectsNonsense) {
+  Bvh empty;
+  MagnetOptions opt;
+  opt.k_max = 0;
+  EXPECT_THROW(place_magnets({{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, empty, nullptr, opt, 0), ConfigError);
+}
+
+TEST(MagnetScad, HolesLiteralListsAxisRadiiAndRadius) {
+  EXPECT_EQ(holes_scad({{{0, 0, 1}, 98.5, 104.3, 3.1}}), "[[[0, 0, 1], 98.5, 104.3, 3.1]]");
+  EXPECT_EQ(holes_scad({}), "[]");
+}
+
+}  // namespace
+}  // namespace sherd
