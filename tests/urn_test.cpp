@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <numbers>
 
@@ -124,6 +126,35 @@ TEST(Urn, JsonErrorsNameTheField) {
 
 TEST(Urn, MissingProfileFileIsInputError) {
   EXPECT_THROW(read_urn_profile("/nonexistent/profile.json"), InputError);
+}
+
+}  // namespace
+}  // namespace sherd
+
+namespace sherd {
+namespace {
+
+TEST(Urn, OuterSurfaceIsOpenOnlyAtTheMouth) {
+  UrnProfile p = read_urn_profile(std::filesystem::path(SHERD_SOURCE_DIR) / "examples/saltdean-urn/profile.json");
+  TriMesh solid = make_urn(p, 20000);
+  TriMesh outer = make_urn(p, 20000, UrnSurface::Outer);
+  TopologyReport t = analyze(outer);
+  EXPECT_EQ(t.non_manifold_edges, 0u);
+  EXPECT_TRUE(t.consistently_oriented);
+  EXPECT_EQ(t.components, 1u);
+  ASSERT_GT(t.boundary_edges, 8u);
+  // Every boundary edge lies on the rim, at the top: the only hole is the mouth.
+  std::map<std::pair<std::uint32_t, std::uint32_t>, int> uses;
+  for (const auto& tri : outer.triangles)
+    for (int k = 0; k < 3; ++k) ++uses[std::minmax(tri[k], tri[(k + 1) % 3])];
+  for (const auto& [edge, n] : uses)
+    if (n == 1) {
+      EXPECT_NEAR(outer.vertices[edge.first].z, p.height(), 1e-9);
+      EXPECT_NEAR(outer.vertices[edge.second].z, p.height(), 1e-9);
+    }
+  Box b = bounding_box(outer);
+  EXPECT_NEAR(b.max.z, p.height(), 1e-9);
+  EXPECT_NEAR(bounding_box(solid).max.z, b.max.z, 1e-9);
 }
 
 }  // namespace

@@ -34,3 +34,8 @@ add_test(NAME e2e.voronoi-8-default-engine
 add_test(NAME e2e.voronoi-4-cgal
          COMMAND bash ${CLI}/e2e.sh ${SHERD} ${CMAKE_CURRENT_BINARY_DIR}/e2e-cgal 4 600 cgal)
 set_tests_properties(e2e.voronoi-8-default-engine e2e.voronoi-4-cgal PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
+
+# The paper's own fracture: a 16-piece hierarchical puzzle (Fig. 10 settings) rendered and verified.
+add_test(NAME e2e.hierarchical-16-default-engine
+         COMMAND bash ${CLI}/e2e.sh ${SHERD} ${CMAKE_CURRENT_BINARY_DIR}/e2e-hier 16 3000 auto hierarchical)
+set_tests_properties(e2e.hierarchical-16-default-engine PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)

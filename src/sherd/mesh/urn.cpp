@@ -231,11 +231,14 @@ UrnProfile read_urn_profile(const std::filesystem::path& path) {
   return urn_profile_from_json(j, path.string());
 }
 
-TriMesh make_urn(const UrnProfile& p, std::size_t target_triangles) {
+TriMesh make_urn(const UrnProfile& p, std::size_t target_triangles, UrnSurface surface) {
   Meridian m = build_meridian(p);
+  // A scan sees only the base and the outer wall: the rest of the section goes.
+  const int pieces = surface == UrnSurface::Outer ? 2 : 5;
+  for (int i = pieces; i < 5; ++i) m.pieces[i].clear();
   std::vector<double> len;
   double rmax = 0;
-  for (const auto& piece : m.pieces) len.push_back(length(piece));
+  for (int i = 0; i < pieces; ++i) len.push_back(length(m.pieces[i]));
   for (const RZ& q : m.pieces[Meridian::kOuter]) rmax = std::max(rmax, q.r);
   double total_len = 0;
   for (double l : len) total_len += l;
@@ -250,12 +253,13 @@ TriMesh make_urn(const UrnProfile& p, std::size_t target_triangles) {
     bool outer;
   };
   std::vector<Ring> rings;  // meridian points from the base pole to the floor pole
-  for (int i = 0; i < 5; ++i) {
+  for (int i = 0; i < pieces; ++i) {
     auto pts = resample(m.pieces[i], per_piece[static_cast<std::size_t>(i)]);
     for (std::size_t k = (i == 0 ? 0 : 1); k < pts.size(); ++k) rings.push_back({pts[k], i == Meridian::kOuter});
   }
   TriMesh mesh;
-  const std::size_t last = rings.size() - 1;
+  // The solid ends in a pole on the floor; the outer surface at the open rim.
+  const std::size_t last = surface == UrnSurface::Outer ? rings.size() : rings.size() - 1;
   auto n32 = static_cast<std::uint32_t>(n_ang);
   mesh.vertices.push_back({0, 0, rings[0].q.z});
   for (std::size_t i = 1; i < last; ++i)
@@ -264,7 +268,7 @@ TriMesh make_urn(const UrnProfile& p, std::size_t target_triangles) {
       double r = rings[i].q.r - (rings[i].outer ? groove_depth(p, theta, rings[i].q.z) : 0);
       mesh.vertices.push_back({r * std::cos(theta), r * std::sin(theta), rings[i].q.z});
     }
-  mesh.vertices.push_back({0, 0, rings[last].q.z});
+  if (surface == UrnSurface::Solid) mesh.vertices.push_back({0, 0, rings[last].q.z});
   const auto top = static_cast<std::uint32_t>(mesh.vertices.size() - 1);
   auto v = [&](std::size_t i, std::uint32_t j) { return static_cast<std::uint32_t>(1 + (i - 1) * n_ang) + j % n32; };
   // Normal cross(angular, meridian) points out of the section, i.e. outward.
@@ -274,7 +278,8 @@ TriMesh make_urn(const UrnProfile& p, std::size_t target_triangles) {
       mesh.triangles.push_back({v(i, j), v(i, j + 1), v(i + 1, j)});
       mesh.triangles.push_back({v(i + 1, j), v(i, j + 1), v(i + 1, j + 1)});
     }
-  for (std::uint32_t j = 0; j < n32; ++j) mesh.triangles.push_back({v(last - 1, j), v(last - 1, j + 1), top});
+  if (surface == UrnSurface::Solid)
+    for (std::uint32_t j = 0; j < n32; ++j) mesh.triangles.push_back({v(last - 1, j), v(last - 1, j + 1), top});
   return mesh;
 }
 

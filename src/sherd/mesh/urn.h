@@ -48,8 +48,12 @@ UrnProfile read_urn_profile(const std::filesystem::path& path);
 //! mouth: outer wall with grooves, rim top, inner wall (the outer profile
 //! offset inward by the wall thickness), floor and base. The triangle count is
 //! within a few per cent of `target_triangles` (at least about 200).
+//! Which surface make_urn builds: the closed thick-walled solid, or only the
+//! base and outer wall as a scan sees them (open at the rim, the mouth).
+enum class UrnSurface { Solid, Outer };
+
 //! Throws GeometryError when the profile curves too tightly for the wall.
-TriMesh make_urn(const UrnProfile& profile, std::size_t target_triangles);
+TriMesh make_urn(const UrnProfile& profile, std::size_t target_triangles, UrnSurface surface = UrnSurface::Solid);
 
 //! Volume of the ideal urn (smooth profile, exact circles) by fine numerical
 //! integration, mm³; what make_urn converges to.

@@ -28,6 +28,22 @@ std::vector<ConfigKey> make_keys() {
        "Sphere centre O: \"auto\" (bounding-box centre), \"interior\" (the interior point farthest "
        "from the surface) or [x, y, z] in mm in the scaled frame."},
       {"mesh.triangles", 60000, "Triangle count when the input is a procedural urn profile."},
+      {"mesh.surface", "solid", "Procedural urn only: \"solid\" (the thick-walled pot) or \"outer\" (its outer "
+                                "wall as a scan sees it, open at the mouth; then shell.mode auto solidifies it)."},
+      {"shell.mode", kAuto,
+       "\"given\": the input is already the shell (a thick-walled closed solid, no core); "
+       "\"solidify\": the input is a scan's outer surface: make the shell and the core; "
+       "\"auto\": solidify when the input is open (a scan), else given."},
+      {"shell.thickness", 10.0, "Wall thickness t of the shell, mm (paper: 10)."},
+      {"shell.clearance", 0.5, "Gap between the shell's inner face and the core, mm."},
+      {"shell.voxel", kAuto, "Level-set voxel size in mm (\"auto\": from t and the model size)."},
+      {"core.spindle_diameter", 20.0, "Through-hole along the up axis for the rotating base's spindle, mm; 0 = none."},
+      {"core.sections", 4, "Printable core sections, split by vertical planes through the axis (paper: 4)."},
+      {"core.pin_diameter", 5.0, "Alignment-pin hole diameter on the section faces, mm."},
+      {"core.pin_length", 16.0, "Alignment-pin hole length across a cut, mm."},
+      {"core.flat_bottom", "none", "Cut the core flat below this height in mm (\"none\": keep it whole)."},
+      {"repair.keep_all_components", false, "Keep every part of a scan (false: only the largest)."},
+      {"repair.max_hole_size", 0.2, "Fill scan holes whose boundary is at most this times the model's diagonal."},
       {"pattern.kind", "voronoi", "Fracture pattern: voronoi or hierarchical."},
       {"pattern.pieces", 16, "Number of pieces N, 2 to 1000 (paper: 16)."},
       {"pattern.seed", 1, "Random seed; the same seed gives the same pattern on every machine."},
@@ -173,6 +189,21 @@ void check_values(const json& tree, const std::string& src) {
   if (!(c == kAuto || c == "interior" ||
         (c.is_array() && c.size() == 3 && std::all_of(c.begin(), c.end(), [](const json& x) { return x.is_number(); }))))
     bad(src, "mesh.centre", c, "must be \"auto\", \"interior\" or [x, y, z]");
+  one_of("shell.mode", {"auto", "given", "solidify"});
+  one_of("mesh.surface", {"solid", "outer"});
+  check_range(src, "shell.thickness", get("shell.thickness"), 0, 1e300, true, " mm");
+  check_range(src, "shell.clearance", get("shell.clearance"), 0, 20, false, " mm");
+  auto_or_number("shell.voxel");
+  check_range(src, "core.spindle_diameter", get("core.spindle_diameter"), 0, 1000, false, " mm");
+  integer(src, "core.sections", get("core.sections"));
+  check_range(src, "core.sections", get("core.sections"), 1, 32, false, "");
+  check_range(src, "core.pin_diameter", get("core.pin_diameter"), 0, 100, true, " mm");
+  check_range(src, "core.pin_length", get("core.pin_length"), 0, 200, true, " mm");
+  if (!(get("core.flat_bottom") == "none" || get("core.flat_bottom").is_number()))
+    bad(src, "core.flat_bottom", get("core.flat_bottom"), "must be \"none\" or a height in mm");
+  if (!get("repair.keep_all_components").is_boolean())
+    bad(src, "repair.keep_all_components", get("repair.keep_all_components"), "must be true or false");
+  check_range(src, "repair.max_hole_size", get("repair.max_hole_size"), 0, 10, false, "");
   integer(src, "mesh.triangles", get("mesh.triangles"));
   check_range(src, "mesh.triangles", get("mesh.triangles"), 100, 20e6, false, "");
   one_of("pattern.kind", {"voronoi", "hierarchical"});

@@ -20,6 +20,7 @@
 #include "sherd/mesh/urn.h"
 #include "sherd/pipeline/layout.h"
 #include "sherd/pipeline/plan.h"
+#include "sherd/pipeline/solidify.h"
 #include "sherd/render/driver.h"
 #include "sherd/render/engine.h"
 #include "sherd/scad/emit.h"
@@ -53,7 +54,8 @@ TriMesh load_artefact(const Config& c, const RunFlags& flags) {
   if (in.extension() == ".json") {
     auto t = c.at("mesh.triangles").get<std::size_t>();
     say(flags, fmt::format("prepare: generating the procedural urn from {} ({} triangles)", in.string(), t));
-    return make_urn(read_urn_profile(in), t);
+    auto surface = c.at("mesh.surface") == "outer" ? UrnSurface::Outer : UrnSurface::Solid;
+    return make_urn(read_urn_profile(in), t, surface);
   }
   WeldStats stats;
   TriMesh mesh = read_mesh(in, &stats);
@@ -80,7 +82,9 @@ void run_prepare(const Config& c, const RunFlags& flags) {
   TriMesh raw = load_artefact(c, flags);
   TopologyReport report = analyze(raw);
   say(flags, fmt::format("prepare: {}", report.summary()));
-  require_closed(report, c.input().filename().string());
+  std::string mode = c.at("shell.mode").get<std::string>();
+  if (mode == "auto") mode = report.closed() ? "given" : "solidify";
+  if (mode == "given") require_closed(report, c.input().filename().string());
 
   Framed framed = put_in_frame(raw, frame_options(c));
   if (c.at("mesh.centre") == "interior") {
@@ -91,10 +95,19 @@ void run_prepare(const Config& c, const RunFlags& flags) {
     say(flags, fmt::format("prepare: centre O moved to the interior point farthest from the surface"));
   }
   write_stl(framed.mesh, out.artefact());
-  // Issue 2 takes an already thick-walled solid, so the shell is the artefact itself.
-  write_stl(framed.mesh, out.shell());
+  json solid = json::object();
+  if (mode == "given") {
+    // A thick-walled closed solid is already the shell; there is no core to make.
+    write_stl(framed.mesh, out.shell());
+  } else {
+    Solidified s = solidify(c, framed.mesh, out, flags);
+    solid = {{"core_targets", s.core_targets}, {"voxel_mm", s.voxel}, {"shell_volume_mm3", s.shell_volume},
+             {"repairs", s.notes}};
+  }
   Box box = bounding_box(framed.mesh);
   json rep = {{"input", c.input().string()},
+              {"mode", mode},
+              {"solidify", solid},
               {"triangles", report.triangles},
               {"vertices", report.vertices},
               {"boundary_edges", report.boundary_edges},
@@ -188,11 +201,13 @@ json read_json(const fs::path& path, const char* stage) {
 
 Plan read_plan(const Layout& out) { return plan_from_json(read_json(out.plan(), "plan"), out.plan().string()); }
 
-Engine engine_for(const Config& c) {
-  EngineRequest req;
-  req.engine = c.at("render.engine").get<std::string>();
-  req.openscad_path = c.at("render.openscad").get<std::string>();
-  return find_engine(req);
+// Core and core sections made by solidify, rendered with the pieces.
+std::vector<std::string> core_targets(const Layout& out) {
+  json rep = read_json(out.mesh_report(), "prepare");
+  std::vector<std::string> t;
+  if (rep.contains("solidify") && rep["solidify"].contains("core_targets"))
+    for (const auto& x : rep["solidify"]["core_targets"]) t.push_back(x.get<std::string>());
+  return t;
 }
 
 // The pieces that get a .scad and an STL: those whose sector holds material.
@@ -235,8 +250,14 @@ void run_scad(const Config& c, const RunFlags& flags) {
     mk.targets.push_back(p->name);
   }
   mk.shared_inputs = shared_inputs();
+  for (const auto& t : core_targets(out)) mk.targets.push_back(t);
+  if (!mk.targets.empty() && fs::exists(out.scad("shell"))) {
+    mk.mesh_targets = {"shell"};
+    mk.mesh_inputs = {"mesh/outer.stl", "mesh/inner.stl", "scad/shell_lib.scad"};
+    mk.shared_inputs.push_back("mesh/core_surface.stl");
+  }
   try {
-    mk.engine_command = engine_for(c).make_command();
+    mk.engine_command = configured_engine(c).make_command();
   } catch (const EngineError& e) {
     mk.engine_command = "openscad";  // the Makefile still works once one is installed
     say(flags, fmt::format("scad: warning: {}", e.what()));
@@ -247,7 +268,7 @@ void run_scad(const Config& c, const RunFlags& flags) {
 }
 
 bool run_render(const Config& c, const RunFlags& flags) {
-  Engine engine = engine_for(c);
+  Engine engine = configured_engine(c);
   Layout out(c.output());
   Plan plan = read_plan(out);
   say(flags, fmt::format("render: engine {}", engine.name()));
@@ -259,6 +280,14 @@ bool run_render(const Config& c, const RunFlags& flags) {
     if (!fs::exists(j.scad)) throw InputError(fmt::format("{} is missing: run `sherd scad` first", j.scad.string()));
     j.output = out.stl(p->name);
     for (const auto& rel : shared_inputs()) j.inputs.push_back(out.root / rel);
+    jobs.push_back(std::move(j));
+  }
+  for (const auto& t : core_targets(out)) {
+    RenderJob j;
+    j.name = t;
+    j.scad = out.scad(t);
+    j.output = out.stl(t);
+    j.inputs = {out.mesh_dir() / "core_surface.stl", out.scad("shell_lib")};
     jobs.push_back(std::move(j));
   }
   fs::create_directories(out.stl_dir());
@@ -309,6 +338,25 @@ bool run_verify(const Config& c, const RunFlags& flags) {
     for (const auto& j : render_log.value("jobs", json::array()))
       if (j["name"] == pm["name"]) pm["render"] = {{"seconds", j["seconds"]}, {"engine", j["engine"]}};
   }
+  // Core and sections: printable solids too, though in no sector.
+  json core = json::array();
+  for (const auto& t : core_targets(out)) {
+    json entry = {{"name", t}, {"stl", (fs::path("stl") / (t + ".stl")).string()}};
+    if (!fs::exists(out.stl(t))) {
+      entry["ok"] = false;
+      entry["problems"] = {fmt::format("{} is missing: run `sherd render`", out.stl(t).string())};
+    } else {
+      TopologyReport r = analyze(read_mesh(out.stl(t)));
+      bool good = r.closed() && r.consistently_oriented && r.volume > 0;
+      entry.update({{"ok", good}, {"closed", r.closed()}, {"oriented", r.consistently_oriented}, {"volume_mm3", r.volume},
+                    {"triangles", r.triangles}, {"components", r.components}});
+      if (!good) entry["problems"] = {r.summary()};
+    }
+    say(flags, fmt::format("verify: {} {}", t, entry["ok"].get<bool>() ? "ok" : entry["problems"][0].get<std::string>()));
+    if (!entry["ok"].get<bool>()) manifest["ok"] = false;
+    core.push_back(entry);
+  }
+  manifest["core"] = core;
   manifest["puzzle"] = c.name();
   manifest["pattern"] = {{"kind", plan.pattern_kind}, {"seed", plan.seed}, {"pieces", plan.pieces.size()}};
   manifest["sectors"] = {{"r_near", plan.r_near}, {"r_far", plan.r_far}, {"kerf", plan.kerf}};
@@ -319,10 +367,11 @@ bool run_verify(const Config& c, const RunFlags& flags) {
     say(flags, fmt::format("verify: {} {:>10.0f} mm³ {:>7} triangles  {}", p.name, p.volume, p.triangles,
                            p.ok() ? "ok" : p.problems.front()));
   for (const auto& problem : report.problems) say(flags, "verify: " + problem);
+  bool ok = manifest["ok"].get<bool>();
   say(flags, fmt::format("verify: {} — pieces {:.6g} mm³, shell {:.6g} mm³ ({:.4f} % apart); {}",
-                         report.ok() ? "PASS" : "FAIL", report.pieces_volume, report.shell_volume,
+                         ok ? "PASS" : "FAIL", report.pieces_volume, report.shell_volume,
                          100 * report.relative_volume_error, out.manifest().string()));
-  return report.ok();
+  return ok;
 }
 
 bool run_build(const Config& c, const RunFlags& flags) {

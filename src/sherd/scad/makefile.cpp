@@ -31,6 +31,8 @@ std::string output_makefile(const MakefileSpec& spec) {
   if (spec.targets.empty()) throw OutputError("Makefile: no targets to render");
   for (const auto& t : spec.targets) check_make_word(t, "target");
   for (const auto& s : spec.shared_inputs) check_make_word(s, "shared input");
+  for (const auto& t : spec.mesh_targets) check_make_word(t, "mesh target");
+  for (const auto& s : spec.mesh_inputs) check_make_word(s, "mesh input");
   if (spec.engine_command.find('\n') != std::string::npos)
     throw OutputError("Makefile: the engine command must be one line");
   // In a make variable, $ starts a reference and # a comment.
@@ -55,6 +57,17 @@ std::string output_makefile(const MakefileSpec& spec) {
   s += "\t@echo \"render $*\"\n";
   s += "\t@$(OPENSCAD) -o stl/$*.tmp.stl scad/$*.scad > logs/$*.log 2>&1 && mv -f stl/$*.tmp.stl $@ \\\n";
   s += "\t  || { rm -f stl/$*.tmp.stl; echo \"failed: $* (see logs/$*.log)\" >&2; exit 1; }\n\n";
+  if (!spec.mesh_targets.empty()) {
+    // Intermediate solids (the shell) that the pieces import: rendered first, the same way.
+    s += "MESH_TARGETS :=";
+    for (const auto& t : spec.mesh_targets) s += " " + t;
+    s += "\nMESH_INPUTS :=";
+    for (const auto& i : spec.mesh_inputs) s += " " + i;
+    s += "\n\n$(MESH_TARGETS:%=mesh/%.stl): mesh/%.stl: scad/%.scad $(MESH_INPUTS) | logs\n";
+    s += "\t@echo \"render $*\"\n";
+    s += "\t@$(OPENSCAD) -o mesh/$*.tmp.stl scad/$*.scad > logs/$*.log 2>&1 && mv -f mesh/$*.tmp.stl $@ \\\n";
+    s += "\t  || { rm -f mesh/$*.tmp.stl; echo \"failed: $* (see logs/$*.log)\" >&2; exit 1; }\n\n";
+  }
   s += "stl logs:\n\tmkdir -p $@\n\n";
   s += "clean:\n\trm -f $(TARGETS:%=stl/%.stl) $(TARGETS:%=stl/%.tmp.stl)\n";
   return s;

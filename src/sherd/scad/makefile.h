@@ -12,6 +12,8 @@ struct MakefileSpec {
   std::vector<std::string> targets;        //!< stems: "piece_01", ..., "core"; scad/X.scad -> stl/X.stl
   std::string engine_command;              //!< shell words, already quoted, e.g. from shell_quote()
   std::vector<std::string> shared_inputs;  //!< relative to the output folder: "mesh/shell.stl", "scad/puzzle.scad", ...
+  std::vector<std::string> mesh_targets;   //!< stems rendered first from scad/X.scad to mesh/X.stl (the shell)
+  std::vector<std::string> mesh_inputs;    //!< what those depend on besides their scad, relative to the output folder
 };
 
 //! Text of the output folder's Makefile: `make -C out/NAME -j2` renders every

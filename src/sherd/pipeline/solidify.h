@@ -1,0 +1,31 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "sherd/mesh/mesh.h"
+#include "sherd/pipeline/config.h"
+#include "sherd/pipeline/layout.h"
+#include "sherd/pipeline/pipeline.h"
+
+namespace sherd {
+
+//! What solidifying a scan produced, for report.json and the later stages.
+struct Solidified {
+  std::vector<std::string> core_targets;  //!< "core", "core_section_1", ...: scad/X.scad -> stl/X.stl
+  double voxel = 0;                        //!< level-set voxel used, mm
+  double shell_volume = 0;                 //!< of the rendered mesh/shell.stl, mm³
+  std::vector<std::string> notes;          //!< what the scan repair did
+};
+
+//! Paper step 1 for a raw scan (already in the puzzle frame): repairs it,
+//! computes the offset surfaces (mesh/outer, inner, core_surface.stl), writes
+//! scad/shell.scad, core.scad and core_section_K.scad, and renders
+//! mesh/shell.stl with OpenSCAD, since every piece imports it.
+Solidified solidify(const Config& config, const TriMesh& scan, const Layout& out, const RunFlags& flags);
+
+//! The engine the configuration asks for (render.engine, render.openscad).
+struct Engine;
+Engine configured_engine(const Config& config);
+
+}  // namespace sherd
