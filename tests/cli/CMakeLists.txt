@@ -39,3 +39,12 @@ set_tests_properties(e2e.voronoi-8-default-engine e2e.voronoi-4-cgal PROPERTIES 
 add_test(NAME e2e.hierarchical-16-default-engine
          COMMAND bash ${CLI}/e2e.sh ${SHERD} ${CMAKE_CURRENT_BINARY_DIR}/e2e-hier 16 3000 auto hierarchical)
 set_tests_properties(e2e.hierarchical-16-default-engine PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
+
+# A centre outside the solid (an arch: its box centre lies under it) leaves
+# sectors empty: sherd names them before rendering and offers an inner centre.
+add_test(NAME cli.empty-sectors-are-named
+         COMMAND bash ${CLI}/expect_error.sh "2 of 16 sectors hold no material \\(piece_04, piece_07\\).*--centre interior"
+                 bash -c "${SHERD} prepare ${CLI}/data/arch.json -o ${CMAKE_CURRENT_BINARY_DIR}/arch 2>/dev/null && ${SHERD} pattern ${CLI}/data/arch.json -o ${CMAKE_CURRENT_BINARY_DIR}/arch 2>/dev/null && ${SHERD} plan ${CLI}/data/arch.json -o ${CMAKE_CURRENT_BINARY_DIR}/arch")
+add_test(NAME cli.interior-centre-fills-every-sector
+         COMMAND bash -c "${SHERD} prepare ${CLI}/data/arch.json --centre interior -o ${CMAKE_CURRENT_BINARY_DIR}/arch-in && ${SHERD} pattern ${CLI}/data/arch.json -o ${CMAKE_CURRENT_BINARY_DIR}/arch-in && ${SHERD} plan ${CLI}/data/arch.json --centre interior -o ${CMAKE_CURRENT_BINARY_DIR}/arch-in")
+set_tests_properties(cli.interior-centre-fills-every-sector PROPERTIES PASS_REGULAR_EXPRESSION "plan: 16 sectors" FAIL_REGULAR_EXPRESSION "error")

@@ -109,7 +109,7 @@ TriMesh read_with_assimp(const std::filesystem::path& path) {
 TriMesh read_mesh(const std::filesystem::path& path, WeldStats* stats) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec))
-    throw InputError(fmt::format("{}: no such file; check the path (mesh.input)", path.string()));
+    throw InputError(fmt::format("{}: no such file", path.string()));
   if (std::filesystem::is_directory(path, ec))
     throw InputError(fmt::format("{}: is a folder, not a mesh file; give the path of the scan", path.string()));
   if (std::filesystem::file_size(path, ec) == 0)

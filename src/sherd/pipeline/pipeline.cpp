@@ -48,9 +48,21 @@ void write_json(const fs::path& path, const json& j) {
   write_text_atomic(path, j.dump(2) + "\n");
 }
 
+json read_json(const fs::path& path, const char* stage) {
+  std::ifstream in(path);
+  if (!in) throw InputError(fmt::format("{} is missing: run `sherd {}` first", path.string(), stage));
+  try {
+    return json::parse(in);
+  } catch (const json::parse_error& e) {
+    throw InputError(fmt::format("{}: not valid JSON ({}); run `sherd {}` again", path.string(), e.what(), stage));
+  }
+}
+
 // The artefact as a closed solid in millimetres, from a mesh file or an urn profile.
 TriMesh load_artefact(const Config& c, const RunFlags& flags) {
   fs::path in = c.input();
+  if (!fs::exists(in))
+    throw InputError(fmt::format("{}: no such file; check \"input\" in the puzzle configuration", in.string()));
   if (in.extension() == ".json") {
     auto t = c.at("mesh.triangles").get<std::size_t>();
     say(flags, fmt::format("prepare: generating the procedural urn from {} ({} triangles)", in.string(), t));
@@ -165,6 +177,9 @@ void run_pattern(const Config& c, const RunFlags& flags) {
 
 void run_plan(const Config& c, const RunFlags& flags) {
   Layout out(c.output());
+  if (!fs::exists(out.shell())) throw InputError(fmt::format("{} is missing: run `sherd prepare` first", out.shell().string()));
+  if (!fs::exists(out.pattern_json()))
+    throw InputError(fmt::format("{} is missing: run `sherd pattern` first", out.pattern_json().string()));
   Plan plan = make_plan(c, read_mesh(out.shell()), read_pattern_json(out.pattern_json()));
   write_json(out.plan(), plan_to_json(plan));
   std::vector<std::string> empty;
@@ -174,11 +189,14 @@ void run_plan(const Config& c, const RunFlags& flags) {
                          plan.r_near, plan.r_far));
   if (!empty.empty()) {
     std::string names = fmt::format("{}", fmt::join(empty, ", "));
+    // The suggestion in the frame --centre takes: the scaled input, before centring.
+    json rep = read_json(out.mesh_report(), "prepare");
+    const json& o = rep["centre_in_scaled_input"];
+    Vec3 at = Vec3{o[0].get<double>(), o[1].get<double>(), o[2].get<double>()} + plan.suggested_centre;
     std::string msg = fmt::format(
         "{} of {} sectors hold no material ({}): the centre O lies outside the solid; use --centre interior "
-        "(suggested O = [{:.1f}, {:.1f}, {:.1f}] mm) or --allow-empty",
-        empty.size(), plan.pieces.size(), names, plan.suggested_centre.x, plan.suggested_centre.y,
-        plan.suggested_centre.z);
+        "(O at {:.1f},{:.1f},{:.1f}, the interior point farthest from the surface) or --allow-empty",
+        empty.size(), plan.pieces.size(), names, at.x, at.y, at.z);
     if (!flags.allow_empty) throw GeometryError(msg);
     say(flags, "plan: warning: " + msg);
   }
@@ -189,15 +207,6 @@ void run_plan(const Config& c, const RunFlags& flags) {
 namespace sherd {
 namespace {
 
-json read_json(const fs::path& path, const char* stage) {
-  std::ifstream in(path);
-  if (!in) throw InputError(fmt::format("{} is missing: run `sherd {}` first", path.string(), stage));
-  try {
-    return json::parse(in);
-  } catch (const json::parse_error& e) {
-    throw InputError(fmt::format("{}: not valid JSON ({}); run `sherd {}` again", path.string(), e.what(), stage));
-  }
-}
 
 Plan read_plan(const Layout& out) { return plan_from_json(read_json(out.plan(), "plan"), out.plan().string()); }
 

@@ -132,7 +132,7 @@ ShellSurfaces make_shell_surfaces(const TriMesh& scan_outer, const ShellOptions&
   if (loops.size() > 1)
     throw GeometryError(fmt::format(
         "the scan has {} open boundary loops; only one (the mouth) may stay open: fill the others "
-        "with repair_scan (repair.max_hole_edges)", loops.size()));
+        "(raise repair.max_hole_size) or close them in a mesh editor", loops.size()));
 
   ShellSurfaces out;
   out.voxel = shell_voxel(scan_outer, opt);
