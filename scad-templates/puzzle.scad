@@ -80,13 +80,39 @@ module kerf_post(axis, r0, r1, h, sides) {
   polyhedron(points = points, faces = faces);
 }
 
-// One piece: the shell inside the sector, minus the kerf.
-module piece(shell_file, dirs, cap, n_outline, r_near, r_far, kerf = 0) {
+// The shell inside the sector, minus the kerf.
+module piece_body(shell_file, dirs, cap, n_outline, r_near, r_far, kerf = 0) {
   difference() {
     intersection() {
       import(shell_file);
       sector(dirs, cap, n_outline, r_near, r_far);
     }
     if (kerf > 0) kerf_walls([for (i = [0 : n_outline - 1]) dirs[i]], r_near, r_far, kerf);
+  }
+}
+
+// One piece: the shell inside the sector, minus the kerf, minus the magnet
+// holes and the engraved number.
+//   holes:       [[axis, r0, r1, radius], ...]: a blind hole along the unit
+//                vector axis from r0 to r1 mm from O, a prism of hole_sides
+//                sides circumscribing the circle of that radius (so the
+//                magnet always fits); sherd starts r0 in the air inside the
+//                inner face and ends r1 at the hole's bottom.
+//   paper_holes: the paper's construction, [[axis, radius, offset, length], ...]:
+//                a cylinder from O along axis intersected with the piece,
+//                moved offset mm towards O, subtracted (the hole then ends
+//                offset mm before the outer face).
+//   engraving:   [[points, faces], ...] polyhedra cut into the inner face.
+module piece(shell_file, dirs, cap, n_outline, r_near, r_far, kerf = 0, holes = [], paper_holes = [],
+             engraving = [], hole_sides = 32) {
+  difference() {
+    piece_body(shell_file, dirs, cap, n_outline, r_near, r_far, kerf);
+    for (h = holes) kerf_post(h[0], h[1], h[2], h[3], hole_sides);
+    for (h = paper_holes)
+      translate(-h[2] * h[0]) intersection() {
+        piece_body(shell_file, dirs, cap, n_outline, r_near, r_far, kerf);
+        kerf_post(h[0], 0, h[3], h[1], hole_sides);
+      }
+    for (e = engraving) polyhedron(points = e[0], faces = e[1]);
   }
 }

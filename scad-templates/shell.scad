@@ -21,16 +21,50 @@ module sherd_below(frame, size) {
 // The core: the offset at t + clearance, clipped below the mouth plane (open
 // vessels: it fills the cavity up to the rim), minus the spindle hole along z
 // and, optionally, everything below z = bottom_z (a flat bottom).
-module sherd_core(core, spindle_d, size, frame = undef, bottom_z = undef) {
+//   holes:  magnet holes [[axis, r0, r1, radius], ...]: a prism of hole_sides
+//           sides circumscribing the circle, along the unit vector axis from
+//           r0 to r1 mm from O (the same radial lines as the pieces' holes).
+//   fused:  base pieces fused to the core, [[stl, sector_points, sector_faces], ...]:
+//           the piece plus the gap under it (its sector within the inner surface).
+//   grooves: guide-line polyhedra [[points, faces], ...] cut into the surface.
+module sherd_core(core, spindle_d, size, frame = undef, bottom_z = undef, holes = [], fused = [], inner = undef,
+                  grooves = [], hole_sides = 32) {
   difference() {
-    if (is_undef(frame)) import(core, convexity = 10);
-    else intersection() {
-      import(core, convexity = 10);
-      sherd_below(frame, size);
+    union() {
+      if (is_undef(frame)) import(core, convexity = 10);
+      else intersection() {
+        import(core, convexity = 10);
+        sherd_below(frame, size);
+      }
+      for (f = fused) {
+        import(f[0], convexity = 10);
+        intersection() {
+          import(inner, convexity = 10);
+          polyhedron(points = f[1], faces = f[2]);
+        }
+      }
     }
     if (spindle_d > 0) cylinder(d = spindle_d, h = 4 * size, center = true, $fn = 64);
     if (!is_undef(bottom_z)) translate([-size, -size, bottom_z - 2 * size]) cube(2 * size);
+    for (h = holes) sherd_hole(h[0], h[1], h[2], h[3], hole_sides);
+    for (g = grooves) polyhedron(points = g[0], faces = g[1]);
   }
+}
+
+// A prism around the radial line through unit vector axis, from r0 to r1 mm
+// from O, circumscribing a cylinder of radius r (as puzzle.scad's kerf_post,
+// so piece and core holes share corners).
+module sherd_hole(axis, r0, r1, r, sides) {
+  u0 = cross(axis, abs(axis[0]) < 0.9 ? [1, 0, 0] : [0, 1, 0]);
+  u = u0 / norm(u0);
+  w = cross(axis, u);
+  rho = r / cos(180 / sides);
+  points = [for (ring = [0 : 1], j = [0 : sides - 1])
+              (ring == 0 ? r0 : r1) * axis + rho * (cos(360 * j / sides) * u + sin(360 * j / sides) * w)];
+  faces = concat([[for (j = [0 : sides - 1]) j]],
+                 [[for (j = [sides - 1 : -1 : 0]) sides + j]],
+                 [for (j = [0 : sides - 1]) [j, sides + j, sides + (j + 1) % sides, (j + 1) % sides]]);
+  polyhedron(points = points, faces = faces);
 }
 
 // The wedge between the vertical half-planes at angles a0 < a1 (degrees) through the z axis.
@@ -51,13 +85,14 @@ module sherd_pin_holes(a, sites, d, len) {
 // Section k of K (the wedge from 360 k / K to 360 (k + 1) / K degrees) with
 // the pin holes of both cut faces, laid on its first cut face (z = 0) for
 // printing. sites[j] holds the pin sites of the face at 360 j / K degrees.
-module sherd_core_section(core, k, K, spindle_d, size, sites, pin_d, pin_len, frame = undef, bottom_z = undef) {
+module sherd_core_section(core, k, K, spindle_d, size, sites, pin_d, pin_len, frame = undef, bottom_z = undef,
+                          holes = [], fused = [], inner = undef, grooves = [], hole_sides = 32) {
   a0 = 360 * k / K;
   a1 = 360 * (k + 1) / K;
   rotate([90, 0, 0]) rotate([0, 0, -a0])
     difference() {
       intersection() {
-        sherd_core(core, spindle_d, size, frame, bottom_z);
+        sherd_core(core, spindle_d, size, frame, bottom_z, holes, fused, inner, grooves, hole_sides);
         sherd_wedge(a0, a1, size);
       }
       sherd_pin_holes(a0, sites[k], pin_d, pin_len);

@@ -58,10 +58,13 @@ double integrate(const Tri2& t, int s, F&& f) {
         std::array<std::array<double, 2>, 3> c;
         if (up == 0) c = {at(double(i) / s, double(j) / s), at(double(i + 1) / s, double(j) / s), at(double(i) / s, double(j + 1) / s)};
         else c = {at(double(i + 1) / s, double(j) / s), at(double(i + 1) / s, double(j + 1) / s), at(double(i) / s, double(j + 1) / s)};
+        // Interior points (1/6, 1/6, 2/3) of each sub-triangle: exact for quadratics and never on
+        // an edge, where the integrand jumps (the hole wall).
         for (int k = 0; k < 3; ++k) {
           const auto& p = c[k];
           const auto& q = c[(k + 1) % 3];
-          sum += sub / 3 * f((p[0] + q[0]) / 2, (p[1] + q[1]) / 2);
+          const auto& r = c[(k + 2) % 3];
+          sum += sub / 3 * f((p[0] + q[0]) / 6 + 2 * r[0] / 3, (p[1] + q[1]) / 6 + 2 * r[1] / 3);
         }
       }
   return sum;
@@ -97,8 +100,9 @@ MagnetCheck check_magnets(const std::string& name, const TriMesh& piece, const B
       const std::array<double, 2> q0{rho2 * std::cos(a0), rho2 * std::sin(a0)}, q1{rho2 * std::cos(a1), rho2 * std::sin(a1)};
       const Tri2 inner{{{0, 0}, p0, p1}};
       m.designed_volume += integrate(inner, 3, [&](double x, double y) { return shell_len(x, y, h.r0, h.r1); });
-      m.removed_volume += integrate(inner, 3, diff);
-      m.removed_volume += integrate(Tri2{{p0, q0, q1}}, 2, diff) + integrate(Tri2{{p0, q1, p1}}, 2, diff);
+      const double ri = integrate(inner, 3, diff);
+      const double rr = integrate(Tri2{{p0, q0, q1}}, 2, diff) + integrate(Tri2{{p0, q1, p1}}, 2, diff);
+      m.removed_volume += ri + rr;
     }
     std::vector<double> axis = line_hits(shell, {0, 0, 0}, h.axis);
     double face = h.r0;

@@ -75,7 +75,27 @@ std::string piece_scad(const PieceScad& p) {
     s += fmt::format("{}[{}, {}, {}]", i == 0 ? "" : (i % 8 == 0 ? ",\n  " : ", "), t[0], t[1], t[2]);
   }
   s += "];\n\n";
-  s += "piece(shell_file, concat(outline, steiner), cap, len(outline), r_near, r_far, kerf);\n";
+  std::string extra;
+  if (!p.holes.empty()) {
+    s += "// Magnet holes: [axis, r0, r1, radius], from r0 (inside the inner face) to the bottom at r1, mm from O.\n";
+    s += "holes = " + holes_scad(p.holes) + ";\n";
+    extra += ", holes = holes";
+  }
+  if (!p.paper_holes.empty()) {
+    s += "// Magnet holes by the paper's construction: [axis, radius, offset, length].\n";
+    s += "paper_holes = " + p.paper_holes + ";\n";
+    extra += ", paper_holes = paper_holes";
+  }
+  if (!p.engraving.empty()) {
+    s += "// The piece number, cut into the inner face.\n";
+    s += "engraving = " + p.engraving + ";\n";
+    extra += ", engraving = engraving";
+  }
+  if (!extra.empty()) {
+    s += "\n";
+    if (p.hole_sides != 32) extra += fmt::format(", hole_sides = {}", p.hole_sides);
+  }
+  s += "piece(shell_file, concat(outline, steiner), cap, len(outline), r_near, r_far, kerf" + extra + ");\n";
   return s;
 }
 

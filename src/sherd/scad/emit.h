@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "sherd/puzzle/magnets.h"
 #include "sherd/puzzle/sector.h"
 #include "sherd/vec3.h"
 
@@ -23,6 +24,10 @@ struct PieceScad {
   double kerf = 0;           //!< recorded in the header; the call uses params.scad's kerf
   std::string shell_path;    //!< recorded in the header; the call uses params.scad's shell_file
   std::string comment;       //!< more header lines (parameters that made it), may be empty
+  std::vector<HoleCylinder> holes;  //!< magnet holes (piece_hole()); empty = none
+  std::string paper_holes;   //!< paper_holes_scad() literal instead of holes; empty = none
+  std::string engraving;     //!< engraving_scad() literal of the engraved number; empty = none
+  int hole_sides = 32;       //!< MagnetOptions::sides
 };
 
 //! The global parameters in scad/params.scad, shared by every piece.

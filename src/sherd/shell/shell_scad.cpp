@@ -49,10 +49,31 @@ std::string sites_list(const CoreLayout& layout) {
 }
 
 // The arguments shared by sherd_core and sherd_core_section after the core path.
-std::string core_arguments(const CoreLayout& layout, const CoreOptions& opt) {
+std::string core_arguments(const ShellScadPaths& paths, const CoreLayout& layout, const CoreOptions& opt) {
   std::string s = "spindle_d = " + scad_number(opt.spindle_diameter) + ", size = " + scad_number(layout.size);
   if (layout.mouth) s += ",\n  frame = " + mouth_frame(*layout.mouth);
   if (opt.flat_bottom_z) s += ", bottom_z = " + scad_number(*opt.flat_bottom_z);
+  if (!layout.magnet_holes.empty()) {
+    s += ",\n  holes = " + holes_scad(layout.magnet_holes);
+    if (layout.hole_sides != 32) s += ", hole_sides = " + std::to_string(layout.hole_sides);
+  }
+  if (!layout.fused.empty()) {
+    s += ",\n  inner = " + scad_string_literal(paths.inner) + ",\n  fused = [";
+    for (std::size_t i = 0; i < layout.fused.size(); ++i) {
+      const auto& [stl, m] = layout.fused[i];
+      s += (i ? ",\n    [" : "\n    [") + scad_string_literal(stl) + ", [";
+      for (std::size_t k = 0; k < m.vertices.size(); ++k)
+        s += (k ? ", [" : "[") + scad_number(m.vertices[k].x) + ", " + scad_number(m.vertices[k].y) + ", " +
+             scad_number(m.vertices[k].z) + "]";
+      s += "], [";
+      for (std::size_t k = 0; k < m.triangles.size(); ++k)  // reversed: OpenSCAD wants clockwise
+        s += (k ? ", [" : "[") + std::to_string(m.triangles[k][0]) + ", " + std::to_string(m.triangles[k][2]) + ", " +
+             std::to_string(m.triangles[k][1]) + "]";
+      s += "]]";
+    }
+    s += "]";
+  }
+  if (!layout.grooves.empty()) s += ",\n  grooves = " + layout.grooves;
   return s;
 }
 
@@ -126,7 +147,7 @@ CoreLayout core_layout(const ShellSurfaces& surfaces, const CoreOptions& opt) {
 std::string core_scad(const ShellScadPaths& paths, const CoreLayout& layout, const CoreOptions& opt) {
   check_core_options(opt);
   return header(paths, "The core: inner offset at t + clearance, spindle hole along z") + "sherd_core(" +
-         scad_string_literal(paths.core) + ", " + core_arguments(layout, opt) + ");\n";
+         scad_string_literal(paths.core) + ", " + core_arguments(paths, layout, opt) + ");\n";
 }
 
 std::string core_section_scad(int k, const ShellScadPaths& paths, const CoreLayout& layout,
@@ -138,7 +159,7 @@ std::string core_section_scad(int k, const ShellScadPaths& paths, const CoreLayo
     throw ConfigError("core layout and core.sections disagree; call core_layout with the same options");
   return header(paths, fmt::format("Core section {} of {}, lying on its first cut face", k, opt.sections).c_str()) +
          "sherd_core_section(" + scad_string_literal(paths.core) + ", k = " + std::to_string(k) +
-         ", K = " + std::to_string(opt.sections) + ", " + core_arguments(layout, opt) +
+         ", K = " + std::to_string(opt.sections) + ", " + core_arguments(paths, layout, opt) +
          ",\n  sites = " + sites_list(layout) + ",\n  pin_d = " + scad_number(opt.pin_diameter) +
          ", pin_len = " + scad_number(opt.pin_length) + ");\n";
 }

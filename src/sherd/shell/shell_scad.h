@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "sherd/puzzle/magnets.h"
 #include "sherd/shell/shell.h"
 
 namespace sherd {
@@ -38,6 +39,11 @@ struct CoreLayout {
   double size = 0;                          //!< half-size of cutting boxes; exceeds the model
   std::optional<MouthLoop> mouth;           //!< clip the core below this plane
   std::vector<std::vector<PinSite>> sites;  //!< per cut face j (angle 360 j / K)
+  std::vector<HoleCylinder> magnet_holes;   //!< core_hole() of every magnet; empty = none
+  int hole_sides = 32;                      //!< MagnetOptions::sides
+  //! Base pieces fused to the core: the piece STL (relative to scad/) and its sector_mesh().
+  std::vector<std::pair<std::string, TriMesh>> fused;
+  std::string grooves;                      //!< guide-line polyhedra literal; empty = none
 };
 
 //! The library text (scad-templates/shell.scad, embedded at build time).
