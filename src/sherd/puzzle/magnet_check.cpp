@@ -72,6 +72,27 @@ double integrate(const Tri2& t, int s, F&& f) {
 
 }  // namespace
 
+HoleVolumes measure_hole(const Bvh& before, const Bvh& after, const HoleCylinder& h, int sides) {
+  const Frame f = frame_of(h.axis);
+  const double rho = prism_radius(h.radius, sides), rho2 = rho + 1;
+  const double lo = h.r0 - 3, top = h.r1 + 3;
+  HoleVolumes v;
+  auto diff = [&](double x, double y) {
+    const Vec3 o = x * f.u + y * f.w;
+    return material(line_hits(before, o, h.axis), lo, top) - material(line_hits(after, o, h.axis), lo, top);
+  };
+  auto designed = [&](double x, double y) { return material(line_hits(before, x * f.u + y * f.w, h.axis), h.r0, h.r1); };
+  for (int j = 0; j < sides; ++j) {
+    const double a0 = 2 * std::numbers::pi * j / sides, a1 = 2 * std::numbers::pi * (j + 1) / sides;
+    const std::array<double, 2> p0{rho * std::cos(a0), rho * std::sin(a0)}, p1{rho * std::cos(a1), rho * std::sin(a1)};
+    const std::array<double, 2> q0{rho2 * std::cos(a0), rho2 * std::sin(a0)}, q1{rho2 * std::cos(a1), rho2 * std::sin(a1)};
+    const Tri2 inner{{{0, 0}, p0, p1}};
+    v.designed += integrate(inner, 3, designed);
+    v.removed += integrate(inner, 3, diff) + integrate(Tri2{{p0, q0, q1}}, 2, diff) + integrate(Tri2{{p0, q1, p1}}, 2, diff);
+  }
+  return v;
+}
+
 MagnetCheck check_magnets(const std::string& name, const TriMesh& piece, const Bvh& shell,
                           const std::vector<Vec3>& outline, double kerf, const std::vector<HoleCylinder>& holes,
                           const std::vector<HoleCylinder>& core_holes, const MagnetOptions& opt,
@@ -83,27 +104,11 @@ MagnetCheck check_magnets(const std::string& name, const TriMesh& piece, const B
   const int n = opt.sides;
   for (std::size_t hi = 0; hi < holes.size(); ++hi) {
     const HoleCylinder& h = holes[hi];
-    const Frame f = frame_of(h.axis);
-    const double rho = prism_radius(h.radius, n), rho2 = rho + 1;
-    const double lo = h.r0 - 1, top = h.r1 + 3;
     HoleMeasure m;
-    auto shell_len = [&](double x, double y, double a, double b) {
-      return material(line_hits(shell, x * f.u + y * f.w, h.axis), a, b);
-    };
-    auto diff = [&](double x, double y) {
-      const Vec3 o = x * f.u + y * f.w;
-      return material(line_hits(shell, o, h.axis), lo, top) - material(line_hits(piece_bvh, o, h.axis), lo, top);
-    };
-    for (int j = 0; j < n; ++j) {
-      const double a0 = 2 * std::numbers::pi * j / n, a1 = 2 * std::numbers::pi * (j + 1) / n;
-      const std::array<double, 2> p0{rho * std::cos(a0), rho * std::sin(a0)}, p1{rho * std::cos(a1), rho * std::sin(a1)};
-      const std::array<double, 2> q0{rho2 * std::cos(a0), rho2 * std::sin(a0)}, q1{rho2 * std::cos(a1), rho2 * std::sin(a1)};
-      const Tri2 inner{{{0, 0}, p0, p1}};
-      m.designed_volume += integrate(inner, 3, [&](double x, double y) { return shell_len(x, y, h.r0, h.r1); });
-      const double ri = integrate(inner, 3, diff);
-      const double rr = integrate(Tri2{{p0, q0, q1}}, 2, diff) + integrate(Tri2{{p0, q1, p1}}, 2, diff);
-      m.removed_volume += ri + rr;
-    }
+    const HoleVolumes v = measure_hole(shell, piece_bvh, h, n);
+    m.designed_volume = v.designed, m.removed_volume = v.removed;
+    const Frame f = frame_of(h.axis);
+    const double rho = prism_radius(h.radius, n);
     std::vector<double> axis = line_hits(shell, {0, 0, 0}, h.axis);
     double face = h.r0;
     for (double t : axis)

@@ -40,6 +40,17 @@ struct MagnetCheckOptions {
   std::vector<std::pair<Vec3, double>> allowed;
 };
 
+//! Hole volumes measured by line integrals parallel to the hole's axis.
+struct HoleVolumes {
+  double designed = 0;  //!< mm³ of `before` inside the hole prism
+  double removed = 0;   //!< mm³ of `before` missing from `after` within the prism and a 1 mm ring around it
+};
+
+//! What the hole h removed from solid `before` to give solid `after` (both closed
+//! meshes): quadrature (interior points only, aligned with the prism's sides) of
+//! material lengths along lines parallel to the axis, from r0 - 3 to r1 + 3.
+HoleVolumes measure_hole(const Bvh& before, const Bvh& after, const HoleCylinder& h, int sides);
+
 //! Checks a rendered piece against its planned holes: count, removed volume
 //! (line integrals of shell minus piece over the hole's cross-section and a
 //! 1 mm ring around it, so the hole-free piece need not be rendered), margin
