@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <numbers>
+
 #include "magnet_fixtures.h"
 #include "sherd/errors.h"
 #include "sherd/fracture/spherical_polygon.h"
@@ -53,6 +56,39 @@ TEST(Engrave, NumberSitsOnTheInnerFaceAwayFromHolesAndIsShallow) {
 TEST(Engrave, NoRoomGivesNothing) {
   const Bvh bvh = build_bvh(testing::sphere_shell(100, 110, 60));
   EXPECT_FALSE(engrave_number(5, testing::ragged_fragment({1, 0, 0}, 0.03), bvh, {}, 0, EngraveOptions{}).has_value());
+}
+
+}  // namespace
+}  // namespace sherd
+
+namespace sherd {
+namespace {
+
+TEST(GuideLines, GroovesTraceSharedEdgesOnceAndStraddleTheCore) {
+  const Bvh core = build_bvh(testing::sphere(99.5, 91));  // odd: no mesh edge along the equator
+  // Two hemispheres share the equator: its edges are grooved once.
+  std::vector<Vec3> top;
+  for (int i = 0; i < 8; ++i) top.push_back({std::cos(i * std::numbers::pi / 4), std::sin(i * std::numbers::pi / 4), 0});
+  std::vector<Vec3> bottom(top.rbegin(), top.rend());
+  GuideLineOptions opt;
+  auto grooves = guide_line_grooves({top, bottom}, core, opt);
+  const double circumference = 2 * std::numbers::pi * 99.5;
+  EXPECT_GE(static_cast<double>(grooves.size()), circumference / opt.segment);
+  EXPECT_LE(static_cast<double>(grooves.size()), circumference / opt.segment + 8);
+  double length = 0;
+  for (const TriMesh& g : grooves) {
+    EXPECT_GT(signed_volume(g), 0);
+    double lo = 1e9, hi = 0;
+    for (const Vec3& v : g.vertices) {
+      lo = std::min(lo, std::hypot(v.x, v.y)), hi = std::max(hi, std::hypot(v.x, v.y));
+      EXPECT_LE(std::abs(v.z), opt.width / 2 + 1e-9);
+    }
+    EXPECT_LT(lo, 99.5 - opt.depth + 0.05);
+    EXPECT_GT(hi, 99.5);
+    length += distance(g.vertices[0], g.vertices[2]) * 99.5 / norm(g.vertices[0]);
+  }
+  EXPECT_NEAR(length, circumference, 0.01 * circumference);
+  EXPECT_NE(solids_scad(grooves).find("[["), std::string::npos);
 }
 
 }  // namespace

@@ -111,10 +111,12 @@ std::optional<Engraving> engrave_number(int number, const std::vector<Vec3>& out
   return e;
 }
 
-std::string engraving_scad(const Engraving& e) {
+std::string engraving_scad(const Engraving& e) { return solids_scad(e.solids); }
+
+std::string solids_scad(const std::vector<TriMesh>& solids) {
   std::string s = "[";
-  for (std::size_t i = 0; i < e.solids.size(); ++i) {
-    const TriMesh& m = e.solids[i];
+  for (std::size_t i = 0; i < solids.size(); ++i) {
+    const TriMesh& m = solids[i];
     s += i ? ",\n  [[" : "[[";
     for (std::size_t k = 0; k < m.vertices.size(); ++k)
       s += fmt::format("{}[{}, {}, {}]", k ? ", " : "", num(m.vertices[k].x), num(m.vertices[k].y), num(m.vertices[k].z));
@@ -124,6 +126,49 @@ std::string engraving_scad(const Engraving& e) {
     s += "]]";
   }
   return s + "]";
+}
+
+std::vector<TriMesh> guide_line_grooves(const std::vector<std::vector<Vec3>>& outlines, const Bvh& core,
+                                        const GuideLineOptions& opt) {
+  std::vector<TriMesh> out;
+  std::vector<std::pair<Vec3, Vec3>> done;
+  auto same = [](const Vec3& a, const Vec3& b) { return distance(a, b) < 1e-9; };
+  auto core_r = [&](const Vec3& d) {
+    std::vector<double> h = ray_hits(core, {0, 0, 0}, d);
+    return h.empty() ? -1.0 : h.front();
+  };
+  for (const auto& outline : outlines)
+    for (std::size_t i = 0; i < outline.size(); ++i) {
+      const Vec3 a = outline[i], b = outline[(i + 1) % outline.size()];
+      bool seen = false;
+      for (const auto& [p, q] : done) seen |= (same(p, a) && same(q, b)) || (same(p, b) && same(q, a));
+      if (seen) continue;
+      done.push_back({a, b});
+      const Vec3 n = normalized(cross(a, b));
+      const double angle = std::atan2(norm(cross(a, b)), dot(a, b));
+      const double r_mid = core_r(normalized(a + b));
+      if (r_mid <= 0) continue;
+      const int pieces = std::max(1, static_cast<int>(std::ceil(angle * r_mid / opt.segment)));
+      for (int k = 0; k < pieces; ++k) {
+        // Points along the great circle from a to b.
+        auto at = [&](double t) { return std::cos(t * angle) * a + std::sin(t * angle) * normalized(cross(n, a)); };
+        const Vec3 p = at(double(k) / pieces), q = at(double(k + 1) / pieces);
+        const double rp = core_r(p), rq = core_r(q);
+        if (rp <= 0 || rq <= 0) continue;
+        const double r0 = std::min(rp, rq) - opt.depth, r1 = std::max(rp, rq) + 0.3;
+        TriMesh m;
+        for (int c = 0; c < 8; ++c)  // x radial, y along the edge, z across the wall (like kerf slabs)
+          m.vertices.push_back(((c & 1) ? r1 : r0) * ((c & 2) ? q : p) + ((c & 4) ? 0.5 : -0.5) * opt.width * n);
+        m.triangles = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
+                       {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
+        double vol = 0;
+        for (const auto& t : m.triangles) vol += dot(m.vertices[t[0]], cross(m.vertices[t[1]], m.vertices[t[2]]));
+        if (vol < 0)
+          for (auto& t : m.triangles) std::swap(t[1], t[2]);
+        out.push_back(std::move(m));
+      }
+    }
+  return out;
 }
 
 }  // namespace sherd

@@ -42,4 +42,21 @@ std::optional<Engraving> engrave_number(int number, const std::vector<Vec3>& out
 //! OpenSCAD literal [[points, faces], ...] of the solids (faces clockwise seen from outside).
 std::string engraving_scad(const Engraving& e);
 
+//! OpenSCAD literal [[points, faces], ...] of closed outward-oriented meshes.
+std::string solids_scad(const std::vector<TriMesh>& solids);
+
+//! Guide lines on the core: shallow grooves along every fragment edge.
+struct GuideLineOptions {
+  double width = 1.0;    //!< groove width, mm
+  double depth = 0.6;    //!< groove depth below the core surface, mm
+  double segment = 4;    //!< longest groove box along an edge, mm on the core
+};
+
+//! One thin box per short stretch of every fragment edge (shared edges once),
+//! straddling the core surface from depth below it to 0.3 mm above, for
+//! sherd_core's `grooves` (CoreLayout::grooves = solids_scad(...)). Stretches
+//! whose ray from O misses the core are left out.
+std::vector<TriMesh> guide_line_grooves(const std::vector<std::vector<Vec3>>& outlines, const Bvh& core,
+                                        const GuideLineOptions& opt);
+
 }  // namespace sherd
