@@ -184,3 +184,29 @@ TEST(MagnetScad, HolesLiteralListsAxisRadiiAndRadius) {
 
 }  // namespace
 }  // namespace sherd
+
+#include "sherd/puzzle/magnet_plan.h"
+
+namespace sherd {
+namespace {
+
+TEST_F(SphereShell, PlanSkipsBaseAndEmptyPiecesAndRoundTripsThroughJson) {
+  std::vector<std::vector<Vec3>> outlines{ragged_fragment({1, 0, 0.2}, 0.3), ragged_fragment({-1, 0, 0.2}, 0.3),
+                                          ragged_fragment({0, 1, 0.2}, 0.3)};
+  MagnetOptions opt;
+  MagnetPlan plan = plan_magnets(outlines, {true, true, false}, {1}, *shell_, core_, opt, 0.2);
+  ASSERT_EQ(plan.pieces.size(), 3u);
+  EXPECT_FALSE(plan.pieces[0].magnets.empty());
+  EXPECT_TRUE(plan.pieces[1].magnets.empty());  // base
+  EXPECT_TRUE(plan.pieces[2].magnets.empty());  // no material
+  EXPECT_EQ(core_holes(plan, opt).size(), plan.pieces[0].magnets.size());
+  const nlohmann::json j = placement_to_json(plan.pieces[0]);
+  MagnetPlacement back = placement_from_json(nlohmann::json::parse(j.dump()), "plan.json");
+  ASSERT_EQ(back.magnets.size(), plan.pieces[0].magnets.size());
+  EXPECT_EQ(back.magnets[0].direction, plan.pieces[0].magnets[0].direction);
+  EXPECT_EQ(back.magnets[0].hole_depth, plan.pieces[0].magnets[0].hole_depth);
+  EXPECT_THROW(placement_from_json(nlohmann::json::object(), "plan.json"), InputError);
+}
+
+}  // namespace
+}  // namespace sherd
