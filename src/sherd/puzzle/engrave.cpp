@@ -58,10 +58,13 @@ std::optional<Engraving> engrave_number(int number, const std::vector<Vec3>& out
   const auto boxes = seven_segment_boxes(e.text, opt.height, opt.stroke);
   const double half_w = (static_cast<double>(e.text.size()) * 0.9 * opt.height) / 2, half_h = opt.height / 2;
   const double reach = std::hypot(half_w, half_h);
-  const Vec3 c0 = interior_point(outline);
+  const Vec3 c0 = normalized(interior_point(outline));
   std::vector<double> h0 = ray_hits(shell, {0, 0, 0}, c0);
   if (h0.empty()) return std::nullopt;
   PolygonLocator locator(outline);
+  double cap = 1;  // cosine of the smallest cap about c0 holding the outline
+  for (const Vec3& v : outline) cap = std::min(cap, dot(v, c0));
+  if (cap < 0.05) cap = -2;  // a cap of 90 degrees or more is not convex: no shortcut
   // Candidates: a Fibonacci grid of directions inside the outline; keep the one with the most room.
   const double step = opt.grid_step / h0.front();
   const int n = static_cast<int>(std::min(4e6, std::ceil(4 * std::numbers::pi / (step * step))));
@@ -72,7 +75,7 @@ std::optional<Engraving> engrave_number(int number, const std::vector<Vec3>& out
   for (int i = 0; i < n; ++i) {
     const double z = 1 - (2 * i + 1.0) / n, r = std::sqrt(std::max(0.0, 1 - z * z));
     const Vec3 d{r * std::cos(golden * i), r * std::sin(golden * i), z};
-    if (!locator.contains(d)) continue;
+    if (dot(d, c0) < cap - 1e-9 || !locator.contains(d)) continue;
     std::vector<double> h = ray_hits(shell, {0, 0, 0}, d);
     if (h.empty()) continue;
     const Vec3 p = h.front() * d;

@@ -249,7 +249,7 @@ MagnetPlacement place_magnets(const std::vector<Vec3>& outline, const Bvh& shell
                               const MagnetOptions& opt, double kerf) {
   check_options(opt);
   MagnetPlacement out;
-  const Vec3 centre = interior_point(outline);
+  const Vec3 centre = normalized(interior_point(outline));
   std::vector<double> centre_hits = ray_hits(shell, {0, 0, 0}, centre);
   const double r_est = centre_hits.empty() ? 100.0 : centre_hits.front();
   PolygonLocator locator(outline);
@@ -257,8 +257,11 @@ MagnetPlacement place_magnets(const std::vector<Vec3>& outline, const Bvh& shell
   std::vector<double> faces;
   std::size_t tried = 0;
   std::string last_failure;
+  double cap = 1;  // cosine of the smallest cap about centre holding the outline: skip the rest cheaply
+  for (const Vec3& v : outline) cap = std::min(cap, dot(v, centre));
+  if (cap < 0.05) cap = -2;  // a cap of 90 degrees or more is not convex: no shortcut
   for (const Vec3& d : fibonacci_directions(opt.grid_step / r_est)) {
-    if (!locator.contains(d)) continue;
+    if (dot(d, centre) < cap - 1e-9 || !locator.contains(d)) continue;
     ++tried;
     Candidate c = evaluate(d, outline, shell, core, opt, kerf);
     if (c.magnet.piece_face_r > 0) faces.push_back(c.magnet.piece_face_r);
