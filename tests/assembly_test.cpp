@@ -2,7 +2,6 @@
 
 #include <gtest/gtest.h>
 
-#include <regex>
 
 #include "sherd/fracture/voronoi.h"
 
@@ -50,11 +49,17 @@ TEST(AssemblySheet, MagnetDotSitsWhereTheSiteNumberIs) {
   sheet.pieces.resize(8);
   sheet.pieces[2].magnets = {pattern.fragments[2].site};
   const std::string html = assembly_html(pattern, sheet);
-  std::smatch dot, label;
-  ASSERT_TRUE(std::regex_search(html, dot, std::regex(R"re(<circle cx="([-0-9.]+)" cy="([-0-9.]+)")re")));
-  ASSERT_TRUE(std::regex_search(html, label, std::regex(R"re(<text x="([-0-9.]+)" y="([-0-9.]+)" dy="0.35em">03<)re")));
-  EXPECT_NEAR(std::stod(dot[1]), std::stod(label[1]), 0.02);
-  EXPECT_NEAR(std::stod(dot[2]), std::stod(label[2]), 0.02);
+  auto number_after = [&](std::size_t from, const std::string& key) {
+    const std::size_t at = html.find(key, from);
+    EXPECT_NE(at, std::string::npos) << key;
+    return at == std::string::npos ? -1.0 : std::stod(html.substr(at + key.size(), 32));
+  };
+  const std::size_t dot = html.find("<circle ");
+  const std::size_t label = html.rfind("<text ", html.find("dy=\"0.35em\">03<"));
+  ASSERT_NE(dot, std::string::npos);
+  ASSERT_NE(label, std::string::npos);
+  EXPECT_NEAR(number_after(dot, "cx=\""), number_after(label, "x=\""), 0.02);
+  EXPECT_NEAR(number_after(dot, "cy=\""), number_after(label, "y=\""), 0.02);
 }
 
 }  // namespace

@@ -3,7 +3,6 @@
 #include <fmt/format.h>
 
 #include <cmath>
-#include <regex>
 
 #include "sherd/fracture/pattern_svg.h"
 
@@ -27,10 +26,19 @@ std::string html_escape(const std::string& text) {
 //! Dots for the magnets, placed through the map ellipse pattern_svg drew (its
 //! centre and radii fix the projection's offset and scale).
 std::string magnet_dots(const std::string& svg, const AssemblySheet& sheet) {
-  std::smatch m;
-  static const std::regex ellipse(R"re(<ellipse cx="([-0-9.]+)" cy="([-0-9.]+)" rx="([-0-9.]+)")re");
-  if (!std::regex_search(svg, m, ellipse)) return "";
-  const double cx = std::stod(m[1]), cy = std::stod(m[2]), scale = std::stod(m[3]) / (2 * std::sqrt(2.0));
+  // Plain finds, not std::regex: libstdc++'s regex recurses per character and overflows on long SVGs.
+  auto number_after = [&](std::size_t from, const std::string& key, double& value) {
+    const std::size_t at = svg.find(key, from);
+    if (at == std::string::npos) return false;
+    value = std::stod(svg.substr(at + key.size(), 32));
+    return true;
+  };
+  const std::size_t e = svg.find("<ellipse ");
+  double cx = 0, cy = 0, rx = 0;
+  if (e == std::string::npos || !number_after(e, "cx=\"", cx) || !number_after(e, "cy=\"", cy) ||
+      !number_after(e, "rx=\"", rx))
+    return "";
+  const double scale = rx / (2 * std::sqrt(2.0));
   std::string out = "<g class=\"magnets\" fill=\"#1a4fd6\" stroke=\"white\" stroke-width=\"0.6\">\n";
   for (const AssemblyPiece& p : sheet.pieces)
     for (const Vec3& d : p.magnets) {
