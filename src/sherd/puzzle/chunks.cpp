@@ -1,0 +1,426 @@
+#include "sherd/puzzle/chunks.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <exception>
+#include <mutex>
+#include <numbers>
+#include <thread>
+#include <unordered_map>
+
+#include <fmt/format.h>
+
+#include "sherd/errors.h"
+#include "sherd/mesh/read_mesh.h"
+
+namespace sherd {
+namespace {
+
+// --- the flat cap: ear clipping of polygons with holes ------------------------
+//
+// Every clip replaces the polygon edges a->b->c by a->c and emits (a, b, c),
+// so the triangles always cover each loop edge exactly once in reverse, and
+// the cap closes the mesh whatever rounding does to the geometry. Holes are
+// joined to their outer loop by a bridge (two copies of each end vertex).
+
+struct Node {
+  std::uint32_t id;  // mesh vertex index
+  double x, y;
+  int prev = -1, next = -1;
+};
+
+double area2(const Node& a, const Node& b, const Node& c) {
+  return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+}
+
+bool in_triangle(const Node& a, const Node& b, const Node& c, const Node& p) {
+  return area2(a, b, p) >= 0 && area2(b, c, p) >= 0 && area2(c, a, p) >= 0;
+}
+
+double loop_area(const std::vector<Node>& pts) {
+  double s = 0;
+  for (size_t i = 0, j = pts.size() - 1; i < pts.size(); j = i++) s += pts[j].x * pts[i].y - pts[i].x * pts[j].y;
+  return s / 2;
+}
+
+bool inside_loop(const std::vector<Node>& loop, double x, double y) {
+  bool in = false;
+  for (size_t i = 0, j = loop.size() - 1; i < loop.size(); j = i++) {
+    const Node &a = loop[i], &b = loop[j];
+    if ((a.y > y) != (b.y > y) && x < a.x + (y - a.y) * (b.x - a.x) / (b.y - a.y)) in = !in;
+  }
+  return in;
+}
+
+class Cap {
+ public:
+  Cap(std::vector<std::array<std::uint32_t, 3>>& out, ClipStats* stats) : out_(out), stats_(stats) {}
+
+  // Triangulates outer (counter-clockwise) with holes (clockwise).
+  void fill(const std::vector<Node>& outer, std::vector<const std::vector<Node>*> holes) {
+    nodes_.clear();
+    int start = link(outer);
+    std::sort(holes.begin(), holes.end(), [](auto* a, auto* b) { return max_x(*a) > max_x(*b); });
+    for (auto* h : holes) start = join_hole(start, link(*h));
+    clip(start);
+  }
+
+ private:
+  static double max_x(const std::vector<Node>& l) {
+    double m = -HUGE_VAL;
+    for (const auto& n : l) m = std::max(m, n.x);
+    return m;
+  }
+
+  int link(const std::vector<Node>& loop) {
+    int first = static_cast<int>(nodes_.size());
+    for (size_t i = 0; i < loop.size(); ++i) {
+      Node n = loop[i];
+      n.prev = first + static_cast<int>((i + loop.size() - 1) % loop.size());
+      n.next = first + static_cast<int>((i + 1) % loop.size());
+      nodes_.push_back(n);
+    }
+    return first;
+  }
+
+  int copy(int i) {
+    nodes_.push_back(nodes_[static_cast<size_t>(i)]);
+    return static_cast<int>(nodes_.size()) - 1;
+  }
+
+  Node& at(int i) { return nodes_[static_cast<size_t>(i)]; }
+
+  // Joins the hole loop (any node h0) to the polygon through start; returns a node of the result.
+  int join_hole(int start, int h0) {
+    int m = h0;
+    for (int p = at(h0).next; p != h0; p = at(p).next)
+      if (at(p).x > at(m).x || (at(p).x == at(m).x && at(p).y < at(m).y)) m = p;
+    const double hx = at(m).x, hy = at(m).y;
+    // Nearest polygon edge crossed by the ray from m towards +x.
+    int best = -1;
+    double qx = HUGE_VAL;
+    int p = start;
+    do {
+      const Node &a = at(p), &b = at(a.next);
+      if ((a.y <= hy && b.y >= hy) || (b.y <= hy && a.y >= hy)) {
+        double x = a.y == b.y ? std::min(a.x, b.x) : a.x + (hy - a.y) * (b.x - a.x) / (b.y - a.y);
+        if (x >= hx && x < qx) {
+          qx = x;
+          best = a.x > b.x ? p : a.next;
+        }
+      }
+      p = at(p).next;
+    } while (p != start);
+    if (best < 0) best = start;  // rounding put the hole outside: any bridge keeps the cap closed
+    // A polygon vertex inside the triangle (m, hit, best) would block the bridge:
+    // take the one closest in angle to the ray instead.
+    Node mn = at(m), hit = at(m);
+    hit.x = qx == HUGE_VAL ? at(best).x : qx;
+    int bridge = best;
+    double best_tan = HUGE_VAL;
+    p = start;
+    do {
+      const Node& c = at(p);
+      if (p != best && c.x >= hx) {
+        const Node& b = at(best);
+        bool inside = hy < b.y ? in_triangle(mn, hit, b, c) : in_triangle(mn, b, hit, c);
+        if (inside && c.x > hx) {
+          double t = std::abs(hy - c.y) / (c.x - hx);
+          if (t < best_tan) {
+            best_tan = t;
+            bridge = p;
+          }
+        }
+      }
+      p = at(p).next;
+    } while (p != start);
+    // bridge -> m -> ... hole ... -> m2 -> bridge2 -> (old bridge.next)
+    int m2 = copy(m), b2 = copy(bridge);
+    int bn = at(bridge).next, mp = at(m).prev;
+    at(bridge).next = m;
+    at(m).prev = bridge;
+    at(b2).next = bn;
+    at(bn).prev = b2;
+    at(m2).next = b2;
+    at(b2).prev = m2;
+    at(mp).next = m2;
+    at(m2).prev = mp;
+    return bridge;
+  }
+
+  void remove(int i) {
+    at(at(i).prev).next = at(i).next;
+    at(at(i).next).prev = at(i).prev;
+  }
+
+  bool is_ear(int e, bool strict) {
+    const Node &a = at(at(e).prev), &b = at(e), &c = at(at(e).next);
+    double ar = area2(a, b, c);
+    if (strict ? ar <= 0 : ar < 0) return false;
+    for (int p = c.next; p != b.prev; p = at(p).next) {
+      const Node& q = at(p);
+      if (q.id == a.id || q.id == b.id || q.id == c.id) continue;
+      if (area2(at(q.prev), q, at(q.next)) > 0) continue;  // convex points never block alone
+      if (in_triangle(a, b, c, q)) return false;
+    }
+    return true;
+  }
+
+  void emit(int e) {
+    std::uint32_t a = at(at(e).prev).id, b = at(e).id, c = at(at(e).next).id;
+    if (a != b && b != c && c != a) out_.push_back({a, b, c});
+  }
+
+  void clip(int ear) {
+    int count = 1;
+    for (int p = at(ear).next; p != ear; p = at(p).next) ++count;
+    int stop = ear, pass = 0;
+    while (count > 3) {
+      if (pass == 2 || is_ear(ear, pass == 0)) {
+        if (pass == 2 && stats_) ++stats_->forced_ears;
+        emit(ear);
+        int next = at(ear).next;
+        remove(ear);
+        --count;
+        // A bridge's two copies meeting leave a zero-length edge: drop it.
+        if (count > 3 && at(at(next).prev).id == at(next).id) {
+          int dup = at(next).prev;
+          remove(dup);
+          --count;
+        }
+        ear = stop = next;
+        pass = 0;
+        continue;
+      }
+      ear = at(ear).next;
+      if (ear == stop) ++pass;
+    }
+    if (count == 3) emit(ear);
+  }
+
+  std::vector<std::array<std::uint32_t, 3>>& out_;
+  ClipStats* stats_;
+  std::vector<Node> nodes_;
+};
+
+std::uint64_t edge_key(std::uint32_t a, std::uint32_t b) {
+  return a < b ? (std::uint64_t(a) << 32) | b : (std::uint64_t(b) << 32) | a;
+}
+
+Vec3 as_float(const Vec3& v) {
+  return {static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z)};
+}
+
+}  // namespace
+
+std::vector<HalfSpace> chunk_region(const std::vector<Vec3>& outline, const ChunkOptions& opt) {
+  if (outline.size() < 3) return {};
+  Vec3 mean{};
+  for (const auto& u : outline) mean += normalized(u);
+  mean = normalized(mean);
+  const double min_cos = std::cos(opt.max_spread_deg * std::numbers::pi / 180);
+  if (norm(mean) == 0) return {};
+  for (const auto& u : outline)
+    if (dot(normalized(u), mean) < min_cos) return {};
+  // Gnomonic projection: great circles become lines, so the plane hull is the spherical hull.
+  Vec3 e1 = normalized(cross(mean, std::abs(mean.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0}));
+  Vec3 e2 = cross(mean, e1);
+  struct P2 {
+    double x, y;
+    Vec3 u;
+  };
+  std::vector<P2> pts;
+  for (const auto& u0 : outline) {
+    Vec3 u = normalized(u0);
+    double h = dot(u, mean);
+    pts.push_back({dot(u, e1) / h, dot(u, e2) / h, u});
+  }
+  std::sort(pts.begin(), pts.end(), [](const P2& a, const P2& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
+  auto turn = [](const P2& o, const P2& a, const P2& b) { return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x); };
+  std::vector<P2> hull(2 * pts.size());
+  size_t k = 0;
+  for (size_t i = 0; i < pts.size(); ++i) {
+    while (k >= 2 && turn(hull[k - 2], hull[k - 1], pts[i]) <= 0) --k;
+    hull[k++] = pts[i];
+  }
+  for (size_t i = pts.size() - 1, t = k + 1; i-- > 0;) {
+    while (k >= t && turn(hull[k - 2], hull[k - 1], pts[i]) <= 0) --k;
+    hull[k++] = pts[i];
+  }
+  hull.resize(k > 0 ? k - 1 : 0);
+  if (hull.size() < 3) return {};
+  // (e1, e2, mean) is right-handed, so the hull is counter-clockwise seen from outside.
+  std::vector<HalfSpace> region;
+  for (size_t i = 0; i < hull.size(); ++i) {
+    Vec3 n = normalized(cross(hull[i].u, hull[(i + 1) % hull.size()].u));
+    region.push_back({n, -opt.margin_mm});
+  }
+  return region;
+}
+
+bool in_region(const std::vector<HalfSpace>& region, const Vec3& p, double slack) {
+  return std::all_of(region.begin(), region.end(), [&](const HalfSpace& h) { return dot(h.normal, p) >= h.offset + slack; });
+}
+
+TriMesh clip_closed(const TriMesh& mesh, HalfSpace keep, double clearance_mm, ClipStats* stats) {
+  const Vec3 n = normalized(keep.normal);
+  double d = keep.offset;
+  std::vector<double> s(mesh.vertices.size());
+  for (int attempt = 0;; ++attempt) {
+    bool clear = true;
+    for (size_t i = 0; i < s.size(); ++i) {
+      s[i] = dot(n, mesh.vertices[i]) - d;
+      if (std::abs(s[i]) < clearance_mm) clear = false;
+    }
+    if (clear || attempt == 50) break;
+    d -= clearance_mm * (1.37 + 0.61 * attempt);  // grow the kept side a little, off the vertices
+  }
+  if (stats) stats->offset_used = d;
+  TriMesh out;
+  std::vector<std::uint32_t> remap(mesh.vertices.size(), UINT32_MAX);
+  auto kept = [&](std::uint32_t v) {
+    if (remap[v] == UINT32_MAX) {
+      remap[v] = static_cast<std::uint32_t>(out.vertices.size());
+      out.vertices.push_back(mesh.vertices[v]);
+    }
+    return remap[v];
+  };
+  std::unordered_map<std::uint64_t, std::uint32_t> cuts;
+  auto cut = [&](std::uint32_t a, std::uint32_t b) {
+    auto [it, added] = cuts.try_emplace(edge_key(a, b), 0);
+    if (added) {
+      std::uint32_t lo = std::min(a, b), hi = std::max(a, b);
+      double t = s[lo] / (s[lo] - s[hi]);
+      it->second = static_cast<std::uint32_t>(out.vertices.size());
+      out.vertices.push_back(as_float(mesh.vertices[lo] + t * (mesh.vertices[hi] - mesh.vertices[lo])));
+    }
+    return it->second;
+  };
+  std::unordered_map<std::uint32_t, std::uint32_t> cap_next;  // reversed boundary edges: to -> from
+  auto boundary = [&](std::uint32_t from, std::uint32_t to) {
+    if (!cap_next.emplace(to, from).second)
+      throw GeometryError("chunk cut: the shell is not a closed manifold along a cut plane; repair the mesh");
+  };
+  for (const auto& t : mesh.triangles) {
+    int mask = (s[t[0]] > 0) | (s[t[1]] > 0) << 1 | (s[t[2]] > 0) << 2;
+    if (mask == 0) continue;
+    if (mask == 7) {
+      out.triangles.push_back({kept(t[0]), kept(t[1]), kept(t[2])});
+      continue;
+    }
+    int count = __builtin_popcount(static_cast<unsigned>(mask));
+    for (int k = 0; k < 3; ++k) {
+      std::uint32_t p = t[k], q = t[(k + 1) % 3], r = t[(k + 2) % 3];
+      if (count == 1 && s[p] > 0) {
+        std::uint32_t cpq = cut(p, q), crp = cut(r, p);
+        out.triangles.push_back({kept(p), cpq, crp});
+        boundary(cpq, crp);
+        break;
+      }
+      if (count == 2 && s[r] <= 0) {
+        std::uint32_t cqr = cut(q, r), crp = cut(r, p);
+        std::uint32_t kp = kept(p), kq = kept(q);
+        out.triangles.push_back({kp, kq, cqr});
+        out.triangles.push_back({kp, cqr, crp});
+        boundary(cqr, crp);
+        break;
+      }
+    }
+  }
+  if (cap_next.empty()) return out;
+  // Cap loops, projected on the plane seen from outside the kept part (along -n).
+  const Vec3 w = -n;
+  const Vec3 u = normalized(cross(w, std::abs(w.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0}));
+  const Vec3 v = cross(w, u);
+  std::vector<std::vector<Node>> loops;
+  std::unordered_map<std::uint32_t, bool> used;
+  for (const auto& [first, _] : cap_next) {
+    if (used[first]) continue;
+    std::vector<Node> loop;
+    std::uint32_t at = first;
+    do {
+      used[at] = true;
+      const Vec3& p = out.vertices[at];
+      loop.push_back({at, dot(p, u), dot(p, v)});
+      auto it = cap_next.find(at);
+      if (it == cap_next.end())
+        throw GeometryError("chunk cut: a cut curve does not close (the shell has a boundary); repair the mesh");
+      at = it->second;
+    } while (at != first && loop.size() <= cap_next.size());
+    if (at != first) throw GeometryError("chunk cut: a cut curve does not close; repair the mesh");
+    loops.push_back(std::move(loop));
+  }
+  if (stats) stats->cap_loops += loops.size();
+  std::vector<double> areas;
+  for (const auto& l : loops) areas.push_back(loop_area(l));
+  std::vector<std::vector<const std::vector<Node>*>> holes(loops.size());
+  std::vector<bool> fill(loops.size(), false);
+  for (size_t h = 0; h < loops.size(); ++h) {
+    if (areas[h] >= 0) {
+      fill[h] = true;
+      continue;
+    }
+    size_t owner = SIZE_MAX;
+    for (size_t o = 0; o < loops.size(); ++o)
+      if (areas[o] > 0 && inside_loop(loops[o], loops[h][0].x, loops[h][0].y) &&
+          (owner == SIZE_MAX || areas[o] < areas[owner]))
+        owner = o;
+    if (owner != SIZE_MAX) {
+      holes[owner].push_back(&loops[h]);
+    } else if (-areas[h] < 1e-6) {
+      fill[h] = true;  // a speck that rounding turned over: close it on its own
+    } else {
+      throw GeometryError("chunk cut: a cut curve runs the wrong way round (inconsistent orientation); repair the mesh");
+    }
+  }
+  Cap cap(out.triangles, stats);
+  for (size_t o = 0; o < loops.size(); ++o)
+    if (fill[o]) cap.fill(loops[o], holes[o]);
+  return out;
+}
+
+TriMesh cut_chunk(const TriMesh& mesh, const std::vector<HalfSpace>& region, const ChunkOptions& opt) {
+  TriMesh m = mesh;
+  for (const auto& h : region) m = clip_closed(m, h, opt.clearance_mm);
+  return m;
+}
+
+std::vector<ChunkResult> write_chunks(const TriMesh& shell, const std::vector<ChunkRequest>& requests,
+                                      const std::filesystem::path& dir, const ChunkOptions& opt) {
+  std::vector<ChunkResult> results(requests.size());
+  std::filesystem::create_directories(dir);
+  std::atomic<size_t> next{0};
+  std::exception_ptr error;
+  std::mutex error_mutex;
+  auto work = [&] {
+    for (size_t i = next++; i < requests.size(); i = next++) {
+      auto t0 = std::chrono::steady_clock::now();
+      try {
+        ChunkResult& r = results[i];
+        r.name = requests[i].name;
+        auto region = chunk_region(requests[i].outline, opt);
+        if (!region.empty()) {
+          TriMesh chunk = cut_chunk(shell, region, opt);
+          r.triangles = chunk.triangles.size();
+          r.file = dir / (r.name + ".stl");
+          write_stl(chunk, r.file);
+        }
+      } catch (...) {
+        std::lock_guard lock(error_mutex);
+        if (!error) error = std::current_exception();
+      }
+      results[i].seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < std::max(1, opt.threads); ++t) pool.emplace_back(work);
+  work();
+  for (auto& t : pool) t.join();
+  if (error) std::rethrow_exception(error);
+  return results;
+}
+
+}  // namespace sherd
