@@ -48,3 +48,8 @@ add_test(NAME cli.empty-sectors-are-named
 add_test(NAME cli.interior-centre-fills-every-sector
          COMMAND bash -c "${SHERD} prepare ${CLI}/data/arch.json --centre interior -o ${CMAKE_CURRENT_BINARY_DIR}/arch-in && ${SHERD} pattern ${CLI}/data/arch.json -o ${CMAKE_CURRENT_BINARY_DIR}/arch-in && ${SHERD} plan ${CLI}/data/arch.json --centre interior -o ${CMAKE_CURRENT_BINARY_DIR}/arch-in")
 set_tests_properties(cli.interior-centre-fills-every-sector PROPERTIES PASS_REGULAR_EXPRESSION "plan: 16 sectors" FAIL_REGULAR_EXPRESSION "error")
+
+# From a raw scan: shell, core with spindle hole and sections, pieces.
+add_test(NAME e2e.solidify-scan-8-pieces-core-sections
+         COMMAND bash ${CLI}/e2e_solidify.sh ${SHERD} ${CMAKE_CURRENT_BINARY_DIR}/e2e-solidify)
+set_tests_properties(e2e.solidify-scan-8-pieces-core-sections PROPERTIES TIMEOUT 1200 RUN_SERIAL TRUE)

@@ -25,7 +25,7 @@ configure_file(shell_library.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/shell_library.cp
 
 sherd_stage(shell
   SOURCES offset.cpp shell.cpp shell_scad.cpp repair.cpp self_intersection.cpp lod.cpp ${CMAKE_CURRENT_BINARY_DIR}/shell_library.cpp
-  TESTS shell_test.cpp core_test.cpp repair_test.cpp lod_test.cpp
+  TESTS shell_test.cpp core_test.cpp repair_test.cpp core_magnets_test.cpp lod_test.cpp
   DEPS sherd_mesh sherd_scad OpenVDB::openvdb TBB::tbb meshoptimizer::meshoptimizer fmt::fmt)
 
 # Times make_shell_surfaces on a 1.3 M-triangle urn wall (scripts/bench/shell_bench.sh);

@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# End-to-end from a raw scan: the urn's outer wall (open at the mouth) is
+# solidified into a shell and a core with spindle hole and 4 sections, then cut
+# into 8 pieces; checks the manifest and the core's STL itself.
+#   e2e_solidify.sh SHERD WORKDIR
+set -euo pipefail
+sherd=$1 work=$2
+root=$(cd "$(dirname "$0")/../.." && pwd)
+rm -rf "$work"; mkdir -p "$work"
+cat > "$work/puzzle.json" <<JSON
+{ "name": "scan", "input": "$root/examples/saltdean-urn/profile.json", "output": "$work/out",
+  "mesh": { "triangles": 4000, "surface": "outer" }, "shell": { "voxel": 3 },
+  "pattern": { "pieces": 8, "seed": 2 }, "render": { "jobs": 2 } }
+JSON
+"$sherd" build "$work/puzzle.json" 2> "$work/build.log" || { cat "$work/build.log"; exit 1; }
+grep -q "mouth left open" "$work/build.log" || { echo "the mouth was not kept open"; exit 1; }
+python3 - "$work/out" <<'PY'
+import json, struct, sys, os
+out = sys.argv[1]
+m = json.load(open(os.path.join(out, "manifest.json")))
+assert m["ok"], (m["problems"], [c for c in m["core"] if not c["ok"]])
+names = [c["name"] for c in m["core"]]
+assert names == ["core", "core_section_1", "core_section_2", "core_section_3", "core_section_4"], names
+for c in m["core"]:
+    assert c["closed"] and c["oriented"] and c["volume_mm3"] > 0, c
+sections = sum(c["volume_mm3"] for c in m["core"][1:])
+assert abs(sections - m["core"][0]["volume_mm3"]) / m["core"][0]["volume_mm3"] < 0.02, "sections do not add up to the core"
+# The spindle hole goes all the way through: no core triangle crosses the up axis.
+data = open(os.path.join(out, "stl/core.stl"), "rb").read()
+if data[:5] == b"solid":
+    vs = [tuple(map(float, l.split()[1:4])) for l in data.decode().splitlines() if l.strip().startswith("vertex")]
+    tris = [vs[i:i+3] for i in range(0, len(vs), 3)]
+else:
+    n = struct.unpack("<I", data[80:84])[0]
+    tris = [(f[3:6], f[6:9], f[9:12]) for f in (struct.unpack("<12f", data[84+50*i:84+50*i+48]) for i in range(n))]
+def crosses_axis(a, b, c):
+    d = [(q[0]*r[1] - q[1]*r[0]) for q, r in ((a, b), (b, c), (c, a))]
+    return all(x > 0 for x in d) or all(x < 0 for x in d)
+hits = sum(1 for t in tris if crosses_axis(*t))
+assert hits == 0, f"{hits} core triangles cross the spindle axis"
+print("solidify ok:", len(tris), "core triangles, sections add up, axis clear")
+PY
