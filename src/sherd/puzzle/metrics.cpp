@@ -1,0 +1,381 @@
+#include "sherd/puzzle/metrics.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include <fmt/format.h>
+
+#include "sherd/errors.h"
+#include "sherd/fracture/sphere.h"
+#include "sherd/fracture/spherical_polygon.h"
+#include "sherd/mesh/topology.h"
+#include "sherd/puzzle/cap_triangulation.h"
+
+namespace sherd {
+namespace {
+
+constexpr double kQuarter = std::numbers::pi / 4;
+
+Vec3 axis(int k) { return k == 0 ? Vec3{1, 0, 0} : k == 1 ? Vec3{0, 1, 0} : Vec3{0, 0, 1}; }
+double comp(const Vec3& v, int k) { return k == 0 ? v.x : k == 1 ? v.y : v.z; }
+
+// Direction of cube-map square (f, i, j) of an n x n face; i, j may lie off the face.
+Vec3 cube_dir(int f, double i, double j, int n) {
+  int a = f / 2;
+  double s = f % 2 ? -1 : 1;
+  double u = std::tan((i / n * 2 - 1) * kQuarter), v = std::tan((j / n * 2 - 1) * kQuarter);
+  return normalized(axis(a) * s + axis((a + 1) % 3) * u + axis((a + 2) % 3) * v);
+}
+
+int cube_cell(const Vec3& d, int n) {
+  double ax = std::abs(d.x), ay = std::abs(d.y), az = std::abs(d.z);
+  int a = ax >= ay && ax >= az ? 0 : ay >= az ? 1 : 2;
+  double m = comp(d, a);
+  int f = 2 * a + (m < 0 ? 1 : 0);
+  double u = comp(d, (a + 1) % 3) / std::abs(m), v = comp(d, (a + 2) % 3) / std::abs(m);
+  auto idx = [n](double w) { return std::clamp(static_cast<int>(std::floor((std::atan(w) / kQuarter + 1) / 2 * n)), 0, n - 1); };
+  return (f * n + idx(v)) * n + idx(u);
+}
+
+}  // namespace
+
+int ShellGrid::cell_of(const Vec3& d) const { return cube_cell(d, n); }
+
+ShellGrid make_shell_grid(const TriMesh& shell, const Bvh& bvh, int n, double facing_cosine) {
+  if (n < 4 || n > 1024) throw ConfigError(fmt::format("search.grid = {} is out of range: use 4 to 1024", n));
+  ShellGrid g;
+  g.n = n;
+  const int cells = 6 * n * n;
+  g.cell_angle = std::sqrt(4 * std::numbers::pi / cells);
+  g.dir.resize(cells);
+  g.neighbours.resize(cells);
+  for (int f = 0; f < 6; ++f)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {
+        int c = (f * n + j) * n + i;
+        g.dir[c] = cube_dir(f, i + 0.5, j + 0.5, n);
+        g.neighbours[c] = {cube_cell(cube_dir(f, i + 1.5, j + 0.5, n), n), cube_cell(cube_dir(f, i - 0.5, j + 0.5, n), n),
+                           cube_cell(cube_dir(f, i + 0.5, j + 1.5, n), n), cube_cell(cube_dir(f, i + 0.5, j - 0.5, n), n)};
+      }
+  const bool inside = is_inside(bvh, Vec3{});
+  g.first.assign(cells + 1, 0);
+  for (int c = 0; c < cells; ++c) {
+    g.first[c] = static_cast<int>(g.intervals.size());
+    std::vector<double> h = ray_hits(bvh, Vec3{}, g.dir[c]), t;
+    for (double x : h)
+      if (t.empty() || x - t.back() > 1e-7 * (1 + x)) t.push_back(x);
+    if (inside) t.insert(t.begin(), 0.0);
+    for (std::size_t k = 0; k + 1 < t.size(); k += 2) g.intervals.push_back({t[k], t[k + 1]});
+  }
+  g.first[cells] = static_cast<int>(g.intervals.size());
+  g.outer_area.assign(cells, 0);
+  g.inner_area.assign(cells, 0);
+  g.outer_moment.assign(cells, Vec3{});
+  for (const auto& tri : shell.triangles) {
+    const Vec3 &a = shell.vertices[tri[0]], &b = shell.vertices[tri[1]], &c = shell.vertices[tri[2]];
+    Vec3 nrm = cross(b - a, c - a), centroid = (a + b + c) / 3;
+    double area = norm(nrm) / 2, r = norm(centroid);
+    if (area <= 0 || r <= 0) continue;
+    double cosine = dot(nrm, centroid) / (2 * area * r);
+    int cell = g.cell_of(centroid);
+    if (cosine > facing_cosine) {
+      g.outer_area[cell] += area;
+      g.outer_moment[cell] += centroid * area;
+    } else if (cosine < -facing_cosine) {
+      g.inner_area[cell] += area;
+    }
+  }
+  return g;
+}
+
+PatternLocator::PatternLocator(const Pattern& pattern, double max_edge_deg, double inflate) {
+  for (std::size_t f = 0; f < pattern.fragments.size(); ++f) {
+    const auto& outline = pattern.fragments[f].outline;
+    CapTriangulation cap = triangulate_spherical_polygon(outline);
+    refine_cap(cap, static_cast<int>(outline.size()), max_edge_deg * std::numbers::pi / 180);
+    for (const auto& t : cap.triangles) {
+      Tri tri;
+      for (int k = 0; k < 3; ++k) tri.v[k] = cap.directions[t[k]];
+      for (int k = 0; k < 3; ++k) tri.n[k] = normalized(cross(tri.v[k], tri.v[(k + 1) % 3]));
+      tri.centre = normalized(tri.v[0] + tri.v[1] + tri.v[2]);
+      tri.cos_radius = std::min({dot(tri.centre, tri.v[0]), dot(tri.centre, tri.v[1]), dot(tri.centre, tri.v[2])});
+      tri.fragment = static_cast<int>(f);
+      tris_.push_back(tri);
+    }
+  }
+  // Buckets: squares of a coarse cube map, each listing the triangles whose
+  // bounding cap comes within `inflate` of the square's bounding cap.
+  buckets_.resize(6 * m_ * m_);
+  const double ci = std::cos(inflate), si = std::sin(inflate);
+  for (int f = 0; f < 6; ++f)
+    for (int j = 0; j < m_; ++j)
+      for (int i = 0; i < m_; ++i) {
+        Vec3 c = cube_dir(f, i + 0.5, j + 0.5, m_);
+        double cb = std::min({dot(c, cube_dir(f, i, j, m_)), dot(c, cube_dir(f, i + 1, j, m_)),
+                              dot(c, cube_dir(f, i, j + 1, m_)), dot(c, cube_dir(f, i + 1, j + 1, m_))});
+        cb = std::max(-1.0, cb - 1e-9);
+        // cos(rb + inflate) by the addition formula
+        double sb = std::sqrt(std::max(0.0, 1 - cb * cb));
+        double cr = inflate > 0 ? cb * ci - sb * si : cb, sr = std::sqrt(std::max(0.0, 1 - cr * cr));
+        auto& list = buckets_[(f * m_ + j) * m_ + i];
+        for (std::size_t t = 0; t < tris_.size(); ++t) {
+          double ct = tris_[t].cos_radius, st = std::sqrt(std::max(0.0, 1 - ct * ct));
+          if (dot(c, tris_[t].centre) >= cr * ct - sr * st - 1e-9) list.push_back(static_cast<int>(t));
+        }
+      }
+}
+
+int PatternLocator::bucket_of(const Vec3& d) const { return cube_cell(d, m_); }
+
+const std::vector<int>& PatternLocator::near(const Vec3& d) const { return buckets_[bucket_of(d)]; }
+
+int PatternLocator::locate(const Vec3& d) const {
+  double best = -1e300;
+  int fragment = 0;
+  auto test = [&](int t) {
+    const Tri& tri = tris_[t];
+    double m = std::min({dot(tri.n[0], d), dot(tri.n[1], d), dot(tri.n[2], d)});
+    if (m > best) best = m, fragment = tri.fragment;
+    return m >= 0;
+  };
+  for (int t : near(d))
+    if (test(t)) return tris_[t].fragment;
+  if (best < -0.05)  // not even close: search everything
+    for (int t = 0; t < static_cast<int>(tris_.size()); ++t)
+      if (test(t)) return tris_[t].fragment;
+  return fragment;
+}
+
+double min_width(std::vector<std::pair<double, double>> p) {
+  std::sort(p.begin(), p.end());
+  p.erase(std::unique(p.begin(), p.end()), p.end());
+  if (p.size() < 3) return 0;
+  auto cr = [](const auto& o, const auto& a, const auto& b) {
+    return (a.first - o.first) * (b.second - o.second) - (a.second - o.second) * (b.first - o.first);
+  };
+  std::vector<std::pair<double, double>> h(2 * p.size());
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {  // Andrew's monotone chain
+    while (k >= 2 && cr(h[k - 2], h[k - 1], p[i]) <= 0) --k;
+    h[k++] = p[i];
+  }
+  for (std::size_t i = p.size() - 1, t = k + 1; i-- > 0;) {
+    while (k >= t && cr(h[k - 2], h[k - 1], p[i]) <= 0) --k;
+    h[k++] = p[i];
+  }
+  h.resize(k - 1);
+  if (h.size() < 3) return 0;
+  // Rotating calipers: the width is attained with one side on a hull edge.
+  double best = 1e300;
+  std::size_t far = 1, m = h.size();
+  for (std::size_t i = 0; i < m; ++i) {
+    const auto &a = h[i], &b = h[(i + 1) % m];
+    double len = std::hypot(b.first - a.first, b.second - a.second);
+    if (len == 0) continue;
+    while (cr(a, b, h[(far + 1) % m]) > cr(a, b, h[far])) far = (far + 1) % m;
+    best = std::min(best, cr(a, b, h[far]) / len);
+  }
+  return best;
+}
+
+Vec3 euler_degrees(const Mat3& q) {
+  const double k = 180 / std::numbers::pi;
+  double sy = std::clamp(-q.m[2][0], -1.0, 1.0);
+  double y = std::asin(sy), x, z;
+  if (std::abs(sy) < 1 - 1e-12) {
+    x = std::atan2(q.m[2][1], q.m[2][2]);
+    z = std::atan2(q.m[1][0], q.m[0][0]);
+  } else {  // gimbal lock: put everything in z
+    x = 0;
+    z = std::atan2(-q.m[0][1], q.m[1][1]);
+  }
+  return {x * k, y * k, z * k};
+}
+
+namespace {
+
+// Width of points (3D) projected on the plane perpendicular to unit c.
+double projected_width(const std::vector<Vec3>& pts, const Vec3& c) {
+  Vec3 e1 = normalized(std::abs(c.x) < 0.9 ? cross(c, Vec3{1, 0, 0}) : cross(c, Vec3{0, 1, 0}));
+  Vec3 e2 = cross(c, e1);
+  std::vector<std::pair<double, double>> p;
+  p.reserve(pts.size());
+  for (const auto& v : pts) p.push_back({dot(v, e1), dot(v, e2)});
+  return min_width(std::move(p));
+}
+
+void add_polygon(const std::vector<Vec3>& poly, double fc, PieceMetrics& m, Vec3& moment, std::vector<Vec3>& pts) {
+  Vec3 nrm{}, centroid{};
+  for (std::size_t i = 1; i + 1 < poly.size(); ++i) {
+    Vec3 n = cross(poly[i] - poly[0], poly[i + 1] - poly[0]);
+    nrm += n;
+    centroid += (poly[0] + poly[i] + poly[i + 1]) * (norm(n) / 3);
+  }
+  double twice = norm(nrm);
+  if (twice <= 0) return;
+  centroid = centroid / twice;
+  double r = norm(centroid), cosine = r > 0 ? dot(nrm, centroid) / (twice * r) : 0;
+  if (cosine > fc) {
+    m.outer_area += twice / 2;
+    moment += centroid * (twice / 2);
+  } else if (cosine < -fc) {
+    m.inner_area += twice / 2;
+  }
+  pts.insert(pts.end(), poly.begin(), poly.end());
+}
+
+// Sutherland-Hodgman: keeps the part of poly with dot(n, x) >= 0.
+std::vector<Vec3> clip(const std::vector<Vec3>& poly, const Vec3& n) {
+  std::vector<Vec3> out;
+  for (std::size_t i = 0; i < poly.size(); ++i) {
+    const Vec3 &a = poly[i], &b = poly[(i + 1) % poly.size()];
+    double da = dot(n, a), db = dot(n, b);
+    if (da >= 0) out.push_back(a);
+    if ((da >= 0) != (db >= 0)) out.push_back(a + (b - a) * (da / (da - db)));
+  }
+  return out;
+}
+
+}  // namespace
+
+PuzzleMetrics measure_metrics(const Pattern& pattern, const TriMesh& shell, const Bvh& bvh, const ShellGrid& grid,
+                              const MetricOptions& opt, const Bvh* core) {
+  double inflate = 0;
+  for (const auto& t : shell.triangles) {
+    Vec3 c = shell.vertices[t[0]] + shell.vertices[t[1]] + shell.vertices[t[2]];
+    if (norm(c) == 0) continue;
+    c = normalized(c);
+    for (int k = 0; k < 3; ++k)
+      if (norm(shell.vertices[t[k]]) > 0)
+        inflate = std::max(inflate, std::acos(std::clamp(dot(c, normalized(shell.vertices[t[k]])), -1.0, 1.0)));
+  }
+  PatternLocator loc(pattern, opt.locator_edge_deg, inflate + 1e-6);
+  std::vector<int> labels(grid.dir.size());
+  for (std::size_t c = 0; c < grid.dir.size(); ++c) labels[c] = loc.locate(grid.dir[c]);
+  PuzzleMetrics out = grid_metrics(pattern, labels, Mat3{}, grid, opt);
+  const std::size_t nf = pattern.fragments.size();
+  std::vector<Vec3> moment(nf);
+  std::vector<std::vector<Vec3>> pts(nf);
+  for (auto& p : out.pieces) p.outer_area = p.inner_area = 0;
+  for (const auto& t : shell.triangles) {
+    std::vector<Vec3> tri{shell.vertices[t[0]], shell.vertices[t[1]], shell.vertices[t[2]]};
+    Vec3 c = tri[0] + tri[1] + tri[2];
+    if (norm(c) == 0) continue;
+    c = normalized(c);
+    double cs = 1;
+    for (const auto& v : tri)
+      if (norm(v) > 0) cs = std::min(cs, dot(c, normalized(v)));
+    double ss = std::sqrt(std::max(0.0, 1 - cs * cs));
+    for (int ti : loc.near(c)) {
+      const auto& st = loc.triangles()[ti];
+      double ct = st.cos_radius, sn = std::sqrt(std::max(0.0, 1 - ct * ct));
+      if (dot(c, st.centre) < cs * ct - ss * sn - 1e-9) continue;
+      std::vector<Vec3> poly = tri;
+      for (int k = 0; k < 3 && poly.size() >= 3; ++k) poly = clip(poly, st.n[k]);
+      if (poly.size() >= 3) add_polygon(poly, opt.facing_cosine, out.pieces[st.fragment], moment[st.fragment], pts[st.fragment]);
+    }
+  }
+  for (std::size_t f = 0; f < nf; ++f) {
+    PieceMetrics& p = out.pieces[f];
+    p.centre = norm(moment[f]) > 0 ? normalized(moment[f]) : pattern.fragments[f].site;
+    p.size_across = projected_width(pts[f], p.centre);
+    p.empty = pts[f].empty();
+    if (opt.require_magnets && !p.empty) {
+      MagnetPlacement mp = place_magnets(pattern.fragments[f].outline, bvh, core, opt.magnets, opt.kerf);
+      p.magnets_fit = std::min<int>(static_cast<int>(mp.magnets.size()), opt.magnets.k_min);
+      double best = -1e300;
+      for (const auto& m : mp.magnets) best = std::max(best, m.edge_distance - opt.magnets.edge_margin - opt.kerf / 2);
+      p.magnet_margin = mp.magnets.empty() ? p.magnet_margin : best;
+    }
+  }
+  judge(out, opt);
+  return out;
+}
+
+PieceMetrics measure_piece_stl(const TriMesh& piece, const Fragment& fragment, const MetricOptions& opt) {
+  PieceMetrics m;
+  Vec3 moment{};
+  std::vector<Vec3> pts;
+  for (const auto& t : piece.triangles) add_polygon({piece.vertices[t[0]], piece.vertices[t[1]], piece.vertices[t[2]]},
+                                                   opt.facing_cosine, m, moment, pts);
+  pts = piece.vertices;
+  m.centre = norm(moment) > 0 ? normalized(moment) : fragment.site;
+  m.size_across = projected_width(pts, m.centre);
+  m.components = static_cast<int>(split_components(piece).size());
+  m.empty = piece.triangles.empty();
+  return m;
+}
+
+void judge(PuzzleMetrics& pm, const MetricOptions& opt) {
+  pm.reasons.clear();
+  const int n = static_cast<int>(pm.pieces.size());
+  double sum = 0, sum2 = 0;
+  int used = 0;
+  pm.min_size_across = pm.min_roundness = 1e300;
+  pm.max_spike_fraction = 0;
+  for (int i = 0; i < n; ++i) {
+    PieceMetrics& p = pm.pieces[i];
+    std::string name = piece_name(i, n);
+    if (p.empty) {
+      if (!opt.allow_empty) pm.reasons.push_back(name + ": its sector holds no material");
+      continue;
+    }
+    p.roundness = p.size_across > 0 ? std::min(1.0, 2 * p.inscribed_radius / p.size_across) : 0;
+    ++used;
+    sum += p.outer_area;
+    sum2 += p.outer_area * p.outer_area;
+    pm.min_size_across = std::min(pm.min_size_across, p.size_across);
+    pm.min_roundness = std::min(pm.min_roundness, p.roundness);
+    pm.max_spike_fraction = std::max(pm.max_spike_fraction, p.spike_fraction);
+    if (p.size_across < opt.min_size_across)
+      pm.reasons.push_back(fmt::format("{}: {:.1f} mm across, need {}", name, p.size_across, opt.min_size_across));
+    if (opt.require_one_component && p.components > 1)
+      pm.reasons.push_back(fmt::format("{}: {} separate parts", name, p.components));
+    if (opt.require_magnets && p.magnets_fit < opt.magnets.k_min)
+      pm.reasons.push_back(fmt::format("{}: room for {} of {} magnets ({:.1f} mm short of the edge margin)", name,
+                                       p.magnets_fit, opt.magnets.k_min, -std::min(0.0, p.magnet_margin)));
+  }
+  if (used == 0) {
+    pm.min_size_across = pm.min_roundness = 0;
+    pm.reasons.push_back("no piece holds material");
+  }
+  double mean = used ? sum / used : 0;
+  pm.outer_area = sum;
+  pm.area_cv = mean > 0 ? std::sqrt(std::max(0.0, sum2 / used - mean * mean)) / mean : 0;
+  pm.pass = pm.reasons.empty();
+  double margin = std::clamp((pm.min_size_across - opt.min_size_across) / std::max(opt.min_size_across, 1e-9), 0.0, 1.0);
+  pm.score = opt.w_size * margin + opt.w_balance * (1 - std::min(pm.area_cv, 1.0)) + opt.w_round * pm.min_roundness +
+             opt.w_spike * (1 - std::min(pm.max_spike_fraction, 1.0));
+}
+
+nlohmann::json to_json(const PieceMetrics& m) {
+  return {{"empty", m.empty},
+          {"outer_area_mm2", m.outer_area},
+          {"inner_area_mm2", m.inner_area},
+          {"size_across_mm", m.size_across},
+          {"centre", {m.centre.x, m.centre.y, m.centre.z}},
+          {"components", m.components},
+          {"crumbs", m.crumbs},
+          {"magnets_fit", m.magnets_fit},
+          {"magnet_margin_mm", m.magnet_margin},
+          {"inscribed_radius_mm", m.inscribed_radius},
+          {"roundness", m.roundness},
+          {"spike_fraction", m.spike_fraction}};
+}
+
+nlohmann::json to_json(const PuzzleMetrics& m) {
+  nlohmann::json pieces = nlohmann::json::array();
+  for (const auto& p : m.pieces) pieces.push_back(to_json(p));
+  return {{"pass", m.pass},
+          {"reasons", m.reasons},
+          {"score", m.score},
+          {"area_cv", m.area_cv},
+          {"min_size_across_mm", m.min_size_across},
+          {"min_roundness", m.min_roundness},
+          {"max_spike_fraction", m.max_spike_fraction},
+          {"outer_area_mm2", m.outer_area},
+          {"pieces", pieces}};
+}
+
+}  // namespace sherd

@@ -1,0 +1,167 @@
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "sherd/fracture/pattern.h"
+#include "sherd/mesh/mesh.h"
+#include "sherd/mesh/raycast.h"
+#include "sherd/puzzle/magnets.h"
+#include "sherd/vec3.h"
+
+namespace sherd {
+
+// Quality of a fracture pattern cut from a shell: per piece, the piece is the
+// shell (a closed solid) inside the fragment's cone from O.
+//
+// Definitions (the same in the estimate, the exact measure and on an STL):
+// - A face of the piece is *outer* when its unit normal n and the unit
+//   direction u of its centroid from O have cos = n.u > facing_cosine (it faces
+//   away from O: what the player sees), *inner* when cos < -facing_cosine, and
+//   a side face otherwise (fracture walls through O have cos = 0).
+// - The piece's *centre* c is the outer-area-weighted mean of its outer faces'
+//   centroids, normalised.
+// - *Size across* is the minimal caliper width (the least width over all
+//   directions) of the convex hull of the piece's points projected on the plane
+//   through O perpendicular to c: the narrowest slot the piece would pass
+//   through flat-on. The paper asks for 50.8 mm (2 in) for ages 6 to 8.
+// - *Inscribed radius*: the largest distance, in mm on the piece's mean outer
+//   radius, from a point of the fragment to its outline; *roundness* =
+//   2 inscribed radius / size across (1 for a disc, small for a sliver).
+// - *Spike fraction*: the share of the piece's outer area farther than
+//   spike_width / 2 from every disc of diameter spike_width that fits in the
+//   fragment (a morphological opening on the search grid): the area in parts
+//   narrower than spike_width, i.e. spikes, necks and slivers.
+// - *Components*: parts of the piece connected through material, on the
+//   search grid (radial intervals of neighbouring grid rays that overlap);
+//   parts with less than min_component_share of the piece's volume are crumbs,
+//   counted separately.
+// - *Area balance*: the coefficient of variation (standard deviation / mean)
+//   of the outer areas of the non-empty pieces.
+
+//! Thresholds, the search grid and the score's weights.
+struct MetricOptions {
+  double min_size_across = 50.8;       //!< hard: every piece at least this across, mm
+  bool require_one_component = true;   //!< hard: no piece in two or more parts
+  bool require_magnets = true;         //!< hard: k_min magnets fit in every piece
+  bool allow_empty = false;            //!< a sector with no material is not a rejection
+  MagnetOptions magnets;               //!< k_min, sizes and margins of the fit test
+  double kerf = 0;                     //!< mm, as sector.kerf
+  double facing_cosine = 0.02;         //!< outer / inner / side face split (see above)
+  double spike_width = 15;             //!< mm: parts narrower than this are spikes
+  double min_component_share = 0.02;   //!< smaller parts are crumbs, not components
+  int grid = 64;                       //!< search grid: cube-map cells per face edge (6 grid² rays)
+  double locator_edge_deg = 8;         //!< fragments are cut into spherical triangles this small for point location
+  //! Score weights (score in [0, 1], higher is better): margin of the smallest
+  //! size across over the minimum (full at +100 %), area balance (1 - cv),
+  //! roundness of the least round piece, and 1 - the largest spike fraction.
+  double w_size = 0.3, w_balance = 0.3, w_round = 0.2, w_spike = 0.2;
+};
+
+//! One piece's figures; areas in mm², lengths in mm.
+struct PieceMetrics {
+  bool empty = false;            //!< the sector holds no shell material
+  double outer_area = 0, inner_area = 0;
+  Vec3 centre;                   //!< unit
+  double size_across = 0;
+  int components = 0, crumbs = 0;
+  int magnets_fit = 0;           //!< magnets the fit test found room for (up to k_min)
+  double magnet_margin = 0;      //!< best room left beyond edge_margin for a hole, mm (negative: none fits)
+  double inscribed_radius = 0, roundness = 0, spike_fraction = 0;
+};
+
+//! A whole candidate: its pieces, the puzzle figures, the verdict and the score.
+struct PuzzleMetrics {
+  std::vector<PieceMetrics> pieces;
+  double area_cv = 0, min_size_across = 0, min_roundness = 0, max_spike_fraction = 0;
+  double outer_area = 0;                //!< sum over pieces, mm²
+  bool pass = false;
+  std::vector<std::string> reasons;     //!< why rejected, one line each ("piece_03: 41.2 mm across, need 50.8")
+  double score = 0;
+};
+
+//! The shell sampled once on a cube-map grid of rays from O: per cell, the
+//! radial intervals inside the material and the outer / inner face area of
+//! the triangles whose centroid direction falls in the cell.
+struct ShellGrid {
+  int n = 0;                                      //!< cells per face edge
+  double cell_angle = 0;                          //!< radians, mean cell size
+  std::vector<Vec3> dir;                          //!< cell centre directions
+  std::vector<std::array<int, 4>> neighbours;     //!< four edge neighbours (across cube faces too)
+  std::vector<int> first;                         //!< intervals of cell i: [first[i], first[i + 1])
+  std::vector<std::pair<double, double>> intervals;  //!< (t_in, t_out), mm from O
+  std::vector<double> outer_area, inner_area;     //!< per cell, mm²
+  std::vector<Vec3> outer_moment;                 //!< per cell: sum of outer area times centroid
+  //! Cell whose cube-map square contains direction d (any length).
+  int cell_of(const Vec3& d) const;
+};
+
+//! Casts the grid's rays and bins the triangles; about 25 k rays for n = 64.
+ShellGrid make_shell_grid(const TriMesh& shell, const Bvh& bvh, int n, double facing_cosine = 0.02);
+
+//! Point location on a pattern: every fragment cut into small convex
+//! spherical triangles, bucketed on a coarse cube map.
+class PatternLocator {
+ public:
+  //! `inflate` (radians) widens every bucket, so a query cap of that radius
+  //! finds every triangle it touches (used by the exact clipper).
+  PatternLocator(const Pattern& pattern, double max_edge_deg, double inflate = 0);
+  //! Fragment containing unit vector d (nearest triangle when d lies in a crack).
+  int locate(const Vec3& d) const;
+  //! A spherical triangle: its corners, edge normals (inside: all dots >= 0) and fragment.
+  struct Tri {
+    Vec3 v[3], n[3], centre;
+    double cos_radius = 1;
+    int fragment = 0;
+  };
+  //! Triangles possibly touching a cap of radius `inflate` around d.
+  const std::vector<int>& near(const Vec3& d) const;
+  const std::vector<Tri>& triangles() const { return tris_; }
+
+ private:
+  int bucket_of(const Vec3& d) const;
+  int m_ = 12;
+  std::vector<Tri> tris_;
+  std::vector<std::vector<int>> buckets_;
+};
+
+//! Fast estimate for `pattern` = base rotated by `rotation` (base is what
+//! `locator` was built on), everything from the grid: areas to about a cell
+//! along the outlines, size across from the outline sampled on the grid.
+PuzzleMetrics estimate_metrics(const Pattern& base, const PatternLocator& locator, const Mat3& rotation,
+                               const ShellGrid& grid, const MetricOptions& opt);
+
+//! The grid figures of a pattern whose fragment of grid cell c is labels[c]
+//! (pattern = base rotated by rotation): areas and centres, size across from
+//! the outlines sampled on the grid, components, inscribed radius, spikes and
+//! the fast magnet fit (thickness and edge distance on grid rays); not judged.
+PuzzleMetrics grid_metrics(const Pattern& base, const std::vector<int>& labels, const Mat3& rotation,
+                           const ShellGrid& grid, const MetricOptions& opt);
+
+//! Exact figures for one pattern: areas, centres and size across from the
+//! shell's triangles clipped to every fragment's cone; components, roundness
+//! and spikes from the grid; magnets by place_magnets (core may be null).
+PuzzleMetrics measure_metrics(const Pattern& pattern, const TriMesh& shell, const Bvh& bvh,
+                              const ShellGrid& grid, const MetricOptions& opt, const Bvh* core = nullptr);
+
+//! Area, centre, size across and components (split_components) of a rendered
+//! piece (kerf 0), by the definitions above, to compare with measure_metrics.
+PieceMetrics measure_piece_stl(const TriMesh& piece, const Fragment& fragment, const MetricOptions& opt = {});
+
+//! Hard constraints (reasons) and the score from the pieces' figures.
+void judge(PuzzleMetrics& metrics, const MetricOptions& opt);
+
+//! Minimal caliper width of the convex hull of 2D points (x, y).
+double min_width(std::vector<std::pair<double, double>> points);
+
+//! Euler angles in degrees (x, then y, then z) with rotation_from_euler_degrees(angles) == q.
+Vec3 euler_degrees(const Mat3& q);
+
+nlohmann::json to_json(const PieceMetrics& m);
+nlohmann::json to_json(const PuzzleMetrics& m);
+
+}  // namespace sherd

@@ -1,0 +1,314 @@
+#include "sherd/puzzle/search.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <memory>
+#include <cmath>
+#include <numeric>
+#include <thread>
+
+#include <fmt/format.h>
+
+#include "sherd/errors.h"
+#include "sherd/fracture/sphere.h"
+#include "sherd/rng.h"
+
+namespace sherd {
+namespace {
+
+struct UnionFind {
+  std::vector<int> parent;
+  explicit UnionFind(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
+  int find(int x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  }
+  void unite(int a, int b) {
+    a = find(a), b = find(b);
+    if (a != b) parent[std::max(a, b)] = std::min(a, b);
+  }
+};
+
+// Multi-source breadth-first distance (in grid steps) within equal labels.
+std::vector<int> grid_distance(const ShellGrid& g, const std::vector<int>& labels, std::vector<int> queue, int limit) {
+  std::vector<int> d(g.dir.size(), -1);
+  for (int c : queue) d[c] = 0;
+  for (std::size_t h = 0; h < queue.size(); ++h) {
+    int c = queue[h];
+    if (d[c] >= limit) continue;
+    for (int nb : g.neighbours[c])
+      if (d[nb] < 0 && labels[nb] == labels[c]) d[nb] = d[c] + 1, queue.push_back(nb);
+  }
+  return d;
+}
+
+// The fast magnet test of one fragment on its deepest grid rays.
+void fit_magnets(const std::vector<Vec3>& outline, const std::vector<int>& cells, const std::vector<Vec3>& query,
+                 const ShellGrid& g, const MetricOptions& opt, PieceMetrics& p) {
+  const MagnetOptions& mo = opt.magnets;
+  const double rh = (mo.diameter + mo.diameter_clearance) / 2, spacing = mo.diameter + mo.diameter_clearance + mo.skin;
+  std::vector<Vec3> placed;
+  bool thick = false;
+  p.magnet_margin = -1e9;
+  int tested = 0;
+  for (int c : cells) {
+    if (g.first[c] == g.first[c + 1] || tested >= 48) continue;
+    auto [t0, t1] = g.intervals[g.first[c]];
+    if (t1 - t0 - mo.height - mo.depth_clearance < mo.skin) continue;
+    thick = true;
+    ++tested;
+    Vec3 at = query[c] * t0;
+    double margin = distance_to_walls(outline, at) - rh - mo.edge_margin - opt.kerf / 2;
+    p.magnet_margin = std::max(p.magnet_margin, margin);
+    if (margin < 0) continue;
+    if (std::all_of(placed.begin(), placed.end(), [&](const Vec3& q) { return distance(q, at) >= spacing; }))
+      placed.push_back(at);
+    if (static_cast<int>(placed.size()) >= mo.k_min) break;
+  }
+  p.magnets_fit = static_cast<int>(placed.size());
+  if (!thick) p.magnet_margin = -mo.edge_margin;
+}
+
+}  // namespace
+
+PuzzleMetrics grid_metrics(const Pattern& base, const std::vector<int>& labels, const Mat3& q, const ShellGrid& g,
+                           const MetricOptions& opt) {
+  const int nf = static_cast<int>(base.fragments.size());
+  const int cells = static_cast<int>(g.dir.size());
+  const Mat3 qt = transpose(q);
+  PuzzleMetrics out;
+  out.pieces.resize(nf);
+  std::vector<Vec3> moment(nf), query(cells);
+  std::vector<double> rsum(nf, 0), volume(nf, 0);
+  std::vector<int> rcount(nf, 0), boundary;
+  std::vector<std::vector<int>> members(nf);
+  for (int c = 0; c < cells; ++c) {
+    int f = labels[c];
+    query[c] = qt * g.dir[c];
+    members[f].push_back(c);
+    out.pieces[f].outer_area += g.outer_area[c];
+    out.pieces[f].inner_area += g.inner_area[c];
+    moment[f] += g.outer_moment[c];
+    if (g.first[c] < g.first[c + 1]) rsum[f] += g.intervals[g.first[c + 1] - 1].second, ++rcount[f];
+    for (int nb : g.neighbours[c])
+      if (labels[nb] != f) {
+        boundary.push_back(c);
+        break;
+      }
+  }
+  std::vector<int> depth = grid_distance(g, labels, boundary, 1 << 30);
+  // Spikes: cells within rho of a cell at least rho deep (the opening) are not spikes.
+  std::vector<double> cell_mm(nf, 0);
+  std::vector<int> rho(nf, 0), core;
+  for (int f = 0; f < nf; ++f) {
+    double r = rcount[f] ? rsum[f] / rcount[f] : 0;
+    cell_mm[f] = g.cell_angle * r;
+    rho[f] = cell_mm[f] > 0 ? static_cast<int>(std::lround(opt.spike_width / 2 / cell_mm[f])) : 0;
+  }
+  for (int c = 0; c < cells; ++c)
+    if (depth[c] >= rho[labels[c]]) core.push_back(c);
+  std::vector<int> reach = grid_distance(g, labels, core, 1 << 30);
+  std::vector<double> spike_area(nf, 0);
+  for (int c = 0; c < cells; ++c)
+    if (reach[c] < 0 || reach[c] > rho[labels[c]]) spike_area[labels[c]] += g.outer_area[c];
+  // Components: radial intervals of neighbouring rays that overlap (with a cell's slack).
+  UnionFind uf(g.intervals.size());
+  const double omega = g.cell_angle * g.cell_angle;
+  for (int c = 0; c < cells; ++c)
+    for (int nb : g.neighbours[c]) {
+      if (nb <= c || labels[nb] != labels[c]) continue;
+      for (int i = g.first[c]; i < g.first[c + 1]; ++i)
+        for (int j = g.first[nb]; j < g.first[nb + 1]; ++j) {
+          const auto &a = g.intervals[i], &b = g.intervals[j];
+          double s = g.cell_angle * std::max(a.second, b.second);
+          if (a.first - s <= b.second && b.first - s <= a.second) uf.unite(i, j);
+        }
+    }
+  std::vector<double> part(g.intervals.size(), 0);
+  for (int c = 0; c < cells; ++c)
+    for (int i = g.first[c]; i < g.first[c + 1]; ++i) {
+      const auto& iv = g.intervals[i];
+      double v = omega * (std::pow(iv.second, 3) - std::pow(iv.first, 3)) / 3;
+      part[uf.find(i)] += v;
+      volume[labels[c]] += v;
+    }
+  for (int c = 0; c < cells; ++c)
+    for (int i = g.first[c]; i < g.first[c + 1]; ++i)
+      if (uf.find(i) == i) {
+        PieceMetrics& p = out.pieces[labels[c]];
+        (part[i] >= opt.min_component_share * volume[labels[c]] ? p.components : p.crumbs) += 1;
+      }
+
+  for (int f = 0; f < nf; ++f) {
+    PieceMetrics& p = out.pieces[f];
+    const auto& outline = base.fragments[f].outline;
+    p.empty = volume[f] <= 0 && p.outer_area + p.inner_area <= 0;
+    p.centre = norm(moment[f]) > 0 ? normalized(moment[f]) : q * base.fragments[f].site;
+    p.spike_fraction = p.outer_area > 0 ? spike_area[f] / p.outer_area : 0;
+    auto& m = members[f];
+    std::stable_sort(m.begin(), m.end(), [&](int a, int b) { return depth[a] > depth[b]; });
+    double r = rcount[f] ? rsum[f] / rcount[f] : 0;
+    for (std::size_t k = 0; k < std::min<std::size_t>(m.size(), 8); ++k)
+      p.inscribed_radius = std::max(p.inscribed_radius, distance_to_walls(outline, query[m[k]] * r));
+    fit_magnets(outline, m, query, g, opt, p);
+    // Size across: the piece's rays inside the fragment and along its outline.
+    std::vector<Vec3> pts;
+    auto add_ray = [&](const Vec3& d, int c) {
+      if (g.first[c] == g.first[c + 1]) return;
+      pts.push_back(d * g.intervals[g.first[c]].first);
+      pts.push_back(d * g.intervals[g.first[c + 1] - 1].second);
+    };
+    for (int c : m) add_ray(g.dir[c], c);
+    for (std::size_t k = 0; k < outline.size(); ++k) {
+      Vec3 a = q * outline[k], b = q * outline[(k + 1) % outline.size()];
+      int steps = std::max(1, static_cast<int>(std::ceil(arc_length(a, b) / (0.5 * g.cell_angle))));
+      for (int s = 0; s < steps; ++s) {
+        Vec3 d = normalized(a * (1 - double(s) / steps) + b * (double(s) / steps));
+        add_ray(d, g.cell_of(d));
+      }
+    }
+    p.size_across = 0;
+    if (pts.size() >= 3) {
+      Vec3 c = p.centre;
+      Vec3 e1 = normalized(std::abs(c.x) < 0.9 ? cross(c, Vec3{1, 0, 0}) : cross(c, Vec3{0, 1, 0})), e2 = cross(c, e1);
+      std::vector<std::pair<double, double>> xy;
+      for (const auto& v : pts) xy.push_back({dot(v, e1), dot(v, e2)});
+      p.size_across = min_width(std::move(xy));
+    }
+  }
+  return out;
+}
+
+PuzzleMetrics estimate_metrics(const Pattern& base, const PatternLocator& locator, const Mat3& rotation,
+                               const ShellGrid& grid, const MetricOptions& opt) {
+  const Mat3 qt = transpose(rotation);
+  std::vector<int> labels(grid.dir.size());
+  for (std::size_t c = 0; c < grid.dir.size(); ++c) labels[c] = locator.locate(qt * grid.dir[c]);
+  PuzzleMetrics m = grid_metrics(base, labels, rotation, grid, opt);
+  judge(m, opt);
+  return m;
+}
+
+Mat3 candidate_rotation(std::uint64_t seed, int k) {
+  if (k == 0) return Mat3{};
+  return Rng(seed * 0x9E3779B97F4A7C15ULL ^ (static_cast<std::uint64_t>(k) * 0xD1B54A32D192ED03ULL)).rotation();
+}
+
+SearchResult search_patterns(const PatternFactory& factory, const TriMesh& shell, const Bvh& bvh,
+                             const SearchOptions& o) {
+  if (o.candidates < 1) throw ConfigError(fmt::format("search.candidates = {}: use at least 1", o.candidates));
+  if (o.rotations_per_seed < 1)
+    throw ConfigError(fmt::format("search.rotations_per_seed = {}: use at least 1", o.rotations_per_seed));
+  if (o.threads < 1) throw ConfigError(fmt::format("search.threads = {}: use at least 1", o.threads));
+  auto t0 = std::chrono::steady_clock::now();
+  const int per_seed = o.rotate ? o.rotations_per_seed : 1;
+  const int seeds = (o.candidates + per_seed - 1) / per_seed;
+  ShellGrid grid = make_shell_grid(shell, bvh, o.metrics.grid, o.metrics.facing_cosine);
+  SearchResult res;
+  res.candidates.resize(o.candidates);
+  std::atomic<int> next{0};
+  auto work = [&] {
+    for (int s = next++; s < seeds; s = next++) {
+      std::uint64_t seed = o.first_seed + static_cast<std::uint64_t>(s);
+      std::string error;
+      Pattern base;
+      std::unique_ptr<PatternLocator> loc;
+      try {
+        base = factory(seed);
+        loc = std::make_unique<PatternLocator>(base, o.metrics.locator_edge_deg);
+      } catch (const std::exception& e) {
+        error = e.what();
+      }
+      for (int k = 0; k < per_seed && s * per_seed + k < o.candidates; ++k) {
+        Candidate& c = res.candidates[s * per_seed + k];
+        c.seed = seed;
+        c.rotation_index = k;
+        c.rotation = candidate_rotation(seed, k);
+        c.euler_degrees = euler_degrees(c.rotation);
+        c.error = error;
+        if (error.empty()) {
+          c.metrics = estimate_metrics(base, *loc, c.rotation, grid, o.metrics);
+        } else {
+          c.metrics.reasons = {"pattern generation failed: " + error};
+        }
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < o.threads; ++t) pool.emplace_back(work);
+  work();
+  for (auto& t : pool) t.join();
+
+  res.ranking.resize(res.candidates.size());
+  std::iota(res.ranking.begin(), res.ranking.end(), 0);
+  std::stable_sort(res.ranking.begin(), res.ranking.end(), [&](int a, int b) {
+    const Candidate &x = res.candidates[a], &y = res.candidates[b];
+    if (x.metrics.pass != y.metrics.pass) return x.metrics.pass;
+    return x.metrics.score > y.metrics.score;  // stable: ties keep seed, rotation order
+  });
+  for (std::size_t r = 0; r < res.ranking.size(); ++r) res.candidates[res.ranking[r]].rank = static_cast<int>(r) + 1;
+  int tried = 0;
+  for (int idx : res.ranking) {
+    const Candidate& c = res.candidates[idx];
+    if (!c.metrics.pass || tried++ >= o.verify) break;
+    Pattern p = rotated(factory(c.seed), c.rotation);
+    PuzzleMetrics exact = measure_metrics(p, shell, bvh, grid, o.metrics, o.core);
+    if (exact.pass) {
+      res.chosen = idx;
+      res.chosen_exact = std::move(exact);
+      res.chosen_pattern = std::move(p);
+      break;
+    }
+    res.verify_notes.push_back(fmt::format("seed {} rotation {}: passed the estimate, not the exact check: {}", c.seed,
+                                           c.rotation_index, fmt::join(exact.reasons, "; ")));
+  }
+  res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return res;
+}
+
+nlohmann::json candidates_json(const SearchResult& r, const SearchOptions& o) {
+  using nlohmann::json;
+  json cands = json::array();
+  for (const auto& c : r.candidates) {
+    json j = to_json(c.metrics);
+    j["seed"] = c.seed;
+    j["rotation_index"] = c.rotation_index;
+    j["rotation_degrees"] = {c.euler_degrees.x, c.euler_degrees.y, c.euler_degrees.z};
+    j["rank"] = c.rank;
+    if (!c.error.empty()) j["error"] = c.error;
+    cands.push_back(std::move(j));
+  }
+  json chosen = nullptr;
+  if (r.chosen >= 0) {
+    const Candidate& c = r.candidates[r.chosen];
+    chosen = {{"seed", c.seed}, {"rotation_index", c.rotation_index},
+              {"rotation_degrees", {c.euler_degrees.x, c.euler_degrees.y, c.euler_degrees.z}}, {"rank", c.rank},
+              {"exact", to_json(r.chosen_exact)}};
+  }
+  const MetricOptions& m = o.metrics;
+  json opts = {{"candidates", o.candidates}, {"first_seed", o.first_seed}, {"rotate", o.rotate},
+               {"rotations_per_seed", o.rotations_per_seed}, {"verify", o.verify},
+               {"min_size_across_mm", m.min_size_across}, {"require_one_component", m.require_one_component},
+               {"require_magnets", m.require_magnets}, {"k_min", m.magnets.k_min}, {"spike_width_mm", m.spike_width},
+               {"grid", m.grid}, {"weights", {{"size", m.w_size}, {"balance", m.w_balance}, {"round", m.w_round}, {"spike", m.w_spike}}}};
+  return {{"options", opts}, {"seconds", r.seconds}, {"chosen", chosen}, {"verify_notes", r.verify_notes},
+          {"candidates", cands}};
+}
+
+std::string candidates_csv(const SearchResult& r) {
+  std::string s = "rank,seed,rotation_index,rx,ry,rz,pass,score,min_size_across_mm,area_cv,min_roundness,"
+                  "max_spike_fraction,reasons\n";
+  for (int idx : r.ranking) {
+    const Candidate& c = r.candidates[idx];
+    std::string why = fmt::format("{}", fmt::join(c.metrics.reasons, "; "));
+    std::replace(why.begin(), why.end(), '"', '\'');
+    s += fmt::format("{},{},{},{:.6f},{:.6f},{:.6f},{},{:.4f},{:.2f},{:.4f},{:.3f},{:.3f},\"{}\"\n", c.rank, c.seed,
+                     c.rotation_index, c.euler_degrees.x, c.euler_degrees.y, c.euler_degrees.z,
+                     c.metrics.pass ? "pass" : "fail", c.metrics.score, c.metrics.min_size_across, c.metrics.area_cv,
+                     c.metrics.min_roundness, c.metrics.max_spike_fraction, why);
+  }
+  return s;
+}
+
+}  // namespace sherd

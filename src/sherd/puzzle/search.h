@@ -1,0 +1,69 @@
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "sherd/fracture/pattern.h"
+#include "sherd/mesh/mesh.h"
+#include "sherd/mesh/raycast.h"
+#include "sherd/puzzle/metrics.h"
+
+namespace sherd {
+
+//! Makes the unrotated pattern of a seed (e.g. make_pattern with rotation "none"); may throw.
+using PatternFactory = std::function<Pattern(std::uint64_t seed)>;
+
+//! Which candidates to try and how to judge them.
+struct SearchOptions {
+  int candidates = 500;             //!< seeds x rotations evaluated
+  std::uint64_t first_seed = 1;     //!< seeds first_seed, first_seed + 1, ...
+  bool rotate = true;               //!< random rotations of each seed (false: every seed unrotated)
+  int rotations_per_seed = 10;      //!< with rotate: candidates per seed (rotation 0 included)
+  int threads = 2;                  //!< worker threads; the result does not depend on it
+  int verify = 5;                   //!< best candidates re-measured exactly before one is chosen
+  MetricOptions metrics;
+  const Bvh* core = nullptr;        //!< core mesh for the exact magnet check; null: clearance rule
+};
+
+//! One evaluated candidate.
+struct Candidate {
+  std::uint64_t seed = 0;
+  int rotation_index = 0;           //!< 0: unrotated; k: rotation drawn for (seed, k)
+  Mat3 rotation;                    //!< applied to the seed's pattern
+  Vec3 euler_degrees;               //!< the same as pattern.rotation [rx, ry, rz]
+  PuzzleMetrics metrics;            //!< the grid estimate
+  std::string error;                //!< pattern generation failed: its message (then rejected)
+  int rank = 0;                     //!< 1 = best; passing candidates first
+};
+
+//! Every candidate in evaluation order, and the chosen one measured exactly.
+struct SearchResult {
+  std::vector<Candidate> candidates;
+  std::vector<int> ranking;         //!< candidate indices, best first
+  int chosen = -1;                  //!< index of the best candidate that passed the exact check, -1: none
+  PuzzleMetrics chosen_exact;       //!< its exact metrics (measure_metrics)
+  Pattern chosen_pattern;           //!< its pattern, rotated
+  std::vector<std::string> verify_notes;  //!< candidates that passed the estimate but not the exact check
+  double seconds = 0;
+};
+
+//! The rotation of candidate (seed, k): identity for k = 0, else drawn from its own stream.
+Mat3 candidate_rotation(std::uint64_t seed, int k);
+
+//! Evaluates options.candidates patterns in parallel on the shell (closed,
+//! O = origin), ranks them (pass first, then score, then seed and rotation)
+//! and measures the best `verify` exactly until one passes. Deterministic for
+//! any thread count. Throws ConfigError for bad options.
+SearchResult search_patterns(const PatternFactory& factory, const TriMesh& shell, const Bvh& bvh,
+                             const SearchOptions& options);
+
+//! candidates.json: options, the chosen candidate, and every candidate with every metric.
+nlohmann::json candidates_json(const SearchResult& result, const SearchOptions& options);
+//! candidates.csv: one row per candidate in rank order.
+std::string candidates_csv(const SearchResult& result);
+
+}  // namespace sherd
