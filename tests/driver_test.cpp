@@ -5,6 +5,8 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdint>
+#include <cstring>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -238,6 +240,25 @@ TEST_F(RenderJobs, WorkerIsReplacedAfterCrashOrHang) {
   EXPECT_NE(read_text(r[6].log).find(" job 3\n"), std::string::npos) << read_text(r[6].log);
 }
 
+// True if an STL (binary, as the engines write with --export-format binstl, or
+// ASCII) has a vertex at (10, 10, 10).
+bool has_corner_10(const std::string& stl) {
+  if (stl.size() >= 84) {
+    std::uint32_t n = 0;
+    std::memcpy(&n, stl.data() + 80, 4);
+    if (84 + 50 * static_cast<std::size_t>(n) == stl.size()) {
+      for (std::size_t t = 0; t < n; ++t)
+        for (int v = 0; v < 3; ++v) {
+          float xyz[3];
+          std::memcpy(xyz, stl.data() + 84 + 50 * t + 12 + 12 * v, 12);
+          if (xyz[0] == 10 && xyz[1] == 10 && xyz[2] == 10) return true;
+        }
+      return false;
+    }
+  }
+  return stl.find("10 10 10") != std::string::npos;
+}
+
 // Real engines on cube(10): both paths stay alive.
 class RealEngine : public RenderJobs {
  protected:
@@ -252,8 +273,7 @@ class RealEngine : public RenderJobs {
     ASSERT_TRUE(all_ok(r)) << summary(r) << "\n" << read_text(r[0].log);
     for (const auto& j : jobs) {
       EXPECT_EQ(output_problem(j.output), "");
-      std::string stl = read_text(j.output);
-      EXPECT_NE(stl.find("10 10 10"), std::string::npos) << "a 10 mm cube has a corner at (10,10,10)";
+      EXPECT_TRUE(has_corner_10(read_text(j.output))) << "a 10 mm cube has a corner at (10,10,10)";
     }
     EXPECT_TRUE(temp_files(dir_).empty());
   }

@@ -58,9 +58,10 @@ TEST(FindEngine, PrefersNativeManifold) {
   PathGuard path((kFakes / "manifold").string() + ":" + (kFakes / "cgal").string());
   Engine e = find_engine(request("auto", "", empty_dir("manifold")));
   EXPECT_EQ(e.kind, EngineKind::NativeManifold);
-  ASSERT_EQ(e.argv_prefix.size(), 2u);
+  ASSERT_EQ(e.argv_prefix.size(), 4u);
   EXPECT_EQ(fs::path(e.argv_prefix[0]), kFakes / "manifold" / "openscad");
   EXPECT_EQ(e.argv_prefix[1], "--backend=manifold");
+  EXPECT_TRUE(has(e.argv_prefix, "binstl"));  // 2021.01 and later write binary STL
   EXPECT_EQ(e.version, "2025.01.01");
   EXPECT_TRUE(e.worker_argv.empty());
 }

@@ -66,6 +66,8 @@ Engine native(const Probe& p, bool manifold) {
   e.kind = manifold ? EngineKind::NativeManifold : EngineKind::Cgal;
   e.argv_prefix = p.command;
   if (manifold) e.argv_prefix.emplace_back("--backend=manifold");
+  // Binary STL: about 5x smaller than ASCII and much faster to write (2021.01 and later).
+  if (std::atoi(p.version.c_str()) >= 2021) e.argv_prefix.insert(e.argv_prefix.end(), {"--export-format", "binstl"});
   e.version = p.version;
   return e;
 }
@@ -76,6 +78,7 @@ Engine wasm(const Probe& p, bool manifold) {
   // p.command = {node, launcher}; --expose-gc lets the worker free each job's heap at once.
   e.worker_argv = {p.command[0], "--expose-gc", p.command[1], "--worker"};
   if (manifold) e.worker_flags = {"--backend=manifold"};
+  if (std::atoi(p.version.c_str()) >= 2021) e.worker_flags.insert(e.worker_flags.end(), {"--export-format", "binstl"});
   return e;
 }
 

@@ -95,7 +95,15 @@ std::string piece_scad(const PieceScad& p) {
     s += "\n";
     if (p.hole_sides != 32) extra += fmt::format(", hole_sides = {}", p.hole_sides);
   }
-  s += "piece(shell_file, concat(outline, steiner), cap, len(outline), r_near, r_far, kerf" + extra + ");\n";
+  std::string solid = "shell_file";
+  if (!p.chunk_path.empty()) {
+    s += fmt::format("// The shell within {} mm of this sector's walls, cut by sherd so the import is small;\n"
+                     "// to move the outline further than that, write shell_file instead of chunk_file.\n",
+                     scad_number(p.chunk_margin));
+    s += "chunk_file = " + scad_string_literal(p.chunk_path) + ";\n";
+    solid = "chunk_file";
+  }
+  s += "piece(" + solid + ", concat(outline, steiner), cap, len(outline), r_near, r_far, kerf" + extra + ");\n";
   return s;
 }
 

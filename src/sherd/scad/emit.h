@@ -28,6 +28,11 @@ struct PieceScad {
   std::string paper_holes;   //!< paper_holes_scad() literal instead of holes; empty = none
   std::string engraving;     //!< engraving_scad() literal of the engraved number; empty = none
   int hole_sides = 32;       //!< MagnetOptions::sides
+  //! If not empty: the piece imports this closed part of the shell near its
+  //! sector (relative to scad/, e.g. "../mesh/chunks/piece_01.stl") instead of
+  //! params.scad's shell_file; the result is the same, the import smaller.
+  std::string chunk_path;
+  double chunk_margin = 0;   //!< how far (mm) the chunk reaches beyond the sector's walls, for the comment
 };
 
 //! The global parameters in scad/params.scad, shared by every piece.

@@ -68,6 +68,19 @@ std::string output_makefile(const MakefileSpec& spec) {
     s += "\t@$(OPENSCAD) -o mesh/$*.tmp.stl scad/$*.scad > logs/$*.log 2>&1 && mv -f mesh/$*.tmp.stl $@ \\\n";
     s += "\t  || { rm -f mesh/$*.tmp.stl; echo \"failed: $* (see logs/$*.log)\" >&2; exit 1; }\n\n";
   }
+  if (!spec.target_inputs.empty()) {
+    // Per-target inputs (the chunk of the shell a piece imports): extra prerequisites of the rule above.
+    for (const auto& [target, inputs] : spec.target_inputs) {
+      check_make_word(target, "target");
+      s += "stl/" + target + ".stl:";
+      for (const auto& i : inputs) {
+        check_make_word(i, "target input");
+        s += " " + i;
+      }
+      s += "\n";
+    }
+    s += "\n";
+  }
   s += "stl logs:\n\tmkdir -p $@\n\n";
   s += "clean:\n\trm -f $(TARGETS:%=stl/%.stl) $(TARGETS:%=stl/%.tmp.stl)\n";
   return s;

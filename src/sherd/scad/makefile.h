@@ -3,6 +3,7 @@
 #include "sherd/shell_quote.h"
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace sherd {
@@ -14,6 +15,8 @@ struct MakefileSpec {
   std::vector<std::string> shared_inputs;  //!< relative to the output folder: "mesh/shell.stl", "scad/puzzle.scad", ...
   std::vector<std::string> mesh_targets;   //!< stems rendered first from scad/X.scad to mesh/X.stl (the shell)
   std::vector<std::string> mesh_inputs;    //!< what those depend on besides their scad, relative to the output folder
+  //! More inputs of single targets: {"piece_01", {"mesh/chunks/piece_01.stl"}}, relative to the output folder.
+  std::vector<std::pair<std::string, std::vector<std::string>>> target_inputs;
 };
 
 //! Text of the output folder's Makefile: `make -C out/NAME -j2` renders every
