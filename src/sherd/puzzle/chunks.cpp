@@ -218,8 +218,12 @@ Vec3 as_float(const Vec3& v) {
 
 std::vector<HalfSpace> chunk_region(const std::vector<Vec3>& outline, const ChunkOptions& opt) {
   if (outline.size() < 3) return {};
+  // The outline's centre by arc length, so clustered vertices do not pull it aside.
   Vec3 mean{};
-  for (const auto& u : outline) mean += normalized(u);
+  for (size_t i = 0; i < outline.size(); ++i) {
+    Vec3 a = normalized(outline[i]), b = normalized(outline[(i + 1) % outline.size()]);
+    mean += norm(b - a) * (a + b);
+  }
   mean = normalized(mean);
   const double min_cos = std::cos(opt.max_spread_deg * std::numbers::pi / 180);
   if (norm(mean) == 0) return {};

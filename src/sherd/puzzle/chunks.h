@@ -19,7 +19,7 @@ struct HalfSpace {
 //! How the shell is cut into per-piece chunks before rendering.
 struct ChunkOptions {
   double margin_mm = 3;          //!< how far a chunk reaches beyond its sector's walls
-  double max_spread_deg = 75;    //!< a sector reaching further than this from its mean direction gets the whole shell
+  double max_spread_deg = 85;    //!< a sector reaching further than this from its mean direction gets the whole shell
   double clearance_mm = 1e-3;    //!< cut planes are moved so that no vertex lies closer to them
   int threads = 2;               //!< chunks cut at once
 };
