@@ -44,7 +44,8 @@ int main(int argc, char** argv) {
   for (int i = 0; i < runs; ++i) {
     r = search_patterns(factory, urn, bvh, opt);
     t.push_back(r.seconds);
-    std::printf("run %d: %.2f s (%d candidates, %zu triangles, %s)\n", i + 1, r.seconds, candidates, urn.triangles.size(), kind.c_str());
+    std::printf("run %d: %.2f s (grid %.2f, evaluate %.2f, exact check %.2f; %d candidates, %zu triangles, %s)\n", i + 1,
+                r.seconds, r.grid_seconds, r.evaluate_seconds, r.verify_seconds, candidates, urn.triangles.size(), kind.c_str());
   }
   std::sort(t.begin(), t.end());
   int pass = 0;

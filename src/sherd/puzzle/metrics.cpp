@@ -1,8 +1,10 @@
 #include "sherd/puzzle/metrics.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <numbers>
+#include <thread>
 
 #include <fmt/format.h>
 
@@ -42,7 +44,7 @@ int cube_cell(const Vec3& d, int n) {
 
 int ShellGrid::cell_of(const Vec3& d) const { return cube_cell(d, n); }
 
-ShellGrid make_shell_grid(const TriMesh& shell, const Bvh& bvh, int n, double facing_cosine) {
+ShellGrid make_shell_grid(const TriMesh& shell, const Bvh& bvh, int n, double facing_cosine, int threads) {
   if (n < 4 || n > 1024) throw ConfigError(fmt::format("search.grid = {} is out of range: use 4 to 1024", n));
   ShellGrid g;
   g.n = n;
@@ -59,14 +61,25 @@ ShellGrid make_shell_grid(const TriMesh& shell, const Bvh& bvh, int n, double fa
                            cube_cell(cube_dir(f, i + 0.5, j + 1.5, n), n), cube_cell(cube_dir(f, i + 0.5, j - 0.5, n), n)};
       }
   const bool inside = is_inside(bvh, Vec3{});
+  std::vector<std::vector<std::pair<double, double>>> per_cell(cells);
+  std::atomic<int> next{0};
+  auto cast = [&] {
+    for (int c = next++; c < cells; c = next++) {
+      std::vector<double> h = ray_hits(bvh, Vec3{}, g.dir[c]), t;
+      for (double x : h)
+        if (t.empty() || x - t.back() > 1e-7 * (1 + x)) t.push_back(x);
+      if (inside) t.insert(t.begin(), 0.0);
+      for (std::size_t k = 0; k + 1 < t.size(); k += 2) per_cell[c].push_back({t[k], t[k + 1]});
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int i = 1; i < threads; ++i) pool.emplace_back(cast);
+  cast();
+  for (auto& t : pool) t.join();
   g.first.assign(cells + 1, 0);
   for (int c = 0; c < cells; ++c) {
     g.first[c] = static_cast<int>(g.intervals.size());
-    std::vector<double> h = ray_hits(bvh, Vec3{}, g.dir[c]), t;
-    for (double x : h)
-      if (t.empty() || x - t.back() > 1e-7 * (1 + x)) t.push_back(x);
-    if (inside) t.insert(t.begin(), 0.0);
-    for (std::size_t k = 0; k + 1 < t.size(); k += 2) g.intervals.push_back({t[k], t[k + 1]});
+    g.intervals.insert(g.intervals.end(), per_cell[c].begin(), per_cell[c].end());
   }
   g.first[cells] = static_cast<int>(g.intervals.size());
   g.outer_area.assign(cells, 0);
@@ -105,32 +118,57 @@ PatternLocator::PatternLocator(const Pattern& pattern, double max_edge_deg, doub
     }
   }
   // Buckets: squares of a coarse cube map, each listing the triangles whose
-  // bounding cap comes within `inflate` of the square's bounding cap.
-  buckets_.resize(6 * m_ * m_);
+  // bounding cap comes within `inflate` of the square's bounding cap; found
+  // by a flood from the square of the triangle's centre.
+  const int nb = 6 * m_ * m_;
+  buckets_.resize(nb);
+  std::vector<Vec3> centre(nb);
+  std::vector<double> cos_r(nb), sin_r(nb);
+  std::vector<std::array<int, 4>> adjacent(nb);
   const double ci = std::cos(inflate), si = std::sin(inflate);
   for (int f = 0; f < 6; ++f)
     for (int j = 0; j < m_; ++j)
       for (int i = 0; i < m_; ++i) {
+        int b = (f * m_ + j) * m_ + i;
         Vec3 c = cube_dir(f, i + 0.5, j + 0.5, m_);
         double cb = std::min({dot(c, cube_dir(f, i, j, m_)), dot(c, cube_dir(f, i + 1, j, m_)),
                               dot(c, cube_dir(f, i, j + 1, m_)), dot(c, cube_dir(f, i + 1, j + 1, m_))});
         cb = std::max(-1.0, cb - 1e-9);
-        // cos(rb + inflate) by the addition formula
         double sb = std::sqrt(std::max(0.0, 1 - cb * cb));
-        double cr = inflate > 0 ? cb * ci - sb * si : cb, sr = std::sqrt(std::max(0.0, 1 - cr * cr));
-        auto& list = buckets_[(f * m_ + j) * m_ + i];
-        for (std::size_t t = 0; t < tris_.size(); ++t) {
-          double ct = tris_[t].cos_radius, st = std::sqrt(std::max(0.0, 1 - ct * ct));
-          if (dot(c, tris_[t].centre) >= cr * ct - sr * st - 1e-9) list.push_back(static_cast<int>(t));
-        }
+        centre[b] = c;
+        cos_r[b] = cb * ci - sb * si;  // cos(rb + inflate)
+        sin_r[b] = std::sqrt(std::max(0.0, 1 - cos_r[b] * cos_r[b]));
+        adjacent[b] = {cube_cell(cube_dir(f, i + 1.5, j + 0.5, m_), m_), cube_cell(cube_dir(f, i - 0.5, j + 0.5, m_), m_),
+                       cube_cell(cube_dir(f, i + 0.5, j + 1.5, m_), m_), cube_cell(cube_dir(f, i + 0.5, j - 0.5, m_), m_)};
       }
+  std::vector<int> mark(nb, -1), queue;
+  for (int t = 0; t < static_cast<int>(tris_.size()); ++t) {
+    const Tri& tri = tris_[t];
+    double ct = tri.cos_radius, st = std::sqrt(std::max(0.0, 1 - ct * ct));
+    auto touches = [&](int b) { return dot(centre[b], tri.centre) >= cos_r[b] * ct - sin_r[b] * st - 1e-9; };
+    queue.assign(1, bucket_of(tri.centre));
+    mark[queue[0]] = t;
+    for (std::size_t h = 0; h < queue.size(); ++h) {
+      int b = queue[h];
+      if (!touches(b) && h > 0) continue;
+      buckets_[b].push_back(t);
+      for (int a : adjacent[b])
+        if (mark[a] != t) mark[a] = t, queue.push_back(a);
+    }
+  }
 }
 
 int PatternLocator::bucket_of(const Vec3& d) const { return cube_cell(d, m_); }
 
 const std::vector<int>& PatternLocator::near(const Vec3& d) const { return buckets_[bucket_of(d)]; }
 
-int PatternLocator::locate(const Vec3& d) const {
+int PatternLocator::locate(const Vec3& d) const { return locate(d, nullptr); }
+
+int PatternLocator::locate(const Vec3& d, int* hint) const {
+  if (hint && *hint >= 0) {
+    const Tri& tri = tris_[*hint];
+    if (dot(tri.n[0], d) >= 0 && dot(tri.n[1], d) >= 0 && dot(tri.n[2], d) >= 0) return tri.fragment;
+  }
   double best = -1e300;
   int fragment = 0;
   auto test = [&](int t) {
@@ -139,15 +177,23 @@ int PatternLocator::locate(const Vec3& d) const {
     if (m > best) best = m, fragment = tri.fragment;
     return m >= 0;
   };
+  auto found = [&](int t) {
+    if (hint) *hint = t;
+    return tris_[t].fragment;
+  };
   for (int t : near(d))
-    if (test(t)) return tris_[t].fragment;
+    if (test(t)) return found(t);
   if (best < -0.05)  // not even close: search everything
     for (int t = 0; t < static_cast<int>(tris_.size()); ++t)
-      if (test(t)) return tris_[t].fragment;
+      if (test(t)) return found(t);
+  if (hint) *hint = -1;
   return fragment;
 }
 
 double min_width(std::vector<std::pair<double, double>> p) {
+  // Near-duplicates (clip points a rounding error apart) would make hull edges
+  // of random direction that mislead the calipers: snap to a 1e-6 grid first.
+  for (auto& q : p) q = {std::round(q.first * 1e6) / 1e6, std::round(q.second * 1e6) / 1e6};
   std::sort(p.begin(), p.end());
   p.erase(std::unique(p.begin(), p.end()), p.end());
   if (p.size() < 3) return 0;
@@ -240,7 +286,7 @@ std::vector<Vec3> clip(const std::vector<Vec3>& poly, const Vec3& n) {
 }  // namespace
 
 PuzzleMetrics measure_metrics(const Pattern& pattern, const TriMesh& shell, const Bvh& bvh, const ShellGrid& grid,
-                              const MetricOptions& opt, const Bvh* core) {
+                              const MetricOptions& opt, const Bvh* core, int threads) {
   double inflate = 0;
   for (const auto& t : shell.triangles) {
     Vec3 c = shell.vertices[t[0]] + shell.vertices[t[1]] + shell.vertices[t[2]];
@@ -281,13 +327,24 @@ PuzzleMetrics measure_metrics(const Pattern& pattern, const TriMesh& shell, cons
     p.centre = norm(moment[f]) > 0 ? normalized(moment[f]) : pattern.fragments[f].site;
     p.size_across = projected_width(pts[f], p.centre);
     p.empty = pts[f].empty();
-    if (opt.require_magnets && !p.empty) {
-      MagnetPlacement mp = place_magnets(pattern.fragments[f].outline, bvh, core, opt.magnets, opt.kerf);
-      p.magnets_fit = std::min<int>(static_cast<int>(mp.magnets.size()), opt.magnets.k_min);
-      double best = -1e300;
-      for (const auto& m : mp.magnets) best = std::max(best, m.edge_distance - opt.magnets.edge_margin - opt.kerf / 2);
-      p.magnet_margin = mp.magnets.empty() ? p.magnet_margin : best;
-    }
+  }
+  if (opt.require_magnets) {
+    std::atomic<std::size_t> next{0};
+    auto place = [&] {
+      for (std::size_t f = next++; f < nf; f = next++) {
+        PieceMetrics& p = out.pieces[f];
+        if (p.empty) continue;
+        MagnetPlacement mp = place_magnets(pattern.fragments[f].outline, bvh, core, opt.magnets, opt.kerf);
+        p.magnets_fit = std::min<int>(static_cast<int>(mp.magnets.size()), opt.magnets.k_min);
+        double best = -1e300;
+        for (const auto& m : mp.magnets) best = std::max(best, m.edge_distance - opt.magnets.edge_margin - opt.kerf / 2);
+        if (!mp.magnets.empty()) p.magnet_margin = best;
+      }
+    };
+    std::vector<std::thread> pool;
+    for (int i = 1; i < threads; ++i) pool.emplace_back(place);
+    place();
+    for (auto& t : pool) t.join();
   }
   judge(out, opt);
   return out;

@@ -101,7 +101,7 @@ struct ShellGrid {
 };
 
 //! Casts the grid's rays and bins the triangles; about 25 k rays for n = 64.
-ShellGrid make_shell_grid(const TriMesh& shell, const Bvh& bvh, int n, double facing_cosine = 0.02);
+ShellGrid make_shell_grid(const TriMesh& shell, const Bvh& bvh, int n, double facing_cosine = 0.02, int threads = 1);
 
 //! Point location on a pattern: every fragment cut into small convex
 //! spherical triangles, bucketed on a coarse cube map.
@@ -112,6 +112,8 @@ class PatternLocator {
   PatternLocator(const Pattern& pattern, double max_edge_deg, double inflate = 0);
   //! Fragment containing unit vector d (nearest triangle when d lies in a crack).
   int locate(const Vec3& d) const;
+  //! The same, trying triangle *hint first and leaving the containing triangle there (-1: none).
+  int locate(const Vec3& d, int* hint) const;
   //! A spherical triangle: its corners, edge normals (inside: all dots >= 0) and fragment.
   struct Tri {
     Vec3 v[3], n[3], centre;
@@ -144,9 +146,10 @@ PuzzleMetrics grid_metrics(const Pattern& base, const std::vector<int>& labels, 
 
 //! Exact figures for one pattern: areas, centres and size across from the
 //! shell's triangles clipped to every fragment's cone; components, roundness
-//! and spikes from the grid; magnets by place_magnets (core may be null).
+//! and spikes from the grid; magnets by place_magnets (core may be null) on `threads` threads.
 PuzzleMetrics measure_metrics(const Pattern& pattern, const TriMesh& shell, const Bvh& bvh,
-                              const ShellGrid& grid, const MetricOptions& opt, const Bvh* core = nullptr);
+                              const ShellGrid& grid, const MetricOptions& opt, const Bvh* core = nullptr,
+                              int threads = 1);
 
 //! Area, centre, size across and components (split_components) of a rendered
 //! piece (kerf 0), by the definitions above, to compare with measure_metrics.

@@ -47,7 +47,7 @@ std::vector<int> grid_distance(const ShellGrid& g, const std::vector<int>& label
 void fit_magnets(const std::vector<Vec3>& outline, const std::vector<int>& cells, const std::vector<Vec3>& query,
                  const ShellGrid& g, const MetricOptions& opt, PieceMetrics& p) {
   const MagnetOptions& mo = opt.magnets;
-  const double rh = (mo.diameter + mo.diameter_clearance) / 2, spacing = mo.diameter + mo.diameter_clearance + mo.skin;
+  const double rh = (mo.diameter + mo.diameter_clearance) / 2, spacing = mo.diameter + mo.diameter_clearance + 2 * mo.skin;
   std::vector<Vec3> placed;
   bool thick = false;
   p.magnet_margin = -1e9;
@@ -129,7 +129,7 @@ PuzzleMetrics grid_metrics(const Pattern& base, const std::vector<int>& labels, 
   for (int c = 0; c < cells; ++c)
     for (int i = g.first[c]; i < g.first[c + 1]; ++i) {
       const auto& iv = g.intervals[i];
-      double v = omega * (std::pow(iv.second, 3) - std::pow(iv.first, 3)) / 3;
+      double v = omega * (iv.second * iv.second * iv.second - iv.first * iv.first * iv.first) / 3;
       part[uf.find(i)] += v;
       volume[labels[c]] += v;
     }
@@ -156,10 +156,14 @@ PuzzleMetrics grid_metrics(const Pattern& base, const std::vector<int>& labels, 
     std::vector<Vec3> pts;
     auto add_ray = [&](const Vec3& d, int c) {
       if (g.first[c] == g.first[c + 1]) return;
-      pts.push_back(d * g.intervals[g.first[c]].first);
+      // Only the outermost point of each ray: the projection scales with the
+      // distance from O, so nearer points of the ray project inside the hull.
       pts.push_back(d * g.intervals[g.first[c + 1] - 1].second);
     };
-    for (int c : m) add_ray(g.dir[c], c);
+    // Rays near the outline (two cells deep) and along it; deeper rays lie
+    // inside the projected hull unless the surface bulges a lot.
+    for (int c : m)
+      if (depth[c] <= 2) add_ray(g.dir[c], c);
     for (std::size_t k = 0; k < outline.size(); ++k) {
       Vec3 a = q * outline[k], b = q * outline[(k + 1) % outline.size()];
       int steps = std::max(1, static_cast<int>(std::ceil(arc_length(a, b) / (0.5 * g.cell_angle))));
@@ -184,7 +188,8 @@ PuzzleMetrics estimate_metrics(const Pattern& base, const PatternLocator& locato
                                const ShellGrid& grid, const MetricOptions& opt) {
   const Mat3 qt = transpose(rotation);
   std::vector<int> labels(grid.dir.size());
-  for (std::size_t c = 0; c < grid.dir.size(); ++c) labels[c] = locator.locate(qt * grid.dir[c]);
+  int hint = -1;
+  for (std::size_t c = 0; c < grid.dir.size(); ++c) labels[c] = locator.locate(qt * grid.dir[c], &hint);
   PuzzleMetrics m = grid_metrics(base, labels, rotation, grid, opt);
   judge(m, opt);
   return m;
@@ -204,8 +209,13 @@ SearchResult search_patterns(const PatternFactory& factory, const TriMesh& shell
   auto t0 = std::chrono::steady_clock::now();
   const int per_seed = o.rotate ? o.rotations_per_seed : 1;
   const int seeds = (o.candidates + per_seed - 1) / per_seed;
-  ShellGrid grid = make_shell_grid(shell, bvh, o.metrics.grid, o.metrics.facing_cosine);
+  ShellGrid grid = make_shell_grid(shell, bvh, o.metrics.grid, o.metrics.facing_cosine, o.threads);
   SearchResult res;
+  auto since = [](std::chrono::steady_clock::time_point t) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+  };
+  res.grid_seconds = since(t0);
+  auto t1 = std::chrono::steady_clock::now();
   res.candidates.resize(o.candidates);
   std::atomic<int> next{0};
   auto work = [&] {
@@ -239,6 +249,8 @@ SearchResult search_patterns(const PatternFactory& factory, const TriMesh& shell
   for (int t = 1; t < o.threads; ++t) pool.emplace_back(work);
   work();
   for (auto& t : pool) t.join();
+  res.evaluate_seconds = since(t1);
+  auto t2 = std::chrono::steady_clock::now();
 
   res.ranking.resize(res.candidates.size());
   std::iota(res.ranking.begin(), res.ranking.end(), 0);
@@ -253,7 +265,7 @@ SearchResult search_patterns(const PatternFactory& factory, const TriMesh& shell
     const Candidate& c = res.candidates[idx];
     if (!c.metrics.pass || tried++ >= o.verify) break;
     Pattern p = rotated(factory(c.seed), c.rotation);
-    PuzzleMetrics exact = measure_metrics(p, shell, bvh, grid, o.metrics, o.core);
+    PuzzleMetrics exact = measure_metrics(p, shell, bvh, grid, o.metrics, o.core, o.threads);
     if (exact.pass) {
       res.chosen = idx;
       res.chosen_exact = std::move(exact);
@@ -263,7 +275,8 @@ SearchResult search_patterns(const PatternFactory& factory, const TriMesh& shell
     res.verify_notes.push_back(fmt::format("seed {} rotation {}: passed the estimate, not the exact check: {}", c.seed,
                                            c.rotation_index, fmt::join(exact.reasons, "; ")));
   }
-  res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  res.verify_seconds = since(t2);
+  res.seconds = since(t0);
   return res;
 }
 

@@ -48,7 +48,8 @@ struct SearchResult {
   PuzzleMetrics chosen_exact;       //!< its exact metrics (measure_metrics)
   Pattern chosen_pattern;           //!< its pattern, rotated
   std::vector<std::string> verify_notes;  //!< candidates that passed the estimate but not the exact check
-  double seconds = 0;
+  double seconds = 0;                     //!< wall time of the whole search
+  double grid_seconds = 0, evaluate_seconds = 0, verify_seconds = 0;  //!< its parts
 };
 
 //! The rotation of candidate (seed, k): identity for k = 0, else drawn from its own stream.

@@ -1,0 +1,223 @@
+#include <cmath>
+#include <numbers>
+
+#include <gtest/gtest.h>
+
+#include "sherd/fracture/sphere.h"
+#include "sherd/fracture/spherical_polygon.h"
+#include "sherd/fracture/voronoi.h"
+#include "sherd/mesh/measure.h"
+#include "sherd/puzzle/metrics.h"
+
+namespace sherd {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+// A UV sphere of radius r (outward, or inward when `inward`), appended to m.
+void add_sphere(TriMesh& m, double r, bool inward, int lat = 40, int lon = 80) {
+  auto base = static_cast<std::uint32_t>(m.vertices.size());
+  m.vertices.push_back({0, 0, r});
+  for (int i = 1; i < lat; ++i)
+    for (int j = 0; j < lon; ++j) {
+      double th = kPi * i / lat, ph = 2 * kPi * j / lon;
+      m.vertices.push_back({r * std::sin(th) * std::cos(ph), r * std::sin(th) * std::sin(ph), r * std::cos(th)});
+    }
+  m.vertices.push_back({0, 0, -r});
+  auto v = [&](int i, int j) { return base + 1 + (i - 1) * lon + (j % lon); };
+  auto tri = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+    m.triangles.push_back(inward ? std::array<std::uint32_t, 3>{a, c, b} : std::array<std::uint32_t, 3>{a, b, c});
+  };
+  const auto south = static_cast<std::uint32_t>(m.vertices.size() - 1);
+  for (int j = 0; j < lon; ++j) {
+    tri(base, v(1, j), v(1, j + 1));
+    tri(south, v(lat - 1, j + 1), v(lat - 1, j));
+    for (int i = 1; i + 1 < lat; ++i) {
+      tri(v(i, j), v(i + 1, j), v(i + 1, j + 1));
+      tri(v(i, j), v(i + 1, j + 1), v(i, j + 1));
+    }
+  }
+}
+
+TriMesh sphere_shell() {
+  TriMesh m;
+  add_sphere(m, 100, false);
+  add_sphere(m, 90, true);
+  return m;
+}
+
+Pattern hemispheres() {
+  Pattern p;
+  p.kind = "test";
+  Fragment north{{{1, 0, 0}, {0, 1, 0}, {-1, 0, 0}, {0, -1, 0}}, {0, 0, 1}, {1}};
+  Fragment south{reversed(north.outline), {0, 0, -1}, {0}};
+  p.fragments = {north, south};
+  return p;
+}
+
+TEST(Metrics, MinWidthOfKnownShapes) {
+  EXPECT_NEAR(min_width({{0, 0}, {3, 0}, {3, 1}, {0, 1}, {1.5, 0.5}}), 1.0, 1e-6);
+  // Equilateral triangle of side 2: the width is its height.
+  EXPECT_NEAR(min_width({{0, 0}, {2, 0}, {1, std::sqrt(3.0)}}), std::sqrt(3.0), 1e-6);
+  std::vector<std::pair<double, double>> circle;
+  for (int k = 0; k < 720; ++k) circle.push_back({5 * std::cos(k * kPi / 360), 5 * std::sin(k * kPi / 360)});
+  EXPECT_NEAR(min_width(circle), 10.0, 1e-3);
+  EXPECT_EQ(min_width({{0, 0}, {1, 1}}), 0.0);
+}
+
+TEST(Metrics, EulerDegreesRoundTrip) {
+  for (Vec3 a : {Vec3{10, 20, 30}, Vec3{-170, 45, 5}, Vec3{0, 0, 0}, Vec3{33, -80, 120}}) {
+    Mat3 q = rotation_from_euler_degrees(a), r = rotation_from_euler_degrees(euler_degrees(q));
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) EXPECT_NEAR(q.m[i][j], r.m[i][j], 1e-12);
+  }
+}
+
+TEST(Metrics, HemisphereOfASphereShell) {
+  TriMesh shell = sphere_shell();
+  Bvh bvh = build_bvh(shell);
+  ShellGrid grid = make_shell_grid(shell, bvh, 32);
+  MetricOptions opt;
+  PuzzleMetrics m = measure_metrics(hemispheres(), shell, bvh, grid, opt);
+  ASSERT_EQ(m.pieces.size(), 2u);
+  TriMesh outer;
+  add_sphere(outer, 100, false);
+  const double outer_area = surface_area(outer);
+  for (const auto& p : m.pieces) {
+    SCOPED_TRACE(p.centre.z);
+    EXPECT_NEAR(p.outer_area, outer_area / 2, 1e-6 * outer_area);  // the equator is a ring of the mesh
+    EXPECT_NEAR(p.size_across, 200 * std::cos(kPi / 80), 1e-5);   // the equator: a regular 80-gon
+    EXPECT_EQ(p.components, 1);
+    EXPECT_EQ(p.magnets_fit, 1);
+    EXPECT_GT(p.roundness, 0.95);
+  }
+  EXPECT_NEAR(m.pieces[0].centre.z, 1, 1e-9);
+  EXPECT_NEAR(m.area_cv, 0, 1e-6);
+  EXPECT_TRUE(m.pass) << m.reasons.front();
+}
+
+TEST(Metrics, VoronoiAreasAddUpAndMatchSolidAngles) {
+  TriMesh shell = sphere_shell();
+  Bvh bvh = build_bvh(shell);
+  ShellGrid grid = make_shell_grid(shell, bvh, 48);
+  VoronoiOptions v;
+  v.cells = 12;
+  Pattern p = voronoi_pattern(v, 7);
+  MetricOptions opt;
+  PuzzleMetrics exact = measure_metrics(p, shell, bvh, grid, opt);
+  PatternLocator loc(p, opt.locator_edge_deg);
+  PuzzleMetrics est = estimate_metrics(p, loc, Mat3{}, grid, opt);
+  TriMesh outer;
+  add_sphere(outer, 100, false);
+  double total = 0, total_inner = 0;
+  for (std::size_t i = 0; i < p.fragments.size(); ++i) {
+    const auto& f = p.fragments[i];
+    total += exact.pieces[i].outer_area;
+    total_inner += exact.pieces[i].inner_area;
+    // The mesh is a little smaller than the sphere: compare with the solid angle to 1 %.
+    EXPECT_NEAR(exact.pieces[i].outer_area, spherical_polygon_area(f.outline) * 1e4, 0.01 * exact.pieces[i].outer_area);
+    EXPECT_NEAR(est.pieces[i].outer_area, exact.pieces[i].outer_area, 0.04 * exact.pieces[i].outer_area);
+    EXPECT_NEAR(est.pieces[i].size_across, exact.pieces[i].size_across, 0.03 * exact.pieces[i].size_across);
+  }
+  EXPECT_NEAR(total, surface_area(outer), 1e-6 * total);
+  EXPECT_NEAR(est.outer_area, total, 1e-6 * total);  // every triangle is binned once
+  TriMesh inner;
+  add_sphere(inner, 90, true);
+  EXPECT_NEAR(total_inner, surface_area(inner), 1e-6 * total_inner);
+}
+
+TEST(Metrics, StlMeasureMatchesTheClip) {
+  // The northern hemisphere of the shell by hand: its outer and inner caps (no walls).
+  TriMesh shell = sphere_shell();
+  TriMesh piece;
+  for (const auto& t : shell.triangles) {
+    const Vec3 &a = shell.vertices[t[0]], &b = shell.vertices[t[1]], &c = shell.vertices[t[2]];
+    if (a.z >= -1e-9 && b.z >= -1e-9 && c.z >= -1e-9) piece.triangles.push_back(t);
+  }
+  piece.vertices = shell.vertices;  // unused vertices of the south lie at z < 0: drop them from the hull
+  TriMesh compact;
+  std::vector<std::int64_t> map(piece.vertices.size(), -1);
+  for (auto t : piece.triangles) {
+    for (auto& i : t) {
+      if (map[i] < 0) map[i] = static_cast<std::int64_t>(compact.vertices.size()), compact.vertices.push_back(piece.vertices[i]);
+      i = static_cast<std::uint32_t>(map[i]);
+    }
+    compact.triangles.push_back(t);
+  }
+  PieceMetrics m = measure_piece_stl(compact, hemispheres().fragments[0]);
+  TriMesh outer;
+  add_sphere(outer, 100, false);
+  EXPECT_NEAR(m.outer_area, surface_area(outer) / 2, 1e-6 * m.outer_area);
+  EXPECT_NEAR(m.size_across, 200 * std::cos(kPi / 80), 1e-5);
+  EXPECT_EQ(m.components, 2);  // outer and inner caps without their ring: two surfaces
+}
+
+// An arch: a thick ring around the y axis (radii 90 and 100, 40 mm wide), and
+// a C-shaped fragment whose notch cuts the ring at the equator: two parts.
+TEST(Metrics, NotchedFragmentCutsARingInTwo) {
+  TriMesh ring;
+  const int n = 180;
+  auto p = [](double r, double a, double y) { return Vec3{r * std::cos(a), y, r * std::sin(a)}; };
+  for (int k = 0; k < n; ++k)
+    for (double r : {100.0, 90.0})
+      for (double y : {-20.0, 20.0}) ring.vertices.push_back(p(r, 2 * kPi * k / n, y));
+  auto id = [&](int k, int ri, int yi) { return static_cast<std::uint32_t>(((k % n) * 2 + ri) * 2 + yi); };
+  auto quad = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d) {
+    ring.triangles.push_back({a, b, c});
+    ring.triangles.push_back({a, c, d});
+  };
+  for (int k = 0; k < n; ++k) {
+    quad(id(k, 0, 0), id(k + 1, 0, 0), id(k + 1, 0, 1), id(k, 0, 1));  // outer
+    quad(id(k, 1, 1), id(k + 1, 1, 1), id(k + 1, 1, 0), id(k, 1, 0));  // inner
+    quad(id(k, 0, 1), id(k + 1, 0, 1), id(k + 1, 1, 1), id(k, 1, 1));  // y = +20
+    quad(id(k, 1, 0), id(k + 1, 1, 0), id(k + 1, 0, 0), id(k, 0, 0));  // y = -20
+  }
+  Bvh bvh = build_bvh(ring);
+  ShellGrid grid = make_shell_grid(ring, bvh, 48);
+  auto dir = [](double lon, double lat) {
+    lon *= kPi / 180, lat *= kPi / 180;
+    return Vec3{std::cos(lat) * std::cos(lon), std::cos(lat) * std::sin(lon), std::sin(lat)};
+  };
+  Pattern c;
+  Fragment f{{dir(-30, -60), dir(30, -60), dir(30, -10), dir(-25, -10), dir(-25, 10), dir(30, 10), dir(30, 60), dir(-30, 60)},
+             dir(-28, 0), {1}};
+  ASSERT_TRUE(is_counter_clockwise(f.outline));
+  c.fragments = {f, Fragment{reversed(f.outline), dir(180, 0), {0}}};
+  std::vector<int> labels(grid.dir.size());
+  for (std::size_t i = 0; i < labels.size(); ++i) labels[i] = polygon_contains(f.outline, grid.dir[i]) ? 0 : 1;
+  MetricOptions opt;
+  PuzzleMetrics m = grid_metrics(c, labels, Mat3{}, grid, opt);
+  judge(m, opt);
+  EXPECT_EQ(m.pieces[0].components, 2);
+  // The other piece holds the rest of the ring and, apart, the bit in the notch.
+  EXPECT_EQ(m.pieces[1].components, 2);
+  ASSERT_FALSE(m.pass);
+  EXPECT_NE(std::find(m.reasons.begin(), m.reasons.end(), "piece_01: 2 separate parts"), m.reasons.end());
+}
+
+TEST(Metrics, JudgeNamesEveryRejection) {
+  PuzzleMetrics m;
+  m.pieces.resize(4);
+  for (auto& p : m.pieces) p.size_across = 80, p.components = 1, p.magnets_fit = 1, p.outer_area = 1000, p.inscribed_radius = 30;
+  m.pieces[1].size_across = 40;
+  m.pieces[2].empty = true;
+  m.pieces[3].magnets_fit = 0;
+  m.pieces[3].magnet_margin = -1.5;
+  MetricOptions opt;
+  judge(m, opt);
+  EXPECT_FALSE(m.pass);
+  ASSERT_EQ(m.reasons.size(), 3u);
+  EXPECT_EQ(m.reasons[0], "piece_02: 40.0 mm across, need 50.8");
+  EXPECT_EQ(m.reasons[1], "piece_03: its sector holds no material");
+  EXPECT_EQ(m.reasons[2], "piece_04: room for 0 of 1 magnets (1.5 mm short of the edge margin)");
+  opt.allow_empty = true;
+  opt.min_size_across = 30;
+  opt.require_magnets = false;
+  judge(m, opt);
+  EXPECT_TRUE(m.pass);
+  EXPECT_GT(m.score, 0);
+  EXPECT_LE(m.score, 1);
+}
+
+}  // namespace
+}  // namespace sherd

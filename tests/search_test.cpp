@@ -1,0 +1,142 @@
+#include <cmath>
+#include <numbers>
+
+#include <gtest/gtest.h>
+
+#include "sherd/fracture/sphere.h"
+#include "sherd/fracture/voronoi.h"
+#include "sherd/mesh/raycast.h"
+#include "sherd/puzzle/contact_sheet.h"
+#include "sherd/puzzle/search.h"
+
+namespace sherd {
+namespace {
+
+// A closed spherical shell, radii 100 (outward) and 90 (inward), from an octahedron subdivided.
+TriMesh shell() {
+  TriMesh m;
+  std::vector<Vec3> v{{1, 0, 0}, {0, 1, 0}, {-1, 0, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+  std::vector<std::array<int, 3>> f{{0, 1, 4}, {1, 2, 4}, {2, 3, 4}, {3, 0, 4}, {1, 0, 5}, {2, 1, 5}, {3, 2, 5}, {0, 3, 5}};
+  const int n = 24;
+  for (double r : {100.0, 90.0})
+    for (const auto& t : f) {
+      auto base = static_cast<std::uint32_t>(m.vertices.size());
+      for (int i = 0; i <= n; ++i)
+        for (int j = 0; i + j <= n; ++j) {
+          Vec3 p = v[t[0]] * (double(n - i - j) / n) + v[t[1]] * (double(i) / n) + v[t[2]] * (double(j) / n);
+          m.vertices.push_back(normalized(p) * r);
+        }
+      auto id = [&](int i, int j) { return base + static_cast<std::uint32_t>(i * (n + 1) - i * (i - 1) / 2 + j); };
+      auto tri = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+        m.triangles.push_back(r > 95 ? std::array<std::uint32_t, 3>{a, b, c} : std::array<std::uint32_t, 3>{a, c, b});
+      };
+      for (int i = 0; i < n; ++i)
+        for (int j = 0; i + j < n; ++j) {
+          tri(id(i, j), id(i + 1, j), id(i, j + 1));
+          if (i + j + 1 < n) tri(id(i + 1, j), id(i + 1, j + 1), id(i, j + 1));
+        }
+    }
+  return m;  // not welded along the octant seams: fine for rays and areas
+}
+
+PatternFactory voronoi(int cells) {
+  return [cells](std::uint64_t seed) {
+    VoronoiOptions v;
+    v.cells = cells;
+    return voronoi_pattern(v, seed);
+  };
+}
+
+TEST(Search, SameResultOnAnyThreadCount) {
+  TriMesh s = shell();
+  Bvh bvh = build_bvh(s);
+  SearchOptions o;
+  o.candidates = 14;
+  o.rotations_per_seed = 4;
+  o.metrics.grid = 24;
+  o.threads = 1;
+  SearchResult one = search_patterns(voronoi(10), s, bvh, o);
+  o.threads = 3;
+  SearchResult three = search_patterns(voronoi(10), s, bvh, o);
+  ASSERT_EQ(one.candidates.size(), 14u);
+  EXPECT_EQ(one.ranking, three.ranking);
+  EXPECT_EQ(one.chosen, three.chosen);
+  for (std::size_t i = 0; i < one.candidates.size(); ++i) {
+    EXPECT_EQ(one.candidates[i].seed, three.candidates[i].seed);
+    EXPECT_EQ(one.candidates[i].metrics.score, three.candidates[i].metrics.score);
+    EXPECT_EQ(one.candidates[i].metrics.reasons, three.candidates[i].metrics.reasons);
+  }
+  EXPECT_EQ(one.candidates[5].seed, 2u);  // 4 rotations per seed
+  EXPECT_EQ(one.candidates[5].rotation_index, 1);
+}
+
+TEST(Search, ChoosesAPassingCandidateAndWritesEveryOne) {
+  TriMesh s = shell();
+  Bvh bvh = build_bvh(s);
+  SearchOptions o;
+  o.candidates = 6;
+  o.rotations_per_seed = 2;
+  o.metrics.grid = 32;
+  SearchResult r = search_patterns(voronoi(8), s, bvh, o);
+  ASSERT_GE(r.chosen, 0);
+  EXPECT_TRUE(r.chosen_exact.pass);
+  EXPECT_EQ(r.chosen_pattern.fragments.size(), 8u);
+  const Candidate& c = r.candidates[r.chosen];
+  // The recorded Euler angles reproduce the rotation.
+  Mat3 q = rotation_from_euler_degrees(c.euler_degrees);
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) EXPECT_NEAR(q.m[i][j], c.rotation.m[i][j], 1e-12);
+  auto j = candidates_json(r, o);
+  ASSERT_EQ(j["candidates"].size(), 6u);
+  EXPECT_EQ(j["chosen"]["seed"], c.seed);
+  EXPECT_EQ(j["candidates"][0]["pieces"].size(), 8u);
+  std::string csv = candidates_csv(r);
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 7);
+}
+
+TEST(Search, RejectionsNameTheirReasons) {
+  TriMesh s = shell();
+  Bvh bvh = build_bvh(s);
+  SearchOptions o;
+  o.candidates = 4;
+  o.rotations_per_seed = 2;
+  o.metrics.grid = 24;
+  o.metrics.min_size_across = 400;  // more than the shell's diameter
+  SearchResult r = search_patterns(voronoi(6), s, bvh, o);
+  EXPECT_EQ(r.chosen, -1);
+  for (const auto& c : r.candidates) {
+    EXPECT_FALSE(c.metrics.pass);
+    ASSERT_EQ(c.metrics.reasons.size(), 6u);
+    EXPECT_NE(c.metrics.reasons[0].find("mm across, need 400"), std::string::npos) << c.metrics.reasons[0];
+  }
+  ContactSheetOptions sheet;
+  sheet.top = 3;
+  sheet.rejected = 2;
+  std::string svg = contact_sheet(r, voronoi(6), sheet);
+  std::size_t groups = 0;
+  for (auto at = svg.find("class=\"candidate\""); at != std::string::npos; at = svg.find("class=\"candidate\"", at + 1)) ++groups;
+  EXPECT_EQ(groups, 2u);  // nothing passed: only the rejected ones
+  EXPECT_NE(svg.find("rejected: piece_01:"), std::string::npos);
+}
+
+TEST(Search, FailedPatternGenerationIsARejection) {
+  TriMesh s = shell();
+  Bvh bvh = build_bvh(s);
+  SearchOptions o;
+  o.candidates = 3;
+  o.rotate = false;
+  o.metrics.grid = 16;
+  PatternFactory f = [](std::uint64_t seed) -> Pattern {
+    if (seed == 2) throw std::runtime_error("no split found");
+    VoronoiOptions v;
+    v.cells = 6;
+    return voronoi_pattern(v, seed);
+  };
+  SearchResult r = search_patterns(f, s, bvh, o);
+  EXPECT_EQ(r.candidates[1].error, "no split found");
+  EXPECT_EQ(r.candidates[1].metrics.reasons.front(), "pattern generation failed: no split found");
+  EXPECT_EQ(r.candidates[1].rank, 3);
+}
+
+}  // namespace
+}  // namespace sherd
