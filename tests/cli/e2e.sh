@@ -19,6 +19,7 @@ m = json.load(open(os.path.join(out, "manifest.json")))
 assert m["ok"], m["problems"]
 assert len(m["pieces"]) == pieces, len(m["pieces"])
 total = 0.0
+placed = 0
 for p in m["pieces"]:
     assert p["ok"] and p["closed"] and p["oriented"], p
     path = os.path.join(out, p["stl"])
@@ -37,9 +38,14 @@ for p in m["pieces"]:
     assert tris, "empty STL " + path
     v = sum(a[0]*(b[1]*c[2]-b[2]*c[1]) - a[1]*(b[0]*c[2]-b[2]*c[0]) + a[2]*(b[0]*c[1]-b[1]*c[0]) for a, b, c in tris) / 6
     assert abs(v - p["volume_mm3"]) <= 1e-3 * abs(v) + 1e-6, (path, v, p["volume_mm3"])
-    total += v
+    holes = p.get("magnets", {}).get("holes", [])
+    assert len(holes) == p["magnets"]["placed"], ("holes found", p["name"], p["magnets"])
+    # What the magnet holes removed goes back in: the pieces then fill the shell.
+    total += v + sum(h["removed_mm3"] for h in holes)
+    placed += len(holes)
 assert abs(total - m["shell_volume_mm3"]) / m["shell_volume_mm3"] < 1e-3, (total, m["shell_volume_mm3"])
-print("pieces ok:", pieces, "total volume", round(total), "shell", round(m["shell_volume_mm3"]))
+assert placed >= pieces, ("fewer magnets than pieces", placed)
+print("pieces ok:", pieces, "magnets", placed, "total volume", round(total), "shell", round(m["shell_volume_mm3"]))
 PY
 # A re-run renders nothing; after deleting one STL it renders only that one.
 "$sherd" render "$work/puzzle.json" 2> "$work/rerun.log"

@@ -62,6 +62,22 @@ std::vector<ConfigKey> make_keys() {
       {"sector.cap_edge_deg", 45.0, "Longest edge of the sectors' cap triangulation, degrees of arc; "
                                     "smaller: more points in each .scad, caps closer to spheres."},
       {"sector.far", kAuto, "Far radius of the sectors in mm (\"auto\": beyond the artefact)."},
+      {"magnets.enabled", true, "Blind holes for disc magnets at matching points of piece and core."},
+      {"magnets.diameter", 6.0, "Magnet diameter, mm (paper: 6 mm N52 discs)."},
+      {"magnets.height", 4.0, "Magnet height, mm (paper: 4)."},
+      {"magnets.diameter_clearance", 0.2, "Hole diameter = magnet diameter + this, mm."},
+      {"magnets.depth_clearance", 0.3, "Hole depth = magnet height + this, mm."},
+      {"magnets.edge_margin", 4.0, "Least distance of a hole from a fracture edge on the inner face, mm."},
+      {"magnets.skin", 1.5, "Least material between a piece hole's bottom and the outer surface, mm."},
+      {"magnets.k_min", 1, "Magnets per piece, at least."},
+      {"magnets.k_max", 4, "Magnets per piece, at most."},
+      {"magnets.area_per_magnet", 2500.0, "One more magnet per this much inner-face area (mm²), from k_min up to k_max."},
+      {"magnets.points", "", "A file of points or directions (x y z per line) to place the holes at instead."},
+      {"magnets.paper_construction", false, "Make holes as the paper did (cylinder from O ∩ piece, moved inwards)."},
+      {"base.pieces", 0, "Fixed base: a number K (the K lowest pieces; paper: 7 of 16) or a list of piece numbers."},
+      {"base.fuse", false, "Fuse the base pieces to the core (else they print separately, to glue)."},
+      {"finish.engrave", true, "Engrave each piece's number on its inner face."},
+      {"finish.guide_lines", false, "Shallow grooves on the core tracing every fragment outline."},
       {"render.engine", "auto", "OpenSCAD engine: auto, manifold or cgal."},
       {"render.openscad", "", "Path of an openscad executable to use instead of searching."},
       {"render.jobs", 0, "Parallel render jobs; 0 = number of cores."},
@@ -225,6 +241,23 @@ void check_values(const json& tree, const std::string& src) {
   check_range(src, "sector.cap_edge_deg", get("sector.cap_edge_deg"), 1, 90, false, " degrees");
   auto_or_number("sector.near");
   auto_or_number("sector.far");
+  for (const char* k : {"magnets.enabled", "magnets.paper_construction", "base.fuse", "finish.engrave", "finish.guide_lines"})
+    if (!get(k).is_boolean()) bad(src, k, get(k), "must be true or false");
+  for (const char* k : {"magnets.diameter", "magnets.height"}) check_range(src, k, get(k), 0, 100, true, " mm");
+  for (const char* k : {"magnets.diameter_clearance", "magnets.depth_clearance", "magnets.edge_margin", "magnets.skin"})
+    check_range(src, k, get(k), 0, 100, false, " mm");
+  for (const char* k : {"magnets.k_min", "magnets.k_max"}) {
+    integer(src, k, get(k));
+    check_range(src, k, get(k), 0, 64, false, "");
+  }
+  if (get("magnets.k_max").get<int>() < get("magnets.k_min").get<int>())
+    bad(src, "magnets.k_max", get("magnets.k_max"), "must be at least magnets.k_min");
+  check_range(src, "magnets.area_per_magnet", get("magnets.area_per_magnet"), 0, 1e300, true, " mm²");
+  if (!get("magnets.points").is_string()) bad(src, "magnets.points", get("magnets.points"), "must be a file name");
+  const json& base = get("base.pieces");
+  if (!(base.is_number_integer() && base.get<int>() >= 0) &&
+      !(base.is_array() && std::all_of(base.begin(), base.end(), [](const json& x) { return x.is_number_integer(); })))
+    bad(src, "base.pieces", base, "must be a count (e.g. 7) or a list of piece numbers (e.g. [1, 2, 5])");
   one_of("render.engine", {"auto", "manifold", "cgal"});
   integer(src, "render.jobs", get("render.jobs"));
   check_range(src, "render.jobs", get("render.jobs"), 0, 256, false, "");

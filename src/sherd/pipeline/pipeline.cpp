@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -21,6 +22,9 @@
 #include "sherd/pipeline/layout.h"
 #include "sherd/pipeline/plan.h"
 #include "sherd/pipeline/solidify.h"
+#include "sherd/puzzle/assembly_svg.h"
+#include "sherd/puzzle/magnet_check.h"
+#include "sherd/puzzle/magnet_plan.h"
 #include "sherd/render/driver.h"
 #include "sherd/render/engine.h"
 #include "sherd/scad/emit.h"
@@ -180,13 +184,23 @@ void run_plan(const Config& c, const RunFlags& flags) {
   if (!fs::exists(out.shell())) throw InputError(fmt::format("{} is missing: run `sherd prepare` first", out.shell().string()));
   if (!fs::exists(out.pattern_json()))
     throw InputError(fmt::format("{} is missing: run `sherd pattern` first", out.pattern_json().string()));
-  Plan plan = make_plan(c, read_mesh(out.shell()), read_pattern_json(out.pattern_json()));
+  std::optional<TriMesh> core;
+  if (fs::exists(out.mesh_dir() / "core_surface.stl")) core = read_mesh(out.mesh_dir() / "core_surface.stl");
+  Plan plan = make_plan(c, read_mesh(out.shell()), read_pattern_json(out.pattern_json()), core ? &*core : nullptr);
   write_json(out.plan(), plan_to_json(plan));
   std::vector<std::string> empty;
   for (const auto& piece : plan.pieces)
     if (!piece.holds_material) empty.push_back(piece.name);
   say(flags, fmt::format("plan: {} sectors, near radius {:.2f} mm, far radius {:.1f} mm", plan.pieces.size(),
                          plan.r_near, plan.r_far));
+  int magnets = 0, base = 0, engraved = 0;
+  for (const auto& p : plan.pieces) {
+    magnets += static_cast<int>(p.magnets.magnets.size());
+    base += p.base;
+    engraved += !p.engraving_scad.empty();
+    for (const auto& problem : p.magnets.problems) say(flags, fmt::format("plan: warning: {}: {}", p.name, problem));
+  }
+  say(flags, fmt::format("plan: {} magnets, {} base pieces, {} numbers engraved", magnets, base, engraved));
   if (!empty.empty()) {
     std::string names = fmt::format("{}", fmt::join(empty, ", "));
     // The suggestion in the frame --centre takes: the scaled input, before centring.
@@ -243,6 +257,9 @@ void run_scad(const Config& c, const RunFlags& flags) {
   params.kerf = plan.kerf;
   write_text_atomic(out.scad("params"), params_scad(params));
   MakefileSpec mk;
+  MagnetOptions mopt = magnet_options(c);
+  std::optional<Bvh> paper_shell;  // the paper's hole construction needs the shell's faces
+  if (mopt.paper_construction) paper_shell = build_bvh(read_mesh(out.shell()));
   for (const PlannedPiece* p : cut_pieces(plan)) {
     PieceScad s;
     s.name = p->name;
@@ -254,12 +271,20 @@ void run_scad(const Config& c, const RunFlags& flags) {
     s.sector = p->sector;
     s.kerf = plan.kerf;
     s.shell_path = params.shell_path;
-    s.comment = fmt::format("{} of puzzle \"{}\"", p->name, c.name());
+    s.comment = fmt::format("{} of puzzle \"{}\"{}", p->name, c.name(), p->base ? " (a fixed base piece: no magnets)" : "");
+    if (mopt.paper_construction) {
+      s.paper_holes = paper_holes_scad(p->magnets.magnets, mopt, *paper_shell);
+    } else {
+      s.holes = piece_holes(p->magnets, mopt);
+    }
+    s.hole_sides = mopt.sides;
+    s.engraving = p->engraving_scad;
     write_text_atomic(out.scad(p->name), piece_scad(s));
     mk.targets.push_back(p->name);
   }
   mk.shared_inputs = shared_inputs();
-  for (const auto& t : core_targets(out)) mk.targets.push_back(t);
+  if (!core_targets(out).empty())
+    for (const auto& t : write_core_scad(c, out, plan)) mk.targets.push_back(t);
   if (!mk.targets.empty() && fs::exists(out.scad("shell"))) {
     mk.mesh_targets = {"shell"};
     mk.mesh_inputs = {"mesh/outer.stl", "mesh/inner.stl", "scad/shell_lib.scad"};
@@ -326,13 +351,61 @@ bool run_render(const Config& c, const RunFlags& flags) {
   return all_ok(results);
 }
 
+// The sheet staff assemble from: map, base pieces, magnets per piece, polarity.
+void write_assembly_sheet(const Config& c, const Layout& out, const Plan& plan) {
+  AssemblySheet sheet;
+  sheet.title = c.name();
+  sheet.base_fused = c.at("base.fuse").get<bool>();
+  for (const auto& p : plan.pieces) {
+    AssemblyPiece a;
+    a.base = p.base;
+    a.printed = p.holds_material;
+    for (const auto& m : p.magnets.magnets) a.magnets.push_back(m.direction);
+    if (!p.magnets.problems.empty()) a.note = p.magnets.problems.front();
+    sheet.pieces.push_back(a);
+  }
+  write_text_atomic(out.root / "assembly.html", assembly_html(read_pattern_json(out.pattern_json()), sheet));
+}
+
 bool run_verify(const Config& c, const RunFlags& flags) {
   Layout out(c.output());
   Plan plan = read_plan(out);
   TriMesh shell = read_mesh(out.shell());
+  // Magnet holes first: what they measure removed goes back into the volume sum.
+  Bvh shell_bvh = build_bvh(shell);
+  MagnetOptions mopt = magnet_options(c);
+  MagnetPlan mp;
+  for (const auto& p : plan.pieces) {
+    mp.pieces.push_back(p.magnets);
+    if (p.base) mp.base.push_back(p.index);
+  }
+  std::vector<HoleCylinder> all_core_holes = core_holes(mp, mopt);
   std::vector<PieceSpec> specs;
-  for (const auto& p : plan.pieces)
-    specs.push_back({p.name, out.stl(p.name), p.outline, p.holds_material});
+  std::vector<json> magnet_reports;
+  for (const auto& p : plan.pieces) {
+    PieceSpec spec{p.name, out.stl(p.name), p.outline, p.holds_material};
+    json mj = {{"planned", p.magnets.planned}, {"placed", p.magnets.magnets.size()}, {"base", p.base},
+               {"engraved", !p.engraving_scad.empty()}, {"problems", json::array()}};
+    for (const auto& problem : p.magnets.problems) mj["problems"].push_back("plan: " + problem);
+    if (p.holds_material && fs::exists(spec.stl) && !mopt.paper_construction) {
+      MagnetCheckOptions mco;
+      if (!p.engraving_scad.empty()) mco.allowed.push_back({p.engraving_centre, p.engraving_radius + 0.01});
+      MagnetCheck mc = check_magnets(p.name, read_mesh(spec.stl), shell_bvh, p.outline, plan.kerf,
+                                     piece_holes(p.magnets, mopt), all_core_holes, mopt, mco);
+      mj["found"] = mc.found;
+      json holes = json::array();
+      for (const auto& h : mc.holes) {
+        spec.removed_volume += h.removed_volume;
+        holes.push_back({{"designed_mm3", h.designed_volume}, {"removed_mm3", h.removed_volume},
+                         {"edge_distance_mm", h.edge_distance}, {"skin_mm", h.skin}, {"core_offset_mm", h.core_offset}});
+      }
+      mj["holes"] = holes;
+      for (const auto& problem : mc.problems) mj["problems"].push_back(problem);
+      mj["ok"] = mc.ok();
+    }
+    magnet_reports.push_back(mj);
+    specs.push_back(spec);
+  }
   VerifyOptions opt;
   opt.sector_tolerance = c.at("verify.sector_tolerance").get<double>() + plan.kerf;
   opt.volume_tolerance = c.at("verify.volume_tolerance").get<double>();
@@ -341,7 +414,14 @@ bool run_verify(const Config& c, const RunFlags& flags) {
 
   json manifest = report_to_json(report);
   json render_log = fs::exists(out.render_log()) ? read_json(out.render_log(), "render") : json::object();
-  for (auto& pm : manifest["pieces"]) {
+  for (std::size_t i = 0; i < manifest["pieces"].size(); ++i) {
+    json& pm = manifest["pieces"][i];
+    pm["magnets"] = magnet_reports[i];
+    if (magnet_reports[i].contains("ok") && !magnet_reports[i]["ok"].get<bool>()) {
+      pm["ok"] = false;
+      manifest["ok"] = false;
+      pm["problems"].push_back("magnets: " + magnet_reports[i]["problems"][0].get<std::string>());
+    }
     pm["stl"] = (fs::path("stl") / (pm["name"].get<std::string>() + ".stl")).string();
     pm["scad"] = (fs::path("scad") / (pm["name"].get<std::string>() + ".scad")).string();
     for (const auto& j : render_log.value("jobs", json::array()))
@@ -366,15 +446,23 @@ bool run_verify(const Config& c, const RunFlags& flags) {
     core.push_back(entry);
   }
   manifest["core"] = core;
+  std::vector<std::string> core_hole_problems = core_targets(out).empty() ? std::vector<std::string>{} : check_core_holes(all_core_holes, mopt);
+  manifest["core_magnet_holes"] = {{"count", all_core_holes.size()}, {"problems", core_hole_problems}};
+  for (const auto& problem : core_hole_problems) {
+    say(flags, "verify: core hole: " + problem);
+    manifest["ok"] = false;
+  }
+  write_assembly_sheet(c, out, plan);
   manifest["puzzle"] = c.name();
   manifest["pattern"] = {{"kind", plan.pattern_kind}, {"seed", plan.seed}, {"pieces", plan.pieces.size()}};
   manifest["sectors"] = {{"r_near", plan.r_near}, {"r_far", plan.r_far}, {"kerf", plan.kerf}};
   manifest["config"] = "puzzle.json";
   write_json(out.manifest(), manifest);
 
-  for (const auto& p : report.pieces)
-    say(flags, fmt::format("verify: {} {:>10.0f} mm³ {:>7} triangles  {}", p.name, p.volume, p.triangles,
-                           p.ok() ? "ok" : p.problems.front()));
+  for (const auto& pm : manifest["pieces"])
+    say(flags, fmt::format("verify: {} {:>10.0f} mm³ {:>7} triangles {} magnets  {}", pm["name"].get<std::string>(),
+                           pm["volume_mm3"].get<double>(), pm["triangles"].get<std::size_t>(),
+                           pm["magnets"].value("found", 0), pm["ok"].get<bool>() ? "ok" : pm["problems"][0].get<std::string>()));
   for (const auto& problem : report.problems) say(flags, "verify: " + problem);
   bool ok = manifest["ok"].get<bool>();
   say(flags, fmt::format("verify: {} — pieces {:.6g} mm³, shell {:.6g} mm³ ({:.4f} % apart); {}",

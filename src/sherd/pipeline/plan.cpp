@@ -1,11 +1,15 @@
 #include "sherd/pipeline/plan.h"
 
 #include <algorithm>
+#include <optional>
 
 #include <fmt/format.h>
 
 #include "sherd/errors.h"
 #include "sherd/mesh/raycast.h"
+#include "sherd/puzzle/base.h"
+#include "sherd/puzzle/engrave.h"
+#include "sherd/puzzle/magnet_plan.h"
 
 namespace sherd {
 namespace {
@@ -29,9 +33,67 @@ std::vector<Vec3> sample_directions(const Fragment& f, const SectorGeometry& g) 
   return dirs;
 }
 
+BaseOptions base_options(const Config& c) {
+  BaseOptions b;
+  const json& v = c.at("base.pieces");
+  if (v.is_array())
+    b.numbers = v.get<std::vector<int>>();
+  else
+    b.count = v.get<int>();
+  b.fuse_to_core = c.at("base.fuse").get<bool>();
+  return b;
+}
+
+// Magnets, base pieces and engraved numbers (paper sections 4.4 and 4.6).
+void plan_finishing(const Config& c, const Pattern& pattern, const Bvh& shell, const TriMesh* core, Plan& plan) {
+  std::vector<int> base = pick_base_pieces(pattern, base_options(c));
+  for (int i : base) plan.pieces[static_cast<std::size_t>(i)].base = true;
+  MagnetOptions opt = magnet_options(c);
+  if (c.at("magnets.enabled").get<bool>()) {
+    std::vector<std::vector<Vec3>> outlines;
+    std::vector<bool> holds;
+    for (const auto& p : plan.pieces) outlines.push_back(p.outline), holds.push_back(p.holds_material);
+    std::optional<Bvh> core_bvh;
+    if (core) core_bvh = build_bvh(*core);
+    std::vector<Vec3> points;
+    std::string file = c.at("magnets.points").get<std::string>();
+    if (!file.empty()) points = read_magnet_points((c.base_dir / file).string());
+    MagnetPlan mp = plan_magnets(outlines, holds, base, shell, core_bvh ? &*core_bvh : nullptr, opt, plan.kerf,
+                                 file.empty() ? nullptr : &points);
+    for (std::size_t i = 0; i < plan.pieces.size(); ++i) plan.pieces[i].magnets = mp.pieces[i];
+  }
+  if (!c.at("finish.engrave").get<bool>()) return;
+  for (auto& p : plan.pieces) {
+    if (!p.holds_material) continue;
+    auto e = engrave_number(p.index + 1, p.outline, shell, piece_holes(p.magnets, opt), plan.kerf, {});
+    if (!e) continue;  // no room: the manifest says so (no engraving)
+    p.engraving_scad = engraving_scad(*e);
+    p.engraving_centre = e->centre;
+    p.engraving_radius = e->radius;
+  }
+}
+
 }  // namespace
 
-Plan make_plan(const Config& c, const TriMesh& shell, const Pattern& pattern) {
+MagnetOptions magnet_options(const Config& c) {
+  MagnetOptions o;
+  o.diameter = c.at("magnets.diameter").get<double>();
+  o.height = c.at("magnets.height").get<double>();
+  o.diameter_clearance = c.at("magnets.diameter_clearance").get<double>();
+  o.depth_clearance = c.at("magnets.depth_clearance").get<double>();
+  o.edge_margin = c.at("magnets.edge_margin").get<double>();
+  o.skin = c.at("magnets.skin").get<double>();
+  o.k_min = c.at("magnets.k_min").get<int>();
+  o.k_max = c.at("magnets.k_max").get<int>();
+  o.area_per_magnet = c.at("magnets.area_per_magnet").get<double>();
+  o.paper_construction = c.at("magnets.paper_construction").get<bool>();
+  o.clearance = c.at("shell.clearance").get<double>();
+  o.spindle_diameter = c.at("core.spindle_diameter").get<double>();
+  o.sections = c.at("core.sections").get<int>();
+  return o;
+}
+
+Plan make_plan(const Config& c, const TriMesh& shell, const Pattern& pattern, const TriMesh* core) {
   Plan plan;
   plan.pattern_kind = pattern.kind;
   plan.seed = pattern.seed;
@@ -77,6 +139,7 @@ Plan make_plan(const Config& c, const TriMesh& shell, const Pattern& pattern) {
     throw ConfigError(fmt::format("sector.far = {} mm does not reach beyond the artefact: use at least {:.1f} mm or \"auto\"",
                                   plan.r_far, r_far));
   for (auto& p : plan.pieces) p.sector.r_far = plan.r_far;
+  plan_finishing(c, pattern, bvh, core, plan);
   bool any_empty = std::any_of(plan.pieces.begin(), plan.pieces.end(), [](const PlannedPiece& p) { return !p.holds_material; });
   if (any_empty) plan.suggested_centre = farthest_interior_point(shell, bvh);
   return plan;
@@ -91,7 +154,9 @@ json plan_to_json(const Plan& plan) {
     for (const auto& t : p.sector.cap_triangles) tris.push_back({t[0], t[1], t[2]});
     pieces.push_back({{"name", p.name}, {"index", p.index}, {"holds_material", p.holds_material},
                       {"rays", p.rays}, {"rays_hit", p.rays_hit}, {"outline", outline},
-                      {"cap_directions", dirs}, {"cap_triangles", tris}});
+                      {"cap_directions", dirs}, {"cap_triangles", tris}, {"base", p.base},
+                      {"magnets", placement_to_json(p.magnets)}, {"engraving_scad", p.engraving_scad},
+                      {"engraving_centre", vec_json(p.engraving_centre)}, {"engraving_radius", p.engraving_radius}});
   }
   return {{"pattern_kind", plan.pattern_kind}, {"seed", plan.seed}, {"r_near", plan.r_near},
           {"r_far", plan.r_far}, {"kerf", plan.kerf}, {"artefact_radius", plan.artefact_radius},
@@ -119,6 +184,11 @@ Plan plan_from_json(const json& j, const std::string& source) {
       for (const auto& v : pj.at("cap_directions")) p.sector.cap_directions.push_back(json_vec(v));
       for (const auto& t : pj.at("cap_triangles")) p.sector.cap_triangles.push_back({t.at(0).get<int>(), t.at(1).get<int>(), t.at(2).get<int>()});
       p.sector.outline_size = static_cast<int>(p.outline.size());
+      p.base = pj.at("base").get<bool>();
+      p.magnets = placement_from_json(pj.at("magnets"), source);
+      p.engraving_scad = pj.at("engraving_scad").get<std::string>();
+      p.engraving_centre = json_vec(pj.at("engraving_centre"));
+      p.engraving_radius = pj.at("engraving_radius").get<double>();
       p.sector.r_near = plan.r_near;
       p.sector.r_far = plan.r_far;
       plan.pieces.push_back(std::move(p));

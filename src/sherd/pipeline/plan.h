@@ -8,6 +8,7 @@
 #include "sherd/fracture/pattern.h"
 #include "sherd/mesh/mesh.h"
 #include "sherd/pipeline/config.h"
+#include "sherd/puzzle/magnets.h"
 #include "sherd/puzzle/sector.h"
 
 namespace sherd {
@@ -20,6 +21,11 @@ struct PlannedPiece {
   SectorGeometry sector;
   bool holds_material = true;  //!< some ray from O inside the fragment hits the shell
   int rays = 0, rays_hit = 0;  //!< the sampling behind holds_material
+  bool base = false;           //!< a fixed base piece: no magnets, glued or fused to the core
+  MagnetPlacement magnets;     //!< where its blind holes go
+  std::string engraving_scad;  //!< the engraved number as OpenSCAD solids; empty = none
+  Vec3 engraving_centre;       //!< where the number sits on the inner face
+  double engraving_radius = 0; //!< every engraving vertex lies within this of its centre
 };
 
 //! Every piece of the puzzle, in the frame where O is the origin.
@@ -33,7 +39,11 @@ struct Plan {
 };
 
 //! Sectors for every fragment of `pattern`, sized to `shell`, with the empty-sector check.
-Plan make_plan(const Config& config, const TriMesh& shell, const Pattern& pattern);
+//! `core` is the core's outer surface when the scan was solidified, else null.
+Plan make_plan(const Config& config, const TriMesh& shell, const Pattern& pattern, const TriMesh* core);
+
+//! The magnet options of the configuration (magnets.*, core.*).
+MagnetOptions magnet_options(const Config& config);
 
 nlohmann::json plan_to_json(const Plan& plan);
 //! Reads plan.json written by plan_to_json; `source` names the file in errors.

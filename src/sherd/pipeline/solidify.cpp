@@ -1,9 +1,15 @@
 #include "sherd/pipeline/solidify.h"
 
+#include <fstream>
+
 #include <fmt/format.h>
 
 #include "sherd/errors.h"
+#include "sherd/mesh/raycast.h"
 #include "sherd/mesh/read_mesh.h"
+#include "sherd/pipeline/plan.h"
+#include "sherd/puzzle/engrave.h"
+#include "sherd/puzzle/magnet_plan.h"
 #include "sherd/mesh/topology.h"
 #include "sherd/render/driver.h"
 #include "sherd/render/engine.h"
@@ -19,6 +25,98 @@ Engine configured_engine(const Config& c) {
   req.engine = c.at("render.engine").get<std::string>();
   req.openscad_path = c.at("render.openscad").get<std::string>();
   return find_engine(req);
+}
+
+namespace {
+
+using nlohmann::json;
+
+json vec_json(const Vec3& v) { return json::array({v.x, v.y, v.z}); }
+Vec3 json_vec(const json& j) { return {j.at(0).get<double>(), j.at(1).get<double>(), j.at(2).get<double>()}; }
+
+std::filesystem::path layout_file(const Layout& out) { return out.mesh_dir() / "core_layout.json"; }
+
+// The core's layout outlives prepare: the scad stage adds the magnet holes.
+void write_core_layout(const Layout& out, const CoreLayout& l) {
+  json sites = json::array();
+  for (const auto& face : l.sites) {
+    json f = json::array();
+    for (const auto& s : face) f.push_back({s.radius, s.z});
+    sites.push_back(f);
+  }
+  json j = {{"size", l.size}, {"sites", sites}};
+  if (l.mouth) {
+    json pts = json::array();
+    for (const auto& p : l.mouth->points) pts.push_back(vec_json(p));
+    j["mouth"] = {{"points", pts}, {"centre", vec_json(l.mouth->centre)}, {"normal", vec_json(l.mouth->normal)},
+                  {"radius", l.mouth->radius}};
+  }
+  write_text_atomic(layout_file(out), j.dump() + "\n");
+}
+
+CoreLayout read_core_layout(const Layout& out) {
+  std::ifstream in(layout_file(out));
+  if (!in) throw InputError(fmt::format("{} is missing: run `sherd prepare` first", layout_file(out).string()));
+  json j = json::parse(in);
+  CoreLayout l;
+  l.size = j.at("size").get<double>();
+  for (const auto& f : j.at("sites")) {
+    std::vector<PinSite> face;
+    for (const auto& s : f) face.push_back({s.at(0).get<double>(), s.at(1).get<double>()});
+    l.sites.push_back(face);
+  }
+  if (j.contains("mouth")) {
+    MouthLoop m;
+    for (const auto& p : j["mouth"].at("points")) m.points.push_back(json_vec(p));
+    m.centre = json_vec(j["mouth"].at("centre"));
+    m.normal = json_vec(j["mouth"].at("normal"));
+    m.radius = j["mouth"].at("radius").get<double>();
+    l.mouth = m;
+  }
+  return l;
+}
+
+}  // namespace
+
+CoreOptions core_options(const Config& c) {
+  CoreOptions core;
+  core.spindle_diameter = c.at("core.spindle_diameter").get<double>();
+  core.sections = c.at("core.sections").get<int>();
+  core.pin_diameter = c.at("core.pin_diameter").get<double>();
+  core.pin_length = c.at("core.pin_length").get<double>();
+  if (c.at("core.flat_bottom").is_number()) core.flat_bottom_z = c.at("core.flat_bottom").get<double>();
+  return core;
+}
+
+std::vector<std::string> write_core_scad(const Config& c, const Layout& out, const Plan& plan) {
+  CoreOptions core = core_options(c);
+  CoreLayout layout = read_core_layout(out);
+  MagnetOptions mopt = magnet_options(c);
+  MagnetPlan mp;
+  std::vector<std::vector<Vec3>> outlines;
+  for (const auto& p : plan.pieces) {
+    mp.pieces.push_back(p.magnets);
+    if (p.base) mp.base.push_back(p.index);
+    outlines.push_back(p.outline);
+  }
+  layout.magnet_holes = core_holes(mp, mopt);
+  layout.hole_sides = mopt.sides;
+  if (c.at("base.fuse").get<bool>())
+    for (const auto& p : plan.pieces)
+      if (p.base && p.holds_material) layout.fused.push_back({"../stl/" + p.name + ".stl", sector_mesh(p.sector)});
+  if (c.at("finish.guide_lines").get<bool>()) {
+    Bvh core_bvh = build_bvh(read_mesh(out.mesh_dir() / "core_surface.stl"));
+    layout.grooves = solids_scad(guide_line_grooves(outlines, core_bvh, {}));
+  }
+  ShellScadPaths paths;
+  std::vector<std::string> stems{"core"};
+  write_text_atomic(out.scad("core"), core_scad(paths, layout, core));
+  if (core.sections > 1)
+    for (int k = 0; k < core.sections; ++k) {
+      stems.push_back(fmt::format("core_section_{}", k + 1));
+      write_text_atomic(out.scad(stems.back()), core_section_scad(k, paths, layout, core));
+    }
+  return stems;
 }
 
 Solidified solidify(const Config& c, const TriMesh& scan, const Layout& out, const RunFlags& flags) {
@@ -46,26 +144,17 @@ Solidified solidify(const Config& c, const TriMesh& scan, const Layout& out, con
   say(fmt::format("prepare: offset surfaces at {:.2f} mm voxels: inner {} triangles, core {} triangles{}", s.voxel,
                   s.inner.triangles.size(), s.core.triangles.size(), s.mouth ? ", mouth left open" : ""));
 
-  CoreOptions core;
-  core.spindle_diameter = c.at("core.spindle_diameter").get<double>();
-  core.sections = c.at("core.sections").get<int>();
-  core.pin_diameter = c.at("core.pin_diameter").get<double>();
-  core.pin_length = c.at("core.pin_length").get<double>();
-  if (c.at("core.flat_bottom").is_number()) core.flat_bottom_z = c.at("core.flat_bottom").get<double>();
-  CoreLayout layout = core_layout(s, core);
+  // The core's .scad waits for the plan (its magnet holes); its layout is kept.
+  CoreOptions core = core_options(c);
+  write_core_layout(out, core_layout(s, core));
+  result.core_targets.push_back("core");
+  for (int k = 0; core.sections > 1 && k < core.sections; ++k)
+    result.core_targets.push_back(fmt::format("core_section_{}", k + 1));
 
   ShellScadPaths paths;
   std::filesystem::create_directories(out.scad_dir());
   write_text_atomic(out.scad("shell_lib"), shell_library_scad());
   write_text_atomic(out.scad("shell"), shell_scad(paths));
-  write_text_atomic(out.scad("core"), core_scad(paths, layout, core));
-  result.core_targets.push_back("core");
-  if (core.sections > 1)
-    for (int k = 0; k < core.sections; ++k) {
-      std::string stem = fmt::format("core_section_{}", k + 1);
-      write_text_atomic(out.scad(stem), core_section_scad(k, paths, layout, core));
-      result.core_targets.push_back(stem);
-    }
 
   // The shell is a boolean of OpenSCAD's, like the pieces; they all import it.
   RenderJob job;

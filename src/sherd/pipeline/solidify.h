@@ -24,6 +24,15 @@ struct Solidified {
 //! mesh/shell.stl with OpenSCAD, since every piece imports it.
 Solidified solidify(const Config& config, const TriMesh& scan, const Layout& out, const RunFlags& flags);
 
+//! The core's options from the configuration (core.*).
+struct CoreOptions;
+CoreOptions core_options(const Config& config);
+
+//! scad/core.scad and scad/core_section_K.scad, with the core's magnet holes,
+//! fused base pieces and guide-line grooves of the plan; the stems written.
+struct Plan;
+std::vector<std::string> write_core_scad(const Config& config, const Layout& out, const Plan& plan);
+
 //! The engine the configuration asks for (render.engine, render.openscad).
 struct Engine;
 Engine configured_engine(const Config& config);

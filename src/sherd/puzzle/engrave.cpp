@@ -36,14 +36,17 @@ std::vector<std::array<double, 4>> seven_segment_boxes(const std::string& text, 
     if (text[i] < '0' || text[i] > '9') throw ConfigError(fmt::format("engraving \"{}\": only digits can be engraved", text));
     const int bits = kDigits[text[i] - '0'];
     const double x0 = -total / 2 + static_cast<double>(i) * (w + gap), x1 = x0 + w, y0 = -height / 2, y1 = height / 2, ym = 0;
+    // Segments never touch (a gap g between them, like a display's): boxes that
+    // touch or overlap leave non-manifold edges once bent onto a curved face.
+    const double g = 0.3 * s, xa = x0 + s + g, xb = x1 - s - g;
     const std::array<std::array<double, 4>, 7> seg = {{
-        {x0, y1 - s, x1, y1},            // a top
-        {x1 - s, ym, x1, y1},            // b upper right
-        {x1 - s, y0, x1, ym},            // c lower right
-        {x0, y0, x1, y0 + s},            // d bottom
-        {x0, y0, x0 + s, ym},            // e lower left
-        {x0, ym, x0 + s, y1},            // f upper left
-        {x0, ym - s / 2, x1, ym + s / 2} // g middle
+        {xa, y1 - s, xb, y1},              // a top
+        {x1 - s, ym + g / 2, x1, y1},      // b upper right
+        {x1 - s, y0, x1, ym - g / 2},      // c lower right
+        {xa, y0, xb, y0 + s},              // d bottom
+        {x0, y0, x0 + s, ym - g / 2},      // e lower left
+        {x0, ym + g / 2, x0 + s, y1},      // f upper left
+        {xa, ym - s / 2, xb, ym + s / 2}   // g middle
     }};
     for (int k = 0; k < 7; ++k)
       if (bits & (1 << k)) out.push_back(seg[static_cast<std::size_t>(k)]);

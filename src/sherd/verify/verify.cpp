@@ -79,13 +79,13 @@ VerifyReport verify_pieces(const std::vector<PieceSpec>& pieces, double shell_vo
     PieceCheck c = check_piece(spec, opt);
     if (spec.holds_material && c.present && c.triangles == 0)
       c.problems.push_back("came back empty although its sector holds material");
-    r.pieces_volume += c.volume;
+    r.pieces_volume += c.volume + (c.present ? spec.removed_volume : 0);
     r.pieces.push_back(std::move(c));
   }
   r.relative_volume_error = shell_volume > 0 ? std::abs(r.pieces_volume - shell_volume) / shell_volume : 0;
   r.volume_checked = opt.check_volume_sum;
   if (opt.check_volume_sum && r.relative_volume_error > opt.volume_tolerance)
-    r.problems.push_back(fmt::format("pieces add up to {:.6g} mm³ but the shell holds {:.6g} mm³ ({:.3f} % apart, tolerance {:.3f} %)",
+    r.problems.push_back(fmt::format("pieces (with their holes) add up to {:.6g} mm³ but the shell holds {:.6g} mm³ ({:.3f} % apart, tolerance {:.3f} %)",
                                      r.pieces_volume, shell_volume, 100 * r.relative_volume_error, 100 * opt.volume_tolerance));
   return r;
 }

@@ -18,6 +18,7 @@ struct PieceSpec {
   std::filesystem::path stl;
   std::vector<Vec3> outline;  //!< fragment outline, CCW unit vectors
   bool holds_material = true; //!< the plan expects material in this sector
+  double removed_volume = 0;  //!< mm³ the piece lacks by design (magnet holes), added back in the volume sum
 };
 
 //! What verify measured on one piece.
