@@ -80,6 +80,8 @@ std::vector<ConfigKey> make_keys() {
       {"finish.guide_lines", false, "Shallow grooves on the core tracing every fragment outline."},
       {"render.engine", "auto", "OpenSCAD engine: auto, manifold or cgal."},
       {"render.openscad", "", "Path of an openscad executable to use instead of searching."},
+      {"render.chunks", true, "Cut the shell into one closed chunk per piece first, so each render imports only "
+                              "the shell near its sector (same pieces, much faster on large scans)."},
       {"render.jobs", 0, "Parallel render jobs; 0 = number of cores."},
       {"render.timeout", 900.0, "Time-out per render job, in seconds."},
       {"verify.volume_tolerance", 0.001, "Largest relative difference of the pieces' summed volume "
@@ -241,7 +243,7 @@ void check_values(const json& tree, const std::string& src) {
   check_range(src, "sector.cap_edge_deg", get("sector.cap_edge_deg"), 1, 90, false, " degrees");
   auto_or_number("sector.near");
   auto_or_number("sector.far");
-  for (const char* k : {"magnets.enabled", "magnets.paper_construction", "base.fuse", "finish.engrave", "finish.guide_lines"})
+  for (const char* k : {"render.chunks", "magnets.enabled", "magnets.paper_construction", "base.fuse", "finish.engrave", "finish.guide_lines"})
     if (!get(k).is_boolean()) bad(src, k, get(k), "must be true or false");
   for (const char* k : {"magnets.diameter", "magnets.height"}) check_range(src, k, get(k), 0, 100, true, " mm");
   for (const char* k : {"magnets.diameter_clearance", "magnets.depth_clearance", "magnets.edge_margin", "magnets.skin"})

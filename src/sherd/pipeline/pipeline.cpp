@@ -22,6 +22,7 @@
 #include "sherd/pipeline/layout.h"
 #include "sherd/pipeline/plan.h"
 #include "sherd/pipeline/solidify.h"
+#include "sherd/puzzle/chunks.h"
 #include "sherd/puzzle/assembly_svg.h"
 #include "sherd/puzzle/magnet_check.h"
 #include "sherd/puzzle/magnet_plan.h"
@@ -186,8 +187,26 @@ void run_plan(const Config& c, const RunFlags& flags) {
     throw InputError(fmt::format("{} is missing: run `sherd pattern` first", out.pattern_json().string()));
   std::optional<TriMesh> core;
   if (fs::exists(out.mesh_dir() / "core_surface.stl")) core = read_mesh(out.mesh_dir() / "core_surface.stl");
-  Plan plan = make_plan(c, read_mesh(out.shell()), read_pattern_json(out.pattern_json()), core ? &*core : nullptr);
+  TriMesh shell = read_mesh(out.shell());
+  Plan plan = make_plan(c, shell, read_pattern_json(out.pattern_json()), core ? &*core : nullptr);
   write_json(out.plan(), plan_to_json(plan));
+  // One closed chunk of the shell per piece (the shell near its sector), so
+  // each render imports a fraction of the shell; see run_scad.
+  std::error_code ec;
+  fs::remove_all(out.mesh_dir() / "chunks", ec);
+  if (c.at("render.chunks").get<bool>()) {
+    auto t0 = std::chrono::steady_clock::now();
+    std::vector<ChunkRequest> requests;
+    for (const auto& p : plan.pieces)
+      if (p.holds_material) requests.push_back({p.name, p.outline});
+    std::size_t triangles = 0, files = 0;
+    for (const auto& r : write_chunks(shell, requests, out.mesh_dir() / "chunks")) {
+      triangles += r.triangles;
+      files += !r.file.empty();
+    }
+    say(flags, fmt::format("plan: {} chunks of the shell for {} pieces, {:.2f} shells in all, in {:.2f} s", files,
+                           requests.size(), double(triangles) / double(shell.triangles.size()), seconds_since(t0)));
+  }
   std::vector<std::string> empty;
   for (const auto& piece : plan.pieces)
     if (!piece.holds_material) empty.push_back(piece.name);
@@ -241,6 +260,8 @@ std::vector<const PlannedPiece*> cut_pieces(const Plan& plan) {
   return out;
 }
 
+fs::path chunk_file(const Layout& out, const std::string& piece) { return out.mesh_dir() / "chunks" / (piece + ".stl"); }
+
 std::vector<std::string> shared_inputs() { return {"mesh/shell.stl", "scad/puzzle.scad", "scad/params.scad"}; }
 
 }  // namespace
@@ -271,6 +292,11 @@ void run_scad(const Config& c, const RunFlags& flags) {
     s.sector = p->sector;
     s.kerf = plan.kerf;
     s.shell_path = params.shell_path;
+    if (fs::exists(chunk_file(out, p->name))) {
+      s.chunk_path = "../mesh/chunks/" + p->name + ".stl";
+      s.chunk_margin = ChunkOptions{}.margin_mm;
+      mk.target_inputs.push_back({p->name, {"mesh/chunks/" + p->name + ".stl"}});
+    }
     s.comment = fmt::format("{} of puzzle \"{}\"{}", p->name, c.name(), p->base ? " (a fixed base piece: no magnets)" : "");
     if (mopt.paper_construction) {
       s.paper_holes = paper_holes_scad(p->magnets.magnets, mopt, *paper_shell);
@@ -314,6 +340,7 @@ bool run_render(const Config& c, const RunFlags& flags) {
     if (!fs::exists(j.scad)) throw InputError(fmt::format("{} is missing: run `sherd scad` first", j.scad.string()));
     j.output = out.stl(p->name);
     for (const auto& rel : shared_inputs()) j.inputs.push_back(out.root / rel);
+    if (fs::exists(chunk_file(out, p->name))) j.inputs.push_back(chunk_file(out, p->name));
     jobs.push_back(std::move(j));
   }
   for (const auto& t : core_targets(out)) {
