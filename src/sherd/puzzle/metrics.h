@@ -126,7 +126,7 @@ class PatternLocator {
 
  private:
   int bucket_of(const Vec3& d) const;
-  int m_ = 12;
+  int m_ = 32;
   std::vector<Tri> tris_;
   std::vector<std::vector<int>> buckets_;
 };
