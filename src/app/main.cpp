@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "sherd/errors.h"
+#include "sherd/fracture/pattern.h"
 #include "sherd/pipeline/commands.h"
 #include "sherd/pipeline/config.h"
 #include "sherd/pipeline/pipeline.h"
@@ -96,6 +97,8 @@ int main(int argc, char** argv) {
       {"build", "Run every stage: prepare, pattern, plan, scad, render, verify", sherd::run_build},
       {"prepare", "Read, check, scale and centre the artefact; write mesh/", ok(sherd::run_prepare)},
       {"pattern", "Generate the fracture pattern: pattern.json, pattern.svg", ok(sherd::run_pattern)},
+      {"search", "Measure many candidate patterns on the shell, rank them, draw a contact sheet (search/)",
+       ok(sherd::run_search)},
       {"plan", "Build the sector of every piece and check each holds material", ok(sherd::run_plan)},
       {"scad", "Write the editable .scad files and the output folder's Makefile", ok(sherd::run_scad)},
       {"render", "Render every piece's .scad to STL with OpenSCAD, in parallel", sherd::run_render},

@@ -53,3 +53,8 @@ set_tests_properties(cli.interior-centre-fills-every-sector PROPERTIES PASS_REGU
 add_test(NAME e2e.solidify-scan-8-pieces-core-sections
          COMMAND bash ${CLI}/e2e_solidify.sh ${SHERD} ${CMAKE_CURRENT_BINARY_DIR}/e2e-solidify)
 set_tests_properties(e2e.solidify-scan-8-pieces-core-sections PROPERTIES TIMEOUT 1200 RUN_SERIAL TRUE)
+
+# pattern.seed "auto": search, record the choice, and the estimates agree with the STLs within 2 %.
+add_test(NAME e2e.search-auto-seed-estimates-match-stls
+         COMMAND bash ${CLI}/e2e_search.sh ${SHERD} ${CMAKE_CURRENT_BINARY_DIR}/e2e-search)
+set_tests_properties(e2e.search-auto-seed-estimates-match-stls PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)

@@ -46,7 +46,15 @@ std::vector<ConfigKey> make_keys() {
       {"repair.max_hole_size", 0.2, "Fill scan holes whose boundary is at most this times the model's diagonal."},
       {"pattern.kind", "voronoi", "Fracture pattern: voronoi or hierarchical."},
       {"pattern.pieces", 16, "Number of pieces N, 2 to 1000 (paper: 16)."},
-      {"pattern.seed", 1, "Random seed; the same seed gives the same pattern on every machine."},
+      {"pattern.seed", 1, "Random seed; the same seed gives the same pattern on every machine. \"auto\": search "
+                          "many seeds and rotations (search.*), keep the best, record it in puzzle.json."},
+      {"search.candidates", 500, "Candidates (seeds x rotations) that pattern.seed \"auto\" and `sherd search` try."},
+      {"search.first_seed", 1, "First seed tried; then first_seed + 1, ..."},
+      {"search.rotations_per_seed", 10, "Random rotations tried per seed (the unrotated pattern included)."},
+      {"search.min_size_across", 50.8, "Reject a candidate with a piece narrower than this, mm (paper: 50.8 for ages 6-8)."},
+      {"search.require_one_component", true, "Reject a candidate with a piece cut into two or more parts."},
+      {"search.require_magnets", true, "Reject a candidate where magnets.k_min magnets do not fit a piece."},
+      {"search.spike_width", 15.0, "Parts of a piece narrower than this (mm) count as spikes in the score."},
       {"pattern.rotation", "none",
        "Rotation of the pattern: \"none\", \"random\" (drawn from the seed) or [rx, ry, rz] degrees."},
       {"pattern.hierarchical.m", 6, "Sides of the initial fracture polygon (paper Table 1)."},
@@ -228,8 +236,16 @@ void check_values(const json& tree, const std::string& src) {
   integer(src, "pattern.pieces", get("pattern.pieces"));
   check_range(src, "pattern.pieces", get("pattern.pieces"), 2, 1000, false, "");
   const json& seed = get("pattern.seed");
-  if (!seed.is_number_unsigned() && !(seed.is_number_integer() && seed.get<long long>() >= 0))
-    bad(src, "pattern.seed", seed, "must be a whole number >= 0");
+  if (seed != kAuto && !seed.is_number_unsigned() && !(seed.is_number_integer() && seed.get<long long>() >= 0))
+    bad(src, "pattern.seed", seed, "must be a whole number >= 0 or \"auto\"");
+  for (const char* k : {"search.candidates", "search.first_seed", "search.rotations_per_seed"}) {
+    integer(src, k, get(k));
+    check_range(src, k, get(k), 1, 1e9, false, "");
+  }
+  check_range(src, "search.min_size_across", get("search.min_size_across"), 0, 1e4, false, " mm");
+  check_range(src, "search.spike_width", get("search.spike_width"), 0, 1e4, false, " mm");
+  for (const char* k : {"search.require_one_component", "search.require_magnets"})
+    if (!get(k).is_boolean()) bad(src, k, get(k), "must be true or false");
   const json& rot = get("pattern.rotation");
   if (!(rot == "none" || rot == "random" ||
         (rot.is_array() && rot.size() == 3 && std::all_of(rot.begin(), rot.end(), [](const json& x) { return x.is_number(); }))))

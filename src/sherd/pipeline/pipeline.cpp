@@ -1,6 +1,7 @@
 #include "sherd/pipeline/pipeline.h"
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <optional>
@@ -26,6 +27,7 @@
 #include "sherd/puzzle/assembly_svg.h"
 #include "sherd/puzzle/magnet_check.h"
 #include "sherd/puzzle/magnet_plan.h"
+#include "sherd/puzzle/metrics.h"
 #include "sherd/render/driver.h"
 #include "sherd/render/engine.h"
 #include "sherd/scad/emit.h"
@@ -171,7 +173,7 @@ void run_pattern(const Config& c, const RunFlags& flags) {
   auto t0 = std::chrono::steady_clock::now();
   Layout out(c.output());
   fs::create_directories(out.root);
-  Pattern p = make_pattern(c);
+  Pattern p = c.at("pattern.seed") == "auto" ? run_search(c, flags) : make_pattern(c);
   write_pattern_json(p, out.pattern_json());
   SvgOptions svg;
   svg.title = fmt::format("{}: {} pattern, {} pieces, seed {}", c.name(), p.kind, p.fragments.size(), p.seed);
@@ -441,8 +443,29 @@ bool run_verify(const Config& c, const RunFlags& flags) {
 
   json manifest = report_to_json(report);
   json render_log = fs::exists(out.render_log()) ? read_json(out.render_log(), "render") : json::object();
+  // Size across and outer area measured on the STLs (the paper's 50.8 mm rule),
+  // beside the search's estimate when the seed was chosen by `search`.
+  Pattern pattern = read_pattern_json(out.pattern_json());
+  json chosen = json::object();
+  if (fs::exists(out.root / "search" / "candidates.json")) {
+    json cands = read_json(out.root / "search" / "candidates.json", "search");
+    if (cands.contains("chosen") && cands["chosen"].is_object() && cands["chosen"].value("seed", std::uint64_t{0}) == plan.seed)
+      chosen = cands["chosen"]["exact"];
+  }
   for (std::size_t i = 0; i < manifest["pieces"].size(); ++i) {
     json& pm = manifest["pieces"][i];
+    const PlannedPiece& planned = plan.pieces[i];
+    if (pm["present"].get<bool>()) {
+      PieceMetrics m = measure_piece_stl(read_mesh(out.stl(planned.name)), pattern.fragments.at(planned.index));
+      pm["size_across_mm"] = m.size_across;
+      pm["outer_area_mm2"] = m.outer_area;
+      if (chosen.contains("pieces")) {
+        const json& e = chosen["pieces"][static_cast<std::size_t>(planned.index)];
+        pm["search_estimate"] = {{"size_across_mm", e["size_across_mm"]}, {"outer_area_mm2", e["outer_area_mm2"]},
+                                 {"size_error", std::abs(e["size_across_mm"].get<double>() / m.size_across - 1)},
+                                 {"area_error", std::abs(e["outer_area_mm2"].get<double>() / m.outer_area - 1)}};
+      }
+    }
     pm["magnets"] = magnet_reports[i];
     if (magnet_reports[i].contains("ok") && !magnet_reports[i]["ok"].get<bool>()) {
       pm["ok"] = false;

@@ -17,6 +17,14 @@ struct RunFlags {
   Reporter report;             //!< progress lines; null = stderr
 };
 
+//! The pattern the configuration asks for, with a fixed seed (not "auto").
+struct Pattern;
+Pattern make_pattern(const Config& config);
+
+//! `sherd search`: measures many candidate patterns on the shell and ranks them
+//! (out/NAME/search/); returns the chosen one, or throws when none passes.
+Pattern run_search(const Config& config, const RunFlags& flags);
+
 //! Stage 1: read, check and frame the artefact; write mesh/*.stl and puzzle.json.
 void run_prepare(const Config& config, const RunFlags& flags);
 //! Stage 2: the fracture pattern: pattern.json and pattern.svg.

@@ -1,0 +1,108 @@
+// `sherd search` and pattern.seed "auto": the paper's "generate a large number
+// of solutions automatically and then pick up the best", measured, not by eye.
+#include <cstdio>
+#include <fstream>
+#include <map>
+
+#include <fmt/format.h>
+
+#include "sherd/errors.h"
+#include "sherd/fracture/pattern.h"
+#include "sherd/mesh/raycast.h"
+#include "sherd/mesh/read_mesh.h"
+#include "sherd/pipeline/layout.h"
+#include "sherd/pipeline/pipeline.h"
+#include "sherd/pipeline/plan.h"
+#include "sherd/puzzle/contact_sheet.h"
+#include "sherd/puzzle/search.h"
+#include "sherd/scad/emit.h"
+
+namespace sherd {
+namespace {
+
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+SearchOptions search_options(const Config& c) {
+  SearchOptions o;
+  o.candidates = c.at("search.candidates").get<int>();
+  o.first_seed = c.at("search.first_seed").get<std::uint64_t>();
+  o.rotations_per_seed = c.at("search.rotations_per_seed").get<int>();
+  o.rotate = o.rotations_per_seed > 1;
+  o.metrics.min_size_across = c.at("search.min_size_across").get<double>();
+  o.metrics.require_one_component = c.at("search.require_one_component").get<bool>();
+  o.metrics.require_magnets = c.at("search.require_magnets").get<bool>() && c.at("magnets.enabled").get<bool>();
+  o.metrics.spike_width = c.at("search.spike_width").get<double>();
+  o.metrics.magnets = magnet_options(c);
+  o.metrics.kerf = c.at("sector.kerf").get<double>();
+  return o;
+}
+
+}  // namespace
+
+Pattern run_search(const Config& c, const RunFlags& flags) {
+  auto say = [&](const std::string& line) { flags.report ? flags.report(line) : (void)std::fprintf(stderr, "%s\n", line.c_str()); };
+  Layout out(c.output());
+  if (!fs::exists(out.shell())) throw InputError(fmt::format("{} is missing: run `sherd prepare` first", out.shell().string()));
+  TriMesh shell = read_mesh(out.shell());
+  Bvh bvh = build_bvh(shell);
+  std::optional<Bvh> core;
+  if (fs::exists(out.mesh_dir() / "core_surface.stl")) core = build_bvh(read_mesh(out.mesh_dir() / "core_surface.stl"));
+  SearchOptions opt = search_options(c);
+  opt.core = core ? &*core : nullptr;
+  // Each candidate: the configured pattern with another seed, unrotated (the search rotates).
+  PatternFactory factory = [&c](std::uint64_t seed) {
+    Config copy = c;
+    copy.values["pattern"]["seed"] = seed;
+    copy.values["pattern"]["rotation"] = "none";
+    return make_pattern(copy);
+  };
+  say(fmt::format("search: {} candidates of {} pieces on {} triangles", opt.candidates, c.at("pattern.pieces").get<int>(),
+                  shell.triangles.size()));
+  SearchResult r = search_patterns(factory, shell, bvh, opt);
+
+  fs::path dir = out.root / "search";
+  fs::create_directories(dir);
+  write_text_atomic(dir / "candidates.json", candidates_json(r, opt).dump(1) + "\n");
+  write_text_atomic(dir / "candidates.csv", candidates_csv(r));
+  ContactSheetOptions sheet;
+  sheet.title = fmt::format("{}: best of {} candidates", c.name(), r.candidates.size());
+  write_text_atomic(dir / "contact_sheet.svg", contact_sheet(r, factory, sheet));
+
+  int passing = 0;
+  std::map<std::string, int> reasons;
+  for (const auto& cand : r.candidates) {
+    if (cand.metrics.pass) ++passing;
+    for (const auto& why : cand.metrics.reasons) ++reasons[why.substr(why.find(':') == std::string::npos ? 0 : why.find(':') + 2)];
+  }
+  say(fmt::format("search: {} candidates in {:.1f} s: {} pass", r.candidates.size(), r.seconds, passing));
+  for (int k = 0; k < std::min<int>(5, static_cast<int>(r.ranking.size())); ++k) {
+    const Candidate& cand = r.candidates[static_cast<std::size_t>(r.ranking[static_cast<std::size_t>(k)])];
+    say(fmt::format("search:   #{} seed {} rotation {} score {:.3f}, narrowest piece {:.1f} mm, area cv {:.2f}{}", k + 1,
+                    cand.seed, cand.rotation_index, cand.metrics.score, cand.metrics.min_size_across,
+                    cand.metrics.area_cv, cand.metrics.pass ? "" : " (rejected)"));
+  }
+  for (const auto& note : r.verify_notes) say("search: " + note);
+  say(fmt::format("search: {}", (dir / "contact_sheet.svg").string()));
+  if (r.chosen < 0) {
+    std::string common;
+    for (const auto& [why, n] : reasons) common += fmt::format("{}{} x {}", common.empty() ? "" : "; ", n, why);
+    throw ConfigError(fmt::format("search: none of {} candidates passed ({}); relax search.min_size_across, use fewer "
+                                  "pattern.pieces, or try more search.candidates", r.candidates.size(), common));
+  }
+  const Candidate& best = r.candidates[static_cast<std::size_t>(r.chosen)];
+  say(fmt::format("search: chosen seed {} rotation [{:.3f}, {:.3f}, {:.3f}], exact score {:.3f}, narrowest piece {:.1f} mm",
+                  best.seed, best.euler_degrees.x, best.euler_degrees.y, best.euler_degrees.z, r.chosen_exact.score,
+                  r.chosen_exact.min_size_across));
+  // Reproducible: the resolved configuration records the choice.
+  if (fs::exists(out.config())) {
+    std::ifstream in(out.config());
+    json resolved = json::parse(in);
+    resolved["pattern"]["seed"] = best.seed;
+    resolved["pattern"]["rotation"] = {best.euler_degrees.x, best.euler_degrees.y, best.euler_degrees.z};
+    write_text_atomic(out.config(), resolved.dump(2) + "\n");
+  }
+  return r.chosen_pattern;
+}
+
+}  // namespace sherd
