@@ -28,7 +28,7 @@ struct StageOptions {
   std::optional<int> pieces, jobs;
   std::optional<unsigned long long> seed;
   std::optional<double> height, kerf, timeout;
-  bool force = false, allow_empty = false;
+  bool force = false, allow_empty = false, preview = false;
 };
 
 void add_stage_options(CLI::App* cmd, StageOptions& o) {
@@ -49,6 +49,7 @@ void add_stage_options(CLI::App* cmd, StageOptions& o) {
   cmd->add_option("--timeout", o.timeout, "Time-out per render job in s (render.timeout)");
   cmd->add_flag("--force", o.force, "Re-render pieces that are up to date");
   cmd->add_flag("--allow-empty", o.allow_empty, "Go on when some sectors hold no material");
+  cmd->add_flag("--preview", o.preview, "Try the pattern on an 800-triangle shell, in out/NAME-preview");
 }
 
 std::vector<std::pair<std::string, std::string>> overrides_of(const StageOptions& o) {
@@ -76,6 +77,7 @@ std::vector<std::pair<std::string, std::string>> overrides_of(const StageOptions
   if (o.height) out.emplace_back("mesh.height", fmt::format("{}", *o.height));
   if (o.kerf) out.emplace_back("sector.kerf", fmt::format("{}", *o.kerf));
   if (o.timeout) out.emplace_back("render.timeout", fmt::format("{}", *o.timeout));
+  if (o.preview) out.emplace_back("mesh.preview_triangles", "800");
   return out;
 }
 
@@ -132,6 +134,8 @@ int main(int argc, char** argv) {
     if (urn_cmd->parsed()) return sherd::run_urn_command(urn);
     if (cfg->parsed()) return sherd::run_config_command(config_cmd);
     sherd::Config config = sherd::load_config(o.config, overrides_of(o));
+    if (o.preview && !o.output)  // a preview never overwrites the full-resolution puzzle
+      config.values["output"] = config.at("output").get<std::string>() + "-preview";
     sherd::RunFlags flags;
     flags.force = o.force;
     flags.allow_empty = o.allow_empty;

@@ -58,3 +58,13 @@ set_tests_properties(e2e.solidify-scan-8-pieces-core-sections PROPERTIES TIMEOUT
 add_test(NAME e2e.search-auto-seed-estimates-match-stls
          COMMAND bash ${CLI}/e2e_search.sh ${SHERD} ${CMAKE_CURRENT_BINARY_DIR}/e2e-search)
 set_tests_properties(e2e.search-auto-seed-estimates-match-stls PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
+
+# A real scan (the Stanford bunny from npm): solidified, 8 pieces, 2 base pieces.
+add_test(NAME e2e.bunny-scan-solidified
+         COMMAND bash ${CLI}/e2e_bunny.sh ${SHERD} ${CMAKE_CURRENT_BINARY_DIR}/e2e-bunny)
+set_tests_properties(e2e.bunny-scan-solidified PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
+
+# --preview: the paper's 800-face preview shell, a separate output folder, verified.
+add_test(NAME e2e.preview-800-triangles
+         COMMAND bash -c "cd ${CMAKE_CURRENT_BINARY_DIR} && ${SHERD} build ${CLI}/data/preview.json --preview && test -f out/preview-urn-preview/manifest.json && grep -q '\"ok\": true' out/preview-urn-preview/manifest.json")
+set_tests_properties(e2e.preview-800-triangles PROPERTIES PASS_REGULAR_EXPRESSION "preview shell: [0-9]+ of [0-9]+ triangles" TIMEOUT 600 RUN_SERIAL TRUE)

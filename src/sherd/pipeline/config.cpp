@@ -28,6 +28,8 @@ std::vector<ConfigKey> make_keys() {
        "Sphere centre O: \"auto\" (bounding-box centre), \"interior\" (the interior point farthest "
        "from the surface) or [x, y, z] in mm in the scaled frame."},
       {"mesh.triangles", 60000, "Triangle count when the input is a procedural urn profile."},
+      {"mesh.preview_triangles", 0, "Preview: simplify the shell to about this many triangles (paper: 800) to try "
+                                     "patterns fast; 0 = full resolution. `--preview` sets 800."},
       {"mesh.surface", "solid", "Procedural urn only: \"solid\" (the thick-walled pot) or \"outer\" (its outer "
                                 "wall as a scan sees it, open at the mouth; then shell.mode auto solidifies it)."},
       {"shell.mode", kAuto,
@@ -230,6 +232,8 @@ void check_values(const json& tree, const std::string& src) {
   if (!get("repair.keep_all_components").is_boolean())
     bad(src, "repair.keep_all_components", get("repair.keep_all_components"), "must be true or false");
   check_range(src, "repair.max_hole_size", get("repair.max_hole_size"), 0, 10, false, "");
+  integer(src, "mesh.preview_triangles", get("mesh.preview_triangles"));
+  check_range(src, "mesh.preview_triangles", get("mesh.preview_triangles"), 0, 1e9, false, "");
   integer(src, "mesh.triangles", get("mesh.triangles"));
   check_range(src, "mesh.triangles", get("mesh.triangles"), 100, 20e6, false, "");
   one_of("pattern.kind", {"voronoi", "hierarchical"});

@@ -23,6 +23,7 @@
 #include "sherd/pipeline/layout.h"
 #include "sherd/pipeline/plan.h"
 #include "sherd/pipeline/solidify.h"
+#include "sherd/shell/lod.h"
 #include "sherd/puzzle/chunks.h"
 #include "sherd/puzzle/assembly_svg.h"
 #include "sherd/puzzle/magnet_check.h"
@@ -122,6 +123,17 @@ void run_prepare(const Config& c, const RunFlags& flags) {
     Solidified s = solidify(c, framed.mesh, out, flags);
     solid = {{"core_targets", s.core_targets}, {"voxel_mm", s.voxel}, {"shell_volume_mm3", s.shell_volume},
              {"repairs", s.notes}};
+  }
+  if (auto target = c.at("mesh.preview_triangles").get<std::size_t>(); target > 0) {
+    // Paper Fig. 10: try patterns on a simplified shell, then apply the chosen one at full resolution.
+    TriMesh full = read_mesh(out.shell());
+    write_stl(full, out.mesh_dir() / "shell_full.stl");
+    TriMesh lod = simplify(full, target);
+    TopologyReport t = analyze(lod);
+    require_closed(t, "the preview shell");
+    write_stl(lod, out.shell());
+    say(flags, fmt::format("prepare: preview shell: {} of {} triangles ({:+.2f} % volume)", lod.triangles.size(),
+                           full.triangles.size(), 100 * (t.volume / signed_volume(full) - 1)));
   }
   Box box = bounding_box(framed.mesh);
   json rep = {{"input", c.input().string()},
