@@ -66,5 +66,5 @@ set_tests_properties(e2e.bunny-scan-solidified PROPERTIES TIMEOUT 900 RUN_SERIAL
 
 # --preview: the paper's 800-face preview shell, a separate output folder, verified.
 add_test(NAME e2e.preview-800-triangles
-         COMMAND bash -c "cd ${CMAKE_CURRENT_BINARY_DIR} && ${SHERD} build ${CLI}/data/preview.json --preview && test -f out/preview-urn-preview/manifest.json && grep -q '\"ok\": true' out/preview-urn-preview/manifest.json")
-set_tests_properties(e2e.preview-800-triangles PROPERTIES PASS_REGULAR_EXPRESSION "preview shell: [0-9]+ of [0-9]+ triangles" TIMEOUT 600 RUN_SERIAL TRUE)
+         COMMAND bash -c "cd ${CMAKE_CURRENT_BINARY_DIR} && ${SHERD} build ${CLI}/data/preview.json --preview && test -f out/preview-urn-preview/manifest.json && grep -q '\"ok\": true' out/preview-urn-preview/manifest.json && echo preview-ok")
+set_tests_properties(e2e.preview-800-triangles PROPERTIES PASS_REGULAR_EXPRESSION "preview shell: [0-9]+ of [0-9]+ triangles.*preview-ok" TIMEOUT 600 RUN_SERIAL TRUE)
