@@ -27,4 +27,7 @@ std::pair<double, double> hammer_projection(const Vec3& v);
 //! its piece number at its site, the map outline and a title.
 std::string pattern_svg(const Pattern& pattern, const SvgOptions& options = {});
 
+//! Text made safe for XML and HTML content and attribute values.
+std::string xml_escape(const std::string& text);
+
 }  // namespace sherd

@@ -9,19 +9,6 @@
 namespace sherd {
 namespace {
 
-std::string html_escape(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 //! Dots for the magnets, placed through the map ellipse pattern_svg drew (its
 //! centre and radii fix the projection's offset and scale).
@@ -74,18 +61,18 @@ std::string assembly_html(const Pattern& pattern, const AssemblySheet& sheet) {
   svg.insert(svg.rfind("</svg>"), dots);
   svg.erase(0, svg.find("<svg"));  // inline: no XML declaration
   std::string html = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
-  html += fmt::format("<title>{} — assembly sheet</title>\n", html_escape(sheet.title));
+  html += fmt::format("<title>{} — assembly sheet</title>\n", xml_escape(sheet.title));
   html += "<style>body{font-family:sans-serif;margin:2em;max-width:60em}table{border-collapse:collapse}"
           "td,th{border:1px solid #999;padding:0.2em 0.6em;text-align:left}tr.base{background:#fde8e8}"
           ".rule{border:2px solid #1a4fd6;padding:0.6em;margin:1em 0}</style>\n</head>\n<body>\n";
-  html += fmt::format("<h1>{} — assembly sheet</h1>\n", html_escape(sheet.title));
+  html += fmt::format("<h1>{} — assembly sheet</h1>\n", xml_escape(sheet.title));
   html += fmt::format("<p>{} pieces of a {} pattern (seed {}); {} base pieces ({}), outlined in red; {} magnet pairs, "
                       "shown as blue dots. Each piece's number is engraved on its inner face.</p>\n",
-                      count, html_escape(pattern.kind), pattern.seed, base,
+                      count, xml_escape(pattern.kind), pattern.seed, base,
                       sheet.base_fused ? "fused to the core" : "printed separately: glue them to the core first",
                       magnets);
   html += "<figure>\n" + svg + "</figure>\n";
-  html += "<p class=\"rule\"><b>Polarity.</b> " + html_escape(polarity_rule()) + "</p>\n";
+  html += "<p class=\"rule\"><b>Polarity.</b> " + xml_escape(polarity_rule()) + "</p>\n";
   html += "<table>\n<tr><th>Piece</th><th>Role</th><th>Magnets</th><th>Reprint</th><th>Note</th></tr>\n";
   for (int i = 0; i < count; ++i) {
     const AssemblyPiece p = i < static_cast<int>(sheet.pieces.size()) ? sheet.pieces[i] : AssemblyPiece{};
@@ -93,7 +80,7 @@ std::string assembly_html(const Pattern& pattern, const AssemblySheet& sheet) {
     html += fmt::format("<tr{}><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n", p.base ? " class=\"base\"" : "",
                         number, !p.printed ? "none (no material)" : p.base ? "base" : "magnets",
                         p.base || !p.printed ? "—" : std::to_string(p.magnets.size()),
-                        p.printed ? "stl/" + name + ".stl" : "—", html_escape(p.note));
+                        p.printed ? "stl/" + name + ".stl" : "—", xml_escape(p.note));
   }
   html += "</table>\n</body>\n</html>\n";
   return html;
