@@ -68,3 +68,8 @@ set_tests_properties(e2e.bunny-scan-solidified PROPERTIES TIMEOUT 900 RUN_SERIAL
 add_test(NAME e2e.preview-800-triangles
          COMMAND bash -c "cd ${CMAKE_CURRENT_BINARY_DIR} && ${SHERD} build ${CLI}/data/preview.json --preview && test -f out/preview-urn-preview/manifest.json && grep -q '\"ok\": true' out/preview-urn-preview/manifest.json && echo preview-ok")
 set_tests_properties(e2e.preview-800-triangles PROPERTIES PASS_REGULAR_EXPRESSION "preview shell: [0-9]+ of [0-9]+ triangles.*preview-ok" TIMEOUT 600 RUN_SERIAL TRUE)
+
+# `make paper-patterns`: the paper's three presets drawn side by side.
+add_test(NAME cli.paper-patterns
+         COMMAND bash -c "SHERD=${SHERD} bash ${PROJECT_SOURCE_DIR}/scripts/paper-patterns.sh ${CMAKE_CURRENT_BINARY_DIR}/paper-patterns && for f in fig6b fig6e fig10; do grep -c 'class=\"fragment\"' ${CMAKE_CURRENT_BINARY_DIR}/paper-patterns/$f.svg; done")
+set_tests_properties(cli.paper-patterns PROPERTIES PASS_REGULAR_EXPRESSION "index.html\n16\n16\n16")
