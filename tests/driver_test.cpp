@@ -1,6 +1,8 @@
 #include "sherd/render/driver.h"
 
 #include <gtest/gtest.h>
+
+#include "render_fixtures.h"
 #include <signal.h>
 #include <unistd.h>
 
@@ -24,14 +26,7 @@ namespace fs = std::filesystem;
 
 const fs::path kFakes = fs::path(SHERD_SOURCE_DIR) / "tests" / "fake-openscad";
 
-// EngineRequest without designated initializers (GCC warns about the fields left out).
-EngineRequest request(const std::string& engine, const std::string& path, const fs::path& root = {}) {
-  EngineRequest r;
-  r.engine = engine;
-  r.openscad_path = path;
-  r.sherd_root = root;
-  return r;
-}
+using test::request;
 
 std::string read_text(const fs::path& p) {
   std::ifstream in(p);

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "render_fixtures.h"
+
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
@@ -36,14 +38,7 @@ class PathGuard {
   std::optional<std::string> old_;
 };
 
-// EngineRequest without designated initializers (GCC warns about the fields left out).
-EngineRequest request(const std::string& engine, const std::string& path, const fs::path& root = {}) {
-  EngineRequest r;
-  r.engine = engine;
-  r.openscad_path = path;
-  r.sherd_root = root;
-  return r;
-}
+using test::request;
 
 fs::path empty_dir(const std::string& name) {
   fs::path d = fs::path(::testing::TempDir()) / ("sherd_engine_" + name);

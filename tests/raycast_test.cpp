@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "mesh_fixtures.h"
+
 #include <cmath>
 
 #include "sherd/mesh/measure.h"
@@ -12,13 +14,7 @@
 namespace sherd {
 namespace {
 
-TriMesh cube(Vec3 o = {}, double s = 1) {
-  TriMesh m;
-  for (int i = 0; i < 8; ++i) m.vertices.push_back(o + Vec3{double(i & 1), double((i >> 1) & 1), double((i >> 2) & 1)} * s);
-  m.triangles = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
-                 {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
-  return m;
-}
+using test::cube;
 
 // An L-shaped solid (three unit cubes' worth) made of a 2 x 2 x 1 block minus
 // one quarter: its bounding-box centre (1, 1, 0.5) lies on the notch's edge;
