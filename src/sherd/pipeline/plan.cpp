@@ -65,8 +65,15 @@ void plan_finishing(const Config& c, const Pattern& pattern, const Bvh& shell, c
   if (!c.at("finish.engrave").get<bool>()) return;
   for (auto& p : plan.pieces) {
     if (!p.holds_material) continue;
-    auto e = engrave_number(p.index + 1, p.outline, shell, piece_holes(p.magnets, opt), plan.kerf, {});
-    if (!e) continue;  // no room: the manifest says so (no engraving)
+    // Smaller digits where the magnets leave too little room for the usual 7 mm.
+    std::optional<Engraving> e;
+    for (double height : {7.0, 5.0, 4.0}) {
+      EngraveOptions eo;
+      eo.height = height;
+      eo.stroke = std::min(eo.stroke, height / 6);
+      if ((e = engrave_number(p.index + 1, p.outline, shell, piece_holes(p.magnets, opt), plan.kerf, eo))) break;
+    }
+    if (!e) continue;  // no room: the manifest says so (engraved: false)
     p.engraving_scad = engraving_scad(*e);
     p.engraving_centre = e->centre;
     p.engraving_radius = e->radius;

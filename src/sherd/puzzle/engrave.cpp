@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
@@ -24,6 +25,38 @@ double face_along(const Bvh& bvh, const Vec3& o, const Vec3& d, double from) {
   for (std::size_t i = 0; i < h.size(); i += 2)
     if (h[i] - 1e4 > from) return h[i] - 1e4;
   return std::numeric_limits<double>::quiet_NaN();
+}
+
+// The digits' boxes bent onto the inner face around direction d (face at
+// radius r); none when the face is not found under some corner.
+std::optional<Engraving> engrave_at(Engraving e, const std::vector<std::array<double, 4>>& boxes, const Bvh& shell,
+                                    const Vec3& d, double best_r, const EngraveOptions& opt) {
+  const Vec3 up0 = std::abs(d.z) < 0.95 ? Vec3{0, 0, 1} : Vec3{0, 1, 0};
+  const Vec3 up = normalized(up0 - dot(up0, d) * d);
+  const Vec3 right = cross(d, up);  // seen from O looking along d, x right, y up
+  e.centre = best_r * d;
+  for (const auto& b : boxes) {
+    TriMesh m;
+    const double xs[2] = {b[0], b[2]}, ys[2] = {b[1], b[3]};
+    // Corners like a unit cube (x + 2y + 4z), z along d: air side, then depth beyond the face.
+    for (int k = 0; k < 8; ++k) {
+      const Vec3 o = xs[k & 1] * right + ys[(k >> 1) & 1] * up;
+      const double t = face_along(shell, o + e.centre - dot(e.centre, d) * d, d, 0.5 * best_r);
+      if (std::isnan(t)) return std::nullopt;
+      m.vertices.push_back(o + e.centre - dot(e.centre, d) * d + (k >= 4 ? t + opt.depth : t - 1.0) * d);
+    }
+    const std::array<std::array<std::uint32_t, 3>, 12> tris = {{{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6},
+                                                                {0, 1, 4}, {1, 5, 4}, {2, 6, 3}, {3, 6, 7},
+                                                                {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}}};
+    m.triangles.assign(tris.begin(), tris.end());
+    double vol = 0;  // the frame (right, up, d) is left-handed: orient by the sign of the volume
+    for (const auto& t : m.triangles) vol += dot(m.vertices[t[0]], cross(m.vertices[t[1]], m.vertices[t[2]]));
+    if (vol < 0)
+      for (auto& t : m.triangles) std::swap(t[1], t[2]);
+    for (const Vec3& v : m.vertices) e.radius = std::max(e.radius, distance(v, e.centre));
+    e.solids.push_back(std::move(m));
+  }
+  return e;
 }
 
 }  // namespace
@@ -62,7 +95,10 @@ std::optional<Engraving> engrave_number(int number, const std::vector<Vec3>& out
   const double half_w = (static_cast<double>(e.text.size()) * 0.9 * opt.height) / 2, half_h = opt.height / 2;
   const double reach = std::hypot(half_w, half_h);
   const Vec3 c0 = normalized(interior_point(outline));
+  // The grid's scale: where the shell lies along the centre, or (a piece at the
+  // mouth of a pot, with no shell on that ray) along some outline vertex.
   std::vector<double> h0 = ray_hits(shell, {0, 0, 0}, c0);
+  for (std::size_t i = 0; h0.empty() && i < outline.size(); ++i) h0 = ray_hits(shell, {0, 0, 0}, normalized(outline[i] * 3 + c0));
   if (h0.empty()) return std::nullopt;
   PolygonLocator locator(outline);
   double cap = 1;  // cosine of the smallest cap about c0 holding the outline
@@ -72,9 +108,12 @@ std::optional<Engraving> engrave_number(int number, const std::vector<Vec3>& out
   const double step = opt.grid_step / h0.front();
   const int n = static_cast<int>(std::min(4e6, std::ceil(4 * std::numbers::pi / (step * step))));
   const double golden = std::numbers::pi * (3 - std::sqrt(5.0));
-  double best = 0;
-  Vec3 best_d;
-  double best_r = 0;
+  struct Spot {
+    double room;
+    Vec3 d;
+    double r;
+  };
+  std::vector<Spot> spots;
   for (int i = 0; i < n; ++i) {
     const double z = 1 - (2 * i + 1.0) / n, r = std::sqrt(std::max(0.0, 1 - z * z));
     const Vec3 d{r * std::cos(golden * i), r * std::sin(golden * i), z};
@@ -85,37 +124,15 @@ std::optional<Engraving> engrave_number(int number, const std::vector<Vec3>& out
     double room = distance_to_walls(outline, p) - reach - opt.edge_margin - kerf / 2;
     for (const HoleCylinder& hc : holes)
       room = std::min(room, norm(p - dot(p, hc.axis) * hc.axis) - prism_radius(hc.radius, 32) - reach - opt.hole_gap);
-    if (room > best) best = room, best_d = d, best_r = h.front();
+    if (room > 0) spots.push_back({room, d, h.front()});
   }
-  if (!(best > 0)) return std::nullopt;
-  const Vec3 d = best_d;
-  const Vec3 up0 = std::abs(d.z) < 0.95 ? Vec3{0, 0, 1} : Vec3{0, 1, 0};
-  const Vec3 up = normalized(up0 - dot(up0, d) * d);
-  const Vec3 right = cross(d, up);  // seen from O looking along d, x right, y up
-  e.centre = best_r * d;
-  for (const auto& b : boxes) {
-    TriMesh m;
-    const double xs[2] = {b[0], b[2]}, ys[2] = {b[1], b[3]};
-    // Corners like a unit cube (x + 2y + 4z), z along d: air side, then depth beyond the face.
-    for (int k = 0; k < 8; ++k) {
-      const Vec3 o = xs[k & 1] * right + ys[(k >> 1) & 1] * up;
-      const double t = face_along(shell, o + e.centre - dot(e.centre, d) * d, d, 0.5 * best_r);
-      if (std::isnan(t)) return std::nullopt;
-      m.vertices.push_back(o + e.centre - dot(e.centre, d) * d + (k >= 4 ? t + opt.depth : t - 1.0) * d);
-    }
-    const std::array<std::array<std::uint32_t, 3>, 12> tris = {{{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6},
-                                                                {0, 1, 4}, {1, 5, 4}, {2, 6, 3}, {3, 6, 7},
-                                                                {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}}};
-    m.triangles.assign(tris.begin(), tris.end());
-    double vol = 0;  // the frame (right, up, d) is left-handed: orient by the sign of the volume
-    for (const auto& t : m.triangles) vol += dot(m.vertices[t[0]], cross(m.vertices[t[1]], m.vertices[t[2]]));
-    if (vol < 0)
-      for (auto& t : m.triangles) std::swap(t[1], t[2]);
-    for (const Vec3& v : m.vertices) e.radius = std::max(e.radius, distance(v, e.centre));
-    e.solids.push_back(std::move(m));
-  }
-  return e;
+  // The roomiest spot where the face is found under every corner of the digits.
+  std::stable_sort(spots.begin(), spots.end(), [](const Spot& a, const Spot& b) { return a.room > b.room; });
+  for (std::size_t k = 0; k < std::min<std::size_t>(spots.size(), 24); ++k)
+    if (auto e2 = engrave_at(e, boxes, shell, spots[k].d, spots[k].r, opt)) return e2;
+  return std::nullopt;
 }
+
 
 std::string engraving_scad(const Engraving& e) { return solids_scad(e.solids); }
 

@@ -260,13 +260,19 @@ MagnetPlacement place_magnets(const std::vector<Vec3>& outline, const Bvh& shell
   double cap = 1;  // cosine of the smallest cap about centre holding the outline: skip the rest cheaply
   for (const Vec3& v : outline) cap = std::min(cap, dot(v, centre));
   if (cap < 0.05) cap = -2;  // a cap of 90 degrees or more is not convex: no shortcut
-  for (const Vec3& d : fibonacci_directions(opt.grid_step / r_est)) {
-    if (dot(d, centre) < cap - 1e-9 || !locator.contains(d)) continue;
-    ++tried;
-    Candidate c = evaluate(d, outline, shell, core, opt, kerf);
-    if (c.magnet.piece_face_r > 0) faces.push_back(c.magnet.piece_face_r);
-    if (c.failure.empty()) good.push_back(std::move(c));
-    else last_failure = c.failure;
+  // A coarse grid first; the fine one only where the coarse one finds too little
+  // room to choose well-spread holes from (small or thin pieces).
+  for (double step : {4 * opt.grid_step, opt.grid_step}) {
+    good.clear(), faces.clear(), tried = 0;
+    for (const Vec3& d : fibonacci_directions(step / r_est)) {
+      if (dot(d, centre) < cap - 1e-9 || !locator.contains(d)) continue;
+      ++tried;
+      Candidate c = evaluate(d, outline, shell, core, opt, kerf);
+      if (c.magnet.piece_face_r > 0) faces.push_back(c.magnet.piece_face_r);
+      if (c.failure.empty()) good.push_back(std::move(c));
+      else last_failure = c.failure;
+    }
+    if (good.size() >= static_cast<std::size_t>(3 * std::max(1, opt.k_max))) break;
   }
   const double r_face = faces.empty() ? r_est : median(faces);
   out.inner_area = spherical_polygon_area(outline) * r_face * r_face;
