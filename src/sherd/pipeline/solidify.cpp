@@ -1,6 +1,7 @@
 #include "sherd/pipeline/solidify.h"
 
 #include <fstream>
+#include <map>
 
 #include <fmt/format.h>
 
@@ -24,7 +25,12 @@ Engine configured_engine(const Config& c) {
   EngineRequest req;
   req.engine = c.at("render.engine").get<std::string>();
   req.openscad_path = c.at("render.openscad").get<std::string>();
-  return find_engine(req);
+  // Finding an engine starts programs (openscad --help, node): once per run is enough.
+  static std::map<std::pair<std::string, std::string>, Engine> found;
+  auto key = std::make_pair(req.engine, req.openscad_path);
+  auto it = found.find(key);
+  if (it == found.end()) it = found.emplace(key, find_engine(req)).first;
+  return it->second;
 }
 
 namespace {
