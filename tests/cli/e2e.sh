@@ -53,4 +53,10 @@ grep -q "0 rendered\|${pieces} up to date" "$work/rerun.log" || { echo "re-run r
 rm "$out/stl/piece_02.stl"
 "$sherd" render "$work/puzzle.json" 2> "$work/rerun2.log"
 grep -q "1 rendered" "$work/rerun2.log" || { echo "re-run did not render exactly one:"; cat "$work/rerun2.log"; exit 1; }
+# The output folder's own Makefile works without sherd and renders only what changed.
+touch "$out/scad/piece_03.scad"
+make -C "$out" -j2 > "$work/make.log" 2>&1 || { cat "$work/make.log"; exit 1; }
+[ "$(grep -c '^render ' "$work/make.log")" = 1 ] && grep -q '^render piece_03$' "$work/make.log" \
+  || { echo "make re-rendered more than piece_03:"; cat "$work/make.log"; exit 1; }
+"$sherd" verify "$work/puzzle.json" 2> "$work/verify.log" || { cat "$work/verify.log"; exit 1; }
 echo "e2e ok"
