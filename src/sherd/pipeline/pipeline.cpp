@@ -23,6 +23,7 @@
 #include "sherd/pipeline/layout.h"
 #include "sherd/pipeline/plan.h"
 #include "sherd/pipeline/solidify.h"
+#include "sherd/pipeline/stage_util.h"
 #include "sherd/shell/lod.h"
 #include "sherd/puzzle/chunks.h"
 #include "sherd/puzzle/assembly_svg.h"
@@ -39,32 +40,12 @@ namespace sherd {
 namespace {
 
 using nlohmann::json;
+using namespace stage;
 namespace fs = std::filesystem;
 
-void say(const RunFlags& flags, const std::string& line) {
-  if (flags.report)
-    flags.report(line);
-  else
-    std::fprintf(stderr, "%s\n", line.c_str());
-}
 
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
-void write_json(const fs::path& path, const json& j) {
-  write_text_atomic(path, j.dump(2) + "\n");
-}
 
-json read_json(const fs::path& path, const char* stage) {
-  std::ifstream in(path);
-  if (!in) throw InputError(fmt::format("{} is missing: run `sherd {}` first", path.string(), stage));
-  try {
-    return json::parse(in);
-  } catch (const json::parse_error& e) {
-    throw InputError(fmt::format("{}: not valid JSON ({}); run `sherd {}` again", path.string(), e.what(), stage));
-  }
-}
 
 // The artefact as a closed solid in millimetres, from a mesh file or an urn profile.
 TriMesh load_artefact(const Config& c, const RunFlags& flags) {
@@ -254,17 +235,9 @@ void run_plan(const Config& c, const RunFlags& flags) {
 namespace sherd {
 namespace {
 
+using namespace stage;
 
-Plan read_plan(const Layout& out) { return plan_from_json(read_json(out.plan(), "plan"), out.plan().string()); }
 
-// Core and core sections made by solidify, rendered with the pieces.
-std::vector<std::string> core_targets(const Layout& out) {
-  json rep = read_json(out.mesh_report(), "prepare");
-  std::vector<std::string> t;
-  if (rep.contains("solidify") && rep["solidify"].contains("core_targets"))
-    for (const auto& x : rep["solidify"]["core_targets"]) t.push_back(x.get<std::string>());
-  return t;
-}
 
 // The pieces that get a .scad and an STL: those whose sector holds material.
 std::vector<const PlannedPiece*> cut_pieces(const Plan& plan) {
@@ -392,146 +365,7 @@ bool run_render(const Config& c, const RunFlags& flags) {
   return all_ok(results);
 }
 
-// The sheet staff assemble from: map, base pieces, magnets per piece, polarity.
-void write_assembly_sheet(const Config& c, const Layout& out, const Plan& plan) {
-  AssemblySheet sheet;
-  sheet.title = c.name();
-  sheet.base_fused = c.at("base.fuse").get<bool>();
-  for (const auto& p : plan.pieces) {
-    AssemblyPiece a;
-    a.base = p.base;
-    a.printed = p.holds_material;
-    for (const auto& m : p.magnets.magnets) a.magnets.push_back(m.direction);
-    if (!p.magnets.problems.empty()) a.note = p.magnets.problems.front();
-    sheet.pieces.push_back(a);
-  }
-  write_text_atomic(out.root / "assembly.html", assembly_html(read_pattern_json(out.pattern_json()), sheet));
-}
 
-bool run_verify(const Config& c, const RunFlags& flags) {
-  Layout out(c.output());
-  Plan plan = read_plan(out);
-  TriMesh shell = read_mesh(out.shell());
-  // Magnet holes first: what they measure removed goes back into the volume sum.
-  Bvh shell_bvh = build_bvh(shell);
-  MagnetOptions mopt = magnet_options(c);
-  MagnetPlan mp;
-  for (const auto& p : plan.pieces) {
-    mp.pieces.push_back(p.magnets);
-    if (p.base) mp.base.push_back(p.index);
-  }
-  std::vector<HoleCylinder> all_core_holes = core_holes(mp, mopt);
-  std::vector<PieceSpec> specs;
-  std::vector<json> magnet_reports;
-  for (const auto& p : plan.pieces) {
-    PieceSpec spec{p.name, out.stl(p.name), p.outline, p.holds_material};
-    json mj = {{"planned", p.magnets.planned}, {"placed", p.magnets.magnets.size()}, {"base", p.base},
-               {"engraved", !p.engraving_scad.empty()}, {"problems", json::array()}};
-    for (const auto& problem : p.magnets.problems) mj["problems"].push_back("plan: " + problem);
-    if (p.holds_material && fs::exists(spec.stl) && !mopt.paper_construction) {
-      MagnetCheckOptions mco;
-      if (!p.engraving_scad.empty()) mco.allowed.push_back({p.engraving_centre, p.engraving_radius + 0.01});
-      MagnetCheck mc = check_magnets(p.name, read_mesh(spec.stl), shell_bvh, p.outline, plan.kerf,
-                                     piece_holes(p.magnets, mopt), all_core_holes, mopt, mco);
-      mj["found"] = mc.found;
-      json holes = json::array();
-      for (const auto& h : mc.holes) {
-        spec.removed_volume += h.removed_volume;
-        holes.push_back({{"designed_mm3", h.designed_volume}, {"removed_mm3", h.removed_volume},
-                         {"edge_distance_mm", h.edge_distance}, {"skin_mm", h.skin}, {"core_offset_mm", h.core_offset}});
-      }
-      mj["holes"] = holes;
-      for (const auto& problem : mc.problems) mj["problems"].push_back(problem);
-      mj["ok"] = mc.ok();
-    }
-    magnet_reports.push_back(mj);
-    specs.push_back(spec);
-  }
-  VerifyOptions opt;
-  opt.sector_tolerance = c.at("verify.sector_tolerance").get<double>() + plan.kerf;
-  opt.volume_tolerance = c.at("verify.volume_tolerance").get<double>();
-  opt.check_volume_sum = plan.kerf == 0;
-  VerifyReport report = verify_pieces(specs, signed_volume(shell), opt);
-
-  json manifest = report_to_json(report);
-  json render_log = fs::exists(out.render_log()) ? read_json(out.render_log(), "render") : json::object();
-  // Size across and outer area measured on the STLs (the paper's 50.8 mm rule),
-  // beside the search's estimate when the seed was chosen by `search`.
-  Pattern pattern = read_pattern_json(out.pattern_json());
-  json chosen = json::object();
-  if (fs::exists(out.root / "search" / "candidates.json")) {
-    json cands = read_json(out.root / "search" / "candidates.json", "search");
-    if (cands.contains("chosen") && cands["chosen"].is_object() && cands["chosen"].value("seed", std::uint64_t{0}) == plan.seed)
-      chosen = cands["chosen"]["exact"];
-  }
-  for (std::size_t i = 0; i < manifest["pieces"].size(); ++i) {
-    json& pm = manifest["pieces"][i];
-    const PlannedPiece& planned = plan.pieces[i];
-    if (pm["present"].get<bool>()) {
-      PieceMetrics m = measure_piece_stl(read_mesh(out.stl(planned.name)), pattern.fragments.at(planned.index));
-      pm["size_across_mm"] = m.size_across;
-      pm["outer_area_mm2"] = m.outer_area;
-      if (chosen.contains("pieces")) {
-        const json& e = chosen["pieces"][static_cast<std::size_t>(planned.index)];
-        pm["search_estimate"] = {{"size_across_mm", e["size_across_mm"]}, {"outer_area_mm2", e["outer_area_mm2"]},
-                                 {"size_error", std::abs(e["size_across_mm"].get<double>() / m.size_across - 1)},
-                                 {"area_error", std::abs(e["outer_area_mm2"].get<double>() / m.outer_area - 1)}};
-      }
-    }
-    pm["magnets"] = magnet_reports[i];
-    if (magnet_reports[i].contains("ok") && !magnet_reports[i]["ok"].get<bool>()) {
-      pm["ok"] = false;
-      manifest["ok"] = false;
-      pm["problems"].push_back("magnets: " + magnet_reports[i]["problems"][0].get<std::string>());
-    }
-    pm["stl"] = (fs::path("stl") / (pm["name"].get<std::string>() + ".stl")).string();
-    pm["scad"] = (fs::path("scad") / (pm["name"].get<std::string>() + ".scad")).string();
-    for (const auto& j : render_log.value("jobs", json::array()))
-      if (j["name"] == pm["name"]) pm["render"] = {{"seconds", j["seconds"]}, {"engine", j["engine"]}};
-  }
-  // Core and sections: printable solids too, though in no sector.
-  json core = json::array();
-  for (const auto& t : core_targets(out)) {
-    json entry = {{"name", t}, {"stl", (fs::path("stl") / (t + ".stl")).string()}};
-    if (!fs::exists(out.stl(t))) {
-      entry["ok"] = false;
-      entry["problems"] = {fmt::format("{} is missing: run `sherd render`", out.stl(t).string())};
-    } else {
-      TopologyReport r = analyze(read_mesh(out.stl(t)));
-      bool good = r.closed() && r.consistently_oriented && r.volume > 0;
-      entry.update({{"ok", good}, {"closed", r.closed()}, {"oriented", r.consistently_oriented}, {"volume_mm3", r.volume},
-                    {"triangles", r.triangles}, {"components", r.components}});
-      if (!good) entry["problems"] = {r.summary()};
-    }
-    say(flags, fmt::format("verify: {} {}", t, entry["ok"].get<bool>() ? "ok" : entry["problems"][0].get<std::string>()));
-    if (!entry["ok"].get<bool>()) manifest["ok"] = false;
-    core.push_back(entry);
-  }
-  manifest["core"] = core;
-  std::vector<std::string> core_hole_problems = core_targets(out).empty() ? std::vector<std::string>{} : check_core_holes(all_core_holes, mopt);
-  manifest["core_magnet_holes"] = {{"count", all_core_holes.size()}, {"problems", core_hole_problems}};
-  for (const auto& problem : core_hole_problems) {
-    say(flags, "verify: core hole: " + problem);
-    manifest["ok"] = false;
-  }
-  write_assembly_sheet(c, out, plan);
-  manifest["puzzle"] = c.name();
-  manifest["pattern"] = {{"kind", plan.pattern_kind}, {"seed", plan.seed}, {"pieces", plan.pieces.size()}};
-  manifest["sectors"] = {{"r_near", plan.r_near}, {"r_far", plan.r_far}, {"kerf", plan.kerf}};
-  manifest["config"] = "puzzle.json";
-  write_json(out.manifest(), manifest);
-
-  for (const auto& pm : manifest["pieces"])
-    say(flags, fmt::format("verify: {} {:>10.0f} mm³ {:>7} triangles {} magnets  {}", pm["name"].get<std::string>(),
-                           pm["volume_mm3"].get<double>(), pm["triangles"].get<std::size_t>(),
-                           pm["magnets"].value("found", 0), pm["ok"].get<bool>() ? "ok" : pm["problems"][0].get<std::string>()));
-  for (const auto& problem : report.problems) say(flags, "verify: " + problem);
-  bool ok = manifest["ok"].get<bool>();
-  say(flags, fmt::format("verify: {} — pieces {:.6g} mm³, shell {:.6g} mm³ ({:.4f} % apart); {}",
-                         ok ? "PASS" : "FAIL", report.pieces_volume, report.shell_volume,
-                         100 * report.relative_volume_error, out.manifest().string()));
-  return ok;
-}
 
 bool run_build(const Config& c, const RunFlags& flags) {
   run_prepare(c, flags);

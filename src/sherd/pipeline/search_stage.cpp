@@ -13,6 +13,7 @@
 #include "sherd/pipeline/layout.h"
 #include "sherd/pipeline/pipeline.h"
 #include "sherd/pipeline/plan.h"
+#include "sherd/pipeline/stage_util.h"
 #include "sherd/puzzle/contact_sheet.h"
 #include "sherd/puzzle/search.h"
 #include "sherd/scad/emit.h"
@@ -41,7 +42,7 @@ SearchOptions search_options(const Config& c) {
 }  // namespace
 
 Pattern run_search(const Config& c, const RunFlags& flags) {
-  auto say = [&](const std::string& line) { flags.report ? flags.report(line) : (void)std::fprintf(stderr, "%s\n", line.c_str()); };
+  auto say = [&](const std::string& line) { stage::say(flags, line); };
   Layout out(c.output());
   if (!fs::exists(out.shell())) throw InputError(fmt::format("{} is missing: run `sherd prepare` first", out.shell().string()));
   TriMesh shell = read_mesh(out.shell());

@@ -9,6 +9,7 @@
 #include "sherd/mesh/raycast.h"
 #include "sherd/mesh/read_mesh.h"
 #include "sherd/pipeline/plan.h"
+#include "sherd/pipeline/stage_util.h"
 #include "sherd/puzzle/engrave.h"
 #include "sherd/puzzle/magnet_plan.h"
 #include "sherd/mesh/topology.h"
@@ -126,7 +127,7 @@ std::vector<std::string> write_core_scad(const Config& c, const Layout& out, con
 }
 
 Solidified solidify(const Config& c, const TriMesh& scan, const Layout& out, const RunFlags& flags) {
-  auto say = [&](const std::string& line) { flags.report ? flags.report(line) : (void)std::fprintf(stderr, "%s\n", line.c_str()); };
+  auto say = [&](const std::string& line) { stage::say(flags, line); };
   Solidified result;
 
   RepairOptions repair;
