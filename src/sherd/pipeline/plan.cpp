@@ -16,8 +16,6 @@ namespace {
 
 using nlohmann::json;
 
-json vec_json(const Vec3& v) { return json::array({v.x, v.y, v.z}); }
-Vec3 json_vec(const json& j) { return {j.at(0).get<double>(), j.at(1).get<double>(), j.at(2).get<double>()}; }
 
 // Directions spread over the fragment: its site and points in every cap
 // triangle (the cap triangulation covers the fragment with small triangles).

@@ -38,6 +38,12 @@ struct Plan {
   std::vector<PlannedPiece> pieces;
 };
 
+//! A point or direction as a JSON array [x, y, z], and back (plan.json, core_layout.json).
+inline nlohmann::json vec_json(const Vec3& v) { return nlohmann::json::array({v.x, v.y, v.z}); }
+inline Vec3 json_vec(const nlohmann::json& j) {
+  return {j.at(0).get<double>(), j.at(1).get<double>(), j.at(2).get<double>()};
+}
+
 //! Sectors for every fragment of `pattern`, sized to `shell`, with the empty-sector check.
 //! `core` is the core's outer surface when the scan was solidified, else null.
 Plan make_plan(const Config& config, const TriMesh& shell, const Pattern& pattern, const TriMesh* core);

@@ -38,8 +38,6 @@ namespace {
 
 using nlohmann::json;
 
-json vec_json(const Vec3& v) { return json::array({v.x, v.y, v.z}); }
-Vec3 json_vec(const json& j) { return {j.at(0).get<double>(), j.at(1).get<double>(), j.at(2).get<double>()}; }
 
 std::filesystem::path layout_file(const Layout& out) { return out.mesh_dir() / "core_layout.json"; }
 
