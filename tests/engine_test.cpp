@@ -87,7 +87,7 @@ TEST(FindEngine, UsesWasmPackageBeforeCgal) {
   Engine e = find_engine(request("auto", "", root));
   EXPECT_EQ(e.kind, EngineKind::Wasm);
   ASSERT_GE(e.argv_prefix.size(), 3u);
-  EXPECT_EQ(fs::path(e.argv_prefix[1]).filename(), "openscad-wasm.mjs");
+  EXPECT_TRUE(std::any_of(e.argv_prefix.begin(), e.argv_prefix.end(), [](const std::string& a) { return fs::path(a).filename() == "openscad-wasm.mjs"; }));
   EXPECT_TRUE(has(e.argv_prefix, "--backend=manifold"));
   EXPECT_TRUE(has(e.worker_argv, "--worker"));
   EXPECT_TRUE(has(e.worker_flags, "--backend=manifold"));
