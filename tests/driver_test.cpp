@@ -4,6 +4,7 @@
 
 #include "render_fixtures.h"
 #include <signal.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -233,6 +234,67 @@ TEST_F(RenderJobs, WorkerIsReplacedAfterCrashOrHang) {
   EXPECT_EQ(r[7].status, JobStatus::Failed);
   // w4, w5, w6 went to one fresh worker after the hang: w6 was its third job.
   EXPECT_NE(read_text(r[6].log).find(" job 3\n"), std::string::npos) << read_text(r[6].log);
+}
+
+// Workers started ahead (sherd build starts them while the C++ stages run)
+// serve the jobs and are handed back for the next call.
+TEST_F(RenderJobs, PooledWorkersServeJobsAndOutliveTheCall) {
+  auto node = find_on_path("node");
+  if (!node) GTEST_SKIP() << "node is not on PATH, so the worker protocol cannot be tested";
+  engine_.worker_argv = {node->string(), (kFakes / "fake-worker.mjs").string()};
+  WorkerPool pool(1);
+  pool.start(engine_);
+  EXPECT_EQ(pool.idle(), 1u);
+  opt_.pool = &pool;
+  opt_.jobs = 1;
+  auto first = render_jobs(engine_, {job("p0", "ok")}, opt_);
+  ASSERT_TRUE(all_ok(first)) << summary(first);
+  EXPECT_EQ(pool.idle(), 1u);
+  auto second = render_jobs(engine_, {job("p1", "ok")}, opt_);
+  ASSERT_TRUE(all_ok(second)) << summary(second);
+  EXPECT_NE(read_text(second[0].log).find(" job 2\n"), std::string::npos) << "the same worker's second job";
+  pool.stop();
+  EXPECT_EQ(pool.idle(), 0u);
+}
+
+TEST_F(RenderJobs, PooledWorkerThatDiedWhileIdleIsReplaced) {
+  auto node = find_on_path("node");
+  if (!node) GTEST_SKIP() << "node is not on PATH, so the worker protocol cannot be tested";
+  engine_.worker_argv = {node->string(), (kFakes / "fake-worker.mjs").string()};
+  WorkerPool pool(1);
+  pool.start(engine_);
+  Child dead = pool.take(engine_);
+  ASSERT_GT(dead.pid, 0);
+  ::kill(dead.pid, SIGKILL);
+  int status = 0;
+  ::waitpid(dead.pid, &status, 0);
+  pool.give_back(engine_, dead);
+  opt_.pool = &pool;
+  opt_.jobs = 1;
+  auto r = render_jobs(engine_, {job("p0", "ok"), job("p1", "ok")}, opt_);
+  ASSERT_TRUE(all_ok(r)) << summary(r);
+  EXPECT_NE(read_text(r[0].log).find(" job 1\n"), std::string::npos) << read_text(r[0].log);
+}
+
+TEST(WorkerPool, HoldsOneEngineAtATime) {
+  auto node = find_on_path("node");
+  if (!node) GTEST_SKIP() << "node is not on PATH, so the worker protocol cannot be tested";
+  Engine a, b;
+  a.worker_argv = {node->string(), (kFakes / "fake-worker.mjs").string()};
+  b.worker_argv = {node->string(), (kFakes / "fake-worker.mjs").string(), "--other"};
+  WorkerPool pool(2);
+  pool.start(a);
+  EXPECT_EQ(pool.idle(), 2u);
+  EXPECT_LT(pool.take(b).pid, 0) << "no worker of another engine";
+  pool.start(b);  // replaces a's workers
+  EXPECT_EQ(pool.idle(), 2u);
+  EXPECT_LT(pool.take(a).pid, 0);
+  Child c = pool.take(b);
+  EXPECT_GT(c.pid, 0);
+  pool.give_back(a, c);  // another engine's worker is killed, not kept
+  EXPECT_EQ(pool.idle(), 1u);
+  pool.start(Engine{});  // no worker mode: nothing happens
+  EXPECT_EQ(pool.idle(), 1u);
 }
 
 // True if an STL (binary, as the engines write with --export-format binstl, or

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <fstream>
 #include <optional>
+#include <thread>
 
 #include <fmt/format.h>
 
@@ -345,6 +346,7 @@ bool run_render(const Config& c, const RunFlags& flags) {
   opt.log_dir = out.logs_dir();
   opt.force = flags.force;
   opt.on_line = flags.report;
+  opt.pool = flags.workers;
   auto t0 = std::chrono::steady_clock::now();
   std::vector<JobResult> results = render_jobs(engine, jobs, opt);
   double wall = seconds_since(t0);
@@ -367,12 +369,26 @@ bool run_render(const Config& c, const RunFlags& flags) {
 
 
 
-bool run_build(const Config& c, const RunFlags& flags) {
+bool run_build(const Config& c, const RunFlags& build_flags) {
+  // Find the engine and start its workers on a thread of their own, so Node's
+  // start, the WebAssembly's compilation and the workers' warm-up overlap the
+  // C++ stages. A failure here is reported by the stage that needs the engine.
+  RunFlags flags = build_flags;
+  WorkerPool workers(c.at("render.jobs").get<int>());
+  flags.workers = &workers;
+  std::jthread starter([&] {
+    try {
+      workers.start(likely_worker_argv(engine_request(c)));  // before the probes, which start programs
+      workers.start(configured_engine(c));  // no-op when the guess was right
+    } catch (const std::exception&) {
+    }
+  });
   run_prepare(c, flags);
   run_pattern(c, flags);
   run_plan(c, flags);
   run_scad(c, flags);
   bool rendered = run_render(c, flags);
+  workers.stop();  // their memory, before verify
   bool verified = run_verify(c, flags);
   return rendered && verified;
 }

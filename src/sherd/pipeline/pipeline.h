@@ -7,6 +7,8 @@
 
 namespace sherd {
 
+class WorkerPool;
+
 //! How a stage reports progress to the user (one line at a time).
 using Reporter = std::function<void(const std::string&)>;
 
@@ -15,6 +17,7 @@ struct RunFlags {
   bool force = false;          //!< re-render pieces that are up to date
   bool allow_empty = false;    //!< go on when a sector holds no material
   Reporter report;             //!< progress lines; null = stderr
+  WorkerPool* workers = nullptr;  //!< engine workers started ahead (sherd build); null = per render
 };
 
 //! The pattern the configuration asks for, with a fixed seed (not "auto").

@@ -2,6 +2,7 @@
 
 #include <fstream>
 #include <map>
+#include <mutex>
 
 #include <fmt/format.h>
 
@@ -22,11 +23,20 @@
 
 namespace sherd {
 
-Engine configured_engine(const Config& c) {
+EngineRequest engine_request(const Config& c) {
   EngineRequest req;
   req.engine = c.at("render.engine").get<std::string>();
   req.openscad_path = c.at("render.openscad").get<std::string>();
+  return req;
+}
+
+Engine configured_engine(const Config& c) {
+  EngineRequest req = engine_request(c);
   // Finding an engine starts programs (openscad --help, node): once per run is enough.
+  // Thread-safe: `sherd build` looks for it on a thread of its own while the
+  // first stages run; a second caller waits for the first.
+  static std::mutex mutex;
+  std::lock_guard lock(mutex);
   static std::map<std::pair<std::string, std::string>, Engine> found;
   auto key = std::make_pair(req.engine, req.openscad_path);
   auto it = found.find(key);
@@ -173,6 +183,7 @@ Solidified solidify(const Config& c, const TriMesh& scan, const Layout& out, con
   ro.log_dir = out.logs_dir();
   ro.force = flags.force;
   ro.on_line = flags.report;
+  ro.pool = flags.workers;
   Engine engine = configured_engine(c);
   auto results = render_jobs(engine, {job}, ro);
   if (!all_ok(results)) throw GeometryError(fmt::format("prepare: rendering the shell failed: {}", summary(results)));

@@ -35,6 +35,9 @@ std::vector<std::string> write_core_scad(const Config& config, const Layout& out
 
 //! The engine the configuration asks for (render.engine, render.openscad).
 struct Engine;
+struct EngineRequest;
 Engine configured_engine(const Config& config);
+//! What render.engine and render.openscad ask for.
+EngineRequest engine_request(const Config& config);
 
 }  // namespace sherd

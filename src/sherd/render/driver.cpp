@@ -130,6 +130,7 @@ void Batch::start_worker_job(Slot& slot, const RenderJob& j, const fs::path& tem
   nlohmann::json line = {{"id", slot.job}, {"args", args}, {"cwd", fs::absolute(j.scad).parent_path().string()}};
   const std::string text = line.dump() + "\n";
   for (int attempt = 0; attempt < 2; ++attempt) {
+    if (slot.child.pid < 0 && opt_.pool && attempt == 0) slot.child = opt_.pool->take(engine_);
     if (slot.child.pid < 0)
       slot.child = spawn_child(engine_.worker_argv, {.pipe_stdin = true, .separate_stderr = true});
     size_t off = 0;
@@ -299,7 +300,10 @@ std::vector<JobResult> Batch::run() {
   }
   for (Slot& s : slots_) {
     if (s.busy()) finish(s, JobStatus::Cancelled, -1, "cancelled by a signal while rendering");
-    kill_child(s.child);  // idle workers
+    if (opt_.pool && s.child.pid > 0 && !cancelled)
+      opt_.pool->give_back(engine_, s.child);  // idle workers
+    else
+      kill_child(s.child);
   }
   for (int j : queue_) {
     results_[static_cast<size_t>(j)].status = JobStatus::Cancelled;

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "sherd/render/engine.h"
+#include "sherd/render/worker_pool.h"
 
 namespace sherd {
 
@@ -39,6 +40,9 @@ struct RenderOptions {
   bool force = false;                //!< render even what is up to date
   double memory_budget_gb = 0;       //!< bound on the sum of running memory_gb; 0 = 75% of RAM
   std::function<void(const std::string&)> on_line;  //!< plain progress lines instead of stderr
+  //! Workers to use before starting new ones, and to keep idle ones for the
+  //! next call; null = workers live for this call only.
+  WorkerPool* pool = nullptr;
 };
 
 //! Runs the jobs in parallel with the engine and returns a status per job;
