@@ -7,6 +7,7 @@
 #include "sherd/mesh/raycast.h"
 #include "sherd/mesh/read_mesh.h"
 #include "sherd/mesh/topology.h"
+#include "sherd/parallel.h"
 #include "sherd/pipeline/stage_util.h"
 #include "sherd/puzzle/assembly_svg.h"
 #include "sherd/puzzle/magnet_check.h"
@@ -50,43 +51,62 @@ bool run_verify(const Config& c, const RunFlags& flags) {
     if (p.base) mp.base.push_back(p.index);
   }
   std::vector<HoleCylinder> all_core_holes = core_holes(mp, mopt);
-  std::vector<PieceSpec> specs;
-  std::vector<json> magnet_reports;
-  for (const auto& p : plan.pieces) {
-    PieceSpec spec{p.name, out.stl(p.name), p.outline, p.holds_material};
-    json mj = {{"planned", p.magnets.planned}, {"placed", p.magnets.magnets.size()}, {"base", p.base},
-               {"engraved", !p.engraving_scad.empty()}, {"problems", json::array()}};
-    for (const auto& problem : p.magnets.problems) mj["problems"].push_back("plan: " + problem);
-    if (p.holds_material && fs::exists(spec.stl) && !mopt.paper_construction) {
-      MagnetCheckOptions mco;
-      if (!p.engraving_scad.empty()) mco.allowed.push_back({p.engraving_centre, p.engraving_radius + 0.01});
-      MagnetCheck mc = check_magnets(p.name, read_mesh(spec.stl), shell_bvh, p.outline, plan.kerf,
-                                     piece_holes(p.magnets, mopt), all_core_holes, mopt, mco);
-      mj["found"] = mc.found;
-      json holes = json::array();
-      for (const auto& h : mc.holes) {
-        spec.removed_volume += h.removed_volume;
-        holes.push_back({{"designed_mm3", h.designed_volume}, {"removed_mm3", h.removed_volume},
-                         {"edge_distance_mm", h.edge_distance}, {"skin_mm", h.skin}, {"core_offset_mm", h.core_offset}});
-      }
-      mj["holes"] = holes;
-      for (const auto& problem : mc.problems) mj["problems"].push_back(problem);
-      mj["ok"] = mc.ok();
-    }
-    magnet_reports.push_back(mj);
-    specs.push_back(spec);
-  }
   VerifyOptions opt;
   opt.sector_tolerance = c.at("verify.sector_tolerance").get<double>() + plan.kerf;
   opt.volume_tolerance = c.at("verify.volume_tolerance").get<double>();
   opt.check_volume_sum = plan.kerf == 0;
-  VerifyReport report = verify_pieces(specs, signed_volume(shell), opt);
+  Pattern pattern = read_pattern_json(out.pattern_json());
+
+  // Each piece's STL is read once and checked on its own thread: its shape,
+  // its magnet holes (what they removed goes back into the volume sum) and
+  // the size measures.
+  const std::size_t n = plan.pieces.size();
+  std::vector<PieceSpec> specs(n);
+  std::vector<PieceCheck> checks(n);
+  std::vector<json> magnet_reports(n);
+  std::vector<std::optional<PieceMetrics>> metrics(n);
+  parallel_for(n, 0, [&](std::size_t i) {
+    const PlannedPiece& p = plan.pieces[i];
+    PieceSpec spec{p.name, out.stl(p.name), p.outline, p.holds_material};
+    json mj = {{"planned", p.magnets.planned}, {"placed", p.magnets.magnets.size()}, {"base", p.base},
+               {"engraved", !p.engraving_scad.empty()}, {"problems", json::array()}};
+    for (const auto& problem : p.magnets.problems) mj["problems"].push_back("plan: " + problem);
+    std::optional<TriMesh> mesh;
+    try {
+      if (fs::exists(spec.stl)) mesh = read_mesh(spec.stl);
+    } catch (const InputError&) {
+    }
+    if (!mesh) {
+      checks[i] = check_piece(spec, opt);  // says what is wrong with the file
+    } else {
+      if (p.holds_material && !mopt.paper_construction) {
+        MagnetCheckOptions mco;
+        if (!p.engraving_scad.empty()) mco.allowed.push_back({p.engraving_centre, p.engraving_radius + 0.01});
+        MagnetCheck mc = check_magnets(p.name, *mesh, shell_bvh, p.outline, plan.kerf, piece_holes(p.magnets, mopt),
+                                       all_core_holes, mopt, mco);
+        mj["found"] = mc.found;
+        json holes = json::array();
+        for (const auto& h : mc.holes) {
+          spec.removed_volume += h.removed_volume;
+          holes.push_back({{"designed_mm3", h.designed_volume}, {"removed_mm3", h.removed_volume},
+                           {"edge_distance_mm", h.edge_distance}, {"skin_mm", h.skin}, {"core_offset_mm", h.core_offset}});
+        }
+        mj["holes"] = holes;
+        for (const auto& problem : mc.problems) mj["problems"].push_back(problem);
+        mj["ok"] = mc.ok();
+      }
+      checks[i] = check_piece_mesh(spec, *mesh, opt);
+      metrics[i] = measure_piece_stl(*mesh, pattern.fragments.at(p.index));
+    }
+    magnet_reports[i] = std::move(mj);
+    specs[i] = std::move(spec);
+  });
+  VerifyReport report = sum_up(specs, std::move(checks), signed_volume(shell), opt);
 
   json manifest = report_to_json(report);
   json render_log = fs::exists(out.render_log()) ? read_json(out.render_log(), "render") : json::object();
   // Size across and outer area measured on the STLs (the paper's 50.8 mm rule),
   // beside the search's estimate when the seed was chosen by `search`.
-  Pattern pattern = read_pattern_json(out.pattern_json());
   json chosen = json::object();
   if (fs::exists(out.root / "search" / "candidates.json")) {
     json cands = read_json(out.root / "search" / "candidates.json", "search");
@@ -96,8 +116,8 @@ bool run_verify(const Config& c, const RunFlags& flags) {
   for (std::size_t i = 0; i < manifest["pieces"].size(); ++i) {
     json& pm = manifest["pieces"][i];
     const PlannedPiece& planned = plan.pieces[i];
-    if (pm["present"].get<bool>()) {
-      PieceMetrics m = measure_piece_stl(read_mesh(out.stl(planned.name)), pattern.fragments.at(planned.index));
+    if (metrics[i]) {
+      const PieceMetrics& m = *metrics[i];
       pm["size_across_mm"] = m.size_across;
       pm["outer_area_mm2"] = m.outer_area;
       if (chosen.contains("pieces")) {

@@ -42,16 +42,17 @@ Frame frame_of(const Vec3& axis) {
 
 using Tri2 = std::array<std::array<double, 2>, 3>;
 
-//! Integral over the 2D triangle of f(x, y): s x s sub-triangles, edge-midpoint rule each.
-template <class F>
-double integrate(const Tri2& t, int s, F&& f) {
+//! Integral over the 2D triangle of f(x, y), which returns an array of N
+//! values: s x s sub-triangles, three interior points each.
+template <std::size_t N, class F>
+std::array<double, N> integrate(const Tri2& t, int s, F&& f) {
   auto at = [&](double a, double b) {  // barycentric a, b along edges 0-1, 0-2
     return std::array<double, 2>{t[0][0] + a * (t[1][0] - t[0][0]) + b * (t[2][0] - t[0][0]),
                                  t[0][1] + a * (t[1][1] - t[0][1]) + b * (t[2][1] - t[0][1])};
   };
   const double area = std::abs((t[1][0] - t[0][0]) * (t[2][1] - t[0][1]) - (t[2][0] - t[0][0]) * (t[1][1] - t[0][1])) / 2;
   const double sub = area / (s * s);
-  double sum = 0;
+  std::array<double, N> sum{};
   for (int i = 0; i < s; ++i)
     for (int j = 0; i + j < s; ++j)
       for (int up = 0; up < (i + j + 1 < s ? 2 : 1); ++up) {
@@ -64,7 +65,8 @@ double integrate(const Tri2& t, int s, F&& f) {
           const auto& p = c[k];
           const auto& q = c[(k + 1) % 3];
           const auto& r = c[(k + 2) % 3];
-          sum += sub / 3 * f((p[0] + q[0]) / 6 + 2 * r[0] / 3, (p[1] + q[1]) / 6 + 2 * r[1] / 3);
+          const std::array<double, N> v = f((p[0] + q[0]) / 6 + 2 * r[0] / 3, (p[1] + q[1]) / 6 + 2 * r[1] / 3);
+          for (std::size_t n = 0; n < N; ++n) sum[n] += sub / 3 * v[n];
         }
       }
   return sum;
@@ -77,18 +79,23 @@ HoleVolumes measure_hole(const Bvh& before, const Bvh& after, const HoleCylinder
   const double rho = prism_radius(h.radius, sides), rho2 = rho + 1;
   const double lo = h.r0 - 3, top = h.r1 + 3;
   HoleVolumes v;
-  auto diff = [&](double x, double y) {
+  // Along the axis through each sample point: what the shell holds within
+  // the hole's depth (designed) and what the piece lacks near it (removed).
+  // Inside the prism both vary smoothly with the curved inner face, so 12
+  // points per fan triangle are plenty; the rim, where nothing should be
+  // missing, gets 3 per triangle.
+  auto sample = [&](double x, double y) {
     const Vec3 o = x * f.u + y * f.w;
-    return material(line_hits(before, o, h.axis), lo, top) - material(line_hits(after, o, h.axis), lo, top);
+    const std::vector<double> b = line_hits(before, o, h.axis);
+    return std::array<double, 2>{material(b, h.r0, h.r1), material(b, lo, top) - material(line_hits(after, o, h.axis), lo, top)};
   };
-  auto designed = [&](double x, double y) { return material(line_hits(before, x * f.u + y * f.w, h.axis), h.r0, h.r1); };
   for (int j = 0; j < sides; ++j) {
     const double a0 = 2 * std::numbers::pi * j / sides, a1 = 2 * std::numbers::pi * (j + 1) / sides;
     const std::array<double, 2> p0{rho * std::cos(a0), rho * std::sin(a0)}, p1{rho * std::cos(a1), rho * std::sin(a1)};
     const std::array<double, 2> q0{rho2 * std::cos(a0), rho2 * std::sin(a0)}, q1{rho2 * std::cos(a1), rho2 * std::sin(a1)};
-    const Tri2 inner{{{0, 0}, p0, p1}};
-    v.designed += integrate(inner, 3, designed);
-    v.removed += integrate(inner, 3, diff) + integrate(Tri2{{p0, q0, q1}}, 2, diff) + integrate(Tri2{{p0, q1, p1}}, 2, diff);
+    const auto inner = integrate<2>(Tri2{{{0, 0}, p0, p1}}, 2, sample);
+    v.designed += inner[0];
+    v.removed += inner[1] + integrate<2>(Tri2{{p0, q0, q1}}, 1, sample)[1] + integrate<2>(Tri2{{p0, q1, p1}}, 1, sample)[1];
   }
   return v;
 }

@@ -46,13 +46,17 @@ PieceCheck check_piece(const PieceSpec& spec, const VerifyOptions& opt) {
     if (spec.holds_material) c.problems.push_back(fmt::format("{} is missing: run `sherd render`", spec.stl.string()));
     return c;
   }
-  TriMesh mesh;
   try {
-    mesh = read_mesh(spec.stl);
+    return check_piece_mesh(spec, read_mesh(spec.stl), opt);
   } catch (const InputError& e) {
     c.problems.push_back(e.what());
     return c;
   }
+}
+
+PieceCheck check_piece_mesh(const PieceSpec& spec, const TriMesh& mesh, const VerifyOptions& opt) {
+  PieceCheck c;
+  c.name = spec.name;
   c.present = true;
   TopologyReport t = analyze(mesh);
   c.triangles = t.triangles;
@@ -73,10 +77,18 @@ PieceCheck check_piece(const PieceSpec& spec, const VerifyOptions& opt) {
 }
 
 VerifyReport verify_pieces(const std::vector<PieceSpec>& pieces, double shell_volume, const VerifyOptions& opt) {
+  std::vector<PieceCheck> checks;
+  for (const auto& spec : pieces) checks.push_back(check_piece(spec, opt));
+  return sum_up(pieces, std::move(checks), shell_volume, opt);
+}
+
+VerifyReport sum_up(const std::vector<PieceSpec>& pieces, std::vector<PieceCheck> checks, double shell_volume,
+                    const VerifyOptions& opt) {
   VerifyReport r;
   r.shell_volume = shell_volume;
-  for (const auto& spec : pieces) {
-    PieceCheck c = check_piece(spec, opt);
+  for (std::size_t i = 0; i < pieces.size(); ++i) {
+    const PieceSpec& spec = pieces[i];
+    PieceCheck& c = checks.at(i);
     if (spec.holds_material && c.present && c.triangles == 0)
       c.problems.push_back("came back empty although its sector holds material");
     r.pieces_volume += c.volume + (c.present ? spec.removed_volume : 0);

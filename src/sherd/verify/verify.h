@@ -8,6 +8,7 @@
 
 #include "sherd/fracture/spherical_polygon.h"
 #include "sherd/mesh/measure.h"
+#include "sherd/mesh/mesh.h"
 #include "sherd/vec3.h"
 
 namespace sherd {
@@ -58,8 +59,16 @@ double distance_outside_sector(const std::vector<Vec3>& outline, const PolygonLo
 //! Checks one STL against its spec.
 PieceCheck check_piece(const PieceSpec& spec, const VerifyOptions& opt);
 
+//! Checks a piece already read from spec.stl against its spec.
+PieceCheck check_piece_mesh(const PieceSpec& spec, const TriMesh& mesh, const VerifyOptions& opt);
+
 //! Checks every piece and that their volumes add up to the shell's.
 VerifyReport verify_pieces(const std::vector<PieceSpec>& pieces, double shell_volume, const VerifyOptions& opt);
+
+//! The verdict from a check per piece (checks[i] of pieces[i]): flags pieces
+//! that came back empty and adds the volumes up.
+VerifyReport sum_up(const std::vector<PieceSpec>& pieces, std::vector<PieceCheck> checks, double shell_volume,
+                    const VerifyOptions& opt);
 
 //! Per-piece and total figures, for manifest.json.
 nlohmann::json report_to_json(const VerifyReport& report);
