@@ -51,7 +51,22 @@ function writeAtomic(file, data, tmp = `${file}.${process.pid}.part`) {
 // the compile step; it is written once, keyed by the package file's identity.
 // The copy also moves the base64 WebAssembly (13 MB of the 14 MB script) out
 // into a .wasm file, which cuts the module's import from ~0.8 s to ~0.1 s.
-function patchedSource(text, wasmName) {
+//
+// The package is built with ABORT_ON_WASM_EXCEPTIONS, which wraps every export
+// and every function-table entry in a JS closure with rest arguments. C++
+// exceptions run through JS trampolines (invoke_*) that call table entries and
+// the stackSave export, so on sherd's pieces the wrappers cost about a tenth of
+// each job. They only mark the runtime aborted after a trap; a job's instance
+// is thrown away anyway, and a trap still ends callMain with an exception (the
+// job fails), so the copy leaves them out.
+function withoutAbortWrappers(text) {
+  return text
+    .replace(/^(\s*)wasmExports = instrumentWasmExportsWithAbort\(wasmExports\);$/m, "$1// sherd: no abort wrappers on exports")
+    .replace(/^(\s*)instrumentWasmTableWithAbort\(\);$/m, "$1// sherd: no abort wrappers on table entries");
+}
+
+function patchedSource(original, wasmName) {
+  const text = withoutAbortWrappers(original);
   const head = "function wasm(imports) {\n  return _loadWasmModule(0, null, '";
   const start = text.indexOf(head);
   const quote = start < 0 ? -1 : text.indexOf("'", start + head.length);
@@ -98,7 +113,7 @@ function writableCacheDir() {
 
 async function loadEngine() {
   const { source, key } = sourceKey();
-  const factoryName = `openscad-factory-${key}.mjs`;
+  const factoryName = `openscad-factory-${key}-2.mjs`;  // -2: the copy without abort wrappers
   let patched = findCached(factoryName);
   if (!patched) {
     // The .wasm is written before the .mjs that loads it, so a found .mjs is complete.
