@@ -13,6 +13,7 @@
 #include <chrono>
 #include <cstdlib>
 #include <cstring>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -40,6 +41,18 @@ Pipe make_pipe() {
 }
 
 void set_nonblocking(int fd) { ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) | O_NONBLOCK); }
+
+// The children are OpenSCAD engines, some under Node. Node reads and parses
+// every certificate named by NODE_EXTRA_CA_CERTS when it starts (about 40 ms
+// of each start on these machines, where the variable names the system's
+// whole bundle); an engine opens no TLS connection, so its children go without.
+std::vector<char*> child_environment() {
+  std::vector<char*> env;
+  for (char** e = environ; *e; ++e)
+    if (std::strncmp(*e, "NODE_EXTRA_CA_CERTS=", 20) != 0) env.push_back(*e);
+  env.push_back(nullptr);
+  return env;
+}
 
 }  // namespace
 
@@ -75,10 +88,11 @@ Child spawn_child(const std::vector<std::string>& argv, const SpawnOptions& opt)
   std::vector<char*> args;
   for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
+  std::vector<char*> env = child_environment();
   pid_t pid = -1;
   int rc = argv[0].find('/') != std::string::npos
-               ? ::posix_spawn(&pid, argv[0].c_str(), &actions, &attr, args.data(), environ)
-               : ::posix_spawnp(&pid, argv[0].c_str(), &actions, &attr, args.data(), environ);
+               ? ::posix_spawn(&pid, argv[0].c_str(), &actions, &attr, args.data(), env.data())
+               : ::posix_spawnp(&pid, argv[0].c_str(), &actions, &attr, args.data(), env.data());
   posix_spawn_file_actions_destroy(&actions);
   posix_spawnattr_destroy(&attr);
 

@@ -26,7 +26,8 @@ struct SpawnOptions {
 };
 
 //! Starts argv (argv[0] absolute, or looked up on PATH) as the leader of a new
-//! process group, with default signal dispositions; throws EngineError.
+//! process group, with default signal dispositions and the environment less
+//! NODE_EXTRA_CA_CERTS (see process.cpp); throws EngineError.
 Child spawn_child(const std::vector<std::string>& argv, const SpawnOptions& opt = {});
 
 //! SIGKILLs the child's whole process group, reaps the child, closes its pipes.

@@ -46,7 +46,9 @@ std::string output_makefile(const MakefileSpec& spec) {
   s += "#   make OPENSCAD=openscad               another engine (any OpenSCAD command line)\n";
   s += "# Each STL is written to a temporary file and renamed, so an interrupted or\n";
   s += "# failed render never leaves a half-written STL; logs/X.log keeps the output.\n\n";
-  s += "OPENSCAD ?= " + engine + "\n\n";
+  s += "OPENSCAD ?= " + engine + "\n";
+  s += "# Node parses every certificate NODE_EXTRA_CA_CERTS names when it starts; the engine needs none.\n";
+  s += "unexport NODE_EXTRA_CA_CERTS\n\n";
   s += "TARGETS :=";
   for (const auto& t : spec.targets) s += " " + t;
   s += "\nSHARED :=";

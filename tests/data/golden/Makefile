@@ -6,6 +6,8 @@
 # failed render never leaves a half-written STL; logs/X.log keeps the output.
 
 OPENSCAD ?= openscad
+# Node parses every certificate NODE_EXTRA_CA_CERTS names when it starts; the engine needs none.
+unexport NODE_EXTRA_CA_CERTS
 
 TARGETS := piece_01 piece_02 core
 SHARED := mesh/shell.stl scad/puzzle.scad scad/params.scad
