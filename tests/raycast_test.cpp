@@ -91,6 +91,29 @@ TEST(Raycast, DistanceToSurface) {
   EXPECT_NEAR(q.y, 1, 1e-12);
 }
 
+TEST(Raycast, FirstHitIsTheNearestOfAllHits) {
+  UrnProfile p;
+  p.outer = {{40, 0}, {60, 50}, {45, 100}};
+  Bvh bvh = build_bvh(make_urn(p, 3000));
+  Rng rng(5);
+  int hit = 0;
+  for (int i = 0; i < 500; ++i) {
+    Vec3 o{-80 + 160 * rng.uniform(), -80 + 160 * rng.uniform(), -20 + 140 * rng.uniform()};
+    Vec3 d{rng.uniform() - 0.5, rng.uniform() - 0.5, rng.uniform() - 0.5};
+    auto all = ray_hits(bvh, o, d);
+    double first = first_hit(bvh, o, d);
+    if (all.empty()) {
+      EXPECT_TRUE(std::isinf(first));
+    } else {
+      EXPECT_DOUBLE_EQ(first, all.front());
+      ++hit;
+    }
+  }
+  EXPECT_GT(hit, 100);  // the rays do reach the urn
+  EXPECT_TRUE(std::isinf(first_hit(build_bvh(cube()), {0.3, 0.4, -2}, {0, 0, -1})));
+  EXPECT_NEAR(first_hit(build_bvh(cube()), {0.3, 0.4, -2}, {0, 0, 1}), 2, 1e-12);
+}
+
 TEST(Raycast, DistanceMatchesBruteForceOnUrn) {
   UrnProfile p;
   p.outer = {{40, 0}, {60, 50}, {45, 100}};

@@ -196,6 +196,32 @@ std::vector<double> ray_hits(const Bvh& bvh, Vec3 origin, Vec3 dir) {
   return hits;
 }
 
+double first_hit(const Bvh& bvh, Vec3 origin, Vec3 dir) {
+  double best = std::numeric_limits<double>::infinity();
+  if (bvh.empty()) return best;
+  Vec3 inv{1 / dir.x, 1 / dir.y, 1 / dir.z};
+  std::array<std::uint32_t, 128> stack{};
+  std::size_t top = 0;
+  stack[top++] = 0;
+  while (top > 0) {
+    const Bvh::Node& n = bvh.nodes[stack[--top]];
+    if (hit_box(n, origin, inv, best) == std::numeric_limits<double>::infinity()) continue;
+    if (n.count > 0) {
+      for (std::uint32_t i = n.first; i < n.first + n.count; ++i) {
+        double t = hit_triangle(bvh.tris[i], origin, dir);
+        if (t > 0 && t < best) best = t;
+      }
+      continue;
+    }
+    // The nearer child last, so it is visited first and shrinks `best` sooner.
+    const double a = hit_box(bvh.nodes[n.first], origin, inv, best);
+    const double b = hit_box(bvh.nodes[n.first + 1], origin, inv, best);
+    stack[top++] = a <= b ? n.first + 1 : n.first;
+    stack[top++] = a <= b ? n.first : n.first + 1;
+  }
+  return best;
+}
+
 bool is_inside(const Bvh& bvh, Vec3 p) {
   if (bvh.empty()) return false;
   Box b = bvh.bounds();

@@ -36,6 +36,10 @@ Bvh build_bvh(const TriMesh& mesh);
 //! report the same t twice.
 std::vector<double> ray_hits(const Bvh& bvh, Vec3 origin, Vec3 dir);
 
+//! The smallest t > 0 of ray_hits (infinity when the ray meets nothing),
+//! found without visiting the boxes beyond it.
+double first_hit(const Bvh& bvh, Vec3 origin, Vec3 dir);
+
 //! Whether p lies inside the closed mesh: crossing parity along several fixed
 //! directions, decided by majority, so one ray grazing an edge does not decide.
 bool is_inside(const Bvh& bvh, Vec3 p);

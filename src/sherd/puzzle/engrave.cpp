@@ -114,17 +114,26 @@ std::optional<Engraving> engrave_number(int number, const std::vector<Vec3>& out
     double r;
   };
   std::vector<Spot> spots;
-  for (int i = 0; i < n; ++i) {
+  // The grid's points run from z = 1 down to z = -1: visit only the band of z
+  // that the cap about c0 spans (all of it when there is no cap).
+  int first = 0, last = n - 1;
+  if (cap > -1) {
+    const double polar = std::acos(std::clamp(c0.z, -1.0, 1.0)), half = std::acos(std::clamp(cap, -1.0, 1.0));
+    const double z_hi = std::cos(std::max(0.0, polar - half)), z_lo = std::cos(std::min(std::numbers::pi, polar + half));
+    first = std::clamp(static_cast<int>(std::floor(((1 - z_hi) * n - 1) / 2)) - 1, 0, n - 1);
+    last = std::clamp(static_cast<int>(std::ceil(((1 - z_lo) * n - 1) / 2)) + 1, 0, n - 1);
+  }
+  for (int i = first; i <= last; ++i) {
     const double z = 1 - (2 * i + 1.0) / n, r = std::sqrt(std::max(0.0, 1 - z * z));
     const Vec3 d{r * std::cos(golden * i), r * std::sin(golden * i), z};
     if (dot(d, c0) < cap - 1e-9 || !locator.contains(d)) continue;
-    std::vector<double> h = ray_hits(shell, {0, 0, 0}, d);
-    if (h.empty()) continue;
-    const Vec3 p = h.front() * d;
+    const double t = first_hit(shell, {0, 0, 0}, d);
+    if (!std::isfinite(t)) continue;
+    const Vec3 p = t * d;
     double room = distance_to_walls(outline, p) - reach - opt.edge_margin - kerf / 2;
     for (const HoleCylinder& hc : holes)
       room = std::min(room, norm(p - dot(p, hc.axis) * hc.axis) - prism_radius(hc.radius, 32) - reach - opt.hole_gap);
-    if (room > 0) spots.push_back({room, d, h.front()});
+    if (room > 0) spots.push_back({room, d, t});
   }
   // The roomiest spot where the face is found under every corner of the digits.
   std::stable_sort(spots.begin(), spots.end(), [](const Spot& a, const Spot& b) { return a.room > b.room; });
