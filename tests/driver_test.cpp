@@ -236,6 +236,23 @@ TEST_F(RenderJobs, WorkerIsReplacedAfterCrashOrHang) {
   EXPECT_NE(read_text(r[6].log).find(" job 3\n"), std::string::npos) << read_text(r[6].log);
 }
 
+TEST_F(RenderJobs, CostlierJobsStartFirstAndResultsKeepJobOrder) {
+  opt_.jobs = 1;
+  std::vector<RenderJob> jobs{job("cheap", "ok"), job("dear", "ok"), job("middling", "ok")};
+  jobs[0].cost = 1;
+  jobs[1].cost = 100;
+  jobs[2].cost = 10;
+  auto r = render_jobs(engine_, jobs, opt_);
+  ASSERT_TRUE(all_ok(r)) << summary(r);
+  EXPECT_EQ(r[0].name, "cheap");
+  EXPECT_EQ(r[2].name, "middling");
+  const auto dear = lines_.find("dear rendered"), middling = lines_.find("middling rendered"),
+             cheap = lines_.find("cheap rendered");
+  ASSERT_NE(cheap, std::string::npos) << lines_;
+  EXPECT_LT(dear, middling) << lines_;
+  EXPECT_LT(middling, cheap) << lines_;
+}
+
 // Workers started ahead (sherd build starts them while the C++ stages run)
 // serve the jobs and are handed back for the next call.
 TEST_F(RenderJobs, PooledWorkersServeJobsAndOutliveTheCall) {

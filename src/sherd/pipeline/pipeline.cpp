@@ -328,7 +328,14 @@ bool run_render(const Config& c, const RunFlags& flags) {
     if (!fs::exists(j.scad)) throw InputError(fmt::format("{} is missing: run `sherd scad` first", j.scad.string()));
     j.output = out.stl(p->name);
     for (const auto& rel : shared_inputs()) j.inputs.push_back(out.root / rel);
-    if (fs::exists(chunk_file(out, p->name))) j.inputs.push_back(chunk_file(out, p->name));
+    // What a piece costs grows with the mesh it imports: its chunk, else the shell.
+    std::error_code ec;
+    if (fs::exists(chunk_file(out, p->name))) {
+      j.inputs.push_back(chunk_file(out, p->name));
+      j.cost = static_cast<double>(fs::file_size(chunk_file(out, p->name), ec));
+    } else {
+      j.cost = static_cast<double>(fs::file_size(out.shell(), ec));
+    }
     jobs.push_back(std::move(j));
   }
   for (const auto& t : core_targets(out)) {
@@ -337,6 +344,8 @@ bool run_render(const Config& c, const RunFlags& flags) {
     j.scad = out.scad(t);
     j.output = out.stl(t);
     j.inputs = {out.mesh_dir() / "core_surface.stl", out.scad("shell_lib")};
+    std::error_code ec;
+    j.cost = static_cast<double>(fs::file_size(j.inputs.front(), ec));
     jobs.push_back(std::move(j));
   }
   fs::create_directories(out.stl_dir());

@@ -250,6 +250,9 @@ std::vector<JobResult> Batch::run() {
     else
       queue_.push_back(static_cast<int>(i));
   }
+  std::stable_sort(queue_.begin(), queue_.end(), [&](int a, int b) {
+    return jobs_[static_cast<size_t>(a)].cost > jobs_[static_cast<size_t>(b)].cost;
+  });
   int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   int parallel = std::clamp(opt_.jobs > 0 ? opt_.jobs : cores, 1, std::max<int>(1, static_cast<int>(queue_.size())));
   budget_gb_ = opt_.memory_budget_gb > 0 ? opt_.memory_budget_gb : 0.75 * physical_memory_gb();

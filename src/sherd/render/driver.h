@@ -17,6 +17,9 @@ struct RenderJob {
   std::filesystem::path output;
   std::vector<std::filesystem::path> inputs;     //!< files the output depends on besides scad
   double memory_gb = 0;                          //!< peak memory estimate, 0 = unknown
+  //! Relative amount of work (e.g. the bytes it imports); costlier jobs start
+  //! first, so that no long job is left running alone at the end.
+  double cost = 0;
 };
 
 //! How one job ended.
