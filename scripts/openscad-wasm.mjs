@@ -242,45 +242,6 @@ function newInstance(engine, print, printErr, onMemory = () => {}) {
   });
 }
 
-// A binary STL of the cube [0, s]^3, 12 triangles, outward facing.
-function cubeStl(s) {
-  const v = (i) => [(i & 1) * s, ((i >> 1) & 1) * s, ((i >> 2) & 1) * s];
-  const faces = [[0, 2, 1], [1, 2, 3], [4, 5, 6], [5, 7, 6], [0, 1, 4], [1, 5, 4],
-                 [2, 6, 3], [3, 6, 7], [0, 4, 2], [2, 4, 6], [1, 3, 5], [3, 7, 5]];
-  const buf = Buffer.alloc(84 + 50 * faces.length);
-  buf.writeUInt32LE(faces.length, 80);
-  faces.forEach((f, k) => {
-    f.forEach((i, c) => v(i).forEach((x, a) => buf.writeFloatLE(x, 84 + 50 * k + 12 + 12 * c + 4 * a)));
-  });
-  return buf;
-}
-
-// Runs a tiny piece through the code paths every piece takes (binary STL
-// import, polyhedron, intersection, difference, binary STL export) in the
-// module's memory only, so that the worker's first real job does not also pay
-// for compiling them. Any failure here is ignored: the real jobs report theirs.
-async function warmUp(engine) {
-  try {
-    const inst = await newInstance(engine, () => {}, () => {});
-    const dir = "/sherd-warm-up";
-    inst.FS.mkdirTree(dir);
-    inst.FS.writeFile(`${dir}/cube.stl`, cubeStl(10));
-    inst.FS.writeFile(`${dir}/warm-up.scad`, [
-      "difference() {",
-      "  intersection() {",
-      '    import("cube.stl");',
-      "    polyhedron(points = [[5, 5, -1], [12, 0, -1], [12, 12, -1], [5, 5, 12], [12, 0, 12], [12, 12, 12]],",
-      "               faces = [[0, 1, 2], [3, 5, 4], [0, 3, 4, 1], [1, 4, 5, 2], [2, 5, 3, 0]]);",
-      "  }",
-      "  translate([9, 5, 5]) cylinder(r = 1, h = 20, center = true, $fn = 16);",
-      "}",
-      "",
-    ].join("\n"));
-    inst.FS.chdir(dir);
-    inst.callMain(["--backend=manifold", "--export-format", "binstl", "-o", `${dir}/out.stl`, `${dir}/warm-up.scad`]);
-  } catch {}
-}
-
 async function runJob(engine, args, cwd) {
   const started = process.hrtime.bigint();
   let stdout = "";
@@ -361,7 +322,6 @@ async function info(flag) {
 
 async function worker() {
   const engine = await loadEngine();
-  await warmUp(engine);
   const rl = readline.createInterface({ input: process.stdin, crlfDelay: Infinity });
   for await (const line of rl) {
     if (!line.trim()) continue;
