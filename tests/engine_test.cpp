@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <optional>
 #include <string>
 
@@ -20,22 +22,28 @@ namespace fs = std::filesystem;
 
 const fs::path kFakes = fs::path(SHERD_SOURCE_DIR) / "tests" / "fake-openscad";
 
-// Sets $PATH for one test and puts it back afterwards.
-class PathGuard {
+// Sets an environment variable for one test and puts it back afterwards.
+class EnvGuard {
  public:
-  explicit PathGuard(const std::string& path) {
-    if (const char* p = std::getenv("PATH")) old_ = p;
-    ::setenv("PATH", path.c_str(), 1);
+  EnvGuard(std::string name, const std::string& value) : name_(std::move(name)) {
+    if (const char* p = std::getenv(name_.c_str())) old_ = p;
+    ::setenv(name_.c_str(), value.c_str(), 1);
   }
-  ~PathGuard() {
+  ~EnvGuard() {
     if (old_)
-      ::setenv("PATH", old_->c_str(), 1);
+      ::setenv(name_.c_str(), old_->c_str(), 1);
     else
-      ::unsetenv("PATH");
+      ::unsetenv(name_.c_str());
   }
 
  private:
+  std::string name_;
   std::optional<std::string> old_;
+};
+
+// Sets $PATH for one test.
+struct PathGuard : EnvGuard {
+  explicit PathGuard(const std::string& path) : EnvGuard("PATH", path) {}
 };
 
 using test::request;
@@ -139,6 +147,34 @@ TEST(FindEngine, ExplicitPathIsProbed) {
 
 TEST(FindEngine, ExplicitPathThatIsNotOpenscadIsRejected) {
   EXPECT_THROW(find_engine(request("auto", (kFakes / "fake-worker.mjs").string())), EngineError);
+}
+
+// Probing starts the programs; their answers are kept until a program changes.
+TEST(FindEngine, ProbesAreRememberedUntilTheProgramChanges) {
+  const fs::path dir = empty_dir("probe_cache");
+  EnvGuard cache("XDG_CACHE_HOME", (dir / "cache").string());
+  fs::create_directories(dir / "bin");
+  const fs::path fake = dir / "bin" / "openscad", runs = dir / "runs.log";
+  auto write_fake = [&](const std::string& comment) {
+    std::ofstream(fake) << "#!/bin/sh\n# " << comment << "\necho run >> '" << runs.string()
+                        << "'\nFAKE_VERSION=2025.01.01 FAKE_MANIFOLD=1 exec '" << (kFakes / "fake-engine.sh").string()
+                        << "' \"$@\"\n";
+    fs::permissions(fake, fs::perms::owner_all);
+  };
+  auto count_runs = [&] {
+    std::ifstream in(runs);
+    return static_cast<int>(std::count(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>(), '\n'));
+  };
+  write_fake("first");
+  PathGuard path((dir / "bin").string() + ":/usr/bin:/bin");
+  EXPECT_EQ(find_engine(request("manifold", "", empty_dir("probe_cache_root"))).kind, EngineKind::NativeManifold);
+  const int first = count_runs();
+  EXPECT_GE(first, 1);
+  EXPECT_EQ(find_engine(request("manifold", "", empty_dir("probe_cache_root"))).kind, EngineKind::NativeManifold);
+  EXPECT_EQ(count_runs(), first) << "the second search starts no program";
+  write_fake("an upgrade, a longer file");
+  EXPECT_EQ(find_engine(request("manifold", "", empty_dir("probe_cache_root"))).version, "2025.01.01");
+  EXPECT_GT(count_runs(), first) << "a changed program is probed again";
 }
 
 TEST(FindEngine, UnknownEngineNameIsConfigError) {
