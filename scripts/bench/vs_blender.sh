@@ -18,6 +18,13 @@ rows="$work/rows.tsv"
 
 median() { sort -g | awk '{a[NR]=$1} END {print (NR%2 ? a[(NR+1)/2] : (a[NR/2]+a[NR/2+1])/2)}'; }
 
+# How fast this machine is right now (shared machines vary by 2x): one thread
+# of a fixed arithmetic loop, and two at once; about 0.37 s on a quiet machine.
+spin='s=0
+for i in range(5000000): s+=i*i'
+ref1=$( { /usr/bin/time -f %e python3 -c "$spin"; } 2>&1 )
+ref2=$( { /usr/bin/time -f %e python3 -c "$spin" & /usr/bin/time -f %e python3 -c "$spin"; wait; } 2>&1 | sort -g | tail -1)
+
 for t in $SIZES; do
   walls=()
   for r in $(seq "$RUNS"); do
@@ -41,13 +48,20 @@ EOF
     "$tight" "$pieces" "$((rss / 1024))" "median of $RUNS: ${walls[*]}; render stage $render s" >> "$rows"
 
   if [ "$t" = "$(echo "$SIZES" | awk '{print $1}')" ] && command -v openscad > /dev/null; then
-    # One piece with OpenSCAD 2021.01 (CGAL), the paper's engine.
+    # One piece with OpenSCAD 2021.01 (CGAL), the paper's engine: as sherd writes
+    # it (importing the piece's chunk of the shell), and importing the whole
+    # shell as the paper's pipeline did (its Table 2).
     scad="$work/sherd-$t/scad/piece_01.scad"
-    s0=$(date +%s.%N)
-    openscad -o "$work/cgal-piece_01.stl" "$scad" > "$work/cgal-$t.log" 2>&1 || true
-    s1=$(date +%s.%N)
-    cg=$(echo "$s1 - $s0" | bc -l)
-    printf 'sherd, CGAL engine (1 piece)\t%s\t1\t%.2f\t%.2f\t-\t-\topenscad 2021.01 on scad/piece_01.scad\n' "$t" "$cg" "$cg" >> "$rows"
+    sed 's/^piece(chunk_file,/piece(shell_file,/' "$scad" > "$work/sherd-$t/scad/piece_01_whole_shell.scad"
+    for variant in piece_01 piece_01_whole_shell; do
+      s0=$(date +%s.%N)
+      openscad -o "$work/cgal-$variant.stl" "$work/sherd-$t/scad/$variant.scad" > "$work/cgal-$t-$variant.log" 2>&1 || true
+      s1=$(date +%s.%N)
+      cg=$(echo "$s1 - $s0" | bc -l)
+      label="sherd, CGAL engine (1 piece)"
+      [ "$variant" = piece_01 ] || label="CGAL, whole shell (1 piece)"
+      printf '%s\t%s\t1\t%.2f\t%.2f\t-\t-\topenscad 2021.01 on scad/%s.scad\n' "$label" "$t" "$cg" "$cg" "$variant" >> "$rows"
+    done
   fi
 
   if command -v blender > /dev/null; then
@@ -79,6 +93,8 @@ printf '\n%-32s %9s %6s %9s %9s %10s %9s  %s\n' "tool" "triangles" "pieces" "wal
 while IFS=$'\t' read -r tool t n wall per tight mem note; do
   printf '%-32s %9s %6s %9s %9s %10s %9s  %s\n' "$tool" "$t" "$n" "$wall" "$per" "$tight" "$mem" "$note"
 done < "$rows"
+echo
+echo "Machine reference: a fixed loop took ${ref1} s on one thread, ${ref2} s on two at once (0.37 s quiet)."
 echo
 echo "Ratios (tool wall / sherd wall, same size):"
 awk -F'\t' '$1 ~ /^sherd \(default/ {s[$2]=$4} {r[NR]=$0} END {
