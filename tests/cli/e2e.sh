@@ -59,4 +59,24 @@ make -C "$out" -j2 > "$work/make.log" 2>&1 || { cat "$work/make.log"; exit 1; }
 [ "$(grep -c '^render ' "$work/make.log")" = 1 ] && grep -q '^render piece_03$' "$work/make.log" \
   || { echo "make re-rendered more than piece_03:"; cat "$work/make.log"; exit 1; }
 "$sherd" verify "$work/puzzle.json" 2> "$work/verify.log" || { cat "$work/verify.log"; exit 1; }
+# A shell newer than the chunks cut from it: sherd render says to cut them again;
+# make falls back to copies of the whole shell, and the pieces stay the same.
+cp "$out/manifest.json" "$work/manifest-before.json"
+sleep 0.01; touch "$out/mesh/shell.stl"
+chunks=$(find "$out/mesh/chunks" -name '*.stl' 2>/dev/null | wc -l)
+if [ "$chunks" -gt 0 ]; then  # wide sectors (few pieces) import the whole shell: no chunks
+  if "$sherd" render "$work/puzzle.json" 2> "$work/stale.log"; then echo "render used stale chunks"; exit 1; fi
+  grep -q "older than .*shell.stl: run \`sherd plan\`" "$work/stale.log" || { cat "$work/stale.log"; exit 1; }
+fi
+make -C "$out" -j2 > "$work/make2.log" 2>&1 || { cat "$work/make2.log"; exit 1; }
+[ "$(grep -c '^chunk ' "$work/make2.log")" = "$chunks" ] && [ "$(grep -c '^render ' "$work/make2.log")" = "$pieces" ] \
+  || { echo "make did not rebuild every chunk ($chunks) and piece:"; cat "$work/make2.log"; exit 1; }
+"$sherd" verify "$work/puzzle.json" 2> "$work/verify2.log" || { cat "$work/verify2.log"; exit 1; }
+python3 - "$work/manifest-before.json" "$out/manifest.json" <<'PY'
+import json, sys
+a, b = (json.load(open(f)) for f in sys.argv[1:3])
+for p, q in zip(a["pieces"], b["pieces"]):
+    assert abs(p["volume_mm3"] - q["volume_mm3"]) <= 1e-6 * p["volume_mm3"], (p["name"], p["volume_mm3"], q["volume_mm3"])
+print("pieces from whole-shell copies match the chunked ones within 1e-6")
+PY
 echo "e2e ok"

@@ -284,6 +284,7 @@ void run_scad(const Config& c, const RunFlags& flags) {
       s.chunk_path = "../mesh/chunks/" + p->name + ".stl";
       s.chunk_margin = ChunkOptions{}.margin_mm;
       mk.target_inputs.push_back({p->name, {"mesh/chunks/" + p->name + ".stl"}});
+      mk.chunk_source = fs::relative(out.shell(), out.root).generic_string();
     }
     s.comment = fmt::format("{} of puzzle \"{}\"{}", p->name, c.name(), p->base ? " (a fixed base piece: no magnets)" : "");
     if (mopt.paper_construction) {
@@ -331,6 +332,9 @@ bool run_render(const Config& c, const RunFlags& flags) {
     // What a piece costs grows with the mesh it imports: its chunk, else the shell.
     std::error_code ec;
     if (fs::exists(chunk_file(out, p->name))) {
+      if (fs::last_write_time(chunk_file(out, p->name)) < fs::last_write_time(out.shell()))
+        throw InputError(fmt::format("{} is older than {}: run `sherd plan` to cut the chunks from the new shell",
+                                     chunk_file(out, p->name).string(), out.shell().string()));
       j.inputs.push_back(chunk_file(out, p->name));
       j.cost = static_cast<double>(fs::file_size(chunk_file(out, p->name), ec));
     } else {

@@ -83,6 +83,15 @@ std::string output_makefile(const MakefileSpec& spec) {
     }
     s += "\n";
   }
+  if (!spec.chunk_source.empty()) {
+    check_make_word(spec.chunk_source, "chunk source");
+    s += "# mesh/chunks/X.stl is the shell near piece X's sector, cut by `sherd plan` so that the\n"
+         "# piece imports less. When " + spec.chunk_source + " is newer, a chunk becomes a copy of the\n"
+         "# whole shell: the same piece, rendered more slowly, until `sherd plan` cuts it again.\n";
+    s += "mesh/chunks/%.stl: " + spec.chunk_source + "\n";
+    s += "\t@echo \"chunk $* (a copy of the whole shell)\"\n";
+    s += "\t@cp " + spec.chunk_source + " mesh/chunks/$*.tmp.stl && mv -f mesh/chunks/$*.tmp.stl $@\n\n";
+  }
   s += "stl logs:\n\tmkdir -p $@\n\n";
   s += "clean:\n\trm -f $(TARGETS:%=stl/%.stl) $(TARGETS:%=stl/%.tmp.stl)\n";
   return s;

@@ -17,6 +17,9 @@ struct MakefileSpec {
   std::vector<std::string> mesh_inputs;    //!< what those depend on besides their scad, relative to the output folder
   //! More inputs of single targets: {"piece_01", {"mesh/chunks/piece_01.stl"}}, relative to the output folder.
   std::vector<std::pair<std::string, std::vector<std::string>>> target_inputs;
+  //! The shell that mesh/chunks/X.stl were cut from (e.g. "mesh/shell.stl"); when
+  //! it is newer, a chunk falls back to a copy of it. Empty = no chunks.
+  std::string chunk_source;
 };
 
 //! Text of the output folder's Makefile: `make -C out/NAME -j2` renders every
