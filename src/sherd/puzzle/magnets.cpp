@@ -89,6 +89,16 @@ Candidate evaluate(const Vec3& d, const std::vector<Vec3>& outline, const Bvh& s
     return c;
   }
   m.piece_face_r = axis_hits[0];
+  // The fracture walls are planes through O, so the distance to them grows in
+  // proportion along d. The edge check below uses the nearest face over the
+  // hole, never farther than the face on the axis: a hole that fails it there
+  // fails it anyway, so it fails now, before its lines are cast.
+  const double wall_per_mm = distance_to_walls(outline, d);
+  if (m.piece_face_r * wall_per_mm - rh < opt.edge_margin + kerf / 2) {
+    m.edge_distance = m.piece_face_r * wall_per_mm - rh;
+    c.failure = fmt::format("{:.2f} mm from a fracture edge, need {}", m.edge_distance, opt.edge_margin + kerf / 2);
+    return c;
+  }
   std::vector<std::pair<double, double>> walls;
   c.face_min = kInf, c.face_max = -kInf;
   for (const Vec3& o : offsets) {
