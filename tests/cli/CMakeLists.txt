@@ -73,3 +73,9 @@ set_tests_properties(e2e.preview-800-triangles PROPERTIES PASS_REGULAR_EXPRESSIO
 add_test(NAME cli.paper-patterns
          COMMAND bash -c "SHERD=${SHERD} bash ${PROJECT_SOURCE_DIR}/scripts/paper-patterns.sh ${CMAKE_CURRENT_BINARY_DIR}/paper-patterns && for f in fig6b fig6e fig10; do grep -c 'class=\"fragment\"' ${CMAKE_CURRENT_BINARY_DIR}/paper-patterns/$f.svg; done")
 set_tests_properties(cli.paper-patterns PROPERTIES PASS_REGULAR_EXPRESSION "index.html\n16\n16\n16")
+
+# Finishing options on a solidified urn: base.fuse (base pieces in the core) and
+# finish.guide_lines (grooves), checked on the core STLs against a plain core.
+add_test(NAME e2e.finishing-fuse-and-guide-lines
+         COMMAND bash ${CLI}/e2e_finishing.sh ${SHERD} ${CMAKE_CURRENT_BINARY_DIR}/e2e-finishing)
+set_tests_properties(e2e.finishing-fuse-and-guide-lines PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
