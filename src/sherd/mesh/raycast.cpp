@@ -196,6 +196,26 @@ std::vector<double> ray_hits(const Bvh& bvh, Vec3 origin, Vec3 dir) {
   return hits;
 }
 
+std::vector<double> line_hits(const Bvh& bvh, Vec3 origin, Vec3 dir) {
+  const double back = 1e4;
+  std::vector<double> out;
+  for (double x : ray_hits(bvh, origin - back * dir, dir))
+    if (out.empty() || std::abs(x - back - out.back()) > 1e-7) out.push_back(x - back);
+  return out;
+}
+
+std::vector<double> line_hits_beyond(const Bvh& bvh, Vec3 origin, Vec3 dir, bool origin_outside) {
+  if (!origin_outside) return line_hits(bvh, origin, dir);
+  std::vector<double> out;
+  for (double x : ray_hits(bvh, origin, dir))
+    if (out.empty() || std::abs(x - out.back()) > 1e-7) out.push_back(x);
+  return out;
+}
+
+bool clear_around_origin(const Bvh& bvh, double radius) {
+  return !is_inside(bvh, {0, 0, 0}) && distance_to_surface(bvh, {0, 0, 0}) > radius;
+}
+
 double first_hit(const Bvh& bvh, Vec3 origin, Vec3 dir) {
   double best = std::numeric_limits<double>::infinity();
   if (bvh.empty()) return best;

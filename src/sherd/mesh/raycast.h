@@ -40,6 +40,19 @@ std::vector<double> ray_hits(const Bvh& bvh, Vec3 origin, Vec3 dir);
 //! found without visiting the boxes beyond it.
 double first_hit(const Bvh& bvh, Vec3 origin, Vec3 dir);
 
+//! Sorted t of every point where the whole line origin + t dir (t of either
+//! sign, |t| < 1e4 |dir|) meets a triangle, hits closer than 1e-7 merged (a
+//! line through a shared edge). Entries and exits alternate on a closed mesh.
+std::vector<double> line_hits(const Bvh& bvh, Vec3 origin, Vec3 dir);
+
+//! line_hits for t > 0 only when origin_outside (the caller knows origin lies
+//! outside the closed mesh, so the hits beyond it still alternate): half the
+//! ray, and none of the artefact's far side. Else line_hits.
+std::vector<double> line_hits_beyond(const Bvh& bvh, Vec3 origin, Vec3 dir, bool origin_outside);
+
+//! Whether every point within radius of O lies outside the closed mesh.
+bool clear_around_origin(const Bvh& bvh, double radius);
+
 //! Whether p lies inside the closed mesh: crossing parity along several fixed
 //! directions, decided by majority, so one ray grazing an edge does not decide.
 bool is_inside(const Bvh& bvh, Vec3 p);

@@ -12,31 +12,6 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-//! Sorted hits of the whole line origin + t dir, duplicates (shared edges) merged.
-std::vector<double> line_hits(const Bvh& bvh, const Vec3& origin, const Vec3& dir) {
-  const double back = 1e4;
-  std::vector<double> out;
-  for (double x : ray_hits(bvh, origin - back * dir, dir))
-    if (out.empty() || std::abs(x - back - out.back()) > 1e-7) out.push_back(x - back);
-  return out;
-}
-
-//! line_hits for t > 0 only, when the caller knows origin lies outside the
-//! solid (then the hits beyond it pair up as entries and exits by themselves);
-//! the ray is then half as long and skips the far side of the artefact.
-std::vector<double> hits_beyond(const Bvh& bvh, const Vec3& origin, const Vec3& dir, bool origin_outside) {
-  if (!origin_outside) return line_hits(bvh, origin, dir);
-  std::vector<double> out;
-  for (double x : ray_hits(bvh, origin, dir))
-    if (out.empty() || std::abs(x - out.back()) > 1e-7) out.push_back(x);
-  return out;
-}
-
-//! Whether every point within `radius` of O lies outside the closed solid.
-bool clear_around_o(const Bvh& bvh, double radius) {
-  return !is_inside(bvh, {0, 0, 0}) && distance_to_surface(bvh, {0, 0, 0}) > radius;
-}
-
 //! Length of material (between entering and leaving hits) within [lo, hi].
 double material(const std::vector<double>& hits, double lo, double hi) {
   double len = 0;
@@ -103,12 +78,12 @@ HoleVolumes measure_hole(const Bvh& before, const Bvh& after, const HoleCylinder
   // Every sample line starts within rho2 of O, in the plane through O across
   // the axis, and `after` holds less than `before`: with no material that near
   // O, each line is cast from its start only (lo > 0: the hole lies beyond O).
-  const bool clear = lo > 0 && clear_around_o(before, rho2 + 1);
+  const bool clear = lo > 0 && clear_around_origin(before, rho2 + 1);
   auto sample = [&](double x, double y) {
     const Vec3 o = x * f.u + y * f.w;
-    const std::vector<double> b = hits_beyond(before, o, h.axis, clear);
+    const std::vector<double> b = line_hits_beyond(before, o, h.axis, clear);
     return std::array<double, 2>{material(b, h.r0, h.r1),
-                                 material(b, lo, top) - material(hits_beyond(after, o, h.axis, clear), lo, top)};
+                                 material(b, lo, top) - material(line_hits_beyond(after, o, h.axis, clear), lo, top)};
   };
   for (int j = 0; j < sides; ++j) {
     const double a0 = 2 * std::numbers::pi * j / sides, a1 = 2 * std::numbers::pi * (j + 1) / sides;
@@ -137,21 +112,21 @@ MagnetCheck check_magnets(const std::string& name, const TriMesh& piece, const B
     m.designed_volume = v.designed, m.removed_volume = v.removed;
     const Frame f = frame_of(h.axis);
     const double rho = prism_radius(h.radius, n);
-    const bool clear = clear_around_o(shell, rho + 1);  // the lines below start within rho + 0.5 of O
-    std::vector<double> axis = hits_beyond(shell, {0, 0, 0}, h.axis, clear);
+    const bool clear = clear_around_origin(shell, rho + 1);  // the lines below start within rho + 0.5 of O
+    std::vector<double> axis = line_hits_beyond(shell, {0, 0, 0}, h.axis, clear);
     double face = h.r0;
     for (double t : axis)
       if (t > h.r0) { face = t; break; }
     m.nominal_volume = std::numbers::pi * h.radius * h.radius * (h.r1 - face);
     m.edge_distance = distance_to_walls(outline, face * h.axis) - rho;
-    std::vector<double> ph = hits_beyond(piece_bvh, {0, 0, 0}, h.axis, clear);
+    std::vector<double> ph = line_hits_beyond(piece_bvh, {0, 0, 0}, h.axis, clear);
     m.skin = -1;
     for (std::size_t i = 0; i + 1 < ph.size(); i += 2)
       if (ph[i + 1] > h.r1) { m.skin = ph[i + 1] - std::max(ph[i], h.r1); break; }
     for (int j = 0; j < 16; ++j) {
       const double a = 2 * std::numbers::pi * (j + 0.5) / 16;
       const Vec3 o = (rho + 0.5) * (std::cos(a) * f.u + std::sin(a) * f.w);
-      if (material(hits_beyond(piece_bvh, o, h.axis, clear), h.r0, h.r1) <= 0) ++m.open_rim_lines;
+      if (material(line_hits_beyond(piece_bvh, o, h.axis, clear), h.r0, h.r1) <= 0) ++m.open_rim_lines;
     }
     for (const HoleCylinder& c : core_holes)
       if (dot(c.axis, h.axis) > 0) {

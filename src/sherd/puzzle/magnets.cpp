@@ -41,18 +41,6 @@ void hole_frame(const Vec3& axis, Vec3& u, Vec3& w) {
   w = cross(axis, u);
 }
 
-//! Sorted hits of the line origin + t dir (t any sign) with the mesh, from far before origin.
-std::vector<double> line_hits(const Bvh& bvh, const Vec3& origin, const Vec3& dir) {
-  const double back = 1e4;
-  std::vector<double> t = ray_hits(bvh, origin - back * dir, dir);
-  std::vector<double> out;
-  for (double x : t) {
-    x -= back;
-    if (out.empty() || std::abs(x - out.back()) > 1e-7) out.push_back(x);
-  }
-  return out;
-}
-
 //! The material interval [in, out] of a line that contains axial coordinate x,
 //! or the first one starting after x; empty (in > out) when there is none.
 std::pair<double, double> interval_at_or_after(const std::vector<double>& hits, double x) {
@@ -68,8 +56,19 @@ struct Candidate {
 };
 
 //! Evaluates a hole on direction d: faces over the disc, skin, edges, core room.
+//! Whether the shell and the core hold no material within a hole's radius of O
+//! (+1 mm), so that evaluate casts its lines from O's plane on (see line_hits_beyond).
+struct ClearAtO {
+  bool shell = false, core = false;
+};
+
+ClearAtO clear_at_o(const Bvh& shell, const Bvh* core, const MagnetOptions& opt) {
+  const double r = prism_radius((opt.diameter + opt.diameter_clearance) / 2, opt.sides) + 1;
+  return {clear_around_origin(shell, r), core && clear_around_origin(*core, r)};
+}
+
 Candidate evaluate(const Vec3& d, const std::vector<Vec3>& outline, const Bvh& shell, const Bvh* core,
-                   const MagnetOptions& opt, double kerf) {
+                   const MagnetOptions& opt, double kerf, const ClearAtO& clear) {
   Candidate c;
   Magnet& m = c.magnet;
   m.direction = d;
@@ -102,7 +101,7 @@ Candidate evaluate(const Vec3& d, const std::vector<Vec3>& outline, const Bvh& s
   std::vector<std::pair<double, double>> walls;
   c.face_min = kInf, c.face_max = -kInf;
   for (const Vec3& o : offsets) {
-    auto iv = interval_at_or_after(line_hits(shell, o, d), 0.5 * m.piece_face_r);
+    auto iv = interval_at_or_after(line_hits_beyond(shell, o, d, clear.shell), 0.5 * m.piece_face_r);
     if (!(iv.first <= iv.second) || std::abs(iv.first - m.piece_face_r) > 2 * rh) {
       c.failure = "the inner face is broken or too steep over the hole";
       return c;
@@ -129,7 +128,7 @@ Candidate evaluate(const Vec3& d, const std::vector<Vec3>& outline, const Bvh& s
   for (std::size_t i = 0; i < offsets.size(); ++i) {
     double face = walls[i].first, top = -kInf, below = -kInf;
     if (core) {
-      std::vector<double> h = line_hits(*core, offsets[i], d);
+      std::vector<double> h = line_hits_beyond(*core, offsets[i], d, clear.core);
       for (std::size_t j = 0; j < h.size(); ++j)
         if (h[j] < face && j % 2 == 1) top = h[j], below = h[j - 1];
       if (!(top > -kInf)) {
@@ -146,7 +145,7 @@ Candidate evaluate(const Vec3& d, const std::vector<Vec3>& outline, const Bvh& s
   m.core_face_r = axis_core;
   {  // the axis line's own core face
     if (core) {
-      std::vector<double> h = line_hits(*core, {0, 0, 0}, d);
+      std::vector<double> h = line_hits_beyond(*core, {0, 0, 0}, d, clear.core);
       for (std::size_t j = 1; j < h.size(); j += 2)
         if (h[j] < m.piece_face_r) m.core_face_r = h[j];
     }
@@ -267,6 +266,7 @@ MagnetPlacement place_magnets(const std::vector<Vec3>& outline, const Bvh& shell
   std::vector<double> faces;
   std::size_t tried = 0;
   std::string last_failure;
+  const ClearAtO clear = clear_at_o(shell, core, opt);
   double cap = 1;  // cosine of the smallest cap about centre holding the outline: skip the rest cheaply
   for (const Vec3& v : outline) cap = std::min(cap, dot(v, centre));
   if (cap < 0.05) cap = -2;  // a cap of 90 degrees or more is not convex: no shortcut
@@ -277,7 +277,7 @@ MagnetPlacement place_magnets(const std::vector<Vec3>& outline, const Bvh& shell
     for (const Vec3& d : fibonacci_directions(step / r_est)) {
       if (dot(d, centre) < cap - 1e-9 || !locator.contains(d)) continue;
       ++tried;
-      Candidate c = evaluate(d, outline, shell, core, opt, kerf);
+      Candidate c = evaluate(d, outline, shell, core, opt, kerf, clear);
       if (c.magnet.piece_face_r > 0) faces.push_back(c.magnet.piece_face_r);
       if (c.failure.empty()) good.push_back(std::move(c));
       else last_failure = c.failure;
@@ -323,10 +323,11 @@ MagnetPlacement magnets_at(const std::vector<Vec3>& points, const std::vector<Ve
   check_options(opt);
   MagnetPlacement out;
   PolygonLocator locator(outline);
+  const ClearAtO clear = clear_at_o(shell, core, opt);
   for (std::size_t i = 0; i < points.size(); ++i) {
     const Vec3 d = normalized(points[i]);
     if (!locator.contains(d)) continue;
-    Candidate c = evaluate(d, outline, shell, core, opt, kerf);
+    Candidate c = evaluate(d, outline, shell, core, opt, kerf, clear);
     if (c.failure.empty()) {
       bool overlaps = false;
       for (const Magnet& m : out.magnets)
