@@ -114,6 +114,29 @@ TEST(Raycast, FirstHitIsTheNearestOfAllHits) {
   EXPECT_NEAR(first_hit(build_bvh(cube()), {0.3, 0.4, -2}, {0, 0, 1}), 2, 1e-12);
 }
 
+TEST(Raycast, LineHitsBeyondAreThePositiveLineHitsWhenOIsClear) {
+  UrnProfile p;
+  p.outer = {{40, 0}, {60, 50}, {45, 100}};
+  TriMesh urn = make_urn(p, 3000);
+  for (auto& v : urn.vertices) v.z -= 50;  // O in the cavity, mid-height
+  Bvh bvh = build_bvh(urn);
+  ASSERT_TRUE(clear_around_origin(bvh, 5));
+  EXPECT_FALSE(clear_around_origin(bvh, 80)) << "the wall lies within 80 mm of O";
+  Rng rng(9);
+  for (int i = 0; i < 200; ++i) {
+    Vec3 o{4 * rng.signed_unit(), 4 * rng.signed_unit(), 4 * rng.signed_unit()};
+    Vec3 d = rng.unit_vector();
+    std::vector<double> all = line_hits(bvh, o, d), positive;
+    for (double t : all)
+      if (t > 0) positive.push_back(t);
+    std::vector<double> beyond = line_hits_beyond(bvh, o, d, true);
+    ASSERT_EQ(beyond.size(), positive.size());
+    for (std::size_t k = 0; k < beyond.size(); ++k) EXPECT_NEAR(beyond[k], positive[k], 1e-9);
+    EXPECT_EQ(beyond.size() % 2, 0u) << "entries and exits pair up from a point outside";
+  }
+  EXPECT_FALSE(clear_around_origin(build_bvh(cube()), 0.1)) << "O is a corner of the unit cube";
+}
+
 TEST(Raycast, DistanceMatchesBruteForceOnUrn) {
   UrnProfile p;
   p.outer = {{40, 0}, {60, 50}, {45, 100}};
