@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -85,10 +86,39 @@ TEST(GuideLines, GroovesTraceSharedEdgesOnceAndStraddleTheCore) {
     }
     EXPECT_LT(lo, 99.5 - opt.depth + 0.05);
     EXPECT_GT(hi, 99.5);
-    length += distance(g.vertices[0], g.vertices[2]) * 99.5 / norm(g.vertices[0]);
+    // Each box reaches width / 2 past both ends of its stretch.
+    length += distance(g.vertices[0], g.vertices[2]) * 99.5 / norm(g.vertices[0]) - opt.width;
   }
   EXPECT_NEAR(length, circumference, 0.01 * circumference);
   EXPECT_NE(solids_scad(grooves).find("[["), std::string::npos);
+}
+
+// Boxes that only touched face to face left the rendered core with coincident
+// vertices (not closed): neighbours along an edge, and the edges meeting at a
+// vertex, must overlap by about a groove width.
+TEST(GuideLines, NeighbouringGroovesOverlapByAWidth) {
+  const Bvh core = build_bvh(testing::sphere(99.5, 91));
+  std::vector<Vec3> top;
+  for (int i = 0; i < 8; ++i) top.push_back({std::cos(i * std::numbers::pi / 4), std::sin(i * std::numbers::pi / 4), 0});
+  GuideLineOptions opt;
+  auto grooves = guide_line_grooves({top}, core, opt);
+  ASSERT_GT(grooves.size(), 8u);
+  // Each box's angular span about z along the equator, start to end.
+  std::vector<std::pair<double, double>> spans;
+  for (const TriMesh& g : grooves) {
+    auto angle = [](const Vec3& v) { return std::atan2(v.y, v.x); };
+    double a0 = angle(g.vertices[0]), a1 = angle(g.vertices[2]);
+    if (a1 < a0) a1 += 2 * std::numbers::pi;
+    spans.push_back({a0, a1});
+  }
+  std::sort(spans.begin(), spans.end());
+  const double want = opt.width / 99.5;  // radians on the core
+  for (std::size_t i = 0; i < spans.size(); ++i) {
+    const auto& next = spans[(i + 1) % spans.size()];
+    const double next_start = next.first + (i + 1 == spans.size() ? 2 * std::numbers::pi : 0);
+    const double overlap = spans[i].second - next_start;
+    EXPECT_NEAR(overlap, want, 0.05 * want) << "box " << i;
+  }
 }
 
 }  // namespace

@@ -181,12 +181,17 @@ std::vector<TriMesh> guide_line_grooves(const std::vector<std::vector<Vec3>>& ou
       const double r_mid = core_r(normalized(a + b));
       if (r_mid <= 0) continue;
       const int pieces = std::max(1, static_cast<int>(std::ceil(angle * r_mid / opt.segment)));
+      // Each box reaches half a width past both ends of its stretch: boxes that only
+      // touched face to face (neighbours on an edge, edges at a vertex) leave the
+      // engine's difference with coincident vertices, a core that is not closed.
+      const double reach = 0.5 * opt.width / (angle * r_mid);
       for (int k = 0; k < pieces; ++k) {
         // Points along the great circle from a to b.
         auto at = [&](double t) { return std::cos(t * angle) * a + std::sin(t * angle) * normalized(cross(n, a)); };
-        const Vec3 p = at(double(k) / pieces), q = at(double(k + 1) / pieces);
-        const double rp = core_r(p), rq = core_r(q);
+        const double t0 = double(k) / pieces, t1 = double(k + 1) / pieces;
+        const double rp = core_r(at(t0)), rq = core_r(at(t1));
         if (rp <= 0 || rq <= 0) continue;
+        const Vec3 p = at(t0 - reach), q = at(t1 + reach);
         const double r0 = std::min(rp, rq) - opt.depth, r1 = std::max(rp, rq) + 0.3;
         TriMesh m;
         for (int c = 0; c < 8; ++c)  // x radial, y along the edge, z across the wall (like kerf slabs)

@@ -53,7 +53,9 @@ struct GuideLineOptions {
 };
 
 //! One thin box per short stretch of every fragment edge (shared edges once),
-//! straddling the core surface from depth below it to 0.3 mm above, for
+//! reaching width / 2 past both ends of the stretch (neighbouring boxes overlap,
+//! never touch face to face), straddling the core surface from depth below it
+//! to 0.3 mm above, for
 //! sherd_core's `grooves` (CoreLayout::grooves = solids_scad(...)). Stretches
 //! whose ray from O misses the core are left out.
 std::vector<TriMesh> guide_line_grooves(const std::vector<std::vector<Vec3>>& outlines, const Bvh& core,
