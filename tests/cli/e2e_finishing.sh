@@ -123,7 +123,7 @@ if m is None or core is None:
     check(False, "guide: sherd build wrote manifest.json and stl/core.stl")
 else:
     check(rc == 0 and m["ok"], "guide: sherd verify passes: " + summary(m))
-    # KNOWN SHERD BUG (6f65e31), this check and verify above: 136 edges in four triangles where consecutive groove boxes meet.
+    # Failed before guide_line_grooves overlapped its boxes (136 edges in four triangles where boxes touched).
     check(closed(core), f"guide: the grooved core.stl is closed ({core['bad_edges']} edges not in two triangles, "
                         f"{core['misoriented']} misoriented, {core['components']} parts)")
     removed = V0 - core["volume"]
