@@ -314,6 +314,19 @@ TEST(WorkerPool, HoldsOneEngineAtATime) {
   EXPECT_EQ(pool.idle(), 1u);
 }
 
+// A worker that dies right after a good reply: the job it had not started yet
+// goes to a fresh worker instead of failing.
+TEST_F(RenderJobs, JobOfAWorkerThatDiedAfterReplyingIsTriedAgain) {
+  auto node = find_on_path("node");
+  if (!node) GTEST_SKIP() << "node is not on PATH, so the worker protocol cannot be tested";
+  engine_.worker_argv = {node->string(), (kFakes / "fake-worker.mjs").string()};
+  opt_.jobs = 1;
+  auto r = render_jobs(engine_, {job("b0", "bye"), job("b1", "ok"), job("b2", "bye"), job("b3", "ok")}, opt_);
+  ASSERT_TRUE(all_ok(r)) << summary(r);
+  for (int i : {1, 3})  // each after a death, on a fresh worker
+    EXPECT_NE(read_text(r[i].log).find(" job 1\n"), std::string::npos) << read_text(r[i].log);
+}
+
 // True if an STL (binary, as the engines write with --export-format binstl, or
 // ASCII) has a vertex at (10, 10, 10).
 bool has_corner_10(const std::string& stl) {

@@ -1,6 +1,6 @@
 // A stand-in for `openscad-wasm.mjs --worker`, for the driver's tests: reads JSON job
 // lines on stdin and answers one line each, choosing what to do from "// fake: MODE" in
-// the job's .scad like fake-engine.sh (ok, crash, segv, hang, empty). Every reply's stderr
+// the job's .scad like fake-engine.sh (ok, crash, segv, hang, empty; bye: replies, then dies). Every reply's stderr
 // names the worker's pid and how many jobs it has served, so tests can see reuse.
 import fs from "node:fs";
 import readline from "node:readline";
@@ -21,6 +21,9 @@ for await (const line of rl) {
   if (mode === "segv") process.kill(process.pid, "SIGSEGV");
   if (mode === "hang") await new Promise(() => setInterval(() => {}, 1000));
   if (mode === "crash") { code = 1; stderr += `ERROR: Parser error in file "${input}", line 2: syntax error\n`; }
-  if (mode === "ok" || mode === "slow") fs.writeFileSync(out, stl);
-  process.stdout.write(JSON.stringify({ id: job.id, code, stdout: "", stderr, seconds: 0 }) + "\n");
+  if (mode === "ok" || mode === "slow" || mode === "bye") fs.writeFileSync(out, stl);
+  const reply = JSON.stringify({ id: job.id, code, stdout: "", stderr, seconds: 0 }) + "\n";
+  // bye: a good reply, then the worker dies before the next job (as a crash in clean-up would).
+  if (mode === "bye") process.stdout.write(reply, () => process.kill(process.pid, "SIGSEGV"));
+  else process.stdout.write(reply);
 }

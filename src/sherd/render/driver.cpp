@@ -69,7 +69,7 @@ double physical_memory_gb() {
 class Batch {
  public:
   Batch(const Engine& engine, const std::vector<RenderJob>& jobs, const RenderOptions& opt)
-      : engine_(engine), jobs_(jobs), opt_(opt), results_(jobs.size()) {}
+      : engine_(engine), jobs_(jobs), opt_(opt), results_(jobs.size()), retried_(jobs.size()) {}
 
   std::vector<JobResult> run();
 
@@ -87,6 +87,7 @@ class Batch {
   std::vector<JobResult> results_;
   std::vector<Slot> slots_;
   std::deque<int> queue_;
+  std::vector<std::string> retried_;  // per job: why its first attempt was retried, or ""
   double running_gb_ = 0;
   double budget_gb_ = 0;
   std::unique_ptr<Progress> progress_;
@@ -186,7 +187,19 @@ void Batch::service(Slot& slot) {
   }
   if (!open) {
     int status = reap(c);
-    finish(slot, JobStatus::Failed, status, "the engine worker died (" + describe_wait_status(status) + ")");
+    const std::string why = "the engine worker died (" + describe_wait_status(status) + ")";
+    std::string& note = retried_[static_cast<size_t>(slot.job)];
+    if (note.empty()) {
+      // The worker may have been dying before this job reached it (a crash
+      // right after its previous reply): once more, on a fresh worker, first.
+      note = "# first attempt: " + why + "; tried again on a fresh worker\n" + slot.output;
+      running_gb_ -= jobs_[static_cast<size_t>(slot.job)].memory_gb;
+      remove_temp_files(temp_output(fs::absolute(jobs_[static_cast<size_t>(slot.job)].output)));
+      queue_.push_front(slot.job);
+      slot.job = -1;
+      return;
+    }
+    finish(slot, JobStatus::Failed, status, why);
   }
 }
 
@@ -236,7 +249,8 @@ void Batch::write_log(const Slot& slot, JobResult& r) {
   r.log = opt_.log_dir / (r.name + ".log");
   std::ofstream log(r.log);
   log << "# job: " << r.name << "\n# engine: " << engine_.name() << "\n# command: " << slot.command << "\n"
-      << slot.output << (slot.output.empty() || slot.output.back() == '\n' ? "" : "\n")
+      << retried_[static_cast<size_t>(slot.job)] << slot.output
+      << (slot.output.empty() || slot.output.back() == '\n' ? "" : "\n")
       << fmt::format("# result: {} after {:.2f} s", to_string(r.status), r.seconds)
       << (r.message.empty() ? "" : ": " + r.message) << "\n";
   if (!log) r.log.clear();
