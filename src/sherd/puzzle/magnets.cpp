@@ -53,6 +53,7 @@ struct Candidate {
   Magnet magnet;
   double face_min = 0, face_max = 0;  // inner-face axial range over the hole disc
   std::string failure;                // empty when the hole fits
+  bool near_edge = false;             // failed for being too near a fracture wall
 };
 
 //! Evaluates a hole on direction d: faces over the disc, skin, edges, core room.
@@ -96,6 +97,7 @@ Candidate evaluate(const Vec3& d, const std::vector<Vec3>& outline, const Bvh& s
   if (m.piece_face_r * wall_per_mm - rh < opt.edge_margin + kerf / 2) {
     m.edge_distance = m.piece_face_r * wall_per_mm - rh;
     c.failure = fmt::format("{:.2f} mm from a fracture edge, need {}", m.edge_distance, opt.edge_margin + kerf / 2);
+    c.near_edge = true;
     return c;
   }
   std::vector<std::pair<double, double>> walls;
@@ -121,6 +123,7 @@ Candidate evaluate(const Vec3& d, const std::vector<Vec3>& outline, const Bvh& s
   m.edge_distance = distance_to_walls(outline, c.face_min * d) - rh;
   if (m.edge_distance < opt.edge_margin + kerf / 2) {
     c.failure = fmt::format("{:.2f} mm from a fracture edge, need {}", m.edge_distance, opt.edge_margin + kerf / 2);
+    c.near_edge = true;
     return c;
   }
   // Core face: the last core surface crossing before the piece face, per line.
@@ -265,7 +268,9 @@ MagnetPlacement place_magnets(const std::vector<Vec3>& outline, const Bvh& shell
   std::vector<Candidate> good;
   std::vector<double> faces;
   std::size_t tried = 0;
-  std::string last_failure;
+  // Why the last candidate failed; a reason other than a near wall says more
+  // (every piece has candidates near its walls), so it wins.
+  std::string last_failure, last_edge_failure;
   const ClearAtO clear = clear_at_o(shell, core, opt);
   double cap = 1;  // cosine of the smallest cap about centre holding the outline: skip the rest cheaply
   for (const Vec3& v : outline) cap = std::min(cap, dot(v, centre));
@@ -280,7 +285,7 @@ MagnetPlacement place_magnets(const std::vector<Vec3>& outline, const Bvh& shell
       Candidate c = evaluate(d, outline, shell, core, opt, kerf, clear);
       if (c.magnet.piece_face_r > 0) faces.push_back(c.magnet.piece_face_r);
       if (c.failure.empty()) good.push_back(std::move(c));
-      else last_failure = c.failure;
+      else (c.near_edge ? last_edge_failure : last_failure) = c.failure;
     }
     if (good.size() >= static_cast<std::size_t>(3 * std::max(1, opt.k_max))) break;
   }
@@ -290,7 +295,9 @@ MagnetPlacement place_magnets(const std::vector<Vec3>& outline, const Bvh& shell
   if (good.empty()) {
     if (out.planned > 0)
       out.problems.push_back(fmt::format("no room for a magnet among {} candidates (last: {})", tried,
-                                         last_failure.empty() ? "none inside the outline" : last_failure));
+                                         !last_failure.empty()        ? last_failure
+                                         : !last_edge_failure.empty() ? last_edge_failure
+                                                                      : "none inside the outline"));
     return out;
   }
   auto first = std::max_element(good.begin(), good.end(), [](const Candidate& a, const Candidate& b) {
