@@ -24,10 +24,11 @@ module sherd_below(frame, size) {
 //   holes:  magnet holes [[axis, r0, r1, radius], ...]: a prism of hole_sides
 //           sides circumscribing the circle, along the unit vector axis from
 //           r0 to r1 mm from O (the same radial lines as the pieces' holes).
-//   fused:  base pieces fused to the core, [[stl, sector_points, sector_faces], ...]:
-//           the piece plus the gap under it (its sector within the inner surface).
+//   fused:  base pieces fused to the core, [[sector_points, sector_faces], ...]:
+//           the artefact's solid (outer, a closed surface) within each sector,
+//           so the piece, the gap under it and the core are one solid.
 //   grooves: guide-line polyhedra [[points, faces], ...] cut into the surface.
-module sherd_core(core, spindle_d, size, frame = undef, bottom_z = undef, holes = [], fused = [], inner = undef,
+module sherd_core(core, spindle_d, size, frame = undef, bottom_z = undef, holes = [], fused = [], outer = undef,
                   grooves = [], hole_sides = 32) {
   difference() {
     union() {
@@ -36,12 +37,9 @@ module sherd_core(core, spindle_d, size, frame = undef, bottom_z = undef, holes 
         import(core, convexity = 10);
         sherd_below(frame, size);
       }
-      for (f = fused) {
-        import(f[0], convexity = 10);
-        intersection() {
-          import(inner, convexity = 10);
-          polyhedron(points = f[1], faces = f[2]);
-        }
+      for (f = fused) intersection() {
+        import(outer, convexity = 10);
+        polyhedron(points = f[0], faces = f[1]);
       }
     }
     if (spindle_d > 0) cylinder(d = spindle_d, h = 4 * size, center = true, $fn = 64);
@@ -86,13 +84,13 @@ module sherd_pin_holes(a, sites, d, len) {
 // the pin holes of both cut faces, laid on its first cut face (z = 0) for
 // printing. sites[j] holds the pin sites of the face at 360 j / K degrees.
 module sherd_core_section(core, k, K, spindle_d, size, sites, pin_d, pin_len, frame = undef, bottom_z = undef,
-                          holes = [], fused = [], inner = undef, grooves = [], hole_sides = 32) {
+                          holes = [], fused = [], outer = undef, grooves = [], hole_sides = 32) {
   a0 = 360 * k / K;
   a1 = 360 * (k + 1) / K;
   rotate([90, 0, 0]) rotate([0, 0, -a0])
     difference() {
       intersection() {
-        sherd_core(core, spindle_d, size, frame, bottom_z, holes, fused, inner, grooves, hole_sides);
+        sherd_core(core, spindle_d, size, frame, bottom_z, holes, fused, outer, grooves, hole_sides);
         sherd_wedge(a0, a1, size);
       }
       sherd_pin_holes(a0, sites[k], pin_d, pin_len);

@@ -26,11 +26,11 @@ TEST(CoreMagnets, HolesAndFusedPiecesReachCoreAndSections) {
   so.r_near = 10;
   SectorGeometry g = sector_geometry({{1, 0, -0.2}, {0, 1, -0.2}, {0, 0, -1}}, so);
   g.r_far = far_radius_for(g, 120);
-  layout.fused.push_back({"../stl/piece_03.stl", sector_mesh(g)});
+  layout.fused.push_back(sector_mesh(g));
   const std::string core = core_scad(ShellScadPaths{}, layout, opt);
   EXPECT_NE(core.find("holes = " + holes_scad(layout.magnet_holes)), std::string::npos);
-  EXPECT_NE(core.find("\"../stl/piece_03.stl\""), std::string::npos);
-  EXPECT_NE(core.find("inner = \"../mesh/inner.stl\""), std::string::npos);
+  EXPECT_NE(core.find("fused = [\n    [[["), std::string::npos) << "one [points, faces] per fused sector";
+  EXPECT_NE(core.find("outer = \"../mesh/outer.stl\""), std::string::npos);
   const std::string section = core_section_scad(1, ShellScadPaths{}, layout, opt);
   EXPECT_NE(section.find("holes = "), std::string::npos);
   EXPECT_NE(section.find("fused = "), std::string::npos);

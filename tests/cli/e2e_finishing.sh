@@ -3,9 +3,8 @@
 # wall, shell.mode solidify, 8 pieces, 3000 triangles) rendered with the
 # default engine, three times into fresh folders:
 #   plain: neither option, the reference core;
-#   fuse:  base.pieces 2, base.fuse true: the two base pieces are unioned into
-#          core.scad (sherd_core imports stl/piece_NN.stl and fills the
-#          clearance gap with inner.stl ∩ the piece's sector);
+#   fuse:  base.pieces 2, base.fuse true: the two base pieces are part of the
+#          core (sherd_core unions outer.stl ∩ each base piece's sector);
 #   guide: finish.guide_lines true: grooves cut into the core along every
 #          fragment edge.
 # The STLs are checked in Python, independently of sherd: the cores must be
@@ -100,22 +99,20 @@ else:
     base = [p for p in m["pieces"] if p["magnets"]["base"]]
     check(len(base) == 2 and all(p["magnets"]["placed"] == 0 for p in base), "fuse: 2 base pieces, no magnets in them")
     check(rc == 0 and m["ok"], "fuse: sherd verify passes: " + summary(m))
-    # KNOWN SHERD BUG (6f65e31): passes only while the pieces are missing (next check); once the
-    # core really imports them (`sherd build --force` a second time) it has 1460 non-manifold edges.
+    # Failed when the core imported the piece STLs and filled the gap under them with inner ∩ sector
+    # (1460 non-manifold edges where the two met face to face).
     check(closed(core), f"fuse: the fused core.stl is closed ({core['bad_edges']} edges not in two triangles, "
                         f"{core['misoriented']} misoriented, {core['components']} parts)")
     base_volume = sum(solid(os.path.join(out, p["stl"]))["volume"] for p in base)
     gained = core["volume"] - V0
     print(f"fuse: core {core['volume']:.0f} mm³ - plain core {V0:.0f} mm³ = {gained:.0f} mm³; "
           f"base pieces {base_volume:.0f} mm³ ({gained / base_volume:.3f} of them)")
-    # KNOWN SHERD BUG (6f65e31), these two checks: the core renders before the base pieces'
-    # STLs exist (no render dependency), OpenSCAD warns "Can't open import file"
-    # and the core gains only the clearance filler (~27000 mm³).
-    # The pieces plus the 0.5 mm clearance gap under them: between 1 and 1.15 times the pieces.
+    # Failed when the core imported the piece STLs before they were rendered (it gained only the
+    # gap filler, ~27000 mm³). The pieces plus the clearance gap under them: 1 to 1.15 times the pieces.
     check(base_volume * 0.99 <= gained <= base_volume * 1.15,
           "fuse: the core holds the base pieces (core gained 0.99 to 1.15 times their volume)")
     log = open(os.path.join(out, "logs/core.log")).read()
-    check("Can't open import file" not in log, "fuse: core render found every fused piece STL (logs/core.log)")
+    check("Can't open import file" not in log, "fuse: core render found every file it imports (logs/core.log)")
 
 # finish.guide_lines: grooves remove a little material.
 out, rc, m, core = run("guide")

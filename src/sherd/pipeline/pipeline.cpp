@@ -299,7 +299,10 @@ void run_scad(const Config& c, const RunFlags& flags) {
   }
   mk.shared_inputs = shared_inputs();
   if (!core_targets(out).empty())
-    for (const auto& t : write_core_scad(c, out, plan)) mk.targets.push_back(t);
+    for (const auto& t : write_core_scad(c, out, plan)) {
+      mk.targets.push_back(t);
+      if (c.at("base.fuse").get<bool>()) mk.target_inputs.push_back({t, {"mesh/outer.stl"}});  // the fused solid
+    }
   if (!mk.targets.empty() && fs::exists(out.scad("shell"))) {
     mk.mesh_targets = {"shell"};
     mk.mesh_inputs = {"mesh/outer.stl", "mesh/inner.stl", "scad/shell_lib.scad"};
@@ -348,6 +351,7 @@ bool run_render(const Config& c, const RunFlags& flags) {
     j.scad = out.scad(t);
     j.output = out.stl(t);
     j.inputs = {out.mesh_dir() / "core_surface.stl", out.scad("shell_lib")};
+    if (c.at("base.fuse").get<bool>()) j.inputs.push_back(out.mesh_dir() / "outer.stl");  // the fused solid
     std::error_code ec;
     j.cost = static_cast<double>(fs::file_size(j.inputs.front(), ec));
     jobs.push_back(std::move(j));

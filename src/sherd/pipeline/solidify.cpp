@@ -118,7 +118,7 @@ std::vector<std::string> write_core_scad(const Config& c, const Layout& out, con
   layout.hole_sides = mopt.sides;
   if (c.at("base.fuse").get<bool>())
     for (const auto& p : plan.pieces)
-      if (p.base && p.holds_material) layout.fused.push_back({"../stl/" + p.name + ".stl", sector_mesh(p.sector)});
+      if (p.base && p.holds_material) layout.fused.push_back(sector_mesh(p.sector));
   if (c.at("finish.guide_lines").get<bool>()) {
     Bvh core_bvh = build_bvh(read_mesh(out.mesh_dir() / "core_surface.stl"));
     layout.grooves = solids_scad(guide_line_grooves(outlines, core_bvh, {}));

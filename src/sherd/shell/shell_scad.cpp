@@ -58,10 +58,10 @@ std::string core_arguments(const ShellScadPaths& paths, const CoreLayout& layout
     if (layout.hole_sides != 32) s += ", hole_sides = " + std::to_string(layout.hole_sides);
   }
   if (!layout.fused.empty()) {
-    s += ",\n  inner = " + scad_string_literal(paths.inner) + ",\n  fused = [";
+    s += ",\n  outer = " + scad_string_literal(paths.outer) + ",\n  fused = [";
     for (std::size_t i = 0; i < layout.fused.size(); ++i) {
-      const auto& [stl, m] = layout.fused[i];
-      s += (i ? ",\n    [" : "\n    [") + scad_string_literal(stl) + ", [";
+      const TriMesh& m = layout.fused[i];
+      s += (i ? ",\n    [[" : "\n    [[");
       for (std::size_t k = 0; k < m.vertices.size(); ++k)
         s += (k ? ", [" : "[") + scad_number(m.vertices[k].x) + ", " + scad_number(m.vertices[k].y) + ", " +
              scad_number(m.vertices[k].z) + "]";

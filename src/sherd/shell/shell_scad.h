@@ -41,8 +41,9 @@ struct CoreLayout {
   std::vector<std::vector<PinSite>> sites;  //!< per cut face j (angle 360 j / K)
   std::vector<HoleCylinder> magnet_holes;   //!< core_hole() of every magnet; empty = none
   int hole_sides = 32;                      //!< MagnetOptions::sides
-  //! Base pieces fused to the core: the piece STL (relative to scad/) and its sector_mesh().
-  std::vector<std::pair<std::string, TriMesh>> fused;
+  //! Base pieces fused to the core: the sector_mesh() of each; the core gains
+  //! the artefact's solid (outer surface) within them.
+  std::vector<TriMesh> fused;
   std::string grooves;                      //!< guide-line polyhedra literal; empty = none
 };
 
