@@ -98,6 +98,8 @@ if m is None or core is None:
 else:
     base = [p for p in m["pieces"] if p["magnets"]["base"]]
     check(len(base) == 2 and all(p["magnets"]["placed"] == 0 for p in base), "fuse: 2 base pieces, no magnets in them")
+    check(all(not p["print"] for p in base) and all(p["print"] for p in m["pieces"] if not p["magnets"]["base"]),
+          "fuse: manifest.json says not to print the fused base pieces, and to print every other piece")
     check(rc == 0 and m["ok"], "fuse: sherd verify passes: " + summary(m))
     # Failed when the core imported the piece STLs and filled the gap under them with inner ∩ sector
     # (1460 non-manifold edges where the two met face to face).

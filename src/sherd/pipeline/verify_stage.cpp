@@ -133,6 +133,8 @@ bool run_verify(const Config& c, const RunFlags& flags) {
       manifest["ok"] = false;
       pm["problems"].push_back("magnets: " + magnet_reports[i]["problems"][0].get<std::string>());
     }
+    // A fused base piece is printed as part of the core: its own STL only checks the cut.
+    pm["print"] = !(planned.base && c.at("base.fuse").get<bool>());
     pm["stl"] = (fs::path("stl") / (pm["name"].get<std::string>() + ".stl")).string();
     pm["scad"] = (fs::path("scad") / (pm["name"].get<std::string>() + ".scad")).string();
     for (const auto& j : render_log.value("jobs", json::array()))
@@ -171,9 +173,10 @@ bool run_verify(const Config& c, const RunFlags& flags) {
   write_json(out.manifest(), manifest);
 
   for (const auto& pm : manifest["pieces"])
-    say(flags, fmt::format("verify: {} {:>10.0f} mm³ {:>7} triangles {} magnets  {}", pm["name"].get<std::string>(),
+    say(flags, fmt::format("verify: {} {:>10.0f} mm³ {:>7} triangles {} magnets  {}{}", pm["name"].get<std::string>(),
                            pm["volume_mm3"].get<double>(), pm["triangles"].get<std::size_t>(),
-                           pm["magnets"].value("found", 0), pm["ok"].get<bool>() ? "ok" : pm["problems"][0].get<std::string>()));
+                           pm["magnets"].value("found", 0), pm["ok"].get<bool>() ? "ok" : pm["problems"][0].get<std::string>(),
+                           pm["print"].get<bool>() ? "" : " (fused to the core: print core.stl, not this one)"));
   for (const auto& problem : report.problems) say(flags, "verify: " + problem);
   bool ok = manifest["ok"].get<bool>();
   say(flags, fmt::format("verify: {} — pieces {:.6g} mm³, shell {:.6g} mm³ ({:.4f} % apart); {}",
