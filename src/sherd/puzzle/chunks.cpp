@@ -1,19 +1,16 @@
 #include "sherd/puzzle/chunks.h"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
-#include <exception>
-#include <mutex>
 #include <numbers>
-#include <thread>
 #include <unordered_map>
 
 #include <fmt/format.h>
 
 #include "sherd/errors.h"
+#include "sherd/parallel.h"
 #include "sherd/mesh/read_mesh.h"
 
 namespace sherd {
@@ -396,34 +393,19 @@ std::vector<ChunkResult> write_chunks(const TriMesh& shell, const std::vector<Ch
                                       const std::filesystem::path& dir, const ChunkOptions& opt) {
   std::vector<ChunkResult> results(requests.size());
   std::filesystem::create_directories(dir);
-  std::atomic<size_t> next{0};
-  std::exception_ptr error;
-  std::mutex error_mutex;
-  auto work = [&] {
-    for (size_t i = next++; i < requests.size(); i = next++) {
-      auto t0 = std::chrono::steady_clock::now();
-      try {
-        ChunkResult& r = results[i];
-        r.name = requests[i].name;
-        auto region = chunk_region(requests[i].outline, opt);
-        if (!region.empty()) {
-          TriMesh chunk = cut_chunk(shell, region, opt);
-          r.triangles = chunk.triangles.size();
-          r.file = dir / (r.name + ".stl");
-          write_stl(chunk, r.file);
-        }
-      } catch (...) {
-        std::lock_guard lock(error_mutex);
-        if (!error) error = std::current_exception();
-      }
-      results[i].seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  parallel_for(requests.size(), static_cast<unsigned>(std::max(1, opt.threads)), [&](std::size_t i) {
+    auto t0 = std::chrono::steady_clock::now();
+    ChunkResult& r = results[i];
+    r.name = requests[i].name;
+    auto region = chunk_region(requests[i].outline, opt);
+    if (!region.empty()) {
+      TriMesh chunk = cut_chunk(shell, region, opt);
+      r.triangles = chunk.triangles.size();
+      r.file = dir / (r.name + ".stl");
+      write_stl(chunk, r.file);
     }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < std::max(1, opt.threads); ++t) pool.emplace_back(work);
-  work();
-  for (auto& t : pool) t.join();
-  if (error) std::rethrow_exception(error);
+    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  });
   return results;
 }
 

@@ -1,12 +1,11 @@
 #include "sherd/puzzle/magnet_plan.h"
 
 #include <algorithm>
-#include <atomic>
-#include <thread>
 
 #include <fmt/format.h>
 
 #include "sherd/errors.h"
+#include "sherd/parallel.h"
 #include "sherd/puzzle/base.h"
 
 namespace sherd {
@@ -22,19 +21,11 @@ MagnetPlan plan_magnets(const std::vector<std::vector<Vec3>>& outlines, const st
     plan.pieces.resize(outlines.size());
     // Pieces are independent: spread them over the cores; each result has its
     // own slot, so the plan does not depend on the thread count.
-    std::atomic<std::size_t> next{0};
-    auto work = [&] {
-      for (std::size_t i; (i = next++) < outlines.size();) {
-        const bool holds = i >= holds_material.size() || holds_material[i];
-        if (holds && !is_base_piece(base, static_cast<int>(i)))
-          plan.pieces[i] = place_magnets(outlines[i], shell, core, opt, kerf);
-      }
-    };
-    unsigned n = std::max(1u, std::min(std::thread::hardware_concurrency(), static_cast<unsigned>(outlines.size())));
-    std::vector<std::thread> threads;
-    for (unsigned t = 1; t < n; ++t) threads.emplace_back(work);
-    work();
-    for (auto& t : threads) t.join();
+    parallel_for(outlines.size(), 0, [&](std::size_t i) {
+      const bool holds = i >= holds_material.size() || holds_material[i];
+      if (holds && !is_base_piece(base, static_cast<int>(i)))
+        plan.pieces[i] = place_magnets(outlines[i], shell, core, opt, kerf);
+    });
   }
   return plan;
 }
