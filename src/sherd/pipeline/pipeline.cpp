@@ -334,12 +334,12 @@ bool run_render(const Config& c, const RunFlags& flags) {
     for (const auto& rel : shared_inputs()) j.inputs.push_back(out.root / rel);
     // What a piece costs grows with the mesh it imports: its chunk, else the shell.
     std::error_code ec;
-    if (fs::exists(chunk_file(out, p->name))) {
-      if (fs::last_write_time(chunk_file(out, p->name)) < fs::last_write_time(out.shell()))
+    if (const fs::path chunk = chunk_file(out, p->name); fs::exists(chunk)) {
+      if (fs::last_write_time(chunk) < fs::last_write_time(out.shell()))
         throw InputError(fmt::format("{} is older than {}: run `sherd plan` to cut the chunks from the new shell",
-                                     chunk_file(out, p->name).string(), out.shell().string()));
-      j.inputs.push_back(chunk_file(out, p->name));
-      j.cost = static_cast<double>(fs::file_size(chunk_file(out, p->name), ec));
+                                     chunk.string(), out.shell().string()));
+      j.inputs.push_back(chunk);
+      j.cost = static_cast<double>(fs::file_size(chunk, ec));
     } else {
       j.cost = static_cast<double>(fs::file_size(out.shell(), ec));
     }
@@ -388,8 +388,8 @@ bool run_render(const Config& c, const RunFlags& flags) {
 
 bool run_build(const Config& c, const RunFlags& build_flags) {
   // Find the engine and start its workers on a thread of their own, so Node's
-  // start, the WebAssembly's compilation and the workers' warm-up overlap the
-  // C++ stages. A failure here is reported by the stage that needs the engine.
+  // start and the WebAssembly's compilation overlap the C++ stages. A failure
+  // here is reported by the stage that needs the engine.
   RunFlags flags = build_flags;
   WorkerPool workers(c.at("render.jobs").get<int>());
   flags.workers = &workers;
