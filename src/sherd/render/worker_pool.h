@@ -10,9 +10,9 @@
 namespace sherd {
 
 //! Engine workers (see Engine::worker_argv) started ahead of render_jobs, so
-//! that their start-up (Node, compiling the WebAssembly, the worker's warm-up
-//! job) overlaps other work, and kept between render_jobs calls. Thread-safe:
-//! one thread may start it while another renders.
+//! that their start-up (Node, compiling the WebAssembly) overlaps other work,
+//! and kept between render_jobs calls. Thread-safe: one thread may start it
+//! while another renders.
 class WorkerPool {
  public:
   //! Keeps at most `size` workers; 0 = one per core.
