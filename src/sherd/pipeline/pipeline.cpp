@@ -396,7 +396,11 @@ bool run_build(const Config& c, const RunFlags& build_flags) {
   std::jthread starter([&] {
     try {
       workers.start(likely_worker_argv(engine_request(c)));  // before the probes, which start programs
-      workers.start(configured_engine(c));  // no-op when the guess was right
+      const Engine engine = configured_engine(c);
+      if (engine.worker_argv.empty())
+        workers.stop();  // a guess that a native engine overruled
+      else
+        workers.start(engine);  // no-op when the guess was right
     } catch (const std::exception&) {
     }
   });
