@@ -1,5 +1,7 @@
 #include "sherd/render/worker_pool.h"
 
+#include <signal.h>
+
 #include <algorithm>
 #include <thread>
 
@@ -44,6 +46,9 @@ void WorkerPool::give_back(const Engine& engine, Child child) {
 
 void WorkerPool::stop() {
   std::lock_guard lock(mutex_);
+  // All signalled first, then reaped: each takes ~10 ms to be torn down.
+  for (Child& c : idle_)
+    if (c.pid > 0) ::kill(-c.pid, SIGKILL);
   for (Child& c : idle_) kill_child(c);
   idle_.clear();
 }
