@@ -41,13 +41,16 @@ struct Probe {
 
 // --- what earlier runs found out (probing starts programs: 0.05-0.1 s each) ---
 
-// "size mtime" of a file, or "" if it is not one.
+// "real-path size mtime" of a file (symbolic links followed, so that a switched
+// alternative counts as a change), or "" if it is not one. A wrapper script that
+// runs another program is only as new as itself: README says how to probe again.
 std::string identity(const fs::path& p) {
   std::error_code ec;
-  if (!fs::is_regular_file(p, ec)) return "";
-  auto size = fs::file_size(p, ec);
-  auto time = fs::last_write_time(p, ec).time_since_epoch().count();
-  return ec ? "" : fmt::format("{} {}", size, time);
+  const fs::path real = fs::canonical(p, ec);
+  if (ec || !fs::is_regular_file(real, ec)) return "";
+  auto size = fs::file_size(real, ec);
+  auto time = fs::last_write_time(real, ec).time_since_epoch().count();
+  return ec ? "" : fmt::format("{} {} {}", real.string(), size, time);
 }
 
 // A probe's answer depends on the programs it runs and, for the launcher, on
