@@ -3,7 +3,8 @@
 #   bash scripts/bench/vs_blender.sh [SHERD=build/src/app/sherd] [RUNS=3] [SIZES="60000 1300000"]
 # For each urn size: `sherd build` (default engine, 16 Voronoi pieces, rendered
 # and verified) RUNS times (median wall, per piece, watertight, peak memory via
-# /usr/bin/time -v); one CGAL piece at the first size; Blender Cell Fracture
+# /usr/bin/time -v; then, in one more run, all its processes at once with
+# tree_peak_rss.py); one CGAL piece at the first size; Blender Cell Fracture
 # (FAST and EXACT, 2 threads, the same centroids, cells by the add-on itself,
 # see blender_cell_fracture.py) when `blender` is installed. Then the ratios.
 set -euo pipefail
@@ -36,6 +37,10 @@ for t in $SIZES; do
   done
   wall=$(printf '%s\n' "${walls[@]}" | median)
   rss=$(awk -F': ' '/Maximum resident/ {print $2}' "$work/time-$t-$RUNS.txt")
+  # One more run, not timed: the peak of all sherd's processes together (sherd and its workers).
+  rm -rf "$out"
+  tree=$(python3 "$root/scripts/bench/tree_peak_rss.py" "$SHERD" build "$root/examples/saltdean-urn/puzzle.json" \
+    --set mesh.triangles="$t" -o "$out" 2> /dev/null | tail -1 | awk '{print $(NF-1)}')
   read -r pieces tight render <<<"$(python3 - "$work/sherd-$t" <<'EOF'
 import json, sys
 m = json.load(open(sys.argv[1] + "/manifest.json"))
@@ -45,7 +50,7 @@ print(len(ps), sum(bool(p.get("closed")) for p in ps), r["wall_seconds"])
 EOF
 )"
   printf 'sherd (default engine)\t%s\t%s\t%.2f\t%.2f\t%s/%s\t%s MB\t%s\n' "$t" "$pieces" "$wall" "$(echo "$wall / $pieces" | bc -l)" \
-    "$tight" "$pieces" "$((rss / 1024))" "median of $RUNS: ${walls[*]}; render stage $render s" >> "$rows"
+    "$tight" "$pieces" "$((rss / 1024))" "median of $RUNS: ${walls[*]}; render stage $render s; all processes at once: $tree MB" >> "$rows"
 
   if [ "$t" = "$(echo "$SIZES" | awk '{print $1}')" ] && command -v openscad > /dev/null; then
     # One piece with OpenSCAD 2021.01 (CGAL), the paper's engine: as sherd writes
