@@ -100,6 +100,36 @@ double hit_triangle(const Bvh::Tri& t, const Vec3& o, const Vec3& d) {
   return dot(e2, q) * inv;
 }
 
+// Visits the boxes the ray origin + t dir (0 < t < tmax) passes through and
+// calls hit(t) for each triangle it meets there. tmax is read at every box, so
+// a caller may shrink it as it goes; nearest_first then visits the nearer
+// child box first, so that it shrinks sooner.
+template <class Hit>
+void walk_ray(const Bvh& bvh, const Vec3& origin, const Vec3& dir, const double& tmax, bool nearest_first, Hit&& hit) {
+  if (bvh.empty()) return;
+  const double inf = std::numeric_limits<double>::infinity();
+  const Vec3 inv{1 / dir.x, 1 / dir.y, 1 / dir.z};
+  std::array<std::uint32_t, 128> stack{};
+  std::size_t top = 0;
+  stack[top++] = 0;
+  while (top > 0) {
+    const Bvh::Node& n = bvh.nodes[stack[--top]];
+    if (hit_box(n, origin, inv, tmax) == inf) continue;
+    if (n.count > 0) {
+      for (std::uint32_t i = n.first; i < n.first + n.count; ++i) {
+        const double t = hit_triangle(bvh.tris[i], origin, dir);
+        if (t > 0 && t < tmax) hit(t);
+      }
+      continue;
+    }
+    bool near_first = true;  // push the first child last, so it is visited first
+    if (nearest_first)
+      near_first = hit_box(bvh.nodes[n.first], origin, inv, tmax) <= hit_box(bvh.nodes[n.first + 1], origin, inv, tmax);
+    stack[top++] = near_first ? n.first + 1 : n.first;
+    stack[top++] = near_first ? n.first : n.first + 1;
+  }
+}
+
 // Closest point on triangle abc to p (Ericson, Real-Time Collision Detection 5.1.5).
 Vec3 closest_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
   Vec3 ab = b - a, ac = c - a, ap = p - a;
@@ -173,25 +203,8 @@ Bvh build_bvh(const TriMesh& mesh) {
 
 std::vector<double> ray_hits(const Bvh& bvh, Vec3 origin, Vec3 dir) {
   std::vector<double> hits;
-  if (bvh.empty()) return hits;
   const double inf = std::numeric_limits<double>::infinity();
-  Vec3 inv{1 / dir.x, 1 / dir.y, 1 / dir.z};
-  std::array<std::uint32_t, 128> stack{};
-  std::size_t top = 0;
-  stack[top++] = 0;
-  while (top > 0) {
-    const Bvh::Node& n = bvh.nodes[stack[--top]];
-    if (hit_box(n, origin, inv, inf) == inf) continue;
-    if (n.count > 0) {
-      for (std::uint32_t i = n.first; i < n.first + n.count; ++i) {
-        double t = hit_triangle(bvh.tris[i], origin, dir);
-        if (t > 0) hits.push_back(t);
-      }
-    } else {
-      stack[top++] = n.first;
-      stack[top++] = n.first + 1;
-    }
-  }
+  walk_ray(bvh, origin, dir, inf, false, [&](double t) { hits.push_back(t); });
   std::sort(hits.begin(), hits.end());
   return hits;
 }
@@ -218,27 +231,7 @@ bool clear_around_origin(const Bvh& bvh, double radius) {
 
 double first_hit(const Bvh& bvh, Vec3 origin, Vec3 dir) {
   double best = std::numeric_limits<double>::infinity();
-  if (bvh.empty()) return best;
-  Vec3 inv{1 / dir.x, 1 / dir.y, 1 / dir.z};
-  std::array<std::uint32_t, 128> stack{};
-  std::size_t top = 0;
-  stack[top++] = 0;
-  while (top > 0) {
-    const Bvh::Node& n = bvh.nodes[stack[--top]];
-    if (hit_box(n, origin, inv, best) == std::numeric_limits<double>::infinity()) continue;
-    if (n.count > 0) {
-      for (std::uint32_t i = n.first; i < n.first + n.count; ++i) {
-        double t = hit_triangle(bvh.tris[i], origin, dir);
-        if (t > 0 && t < best) best = t;
-      }
-      continue;
-    }
-    // The nearer child last, so it is visited first and shrinks `best` sooner.
-    const double a = hit_box(bvh.nodes[n.first], origin, inv, best);
-    const double b = hit_box(bvh.nodes[n.first + 1], origin, inv, best);
-    stack[top++] = a <= b ? n.first + 1 : n.first;
-    stack[top++] = a <= b ? n.first : n.first + 1;
-  }
+  walk_ray(bvh, origin, dir, best, true, [&](double t) { best = std::min(best, t); });
   return best;
 }
 
