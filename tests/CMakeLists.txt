@@ -13,3 +13,10 @@ gtest_discover_tests(sherd_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
   add_subdirectory(cli)
 endif()
+
+# The scripts around the engine (scripts/*.mjs), with Node's own test runner.
+find_program(SHERD_NODE node)
+if(SHERD_NODE)
+  add_test(NAME scripts.wasm-invokes COMMAND ${SHERD_NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/scripts/wasm_invokes_test.mjs)
+  set_tests_properties(scripts.wasm-invokes PROPERTIES TIMEOUT 300)
+endif()
