@@ -71,17 +71,16 @@ struct Builder {
 };
 
 // Slab test; returns the entry distance or +inf when the ray misses.
+// NaN (0 * inf on a slab plane) must not shrink the interval: std::max(t0, x)
+// and std::min(t1, x) keep t0 and t1 when x is NaN.
 double hit_box(const Bvh::Node& n, const Vec3& o, const Vec3& inv, double tmax) {
   double t0 = 0, t1 = tmax;
   for (int k = 0; k < 3; ++k) {
-    double a = (n.lo[k] - o[k]) * inv[k], b = (n.hi[k] - o[k]) * inv[k];
-    if (a > b) std::swap(a, b);
-    // NaN (0 * inf on a slab plane) must not shrink the interval.
-    if (a > t0) t0 = a;
-    if (b < t1) t1 = b;
-    if (t0 > t1) return std::numeric_limits<double>::infinity();
+    const double a = (n.lo[k] - o[k]) * inv[k], b = (n.hi[k] - o[k]) * inv[k];
+    t0 = std::max(t0, std::min(a, b));
+    t1 = std::min(t1, std::max(a, b));
   }
-  return t0;
+  return t0 > t1 ? std::numeric_limits<double>::infinity() : t0;
 }
 
 // Möller-Trumbore, both faces; t of the hit or a negative value.
@@ -103,18 +102,28 @@ double hit_triangle(const Bvh::Tri& t, const Vec3& o, const Vec3& d) {
 // Visits the boxes the ray origin + t dir (0 < t < tmax) passes through and
 // calls hit(t) for each triangle it meets there. tmax is read at every box, so
 // a caller may shrink it as it goes; nearest_first then visits the nearer
-// child box first, so that it shrinks sooner.
+// child box first, so that it shrinks sooner. A box is tested once, when its
+// parent is opened; its entry distance travels on the stack and is checked
+// against tmax again when it is taken off (a box entered before tmax is still
+// hit after tmax shrinks, as long as it is entered before the new tmax).
 template <class Hit>
 void walk_ray(const Bvh& bvh, const Vec3& origin, const Vec3& dir, const double& tmax, bool nearest_first, Hit&& hit) {
   if (bvh.empty()) return;
   const double inf = std::numeric_limits<double>::infinity();
   const Vec3 inv{1 / dir.x, 1 / dir.y, 1 / dir.z};
-  std::array<std::uint32_t, 128> stack{};
+  struct Entry {
+    std::uint32_t node;
+    double t;
+  };
+  std::array<Entry, 128> stack;
   std::size_t top = 0;
-  stack[top++] = 0;
+  const double t_root = hit_box(bvh.nodes[0], origin, inv, tmax);
+  if (t_root == inf) return;
+  stack[top++] = {0, t_root};
   while (top > 0) {
-    const Bvh::Node& n = bvh.nodes[stack[--top]];
-    if (hit_box(n, origin, inv, tmax) == inf) continue;
+    const Entry e = stack[--top];
+    if (e.t > tmax) continue;
+    const Bvh::Node& n = bvh.nodes[e.node];
     if (n.count > 0) {
       for (std::uint32_t i = n.first; i < n.first + n.count; ++i) {
         const double t = hit_triangle(bvh.tris[i], origin, dir);
@@ -122,11 +131,15 @@ void walk_ray(const Bvh& bvh, const Vec3& origin, const Vec3& dir, const double&
       }
       continue;
     }
-    bool near_first = true;  // push the first child last, so it is visited first
-    if (nearest_first)
-      near_first = hit_box(bvh.nodes[n.first], origin, inv, tmax) <= hit_box(bvh.nodes[n.first + 1], origin, inv, tmax);
-    stack[top++] = near_first ? n.first + 1 : n.first;
-    stack[top++] = near_first ? n.first : n.first + 1;
+    const double tl = hit_box(bvh.nodes[n.first], origin, inv, tmax);
+    const double tr = hit_box(bvh.nodes[n.first + 1], origin, inv, tmax);
+    // The child to visit first goes on the stack last.
+    const bool left_first = !nearest_first || tl <= tr;
+    const Entry l{n.first, tl}, r{n.first + 1, tr};
+    const Entry& first = left_first ? l : r;
+    const Entry& second = left_first ? r : l;
+    if (second.t != inf) stack[top++] = second;
+    if (first.t != inf) stack[top++] = first;
   }
 }
 

@@ -33,6 +33,8 @@ double area2(const Node& a, const Node& b, const Node& c) {
   return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
 }
 
+double squared_norm2(const Node& a, const Node& b) { return (b.x - a.x) * (b.x - a.x) + (b.y - a.y) * (b.y - a.y); }
+
 bool in_triangle(const Node& a, const Node& b, const Node& c, const Node& p) {
   return area2(a, b, p) >= 0 && area2(b, c, p) >= 0 && area2(c, a, p) >= 0;
 }
@@ -153,16 +155,72 @@ class Cap {
     at(at(i).next).prev = at(i).prev;
   }
 
-  bool is_ear(int e, bool strict) {
-    const Node &a = at(at(e).prev), &b = at(e), &c = at(at(e).next);
-    double ar = area2(a, b, c);
-    if (strict ? ar <= 0 : ar < 0) return false;
+  // Only reflex (or flat) vertices can block an ear; they sit in a uniform
+  // grid over the loop, so an ear test looks at the few near the ear instead
+  // of walking the whole loop. The flags follow every relinking, so the
+  // answers (and the triangles) are the same as a walk's.
+  bool reflex(int i) { return area2(at(at(i).prev), at(i), at(at(i).next)) <= 0; }
+  int cell(double v, double v0) const { return std::clamp(static_cast<int>((v - v0) * inv_cell_), 0, grid_ - 1); }
+  void index(int i) { cells_[static_cast<size_t>(cell(at(i).y, y0_) * grid_ + cell(at(i).x, x0_))].push_back(i); }
+  void update(int i) {
+    const bool r = reflex(i);
+    if (r && !reflex_[static_cast<size_t>(i)]) index(i);
+    reflex_[static_cast<size_t>(i)] = r;
+  }
+
+  void build_grid(int start, int count) {
+    double x1 = -HUGE_VAL, y1 = -HUGE_VAL;
+    x0_ = y0_ = HUGE_VAL;
+    int p = start;
+    do {
+      x0_ = std::min(x0_, at(p).x), x1 = std::max(x1, at(p).x);
+      y0_ = std::min(y0_, at(p).y), y1 = std::max(y1, at(p).y);
+      p = at(p).next;
+    } while (p != start);
+    grid_ = std::max(1, static_cast<int>(std::sqrt(static_cast<double>(count))));
+    const double extent = std::max(x1 - x0_, y1 - y0_);
+    inv_cell_ = extent > 0 ? grid_ / extent : 0;
+    cells_.assign(static_cast<size_t>(grid_) * static_cast<size_t>(grid_), {});
+    reflex_.assign(nodes_.size(), 0);
+    gone_.assign(nodes_.size(), 0);
+    p = start;
+    do {
+      if ((reflex_[static_cast<size_t>(p)] = reflex(p))) index(p);
+      p = at(p).next;
+    } while (p != start);
+  }
+
+  // The whole loop, for a flat or nearly flat ear: its three tests pass, in
+  // floating point, anywhere near its line, also far outside its box.
+  bool blocked_walking(const Node& a, const Node& b, const Node& c) {
     for (int p = c.next; p != b.prev; p = at(p).next) {
       const Node& q = at(p);
       if (q.id == a.id || q.id == b.id || q.id == c.id) continue;
       if (area2(at(q.prev), q, at(q.next)) > 0) continue;  // convex points never block alone
-      if (in_triangle(a, b, c, q)) return false;
+      if (in_triangle(a, b, c, q)) return true;
     }
+    return false;
+  }
+
+  bool is_ear(int e, bool strict) {
+    const int ia = at(e).prev, ic = at(e).next;
+    const Node &a = at(ia), &b = at(e), &c = at(ic);
+    double ar = area2(a, b, c);
+    if (strict ? ar <= 0 : ar < 0) return false;
+    const double longest = std::max({squared_norm2(a, b), squared_norm2(b, c), squared_norm2(c, a)});
+    if (ar <= 1e-6 * longest) return !blocked_walking(a, b, c);  // some angle's sine under 1e-6
+    // The ear's box, a rounding's width larger on every side.
+    const double eps = 1e-9 * (1 + std::abs(a.x) + std::abs(a.y));
+    const int cx0 = cell(std::min({a.x, b.x, c.x}) - eps, x0_), cx1 = cell(std::max({a.x, b.x, c.x}) + eps, x0_);
+    const int cy0 = cell(std::min({a.y, b.y, c.y}) - eps, y0_), cy1 = cell(std::max({a.y, b.y, c.y}) + eps, y0_);
+    for (int cy = cy0; cy <= cy1; ++cy)
+      for (int cx = cx0; cx <= cx1; ++cx)
+        for (int p : cells_[static_cast<size_t>(cy * grid_ + cx)]) {
+          if (gone_[static_cast<size_t>(p)] || !reflex_[static_cast<size_t>(p)] || p == ia || p == e || p == ic) continue;
+          const Node& q = at(p);
+          if (q.id == a.id || q.id == b.id || q.id == c.id) continue;
+          if (in_triangle(a, b, c, q)) return false;
+        }
     return true;
   }
 
@@ -174,6 +232,7 @@ class Cap {
   void clip(int ear) {
     int count = 1;
     for (int p = at(ear).next; p != ear; p = at(p).next) ++count;
+    build_grid(ear, count);
     int stop = ear, pass = 0;
     while (count > 3) {
       if (pass == 2 || is_ear(ear, pass == 0)) {
@@ -181,13 +240,17 @@ class Cap {
         emit(ear);
         int next = at(ear).next;
         remove(ear);
+        gone_[static_cast<size_t>(ear)] = 1;
         --count;
         // A bridge's two copies meeting leave a zero-length edge: drop it.
         if (count > 3 && at(at(next).prev).id == at(next).id) {
           int dup = at(next).prev;
           remove(dup);
+          gone_[static_cast<size_t>(dup)] = 1;
           --count;
         }
+        update(at(next).prev);
+        update(next);
         ear = stop = next;
         pass = 0;
         continue;
@@ -197,6 +260,11 @@ class Cap {
     }
     if (count == 3) emit(ear);
   }
+
+  std::vector<char> reflex_, gone_;
+  std::vector<std::vector<int>> cells_;
+  double x0_ = 0, y0_ = 0, inv_cell_ = 0;
+  int grid_ = 1;
 
   std::vector<std::array<std::uint32_t, 3>>& out_;
   ClipStats* stats_;
