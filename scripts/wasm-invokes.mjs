@@ -63,30 +63,49 @@ export function sections(bytes) {
   return i === bytes.length ? out : null;
 }
 
+// The binary with its one defined memory turned into an import
+// ("a"."sherdMemory", same limits; memory index 0 stays 0), or null if the
+// layout is not that (or the memory is shared or 64-bit). A worker can then
+// hand one memory to every job's instance, zeroed in between, instead of
+// having a fresh one mapped in and faulted page by page for each job.
+// Returns { binary, initial, maximum } (pages).
+export function withImportedMemory(bytes) {
+  return withImported(bytes, 5, 0x02, "sherdMemory", (b, p) => (b[p] === 0 || b[p] === 1 ? p : -1));
+}
+
 // The binary with its one defined function table turned into an import
 // ("a"."sherdTable", same limits; the table index stays 0, so element
 // segments and the table export are unchanged), or null if the layout is not
 // that. Returns { binary, initial, maximum }.
 export function withImportedTable(bytes) {
+  return withImported(bytes, 4, 0x01, "sherdTable", (b, p) => (b[p] === 0x70 ? p + 1 : -1));
+}
+
+// Moves the single entry of section `id` (table 4, memory 5) to the end of the
+// import section as a.`name` of import kind `kind`. limitsAt(bytes, p) gives
+// where the entry's limits start, or -1 if the entry is not understood.
+function withImported(bytes, id, kind, name, limitsAt) {
   const secs = sections(bytes);
   if (!secs) return null;
   const imports = secs.filter((s) => s.id === 2);
-  const tables = secs.filter((s) => s.id === 4);
-  if (imports.length !== 1 || tables.length !== 1) return null;
-  const t = tables[0];
+  const defs = secs.filter((s) => s.id === id);
+  if (imports.length !== 1 || defs.length !== 1) return null;
+  const t = defs[0];
   const [count, p] = readLeb(bytes, t.start);
-  if (count !== 1 || bytes[p] !== 0x70) return null;
-  const flags = bytes[p + 1];
+  if (count !== 1) return null;
+  const l = limitsAt(bytes, p);
+  if (l < 0) return null;
+  const flags = bytes[l];
   if (flags !== 0 && flags !== 1) return null;
-  const [initial, q] = readLeb(bytes, p + 2);
+  const [initial, q] = readLeb(bytes, l + 1);
   let maximum;
   let end = q;
   if (flags === 1) [maximum, end] = readLeb(bytes, q);
   if (end !== t.end) return null;
-  const tableType = [...bytes.subarray(p, end)];
+  const type = [...bytes.subarray(p, end)];
   const im = imports[0];
   const [n, entries] = readLeb(bytes, im.start);
-  const body = [...leb(n + 1), ...bytes.subarray(entries, im.end), ...str("a"), ...str("sherdTable"), 0x01, ...tableType];
+  const body = [...leb(n + 1), ...bytes.subarray(entries, im.end), ...str("a"), ...str(name), kind, ...type];
   const parts = [bytes.subarray(0, im.head), Buffer.from(section(2, body)), bytes.subarray(im.end, t.head), bytes.subarray(t.end)];
   return { binary: Buffer.concat(parts), initial, maximum };
 }

@@ -7,7 +7,7 @@ import os from "node:os";
 import path from "node:path";
 import { test } from "node:test";
 import { fileURLToPath } from "node:url";
-import { helperBytes, rewire, sections, withImportedTable } from "../../scripts/wasm-invokes.mjs";
+import { helperBytes, rewire, sections, withImportedMemory, withImportedTable } from "../../scripts/wasm-invokes.mjs";
 
 const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "../..");
 const engineScript = path.join(root, "scripts", "openscad-wasm.mjs");
@@ -147,6 +147,35 @@ test("withImportedTable turns the one table into an import and keeps the rest", 
   assert.equal(typeof table.get(1), "function", "the element segment filled the imported table");
 });
 
+test("withImportedMemory turns the one memory into an import; data segments land in it", () => {
+  const m = assemble({
+    types: [[[], [I32]]],
+    funcs: [{ type: 0, code: [0x41, 0x00, 0x28, 0x02, 0x00] }], // i32.load offset 0
+    exports: [["mem", 2, 0], ["first", 0, 0]],
+  });
+  // assemble() has no memory or data sections: splice them in (memory 5 before
+  // export 7; data 11 after code 10).
+  const secs = sections(m);
+  const exp = secs.find((sec) => sec.id === 7);
+  const memory = Buffer.from([0x05, 0x04, 0x01, 0x01, 0x01, 0x02]); // 1 page, at most 2
+  const data = Buffer.from([0x0b, 0x0a, 0x01, 0x00, 0x41, 0x00, 0x0b, 0x04, 0x2a, 0x00, 0x00, 0x00]); // 42 at 0
+  const full = Buffer.concat([m.subarray(0, exp.head), memory, m.subarray(exp.head), data]);
+  assert.ok(WebAssembly.validate(full));
+  const out = withImportedMemory(full);
+  assert.ok(out);
+  assert.equal(out.initial, 1);
+  assert.equal(out.maximum, 2);
+  assert.ok(!sections(out.binary).some((sec) => sec.id === 5), "no memory section left");
+  const mod = new WebAssembly.Module(out.binary);
+  assert.deepEqual(WebAssembly.Module.imports(mod).map((i) => `${i.module}.${i.name}:${i.kind}`), ["a.sherdMemory:memory"]);
+  const mem = new WebAssembly.Memory({ initial: 1, maximum: 2 });
+  new Uint8Array(mem.buffer).fill(7);
+  const inst = new WebAssembly.Instance(mod, { a: { sherdMemory: mem } });
+  assert.equal(inst.exports.mem, mem);
+  assert.equal(inst.exports.first(), 42, "the data segment was written into the imported memory");
+  assert.equal(withImportedMemory(Buffer.from("not wasm at all")), null);
+});
+
 test("withImportedTable refuses what it does not understand", () => {
   assert.equal(withImportedTable(Buffer.from("not wasm at all")), null);
   // No table at all.
@@ -161,6 +190,32 @@ test("helperBytes writes a valid module for every letter, and refuses unknown on
   assert.deepEqual(names, [...sigs.map((s) => `invoke_${s}`), "stk"]);
   assert.equal(helperBytes(["ip"]), null);
   assert.equal(helperBytes([""]), null);
+});
+
+test("a worker's jobs on one reused memory give what fresh processes give", { skip: !haveEngine && "openscad-wasm is not installed" }, () => {
+  const dir = fs.mkdtempSync(path.join(os.tmpdir(), "sherd-memory-"));
+  // The first job grows the heap and leaves it dirty; the later ones must not see that.
+  const scads = {
+    big: "for (i = [0 : 40]) translate([i * 3, 0, 0]) sphere(2, $fn = 64);\n",
+    small: "difference() { cube(10, center = true); cylinder(r = 3, h = 20, center = true, $fn = 32); }\n",
+    again: "for (i = [0 : 40]) translate([i * 3, 0, 0]) sphere(2, $fn = 64);\n",
+  };
+  const jobs = Object.entries(scads).map(([name, text], id) => {
+    fs.writeFileSync(path.join(dir, `${name}.scad`), text);
+    return { id, args: ["--backend=manifold", "--export-format", "binstl", "-o", path.join(dir, `${name}-worker.stl`), path.join(dir, `${name}.scad`)], cwd: dir };
+  });
+  const r = spawnSync(process.execPath, [engineScript, "--worker"], { input: jobs.map((j) => JSON.stringify(j)).join("\n") + "\n", encoding: "utf8" });
+  const replies = r.stdout.trim().split("\n").map((l) => JSON.parse(l));
+  assert.deepEqual(replies.map((x) => x.code), [0, 0, 0]);
+  for (const name of Object.keys(scads)) {
+    const fresh = path.join(dir, `${name}-fresh.stl`);
+    const one = spawnSync(process.execPath, [engineScript, "--backend=manifold", "--export-format", "binstl", "-o", fresh, path.join(dir, `${name}.scad`)], {
+      env: { ...process.env, SHERD_FRESH_MEMORY: "1" },
+    });
+    assert.equal(one.status, 0);
+    assert.deepEqual(fs.readFileSync(path.join(dir, `${name}-worker.stl`)), fs.readFileSync(fresh), `${name}: same STL`);
+  }
+  fs.rmSync(dir, { recursive: true, force: true });
 });
 
 test("the engine's exceptions behave as with the JS trampolines", { skip: !haveEngine && "openscad-wasm is not installed" }, () => {
