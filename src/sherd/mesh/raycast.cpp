@@ -242,6 +242,39 @@ bool clear_around_origin(const Bvh& bvh, double radius) {
   return !is_inside(bvh, {0, 0, 0}) && distance_to_surface(bvh, {0, 0, 0}) > radius;
 }
 
+double clearance_at_origin(const Bvh& bvh) {
+  return is_inside(bvh, {0, 0, 0}) ? -1 : distance_to_surface(bvh, {0, 0, 0});
+}
+
+Bvh near_ray(const Bvh& bvh, Vec3 origin, Vec3 dir, double radius) {
+  // A point within radius of the ray lies in a box only if the ray meets the
+  // box grown by radius on every side.
+  TriMesh near;
+  if (bvh.empty()) return {};
+  const Vec3 inv{1 / dir.x, 1 / dir.y, 1 / dir.z};
+  const Vec3 grow{radius, radius, radius};
+  std::array<std::uint32_t, 128> stack{};
+  std::size_t top = 0;
+  stack[top++] = 0;
+  while (top > 0) {
+    const Bvh::Node& n = bvh.nodes[stack[--top]];
+    const Bvh::Node grown{n.lo - grow, n.hi + grow, n.first, n.count};
+    if (hit_box(grown, origin, inv, std::numeric_limits<double>::infinity()) == std::numeric_limits<double>::infinity())
+      continue;
+    if (n.count > 0) {
+      for (std::uint32_t i = n.first; i < n.first + n.count; ++i) {
+        const auto v = static_cast<std::uint32_t>(near.vertices.size());
+        near.vertices.insert(near.vertices.end(), {bvh.tris[i].a, bvh.tris[i].b, bvh.tris[i].c});
+        near.triangles.push_back({v, v + 1, v + 2});
+      }
+      continue;
+    }
+    stack[top++] = n.first + 1;
+    stack[top++] = n.first;
+  }
+  return build_bvh(near);
+}
+
 double first_hit(const Bvh& bvh, Vec3 origin, Vec3 dir) {
   double best = std::numeric_limits<double>::infinity();
   walk_ray(bvh, origin, dir, best, true, [&](double t) { best = std::min(best, t); });

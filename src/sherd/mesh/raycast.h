@@ -53,6 +53,17 @@ std::vector<double> line_hits_beyond(const Bvh& bvh, Vec3 origin, Vec3 dir, bool
 //! Whether every point within radius of O lies outside the closed mesh.
 bool clear_around_origin(const Bvh& bvh, double radius);
 
+//! How far O is from the closed mesh when it lies outside it (the largest
+//! radius clear_around_origin accepts), or -1 when O lies inside. One query
+//! for many clear_around_origin questions about the same mesh.
+double clearance_at_origin(const Bvh& bvh);
+
+//! The triangles that any line parallel to dir within radius of the ray
+//! origin + t dir (t > 0) may meet, as a hierarchy of their own: a ray or line
+//! cast in it along dir from such a start gives exactly the hits it gives in
+//! bvh, for a fraction of the walk when many neighbouring lines are cast.
+Bvh near_ray(const Bvh& bvh, Vec3 origin, Vec3 dir, double radius);
+
 //! Whether p lies inside the closed mesh: crossing parity along several fixed
 //! directions, decided by majority, so one ray grazing an edge does not decide.
 bool is_inside(const Bvh& bvh, Vec3 p);

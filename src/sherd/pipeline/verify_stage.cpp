@@ -51,6 +51,7 @@ bool run_verify(const Config& c, const RunFlags& flags) {
     if (p.base) mp.base.push_back(p.index);
   }
   std::vector<HoleCylinder> all_core_holes = core_holes(mp, mopt);
+  const double shell_clearance = clearance_at_origin(shell_bvh);
   VerifyOptions opt;
   opt.sector_tolerance = c.at("verify.sector_tolerance").get<double>() + plan.kerf;
   opt.volume_tolerance = c.at("verify.volume_tolerance").get<double>();
@@ -81,6 +82,7 @@ bool run_verify(const Config& c, const RunFlags& flags) {
     } else {
       if (p.holds_material && !mopt.paper_construction) {
         MagnetCheckOptions mco;
+        mco.shell_clearance_at_origin = shell_clearance;
         if (!p.engraving_scad.empty()) mco.allowed.push_back({p.engraving_centre, p.engraving_radius + 0.01});
         MagnetCheck mc = check_magnets(p.name, *mesh, shell_bvh, p.outline, plan.kerf, piece_holes(p.magnets, mopt),
                                        all_core_holes, mopt, mco);

@@ -65,7 +65,8 @@ std::array<double, N> integrate(const Tri2& t, int s, F&& f) {
 
 }  // namespace
 
-HoleVolumes measure_hole(const Bvh& before, const Bvh& after, const HoleCylinder& h, int sides) {
+HoleVolumes measure_hole(const Bvh& before, const Bvh& after, const HoleCylinder& h, int sides,
+                         std::optional<double> before_clearance) {
   const Frame f = frame_of(h.axis);
   const double rho = prism_radius(h.radius, sides), rho2 = rho + 1;
   const double lo = h.r0 - 3, top = h.r1 + 3;
@@ -78,12 +79,18 @@ HoleVolumes measure_hole(const Bvh& before, const Bvh& after, const HoleCylinder
   // Every sample line starts within rho2 of O, in the plane through O across
   // the axis, and `after` holds less than `before`: with no material that near
   // O, each line is cast from its start only (lo > 0: the hole lies beyond O).
-  const bool clear = lo > 0 && clear_around_origin(before, rho2 + 1);
+  const double o_clearance = before_clearance ? *before_clearance : clearance_at_origin(before);
+  const bool clear = lo > 0 && o_clearance > rho2 + 1;
+  // All the lines run within rho2 of the axis, from O's plane (clear) or from
+  // 1e4 back (line_hits): cast them in the triangles near the axis only.
+  const Vec3 start = clear ? Vec3{0, 0, 0} : -1e4 * h.axis;
+  const double reach = rho2 * (1 + 1e-9) + 1e-9;
+  const Bvh before_near = near_ray(before, start, h.axis, reach), after_near = near_ray(after, start, h.axis, reach);
   auto sample = [&](double x, double y) {
     const Vec3 o = x * f.u + y * f.w;
-    const std::vector<double> b = line_hits_beyond(before, o, h.axis, clear);
+    const std::vector<double> b = line_hits_beyond(before_near, o, h.axis, clear);
     return std::array<double, 2>{material(b, h.r0, h.r1),
-                                 material(b, lo, top) - material(line_hits_beyond(after, o, h.axis, clear), lo, top)};
+                                 material(b, lo, top) - material(line_hits_beyond(after_near, o, h.axis, clear), lo, top)};
   };
   for (int j = 0; j < sides; ++j) {
     const double a0 = 2 * std::numbers::pi * j / sides, a1 = 2 * std::numbers::pi * (j + 1) / sides;
@@ -105,14 +112,16 @@ MagnetCheck check_magnets(const std::string& name, const TriMesh& piece, const B
   out.planned = static_cast<int>(holes.size());
   const Bvh piece_bvh = build_bvh(piece);
   const int n = opt.sides;
+  const double shell_clearance =
+      check.shell_clearance_at_origin ? *check.shell_clearance_at_origin : clearance_at_origin(shell);
   for (std::size_t hi = 0; hi < holes.size(); ++hi) {
     const HoleCylinder& h = holes[hi];
     HoleMeasure m;
-    const HoleVolumes v = measure_hole(shell, piece_bvh, h, n);
+    const HoleVolumes v = measure_hole(shell, piece_bvh, h, n, shell_clearance);
     m.designed_volume = v.designed, m.removed_volume = v.removed;
     const Frame f = frame_of(h.axis);
     const double rho = prism_radius(h.radius, n);
-    const bool clear = clear_around_origin(shell, rho + 1);  // the lines below start within rho + 0.5 of O
+    const bool clear = shell_clearance > rho + 1;  // the lines below start within rho + 0.5 of O
     std::vector<double> axis = line_hits_beyond(shell, {0, 0, 0}, h.axis, clear);
     double face = h.r0;
     for (double t : axis)

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,9 @@ struct MagnetCheckOptions {
   double surface_tolerance = 1e-3; //!< mm, a vertex "on" the shell or a wall
   //! Regions (centre, radius) where other features (the engraved number) may add vertices.
   std::vector<std::pair<Vec3, double>> allowed;
+  //! clearance_at_origin of the shell, when the caller has it (one query for
+  //! every piece); unset: check_magnets asks once per piece.
+  std::optional<double> shell_clearance_at_origin;
 };
 
 //! Hole volumes measured by line integrals parallel to the hole's axis.
@@ -49,7 +53,9 @@ struct HoleVolumes {
 //! What the hole h removed from solid `before` to give solid `after` (both closed
 //! meshes): quadrature (interior points only, aligned with the prism's sides) of
 //! material lengths along lines parallel to the axis, from r0 - 3 to r1 + 3.
-HoleVolumes measure_hole(const Bvh& before, const Bvh& after, const HoleCylinder& h, int sides);
+//! before_clearance: clearance_at_origin(before), if known.
+HoleVolumes measure_hole(const Bvh& before, const Bvh& after, const HoleCylinder& h, int sides,
+                         std::optional<double> before_clearance = std::nullopt);
 
 //! Checks a rendered piece against its planned holes: count, removed volume
 //! (line integrals of shell minus piece over the hole's cross-section and a
