@@ -7,6 +7,7 @@
 
 #include "sherd/errors.h"
 #include "sherd/mesh/raycast.h"
+#include "sherd/parallel.h"
 #include "sherd/puzzle/base.h"
 #include "sherd/puzzle/engrave.h"
 #include "sherd/puzzle/magnet_plan.h"
@@ -61,21 +62,25 @@ void plan_finishing(const Config& c, const Pattern& pattern, const Bvh& shell, c
     for (std::size_t i = 0; i < plan.pieces.size(); ++i) plan.pieces[i].magnets = mp.pieces[i];
   }
   if (!c.at("finish.engrave").get<bool>()) return;
-  for (auto& p : plan.pieces) {
-    if (!p.holds_material) continue;
+  double shell_reach = 0;
+  for (const Bvh::Tri& t : shell.tris) shell_reach = std::max({shell_reach, norm(t.a), norm(t.b), norm(t.c)});
+  parallel_for(plan.pieces.size(), 0, [&](std::size_t i) {
+    PlannedPiece& p = plan.pieces[i];
+    if (!p.holds_material) return;
     // Smaller digits where the magnets leave too little room for the usual 7 mm.
     std::optional<Engraving> e;
     for (double height : {7.0, 5.0, 4.0}) {
       EngraveOptions eo;
       eo.height = height;
       eo.stroke = std::min(eo.stroke, height / 6);
+      eo.shell_reach = shell_reach;
       if ((e = engrave_number(p.index + 1, p.outline, shell, piece_holes(p.magnets, opt), plan.kerf, eo))) break;
     }
-    if (!e) continue;  // no room: the manifest says so (engraved: false)
+    if (!e) return;  // no room: the manifest says so (engraved: false)
     p.engraving_scad = engraving_scad(*e);
     p.engraving_centre = e->centre;
     p.engraving_radius = e->radius;
-  }
+  });
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <queue>
 
 #include "sherd/errors.h"
 #include "sherd/fracture/spherical_polygon.h"
@@ -108,12 +109,6 @@ std::optional<Engraving> engrave_number(int number, const std::vector<Vec3>& out
   const double step = opt.grid_step / h0.front();
   const int n = static_cast<int>(std::min(4e6, std::ceil(4 * std::numbers::pi / (step * step))));
   const double golden = std::numbers::pi * (3 - std::sqrt(5.0));
-  struct Spot {
-    double room;
-    Vec3 d;
-    double r;
-  };
-  std::vector<Spot> spots;
   // The grid's points run from z = 1 down to z = -1: visit only the band of z
   // that the cap about c0 spans (all of it when there is no cap).
   int first = 0, last = n - 1;
@@ -123,22 +118,62 @@ std::optional<Engraving> engrave_number(int number, const std::vector<Vec3>& out
     first = std::clamp(static_cast<int>(std::floor(((1 - z_hi) * n - 1) / 2)) - 1, 0, n - 1);
     last = std::clamp(static_cast<int>(std::ceil(((1 - z_lo) * n - 1) / 2)) + 1, 0, n - 1);
   }
+  // The room at a spot grows with the distance t of the face from O (walls and
+  // hole axes are lines and planes through O), so the room at t = reach_max,
+  // the farthest any face point lies, bounds it without casting a ray. The
+  // candidates are visited by that bound, and a ray is cast only while the
+  // bound could still beat the best room found: the spots then come out in
+  // the order of a full sort by room (ties: grid order), as if every ray had
+  // been cast.
+  double reach_max = opt.shell_reach;
+  if (reach_max <= 0)
+    for (const Bvh::Tri& t : shell.tris)
+      reach_max = std::max({reach_max, norm(t.a), norm(t.b), norm(t.c)});
+  auto room_at = [&](const Vec3& p) {
+    double room = distance_to_walls(outline, p) - reach - opt.edge_margin - kerf / 2;
+    for (const HoleCylinder& hc : holes)
+      room = std::min(room, norm(p - dot(p, hc.axis) * hc.axis) - prism_radius(hc.radius, 32) - reach - opt.hole_gap);
+    return room;
+  };
+  struct Candidate {
+    double bound;
+    int i;
+    Vec3 d;
+  };
+  std::vector<Candidate> candidates;
   for (int i = first; i <= last; ++i) {
     const double z = 1 - (2 * i + 1.0) / n, r = std::sqrt(std::max(0.0, 1 - z * z));
     const Vec3 d{r * std::cos(golden * i), r * std::sin(golden * i), z};
     if (dot(d, c0) < cap - 1e-9 || !locator.contains(d)) continue;
-    const double t = first_hit(shell, {0, 0, 0}, d);
-    if (!std::isfinite(t)) continue;
-    const Vec3 p = t * d;
-    double room = distance_to_walls(outline, p) - reach - opt.edge_margin - kerf / 2;
-    for (const HoleCylinder& hc : holes)
-      room = std::min(room, norm(p - dot(p, hc.axis) * hc.axis) - prism_radius(hc.radius, 32) - reach - opt.hole_gap);
-    if (room > 0) spots.push_back({room, d, t});
+    const double bound = room_at(reach_max * d) + 1e-7;  // + rounding's worth
+    if (bound > 0) candidates.push_back({bound, i, d});
   }
-  // The roomiest spot where the face is found under every corner of the digits.
-  std::stable_sort(spots.begin(), spots.end(), [](const Spot& a, const Spot& b) { return a.room > b.room; });
-  for (std::size_t k = 0; k < std::min<std::size_t>(spots.size(), 24); ++k)
-    if (auto e2 = engrave_at(e, boxes, shell, spots[k].d, spots[k].r, opt)) return e2;
+  std::sort(candidates.begin(), candidates.end(),
+            [](const Candidate& a, const Candidate& b) { return a.bound > b.bound || (a.bound == b.bound && a.i < b.i); });
+  struct Spot {
+    double room;
+    int i;
+    Vec3 d;
+    double r;
+  };
+  // Roomiest first, then grid order: the order a stable sort by room gives.
+  auto after = [](const Spot& a, const Spot& b) { return a.room < b.room || (a.room == b.room && a.i > b.i); };
+  std::priority_queue<Spot, std::vector<Spot>, decltype(after)> found(after);
+  std::size_t next = 0;
+  for (int tried = 0; tried < 24;) {
+    while (next < candidates.size() && (found.empty() || candidates[next].bound >= found.top().room)) {
+      const Candidate& c = candidates[next++];
+      const double t = first_hit(shell, {0, 0, 0}, c.d);
+      if (!std::isfinite(t)) continue;
+      const double room = room_at(t * c.d);
+      if (room > 0) found.push({room, c.i, c.d, t});
+    }
+    if (found.empty()) break;
+    const Spot best = found.top();
+    found.pop();
+    ++tried;
+    if (auto e2 = engrave_at(e, boxes, shell, best.d, best.r, opt)) return e2;
+  }
   return std::nullopt;
 }
 

@@ -20,6 +20,9 @@ struct EngraveOptions {
   double hole_gap = 2;      //!< least gap to a magnet hole, mm
   double edge_margin = 3;   //!< least gap to a fracture wall (plus kerf/2), mm
   double grid_step = 2;     //!< candidate spacing, mm
+  //! The farthest any shell point lies from O (0: engrave_number finds it);
+  //! the caller that engraves many pieces passes it once.
+  double shell_reach = 0;
 };
 
 //! The engraved number of one piece: one closed box per lit segment.
