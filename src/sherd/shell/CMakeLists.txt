@@ -23,10 +23,19 @@ file(READ ${shell_scad_template} SHERD_SHELL_SCAD)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${shell_scad_template})
 configure_file(shell_library.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/shell_library.cpp @ONLY)
 
+# OpenVDB is linked into a module of its own, which offset.cpp loads with
+# dlopen on first use (vdb_module.h): linked into sherd, its relocations cost
+# every sherd command about 60 ms at start, solidify or not.
+add_library(sherd_vdb MODULE vdb_module.cpp)
+target_include_directories(sherd_vdb PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(sherd_vdb PRIVATE OpenVDB::openvdb TBB::tbb sherd_warnings)
+
 sherd_stage(shell
   SOURCES offset.cpp shell.cpp shell_scad.cpp repair.cpp self_intersection.cpp lod.cpp ${CMAKE_CURRENT_BINARY_DIR}/shell_library.cpp
   TESTS shell_test.cpp core_test.cpp repair_test.cpp core_magnets_test.cpp lod_test.cpp
-  DEPS sherd_mesh sherd_scad OpenVDB::openvdb TBB::tbb meshoptimizer::meshoptimizer fmt::fmt)
+  DEPS sherd_mesh sherd_scad meshoptimizer::meshoptimizer fmt::fmt ${CMAKE_DL_LIBS})
+target_compile_definitions(sherd_shell PRIVATE SHERD_VDB_MODULE_PATH="$<TARGET_FILE:sherd_vdb>")
+add_dependencies(sherd_shell sherd_vdb)
 
 # Times make_shell_surfaces on a 1.3 M-triangle urn wall (scripts/bench/shell_bench.sh);
 # it borrows the test fixtures' surface of revolution.

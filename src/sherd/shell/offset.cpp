@@ -1,62 +1,63 @@
-// Everything that touches OpenVDB lives in this file: its headers are heavy.
+// Level sets through the OpenVDB module, loaded on first use (vdb_module.h).
 #include "sherd/shell/offset.h"
 
-#include <openvdb/openvdb.h>
-#include <openvdb/tools/MeshToVolume.h>
-#include <openvdb/tools/VolumeToMesh.h>
+#include <dlfcn.h>
 
 #include <algorithm>
+#include <cstdlib>
+#include <filesystem>
 #include <mutex>
+#include <string>
 
+#include "sherd/errors.h"
 #include "sherd/mesh/measure.h"
+#include "sherd/shell/vdb_module.h"
 
 namespace sherd {
 namespace {
 
-void init_openvdb() {
+// SHERD_VDB_MODULE, else the module CMake built (its path is compiled in),
+// else libsherd_vdb.so beside the sherd executable.
+VdbLevelSets load_level_sets() {
   static std::once_flag once;
-  std::call_once(once, [] { openvdb::initialize(); });
+  static VdbLevelSets fn = nullptr;
+  static std::string failure;
+  std::call_once(once, [] {
+    std::vector<std::string> tried;
+    std::vector<std::string> paths;
+    if (const char* env = std::getenv("SHERD_VDB_MODULE"); env && *env) paths.push_back(env);
+    paths.push_back(SHERD_VDB_MODULE_PATH);
+    std::error_code ec;
+    const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+    if (!ec) paths.push_back((exe.parent_path() / "libsherd_vdb.so").string());
+    for (const std::string& p : paths) {
+      void* handle = dlopen(p.c_str(), RTLD_NOW | RTLD_LOCAL);
+      if (!handle) {
+        tried.push_back(dlerror());
+        continue;
+      }
+      if ((fn = reinterpret_cast<VdbLevelSets>(dlsym(handle, kVdbLevelSetsSymbol)))) return;
+      tried.push_back(p + ": no " + kVdbLevelSetsSymbol);
+    }
+    failure = "cannot load sherd's OpenVDB module (" + (tried.empty() ? std::string("no path") : tried.front()) +
+              "); rebuild with `make` or point SHERD_VDB_MODULE at libsherd_vdb.so";
+  });
+  if (!fn) throw GeometryError(failure);
+  return fn;
 }
 
-openvdb::FloatGrid::Ptr signed_distance(const TriMesh& mesh, double voxel, float interior_voxels) {
-  init_openvdb();
-  auto xform = openvdb::math::Transform::createLinearTransform(voxel);
-  std::vector<openvdb::Vec3s> points;
-  points.reserve(mesh.vertices.size());
-  for (const Vec3& v : mesh.vertices)
-    points.emplace_back(static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z));
-  std::vector<openvdb::Vec3I> tris;
-  tris.reserve(mesh.triangles.size());
-  for (const auto& t : mesh.triangles) tris.emplace_back(t[0], t[1], t[2]);
-  std::vector<openvdb::Vec4I> quads;
-  return openvdb::tools::meshToSignedDistanceField<openvdb::FloatGrid>(*xform, points, tris, quads,
-                                                                      3.0f, interior_voxels);
-}
-
-TriMesh mesh_level(const openvdb::FloatGrid& grid, double isovalue, double adaptivity) {
-  std::vector<openvdb::Vec3s> points;
-  std::vector<openvdb::Vec3I> tris;
-  std::vector<openvdb::Vec4I> quads;
-  openvdb::tools::volumeToMesh(grid, points, tris, quads, isovalue, adaptivity);
-  TriMesh out;
-  out.vertices.reserve(points.size());
-  for (const auto& p : points) out.vertices.push_back({p.x(), p.y(), p.z()});
-  out.triangles.reserve(tris.size() + 2 * quads.size());
-  for (const auto& t : tris) out.triangles.push_back({t[0], t[1], t[2]});
-  for (const auto& q : quads) {
-    out.triangles.push_back({q[0], q[1], q[2]});
-    out.triangles.push_back({q[0], q[2], q[3]});
-  }
+// Signed distance meshed at each isovalue, outward oriented.
+std::vector<TriMesh> level_sets(const TriMesh& mesh, double voxel, float band, const std::vector<double>& isovalues,
+                                double adaptivity, double& most_negative) {
+  std::vector<TriMesh> out;
+  std::string error;
+  if (!load_level_sets()(&mesh, voxel, band, isovalues.data(), isovalues.size(), adaptivity, &out, &most_negative, &error))
+    throw GeometryError("OpenVDB: " + error);
   // OpenVDB's winding is the opposite of ours; decide by the volume, not by convention.
-  if (signed_volume(out) < 0)
-    for (auto& t : out.triangles) std::swap(t[1], t[2]);
+  for (TriMesh& m : out)
+    if (signed_volume(m) < 0)
+      for (auto& t : m.triangles) std::swap(t[1], t[2]);
   return out;
-}
-
-double most_negative(const openvdb::FloatGrid& grid) {
-  float lo = grid.background();
-  for (auto it = grid.cbeginValueAll(); it; ++it) lo = std::min(lo, *it);
-  return lo;
 }
 
 }  // namespace
@@ -66,12 +67,13 @@ LevelSetOffsets level_set_offsets(const TriMesh& closed, double voxel,
   double deepest_wanted = 0;
   for (double d : depths) deepest_wanted = std::max(deepest_wanted, d);
   float band = static_cast<float>(deepest_wanted / voxel + 3.0);
-  auto grid = signed_distance(closed, voxel, band);
+  std::vector<double> isovalues;
+  for (double d : depths) isovalues.push_back(-d);
   LevelSetOffsets out;
-  double lo = most_negative(*grid);
+  double lo = 0;
+  out.surfaces = level_sets(closed, voxel, band, isovalues, adaptivity, lo);
   out.deepest = -lo;
   out.deepest_capped = lo <= -0.999 * band * voxel;
-  for (double d : depths) out.surfaces.push_back(mesh_level(*grid, -d, adaptivity));
   return out;
 }
 
@@ -79,8 +81,9 @@ double deepest_interior_distance(const TriMesh& closed, double voxel) {
   Box box = bounding_box(closed);
   Vec3 s = box.size();
   double half_extent = 0.5 * std::max({s.x, s.y, s.z});
-  auto grid = signed_distance(closed, voxel, static_cast<float>(half_extent / voxel + 2.0));
-  return -most_negative(*grid);
+  double lo = 0;
+  level_sets(closed, voxel, static_cast<float>(half_extent / voxel + 2.0), {}, 0, lo);
+  return -lo;
 }
 
 }  // namespace sherd

@@ -1,0 +1,77 @@
+// Everything that touches OpenVDB lives in this file, built as its own module
+// (see vdb_module.h): its headers are heavy and its library slow to link.
+#include "sherd/shell/vdb_module.h"
+
+#include <openvdb/openvdb.h>
+#include <openvdb/tools/MeshToVolume.h>
+#include <openvdb/tools/VolumeToMesh.h>
+
+#include <algorithm>
+#include <exception>
+#include <mutex>
+
+namespace sherd {
+namespace {
+
+void init_openvdb() {
+  static std::once_flag once;
+  std::call_once(once, [] { openvdb::initialize(); });
+}
+
+openvdb::FloatGrid::Ptr signed_distance(const TriMesh& mesh, double voxel, float interior_voxels) {
+  init_openvdb();
+  auto xform = openvdb::math::Transform::createLinearTransform(voxel);
+  std::vector<openvdb::Vec3s> points;
+  points.reserve(mesh.vertices.size());
+  for (const Vec3& v : mesh.vertices)
+    points.emplace_back(static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z));
+  std::vector<openvdb::Vec3I> tris;
+  tris.reserve(mesh.triangles.size());
+  for (const auto& t : mesh.triangles) tris.emplace_back(t[0], t[1], t[2]);
+  std::vector<openvdb::Vec4I> quads;
+  return openvdb::tools::meshToSignedDistanceField<openvdb::FloatGrid>(*xform, points, tris, quads,
+                                                                      3.0f, interior_voxels);
+}
+
+TriMesh mesh_level(const openvdb::FloatGrid& grid, double isovalue, double adaptivity) {
+  std::vector<openvdb::Vec3s> points;
+  std::vector<openvdb::Vec3I> tris;
+  std::vector<openvdb::Vec4I> quads;
+  openvdb::tools::volumeToMesh(grid, points, tris, quads, isovalue, adaptivity);
+  TriMesh out;
+  out.vertices.reserve(points.size());
+  for (const auto& p : points) out.vertices.push_back({p.x(), p.y(), p.z()});
+  out.triangles.reserve(tris.size() + 2 * quads.size());
+  for (const auto& t : tris) out.triangles.push_back({t[0], t[1], t[2]});
+  for (const auto& q : quads) {
+    out.triangles.push_back({q[0], q[1], q[2]});
+    out.triangles.push_back({q[0], q[2], q[3]});
+  }
+  return out;
+}
+
+double most_negative(const openvdb::FloatGrid& grid) {
+  float lo = grid.background();
+  for (auto it = grid.cbeginValueAll(); it; ++it) lo = std::min(lo, *it);
+  return lo;
+}
+
+}  // namespace
+}  // namespace sherd
+
+extern "C" __attribute__((visibility("default"))) bool sherd_vdb_level_sets(
+    const sherd::TriMesh* mesh, double voxel, float band, const double* isovalues, std::size_t levels,
+    double adaptivity, std::vector<sherd::TriMesh>* out, double* most_negative, std::string* error) {
+  try {
+    auto grid = sherd::signed_distance(*mesh, voxel, band);
+    *most_negative = sherd::most_negative(*grid);
+    out->clear();
+    for (std::size_t i = 0; i < levels; ++i) out->push_back(sherd::mesh_level(*grid, isovalues[i], adaptivity));
+    return true;
+  } catch (const std::exception& e) {
+    *error = e.what();
+  } catch (...) {
+    *error = "unknown error in OpenVDB";
+  }
+  return false;
+}
