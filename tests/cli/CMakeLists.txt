@@ -25,6 +25,8 @@ sherd_cli_error(zero-height "mesh.height = 0 must be > 0" ${SHERD} prepare ${CLI
 sherd_cli_error(negative-height "mesh.height = -3 must be > 0" ${SHERD} prepare ${CLI}/data/cube.json --height=-3)
 sherd_cli_error(unknown-key "unknown key \"pattern.piece\"; did you mean \"pattern.pieces\"" ${SHERD} build ${CLI}/data/typo.json)
 sherd_cli_error(bad-set "--set pattern: expected KEY=VALUE" ${SHERD} build ${CLI}/data/cube.json --set pattern)
+sherd_cli_error(no-vdb-module "cannot load sherd's OpenVDB module .*/nonexistent/libsherd_vdb.so.*SHERD_VDB_MODULE"
+                env SHERD_VDB_MODULE=/nonexistent/libsherd_vdb.so ${SHERD} prepare ${CLI}/data/open.json --set shell.mode=solidify -o ${CMAKE_CURRENT_BINARY_DIR}/out-vdb)
 sherd_cli_error(no-engine "no OpenSCAD engine found: .*bootstrap" env PATH=/nonexistent ${SHERD} render ${CLI}/data/cube.json)
 
 # End-to-end: a real 8-piece puzzle of a low-resolution urn with the default

@@ -16,8 +16,8 @@
 namespace sherd {
 namespace {
 
-// SHERD_VDB_MODULE, else the module CMake built (its path is compiled in),
-// else libsherd_vdb.so beside the sherd executable.
+// SHERD_VDB_MODULE if set, else the module CMake built (its path is compiled
+// in), else libsherd_vdb.so beside the sherd executable.
 VdbLevelSets load_level_sets() {
   static std::once_flag once;
   static VdbLevelSets fn = nullptr;
@@ -25,11 +25,14 @@ VdbLevelSets load_level_sets() {
   std::call_once(once, [] {
     std::vector<std::string> tried;
     std::vector<std::string> paths;
-    if (const char* env = std::getenv("SHERD_VDB_MODULE"); env && *env) paths.push_back(env);
-    paths.push_back(SHERD_VDB_MODULE_PATH);
-    std::error_code ec;
-    const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-    if (!ec) paths.push_back((exe.parent_path() / "libsherd_vdb.so").string());
+    if (const char* env = std::getenv("SHERD_VDB_MODULE"); env && *env) {
+      paths.push_back(env);  // the one the user asked for, and no other
+    } else {
+      paths.push_back(SHERD_VDB_MODULE_PATH);
+      std::error_code ec;
+      const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+      if (!ec) paths.push_back((exe.parent_path() / "libsherd_vdb.so").string());
+    }
     for (const std::string& p : paths) {
       void* handle = dlopen(p.c_str(), RTLD_NOW | RTLD_LOCAL);
       if (!handle) {
