@@ -159,18 +159,22 @@ Engine native(const Probe& p, bool manifold) {
   // on other threads; on two cores that recompiling costs more than it saves
   // (16 pieces at 60 k: 1.60 s with this budget, 2.25 s without; at 1.3 M
   // 10.8 s and 11.3 s; scripts/bench/vs_blender.sh), so only code that runs
-  // very long is recompiled. --expose-gc lets a worker free each job's heap at once.
+  // very long is recompiled. Functions are compiled when first called; lazy
+  // validation checks each one then too, instead of all 13 586 at start (the
+  // package's own module: 0.36 G fewer instructions a Node start, callgrind).
+  // --expose-gc lets a worker free each job's heap at once.
 const char* const kTiering = "--wasm-tiering-budget=1000000000";
+const char* const kLazyValidation = "--wasm-lazy-validation";
 
 std::vector<std::string> worker_command(const std::string& node, const std::string& launcher) {
-  return {node, kTiering, "--expose-gc", launcher, "--worker"};
+  return {node, kTiering, kLazyValidation, "--expose-gc", launcher, "--worker"};
 }
 
 Engine wasm(const Probe& p, bool manifold) {
   Engine e = native(p, manifold);
   e.kind = manifold ? EngineKind::Wasm : EngineKind::Cgal;
   // p.command = {node, launcher}
-  e.argv_prefix.insert(e.argv_prefix.begin() + 1, kTiering);
+  e.argv_prefix.insert(e.argv_prefix.begin() + 1, {kTiering, kLazyValidation});
   e.worker_argv = worker_command(p.command[0], p.command[1]);
   if (manifold) e.worker_flags = {"--backend=manifold"};
   if (std::atoi(p.version.c_str()) >= 2021) e.worker_flags.insert(e.worker_flags.end(), {"--export-format", "binstl"});
