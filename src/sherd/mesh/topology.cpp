@@ -18,20 +18,30 @@ struct HalfEdge {
   bool forward;         // traversed from the smaller to the larger vertex
 };
 
+// Sorted by (key, tri): a counting sort by the smaller vertex, then each
+// bucket (the few edges that start at one vertex) by the larger one and the
+// triangle; the same order as a comparison sort, in linear time.
 std::vector<HalfEdge> sorted_half_edges(const TriMesh& mesh) {
-  std::vector<HalfEdge> h;
-  h.reserve(3 * mesh.triangles.size());
+  std::uint32_t top = 0;
+  for (const auto& tri : mesh.triangles) top = std::max({top, tri[0], tri[1], tri[2]});
+  std::vector<std::uint32_t> begin(mesh.triangles.empty() ? 1 : std::size_t{top} + 2, 0);
+  for (const auto& tri : mesh.triangles)
+    for (int k = 0; k < 3; ++k) ++begin[std::size_t{std::min(tri[k], tri[(k + 1) % 3])} + 1];
+  for (std::size_t i = 1; i < begin.size(); ++i) begin[i] += begin[i - 1];
+  std::vector<HalfEdge> h(3 * mesh.triangles.size());
+  std::vector<std::uint32_t> next(begin.begin(), begin.end() - 1);
   for (std::uint32_t t = 0; t < mesh.triangles.size(); ++t) {
     const auto& tri = mesh.triangles[t];
     for (int k = 0; k < 3; ++k) {
       std::uint32_t a = tri[k], b = tri[(k + 1) % 3];
       std::uint64_t lo = std::min(a, b), hi = std::max(a, b);
-      h.push_back({(lo << 32) | hi, t, a < b});
+      h[next[lo]++] = {(lo << 32) | hi, t, a < b};
     }
   }
-  std::sort(h.begin(), h.end(), [](const HalfEdge& x, const HalfEdge& y) {
-    return x.key != y.key ? x.key < y.key : x.tri < y.tri;
-  });
+  auto before = [](const HalfEdge& x, const HalfEdge& y) { return x.key != y.key ? x.key < y.key : x.tri < y.tri; };
+  for (std::size_t v = 0; v + 1 < begin.size(); ++v)
+    for (std::size_t i = begin[v] + 1; i < begin[v + 1]; ++i)  // insertion sort: buckets hold a handful
+      for (std::size_t j = i; j > begin[v] && before(h[j], h[j - 1]); --j) std::swap(h[j], h[j - 1]);
   return h;
 }
 
