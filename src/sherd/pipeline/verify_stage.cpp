@@ -52,6 +52,7 @@ bool run_verify(const Config& c, const RunFlags& flags) {
   }
   std::vector<HoleCylinder> all_core_holes = core_holes(mp, mopt);
   const double shell_clearance = clearance_at_origin(shell_bvh);
+  const PointSet shell_vertices(shell.vertices);
   VerifyOptions opt;
   opt.sector_tolerance = c.at("verify.sector_tolerance").get<double>() + plan.kerf;
   opt.volume_tolerance = c.at("verify.volume_tolerance").get<double>();
@@ -83,6 +84,7 @@ bool run_verify(const Config& c, const RunFlags& flags) {
       if (p.holds_material && !mopt.paper_construction) {
         MagnetCheckOptions mco;
         mco.shell_clearance_at_origin = shell_clearance;
+        mco.shell_vertices = &shell_vertices;
         if (!p.engraving_scad.empty()) mco.allowed.push_back({p.engraving_centre, p.engraving_radius + 0.01});
         MagnetCheck mc = check_magnets(p.name, *mesh, shell_bvh, p.outline, plan.kerf, piece_holes(p.magnets, mopt),
                                        all_core_holes, mopt, mco);

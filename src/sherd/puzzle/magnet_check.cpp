@@ -4,6 +4,8 @@
 
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <numbers>
 
@@ -64,6 +66,22 @@ std::array<double, N> integrate(const Tri2& t, int s, F&& f) {
 }
 
 }  // namespace
+
+PointSet::PointSet(const std::vector<Vec3>& points) : points_(points.begin(), points.end()) {}
+
+bool PointSet::contains(const Vec3& p) const { return points_.count(p) > 0; }
+
+std::size_t PointSet::Hash::operator()(const Vec3& p) const {
+  auto bits = [](double v) {
+    std::uint64_t b;
+    std::memcpy(&b, &v, sizeof b);
+    return b;
+  };
+  std::uint64_t h = bits(p.x) * 0x9E3779B97F4A7C15ull;
+  h ^= bits(p.y) + 0x7F4A7C159E3779B9ull + (h << 6) + (h >> 2);
+  h ^= bits(p.z) + 0x94D049BB133111EBull + (h << 6) + (h >> 2);
+  return static_cast<std::size_t>(h ^ (h >> 31));
+}
 
 HoleVolumes measure_hole(const Bvh& before, const Bvh& after, const HoleCylinder& h, int sides,
                          std::optional<double> before_clearance) {
@@ -173,6 +191,7 @@ MagnetCheck check_magnets(const std::string& name, const TriMesh& piece, const B
     }
     for (const auto& [c, r] : check.allowed) ok |= distance(v, c) <= r;
     if (!ok && distance_to_walls(outline, v) <= wall) ok = true;
+    if (!ok && check.shell_vertices && check.shell_vertices->contains(v)) ok = true;  // distance 0
     if (!ok && distance_to_surface(shell, v) <= check.surface_tolerance) ok = true;
     if (!ok) ++out.unexplained_vertices;
   }

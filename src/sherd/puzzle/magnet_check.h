@@ -2,6 +2,7 @@
 
 #include <optional>
 #include <string>
+#include <unordered_set>
 #include <vector>
 
 #include "sherd/mesh/mesh.h"
@@ -32,6 +33,22 @@ struct MagnetCheck {
   bool ok() const { return problems.empty(); }
 };
 
+//! Exact positions (bit for bit), for "is this one of those points".
+class PointSet {
+ public:
+  explicit PointSet(const std::vector<Vec3>& points);
+  bool contains(const Vec3& p) const;
+
+ private:
+  struct Hash {
+    std::size_t operator()(const Vec3& p) const;
+  };
+  struct Same {
+    bool operator()(const Vec3& a, const Vec3& b) const { return a.x == b.x && a.y == b.y && a.z == b.z; }
+  };
+  std::unordered_set<Vec3, Hash, Same> points_;
+};
+
 //! Tolerances of check_magnets.
 struct MagnetCheckOptions {
   double volume_tolerance = 0.01;  //!< relative, removed vs designed
@@ -42,6 +59,9 @@ struct MagnetCheckOptions {
   //! clearance_at_origin of the shell, when the caller has it (one query for
   //! every piece); unset: check_magnets asks once per piece.
   std::optional<double> shell_clearance_at_origin;
+  //! The shell's vertex positions, when the caller has them: a piece vertex
+  //! that is one of them lies on the shell without a closest-point query.
+  const PointSet* shell_vertices = nullptr;
 };
 
 //! Hole volumes measured by line integrals parallel to the hole's axis.
