@@ -23,7 +23,7 @@ const VALTYPE = { i: 0x7f, j: 0x7e, f: 0x7d, d: 0x7c };
 const ZERO = { i: [0x41, 0x00], j: [0x42, 0x00], f: [0x43, 0, 0, 0, 0], d: [0x44, 0, 0, 0, 0, 0, 0, 0, 0] };
 export const THROWERS = new Set(["___cxa_throw", "___cxa_rethrow", "___resumeException", "__emscripten_throw_longjmp"]);
 
-function leb(n) {
+export function leb(n) {
   const out = [];
   do {
     let b = n & 0x7f;
@@ -45,9 +45,9 @@ function readLeb(bytes, i) {
   }
 }
 
-const str = (s) => [...leb(Buffer.byteLength(s)), ...Buffer.from(s)];
-const vec = (items) => [...leb(items.length), ...items.flat()];
-const section = (id, body) => [id, ...leb(body.length), ...body];
+export const str = (s) => [...leb(Buffer.byteLength(s)), ...Buffer.from(s)];
+export const vec = (items) => [...leb(items.length), ...items.flat()];
+export const section = (id, body) => [id, ...leb(body.length), ...body];
 
 // The sections of a wasm binary: [{id, start, end}] of each payload.
 export function sections(bytes) {
