@@ -6,8 +6,9 @@
 // through an imported JS function invoke_<sig>(index, ...args), which saves the
 // stack pointer (a call back into wasm), looks the function up in the table
 // and calls it (another JS-to-wasm call), catching thrown numbers. A sherd
-// piece makes about 370 000 such calls, and they cost about a sixth of its
-// instructions. This file writes a small wasm module with the same invoke_*
+// piece makes about 370 000 such calls at about 470 instructions each (with
+// the lazily read data files, a piece job went from 916 M to 660 M
+// instructions, callgrind). This file writes a small wasm module with the same invoke_*
 // functions as wasm code: they call the target through the (shared) table
 // with call_indirect and catch C++ throws with a wasm exception tag, so the
 // common path never leaves wasm.

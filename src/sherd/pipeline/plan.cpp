@@ -62,8 +62,6 @@ void plan_finishing(const Config& c, const Pattern& pattern, const Bvh& shell, c
     for (std::size_t i = 0; i < plan.pieces.size(); ++i) plan.pieces[i].magnets = mp.pieces[i];
   }
   if (!c.at("finish.engrave").get<bool>()) return;
-  double shell_reach = 0;
-  for (const Bvh::Tri& t : shell.tris) shell_reach = std::max({shell_reach, norm(t.a), norm(t.b), norm(t.c)});
   parallel_for(plan.pieces.size(), 0, [&](std::size_t i) {
     PlannedPiece& p = plan.pieces[i];
     if (!p.holds_material) return;
@@ -73,7 +71,7 @@ void plan_finishing(const Config& c, const Pattern& pattern, const Bvh& shell, c
       EngraveOptions eo;
       eo.height = height;
       eo.stroke = std::min(eo.stroke, height / 6);
-      eo.shell_reach = shell_reach;
+      eo.shell_reach = plan.artefact_radius;  // the farthest shell vertex from O, found by make_plan
       if ((e = engrave_number(p.index + 1, p.outline, shell, piece_holes(p.magnets, opt), plan.kerf, eo))) break;
     }
     if (!e) return;  // no room: the manifest says so (engraved: false)
