@@ -26,6 +26,7 @@
 #include "sherd/pipeline/solidify.h"
 #include "sherd/pipeline/stage_util.h"
 #include "sherd/shell/lod.h"
+#include "sherd/shell/shell.h"
 #include "sherd/puzzle/chunks.h"
 #include "sherd/puzzle/assembly_svg.h"
 #include "sherd/puzzle/magnet_check.h"
@@ -66,6 +67,32 @@ TriMesh load_artefact(const Config& c, const RunFlags& flags) {
   return mesh;
 }
 
+struct ShellChoice {
+  std::string mode;    // "given" or "solidify"
+  std::string reason;  // one line for the log
+};
+
+// shell.mode "auto". An open scan is solidified. A closed mesh is either
+// already a hollow shell (a vessel modelled with its wall, like the bundled
+// urn: kept) or a solid (a figurine, or a scan the scanning software closed:
+// hollowed like an open scan, so that the puzzle has a core). The mean wall
+// thickness 2V/A tells them apart: a thin-walled shell counts both faces in
+// A, so 2V/A is its wall; a ball of radius R gives 2R/3.
+ShellChoice choose_shell_mode(const TriMesh& framed, const TopologyReport& report, double thickness) {
+  if (!report.closed()) return {"solidify", "the scan is open: solidifying it into a shell and a core"};
+  double area = surface_area(framed), volume = signed_volume(framed);
+  if (!report.consistently_oriented || volume <= 0)
+    return {"solidify", "the mesh is closed but not oriented outward: repairing and solidifying it"};
+  double wall = 2 * volume / area;
+  if (wall <= 1.5 * thickness)
+    return {"given", fmt::format("the mesh is closed and already a hollow shell (mean wall {:.1f} mm): kept as the "
+                                 "shell (shell.mode=solidify hollows it instead)",
+                                 wall)};
+  return {"solidify", fmt::format("the mesh is a closed solid (mean thickness {:.0f} mm): hollowing it into a "
+                                  "{} mm shell and a core",
+                                  wall, thickness)};
+}
+
 FrameOptions frame_options(const Config& c) {
   FrameOptions f;
   f.up = parse_axis(c.at("mesh.up").get<std::string>());
@@ -85,10 +112,14 @@ void run_prepare(const Config& c, const RunFlags& flags) {
   TopologyReport report = analyze(raw);
   say(flags, fmt::format("prepare: {}", report.summary()));
   std::string mode = c.at("shell.mode").get<std::string>();
-  if (mode == "auto") mode = report.closed() ? "given" : "solidify";
   if (mode == "given") require_closed(report, c.input().filename().string());
 
   Framed framed = put_in_frame(raw, frame_options(c));
+  if (mode == "auto") {
+    ShellChoice choice = choose_shell_mode(framed.mesh, report, c.at("shell.thickness").get<double>());
+    mode = choice.mode;
+    say(flags, "prepare: " + choice.reason);
+  }
   if (c.at("mesh.centre") == "interior") {
     Bvh bvh = build_bvh(framed.mesh);
     Vec3 o = farthest_interior_point(framed.mesh, bvh);
@@ -98,9 +129,25 @@ void run_prepare(const Config& c, const RunFlags& flags) {
   }
   write_stl(framed.mesh, out.artefact());
   json solid = json::object();
+  std::error_code gone;
+  fs::remove(out.mesh_dir() / "core_surface.stl", gone);  // a core of an earlier run must not outlive it
   if (mode == "given") {
-    // A thick-walled closed solid is already the shell; there is no core to make.
+    // A hollow closed solid is already the shell; its core fills the cavity around O.
     write_stl(framed.mesh, out.shell());
+    ShellOptions so;
+    so.thickness = c.at("shell.thickness").get<double>();
+    if (c.at("shell.voxel").is_number()) so.voxel = c.at("shell.voxel").get<double>();
+    const double voxel = shell_voxel(framed.mesh, so), clearance = c.at("shell.clearance").get<double>();
+    if (auto cavity = cavity_core_surfaces(framed.mesh, clearance, voxel)) {
+      std::vector<std::string> targets = write_core_inputs(c, *cavity, out);
+      solid = {{"core_targets", targets}, {"voxel_mm", voxel}, {"cavity_core", true}};
+      say(flags, fmt::format("prepare: core in the shell's cavity, {} mm clear of its wall ({} triangles at {:.2f} mm "
+                             "voxels{})",
+                             clearance, cavity->core.triangles.size(), voxel, cavity->mouth ? ", below the mouth" : ""));
+    } else {
+      say(flags, "prepare: warning: no cavity around O for a core, so the pieces get no magnets; shell.mode=solidify "
+                 "makes a shell and core from the outer surface");
+    }
   } else {
     Solidified s = solidify(c, framed.mesh, out, flags);
     solid = {{"core_targets", s.core_targets}, {"voxel_mm", s.voxel}, {"shell_volume_mm3", s.shell_volume},

@@ -48,7 +48,8 @@ void plan_finishing(const Config& c, const Pattern& pattern, const Bvh& shell, c
   std::vector<int> base = pick_base_pieces(pattern, base_options(c));
   for (int i : base) plan.pieces[static_cast<std::size_t>(i)].base = true;
   MagnetOptions opt = magnet_options(c);
-  if (c.at("magnets.enabled").get<bool>()) {
+  // A magnet hole in a piece with no core hole to meet holds nothing.
+  if (c.at("magnets.enabled").get<bool>() && core) {
     std::vector<std::vector<Vec3>> outlines;
     std::vector<bool> holds;
     for (const auto& p : plan.pieces) outlines.push_back(p.outline), holds.push_back(p.holds_material);

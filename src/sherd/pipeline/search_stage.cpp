@@ -51,6 +51,7 @@ Pattern run_search(const Config& c, const RunFlags& flags) {
   if (fs::exists(out.mesh_dir() / "core_surface.stl")) core = build_bvh(read_mesh(out.mesh_dir() / "core_surface.stl"));
   SearchOptions opt = search_options(c);
   opt.core = core ? &*core : nullptr;
+  opt.metrics.require_magnets = opt.metrics.require_magnets && core;  // no core, no magnets (see plan)
   // Each candidate: the configured pattern with another seed, unrotated (the search rotates).
   PatternFactory factory = [&c](std::uint64_t seed) {
     Config copy = c;

@@ -134,6 +134,18 @@ std::vector<std::string> write_core_scad(const Config& c, const Layout& out, con
   return stems;
 }
 
+std::vector<std::string> write_core_inputs(const Config& c, const ShellSurfaces& s, const Layout& out) {
+  write_stl(s.core, out.mesh_dir() / "core_surface.stl");
+  // The core's .scad waits for the plan (its magnet holes); its layout is kept.
+  CoreOptions core = core_options(c);
+  write_core_layout(out, core_layout(s, core));
+  std::vector<std::string> targets{"core"};
+  for (int k = 0; core.sections > 1 && k < core.sections; ++k) targets.push_back(fmt::format("core_section_{}", k + 1));
+  std::filesystem::create_directories(out.scad_dir());
+  write_text_atomic(out.scad("shell_lib"), shell_library_scad());
+  return targets;
+}
+
 Solidified solidify(const Config& c, const TriMesh& scan, const Layout& out, const RunFlags& flags) {
   auto say = [&](const std::string& line) { stage::say(flags, line); };
   Solidified result;
@@ -155,20 +167,11 @@ Solidified solidify(const Config& c, const TriMesh& scan, const Layout& out, con
   result.voxel = s.voxel;
   write_stl(s.outer, out.mesh_dir() / "outer.stl");
   write_stl(s.inner, out.mesh_dir() / "inner.stl");
-  write_stl(s.core, out.mesh_dir() / "core_surface.stl");
   say(fmt::format("prepare: offset surfaces at {:.2f} mm voxels: inner {} triangles, core {} triangles{}", s.voxel,
                   s.inner.triangles.size(), s.core.triangles.size(), s.mouth ? ", mouth left open" : ""));
 
-  // The core's .scad waits for the plan (its magnet holes); its layout is kept.
-  CoreOptions core = core_options(c);
-  write_core_layout(out, core_layout(s, core));
-  result.core_targets.push_back("core");
-  for (int k = 0; core.sections > 1 && k < core.sections; ++k)
-    result.core_targets.push_back(fmt::format("core_section_{}", k + 1));
-
+  result.core_targets = write_core_inputs(c, s, out);
   ShellScadPaths paths;
-  std::filesystem::create_directories(out.scad_dir());
-  write_text_atomic(out.scad("shell_lib"), shell_library_scad());
   write_text_atomic(out.scad("shell"), shell_scad(paths));
 
   // The shell is a boolean of OpenSCAD's, like the pieces; they all import it.

@@ -24,6 +24,12 @@ struct Solidified {
 //! mesh/shell.stl with OpenSCAD, since every piece imports it.
 Solidified solidify(const Config& config, const TriMesh& scan, const Layout& out, const RunFlags& flags);
 
+//! The core's inputs from offset surfaces: mesh/core_surface.stl, its layout
+//! (mesh/core_layout.json) and scad/shell_lib.scad; the targets to render
+//! ("core", "core_section_1", ...).
+struct ShellSurfaces;
+std::vector<std::string> write_core_inputs(const Config& config, const ShellSurfaces& surfaces, const Layout& out);
+
 //! The core's options from the configuration (core.*).
 struct CoreOptions;
 CoreOptions core_options(const Config& config);

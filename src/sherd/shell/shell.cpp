@@ -9,6 +9,7 @@
 #include "sherd/errors.h"
 #include "sherd/mesh/measure.h"
 #include "sherd/mesh/topology.h"
+#include "sherd/shell/lod.h"
 #include "sherd/shell/offset.h"
 
 namespace sherd {
@@ -86,7 +87,60 @@ TriMesh largest_part(const TriMesh& mesh) {
   return parts[best];
 }
 
+// The part of the shell whose faces look towards O (the origin), turned to
+// face away from it: the cavity's wall, oriented out of the cavity.
+TriMesh faces_towards_origin(const TriMesh& shell) {
+  TriMesh facing;
+  facing.vertices = shell.vertices;
+  for (const auto& t : shell.triangles) {
+    const Vec3 &a = shell.vertices[t[0]], &b = shell.vertices[t[1]], &c = shell.vertices[t[2]];
+    if (dot(cross(b - a, c - a), a + b + c) < 0) facing.triangles.push_back({t[0], t[2], t[1]});
+  }
+  return facing;
+}
+
 }  // namespace
+
+std::optional<ShellSurfaces> cavity_core_surfaces(const TriMesh& shell, double clearance, double voxel) {
+  TriMesh facing = faces_towards_origin(shell);
+  if (facing.triangles.empty()) return std::nullopt;
+  std::vector<TriMesh> parts = split_components(facing);
+  std::size_t best = 0;
+  double best_area = -1;
+  for (std::size_t i = 0; i < parts.size(); ++i)
+    if (double a = surface_area(parts[i]); a > best_area) best_area = a, best = i;
+  TriMesh wall = std::move(parts[best]);
+  if (analyze(wall).non_manifold_edges > 0) return std::nullopt;
+  // The longest open loop is the mouth; shorter ones are where the split by
+  // facing frayed (at a rim or a crease): capped.
+  auto loops = boundary_loops(wall);
+  std::sort(loops.begin(), loops.end(), [&](const auto& a, const auto& b) { return a.size() > b.size(); });
+  ShellSurfaces out;
+  out.voxel = voxel;
+  out.outer = shell;
+  TriMesh solid = wall;
+  for (std::size_t i = 1; i < loops.size(); ++i) {
+    Vec3 centre;
+    for (std::uint32_t v : loops[i]) centre += wall.vertices[v];
+    add_fan(solid, loops[i], centre / static_cast<double>(loops[i].size()));
+  }
+  if (!loops.empty()) {
+    TriMesh capped = solid;
+    out.mouth = describe_mouth(solid, loops[0]);
+    add_fan(capped, loops[0], out.mouth->centre);
+    if (signed_volume(capped) <= 0) return std::nullopt;
+    solid = extend_through_mouth(solid, loops[0], *out.mouth, clearance + 4 * voxel);
+  } else if (signed_volume(solid) <= 0) {
+    return std::nullopt;
+  }
+  LevelSetOffsets sets = level_set_offsets(solid, voxel, {clearance}, 0);
+  out.deepest = sets.deepest;
+  // The level set's triangles are a voxel wide on a smooth surface: ten times
+  // fewer describe it to 0.05 mm, well inside the clearance.
+  out.core = simplify_within(largest_part(sets.surfaces[0]), 0.05);
+  if (out.core.triangles.empty()) return std::nullopt;
+  return out;
+}
 
 std::vector<std::vector<std::uint32_t>> boundary_loops(const TriMesh& mesh) {
   std::unordered_map<std::uint64_t, int> uses;

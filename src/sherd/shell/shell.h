@@ -51,4 +51,13 @@ double shell_voxel(const TriMesh& scan_outer, const ShellOptions& opt);
 //! several open loops or a thickness too large (naming the largest that works).
 ShellSurfaces make_shell_surfaces(const TriMesh& scan_outer, const ShellOptions& opt);
 
+//! The core of a mesh that is already a hollow shell (a vessel modelled with
+//! its wall, O at the origin inside its cavity): the wall's faces that look
+//! towards O bound the cavity, open at the mouth; the core is the level set
+//! at -clearance of that cavity extended through its mouth (clip it below the
+//! mouth plane, as for a solidified scan). `outer` is the shell itself,
+//! `inner` is left empty. Nothing when the faces looking at O enclose no
+//! cavity (O in the material, or not a vessel seen from O).
+std::optional<ShellSurfaces> cavity_core_surfaces(const TriMesh& shell, double clearance, double voxel);
+
 }  // namespace sherd
