@@ -108,6 +108,7 @@ bool run_verify(const Config& c, const RunFlags& flags) {
   VerifyReport report = sum_up(specs, std::move(checks), signed_volume(shell), opt);
 
   json manifest = report_to_json(report);
+  const bool has_core = !core_targets(out).empty();
   json render_log = fs::exists(out.render_log()) ? read_json(out.render_log(), "render") : json::object();
   // Size across and outer area measured on the STLs (the paper's 50.8 mm rule),
   // beside the search's estimate when the seed was chosen by `search`.
@@ -139,6 +140,18 @@ bool run_verify(const Config& c, const RunFlags& flags) {
     }
     // A fused base piece is printed as part of the core: its own STL only checks the cut.
     pm["print"] = !(planned.base && c.at("base.fuse").get<bool>());
+    PieceGates gates;
+    gates.printed = pm["print"].get<bool>() && planned.holds_material;
+    gates.needs_magnets = has_core && c.at("magnets.enabled").get<bool>() && !planned.base;
+    gates.k_min = mopt.k_min;
+    gates.min_size_across = c.at("search.min_size_across").get<double>();
+    const int found = magnet_reports[i].value("found", static_cast<int>(planned.magnets.magnets.size()));
+    for (const auto& problem :
+         gate_problems(report.pieces[i], metrics[i] ? metrics[i]->size_across : INFINITY, found, gates)) {
+      pm["ok"] = false;
+      manifest["ok"] = false;
+      pm["problems"].push_back(problem);
+    }
     pm["stl"] = (fs::path("stl") / (pm["name"].get<std::string>() + ".stl")).string();
     pm["scad"] = (fs::path("scad") / (pm["name"].get<std::string>() + ".scad")).string();
     for (const auto& j : render_log.value("jobs", json::array()))

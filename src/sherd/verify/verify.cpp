@@ -7,6 +7,7 @@
 
 #include "sherd/errors.h"
 #include "sherd/fracture/spherical_polygon.h"
+#include "sherd/mesh/measure.h"
 #include "sherd/mesh/read_mesh.h"
 #include "sherd/mesh/topology.h"
 
@@ -65,6 +66,10 @@ PieceCheck check_piece_mesh(const PieceSpec& spec, const TriMesh& mesh, const Ve
   c.oriented = t.consistently_oriented;
   c.volume = t.volume;
   c.box = bounding_box(mesh);
+  if (t.components > 1) {
+    for (const TriMesh& part : split_components(mesh)) c.part_volumes.push_back(signed_volume(part));
+    std::sort(c.part_volumes.rbegin(), c.part_volumes.rend());
+  }
   if (!c.closed)
     c.problems.push_back(fmt::format("not closed: {} boundary and {} non-manifold edges", t.boundary_edges, t.non_manifold_edges));
   if (!c.oriented) c.problems.push_back(fmt::format("inconsistently oriented ({} edges)", t.misoriented_edges));
@@ -74,6 +79,29 @@ PieceCheck check_piece_mesh(const PieceSpec& spec, const TriMesh& mesh, const Ve
   if (c.max_outside > opt.sector_tolerance)
     c.problems.push_back(fmt::format("a vertex lies {:.3f} mm outside its sector (tolerance {} mm)", c.max_outside, opt.sector_tolerance));
   return c;
+}
+
+std::vector<std::string> gate_problems(const PieceCheck& check, double size_across, int magnets_found,
+                                       const PieceGates& gates) {
+  std::vector<std::string> problems;
+  if (!gates.printed || !check.present || check.triangles == 0) return problems;
+  if (check.components > 1) {
+    std::string parts;
+    for (std::size_t i = 0; i < check.part_volumes.size() && i < 3; ++i)
+      parts += fmt::format("{}{:.2g} cm³", i ? ", " : "", check.part_volumes[i] / 1000);
+    if (check.part_volumes.size() > 3) parts += ", ...";
+    problems.push_back(fmt::format("in {} parts ({}): a loose part is lost; try another pattern.seed (or \"auto\")",
+                                   check.components, parts));
+  }
+  if (size_across < gates.min_size_across)
+    problems.push_back(fmt::format("{:.1f} mm across, less than search.min_size_across = {} mm: fewer "
+                                   "pattern.pieces or another pattern.seed",
+                                   size_across, gates.min_size_across));
+  if (gates.needs_magnets && magnets_found < gates.k_min)
+    problems.push_back(fmt::format("{} magnet hole{} found, magnets.k_min is {}: its inner face has no room; "
+                                   "another pattern.seed, or fewer pattern.pieces",
+                                   magnets_found, magnets_found == 1 ? "" : "s", gates.k_min));
+  return problems;
 }
 
 VerifyReport verify_pieces(const std::vector<PieceSpec>& pieces, double shell_volume, const VerifyOptions& opt) {

@@ -32,9 +32,25 @@ struct PieceCheck {
   double volume = 0;          //!< mm³
   Box box;
   double max_outside = 0;     //!< largest distance (mm) of a vertex outside its sector
+  std::vector<double> part_volumes;  //!< mm³ of each part, largest first, when the piece has several
   std::vector<std::string> problems;  //!< one line each; empty when the piece passes
   bool ok() const { return problems.empty(); }
 };
+
+//! The quality gates of a printed piece: what makes it usable in a child's
+//! hands (one part, big enough) and on the core (its magnets).
+struct PieceGates {
+  bool printed = true;         //!< false for a base piece fused to the core: no gates
+  bool needs_magnets = false;  //!< the puzzle has a core and magnets, and this is not a base piece
+  int k_min = 1;               //!< magnets.k_min
+  double min_size_across = 50.8;  //!< mm (paper: 50.8 for ages 6 to 8)
+};
+
+//! What the gates find wrong with a piece, one line each: in several parts
+//! (with their volumes), narrower than min_size_across, fewer than k_min
+//! magnet holes found in the STL.
+std::vector<std::string> gate_problems(const PieceCheck& check, double size_across, int magnets_found,
+                                       const PieceGates& gates);
 
 //! The whole puzzle's verdict.
 struct VerifyReport {
