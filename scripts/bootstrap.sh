@@ -8,6 +8,7 @@ set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 
 # PACKAGES (Debian 12 names; add to this list, one per word)
+# libcgal-demo: CGAL's data set (real scans for tests/corpus/corpus.json, `make scan-corpus`).
 packages=(
   build-essential cmake pkg-config make
   libfmt-dev libcli11-dev nlohmann-json3-dev
@@ -16,6 +17,7 @@ packages=(
   libopenvdb-dev libboost-dev libtbb-dev libmeshoptimizer-dev libpolyclipping-dev
   openscad nodejs npm
   python3 bc time librsvg2-bin
+  libcgal-demo
 )
 
 missing=()
