@@ -1,0 +1,465 @@
+#!/usr/bin/env python3
+"""Independent checker of a sherd output folder (python3 stdlib only, no sherd code).
+
+    python3 scripts/scan-corpus/check_stls.py out/NAME [--json FILE] [--min-across 50.8] [--quiet]
+
+For every stl/piece_NN.stl and stl/core*.stl it reads the STL (binary or ASCII), welds the
+vertices by exact position and counts:
+  degenerate   triangles of zero area (two equal corners, or exactly collinear)
+  boundary     edges used by one triangle
+  non-manifold edges used by three or more triangles (with boundary: every edge used != 2 times)
+  components   connected parts, triangles joined through shared edges
+  volume       signed volume (positive: outward-facing)
+  across       the piece's size across as sherd defines it (src/sherd/puzzle/metrics.h):
+               faces whose normal n and centroid direction u from O (the origin of the
+               puzzle frame) have n.u > 0.02 are outer; c = the normalised outer-area-weighted
+               mean of their centroids; the piece's vertices are projected on the plane
+               through O perpendicular to c and the size across is the least width (minimal
+               caliper width) of their convex hull. Reimplemented here from the definition.
+  magnets      manifest.json's magnets.found / placed, the holes listed in scad/piece_NN.scad
+               (axis, r0, r1, radius) and how many of those are really in the STL: the point
+               on the axis halfway down the hole is outside the solid while points 1.5 mm
+               beyond the hole's wall, at the same depth, are inside (ray-parity tests).
+It prints a table, and exits 1 when a printed piece (manifest "print": true) has more than one
+component, a boundary or non-manifold edge, a degenerate triangle, is less than --min-across
+mm across, or (unless it is a base piece) has no magnet; 2 when the folder has no pieces.
+Core parts (stl/core*.stl) fail on the same edge and triangle defects; their components are
+only reported (a section cut through ears or limbs may fall into parts).
+"""
+import argparse
+import glob
+import json
+import math
+import os
+import re
+import struct
+import sys
+
+FACING_COSINE = 0.02
+
+
+# ------------------------------------------------------------------ reading
+
+
+def read_stl(path):
+    with open(path, "rb") as f:
+        data = f.read()
+    pts = []
+    binary = len(data) >= 84 and 84 + 50 * struct.unpack_from("<I", data, 80)[0] == len(data)
+    if binary:
+        n = struct.unpack_from("<I", data, 80)[0]
+        for rec in struct.iter_unpack("<12fH", data[84:84 + 50 * n]):
+            pts.append(((rec[3], rec[4], rec[5]), (rec[6], rec[7], rec[8]), (rec[9], rec[10], rec[11])))
+    else:
+        cur = []
+        for line in data.decode("ascii", "replace").splitlines():
+            w = line.split()
+            if len(w) == 4 and w[0] == "vertex":
+                cur.append((float(w[1]), float(w[2]), float(w[3])))
+                if len(cur) == 3:
+                    pts.append(tuple(cur))
+                    cur = []
+    index, verts, tris = {}, [], []
+    for t in pts:
+        ids = []
+        for p in t:
+            i = index.get(p)
+            if i is None:
+                i = index[p] = len(verts)
+                verts.append(p)
+            ids.append(i)
+        tris.append(tuple(ids))
+    return verts, tris
+
+
+# ------------------------------------------------------------------ topology
+
+
+def cross(u, v):
+    return (u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0])
+
+
+def sub(a, b):
+    return (a[0] - b[0], a[1] - b[1], a[2] - b[2])
+
+
+def dot(u, v):
+    return u[0] * v[0] + u[1] * v[1] + u[2] * v[2]
+
+
+def topology(verts, tris):
+    edge_use = {}
+    degenerate = 0
+    for k, (a, b, c) in enumerate(tris):
+        if a == b or b == c or a == c:
+            degenerate += 1
+        else:
+            n = cross(sub(verts[b], verts[a]), sub(verts[c], verts[a]))
+            if n == (0.0, 0.0, 0.0):
+                degenerate += 1
+        for u, v in ((a, b), (b, c), (c, a)):
+            if u == v:
+                continue
+            e = (u, v) if u < v else (v, u)
+            lst = edge_use.get(e)
+            if lst is None:
+                edge_use[e] = [k]
+            else:
+                lst.append(k)
+    boundary = sum(1 for l in edge_use.values() if len(l) == 1)
+    nonmanifold = sum(1 for l in edge_use.values() if len(l) > 2)
+    parent = list(range(len(tris)))
+
+    def find(x):
+        while parent[x] != x:
+            parent[x] = parent[parent[x]]
+            x = parent[x]
+        return x
+
+    for l in edge_use.values():
+        r0 = find(l[0])
+        for k in l[1:]:
+            r = find(k)
+            if r != r0:
+                parent[r] = r0
+    components = len({find(k) for k in range(len(tris))}) if tris else 0
+    vol = 0.0
+    for a, b, c in tris:
+        vol += dot(verts[a], cross(verts[b], verts[c]))
+    return {"triangles": len(tris), "degenerate": degenerate, "boundary_edges": boundary,
+            "nonmanifold_edges": nonmanifold, "components": components, "volume_mm3": vol / 6.0}
+
+
+# ------------------------------------------------------------------ size across
+
+
+def convex_hull(points):
+    pts = sorted(set(points))
+    if len(pts) < 3:
+        return pts
+
+    def turn(o, a, b):
+        return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
+
+    lower, upper = [], []
+    for p in pts:
+        while len(lower) >= 2 and turn(lower[-2], lower[-1], p) <= 0:
+            lower.pop()
+        lower.append(p)
+    for p in reversed(pts):
+        while len(upper) >= 2 and turn(upper[-2], upper[-1], p) <= 0:
+            upper.pop()
+        upper.append(p)
+    return lower[:-1] + upper[:-1]
+
+
+def min_width(points):
+    """Least width over all directions of a 2D point set: for a convex polygon it is
+    attained with one side flush against a hull edge (rotating calipers)."""
+    h = convex_hull(points)
+    m = len(h)
+    if m < 3:
+        return 0.0
+    best = float("inf")
+    j = 1
+    for i in range(m):
+        a, b = h[i], h[(i + 1) % m]
+        ex, ey = b[0] - a[0], b[1] - a[1]
+        length = math.hypot(ex, ey)
+        if length == 0:
+            continue
+
+        def dist(p):
+            return (ex * (p[1] - a[1]) - ey * (p[0] - a[0])) / length
+
+        while dist(h[(j + 1) % m]) > dist(h[j]):
+            j = (j + 1) % m
+        best = min(best, dist(h[j]))
+    return best
+
+
+def size_across(verts, tris, origin=(0.0, 0.0, 0.0)):
+    moment = [0.0, 0.0, 0.0]
+    outer_area = 0.0
+    for a, b, c in tris:
+        pa, pb, pc = sub(verts[a], origin), sub(verts[b], origin), sub(verts[c], origin)
+        n = cross(sub(pb, pa), sub(pc, pa))
+        twice = math.sqrt(dot(n, n))
+        if twice == 0:
+            continue
+        g = ((pa[0] + pb[0] + pc[0]) / 3, (pa[1] + pb[1] + pc[1]) / 3, (pa[2] + pb[2] + pc[2]) / 3)
+        r = math.sqrt(dot(g, g))
+        if r == 0:
+            continue
+        if dot(n, g) / (twice * r) > FACING_COSINE:
+            area = twice / 2
+            outer_area += area
+            moment[0] += g[0] * area
+            moment[1] += g[1] * area
+            moment[2] += g[2] * area
+    ln = math.sqrt(dot(moment, moment))
+    if ln == 0:
+        return 0.0, outer_area
+    c = (moment[0] / ln, moment[1] / ln, moment[2] / ln)
+    ref = (1.0, 0.0, 0.0) if abs(c[0]) < 0.9 else (0.0, 1.0, 0.0)
+    e1 = cross(c, ref)
+    l1 = math.sqrt(dot(e1, e1))
+    e1 = (e1[0] / l1, e1[1] / l1, e1[2] / l1)
+    e2 = cross(c, e1)
+    proj = [(dot(sub(v, origin), e1), dot(sub(v, origin), e2)) for v in verts]
+    return min_width(proj), outer_area
+
+
+# ------------------------------------------------------------------ inside tests (ray parity)
+
+
+class Inside:
+    """Point-in-solid by the parity of ray crossings along +x, +y and +z (majority of 3);
+    triangles bucketed on a grid of the two other coordinates so a query is cheap."""
+
+    def __init__(self, verts, tris, cells=64):
+        self.v, self.t = verts, tris
+        self.cells = cells
+        lo = [min(p[i] for p in verts) for i in range(3)]
+        hi = [max(p[i] for p in verts) for i in range(3)]
+        self.lo, self.hi = lo, hi
+        self.grids = {}
+
+    def _grid(self, axis):
+        if axis in self.grids:
+            return self.grids[axis]
+        i, j = [k for k in range(3) if k != axis]
+        lo, hi, n = self.lo, self.hi, self.cells
+        si = (hi[i] - lo[i]) / n or 1.0
+        sj = (hi[j] - lo[j]) / n or 1.0
+        grid = {}
+        for k, t in enumerate(self.t):
+            ps = [self.v[x] for x in t]
+            i0 = int((min(p[i] for p in ps) - lo[i]) / si)
+            i1 = int((max(p[i] for p in ps) - lo[i]) / si)
+            j0 = int((min(p[j] for p in ps) - lo[j]) / sj)
+            j1 = int((max(p[j] for p in ps) - lo[j]) / sj)
+            for a in range(max(i0, 0), min(i1, n - 1) + 1):
+                for b in range(max(j0, 0), min(j1, n - 1) + 1):
+                    grid.setdefault((a, b), []).append(k)
+        self.grids[axis] = (grid, i, j, si, sj)
+        return self.grids[axis]
+
+    def _crossings(self, p, axis):
+        grid, i, j, si, sj = self._grid(axis)
+        a = int((p[i] - self.lo[i]) / si)
+        b = int((p[j] - self.lo[j]) / sj)
+        count = 0
+        for k in grid.get((a, b), ()):
+            A, B, C = (self.v[x] for x in self.t[k])
+            # 2D point-in-triangle in the (i, j) plane, then the hit's axis coordinate > p's
+            d1 = (B[i] - A[i]) * (p[j] - A[j]) - (B[j] - A[j]) * (p[i] - A[i])
+            d2 = (C[i] - B[i]) * (p[j] - B[j]) - (C[j] - B[j]) * (p[i] - B[i])
+            d3 = (A[i] - C[i]) * (p[j] - C[j]) - (A[j] - C[j]) * (p[i] - C[i])
+            if not ((d1 > 0 and d2 > 0 and d3 > 0) or (d1 < 0 and d2 < 0 and d3 < 0)):
+                continue
+            area = d1 + d2 + d3
+            z = (d2 * A[axis] + d3 * B[axis] + d1 * C[axis]) / area
+            if z > p[axis]:
+                count += 1
+        return count
+
+    def __call__(self, p):
+        if any(p[k] < self.lo[k] or p[k] > self.hi[k] for k in range(3)):
+            return False
+        votes = sum(self._crossings(p, axis) % 2 for axis in range(3))
+        return votes >= 2
+
+
+def scad_holes(path):
+    """[[axis], r0, r1, radius] entries of `holes = [...];` in a piece's .scad file."""
+    try:
+        with open(path) as f:
+            txt = f.read()
+    except OSError:
+        return None
+    m = re.search(r"^holes\s*=\s*(\[.*?\]);", txt, re.S | re.M)
+    if not m:
+        return None
+    try:
+        return json.loads(m.group(1))
+    except ValueError:
+        return None
+
+
+def holes_in_stl(inside, holes, origin=(0.0, 0.0, 0.0)):
+    seen = 0
+    for axis, r0, r1, radius in holes:
+        u = axis
+        lu = math.sqrt(dot(u, u))
+        u = (u[0] / lu, u[1] / lu, u[2] / lu)
+        ref = (1.0, 0.0, 0.0) if abs(u[0]) < 0.9 else (0.0, 1.0, 0.0)
+        e1 = cross(u, ref)
+        l1 = math.sqrt(dot(e1, e1))
+        e1 = (e1[0] / l1, e1[1] / l1, e1[2] / l1)
+        e2 = cross(u, e1)
+        # halfway between the inner face (r0 lies inside it) and the bottom r1, nearer the bottom
+        r = r1 - 0.35 * (r1 - r0)
+        centre = tuple(origin[k] + u[k] * r for k in range(3))
+        if inside(centre):
+            continue  # material where the hole should be
+        ring = 0
+        for ang in (0.3, 1.9, 3.5, 5.1):
+            d = radius + 1.5
+            q = tuple(centre[k] + d * (math.cos(ang) * e1[k] + math.sin(ang) * e2[k]) for k in range(3))
+            ring += inside(q)
+        if ring >= 2:
+            seen += 1
+    return seen
+
+
+# ------------------------------------------------------------------ main
+
+
+def check(folder, min_across, quiet=False):
+    mpath = os.path.join(folder, "manifest.json")
+    manifest = {}
+    if os.path.exists(mpath):
+        with open(mpath) as f:
+            manifest = json.load(f)
+    by_name = {p["name"]: p for p in manifest.get("pieces", [])}
+    stls = sorted(glob.glob(os.path.join(folder, "stl", "piece_*.stl")))
+    names = sorted(set(by_name) | {os.path.basename(s)[:-4] for s in stls})
+    rows, problems = [], []
+    origin = (0.0, 0.0, 0.0)
+    for name in names:
+        info = by_name.get(name, {})
+        mag = info.get("magnets", {})
+        printed = info.get("print", True)
+        base = bool(mag.get("base", False))
+        row = {"name": name, "print": printed, "base": base, "reasons": []}
+        path = os.path.join(folder, "stl", name + ".stl")
+        if not os.path.exists(path):
+            row["reasons"].append("no STL")
+            row["ok"] = not printed
+            rows.append(row)
+            if printed:
+                problems.append("%s: no STL" % name)
+            continue
+        verts, tris = read_stl(path)
+        row.update(topology(verts, tris))
+        across, outer = size_across(verts, tris, origin) if tris else (0.0, 0.0)
+        row["across_mm"] = across
+        row["sherd_across_mm"] = info.get("size_across_mm")
+        row["found"] = mag.get("found")
+        row["placed"] = mag.get("placed")
+        holes = scad_holes(os.path.join(folder, "scad", name + ".scad"))
+        row["scad_holes"] = None if holes is None else len(holes)
+        row["seen"] = None
+        if holes and tris and row["boundary_edges"] == 0:
+            row["seen"] = holes_in_stl(Inside(verts, tris), holes, origin)
+        counts = [x for x in (row["found"], row["placed"], row["scad_holes"], row["seen"]) if x is not None]
+        row["magnets"] = min(counts) if counts else 0
+        if counts and len(set(counts)) > 1:
+            row["reasons"].append("magnet counts disagree (found %s, placed %s, scad %s, in STL %s)"
+                                  % (row["found"], row["placed"], row["scad_holes"], row["seen"]))
+        r = row["reasons"]
+        if not tris:
+            r.append("empty STL")
+        if row["components"] > 1:
+            r.append("%d components" % row["components"])
+        if row["boundary_edges"]:
+            r.append("%d boundary edges" % row["boundary_edges"])
+        if row["nonmanifold_edges"]:
+            r.append("%d non-manifold edges" % row["nonmanifold_edges"])
+        if row["degenerate"]:
+            r.append("%d degenerate triangles" % row["degenerate"])
+        if across < min_across:
+            r.append("%.1f mm across < %g" % (across, min_across))
+        if not base and row["magnets"] == 0:
+            r.append("0 magnets")
+        hard = [x for x in r if not x.startswith("magnet counts disagree")]
+        row["ok"] = not hard
+        if printed and hard:
+            problems.append("%s: %s" % (name, "; ".join(hard)))
+        rows.append(row)
+    cores = []
+    for path in sorted(glob.glob(os.path.join(folder, "stl", "core*.stl"))):
+        name = os.path.basename(path)[:-4]
+        verts, tris = read_stl(path)
+        row = {"name": name}
+        row.update(topology(verts, tris))
+        r = []
+        if not tris:
+            r.append("empty STL")
+        if row["boundary_edges"]:
+            r.append("%d boundary edges" % row["boundary_edges"])
+        if row["nonmanifold_edges"]:
+            r.append("%d non-manifold edges" % row["nonmanifold_edges"])
+        if row["degenerate"]:
+            r.append("%d degenerate triangles" % row["degenerate"])
+        row["reasons"], row["ok"] = list(r), not r
+        if r:
+            problems.append("%s: %s" % (name, "; ".join(r)))
+        if row["components"] > 1:  # a section may fall into parts (ears, limbs): reported, not a failure
+            row["reasons"].append("note: %d components" % row["components"])
+        cores.append(row)
+    notes = []
+    piece_holes = sum((row.get("placed") or 0) for row in rows)
+    core_holes = manifest.get("core_magnet_holes", {}).get("count")
+    if core_holes is not None and core_holes != piece_holes:
+        notes.append("core has %s magnet holes, the pieces %d" % (core_holes, piece_holes))
+    if not cores and piece_holes:
+        notes.append("%d piece magnet holes but no core to meet them" % piece_holes)
+    printed = [row for row in rows if row["print"]]
+    summary = {"folder": folder, "pieces": len(printed), "pieces_ok": sum(1 for row in printed if row["ok"]),
+               "core_parts": len(cores), "core_ok": sum(1 for c in cores if c["ok"]), "problems": problems,
+               "notes": notes, "rows": rows, "cores": cores}
+    if not quiet:
+        print_table(summary)
+    return summary
+
+
+def fmt(x, spec="%d"):
+    return "-" if x is None else spec % x
+
+
+def print_table(s):
+    print("%-10s %5s %7s %4s %4s %4s %4s %9s %7s %7s %14s  %s" % (
+        "piece", "print", "tris", "degn", "bnd", "nonm", "comp", "vol cm3", "across", "sherd", "mag f/p/scad/stl", "result"))
+    for r in s["rows"]:
+        mags = "%s/%s/%s/%s" % (fmt(r.get("found")), fmt(r.get("placed")), fmt(r.get("scad_holes")), fmt(r.get("seen")))
+        res = "ok" if r["ok"] else "FAIL"
+        if r.get("base"):
+            res += " (base)"
+        if r["reasons"]:
+            res += ": " + "; ".join(r["reasons"])
+        print("%-10s %5s %7s %4s %4s %4s %4s %9s %7s %7s %14s  %s" % (
+            r["name"], "yes" if r["print"] else "no", fmt(r.get("triangles")), fmt(r.get("degenerate")),
+            fmt(r.get("boundary_edges")), fmt(r.get("nonmanifold_edges")), fmt(r.get("components")),
+            fmt(None if r.get("volume_mm3") is None else r["volume_mm3"] / 1000, "%.1f"),
+            fmt(r.get("across_mm"), "%.1f"), fmt(r.get("sherd_across_mm"), "%.1f"), mags, res))
+    for r in s["cores"]:
+        print("%-16s %7d %4d %4d %4d %4d %9.1f  %s" % (
+            r["name"], r["triangles"], r["degenerate"], r["boundary_edges"], r["nonmanifold_edges"],
+            r["components"], r["volume_mm3"] / 1000, ("ok" if r["ok"] else "FAIL") + "".join("; " + x for x in r["reasons"])))
+    for n in s["notes"]:
+        print("note: " + n)
+    print("check_stls: %d of %d printed pieces pass; %d of %d core parts pass%s" % (
+        s["pieces_ok"], s["pieces"], s["core_ok"], s["core_parts"], "" if not s["problems"] else " — FAIL"))
+
+
+def main():
+    ap = argparse.ArgumentParser(description="Independent checks of sherd's STLs in an output folder")
+    ap.add_argument("folder")
+    ap.add_argument("--json", help="write the summary here")
+    ap.add_argument("--min-across", type=float, default=50.8)
+    ap.add_argument("--quiet", action="store_true")
+    a = ap.parse_args()
+    s = check(a.folder, a.min_across, a.quiet)
+    if a.json:
+        with open(a.json, "w") as f:
+            json.dump(s, f, indent=1)
+    if s["pieces"] == 0:
+        print("check_stls: %s: no pieces" % a.folder, file=sys.stderr)
+        sys.exit(2)
+    sys.exit(1 if s["problems"] else 0)
+
+
+if __name__ == "__main__":
+    main()
