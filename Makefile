@@ -1,6 +1,7 @@
 # sherd: the two commands a user needs.
 #   make demo   build sherd, then a 16-piece Voronoi puzzle of the bundled urn in out/saltdean-urn
 #   make test   build sherd and run the whole test suite
+#   make scan-corpus   sherd on the real scans of tests/corpus (table in build/scan-corpus/table.md)
 # Both install what is missing first (scripts/bootstrap.sh).
 
 BUILD ?= build
@@ -8,7 +9,7 @@ JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 CMAKE_FLAGS ?=
 SHERD := $(BUILD)/src/app/sherd
 
-.PHONY: all bootstrap build demo test bench paper-patterns clean
+.PHONY: all bootstrap build demo test bench paper-patterns scan-corpus clean
 
 all: build
 
@@ -32,6 +33,11 @@ bench: build
 
 paper-patterns: build
 	bash scripts/paper-patterns.sh
+
+# sherd on every real scan of tests/corpus/corpus.json (SMALL=1: only the small ones):
+# build/scan-corpus/table.md and table.json.
+scan-corpus: build
+	bash scripts/scan-corpus/run.sh SMALL=$(or $(SMALL),0) SHERD=$(SHERD) WORK=$(BUILD)/scan-corpus
 
 clean:
 	rm -rf $(BUILD)

@@ -81,3 +81,11 @@ set_tests_properties(cli.paper-patterns PROPERTIES PASS_REGULAR_EXPRESSION "inde
 add_test(NAME e2e.finishing-fuse-and-guide-lines
          COMMAND bash ${CLI}/e2e_finishing.sh ${SHERD} ${CMAKE_CURRENT_BINARY_DIR}/e2e-finishing)
 set_tests_properties(e2e.finishing-fuse-and-guide-lines PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
+
+# The real-scan corpus (tests/corpus/corpus.json), its small scans: each marked "puzzle" must
+# build with the defaults, pass verify and the independent STL checker; each marked "error"
+# must fail within 10 s with one line. Alone: ctest -R scan_corpus (or -L scan_corpus).
+add_test(NAME scan_corpus.small
+         COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/scan-corpus/run.sh SMALL=1 CHECK=1 TIMEOUT=600
+                 SHERD=${SHERD} WORK=${CMAKE_CURRENT_BINARY_DIR}/scan-corpus)
+set_tests_properties(scan_corpus.small PROPERTIES TIMEOUT 2400 RUN_SERIAL TRUE LABELS scan_corpus)

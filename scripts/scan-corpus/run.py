@@ -1,0 +1,173 @@
+#!/usr/bin/env python3
+"""Runs sherd on every scan of tests/corpus/corpus.json and tabulates what came out.
+
+    python3 scripts/scan-corpus/run.py [--small] [--only a,b] [--check] [--timeout 600]
+                                       [--sherd PATH] [--work DIR]
+
+For each scan: collect.py puts it in WORK/scans/, a puzzle.json with sherd's defaults plus
+the entry's "puzzle" fields goes to WORK/cases/NAME/, `sherd build` runs under a time limit
+(its process group is killed at the limit), then check_stls.py checks WORK/out/NAME. One
+scan's failure never stops the others. Writes WORK/table.md and WORK/table.json.
+
+--check: exit 1 unless every scan run meets its corpus "expect": "puzzle" = exit 0, verify
+PASS and check_stls.py passes; "error" = a non-zero exit within 10 s with a one-line message
+(a line starting "sherd:" or "error", at most 300 characters).
+"""
+import argparse
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.abspath(os.path.join(HERE, "..", ".."))
+ERROR_SECONDS = 10
+ERROR_MAX_CHARS = 300
+
+
+def run_limited(cmd, log_path, timeout, cwd):
+    t0 = time.monotonic()
+    with open(log_path, "wb") as log:
+        p = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, cwd=cwd, start_new_session=True)
+        try:
+            rc = p.wait(timeout=timeout)
+        except subprocess.TimeoutExpired:
+            try:
+                os.killpg(p.pid, signal.SIGKILL)
+            except ProcessLookupError:
+                pass
+            p.wait()
+            rc = 124
+    return rc, time.monotonic() - t0
+
+
+def error_line(log_text):
+    for line in log_text.splitlines():
+        s = line.strip()
+        if s.startswith("sherd:") or s.lower().startswith("error"):
+            return s
+    return ""
+
+
+def verify_result(log_text):
+    if "verify: PASS" in log_text:
+        return "PASS"
+    if "verify: FAIL" in log_text:
+        return "FAIL"
+    return "-"
+
+
+def deep_merge(a, b):
+    out = dict(a)
+    for k, v in b.items():
+        out[k] = deep_merge(out[k], v) if isinstance(v, dict) and isinstance(out.get(k), dict) else v
+    return out
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--small", action="store_true")
+    ap.add_argument("--only", default="")
+    ap.add_argument("--check", action="store_true")
+    ap.add_argument("--timeout", type=float, default=600)
+    ap.add_argument("--sherd", default=os.path.join(ROOT, "build", "src", "app", "sherd"))
+    ap.add_argument("--work", default=os.path.join(ROOT, "build", "scan-corpus"))
+    ap.add_argument("--corpus", default=os.path.join(ROOT, "tests", "corpus", "corpus.json"))
+    a = ap.parse_args()
+    work = os.path.abspath(a.work)
+    sherd = os.path.abspath(a.sherd)
+    if not os.access(sherd, os.X_OK):
+        print("scan-corpus: %s is missing: run make build" % sherd, file=sys.stderr)
+        return 2
+    with open(a.corpus) as f:
+        corpus = json.load(f)
+    scans = [e for e in corpus["scans"] if (not a.small or e.get("small"))
+             and (not a.only or e["name"] in a.only.split(","))]
+    if not scans:
+        print("scan-corpus: no scan selected", file=sys.stderr)
+        return 2
+    collect = [sys.executable, os.path.join(HERE, "collect.py"), "--out", work,
+               "--only", ",".join(e["name"] for e in scans), "--corpus", a.corpus]
+    if subprocess.call(collect) != 0:
+        print("scan-corpus: collect.py failed", file=sys.stderr)
+        return 2
+    with open(os.path.join(work, "scans", "index.json")) as f:
+        index = json.load(f)
+    results = []
+    for e in scans:
+        name = e["name"]
+        case = os.path.join(work, "cases", name)
+        out = os.path.join(work, "out", name)
+        os.makedirs(case, exist_ok=True)
+        subprocess.call(["rm", "-rf", out])
+        cfg = deep_merge({"name": name, "input": os.path.join(work, "scans", index[name]["file"]), "output": out},
+                         e.get("puzzle", {}))
+        with open(os.path.join(case, "puzzle.json"), "w") as f:
+            json.dump(cfg, f, indent=2)
+        print("scan-corpus: %s: sherd build (%d triangles, limit %g s)" % (name, index[name]["triangles"], a.timeout),
+              flush=True)
+        rc, secs = run_limited([sherd, "build", os.path.join(case, "puzzle.json")], os.path.join(case, "build.log"),
+                               a.timeout, case)
+        with open(os.path.join(case, "build.log"), encoding="utf-8", errors="replace") as f:
+            log = f.read()
+        err = error_line(log)
+        if rc == 124 and not err:
+            err = "timed out after %g s (scan-corpus limit)" % a.timeout
+        row = {"scan": name, "classes": e.get("classes", []), "triangles": index[name]["triangles"],
+               "expect": e.get("expect", "puzzle"), "small": bool(e.get("small")), "exit": rc,
+               "verify": verify_result(log), "error": err[:200], "error_chars": len(err),
+               "seconds": round(secs, 1), "pieces_ok": None, "pieces": None, "check": "-", "check_problems": []}
+        if os.path.isdir(os.path.join(out, "stl")):
+            cj = os.path.join(case, "check.json")
+            with open(os.path.join(case, "check.txt"), "w") as ct:
+                crc = subprocess.call([sys.executable, os.path.join(HERE, "check_stls.py"), out, "--json", cj],
+                                      stdout=ct, stderr=subprocess.STDOUT)
+            if os.path.exists(cj):
+                with open(cj) as f:
+                    c = json.load(f)
+                row["pieces_ok"], row["pieces"] = c["pieces_ok"], c["pieces"]
+                row["check_problems"] = c["problems"] + ["note: " + n for n in c["notes"]]
+            row["check"] = "PASS" if crc == 0 else "FAIL"
+        if row["expect"] == "error":
+            row["met"] = (rc not in (0, 124) and secs < ERROR_SECONDS and bool(err) and len(err) <= ERROR_MAX_CHARS)
+        else:
+            row["met"] = rc == 0 and row["verify"] == "PASS" and row["check"] == "PASS"
+        results.append(row)
+        print("scan-corpus: %s: exit %d, verify %s, check %s, %s s%s" % (
+            name, rc, row["verify"], row["check"], row["seconds"], (": " + err[:200]) if err else ""), flush=True)
+        write_tables(work, results, sherd)
+    met = sum(1 for r in results if r["met"])
+    print("scan-corpus: %d of %d scans as expected; table: %s" % (met, len(results), os.path.join(work, "table.md")))
+    with open(os.path.join(work, "table.md")) as f:
+        print(f.read())
+    if a.check and met != len(results):
+        for r in results:
+            if not r["met"]:
+                why = r["error"] or "; ".join(r["check_problems"][:3]) or ("verify " + r["verify"])
+                print("scan-corpus: NOT AS EXPECTED (%s): %s: %s" % (r["expect"], r["scan"], why[:300]))
+        return 1
+    return 0
+
+
+def write_tables(work, results, sherd):
+    with open(os.path.join(work, "table.json"), "w") as f:
+        json.dump({"sherd": sherd, "scans": results}, f, indent=1)
+    lines = ["| scan | class | triangles | expect | exit | verify | check_stls | pieces passing | time s | as expected | sherd's error |",
+             "|---|---|---:|---|---:|---|---|---:|---:|---|---|"]
+    for r in results:
+        pieces = "-" if r["pieces"] is None else "%d / %d" % (r["pieces_ok"], r["pieces"])
+        err = r["error"].replace("|", "\\|")
+        lines.append("| %s | %s | %d | %s | %d | %s | %s | %s | %.1f | %s | %s |" % (
+            r["scan"], ", ".join(r["classes"]), r["triangles"], r["expect"], r["exit"], r["verify"], r["check"], pieces,
+            r["seconds"], "yes" if r["met"] else "**no**", err))
+    met = sum(1 for r in results if r["met"])
+    lines.append("")
+    lines.append("%d of %d scans as expected." % (met, len(results)))
+    with open(os.path.join(work, "table.md"), "w") as f:
+        f.write("\n".join(lines) + "\n")
+
+
+if __name__ == "__main__":
+    sys.exit(main())
