@@ -30,7 +30,11 @@ ERROR_MAX_CHARS = 300
 def run_limited(cmd, log_path, timeout, cwd):
     t0 = time.monotonic()
     with open(log_path, "wb") as log:
-        p = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, cwd=cwd, start_new_session=True)
+        try:
+            p = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, cwd=cwd, start_new_session=True)
+        except OSError as e:  # e.g. the binary is being relinked
+            log.write(("scan-corpus: error: cannot start %s: %s\n" % (cmd[0], e)).encode())
+            return 127, time.monotonic() - t0
         try:
             rc = p.wait(timeout=timeout)
         except subprocess.TimeoutExpired:
@@ -41,6 +45,13 @@ def run_limited(cmd, log_path, timeout, cwd):
             p.wait()
             rc = 124
     return rc, time.monotonic() - t0
+
+
+def wait_for(path, seconds=300):
+    """The binary may be relinked under us by a concurrent build: wait until it is back."""
+    t0 = time.monotonic()
+    while not os.access(path, os.X_OK) and time.monotonic() - t0 < seconds:
+        time.sleep(2)
 
 
 def error_line(log_text):
@@ -108,6 +119,7 @@ def main():
             json.dump(cfg, f, indent=2)
         print("scan-corpus: %s: sherd build (%d triangles, limit %g s)" % (name, index[name]["triangles"], a.timeout),
               flush=True)
+        wait_for(sherd)
         rc, secs = run_limited([sherd, "build", os.path.join(case, "puzzle.json")], os.path.join(case, "build.log"),
                                a.timeout, case)
         with open(os.path.join(case, "build.log"), encoding="utf-8", errors="replace") as f:
