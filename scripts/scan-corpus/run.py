@@ -62,6 +62,17 @@ def error_line(log_text):
     return ""
 
 
+def verify_reason(log_text):
+    """When sherd printed no error line but verify failed: its first failing piece, and how many."""
+    bad = [l.strip() for l in log_text.splitlines()
+           if l.startswith("verify: ") and not l.rstrip().endswith(" ok") and not l.startswith("verify: PASS")
+           and not l.startswith("verify: FAIL")]
+    if not bad:
+        return ""
+    first = " ".join(bad[0].split())
+    return "%s%s" % (first, " (+%d more)" % (len(bad) - 1) if len(bad) > 1 else "")
+
+
 def verify_result(log_text):
     if "verify: PASS" in log_text:
         return "PASS"
@@ -130,6 +141,7 @@ def main():
         row = {"scan": name, "classes": e.get("classes", []), "triangles": index[name]["triangles"],
                "expect": e.get("expect", "puzzle"), "small": bool(e.get("small")), "exit": rc,
                "verify": verify_result(log), "error": err[:200], "error_chars": len(err),
+               "verify_reason": "" if err else verify_reason(log)[:200],
                "seconds": round(secs, 1), "pieces_ok": None, "pieces": None, "check": "-", "check_problems": []}
         if os.path.isdir(os.path.join(out, "stl")):
             cj = os.path.join(case, "check.json")
@@ -157,7 +169,7 @@ def main():
     if a.check and met != len(results):
         for r in results:
             if not r["met"]:
-                why = r["error"] or "; ".join(r["check_problems"][:3]) or ("verify " + r["verify"])
+                why = r["error"] or r["verify_reason"] or "; ".join(r["check_problems"][:3]) or ("verify " + r["verify"])
                 print("scan-corpus: NOT AS EXPECTED (%s): %s: %s" % (r["expect"], r["scan"], why[:300]))
         return 1
     return 0
@@ -166,11 +178,11 @@ def main():
 def write_tables(work, results, sherd):
     with open(os.path.join(work, "table.json"), "w") as f:
         json.dump({"sherd": sherd, "scans": results}, f, indent=1)
-    lines = ["| scan | class | triangles | expect | exit | verify | check_stls | pieces passing | time s | as expected | sherd's error |",
+    lines = ["| scan | class | triangles | expect | exit | verify | check_stls | pieces passing | time s | as expected | sherd's error, or verify's first failing piece |",
              "|---|---|---:|---|---:|---|---|---:|---:|---|---|"]
     for r in results:
         pieces = "-" if r["pieces"] is None else "%d / %d" % (r["pieces_ok"], r["pieces"])
-        err = r["error"].replace("|", "\\|")
+        err = (r["error"] or r["verify_reason"]).replace("|", "\\|")
         lines.append("| %s | %s | %d | %s | %d | %s | %s | %s | %.1f | %s | %s |" % (
             r["scan"], ", ".join(r["classes"]), r["triangles"], r["expect"], r["exit"], r["verify"], r["check"], pieces,
             r["seconds"], "yes" if r["met"] else "**no**", err))
