@@ -89,3 +89,5 @@ add_test(NAME scan_corpus.small
          COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/scan-corpus/run.sh SMALL=1 CHECK=1 TIMEOUT=600
                  SHERD=${SHERD} WORK=${CMAKE_CURRENT_BINARY_DIR}/scan-corpus)
 set_tests_properties(scan_corpus.small PROPERTIES TIMEOUT 2400 RUN_SERIAL TRUE LABELS scan_corpus)
+add_test(NAME scan_corpus.checker COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/scripts/check_stls_test.py)
+set_tests_properties(scan_corpus.checker PROPERTIES TIMEOUT 120 LABELS scan_corpus)
