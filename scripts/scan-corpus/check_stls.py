@@ -122,12 +122,14 @@ def topology(verts, tris):
             r = find(k)
             if r != r0:
                 parent[r] = r0
-    components = len({find(k) for k in range(len(tris))}) if tris else 0
-    vol = 0.0
-    for a, b, c in tris:
-        vol += dot(verts[a], cross(verts[b], verts[c]))
+    part_vol = {}
+    for k, (a, b, c) in enumerate(tris):
+        r = find(k)
+        part_vol[r] = part_vol.get(r, 0.0) + dot(verts[a], cross(verts[b], verts[c])) / 6.0
+    parts = sorted(part_vol.values(), reverse=True)
     return {"triangles": len(tris), "degenerate": degenerate, "boundary_edges": boundary,
-            "nonmanifold_edges": nonmanifold, "components": components, "volume_mm3": vol / 6.0}
+            "nonmanifold_edges": nonmanifold, "components": len(parts), "volume_mm3": sum(parts),
+            "part_volumes_mm3": parts}
 
 
 # ------------------------------------------------------------------ size across
@@ -362,7 +364,9 @@ def check(folder, min_across, quiet=False):
         if not tris:
             r.append("empty STL")
         if row["components"] > 1:
-            r.append("%d components" % row["components"])
+            pv = row["part_volumes_mm3"]
+            r.append("%d components (%s%s cm3)" % (row["components"], ", ".join("%.3g" % (v / 1000) for v in pv[:4]),
+                                                   ", ..." if len(pv) > 4 else ""))
         if row["boundary_edges"]:
             r.append("%d boundary edges" % row["boundary_edges"])
         if row["nonmanifold_edges"]:
