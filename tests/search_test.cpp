@@ -102,6 +102,7 @@ TEST(Search, RejectionsNameTheirReasons) {
   o.rotations_per_seed = 2;
   o.metrics.grid = 24;
   o.metrics.min_size_across = 400;  // more than the shell's diameter
+  o.metrics.require_one_component = false;  // on this coarse grid, crumbs would add reasons of their own
   SearchResult r = search_patterns(voronoi(6), s, bvh, o);
   EXPECT_EQ(r.chosen, -1);
   for (const auto& c : r.candidates) {

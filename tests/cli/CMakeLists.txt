@@ -61,7 +61,7 @@ add_test(NAME e2e.search-auto-seed-estimates-match-stls
          COMMAND bash ${CLI}/e2e_search.sh ${SHERD} ${CMAKE_CURRENT_BINARY_DIR}/e2e-search)
 set_tests_properties(e2e.search-auto-seed-estimates-match-stls PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
 
-# A real scan (the Stanford bunny from npm): solidified, 8 pieces, 2 base pieces.
+# A real scan (the Stanford bunny from npm): solidified, 6 pieces, 2 base pieces.
 add_test(NAME e2e.bunny-scan-solidified
          COMMAND bash ${CLI}/e2e_bunny.sh ${SHERD} ${CMAKE_CURRENT_BINARY_DIR}/e2e-bunny)
 set_tests_properties(e2e.bunny-scan-solidified PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)

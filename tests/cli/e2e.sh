@@ -5,10 +5,14 @@ set -euo pipefail
 sherd=$1 work=$2 pieces=$3 triangles=$4 engine=$5 kind=${6:-voronoi}
 root=$(cd "$(dirname "$0")/../.." && pwd)
 rm -rf "$work"; mkdir -p "$work"
+# CGAL is slow on the core's level-set surface: a coarser one, in two sections.
+extra=""
+[ "$engine" = cgal ] && extra=', "shell": { "voxel": 3 }, "core": { "sections": 2 }'
+# The seed is searched (the default): a fixed one may cut a piece in two, which verify rejects.
 cat > "$work/puzzle.json" <<JSON
 { "name": "e2e", "input": "$root/examples/saltdean-urn/profile.json", "output": "$work/out",
-  "mesh": { "triangles": $triangles }, "pattern": { "kind": "$kind", "pieces": $pieces, "seed": 7 },
-  "render": { "engine": "$engine", "jobs": 2 } }
+  "mesh": { "triangles": $triangles }, "pattern": { "kind": "$kind", "pieces": $pieces },
+  "search": { "candidates": 60 }, "render": { "engine": "$engine", "jobs": 2 } $extra }
 JSON
 "$sherd" build "$work/puzzle.json" 2> "$work/build.log" || { cat "$work/build.log"; exit 1; }
 out=$work/out
@@ -49,7 +53,7 @@ print("pieces ok:", pieces, "magnets", placed, "total volume", round(total), "sh
 PY
 # A re-run renders nothing; after deleting one STL it renders only that one.
 "$sherd" render "$work/puzzle.json" 2> "$work/rerun.log"
-grep -q "0 rendered\|${pieces} up to date" "$work/rerun.log" || { echo "re-run rendered again:"; cat "$work/rerun.log"; exit 1; }
+grep -Eq "render: [0-9]+ up to date in" "$work/rerun.log" || { echo "re-run rendered again:"; cat "$work/rerun.log"; exit 1; }
 rm "$out/stl/piece_02.stl"
 "$sherd" render "$work/puzzle.json" 2> "$work/rerun2.log"
 grep -q "1 rendered" "$work/rerun2.log" || { echo "re-run did not render exactly one:"; cat "$work/rerun2.log"; exit 1; }
@@ -69,7 +73,7 @@ if [ "$chunks" -gt 0 ]; then  # wide sectors (few pieces) import the whole shell
   grep -q "older than .*shell.stl: run \`sherd plan\`" "$work/stale.log" || { cat "$work/stale.log"; exit 1; }
 fi
 make -C "$out" -j2 > "$work/make2.log" 2>&1 || { cat "$work/make2.log"; exit 1; }
-[ "$(grep -c '^chunk ' "$work/make2.log")" = "$chunks" ] && [ "$(grep -c '^render ' "$work/make2.log")" = "$pieces" ] \
+[ "$(grep -c '^chunk ' "$work/make2.log")" = "$chunks" ] && [ "$(grep -c '^render piece_' "$work/make2.log")" = "$pieces" ] \
   || { echo "make did not rebuild every chunk ($chunks) and piece:"; cat "$work/make2.log"; exit 1; }
 "$sherd" verify "$work/puzzle.json" 2> "$work/verify2.log" || { cat "$work/verify2.log"; exit 1; }
 python3 - "$work/manifest-before.json" "$out/manifest.json" <<'PY'

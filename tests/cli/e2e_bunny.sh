@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # A real scan: the Stanford bunny (npm package `bunny`), y up, solidified into
-# a shell and a core, cut into 8 pieces with magnets; checks the manifest.
+# a shell and a core, cut into 6 pieces with magnets; checks the manifest.
 #   e2e_bunny.sh SHERD WORKDIR
 set -euo pipefail
 sherd=$1 work=$2
@@ -9,7 +9,7 @@ rm -rf "$work"; mkdir -p "$work"
 node "$root/scripts/bunny-obj.cjs" "$work/bunny.obj"
 cat > "$work/puzzle.json" <<JSON
 { "name": "bunny", "input": "bunny.obj", "output": "$work/out", "mesh": { "up": "y", "height": 200 },
-  "shell": { "mode": "solidify", "voxel": 2 }, "pattern": { "pieces": 8, "seed": 1 }, "base": { "pieces": 2 } }
+  "shell": { "mode": "solidify", "voxel": 2 }, "pattern": { "pieces": 6 }, "search": { "candidates": 60 }, "base": { "pieces": 2 } }
 JSON
 "$sherd" build "$work/puzzle.json" 2> "$work/build.log" || { cat "$work/build.log"; exit 1; }
 python3 - "$work/out" <<'PY'

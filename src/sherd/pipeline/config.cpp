@@ -35,7 +35,8 @@ std::vector<ConfigKey> make_keys() {
       {"shell.mode", kAuto,
        "\"given\": the input is already the shell (a thick-walled closed solid, no core); "
        "\"solidify\": the input is a scan's outer surface: make the shell and the core; "
-       "\"auto\": solidify when the input is open (a scan), else given."},
+       "\"auto\": given for a closed hollow shell (its core then fills the cavity around O), else solidify "
+       "(an open scan, or a closed solid such as a figurine)."},
       {"shell.thickness", 10.0, "Wall thickness t of the shell, mm (paper: 10)."},
       {"shell.clearance", 0.5, "Gap between the shell's inner face and the core, mm."},
       {"shell.voxel", kAuto, "Level-set voxel size in mm (\"auto\": from t and the model size)."},
@@ -48,8 +49,9 @@ std::vector<ConfigKey> make_keys() {
       {"repair.max_hole_size", 0.2, "Fill scan holes whose boundary is at most this times the model's diagonal."},
       {"pattern.kind", "voronoi", "Fracture pattern: voronoi or hierarchical."},
       {"pattern.pieces", 16, "Number of pieces N, 2 to 1000 (paper: 16)."},
-      {"pattern.seed", 1, "Random seed; the same seed gives the same pattern on every machine. \"auto\": search "
-                          "many seeds and rotations (search.*), keep the best, record it in puzzle.json."},
+      {"pattern.seed", kAuto, "Random seed; the same seed gives the same pattern on every machine. \"auto\": search "
+                              "many seeds and rotations (search.*) for one whose pieces pass the gates, keep the best, "
+                              "record it in out/NAME/puzzle.json."},
       {"search.candidates", 500, "Candidates (seeds x rotations) that pattern.seed \"auto\" and `sherd search` try."},
       {"search.first_seed", 1, "First seed tried; then first_seed + 1, ..."},
       {"search.rotations_per_seed", 10, "Random rotations tried per seed (the unrotated pattern included)."},

@@ -121,11 +121,15 @@ void run_prepare(const Config& c, const RunFlags& flags) {
     say(flags, "prepare: " + choice.reason);
   }
   if (c.at("mesh.centre") == "interior") {
-    Bvh bvh = build_bvh(framed.mesh);
-    Vec3 o = farthest_interior_point(framed.mesh, bvh);
+    // An open scan's interior is that of the solid it bounds with its mouth closed.
+    TriMesh solid = capped_copy(framed.mesh);
+    Bvh bvh = build_bvh(solid);
+    Vec3 o = farthest_interior_point(solid, bvh);
     for (auto& v : framed.mesh.vertices) v -= o;
     framed.centre += o;
-    say(flags, fmt::format("prepare: centre O moved to the interior point farthest from the surface"));
+    say(flags, fmt::format("prepare: centre O moved by [{:.1f}, {:.1f}, {:.1f}] mm to the interior point farthest "
+                           "from the surface ({:.1f} mm from it)",
+                           o.x, o.y, o.z, distance_to_surface(bvh, o)));
   }
   write_stl(framed.mesh, out.artefact());
   json solid = json::object();
@@ -246,6 +250,9 @@ void run_plan(const Config& c, const RunFlags& flags) {
     for (const auto& r : write_chunks(shell, requests, out.mesh_dir() / "chunks")) {
       triangles += r.triangles;
       files += !r.file.empty();
+      if (!r.failure.empty())
+        say(flags, fmt::format("plan: note: {} imports the whole shell (slower, the same piece): its chunk cut failed: {}",
+                               r.name, r.failure));
     }
     say(flags, fmt::format("plan: {} chunks of the shell for {} pieces, {:.2f} shells in all, in {:.2f} s", files,
                            requests.size(), double(triangles) / double(shell.triangles.size()), seconds_since(t0)));
@@ -269,10 +276,19 @@ void run_plan(const Config& c, const RunFlags& flags) {
     json rep = read_json(out.mesh_report(), "prepare");
     const json& o = rep["centre_in_scaled_input"];
     Vec3 at = Vec3{o[0].get<double>(), o[1].get<double>(), o[2].get<double>()} + plan.suggested_centre;
-    std::string msg = fmt::format(
-        "{} of {} sectors hold no material ({}): the centre O lies outside the solid; use --centre interior "
-        "(O at {:.1f},{:.1f},{:.1f}, the interior point farthest from the surface) or --allow-empty",
-        empty.size(), plan.pieces.size(), names, at.x, at.y, at.z);
+    // O inside the artefact (its open mouth capped) but sectors empty: they look out through the mouth.
+    TriMesh artefact = capped_copy(read_mesh(out.artefact()));
+    const bool o_inside = is_inside(build_bvh(artefact), Vec3{});
+    std::string msg =
+        o_inside
+            ? fmt::format("{} of {} sectors hold no material ({}): they face the open mouth; rotate the pattern "
+                          "(pattern.rotation, or pattern.seed \"auto\" to choose one) or --allow-empty to go "
+                          "without those pieces",
+                          empty.size(), plan.pieces.size(), names)
+            : fmt::format(
+                  "{} of {} sectors hold no material ({}): the centre O lies outside the solid; use --centre interior "
+                  "(O at {:.1f},{:.1f},{:.1f}, the interior point farthest from the surface) or --allow-empty",
+                  empty.size(), plan.pieces.size(), names, at.x, at.y, at.z);
     if (!flags.allow_empty) throw GeometryError(msg);
     say(flags, "plan: warning: " + msg);
   }
@@ -452,13 +468,26 @@ bool run_build(const Config& c, const RunFlags& build_flags) {
     }
   });
   run_prepare(c, flags);
-  run_pattern(c, flags);
-  run_plan(c, flags);
-  run_scad(c, flags);
-  bool rendered = run_render(c, flags);
-  workers.stop();  // their memory, before verify
-  bool verified = run_verify(c, flags);
-  return rendered && verified;
+  // A searched pattern is measured on a grid; the rendered pieces are the
+  // truth. When they fail verify (a chip the grid could not see), the next
+  // candidate is tried, twice at most.
+  const bool searched = c.at("pattern.seed") == "auto";
+  for (int attempt = 0;; ++attempt) {
+    run_pattern(c, flags);
+    run_plan(c, flags);
+    run_scad(c, flags);
+    bool rendered = run_render(c, flags);
+    if (!searched || !rendered || attempt == 2) workers.stop();  // their memory, before verify
+    bool verified = run_verify(c, flags);
+    if (verified || !searched || !rendered || attempt == 2) {
+      workers.stop();
+      return rendered && verified;
+    }
+    json chosen = read_json(Layout(c.output()).root / "search" / "candidates.json", "search")["chosen"];
+    flags.rejected_candidates.emplace_back(chosen.at("seed").get<std::uint64_t>(), chosen.at("rotation_index").get<int>());
+    say(flags, fmt::format("build: seed {} rotation {} passed the search but not verify; trying the next candidate",
+                           flags.rejected_candidates.back().first, flags.rejected_candidates.back().second));
+  }
 }
 
 }  // namespace sherd

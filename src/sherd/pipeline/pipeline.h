@@ -1,5 +1,9 @@
 #pragma once
 
+#include <cstdint>
+#include <utility>
+#include <vector>
+
 #include <functional>
 #include <string>
 
@@ -18,6 +22,8 @@ struct RunFlags {
   bool allow_empty = false;    //!< go on when a sector holds no material
   Reporter report;             //!< progress lines; null = stderr
   WorkerPool* workers = nullptr;  //!< engine workers started ahead (sherd build); null = per render
+  //! Search candidates (seed, rotation index) whose rendered pieces failed verify: not chosen again.
+  std::vector<std::pair<std::uint64_t, int>> rejected_candidates;
 };
 
 //! The pattern the configuration asks for, with a fixed seed (not "auto").

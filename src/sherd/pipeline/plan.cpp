@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "sherd/errors.h"
+#include "sherd/fracture/spherical_polygon.h"
 #include "sherd/mesh/raycast.h"
 #include "sherd/parallel.h"
 #include "sherd/puzzle/base.h"
@@ -30,6 +31,31 @@ std::vector<Vec3> sample_directions(const Fragment& f, const SectorGeometry& g) 
     dirs.push_back(normalized(a + b + c * 4));
   }
   return dirs;
+}
+
+// Rays miss material that lies between them (a rim seen edge-on, a thin
+// handle): a sector also holds material when a shell vertex beyond r_near
+// lies in it. Each vertex is looked up in the fragment of the nearest site
+// first (for a Voronoi pattern, always the right one), then in all.
+void mark_sectors_with_vertices(const TriMesh& shell, const Pattern& pattern, Plan& plan) {
+  std::vector<PolygonLocator> locators;
+  for (const auto& f : pattern.fragments) locators.emplace_back(f.outline);
+  const std::size_t stride = std::max<std::size_t>(1, shell.vertices.size() / 200000);
+  for (std::size_t v = 0; v < shell.vertices.size(); v += stride) {
+    const Vec3& p = shell.vertices[v];
+    const double r = norm(p);
+    if (r <= plan.r_near) continue;
+    const Vec3 d = p / r;
+    std::size_t nearest = 0;
+    for (std::size_t i = 1; i < pattern.fragments.size(); ++i)
+      if (dot(pattern.fragments[i].site, d) > dot(pattern.fragments[nearest].site, d)) nearest = i;
+    if (plan.pieces[nearest].holds_material && locators[nearest].contains(d)) continue;
+    for (std::size_t i = 0; i < locators.size(); ++i)
+      if ((i == nearest || !plan.pieces[i].holds_material) && locators[i].contains(d)) {
+        plan.pieces[i].holds_material = true;
+        break;
+      }
+  }
 }
 
 BaseOptions base_options(const Config& c) {
@@ -143,6 +169,7 @@ Plan make_plan(const Config& c, const TriMesh& shell, const Pattern& pattern, co
     piece.holds_material = piece.rays_hit > 0;
     plan.pieces.push_back(std::move(piece));
   }
+  mark_sectors_with_vertices(shell, pattern, plan);
   plan.r_far = c.at("sector.far").is_number() ? c.at("sector.far").get<double>() : r_far;
   if (plan.r_far < r_far)
     throw ConfigError(fmt::format("sector.far = {} mm does not reach beyond the artefact: use at least {:.1f} mm or \"auto\"",

@@ -1,5 +1,6 @@
 // `sherd search` and pattern.seed "auto": the paper's "generate a large number
 // of solutions automatically and then pick up the best", measured, not by eye.
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <map>
@@ -39,6 +40,25 @@ SearchOptions search_options(const Config& c) {
   return o;
 }
 
+// The largest number of pieces below `pieces` for which a short search finds a
+// passing pattern, or 0: what to suggest when none at `pieces` passes.
+int most_pieces_that_pass(const Config& c, const TriMesh& shell, const Bvh& bvh, SearchOptions opt, int pieces) {
+  opt.candidates = std::min(opt.candidates, 60);
+  opt.verify = 2;
+  const int step = std::max(1, pieces / 8);
+  for (int n = pieces - 1; n >= 2; n -= step) {
+    PatternFactory factory = [&c, n](std::uint64_t seed) {
+      Config copy = c;
+      copy.values["pattern"]["seed"] = seed;
+      copy.values["pattern"]["pieces"] = n;
+      copy.values["pattern"]["rotation"] = "none";
+      return make_pattern(copy);
+    };
+    if (search_patterns(factory, shell, bvh, opt).chosen >= 0) return n;
+  }
+  return 0;
+}
+
 }  // namespace
 
 Pattern run_search(const Config& c, const RunFlags& flags) {
@@ -51,6 +71,7 @@ Pattern run_search(const Config& c, const RunFlags& flags) {
   if (fs::exists(out.mesh_dir() / "core_surface.stl")) core = build_bvh(read_mesh(out.mesh_dir() / "core_surface.stl"));
   SearchOptions opt = search_options(c);
   opt.core = core ? &*core : nullptr;
+  opt.rejected = flags.rejected_candidates;
   opt.metrics.require_magnets = opt.metrics.require_magnets && core;  // no core, no magnets (see plan)
   // Each candidate: the configured pattern with another seed, unrotated (the search rotates).
   PatternFactory factory = [&c](std::uint64_t seed) {
@@ -87,10 +108,21 @@ Pattern run_search(const Config& c, const RunFlags& flags) {
   for (const auto& note : r.verify_notes) say("search: " + note);
   say(fmt::format("search: {}", (dir / "contact_sheet.svg").string()));
   if (r.chosen < 0) {
-    std::string common;
-    for (const auto& [why, n] : reasons) common += fmt::format("{}{} x {}", common.empty() ? "" : "; ", n, why);
-    throw ConfigError(fmt::format("search: none of {} candidates passed ({}); relax search.min_size_across, use fewer "
-                                  "pattern.pieces, or try more search.candidates", r.candidates.size(), common));
+    // The two commonest reasons, and what would work: the most pieces that pass.
+    std::vector<std::pair<int, std::string>> common;
+    for (const auto& [why, n] : reasons) common.emplace_back(n, why);
+    std::sort(common.rbegin(), common.rend());
+    std::string why;
+    for (std::size_t k = 0; k < common.size() && k < 2; ++k)
+      why += fmt::format("{}{} x {}", k ? "; " : "", common[k].first, common[k].second);
+    const int pieces = c.at("pattern.pieces").get<int>();
+    const int fits = most_pieces_that_pass(c, shell, bvh, opt, pieces);
+    std::string fix = fits > 0 ? fmt::format("{} pieces pass: use --pieces {}", fits, fits)
+                               : std::string("no count of pieces passes: relax search.min_size_across");
+    const Candidate& best = r.candidates[static_cast<std::size_t>(r.ranking.front())];
+    throw ConfigError(fmt::format("search: none of {} candidates of {} pieces passed (at best the narrowest piece is "
+                                  "{:.0f} mm across; {}); {}",
+                                  r.candidates.size(), pieces, best.metrics.min_size_across, why, fix));
   }
   const Candidate& best = r.candidates[static_cast<std::size_t>(r.chosen)];
   say(fmt::format("search: chosen seed {} rotation [{:.3f}, {:.3f}, {:.3f}], exact score {:.3f}, narrowest piece {:.1f} mm",

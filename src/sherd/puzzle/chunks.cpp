@@ -371,7 +371,7 @@ TriMesh clip_closed(const TriMesh& mesh, HalfSpace keep, double clearance_mm, Cl
   std::unordered_map<std::uint32_t, std::uint32_t> cap_next;  // reversed boundary edges: to -> from
   auto boundary = [&](std::uint32_t from, std::uint32_t to) {
     if (!cap_next.emplace(to, from).second)
-      throw GeometryError("chunk cut: the shell is not a closed manifold along a cut plane; repair the mesh");
+      throw GeometryError("chunk cut: the shell is not a closed manifold along a cut plane");
   };
   for (const auto& t : mesh.triangles) {
     int mask = (s[t[0]] > 0) | (s[t[1]] > 0) << 1 | (s[t[2]] > 0) << 2;
@@ -416,10 +416,10 @@ TriMesh clip_closed(const TriMesh& mesh, HalfSpace keep, double clearance_mm, Cl
       loop.push_back({at, dot(p, u), dot(p, v)});
       auto it = cap_next.find(at);
       if (it == cap_next.end())
-        throw GeometryError("chunk cut: a cut curve does not close (the shell has a boundary); repair the mesh");
+        throw GeometryError("chunk cut: a cut curve does not close (the shell has a boundary)");
       at = it->second;
     } while (at != first && loop.size() <= cap_next.size());
-    if (at != first) throw GeometryError("chunk cut: a cut curve does not close; repair the mesh");
+    if (at != first) throw GeometryError("chunk cut: a cut curve does not close");
     loops.push_back(std::move(loop));
   }
   if (stats) stats->cap_loops += loops.size();
@@ -442,7 +442,7 @@ TriMesh clip_closed(const TriMesh& mesh, HalfSpace keep, double clearance_mm, Cl
     } else if (-areas[h] < 1e-6) {
       fill[h] = true;  // a speck that rounding turned over: close it on its own
     } else {
-      throw GeometryError("chunk cut: a cut curve runs the wrong way round (inconsistent orientation); repair the mesh");
+      throw GeometryError("chunk cut: a cut curve runs the wrong way round (inconsistent orientation)");
     }
   }
   Cap cap(out.triangles, stats);
@@ -467,10 +467,16 @@ std::vector<ChunkResult> write_chunks(const TriMesh& shell, const std::vector<Ch
     r.name = requests[i].name;
     auto region = chunk_region(requests[i].outline, opt);
     if (!region.empty()) {
-      TriMesh chunk = cut_chunk(shell, region, opt);
-      r.triangles = chunk.triangles.size();
-      r.file = dir / (r.name + ".stl");
-      write_stl(chunk, r.file);
+      // A cut that fails costs speed, not the piece: it imports the whole shell.
+      try {
+        TriMesh chunk = cut_chunk(shell, region, opt);
+        r.triangles = chunk.triangles.size();
+        r.file = dir / (r.name + ".stl");
+        write_stl(chunk, r.file);
+      } catch (const GeometryError& e) {
+        r.file.clear();
+        r.failure = e.what();
+      }
     }
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   });

@@ -61,6 +61,7 @@ struct ChunkRequest {
 struct ChunkResult {
   std::string name;
   std::filesystem::path file;  //!< dir/NAME.stl, or empty if the piece should import the whole shell
+  std::string failure;         //!< why the cut failed (then `file` is empty), for a note
   std::size_t triangles = 0;
   double seconds = 0;
 };

@@ -389,6 +389,8 @@ void judge(PuzzleMetrics& pm, const MetricOptions& opt) {
       pm.reasons.push_back(fmt::format("{}: {:.1f} mm across, need {}", name, p.size_across, opt.min_size_across));
     if (opt.require_one_component && p.components > 1)
       pm.reasons.push_back(fmt::format("{}: {} separate parts", name, p.components));
+    else if (opt.require_one_component && p.crumbs > 0)  // verify rejects a loose chip of any size
+      pm.reasons.push_back(fmt::format("{}: {} loose chip{}", name, p.crumbs, p.crumbs > 1 ? "s" : ""));
     if (opt.require_magnets && p.magnets_fit < opt.magnets.k_min)
       pm.reasons.push_back(fmt::format("{}: room for {} of {} magnets ({:.1f} mm short of the edge margin)", name,
                                        p.magnets_fit, opt.magnets.k_min, -std::min(0.0, p.magnet_margin)));

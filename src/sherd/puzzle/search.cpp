@@ -263,7 +263,10 @@ SearchResult search_patterns(const PatternFactory& factory, const TriMesh& shell
   int tried = 0;
   for (int idx : res.ranking) {
     const Candidate& c = res.candidates[idx];
-    if (!c.metrics.pass || tried++ >= o.verify) break;
+    if (!c.metrics.pass) break;
+    if (std::find(o.rejected.begin(), o.rejected.end(), std::make_pair(c.seed, c.rotation_index)) != o.rejected.end())
+      continue;
+    if (tried++ >= o.verify) break;
     Pattern p = rotated(factory(c.seed), c.rotation);
     PuzzleMetrics exact = measure_metrics(p, shell, bvh, grid, o.metrics, o.core, o.threads);
     if (exact.pass) {

@@ -27,6 +27,8 @@ struct SearchOptions {
   int verify = 5;                   //!< best candidates re-measured exactly before one is chosen
   MetricOptions metrics;
   const Bvh* core = nullptr;        //!< core mesh for the exact magnet check; null: clearance rule
+  //! Candidates (seed, rotation index) not to choose: their rendered pieces failed verify.
+  std::vector<std::pair<std::uint64_t, int>> rejected;
 };
 
 //! One evaluated candidate.

@@ -4,10 +4,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <unordered_map>
 
 #include "sherd/errors.h"
 #include "sherd/mesh/measure.h"
+#include "sherd/mesh/raycast.h"
 #include "sherd/mesh/topology.h"
 #include "sherd/shell/lod.h"
 #include "sherd/shell/offset.h"
@@ -87,6 +89,20 @@ TriMesh largest_part(const TriMesh& mesh) {
   return parts[best];
 }
 
+// Solid angle at O of the fan over `loop` around `centre` (van Oosterom and
+// Strackee's formula per triangle), whatever its orientation.
+double fan_solid_angle(const TriMesh& mesh, const std::vector<std::uint32_t>& loop, Vec3 centre) {
+  double total = 0;
+  for (std::size_t i = 0; i < loop.size(); ++i) {
+    const Vec3 a = mesh.vertices[loop[i]], b = mesh.vertices[loop[(i + 1) % loop.size()]], c = centre;
+    const double la = norm(a), lb = norm(b), lc = norm(c);
+    const double numerator = dot(a, cross(b, c));
+    const double denominator = la * lb * lc + dot(a, b) * lc + dot(a, c) * lb + dot(b, c) * la;
+    total += 2 * std::atan2(numerator, denominator);
+  }
+  return std::abs(total);
+}
+
 // The part of the shell whose faces look towards O (the origin), turned to
 // face away from it: the cavity's wall, oriented out of the cavity.
 TriMesh faces_towards_origin(const TriMesh& shell) {
@@ -128,16 +144,20 @@ std::optional<ShellSurfaces> cavity_core_surfaces(const TriMesh& shell, double c
     TriMesh capped = solid;
     out.mouth = describe_mouth(solid, loops[0]);
     add_fan(capped, loops[0], out.mouth->centre);
-    if (signed_volume(capped) <= 0) return std::nullopt;
+    if (signed_volume(capped) <= 0 || !is_inside(build_bvh(capped), Vec3{})) return std::nullopt;
+    // A vessel's mouth is a small part of what O sees (the urn's: 5 %); an
+    // arch or a bowl seen from below is mostly open.
+    if (fan_solid_angle(solid, loops[0], out.mouth->centre) > std::numbers::pi) return std::nullopt;
     solid = extend_through_mouth(solid, loops[0], *out.mouth, clearance + 4 * voxel);
-  } else if (signed_volume(solid) <= 0) {
-    return std::nullopt;
+  } else if (signed_volume(solid) <= 0 || !is_inside(build_bvh(solid), Vec3{})) {
+    return std::nullopt;  // not a cavity around O
   }
-  LevelSetOffsets sets = level_set_offsets(solid, voxel, {clearance}, 0);
+  // Uniform quads a voxel wide are ten times more triangles than a smooth
+  // surface needs; OpenVDB's adaptive meshing merges flat regions and stays
+  // closed (an edge-collapse simplifier left non-manifold edges here).
+  LevelSetOffsets sets = level_set_offsets(solid, voxel, {clearance}, 0.5);
   out.deepest = sets.deepest;
-  // The level set's triangles are a voxel wide on a smooth surface: ten times
-  // fewer describe it to 0.05 mm, well inside the clearance.
-  out.core = simplify_within(largest_part(sets.surfaces[0]), 0.05);
+  out.core = largest_part(sets.surfaces[0]);
   if (out.core.triangles.empty()) return std::nullopt;
   return out;
 }
@@ -170,6 +190,16 @@ std::vector<std::vector<std::uint32_t>> boundary_loops(const TriMesh& mesh) {
   return loops;
 }
 
+TriMesh capped_copy(const TriMesh& mesh) {
+  TriMesh out = mesh;
+  for (const auto& loop : boundary_loops(mesh)) {
+    Vec3 centre;
+    for (std::uint32_t v : loop) centre += mesh.vertices[v];
+    add_fan(out, loop, centre / static_cast<double>(loop.size()));
+  }
+  return out;
+}
+
 double shell_voxel(const TriMesh& scan_outer, const ShellOptions& opt) {
   if (opt.voxel > 0) return opt.voxel;
   double diagonal = norm(bounding_box(scan_outer).size());
@@ -180,7 +210,9 @@ ShellSurfaces make_shell_surfaces(const TriMesh& scan_outer, const ShellOptions&
   check_options(opt);
   TopologyReport topo = analyze(scan_outer);
   if (topo.non_manifold_edges > 0)
-    throw GeometryError(fmt::format("the scan has {} non-manifold edges; repair it first (repair_scan)",
+    throw GeometryError(fmt::format("the scan still has {} non-manifold edges (three or more triangles on one edge) "
+                                    "after sherd's repair; clean it in a mesh editor (MeshLab: Filters > Cleaning and "
+                                    "Repairing) and run again",
                                     topo.non_manifold_edges));
   auto loops = boundary_loops(scan_outer);
   if (loops.size() > 1)
@@ -199,7 +231,8 @@ ShellSurfaces make_shell_surfaces(const TriMesh& scan_outer, const ShellOptions&
     solid = extend_through_mouth(scan_outer, loops[0], *out.mouth, tc + 4 * out.voxel);
   }
   if (signed_volume(out.outer) <= 0)
-    throw GeometryError("the scan encloses no volume or faces inward; orient it outward (repair_scan)");
+    throw GeometryError("the scan encloses no volume (a flat or inside-out surface that sherd's repair could not "
+                        "orient); check it in a mesh editor");
 
   LevelSetOffsets sets = level_set_offsets(solid, out.voxel, {t, tc}, opt.adaptivity);
   out.deepest = sets.deepest;

@@ -39,6 +39,10 @@ struct ShellSurfaces {
 //! direction its triangle traverses it.
 std::vector<std::vector<std::uint32_t>> boundary_loops(const TriMesh& mesh);
 
+//! A copy with every open boundary loop closed by a fan around its centroid
+//! (a scan's mouth capped), for inside tests.
+TriMesh capped_copy(const TriMesh& mesh);
+
 //! The voxel make_shell_surfaces uses for this mesh and options.
 double shell_voxel(const TriMesh& scan_outer, const ShellOptions& opt);
 

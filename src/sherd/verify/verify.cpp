@@ -88,7 +88,7 @@ std::vector<std::string> gate_problems(const PieceCheck& check, double size_acro
   if (check.components > 1) {
     std::string parts;
     for (std::size_t i = 0; i < check.part_volumes.size() && i < 3; ++i)
-      parts += fmt::format("{}{:.2g} cm³", i ? ", " : "", check.part_volumes[i] / 1000);
+      parts += fmt::format("{}{:.1f} cm³", i ? ", " : "", check.part_volumes[i] / 1000);
     if (check.part_volumes.size() > 3) parts += ", ...";
     problems.push_back(fmt::format("in {} parts ({}): a loose part is lost; try another pattern.seed (or \"auto\")",
                                    check.components, parts));
