@@ -14,8 +14,11 @@ PASS and check_stls.py passes; "error" = a non-zero exit within 10 s with a one-
 (a line starting "sherd:" or "error", at most 300 characters).
 """
 import argparse
+import datetime
+import hashlib
 import json
 import os
+import shutil
 import signal
 import subprocess
 import sys
@@ -52,6 +55,40 @@ def wait_for(path, seconds=300):
     t0 = time.monotonic()
     while not os.access(path, os.X_OK) and time.monotonic() - t0 < seconds:
         time.sleep(2)
+
+
+def snapshot(sherd, work):
+    """Copies sherd and its OpenVDB module to WORK/bin so that one run uses one binary even
+    while a concurrent build relinks build/src/app/sherd. Returns (path, identity)."""
+    bindir = os.path.join(work, "bin")
+    os.makedirs(bindir, exist_ok=True)
+    here = os.path.dirname(sherd)
+    vdb = [c for c in (os.environ.get("SHERD_VDB_MODULE", ""), os.path.join(here, "libsherd_vdb.so"),
+                       os.path.join(here, "..", "sherd", "shell", "libsherd_vdb.so")) if c and os.path.exists(c)]
+    copy = os.path.join(bindir, "sherd")
+    for attempt in range(30):
+        wait_for(sherd)
+        try:
+            shutil.copy2(sherd, copy)
+            if vdb:
+                shutil.copy2(vdb[0], os.path.join(bindir, "libsherd_vdb.so"))
+            version = subprocess.run([copy, "--version"], capture_output=True, text=True, timeout=30)
+            if version.returncode == 0:
+                break
+        except (OSError, subprocess.SubprocessError):
+            pass
+        time.sleep(10)
+    else:
+        return sherd, {"binary": sherd, "note": "could not snapshot; ran the binary in place"}
+    if vdb:
+        os.environ["SHERD_VDB_MODULE"] = os.path.join(bindir, "libsherd_vdb.so")
+    with open(copy, "rb") as f:
+        digest = hashlib.sha256(f.read()).hexdigest()[:12]
+    git = subprocess.run(["git", "-C", ROOT, "describe", "--always", "--dirty"], capture_output=True, text=True)
+    ident = {"binary": sherd, "version": version.stdout.strip(), "sha256": digest,
+             "built": datetime.datetime.fromtimestamp(os.path.getmtime(sherd)).isoformat(timespec="seconds"),
+             "tree": git.stdout.strip(), "run": datetime.datetime.now().isoformat(timespec="seconds")}
+    return copy, ident
 
 
 def error_line(log_text):
@@ -97,6 +134,7 @@ def main():
     ap.add_argument("--sherd", default=os.path.join(ROOT, "build", "src", "app", "sherd"))
     ap.add_argument("--work", default=os.path.join(ROOT, "build", "scan-corpus"))
     ap.add_argument("--corpus", default=os.path.join(ROOT, "tests", "corpus", "corpus.json"))
+    ap.add_argument("--in-place", action="store_true", help="run --sherd itself, not a snapshot copy of it")
     a = ap.parse_args()
     work = os.path.abspath(a.work)
     sherd = os.path.abspath(a.sherd)
@@ -115,6 +153,11 @@ def main():
     if subprocess.call(collect) != 0:
         print("scan-corpus: collect.py failed", file=sys.stderr)
         return 2
+    if not a.in_place:
+        sherd, ident = snapshot(sherd, work)
+    else:
+        ident = {"binary": sherd}
+    print("scan-corpus: sherd %s" % json.dumps(ident), flush=True)
     with open(os.path.join(work, "scans", "index.json")) as f:
         index = json.load(f)
     results = []
@@ -130,7 +173,6 @@ def main():
             json.dump(cfg, f, indent=2)
         print("scan-corpus: %s: sherd build (%d triangles, limit %g s)" % (name, index[name]["triangles"], a.timeout),
               flush=True)
-        wait_for(sherd)
         rc, secs = run_limited([sherd, "build", os.path.join(case, "puzzle.json")], os.path.join(case, "build.log"),
                                a.timeout, case)
         with open(os.path.join(case, "build.log"), encoding="utf-8", errors="replace") as f:
@@ -161,7 +203,7 @@ def main():
         results.append(row)
         print("scan-corpus: %s: exit %d, verify %s, check %s, %s s%s" % (
             name, rc, row["verify"], row["check"], row["seconds"], (": " + err[:200]) if err else ""), flush=True)
-        write_tables(work, results, sherd)
+        write_tables(work, results, ident)
     met = sum(1 for r in results if r["met"])
     print("scan-corpus: %d of %d scans as expected; table: %s" % (met, len(results), os.path.join(work, "table.md")))
     with open(os.path.join(work, "table.md")) as f:
@@ -175,10 +217,10 @@ def main():
     return 0
 
 
-def write_tables(work, results, sherd):
+def write_tables(work, results, ident):
     with open(os.path.join(work, "table.json"), "w") as f:
-        json.dump({"sherd": sherd, "scans": results}, f, indent=1)
-    lines = ["| scan | class | triangles | expect | exit | verify | check_stls | pieces passing | time s | as expected | sherd's error, or verify's first failing piece |",
+        json.dump({"sherd": ident, "scans": results}, f, indent=1)
+    lines = ["sherd: %s" % ", ".join("%s %s" % (k, v) for k, v in ident.items() if k != "binary"), "","| scan | class | triangles | expect | exit | verify | check_stls | pieces passing | time s | as expected | sherd's error, or verify's first failing piece |",
              "|---|---|---:|---|---:|---|---|---:|---:|---|---|"]
     for r in results:
         pieces = "-" if r["pieces"] is None else "%d / %d" % (r["pieces_ok"], r["pieces"])
