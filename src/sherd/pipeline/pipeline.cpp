@@ -120,16 +120,23 @@ void run_prepare(const Config& c, const RunFlags& flags) {
     mode = choice.mode;
     say(flags, "prepare: " + choice.reason);
   }
-  if (c.at("mesh.centre") == "interior") {
-    // An open scan's interior is that of the solid it bounds with its mouth closed.
+  const json& centre = c.at("mesh.centre");
+  if (centre == "interior" || (centre == "auto" && mode == "solidify")) {
+    // An open scan's interior is that of the solid it bounds with its mouth
+    // closed. A solid's sectors meet at O, so O must lie in it: "auto" keeps
+    // the box centre only when it does (a figurine's box centre may lie
+    // between its legs).
     TriMesh solid = capped_copy(framed.mesh);
     Bvh bvh = build_bvh(solid);
-    Vec3 o = farthest_interior_point(solid, bvh);
-    for (auto& v : framed.mesh.vertices) v -= o;
-    framed.centre += o;
-    say(flags, fmt::format("prepare: centre O moved by [{:.1f}, {:.1f}, {:.1f}] mm to the interior point farthest "
-                           "from the surface ({:.1f} mm from it)",
-                           o.x, o.y, o.z, distance_to_surface(bvh, o)));
+    if (centre == "interior" || !is_inside(bvh, Vec3{})) {
+      Vec3 o = farthest_interior_point(solid, bvh);
+      for (auto& v : framed.mesh.vertices) v -= o;
+      framed.centre += o;
+      say(flags, fmt::format("prepare: centre O moved by [{:.1f}, {:.1f}, {:.1f}] mm to the interior point farthest "
+                             "from the surface ({:.1f} mm from it){}",
+                             o.x, o.y, o.z, distance_to_surface(bvh, o),
+                             centre == "auto" ? ": the box centre lies outside the solid" : ""));
+    }
   }
   write_stl(framed.mesh, out.artefact());
   json solid = json::object();
@@ -143,7 +150,9 @@ void run_prepare(const Config& c, const RunFlags& flags) {
     if (c.at("shell.voxel").is_number()) so.voxel = c.at("shell.voxel").get<double>();
     const double voxel = shell_voxel(framed.mesh, so), clearance = c.at("shell.clearance").get<double>();
     if (auto cavity = cavity_core_surfaces(framed.mesh, clearance, voxel)) {
-      std::vector<std::string> targets = write_core_inputs(c, *cavity, out);
+      std::vector<std::string> notes;
+      std::vector<std::string> targets = write_core_inputs(c, *cavity, out, notes);
+      for (const auto& n : notes) say(flags, "prepare: note: " + n);
       solid = {{"core_targets", targets}, {"voxel_mm", voxel}, {"cavity_core", true}};
       say(flags, fmt::format("prepare: core in the shell's cavity, {} mm clear of its wall ({} triangles at {:.2f} mm "
                              "voxels{})",

@@ -134,11 +134,18 @@ std::vector<std::string> write_core_scad(const Config& c, const Layout& out, con
   return stems;
 }
 
-std::vector<std::string> write_core_inputs(const Config& c, const ShellSurfaces& s, const Layout& out) {
+std::vector<std::string> write_core_inputs(const Config& c, const ShellSurfaces& s, const Layout& out,
+                                           std::vector<std::string>& notes) {
   write_stl(s.core, out.mesh_dir() / "core_surface.stl");
   // The core's .scad waits for the plan (its magnet holes); its layout is kept.
   CoreOptions core = core_options(c);
-  write_core_layout(out, core_layout(s, core));
+  CoreLayout layout = core_layout(s, core);
+  for (std::size_t j = 0; core.sections > 1 && j < layout.sites.size(); ++j)
+    if (layout.sites[j].empty())
+      notes.push_back(fmt::format("no room for alignment pins on core cut face {} (core.pin_length {} mm, "
+                                  "core.pin_diameter {} mm): those sections align on the spindle only",
+                                  j, core.pin_length, core.pin_diameter));
+  write_core_layout(out, layout);
   std::vector<std::string> targets{"core"};
   for (int k = 0; core.sections > 1 && k < core.sections; ++k) targets.push_back(fmt::format("core_section_{}", k + 1));
   std::filesystem::create_directories(out.scad_dir());
@@ -170,7 +177,8 @@ Solidified solidify(const Config& c, const TriMesh& scan, const Layout& out, con
   say(fmt::format("prepare: offset surfaces at {:.2f} mm voxels: inner {} triangles, core {} triangles{}", s.voxel,
                   s.inner.triangles.size(), s.core.triangles.size(), s.mouth ? ", mouth left open" : ""));
 
-  result.core_targets = write_core_inputs(c, s, out);
+  result.core_targets = write_core_inputs(c, s, out, result.notes);
+  for (std::size_t k = scan_report.notes.size(); k < result.notes.size(); ++k) say("prepare: note: " + result.notes[k]);
   ShellScadPaths paths;
   write_text_atomic(out.scad("shell"), shell_scad(paths));
 

@@ -28,7 +28,9 @@ Solidified solidify(const Config& config, const TriMesh& scan, const Layout& out
 //! (mesh/core_layout.json) and scad/shell_lib.scad; the targets to render
 //! ("core", "core_section_1", ...).
 struct ShellSurfaces;
-std::vector<std::string> write_core_inputs(const Config& config, const ShellSurfaces& surfaces, const Layout& out);
+//! `notes` receives what could not be done as asked (pins without room).
+std::vector<std::string> write_core_inputs(const Config& config, const ShellSurfaces& surfaces, const Layout& out,
+                                           std::vector<std::string>& notes);
 
 //! The core's options from the configuration (core.*).
 struct CoreOptions;

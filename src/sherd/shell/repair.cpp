@@ -119,6 +119,28 @@ void fill(TriMesh& m, const std::vector<std::uint32_t>& loop) {
     m.triangles.push_back({loop[(i + 1) % loop.size()], loop[i], centre});
 }
 
+// A boundary loop that passes a vertex twice (two holes touching at a vertex)
+// as simple loops: a fan over the whole would give that vertex's spoke four
+// triangles, a non-manifold edge.
+std::vector<std::vector<std::uint32_t>> simple_loops(const std::vector<std::uint32_t>& loop) {
+  std::vector<std::vector<std::uint32_t>> out;
+  std::vector<std::uint32_t> stack;
+  std::unordered_map<std::uint32_t, std::size_t> at;  // vertex -> its position on the stack
+  for (std::uint32_t v : loop) {
+    if (auto it = at.find(v); it != at.end()) {
+      std::vector<std::uint32_t> sub(stack.begin() + static_cast<std::ptrdiff_t>(it->second), stack.end());
+      for (std::size_t k = 1; k < sub.size(); ++k) at.erase(sub[k]);
+      stack.resize(it->second + 1);
+      if (sub.size() >= 3) out.push_back(std::move(sub));
+    } else {
+      at[v] = stack.size();
+      stack.push_back(v);
+    }
+  }
+  if (stack.size() >= 3) out.push_back(std::move(stack));
+  return out;
+}
+
 double loop_length(const TriMesh& m, const std::vector<std::uint32_t>& loop) {
   double len = 0;
   for (std::size_t i = 0; i < loop.size(); ++i)
@@ -178,7 +200,9 @@ TriMesh repair_scan(const TriMesh& scan, const RepairOptions& opt, ScanReport* r
   }
   r.components_kept = opt.keep_all_components ? parts : 1;
 
-  auto loops = boundary_loops(m);
+  std::vector<std::vector<std::uint32_t>> loops;
+  for (const auto& loop : boundary_loops(m))
+    for (auto& simple : simple_loops(loop)) loops.push_back(std::move(simple));
   r.boundary_loops = loops.size();
   double diagonal = norm(bounding_box(m).size());
   std::size_t first_fill = m.triangles.size();

@@ -101,10 +101,7 @@ std::vector<PinSite> face_sites(const Bvh& bvh, const Box& box, double angle, co
       double d = distance_to_surface(bvh, p);
       if (d >= need) candidates.push_back({{r, z}, d});
     }
-  if (candidates.empty() && opt.pins_per_face > 0)
-    throw GeometryError(fmt::format(
-        "no room for alignment pins on core cut face {}: reduce core.pin_length ({} mm) or core.pin_diameter ({} mm)",
-        face, opt.pin_length, opt.pin_diameter));
+  (void)face;  // no room (a thin core): no pins on this face; the sections still align on the spindle
   std::vector<PinSite> chosen;
   auto deepest = std::max_element(candidates.begin(), candidates.end(),
                                   [](const Candidate& a, const Candidate& b) { return a.clearance < b.clearance; });

@@ -85,13 +85,17 @@ std::vector<std::string> gate_problems(const PieceCheck& check, double size_acro
                                        const PieceGates& gates) {
   std::vector<std::string> problems;
   if (!gates.printed || !check.present || check.triangles == 0) return problems;
-  if (check.components > 1) {
+  // Specks (below kSpeckVolume, slivers a boolean leaves at a grazing cut) fall
+  // off the print bed unnoticed; a chip a child can hold and lose does not.
+  std::size_t parts_held = 0;
+  for (double v : check.part_volumes) parts_held += v >= kSpeckVolume;
+  if (parts_held > 1) {
     std::string parts;
-    for (std::size_t i = 0; i < check.part_volumes.size() && i < 3; ++i)
+    for (std::size_t i = 0; i < parts_held && i < 3; ++i)
       parts += fmt::format("{}{:.1f} cm³", i ? ", " : "", check.part_volumes[i] / 1000);
-    if (check.part_volumes.size() > 3) parts += ", ...";
+    if (parts_held > 3) parts += ", ...";
     problems.push_back(fmt::format("in {} parts ({}): a loose part is lost; try another pattern.seed (or \"auto\")",
-                                   check.components, parts));
+                                   parts_held, parts));
   }
   if (size_across < gates.min_size_across)
     problems.push_back(fmt::format("{:.1f} mm across, less than search.min_size_across = {} mm: fewer "

@@ -46,6 +46,9 @@ struct PieceGates {
   double min_size_across = 50.8;  //!< mm (paper: 50.8 for ages 6 to 8)
 };
 
+//! Parts of a piece smaller than this (mm³) are specks, not loose chips.
+inline constexpr double kSpeckVolume = 1.0;
+
 //! What the gates find wrong with a piece, one line each: in several parts
 //! (with their volumes), narrower than min_size_across, fewer than k_min
 //! magnet holes found in the STL.
