@@ -129,6 +129,39 @@ TEST(Shell, TooThickSaysTheLargestThatWorks) {
   EXPECT_FALSE(s.core.triangles.empty());
 }
 
+// The bundled urn as a closed two-walled solid, O at its box centre: already a
+// shell; the core fills the cavity, clear of the wall, and stops at the mouth.
+TEST(CavityCore, ClosedUrnGetsACoreInItsCavityClearOfTheWall) {
+  UrnProfile profile = read_urn_profile(SHERD_SOURCE_DIR "/examples/saltdean-urn/profile.json");
+  TriMesh urn = make_urn(profile, 20000, UrnSurface::Solid);
+  const Vec3 centre = bounding_box(urn).centre();
+  for (auto& v : urn.vertices) v -= centre;
+  const double clearance = 0.5, voxel = 1.5;
+  auto cavity = cavity_core_surfaces(urn, clearance, voxel);
+  ASSERT_TRUE(cavity);
+  ASSERT_TRUE(cavity->mouth);
+  EXPECT_GT(cavity->mouth->normal.z, 0.99);
+  expect_closed(cavity->core, "cavity core");
+  Bvh wall = build_bvh(urn);
+  double nearest = 1e9;
+  for (const Vec3& v : cavity->core.vertices) {
+    EXPECT_FALSE(is_inside(wall, v)) << "a core vertex lies in the wall";
+    nearest = std::min(nearest, distance_to_surface(wall, v));
+  }
+  EXPECT_GT(nearest, clearance - 0.5 * voxel) << "the core must keep its clearance from the wall";
+  // It fills the cavity: the urn's own inner volume is its capped outer solid minus its wall.
+  TriMesh outer = make_urn(profile, 20000, UrnSurface::Outer);
+  double cavity_volume = signed_volume(capped_copy(outer)) - signed_volume(urn);
+  EXPECT_GT(signed_volume(cavity->core), 0.9 * cavity_volume);
+  EXPECT_GT(bounding_box(cavity->core).max.z, cavity->mouth->centre.z) << "through the mouth, to be clipped there";
+}
+
+TEST(CavityCore, SolidBallOrArchHasNone) {
+  EXPECT_FALSE(cavity_core_surfaces(uv_sphere(50, 24, 48), 0.5, 1.0)) << "O in the material";
+  TriMesh off_centre = uv_sphere(50, 24, 48, {0, 0, 80});
+  EXPECT_FALSE(cavity_core_surfaces(off_centre, 0.5, 1.0)) << "O outside, looking at one side of a ball";
+}
+
 TEST(Shell, SeveralOpenLoopsAreRefused) {
   TriMesh scan = uv_sphere(20, 16, 32);
   scan.triangles.erase(scan.triangles.begin() + 100);

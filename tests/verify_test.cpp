@@ -72,6 +72,47 @@ TEST(Verify, PieceStickingOutOfItsSectorFails) {
   EXPECT_NEAR(c.max_outside, 1.0, 1e-6);
 }
 
+TEST(Verify, GatesNameLoosePartsNarrowPiecesAndMissingMagnets) {
+  PieceCheck c;
+  c.name = "piece_03";
+  c.present = true;
+  c.triangles = 100;
+  c.components = 1;
+  PieceGates g;
+  g.needs_magnets = true;
+  EXPECT_TRUE(gate_problems(c, 80, 2, g).empty());
+  c.components = 2;
+  c.part_volumes = {10000, 1600};
+  auto p = gate_problems(c, 80, 2, g);
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_NE(p[0].find("in 2 parts (10.0 cm³, 1.6 cm³)"), std::string::npos) << p[0];
+  c.part_volumes = {10000, 0.2};  // a speck, not a chip
+  EXPECT_TRUE(gate_problems(c, 80, 2, g).empty());
+  p = gate_problems(c, 40, 0, g);
+  ASSERT_EQ(p.size(), 2u);
+  EXPECT_NE(p[0].find("40.0 mm across, less than search.min_size_across = 50.8 mm"), std::string::npos) << p[0];
+  EXPECT_NE(p[1].find("0 magnet holes found, magnets.k_min is 1"), std::string::npos) << p[1];
+  g.needs_magnets = false;  // a base piece, or a puzzle with no core
+  EXPECT_EQ(gate_problems(c, 80, 0, g).size(), 0u);
+  g.printed = false;  // fused to the core
+  EXPECT_TRUE(gate_problems(c, 10, 0, g).empty());
+}
+
+TEST(Verify, PieceInTwoPartsReportsBothVolumes) {
+  fs::path stl = temp_dir() / "two.stl";
+  TriMesh a = tetrahedron({10, 1, 1}, {1, 10, 1}, {1, 1, 10}, {20, 20, 20});  // mm: parts of 1.4 and 1.6 cm³
+  TriMesh b = tetrahedron({50, 10, 10}, {10, 50, 10}, {10, 10, 50}, {52, 52, 52});
+  const auto base = static_cast<std::uint32_t>(a.vertices.size());
+  a.vertices.insert(a.vertices.end(), b.vertices.begin(), b.vertices.end());
+  for (auto t : b.triangles) a.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+  write_stl(a, stl);
+  PieceCheck c = check_piece({"piece_01", stl, kOctant, true}, {});
+  EXPECT_EQ(c.components, 2u);
+  ASSERT_EQ(c.part_volumes.size(), 2u);
+  EXPECT_GT(c.part_volumes[0], c.part_volumes[1]);
+  EXPECT_FALSE(gate_problems(c, 100, 1, {}).empty());
+}
+
 TEST(Verify, OpenPieceFailsAndMissingPieceIsReported) {
   fs::path stl = temp_dir() / "open.stl";
   TriMesh t = tetrahedron({1, 0.1, 0.1}, {0.1, 1, 0.1}, {0.1, 0.1, 1}, {2, 2, 2});

@@ -130,21 +130,23 @@ int main(int argc, char** argv) {
     return app.exit(e);
   }
 
+  std::filesystem::path out_dir;  // known once the configuration is read: long errors go to its logs/
   try {
     if (urn_cmd->parsed()) return sherd::run_urn_command(urn);
     if (cfg->parsed()) return sherd::run_config_command(config_cmd);
     sherd::Config config = sherd::load_config(o.config, overrides_of(o));
     if (o.preview && !o.output)  // a preview never overwrites the full-resolution puzzle
       config.values["output"] = config.at("output").get<std::string>() + "-preview";
+    out_dir = config.output();
     sherd::RunFlags flags;
     flags.force = o.force;
     flags.allow_empty = o.allow_empty;
     return chosen->run(config, flags) ? 0 : 1;
   } catch (const sherd::Error& e) {
-    std::fprintf(stderr, "sherd: error: %s\n", e.what());
+    std::fprintf(stderr, "sherd: error: %s\n", sherd::error_line(e.what(), out_dir).c_str());
     return 2;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "sherd: internal error: %s\n", e.what());
+    std::fprintf(stderr, "sherd: internal error: %s\n", sherd::error_line(e.what(), out_dir).c_str());
     return 3;
   }
 }

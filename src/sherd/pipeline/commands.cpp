@@ -1,5 +1,7 @@
 #include "sherd/pipeline/commands.h"
 
+#include <fstream>
+
 #include <cstdio>
 
 #include <fmt/format.h>
@@ -26,6 +28,24 @@ int run_config_command(const ConfigCommand& cmd) {
   for (const auto& k : config_keys())
     std::printf("%s\n", fmt::format("{:<32} {:<10} {}", k.key, k.default_value.dump(), k.doc).c_str());
   return 0;
+}
+
+std::string error_line(const std::string& message, const std::filesystem::path& out) {
+  constexpr std::size_t kLongest = 300;
+  std::string line = message;
+  for (char& ch : line)
+    if (ch == '\n' || ch == '\r') ch = ' ';
+  if (line.size() <= kLongest) return line;
+  std::string where;
+  if (!out.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(out / "logs", ec);
+    std::ofstream log(out / "logs" / "error.log", std::ios::trunc);
+    if (log << message << "\n") where = " (whole message: " + (out / "logs" / "error.log").string() + ")";
+  }
+  std::size_t cut = kLongest - 40;
+  while (cut > 0 && (static_cast<unsigned char>(line[cut]) & 0xC0) == 0x80) --cut;  // not inside a UTF-8 character
+  return line.substr(0, cut) + " ..." + where;
 }
 
 }  // namespace sherd

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstddef>
+#include <filesystem>
 #include <string>
 
 namespace sherd {
@@ -20,5 +21,10 @@ struct ConfigCommand {
 };
 //! Prints the table (or JSON); returns the process exit code.
 int run_config_command(const ConfigCommand& cmd);
+
+//! The error line a user sees: one line, at most about 300 characters. A
+//! longer message is cut, and written whole to OUT/logs/error.log when the
+//! output folder `out` is known (non-empty), which the line then names.
+std::string error_line(const std::string& message, const std::filesystem::path& out);
 
 }  // namespace sherd

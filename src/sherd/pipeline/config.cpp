@@ -46,7 +46,7 @@ std::vector<ConfigKey> make_keys() {
       {"core.pin_length", 16.0, "Alignment-pin hole length across a cut, mm."},
       {"core.flat_bottom", "none", "Cut the core flat below this height in mm (\"none\": keep it whole)."},
       {"repair.keep_all_components", false, "Keep every part of a scan (false: only the largest)."},
-      {"repair.max_hole_size", 0.2, "Fill scan holes whose boundary is at most this times the model's diagonal."},
+      {"repair.max_hole_size", 0.2, "The longest open loop of a scan stays open (the mouth) if its boundary is longer than this times the model's diagonal; every other hole is filled."},
       {"pattern.kind", "voronoi", "Fracture pattern: voronoi or hierarchical."},
       {"pattern.pieces", 16, "Number of pieces N, 2 to 1000 (paper: 16)."},
       {"pattern.seed", kAuto, "Random seed; the same seed gives the same pattern on every machine. \"auto\": search "
@@ -58,6 +58,8 @@ std::vector<ConfigKey> make_keys() {
       {"search.min_size_across", 50.8, "Reject a candidate with a piece narrower than this, mm (paper: 50.8 for ages 6-8)."},
       {"search.require_one_component", true, "Reject a candidate with a piece cut into two or more parts."},
       {"search.require_magnets", true, "Reject a candidate where magnets.k_min magnets do not fit a piece."},
+      {"search.fewer_pieces", true, "When no pattern of pattern.pieces passes, use the most pieces that do (down to "
+                                    "half), with a warning; false: stop and say which count would pass."},
       {"search.spike_width", 15.0, "Parts of a piece narrower than this (mm) count as spikes in the score."},
       {"pattern.rotation", "none",
        "Rotation of the pattern: \"none\", \"random\" (drawn from the seed) or [rx, ry, rz] degrees."},
@@ -250,7 +252,7 @@ void check_values(const json& tree, const std::string& src) {
   }
   check_range(src, "search.min_size_across", get("search.min_size_across"), 0, 1e4, false, " mm");
   check_range(src, "search.spike_width", get("search.spike_width"), 0, 1e4, false, " mm");
-  for (const char* k : {"search.require_one_component", "search.require_magnets"})
+  for (const char* k : {"search.require_one_component", "search.require_magnets", "search.fewer_pieces"})
     if (!get(k).is_boolean()) bad(src, k, get(k), "must be true or false");
   const json& rot = get("pattern.rotation");
   if (!(rot == "none" || rot == "random" ||

@@ -110,6 +110,27 @@ void run_prepare(const Config& c, const RunFlags& flags) {
   fs::create_directories(out.mesh_dir());
   TriMesh raw = load_artefact(c, flags);
   TopologyReport report = analyze(raw);
+  if (report.components > 1) {
+    // Parts with no area (collinear or zero-size triangles a scanner or an
+    // exporter left) enclose nothing and would make a closed scan look open.
+    const double tiny = 1e-12 * std::pow(norm(bounding_box(raw).size()), 2);
+    TriMesh kept;
+    std::size_t dropped = 0;
+    for (TriMesh& part : split_components(raw)) {
+      if (surface_area(part) <= tiny) {
+        dropped += part.triangles.size();
+        continue;
+      }
+      const auto base = static_cast<std::uint32_t>(kept.vertices.size());
+      kept.vertices.insert(kept.vertices.end(), part.vertices.begin(), part.vertices.end());
+      for (auto t : part.triangles) kept.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+    }
+    if (dropped > 0 && !kept.triangles.empty()) {
+      say(flags, fmt::format("prepare: dropped {} triangles of zero area that touched nothing else", dropped));
+      raw = std::move(kept);
+      report = analyze(raw);
+    }
+  }
   say(flags, fmt::format("prepare: {}", report.summary()));
   std::string mode = c.at("shell.mode").get<std::string>();
   if (mode == "given") require_closed(report, c.input().filename().string());
@@ -280,7 +301,9 @@ void run_plan(const Config& c, const RunFlags& flags) {
   }
   say(flags, fmt::format("plan: {} magnets, {} base pieces, {} numbers engraved", magnets, base, engraved));
   if (!empty.empty()) {
-    std::string names = fmt::format("{}", fmt::join(empty, ", "));
+    std::string names = empty.size() <= 6 ? fmt::format("{}", fmt::join(empty, ", "))
+                                          : fmt::format("{}, ... and {} more", fmt::join(empty.begin(), empty.begin() + 4, ", "),
+                                                        empty.size() - 4);
     // The suggestion in the frame --centre takes: the scaled input, before centring.
     json rep = read_json(out.mesh_report(), "prepare");
     const json& o = rep["centre_in_scaled_input"];
@@ -439,6 +462,19 @@ bool run_render(const Config& c, const RunFlags& flags) {
   auto t0 = std::chrono::steady_clock::now();
   std::vector<JobResult> results = render_jobs(engine, jobs, opt);
   double wall = seconds_since(t0);
+  // Engines leave needles (triangles with two corners at one point) that
+  // slicers and mesh checkers count as non-manifold edges; without them the
+  // surface is the same and stays closed.
+  std::size_t needles = 0;
+  for (const auto& r : results) {
+    if (r.status != JobStatus::Rendered) continue;
+    WeldStats stats;
+    TriMesh mesh = read_mesh(out.stl(r.name), &stats);
+    if (stats.degenerate_dropped == 0) continue;
+    needles += stats.degenerate_dropped;
+    write_stl(mesh, out.stl(r.name));
+  }
+  if (needles > 0) say(flags, fmt::format("render: dropped {} needle triangles from the STLs", needles));
   json log = {{"engine", engine.name()}, {"wall_seconds", wall}, {"jobs", json::array()}};
   // Keep the figures of pieces rendered by an earlier run when this one found them up to date.
   json previous = fs::exists(out.render_log()) ? read_json(out.render_log(), "render") : json::object();

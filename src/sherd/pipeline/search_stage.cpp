@@ -117,6 +117,15 @@ Pattern run_search(const Config& c, const RunFlags& flags) {
       why += fmt::format("{}{} x {}", k ? "; " : "", common[k].first, common[k].second);
     const int pieces = c.at("pattern.pieces").get<int>();
     const int fits = most_pieces_that_pass(c, shell, bvh, opt, pieces);
+    if (c.at("search.fewer_pieces").get<bool>() && fits >= std::max(2, (pieces + 1) / 2)) {
+      say(fmt::format("search: warning: no pattern of {} pieces passes; {} pieces do, so the puzzle has {} "
+                      "(search.fewer_pieces = false stops instead)",
+                      pieces, fits, fits));
+      Config fewer = c;
+      fewer.values["pattern"]["pieces"] = fits;
+      fewer.values["search"]["fewer_pieces"] = false;
+      return run_search(fewer, flags);
+    }
     std::string fix = fits > 0 ? fmt::format("{} pieces pass: use --pieces {}", fits, fits)
                                : std::string("no count of pieces passes: relax search.min_size_across");
     const Candidate& best = r.candidates[static_cast<std::size_t>(r.ranking.front())];
@@ -133,6 +142,7 @@ Pattern run_search(const Config& c, const RunFlags& flags) {
     std::ifstream in(out.config());
     json resolved = json::parse(in);
     resolved["pattern"]["seed"] = best.seed;
+    resolved["pattern"]["pieces"] = c.at("pattern.pieces");
     resolved["pattern"]["rotation"] = {best.euler_degrees.x, best.euler_degrees.y, best.euler_degrees.z};
     write_text_atomic(out.config(), resolved.dump(2) + "\n");
   }

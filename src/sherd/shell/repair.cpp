@@ -206,9 +206,16 @@ TriMesh repair_scan(const TriMesh& scan, const RepairOptions& opt, ScanReport* r
   r.boundary_loops = loops.size();
   double diagonal = norm(bounding_box(m).size());
   std::size_t first_fill = m.triangles.size();
-  for (const auto& loop : loops) {
-    if (opt.fill_all_holes || loop_length(m, loop) <= opt.max_hole_size * diagonal) {
-      fill(m, loop);
+  // One loop may stay open, the mouth: the longest, if it is long. Every
+  // other loop is a hole in the scan, however large (a scanner's blind spot
+  // under a foot, or two small holes run together), and is filled.
+  std::size_t mouth = loops.size();
+  double longest = opt.max_hole_size * diagonal;
+  for (std::size_t i = 0; i < loops.size() && !opt.fill_all_holes; ++i)
+    if (double len = loop_length(m, loops[i]); len > longest) longest = len, mouth = i;
+  for (std::size_t i = 0; i < loops.size(); ++i) {
+    if (i != mouth) {
+      fill(m, loops[i]);
       ++r.holes_filled;
     } else {
       ++r.loops_left_open;
@@ -235,7 +242,7 @@ TriMesh repair_scan(const TriMesh& scan, const RepairOptions& opt, ScanReport* r
   if (r.flipped_triangles) r.notes.push_back(fmt::format("turned {} triangles to a consistent orientation", r.flipped_triangles));
   if (r.orientation_conflicts) r.notes.push_back(fmt::format("{} edges cannot be oriented consistently (a non-orientable part)", r.orientation_conflicts));
   if (r.holes_filled) r.notes.push_back(fmt::format("filled {} holes", r.holes_filled));
-  if (r.loops_left_open) r.notes.push_back(fmt::format("left {} large open loop(s) open (the mouth)", r.loops_left_open));
+  if (r.loops_left_open) r.notes.push_back("left the longest open loop open: the mouth");
   if (r.self_intersections)
     r.notes.push_back(fmt::format("{} self-intersecting triangle pairs among {} tested (not fixed; the level set tolerates them)",
                                   r.self_intersections, r.triangles_tested));

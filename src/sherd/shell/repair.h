@@ -11,7 +11,7 @@ namespace sherd {
 //! What repair_scan may change.
 struct RepairOptions {
   bool keep_all_components = false;  //!< false: keep only the largest part (by area); true: keep all
-  double max_hole_size = 0.2;        //!< fill boundary loops whose length is at most this times the box diagonal
+  double max_hole_size = 0.2;        //!< the longest loop stays open (the mouth) if longer than this times the box diagonal; all others are filled
   bool fill_all_holes = false;       //!< also fill larger loops (a scan with no mouth)
   std::size_t intersection_samples = 20000;  //!< triangles tested for self-intersection (0 = all)
 };
@@ -41,7 +41,7 @@ struct ScanReport {
 //! Cleans a raw scan for make_shell_surfaces: welds, drops degenerate and
 //! duplicate triangles and the extra triangles of non-manifold edges, orients
 //! every part consistently and outward, keeps the largest part or all, fills
-//! small holes with fans and keeps large loops (the mouth) open. Self-
+//! holes with fans and keeps the longest loop open if it is large (the mouth). Self-
 //! intersections are counted, not fixed. Throws GeometryError when nothing
 //! usable is left.
 TriMesh repair_scan(const TriMesh& scan, const RepairOptions& opt, ScanReport* report = nullptr);
