@@ -97,6 +97,11 @@ TriMesh read_with_assimp(const std::filesystem::path& path) {
     for (char& c : why)
       if (c == '\n' || c == '\r') c = ' ';
     while (!why.empty() && (why.back() == '.' || why.back() == ' ')) why.pop_back();
+    if (why.find("no valid faces") != std::string::npos)  // assimp's words for a point cloud
+      throw InputError(fmt::format("{}: holds points but no faces (a point cloud, not a surface); reconstruct a "
+                                   "surface first (MeshLab: Filters > Remeshing > Screened Poisson) and export "
+                                   "that mesh",
+                                   path.string()));
     throw InputError(fmt::format("{}: cannot read the mesh ({}); {}", path.string(), why, formats_hint()));
   }
   TriMesh out;

@@ -67,6 +67,13 @@ TriMesh load_artefact(const Config& c, const RunFlags& flags) {
   return mesh;
 }
 
+// Appends a part (its own vertex list) to a mesh.
+void append_part(TriMesh& mesh, const TriMesh& part) {
+  const auto base = static_cast<std::uint32_t>(mesh.vertices.size());
+  mesh.vertices.insert(mesh.vertices.end(), part.vertices.begin(), part.vertices.end());
+  for (auto t : part.triangles) mesh.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+}
+
 struct ShellChoice {
   std::string mode;    // "given" or "solidify"
   std::string reason;  // one line for the log
@@ -121,9 +128,7 @@ void run_prepare(const Config& c, const RunFlags& flags) {
         dropped += part.triangles.size();
         continue;
       }
-      const auto base = static_cast<std::uint32_t>(kept.vertices.size());
-      kept.vertices.insert(kept.vertices.end(), part.vertices.begin(), part.vertices.end());
-      for (auto t : part.triangles) kept.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+      append_part(kept, part);
     }
     if (dropped > 0 && !kept.triangles.empty()) {
       say(flags, fmt::format("prepare: dropped {} triangles of zero area that touched nothing else", dropped));
@@ -465,16 +470,33 @@ bool run_render(const Config& c, const RunFlags& flags) {
   // Engines leave needles (triangles with two corners at one point) that
   // slicers and mesh checkers count as non-manifold edges; without them the
   // surface is the same and stays closed.
-  std::size_t needles = 0;
+  // Specks (parts under kSpeckVolume: slivers a boolean leaves where a cut
+  // grazes the surface, rice-grain bits of a claw) are dropped too: a slicer
+  // would print them as loose dots, and no child can hold them.
+  std::size_t needles = 0, specks = 0;
   for (const auto& r : results) {
     if (r.status != JobStatus::Rendered) continue;
     WeldStats stats;
     TriMesh mesh = read_mesh(out.stl(r.name), &stats);
-    if (stats.degenerate_dropped == 0) continue;
+    bool changed = stats.degenerate_dropped > 0;
     needles += stats.degenerate_dropped;
-    write_stl(mesh, out.stl(r.name));
+    if (analyze(mesh).components > 1) {
+      TriMesh kept;
+      for (TriMesh& part : split_components(mesh)) {
+        if (std::abs(signed_volume(part)) < kSpeckVolume) {
+          ++specks;
+          changed = true;
+          continue;
+        }
+        append_part(kept, part);
+      }
+      if (!kept.triangles.empty()) mesh = std::move(kept);
+    }
+    if (changed) write_stl(mesh, out.stl(r.name));
   }
-  if (needles > 0) say(flags, fmt::format("render: dropped {} needle triangles from the STLs", needles));
+  if (needles + specks > 0)
+    say(flags, fmt::format("render: dropped {} needle triangles and {} specks under {} mm³ from the STLs", needles,
+                           specks, kSpeckVolume));
   json log = {{"engine", engine.name()}, {"wall_seconds", wall}, {"jobs", json::array()}};
   // Keep the figures of pieces rendered by an earlier run when this one found them up to date.
   json previous = fs::exists(out.render_log()) ? read_json(out.render_log(), "render") : json::object();

@@ -85,8 +85,7 @@ std::vector<std::string> gate_problems(const PieceCheck& check, double size_acro
                                        const PieceGates& gates) {
   std::vector<std::string> problems;
   if (!gates.printed || !check.present || check.triangles == 0) return problems;
-  // Specks (below kSpeckVolume, slivers a boolean leaves at a grazing cut) fall
-  // off the print bed unnoticed; a chip a child can hold and lose does not.
+  // Specks (below kSpeckVolume) are not pieces; a chip a child can hold and lose is.
   std::size_t parts_held = 0;
   for (double v : check.part_volumes) parts_held += v >= kSpeckVolume;
   if (parts_held > 1) {

@@ -46,8 +46,12 @@ struct PieceGates {
   double min_size_across = 50.8;  //!< mm (paper: 50.8 for ages 6 to 8)
 };
 
-//! Parts of a piece smaller than this (mm³) are specks, not loose chips.
-inline constexpr double kSpeckVolume = 1.0;
+//! Parts of a piece smaller than this (mm³) are specks, not loose chips: a
+//! boolean's slivers where a cut grazes the surface, or a bit of a claw the
+//! size of a rice grain (50 mm³). Render drops them from the STLs (the volume
+//! sum then misses them, well within its tolerance); a chip a child could
+//! hold, and lose, fails.
+inline constexpr double kSpeckVolume = 50.0;
 
 //! What the gates find wrong with a piece, one line each: in several parts
 //! (with their volumes), narrower than min_size_across, fewer than k_min
