@@ -200,26 +200,39 @@ TriMesh repair_scan(const TriMesh& scan, const RepairOptions& opt, ScanReport* r
   }
   r.components_kept = opt.keep_all_components ? parts : 1;
 
-  std::vector<std::vector<std::uint32_t>> loops;
-  for (const auto& loop : boundary_loops(m))
-    for (auto& simple : simple_loops(loop)) loops.push_back(std::move(simple));
-  r.boundary_loops = loops.size();
-  double diagonal = norm(bounding_box(m).size());
+  const double diagonal = norm(bounding_box(m).size());
   std::size_t first_fill = m.triangles.size();
   // One loop may stay open, the mouth: the longest, if it is long. Every
   // other loop is a hole in the scan, however large (a scanner's blind spot
   // under a foot, or two small holes run together), and is filled.
-  std::size_t mouth = loops.size();
-  double longest = opt.max_hole_size * diagonal;
-  for (std::size_t i = 0; i < loops.size() && !opt.fill_all_holes; ++i)
-    if (double len = loop_length(m, loops[i]); len > longest) longest = len, mouth = i;
-  for (std::size_t i = 0; i < loops.size(); ++i) {
-    if (i != mouth) {
-      fill(m, loops[i]);
-      ++r.holes_filled;
-    } else {
-      ++r.loops_left_open;
+  auto fill_holes = [&](bool count) {
+    std::vector<std::vector<std::uint32_t>> loops;
+    for (const auto& loop : boundary_loops(m))
+      for (auto& simple : simple_loops(loop)) loops.push_back(std::move(simple));
+    if (count) r.boundary_loops = loops.size();
+    std::size_t mouth = loops.size();
+    double longest = opt.max_hole_size * diagonal;
+    for (std::size_t i = 0; i < loops.size() && !opt.fill_all_holes; ++i)
+      if (double len = loop_length(m, loops[i]); len > longest) longest = len, mouth = i;
+    for (std::size_t i = 0; i < loops.size(); ++i) {
+      if (i != mouth) {
+        fill(m, loops[i]);
+        ++r.holes_filled;
+      } else if (count) {
+        ++r.loops_left_open;
+      }
     }
+  };
+  fill_holes(true);
+  // A fan can still meet an edge that two triangles use already (holes that
+  // touch along an edge, or an open chain at a pinched vertex): cut those
+  // triangles back and fill what opens, for a few rounds.
+  for (int round = 0; round < 3; ++round) {
+    ScanReport extra;
+    drop_non_manifold(m, extra);
+    if (extra.non_manifold_edges == 0) break;
+    r.non_manifold_dropped += extra.non_manifold_dropped;
+    fill_holes(false);
   }
   // Face outward: the volume with the open loops capped must be positive.
   TriMesh capped = m;
