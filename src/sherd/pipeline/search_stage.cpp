@@ -126,8 +126,16 @@ Pattern run_search(const Config& c, const RunFlags& flags) {
       fewer.values["search"]["fewer_pieces"] = false;
       return run_search(fewer, flags);
     }
-    std::string fix = fits > 0 ? fmt::format("{} pieces pass: use --pieces {}", fits, fits)
-                               : std::string("no count of pieces passes: relax search.min_size_across");
+    const std::string& commonest = common.empty() ? std::string() : common.front().second;
+    std::string fix =
+        fits > 0 ? fmt::format("{} pieces pass: use --pieces {}", fits, fits)
+        : commonest.find("separate parts") != std::string::npos
+            ? "no count of pieces passes: sectors from one centre O cut this shape's limbs into separate parts; "
+              "try another mesh.centre [x, y, z], or search.require_one_component = false"
+        : commonest.find("magnets") != std::string::npos
+            ? "no count of pieces passes: the inner faces are too small for magnets; try smaller magnets "
+              "(magnets.diameter) or magnets.edge_margin"
+            : "no count of pieces passes: relax search.min_size_across";
     const Candidate& best = r.candidates[static_cast<std::size_t>(r.ranking.front())];
     throw ConfigError(fmt::format("search: none of {} candidates of {} pieces passed (at best the narrowest piece is "
                                   "{:.0f} mm across; {}); {}",

@@ -54,6 +54,7 @@ struct MetricOptions {
   double facing_cosine = 0.02;         //!< outer / inner / side face split (see above)
   double spike_width = 15;             //!< mm: parts narrower than this are spikes
   double min_component_share = 0.02;   //!< smaller parts are crumbs, not components
+  double min_chip_volume = 50;         //!< mm³: smaller crumbs are specks that render drops (verify's kSpeckVolume)
   int grid = 64;                       //!< search grid: cube-map cells per face edge (6 grid² rays)
   double locator_edge_deg = 8;         //!< fragments are cut into spherical triangles this small for point location
   //! Score weights (score in [0, 1], higher is better): margin of the smallest

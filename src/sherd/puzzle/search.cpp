@@ -137,7 +137,10 @@ PuzzleMetrics grid_metrics(const Pattern& base, const std::vector<int>& labels, 
     for (int i = g.first[c]; i < g.first[c + 1]; ++i)
       if (uf.find(i) == i) {
         PieceMetrics& p = out.pieces[labels[c]];
-        (part[i] >= opt.min_component_share * volume[labels[c]] ? p.components : p.crumbs) += 1;
+        if (part[i] >= opt.min_component_share * volume[labels[c]])
+          ++p.components;
+        else if (part[i] >= opt.min_chip_volume)  // smaller ones render drops as specks
+          ++p.crumbs;
       }
 
   for (int f = 0; f < nf; ++f) {
