@@ -137,9 +137,10 @@ Pattern run_search(const Config& c, const RunFlags& flags) {
               "(magnets.diameter) or magnets.edge_margin"
             : "no count of pieces passes: relax search.min_size_across";
     const Candidate& best = r.candidates[static_cast<std::size_t>(r.ranking.front())];
-    throw ConfigError(fmt::format("search: none of {} candidates of {} pieces passed (at best the narrowest piece is "
-                                  "{:.0f} mm across; {}); {}",
-                                  r.candidates.size(), pieces, best.metrics.min_size_across, why, fix));
+    // The fix first: a long line is cut at its end.
+    throw ConfigError(fmt::format("search: none of {} candidates of {} pieces passed; {} (at best the narrowest piece "
+                                  "is {:.0f} mm across; {})",
+                                  r.candidates.size(), pieces, fix, best.metrics.min_size_across, why));
   }
   const Candidate& best = r.candidates[static_cast<std::size_t>(r.chosen)];
   say(fmt::format("search: chosen seed {} rotation [{:.3f}, {:.3f}, {:.3f}], exact score {:.3f}, narrowest piece {:.1f} mm",
