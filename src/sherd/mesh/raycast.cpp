@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <numbers>
 #include <limits>
 
 namespace sherd {
@@ -279,6 +280,18 @@ double first_hit(const Bvh& bvh, Vec3 origin, Vec3 dir) {
   double best = std::numeric_limits<double>::infinity();
   walk_ray(bvh, origin, dir, best, true, [&](double t) { best = std::min(best, t); });
   return best;
+}
+
+double enclosure(const Bvh& bvh, Vec3 p, int samples) {
+  if (bvh.empty() || samples <= 0) return 0;
+  const double golden = std::numbers::pi * (3 - std::sqrt(5.0));
+  int hit = 0;
+  for (int i = 0; i < samples; ++i) {  // a Fibonacci spiral: even, and the same every run
+    const double z = 1 - (2 * i + 1.0) / samples, r = std::sqrt(std::max(0.0, 1 - z * z));
+    const Vec3 d{r * std::cos(golden * i), r * std::sin(golden * i), z};
+    hit += !ray_hits(bvh, p, d).empty();
+  }
+  return static_cast<double>(hit) / samples;
 }
 
 bool is_inside(const Bvh& bvh, Vec3 p) {

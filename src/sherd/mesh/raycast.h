@@ -68,6 +68,12 @@ Bvh near_ray(const Bvh& bvh, Vec3 origin, Vec3 dir, double radius);
 //! directions, decided by majority, so one ray grazing an edge does not decide.
 bool is_inside(const Bvh& bvh, Vec3 p);
 
+//! The share of `samples` directions (spread evenly over the sphere) in
+//! which a ray from p meets the mesh: 1 when p lies inside a closed solid or
+//! its cavity, less by what an open mouth lets through, at most about 0.5
+//! when p lies outside a convex-ish solid.
+double enclosure(const Bvh& bvh, Vec3 p, int samples = 2000);
+
 //! Unsigned distance from p to the nearest point of any triangle.
 double distance_to_surface(const Bvh& bvh, Vec3 p);
 

@@ -100,6 +100,16 @@ ShellChoice choose_shell_mode(const TriMesh& framed, const TopologyReport& repor
                                   wall, thickness)};
 }
 
+}  // namespace
+
+bool faces_mouth(const Layout& out) {
+  // Rays from O meet the artefact in most directions: O is inside it or in
+  // its cavity, and the directions that miss go out through an open mouth.
+  return enclosure(build_bvh(read_mesh(out.artefact())), Vec3{}) >= 0.6;
+}
+
+namespace {
+
 FrameOptions frame_options(const Config& c) {
   FrameOptions f;
   f.up = parse_axis(c.at("mesh.up").get<std::string>());
@@ -313,19 +323,17 @@ void run_plan(const Config& c, const RunFlags& flags) {
     json rep = read_json(out.mesh_report(), "prepare");
     const json& o = rep["centre_in_scaled_input"];
     Vec3 at = Vec3{o[0].get<double>(), o[1].get<double>(), o[2].get<double>()} + plan.suggested_centre;
-    // O inside the artefact (its open mouth capped) but sectors empty: they look out through the mouth.
-    TriMesh artefact = capped_copy(read_mesh(out.artefact()));
-    const bool o_inside = is_inside(build_bvh(artefact), Vec3{});
-    std::string msg =
-        o_inside
-            ? fmt::format("{} of {} sectors hold no material ({}): they face the open mouth; rotate the pattern "
-                          "(pattern.rotation, or pattern.seed \"auto\" to choose one) or --allow-empty to go "
-                          "without those pieces",
-                          empty.size(), plan.pieces.size(), names)
-            : fmt::format(
-                  "{} of {} sectors hold no material ({}): the centre O lies outside the solid; use --centre interior "
-                  "(O at {:.1f},{:.1f},{:.1f}, the interior point farthest from the surface) or --allow-empty",
-                  empty.size(), plan.pieces.size(), names, at.x, at.y, at.z);
+    if (faces_mouth(out)) {
+      // O is enclosed but for an open mouth: those sectors look out through it, with nothing to cut.
+      say(flags, fmt::format("plan: note: {} of {} sectors face the open mouth and hold no material ({}): the puzzle "
+                             "has {} pieces",
+                             empty.size(), plan.pieces.size(), names, plan.pieces.size() - empty.size()));
+      return;
+    }
+    std::string msg = fmt::format(
+        "{} of {} sectors hold no material ({}): the centre O lies outside the solid; use --centre interior "
+        "(O at {:.1f},{:.1f},{:.1f}, the interior point farthest from the surface) or --allow-empty",
+        empty.size(), plan.pieces.size(), names, at.x, at.y, at.z);
     if (!flags.allow_empty) throw GeometryError(msg);
     say(flags, "plan: warning: " + msg);
   }

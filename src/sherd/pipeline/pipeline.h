@@ -34,6 +34,11 @@ Pattern make_pattern(const Config& config);
 //! (out/NAME/search/); returns the chosen one, or throws when none passes.
 Pattern run_search(const Config& config, const RunFlags& flags);
 
+//! True when O is enclosed by the artefact (mesh/artefact.stl) but for an
+//! open mouth: a sector with no material then looks out through the mouth.
+struct Layout;
+bool faces_mouth(const Layout& out);
+
 //! Stage 1: read, check and frame the artefact; write mesh/*.stl and puzzle.json.
 void run_prepare(const Config& config, const RunFlags& flags);
 //! Stage 2: the fracture pattern: pattern.json and pattern.svg.

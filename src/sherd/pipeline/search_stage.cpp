@@ -73,6 +73,7 @@ Pattern run_search(const Config& c, const RunFlags& flags) {
   opt.core = core ? &*core : nullptr;
   opt.rejected = flags.rejected_candidates;
   opt.metrics.require_magnets = opt.metrics.require_magnets && core;  // no core, no magnets (see plan)
+  opt.metrics.allow_empty = faces_mouth(out);  // a sector over an open mouth has nothing to cut
   // Each candidate: the configured pattern with another seed, unrotated (the search rotates).
   PatternFactory factory = [&c](std::uint64_t seed) {
     Config copy = c;
@@ -129,7 +130,7 @@ Pattern run_search(const Config& c, const RunFlags& flags) {
     const std::string& commonest = common.empty() ? std::string() : common.front().second;
     std::string fix =
         fits > 0 ? fmt::format("{} pieces pass: use --pieces {}", fits, fits)
-        : commonest.find("separate parts") != std::string::npos
+        : commonest.find("separate parts") != std::string::npos || commonest.find("loose chip") != std::string::npos
             ? "no count of pieces passes: sectors from one centre O cut this shape's limbs into separate parts; "
               "try another mesh.centre [x, y, z], or search.require_one_component = false"
         : commonest.find("magnets") != std::string::npos
