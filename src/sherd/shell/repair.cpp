@@ -141,6 +141,26 @@ std::vector<std::vector<std::uint32_t>> simple_loops(const std::vector<std::uint
   return out;
 }
 
+// A vessel's mouth is a wide rim, close to a plane: its radius is a good
+// part of the object's size (the urn's 0.23 of its height, a head scan's
+// neck about 0.25). Holes that ran together around a body wander out of any
+// plane; a scanner's blind spot on a figurine's side is narrower (0.09).
+bool mouth_like(const TriMesh& m, const std::vector<std::uint32_t>& loop, double extent) {
+  Vec3 c, n;
+  for (std::uint32_t v : loop) c += m.vertices[v];
+  c = c / static_cast<double>(loop.size());
+  for (std::size_t i = 0; i < loop.size(); ++i)
+    n += cross(m.vertices[loop[i]] - c, m.vertices[loop[(i + 1) % loop.size()]] - c);
+  if (norm(n) == 0) return false;
+  n = normalized(n);
+  double off = 0, radius = 0;
+  for (std::uint32_t v : loop) {
+    off = std::max(off, std::abs(dot(m.vertices[v] - c, n)));
+    radius = std::max(radius, norm(m.vertices[v] - c));
+  }
+  return off <= 0.3 * radius && radius >= 0.12 * extent;
+}
+
 double loop_length(const TriMesh& m, const std::vector<std::uint32_t>& loop) {
   double len = 0;
   for (std::size_t i = 0; i < loop.size(); ++i)
@@ -200,7 +220,8 @@ TriMesh repair_scan(const TriMesh& scan, const RepairOptions& opt, ScanReport* r
   }
   r.components_kept = opt.keep_all_components ? parts : 1;
 
-  const double diagonal = norm(bounding_box(m).size());
+  const Vec3 size = bounding_box(m).size();
+  const double diagonal = norm(size), extent = std::max({size.x, size.y, size.z});
   std::size_t first_fill = m.triangles.size();
   // One loop may stay open, the mouth: the longest, if it is long. Every
   // other loop is a hole in the scan, however large (a scanner's blind spot
@@ -213,7 +234,7 @@ TriMesh repair_scan(const TriMesh& scan, const RepairOptions& opt, ScanReport* r
     std::size_t mouth = loops.size();
     double longest = opt.max_hole_size * diagonal;
     for (std::size_t i = 0; i < loops.size() && !opt.fill_all_holes; ++i)
-      if (double len = loop_length(m, loops[i]); len > longest) longest = len, mouth = i;
+      if (double len = loop_length(m, loops[i]); len > longest && mouth_like(m, loops[i], extent)) longest = len, mouth = i;
     for (std::size_t i = 0; i < loops.size(); ++i) {
       if (i != mouth) {
         fill(m, loops[i]);

@@ -11,7 +11,7 @@ namespace sherd {
 //! What repair_scan may change.
 struct RepairOptions {
   bool keep_all_components = false;  //!< false: keep only the largest part (by area); true: keep all
-  double max_hole_size = 0.2;        //!< the longest loop stays open (the mouth) if longer than this times the box diagonal; all others are filled
+  double max_hole_size = 0.2;        //!< the longest loop stays open (the mouth) if longer than this times the box diagonal and close to a plane; all others are filled
   bool fill_all_holes = false;       //!< also fill larger loops (a scan with no mouth)
   std::size_t intersection_samples = 20000;  //!< triangles tested for self-intersection (0 = all)
 };
