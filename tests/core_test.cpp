@@ -168,8 +168,8 @@ TEST(Core, BadSectionOptionsAreConfigErrors) {
   co.sections = 1;
   EXPECT_THROW(core_layout(s, co), ConfigError);
   co = {};
-  co.pin_length = 100;
-  EXPECT_THROW(core_layout(s, co), GeometryError);
+  co.pin_length = 100;  // no room for such pins: the sections go without (they align on the spindle)
+  for (const auto& face : core_layout(s, co).sites) EXPECT_TRUE(face.empty());
   co = {};
   co.spindle_diameter = 6;
   CoreLayout layout = core_layout(s, co);

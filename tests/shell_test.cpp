@@ -163,6 +163,30 @@ TEST(CavityCore, SolidBallOrArchHasNone) {
   EXPECT_FALSE(cavity_core_surfaces(off_centre, 0.5, 1.0)) << "O outside, looking at one side of a ball";
 }
 
+// Two overlapping balls as one soup, as photogrammetry leaves them: the union
+// of their insides is the solid, whatever their triangles do where they cross.
+TEST(Shell, OverlappingPartsAreSolidifiedByTheirWindingNumber) {
+  TriMesh soup = uv_sphere(40, 32, 64);
+  TriMesh other = uv_sphere(40, 32, 64, {30, 0, 0});
+  const auto base = static_cast<std::uint32_t>(soup.vertices.size());
+  soup.vertices.insert(soup.vertices.end(), other.vertices.begin(), other.vertices.end());
+  for (auto t : other.triangles) soup.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+  ShellOptions opt;
+  opt.thickness = 5;
+  opt.voxel = 1;
+  ShellSurfaces s = winding_shell_surfaces(soup, opt);
+  EXPECT_TRUE(s.by_winding_number);
+  expect_closed(s.outer, "outer");
+  expect_closed(s.inner, "inner");
+  expect_closed(s.core, "core");
+  // The union of two balls of radius 40 whose centres are 30 apart.
+  const double d = 30, r = 40, lens = std::numbers::pi * (4 * r + d) * (2 * r - d) * (2 * r - d) / 12;
+  const double union_volume = 2 * ball(r) - lens;
+  EXPECT_NEAR(signed_volume(s.outer), union_volume, 0.02 * union_volume);
+  EXPECT_GT(signed_volume(s.inner), 0.6 * union_volume);
+  EXPECT_LT(signed_volume(s.inner), signed_volume(s.outer));
+}
+
 TEST(Shell, SeveralOpenLoopsAreRefused) {
   TriMesh scan = uv_sphere(20, 16, 32);
   scan.triangles.erase(scan.triangles.begin() + 100);

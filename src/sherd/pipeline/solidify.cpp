@@ -172,6 +172,11 @@ Solidified solidify(const Config& c, const TriMesh& scan, const Layout& out, con
   say(fmt::format("prepare: solidifying: shell {} mm, core clearance {} mm", opt.thickness, opt.clearance));
   ShellSurfaces s = make_shell_surfaces(repaired, opt);
   result.voxel = s.voxel;
+  if (s.by_winding_number) {
+    result.notes.push_back("its inside told by its winding number (a flood fill leaked through the scan): the outer "
+                           "surface is remeshed at the voxel size");
+    say("prepare: note: " + result.notes.back());
+  }
   write_stl(s.outer, out.mesh_dir() / "outer.stl");
   write_stl(s.inner, out.mesh_dir() / "inner.stl");
   say(fmt::format("prepare: offset surfaces at {:.2f} mm voxels: inner {} triangles, core {} triangles{}", s.voxel,

@@ -6,11 +6,13 @@
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
+#include <functional>
 #include <mutex>
 #include <string>
 
 #include "sherd/errors.h"
 #include "sherd/mesh/measure.h"
+#include "sherd/mesh/winding.h"
 #include "sherd/shell/vdb_module.h"
 
 namespace sherd {
@@ -18,9 +20,9 @@ namespace {
 
 // SHERD_VDB_MODULE if set, else the module CMake built (its path is compiled
 // in), else libsherd_vdb.so beside the sherd executable.
-VdbLevelSets load_level_sets() {
+void* vdb_module() {
   static std::once_flag once;
-  static VdbLevelSets fn = nullptr;
+  static void* handle = nullptr;
   static std::string failure;
   std::call_once(once, [] {
     std::vector<std::string> tried;
@@ -34,19 +36,42 @@ VdbLevelSets load_level_sets() {
       if (!ec) paths.push_back((exe.parent_path() / "libsherd_vdb.so").string());
     }
     for (const std::string& p : paths) {
-      void* handle = dlopen(p.c_str(), RTLD_NOW | RTLD_LOCAL);
-      if (!handle) {
+      void* h = dlopen(p.c_str(), RTLD_NOW | RTLD_LOCAL);
+      if (!h) {
         tried.push_back(dlerror());
         continue;
       }
-      if ((fn = reinterpret_cast<VdbLevelSets>(dlsym(handle, kVdbLevelSetsSymbol)))) return;
+      if (dlsym(h, kVdbLevelSetsSymbol)) {
+        handle = h;
+        return;
+      }
       tried.push_back(p + ": no " + kVdbLevelSetsSymbol);
     }
     failure = "cannot load sherd's OpenVDB module (" + (tried.empty() ? std::string("no path") : tried.front()) +
               "); rebuild with `make` or point SHERD_VDB_MODULE at libsherd_vdb.so";
   });
-  if (!fn) throw GeometryError(failure);
+  if (!handle) throw GeometryError(failure);
+  return handle;
+}
+
+template <typename Fn>
+Fn vdb_function(const char* symbol) {
+  void* handle = vdb_module();
+  auto fn = reinterpret_cast<Fn>(dlsym(handle, symbol));
+  if (!fn) throw GeometryError(std::string("sherd's OpenVDB module has no ") + symbol + ": rebuild with `make`");
   return fn;
+}
+
+VdbLevelSets load_level_sets() {
+  static VdbLevelSets fn = vdb_function<VdbLevelSets>(kVdbLevelSetsSymbol);
+  return fn;
+}
+
+// OpenVDB's winding is the opposite of ours; decide by the volume, not by convention.
+void orient_outward(std::vector<TriMesh>& meshes) {
+  for (TriMesh& m : meshes)
+    if (signed_volume(m) < 0)
+      for (auto& t : m.triangles) std::swap(t[1], t[2]);
 }
 
 // Signed distance meshed at each isovalue, outward oriented.
@@ -56,10 +81,7 @@ std::vector<TriMesh> level_sets(const TriMesh& mesh, double voxel, float band, c
   std::string error;
   if (!load_level_sets()(&mesh, voxel, band, isovalues.data(), isovalues.size(), adaptivity, &out, &most_negative, &error))
     throw GeometryError("OpenVDB: " + error);
-  // OpenVDB's winding is the opposite of ours; decide by the volume, not by convention.
-  for (TriMesh& m : out)
-    if (signed_volume(m) < 0)
-      for (auto& t : m.triangles) std::swap(t[1], t[2]);
+  orient_outward(out);
   return out;
 }
 
@@ -75,6 +97,28 @@ LevelSetOffsets level_set_offsets(const TriMesh& closed, double voxel,
   LevelSetOffsets out;
   double lo = 0;
   out.surfaces = level_sets(closed, voxel, band, isovalues, adaptivity, lo);
+  out.deepest = -lo;
+  out.deepest_capped = lo <= -0.999 * band * voxel;
+  return out;
+}
+
+LevelSetOffsets winding_level_set_offsets(const TriMesh& soup, double voxel, const std::vector<double>& depths,
+                                          double adaptivity) {
+  double deepest_wanted = 0;
+  for (double d : depths) deepest_wanted = std::max(deepest_wanted, d);
+  const float band = static_cast<float>(deepest_wanted / voxel + 3.0);
+  const WindingNumber winding(soup);
+  const std::function<bool(const Vec3&)> inside = [&winding](const Vec3& p) { return winding(p) > 0.5; };
+  std::vector<double> isovalues;
+  for (double d : depths) isovalues.push_back(-d);
+  LevelSetOffsets out;
+  double lo = 0;
+  std::string error;
+  if (!vdb_function<VdbWindingLevelSets>(kVdbWindingLevelSetsSymbol)(&soup, voxel, band, &inside, isovalues.data(),
+                                                                     isovalues.size(), adaptivity, &out.surfaces, &lo,
+                                                                     &error))
+    throw GeometryError("OpenVDB: " + error);
+  orient_outward(out.surfaces);
   out.deepest = -lo;
   out.deepest_capped = lo <= -0.999 * band * voxel;
   return out;

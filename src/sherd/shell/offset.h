@@ -20,6 +20,13 @@ struct LevelSetOffsets {
 LevelSetOffsets level_set_offsets(const TriMesh& closed, double voxel,
                                   const std::vector<double>& depths, double adaptivity);
 
+//! The same for a triangle soup whose inside OpenVDB's flood fill cannot find
+//! (gaps, flipped, overlapping or self-intersecting parts): the sign comes
+//! from its generalized winding number (mesh/winding.h), so a depth of 0
+//! meshes a closed outer surface for it.
+LevelSetOffsets winding_level_set_offsets(const TriMesh& soup, double voxel, const std::vector<double>& depths,
+                                          double adaptivity);
+
 //! Largest interior distance of a closed mesh (full interior fill), mm.
 double deepest_interior_distance(const TriMesh& closed, double voxel);
 

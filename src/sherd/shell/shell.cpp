@@ -206,15 +206,62 @@ double shell_voxel(const TriMesh& scan_outer, const ShellOptions& opt) {
   return std::max(std::min(opt.thickness / 10, diagonal / 150), diagonal / 1500);
 }
 
+namespace {
+
+// The winding-number surfaces: the outer one from `capped` (the scan, its
+// mouth closed by a fan), the offsets from the closed surface of `extended`
+// (the scan extended through its mouth; the same soup when it has none).
+ShellSurfaces winding_surfaces(const TriMesh& capped, const TriMesh& extended, const ShellOptions& opt,
+                               const std::optional<MouthLoop>& mouth) {
+  check_options(opt);
+  ShellSurfaces out;
+  out.voxel = shell_voxel(capped, opt);
+  out.by_winding_number = true;
+  out.mouth = mouth;
+  const double t = opt.thickness, tc = opt.thickness + opt.clearance;
+  // The winding number tells the closed surface; the offsets are measured
+  // from it, not from the soup's triangles inside the solid.
+  auto closed_surface = [&](const TriMesh& soup) {
+    TriMesh s = largest_part(winding_level_set_offsets(soup, out.voxel, {0}, 0).surfaces[0]);
+    if (s.triangles.empty())
+      throw GeometryError("the scan encloses nothing, even by its winding number: it is not a closed surface");
+    return s;
+  };
+  out.outer = closed_surface(capped);
+  const TriMesh solid = mouth ? closed_surface(extended) : out.outer;
+  LevelSetOffsets sets = level_set_offsets(solid, out.voxel, {t, tc}, opt.adaptivity);
+  out.deepest = sets.deepest;
+  out.inner = std::move(sets.surfaces[0]);
+  out.core = std::move(sets.surfaces[1]);
+  if (out.core.triangles.empty())
+    throw GeometryError(fmt::format(
+        "the scan encloses no solid {} mm deep, even by its winding number: too thin for a {} mm shell and a core",
+        tc, t));
+  if (opt.keep_largest_cavity) {
+    out.inner = largest_part(out.inner);
+    out.core = largest_part(out.core);
+  }
+  return out;
+}
+
+}  // namespace
+
+ShellSurfaces winding_shell_surfaces(const TriMesh& soup, const ShellOptions& opt) {
+  return winding_surfaces(soup, soup, opt, std::nullopt);
+}
+
 ShellSurfaces make_shell_surfaces(const TriMesh& scan_outer, const ShellOptions& opt) {
   check_options(opt);
   TopologyReport topo = analyze(scan_outer);
+  auto loops = boundary_loops(scan_outer);
+  // A closed soup that is no clean manifold (non-manifold edges the repair
+  // left): inside and outside by its winding number instead.
+  if (topo.non_manifold_edges > 0 && loops.empty()) return winding_shell_surfaces(scan_outer, opt);
   if (topo.non_manifold_edges > 0)
     throw GeometryError(fmt::format("the scan still has {} non-manifold edges (three or more triangles on one edge) "
                                     "after sherd's repair; clean it in a mesh editor (MeshLab: Filters > Cleaning and "
                                     "Repairing) and run again",
                                     topo.non_manifold_edges));
-  auto loops = boundary_loops(scan_outer);
   if (loops.size() > 1)
     throw GeometryError(fmt::format(
         "the scan has {} open boundary loops; only one (the mouth) may stay open: fill the others "
@@ -239,11 +286,22 @@ ShellSurfaces make_shell_surfaces(const TriMesh& scan_outer, const ShellOptions&
   out.inner = std::move(sets.surfaces[0]);
   out.core = std::move(sets.surfaces[1]);
   if (out.core.triangles.empty() || (!sets.deepest_capped && sets.deepest < tc + out.voxel)) {
+    // A closed scan may be thick after all: when its surface leaks
+    // (self-intersections, overlapping parts), OpenVDB's flood fill reaches
+    // its inside from outside. Its winding number knows better.
+    if (!out.mouth) {
+      try {
+        ShellSurfaces w = winding_shell_surfaces(scan_outer, opt);
+        if (w.deepest > sets.deepest + out.voxel) return w;
+      } catch (const GeometryError&) {
+      }
+    }
     double largest = std::floor((sets.deepest - opt.clearance - out.voxel) * 10) / 10;
-    if (largest <= 0)
+    if (largest < 2)  // no puzzle has a 2 mm shell: say what the scan is
       throw GeometryError(fmt::format(
-          "shell.thickness {} mm is too large: the model is at most {:.1f} mm deep, too thin for a core",
-          t, sets.deepest));
+          "the scan is a thin surface, at most {:.1f} mm thick (a thin-walled shell or a relief), too thin for a "
+          "{} mm shell and a core: it needs a scan of the closed solid",
+          2 * sets.deepest, t));
     throw GeometryError(fmt::format(
         "shell.thickness {} mm is too large for this model: its deepest interior point is {:.1f} mm "
         "from the surface; use shell.thickness <= {:.1f} (with clearance {} mm)",

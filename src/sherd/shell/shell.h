@@ -33,7 +33,15 @@ struct ShellSurfaces {
   std::optional<MouthLoop> mouth;  //!< set when the scan was open
   double voxel = 0;                //!< the voxel used, mm
   double deepest = 0;              //!< largest interior distance seen (at least t + clearance), mm
+  bool by_winding_number = false;  //!< inside told by the winding number; `outer` is then its level set too
 };
+
+//! Shell surfaces of a closed triangle soup whose inside OpenVDB's flood fill
+//! cannot find (self-intersecting or overlapping parts, non-manifold edges):
+//! the outer surface is the zero level set of the unsigned distance signed by
+//! the generalized winding number, and the offsets are those of that closed
+//! surface. No mouth. make_shell_surfaces falls back to it by itself.
+ShellSurfaces winding_shell_surfaces(const TriMesh& soup, const ShellOptions& opt);
 
 //! Boundary loops (edges used by one triangle) of a welded mesh, each in the
 //! direction its triangle traverses it.

@@ -4,7 +4,11 @@
 
 #include <openvdb/openvdb.h>
 #include <openvdb/tools/MeshToVolume.h>
+#include <openvdb/tools/SignedFloodFill.h>
 #include <openvdb/tools/VolumeToMesh.h>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <exception>
@@ -18,19 +22,51 @@ void init_openvdb() {
   std::call_once(once, [] { openvdb::initialize(); });
 }
 
+struct VdbMesh {
+  std::vector<openvdb::Vec3s> points;
+  std::vector<openvdb::Vec3I> tris;
+  std::vector<openvdb::Vec4I> quads;
+};
+
+VdbMesh vdb_mesh(const TriMesh& mesh) {
+  VdbMesh m;
+  m.points.reserve(mesh.vertices.size());
+  for (const Vec3& v : mesh.vertices)
+    m.points.emplace_back(static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z));
+  m.tris.reserve(mesh.triangles.size());
+  for (const auto& t : mesh.triangles) m.tris.emplace_back(t[0], t[1], t[2]);
+  return m;
+}
+
 openvdb::FloatGrid::Ptr signed_distance(const TriMesh& mesh, double voxel, float interior_voxels) {
   init_openvdb();
   auto xform = openvdb::math::Transform::createLinearTransform(voxel);
-  std::vector<openvdb::Vec3s> points;
-  points.reserve(mesh.vertices.size());
-  for (const Vec3& v : mesh.vertices)
-    points.emplace_back(static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z));
-  std::vector<openvdb::Vec3I> tris;
-  tris.reserve(mesh.triangles.size());
-  for (const auto& t : mesh.triangles) tris.emplace_back(t[0], t[1], t[2]);
-  std::vector<openvdb::Vec4I> quads;
-  return openvdb::tools::meshToSignedDistanceField<openvdb::FloatGrid>(*xform, points, tris, quads,
-                                                                      3.0f, interior_voxels);
+  VdbMesh m = vdb_mesh(mesh);
+  return openvdb::tools::meshToSignedDistanceField<openvdb::FloatGrid>(*xform, m.points, m.tris, m.quads, 3.0f,
+                                                                      interior_voxels);
+}
+
+openvdb::FloatGrid::Ptr winding_distance(const TriMesh& mesh, double voxel, float band,
+                                         const std::function<bool(const Vec3&)>& inside) {
+  init_openvdb();
+  auto xform = openvdb::math::Transform::createLinearTransform(voxel);
+  VdbMesh m = vdb_mesh(mesh);
+  auto grid = openvdb::tools::meshToUnsignedDistanceField<openvdb::FloatGrid>(*xform, m.points, m.tris, m.quads, band);
+  std::vector<openvdb::Coord> coords;
+  for (auto it = grid->cbeginValueOn(); it; ++it) coords.push_back(it.getCoord());
+  std::vector<char> in(coords.size(), 0);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, coords.size(), 4096), [&](const auto& r) {
+    for (std::size_t i = r.begin(); i != r.end(); ++i) {
+      const openvdb::Vec3d w = grid->indexToWorld(coords[i]);
+      in[i] = inside(Vec3{w.x(), w.y(), w.z()});
+    }
+  });
+  auto acc = grid->getAccessor();
+  for (std::size_t i = 0; i < coords.size(); ++i)
+    if (in[i]) acc.setValue(coords[i], -acc.getValue(coords[i]));
+  openvdb::tools::signedFloodFill(grid->tree());
+  grid->setGridClass(openvdb::GRID_LEVEL_SET);
+  return grid;
 }
 
 TriMesh mesh_level(const openvdb::FloatGrid& grid, double isovalue, double adaptivity) {
@@ -64,6 +100,24 @@ extern "C" __attribute__((visibility("default"))) bool sherd_vdb_level_sets(
     double adaptivity, std::vector<sherd::TriMesh>* out, double* most_negative, std::string* error) {
   try {
     auto grid = sherd::signed_distance(*mesh, voxel, band);
+    *most_negative = sherd::most_negative(*grid);
+    out->clear();
+    for (std::size_t i = 0; i < levels; ++i) out->push_back(sherd::mesh_level(*grid, isovalues[i], adaptivity));
+    return true;
+  } catch (const std::exception& e) {
+    *error = e.what();
+  } catch (...) {
+    *error = "unknown error in OpenVDB";
+  }
+  return false;
+}
+
+extern "C" __attribute__((visibility("default"))) bool sherd_vdb_winding_level_sets(
+    const sherd::TriMesh* mesh, double voxel, float band, const std::function<bool(const sherd::Vec3&)>* inside,
+    const double* isovalues, std::size_t levels, double adaptivity, std::vector<sherd::TriMesh>* out,
+    double* most_negative, std::string* error) {
+  try {
+    auto grid = sherd::winding_distance(*mesh, voxel, band, *inside);
     *most_negative = sherd::most_negative(*grid);
     out->clear();
     for (std::size_t i = 0; i < levels; ++i) out->push_back(sherd::mesh_level(*grid, isovalues[i], adaptivity));

@@ -5,6 +5,7 @@
 // not. Both sides are built together, so C++ types cross the boundary; no
 // exception does (the module reports errors in *error).
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -21,5 +22,17 @@ using VdbLevelSets = bool (*)(const TriMesh* mesh, double voxel, float band, con
 
 //! The symbol the module exports.
 inline constexpr const char* kVdbLevelSetsSymbol = "sherd_vdb_level_sets";
+
+//! The same, but the sign comes from `inside` (a point in mm -> true when it
+//! lies inside; called from several threads at once), not from OpenVDB's
+//! flood fill: the unsigned distance within `band` voxels of the triangles,
+//! negated where inside, then the sign flood-filled beyond the band. For
+//! triangle soups whose inside a flood fill cannot find (gaps, overlapping
+//! and self-intersecting parts), with a generalized winding number.
+using VdbWindingLevelSets = bool (*)(const TriMesh* mesh, double voxel, float band,
+                                     const std::function<bool(const Vec3&)>* inside, const double* isovalues,
+                                     std::size_t levels, double adaptivity, std::vector<TriMesh>* out,
+                                     double* most_negative, std::string* error);
+inline constexpr const char* kVdbWindingLevelSetsSymbol = "sherd_vdb_winding_level_sets";
 
 }  // namespace sherd
