@@ -139,7 +139,8 @@ bool run_verify(const Config& c, const RunFlags& flags) {
       pm["problems"].push_back("magnets: " + magnet_reports[i]["problems"][0].get<std::string>());
     }
     // A fused base piece is printed as part of the core: its own STL only checks the cut.
-    pm["print"] = !(planned.base && c.at("base.fuse").get<bool>());
+    // A sector with no material (it faces an open mouth) has no piece to print.
+    pm["print"] = !(planned.base && c.at("base.fuse").get<bool>()) && planned.holds_material;
     PieceGates gates;
     gates.printed = pm["print"].get<bool>() && planned.holds_material;
     gates.needs_magnets = has_core && c.at("magnets.enabled").get<bool>() && !planned.base;
@@ -193,7 +194,9 @@ bool run_verify(const Config& c, const RunFlags& flags) {
     say(flags, fmt::format("verify: {} {:>10.0f} mm³ {:>7} triangles {} magnets  {}{}", pm["name"].get<std::string>(),
                            pm["volume_mm3"].get<double>(), pm["triangles"].get<std::size_t>(),
                            pm["magnets"].value("found", 0), pm["ok"].get<bool>() ? "ok" : pm["problems"][0].get<std::string>(),
-                           pm["print"].get<bool>() ? "" : " (fused to the core: print core.stl, not this one)"));
+                           pm["print"].get<bool>()        ? ""
+                           : pm["present"].get<bool>() ? " (fused to the core: print core.stl, not this one)"
+                                                       : " (no material in its sector: nothing to print)"));
   for (const auto& problem : report.problems) say(flags, "verify: " + problem);
   bool ok = manifest["ok"].get<bool>();
   say(flags, fmt::format("verify: {} — pieces {:.6g} mm³, shell {:.6g} mm³ ({:.4f} % apart); {}",
