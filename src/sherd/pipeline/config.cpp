@@ -59,7 +59,7 @@ std::vector<ConfigKey> make_keys() {
       {"search.require_one_component", true, "Reject a candidate with a piece cut into two or more parts."},
       {"search.require_magnets", true, "Reject a candidate where magnets.k_min magnets do not fit a piece."},
       {"search.fewer_pieces", true, "When no pattern of pattern.pieces passes, use the most pieces that do (down to "
-                                    "a third, at least 4), with a warning; false: stop and say which count would pass."},
+                                    "3), with a warning; false: stop and say which count would pass."},
       {"search.spike_width", 15.0, "Parts of a piece narrower than this (mm) count as spikes in the score."},
       {"pattern.rotation", "none",
        "Rotation of the pattern: \"none\", \"random\" (drawn from the seed) or [rx, ry, rz] degrees."},

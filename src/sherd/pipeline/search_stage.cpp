@@ -118,7 +118,7 @@ Pattern run_search(const Config& c, const RunFlags& flags) {
       why += fmt::format("{}{} x {}", k ? "; " : "", common[k].first, common[k].second);
     const int pieces = c.at("pattern.pieces").get<int>();
     const int fits = most_pieces_that_pass(c, shell, bvh, opt, pieces);
-    if (c.at("search.fewer_pieces").get<bool>() && fits >= std::max(std::min(pieces, 4), pieces / 3)) {
+    if (c.at("search.fewer_pieces").get<bool>() && fits >= std::min(pieces, 3)) {
       say(fmt::format("search: warning: no pattern of {} pieces passes; {} pieces do, so the puzzle has {} "
                       "(search.fewer_pieces = false stops instead)",
                       pieces, fits, fits));
