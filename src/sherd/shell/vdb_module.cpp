@@ -95,14 +95,18 @@ double most_negative(const openvdb::FloatGrid& grid) {
 }  // namespace
 }  // namespace sherd
 
-extern "C" __attribute__((visibility("default"))) bool sherd_vdb_level_sets(
-    const sherd::TriMesh* mesh, double voxel, float band, const double* isovalues, std::size_t levels,
-    double adaptivity, std::vector<sherd::TriMesh>* out, double* most_negative, std::string* error) {
+namespace sherd {
+namespace {
+
+// Meshes the grid make() returns at each isovalue; errors go to *error, not out of the module.
+template <typename MakeGrid>
+bool mesh_levels(MakeGrid make, const double* isovalues, std::size_t levels, double adaptivity,
+                 std::vector<TriMesh>* out, double* lowest, std::string* error) {
   try {
-    auto grid = sherd::signed_distance(*mesh, voxel, band);
-    *most_negative = sherd::most_negative(*grid);
+    auto grid = make();
+    *lowest = most_negative(*grid);
     out->clear();
-    for (std::size_t i = 0; i < levels; ++i) out->push_back(sherd::mesh_level(*grid, isovalues[i], adaptivity));
+    for (std::size_t i = 0; i < levels; ++i) out->push_back(mesh_level(*grid, isovalues[i], adaptivity));
     return true;
   } catch (const std::exception& e) {
     *error = e.what();
@@ -112,20 +116,20 @@ extern "C" __attribute__((visibility("default"))) bool sherd_vdb_level_sets(
   return false;
 }
 
+}  // namespace
+}  // namespace sherd
+
+extern "C" __attribute__((visibility("default"))) bool sherd_vdb_level_sets(
+    const sherd::TriMesh* mesh, double voxel, float band, const double* isovalues, std::size_t levels,
+    double adaptivity, std::vector<sherd::TriMesh>* out, double* most_negative, std::string* error) {
+  return sherd::mesh_levels([&] { return sherd::signed_distance(*mesh, voxel, band); }, isovalues, levels,
+                            adaptivity, out, most_negative, error);
+}
+
 extern "C" __attribute__((visibility("default"))) bool sherd_vdb_winding_level_sets(
     const sherd::TriMesh* mesh, double voxel, float band, const std::function<bool(const sherd::Vec3&)>* inside,
     const double* isovalues, std::size_t levels, double adaptivity, std::vector<sherd::TriMesh>* out,
     double* most_negative, std::string* error) {
-  try {
-    auto grid = sherd::winding_distance(*mesh, voxel, band, *inside);
-    *most_negative = sherd::most_negative(*grid);
-    out->clear();
-    for (std::size_t i = 0; i < levels; ++i) out->push_back(sherd::mesh_level(*grid, isovalues[i], adaptivity));
-    return true;
-  } catch (const std::exception& e) {
-    *error = e.what();
-  } catch (...) {
-    *error = "unknown error in OpenVDB";
-  }
-  return false;
+  return sherd::mesh_levels([&] { return sherd::winding_distance(*mesh, voxel, band, *inside); }, isovalues, levels,
+                            adaptivity, out, most_negative, error);
 }
