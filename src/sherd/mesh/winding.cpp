@@ -6,17 +6,12 @@
 #include <numbers>
 
 namespace sherd {
-namespace {
-
-// Solid angle of triangle abc seen from the origin (van Oosterom and Strackee 1983).
-double solid_angle(const Vec3& a, const Vec3& b, const Vec3& c) {
+double triangle_solid_angle(const Vec3& a, const Vec3& b, const Vec3& c) {
   const double la = norm(a), lb = norm(b), lc = norm(c);
   const double numerator = dot(a, cross(b, c));
   const double denominator = la * lb * lc + dot(a, b) * lc + dot(a, c) * lb + dot(b, c) * la;
   return 2 * std::atan2(numerator, denominator);
 }
-
-}  // namespace
 
 WindingNumber::WindingNumber(const TriMesh& soup, double beta) : bvh_(build_bvh(soup)), beta_(beta) {
   clusters_.resize(bvh_.nodes.size());
@@ -75,7 +70,7 @@ double WindingNumber::operator()(const Vec3& q) const {
     if (n.count > 0) {
       for (std::uint32_t i = n.first; i < n.first + n.count; ++i) {
         const Bvh::Tri& t = bvh_.tris[i];
-        total += solid_angle(t.a - q, t.b - q, t.c - q);
+        total += triangle_solid_angle(t.a - q, t.b - q, t.c - q);
       }
     } else if (top + 2 <= stack.size()) {
       stack[top++] = n.first;
@@ -88,7 +83,7 @@ double WindingNumber::operator()(const Vec3& q) const {
 double WindingNumber::brute_force(const TriMesh& soup, const Vec3& q) {
   double total = 0;
   for (const auto& t : soup.triangles)
-    total += solid_angle(soup.vertices[t[0]] - q, soup.vertices[t[1]] - q, soup.vertices[t[2]] - q);
+    total += triangle_solid_angle(soup.vertices[t[0]] - q, soup.vertices[t[1]] - q, soup.vertices[t[2]] - q);
   return total / (4 * std::numbers::pi);
 }
 

@@ -8,6 +8,10 @@
 
 namespace sherd {
 
+//! Signed solid angle of triangle abc seen from the origin (van Oosterom and
+//! Strackee 1983): positive when abc runs counter-clockwise seen from there.
+double triangle_solid_angle(const Vec3& a, const Vec3& b, const Vec3& c);
+
 //! The generalized winding number of a triangle soup (Jacobson et al. 2013):
 //! the signed solid angle its triangles subtend at q, over 4π. About 1 inside
 //! and 0 outside, and still so across holes, gaps, duplicate or non-manifold

@@ -11,6 +11,7 @@
 #include "sherd/mesh/measure.h"
 #include "sherd/mesh/raycast.h"
 #include "sherd/mesh/topology.h"
+#include "sherd/mesh/winding.h"
 #include "sherd/shell/lod.h"
 #include "sherd/shell/offset.h"
 
@@ -37,6 +38,13 @@ void add_fan(TriMesh& mesh, const std::vector<std::uint32_t>& loop, Vec3 centre)
     std::uint32_t a = loop[i], b = loop[(i + 1) % loop.size()];
     mesh.triangles.push_back({b, a, c});  // the scan uses a->b, the cap b->a
   }
+}
+
+// A fan over `loop` around its centroid.
+void cap_loop(TriMesh& mesh, const std::vector<std::uint32_t>& loop) {
+  Vec3 centre;
+  for (std::uint32_t v : loop) centre += mesh.vertices[v];
+  add_fan(mesh, loop, centre / static_cast<double>(loop.size()));
 }
 
 MouthLoop describe_mouth(const TriMesh& mesh, const std::vector<std::uint32_t>& loop) {
@@ -89,17 +97,11 @@ TriMesh largest_part(const TriMesh& mesh) {
   return parts[best];
 }
 
-// Solid angle at O of the fan over `loop` around `centre` (van Oosterom and
-// Strackee's formula per triangle), whatever its orientation.
+// Solid angle at O of the fan over `loop` around `centre`, whatever its orientation.
 double fan_solid_angle(const TriMesh& mesh, const std::vector<std::uint32_t>& loop, Vec3 centre) {
   double total = 0;
-  for (std::size_t i = 0; i < loop.size(); ++i) {
-    const Vec3 a = mesh.vertices[loop[i]], b = mesh.vertices[loop[(i + 1) % loop.size()]], c = centre;
-    const double la = norm(a), lb = norm(b), lc = norm(c);
-    const double numerator = dot(a, cross(b, c));
-    const double denominator = la * lb * lc + dot(a, b) * lc + dot(a, c) * lb + dot(b, c) * la;
-    total += 2 * std::atan2(numerator, denominator);
-  }
+  for (std::size_t i = 0; i < loop.size(); ++i)
+    total += triangle_solid_angle(mesh.vertices[loop[i]], mesh.vertices[loop[(i + 1) % loop.size()]], centre);
   return std::abs(total);
 }
 
@@ -135,11 +137,7 @@ std::optional<ShellSurfaces> cavity_core_surfaces(const TriMesh& shell, double c
   out.voxel = voxel;
   out.outer = shell;
   TriMesh solid = wall;
-  for (std::size_t i = 1; i < loops.size(); ++i) {
-    Vec3 centre;
-    for (std::uint32_t v : loops[i]) centre += wall.vertices[v];
-    add_fan(solid, loops[i], centre / static_cast<double>(loops[i].size()));
-  }
+  for (std::size_t i = 1; i < loops.size(); ++i) cap_loop(solid, loops[i]);
   if (!loops.empty()) {
     TriMesh capped = solid;
     out.mouth = describe_mouth(solid, loops[0]);
@@ -192,11 +190,7 @@ std::vector<std::vector<std::uint32_t>> boundary_loops(const TriMesh& mesh) {
 
 TriMesh capped_copy(const TriMesh& mesh) {
   TriMesh out = mesh;
-  for (const auto& loop : boundary_loops(mesh)) {
-    Vec3 centre;
-    for (std::uint32_t v : loop) centre += mesh.vertices[v];
-    add_fan(out, loop, centre / static_cast<double>(loop.size()));
-  }
+  for (const auto& loop : boundary_loops(mesh)) cap_loop(out, loop);
   return out;
 }
 
