@@ -32,8 +32,9 @@ import json
 import math
 import os
 import re
-import struct
 import sys
+
+import meshkit
 
 FACING_COSINE = 0.02
 
@@ -42,34 +43,9 @@ FACING_COSINE = 0.02
 
 
 def read_stl(path):
+    """Binary or ASCII STL, vertices welded by exact position (meshkit's reader, not sherd's)."""
     with open(path, "rb") as f:
-        data = f.read()
-    pts = []
-    binary = len(data) >= 84 and 84 + 50 * struct.unpack_from("<I", data, 80)[0] == len(data)
-    if binary:
-        n = struct.unpack_from("<I", data, 80)[0]
-        for rec in struct.iter_unpack("<12fH", data[84:84 + 50 * n]):
-            pts.append(((rec[3], rec[4], rec[5]), (rec[6], rec[7], rec[8]), (rec[9], rec[10], rec[11])))
-    else:
-        cur = []
-        for line in data.decode("ascii", "replace").splitlines():
-            w = line.split()
-            if len(w) == 4 and w[0] == "vertex":
-                cur.append((float(w[1]), float(w[2]), float(w[3])))
-                if len(cur) == 3:
-                    pts.append(tuple(cur))
-                    cur = []
-    index, verts, tris = {}, [], []
-    for t in pts:
-        ids = []
-        for p in t:
-            i = index.get(p)
-            if i is None:
-                i = index[p] = len(verts)
-                verts.append(p)
-            ids.append(i)
-        tris.append(tuple(ids))
-    return verts, tris
+        return meshkit.read_stl_bytes(f.read())
 
 
 # ------------------------------------------------------------------ topology
@@ -77,6 +53,15 @@ def read_stl(path):
 
 def cross(u, v):
     return (u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0])
+
+
+def perpendicular_basis(u):
+    """Two unit vectors perpendicular to unit vector u and to each other."""
+    ref = (1.0, 0.0, 0.0) if abs(u[0]) < 0.9 else (0.0, 1.0, 0.0)
+    e1 = cross(u, ref)
+    l1 = math.sqrt(dot(e1, e1))
+    e1 = (e1[0] / l1, e1[1] / l1, e1[2] / l1)
+    return e1, cross(u, e1)
 
 
 def sub(a, b):
@@ -203,11 +188,7 @@ def size_across(verts, tris, origin=(0.0, 0.0, 0.0)):
     if ln == 0:
         return 0.0, outer_area
     c = (moment[0] / ln, moment[1] / ln, moment[2] / ln)
-    ref = (1.0, 0.0, 0.0) if abs(c[0]) < 0.9 else (0.0, 1.0, 0.0)
-    e1 = cross(c, ref)
-    l1 = math.sqrt(dot(e1, e1))
-    e1 = (e1[0] / l1, e1[1] / l1, e1[2] / l1)
-    e2 = cross(c, e1)
+    e1, e2 = perpendicular_basis(c)
     proj = [(dot(sub(v, origin), e1), dot(sub(v, origin), e2)) for v in verts]
     return min_width(proj), outer_area
 
@@ -295,11 +276,7 @@ def holes_in_stl(inside, holes, origin=(0.0, 0.0, 0.0)):
         u = axis
         lu = math.sqrt(dot(u, u))
         u = (u[0] / lu, u[1] / lu, u[2] / lu)
-        ref = (1.0, 0.0, 0.0) if abs(u[0]) < 0.9 else (0.0, 1.0, 0.0)
-        e1 = cross(u, ref)
-        l1 = math.sqrt(dot(e1, e1))
-        e1 = (e1[0] / l1, e1[1] / l1, e1[2] / l1)
-        e2 = cross(u, e1)
+        e1, e2 = perpendicular_basis(u)
         # halfway between the inner face (r0 lies inside it) and the bottom r1, nearer the bottom
         r = r1 - 0.35 * (r1 - r0)
         centre = tuple(origin[k] + u[k] * r for k in range(3))

@@ -142,9 +142,8 @@ def read_stl_bytes(data):
     is_binary = len(data) >= 84 and 84 + 50 * struct.unpack_from("<I", data, 80)[0] == len(data)
     if is_binary:
         n = struct.unpack_from("<I", data, 80)[0]
-        for k in range(n):
-            v = struct.unpack_from("<9f", data, 84 + 50 * k + 12)
-            tri_pts.append((v[0:3], v[3:6], v[6:9]))
+        for rec in struct.iter_unpack("<12fH", data[84:84 + 50 * n]):
+            tri_pts.append((rec[3:6], rec[6:9], rec[9:12]))
     else:
         cur = []
         for line in data.decode("ascii", "replace").splitlines():
