@@ -142,7 +142,7 @@ bool run_verify(const Config& c, const RunFlags& flags) {
     // A sector with no material (it faces an open mouth) has no piece to print.
     pm["print"] = !(planned.base && c.at("base.fuse").get<bool>()) && planned.holds_material;
     PieceGates gates;
-    gates.printed = pm["print"].get<bool>() && planned.holds_material;
+    gates.printed = pm["print"].get<bool>();
     gates.needs_magnets = has_core && c.at("magnets.enabled").get<bool>() && !planned.base;
     gates.k_min = mopt.k_min;
     gates.min_size_across = c.at("search.min_size_across").get<double>();
