@@ -128,7 +128,7 @@ TEST(Core, SectionsLieFlatAndAddUpToTheCore) {
   }
   // Each pin hole is a cylinder of 24 sides, split between two sections.
   double hole = 0.5 * 24 * std::sin(2 * std::numbers::pi / 24) * 4 * co.pin_length;
-  EXPECT_NEAR(sum + pins * hole, core, 0.005 * core);
+  EXPECT_NEAR(sum + static_cast<double>(pins) * hole, core, 0.005 * core);
 }
 
 TEST(Core, OpenUrnShellIsOpenAndTheCoreFillsToTheRim) {

@@ -84,7 +84,7 @@ ParamsScad small_params() {
 }
 
 MakefileSpec small_makefile() {
-  return {{"piece_01", "piece_02", "core"}, "openscad", {"mesh/shell.stl", "scad/puzzle.scad", "scad/params.scad"}};
+  return {{"piece_01", "piece_02", "core"}, "openscad", {"mesh/shell.stl", "scad/puzzle.scad", "scad/params.scad"}, {}, {}, {}, ""};
 }
 
 TEST(ScadGolden, PieceParamsAndMakefile) {
@@ -150,7 +150,7 @@ TEST(OutputMakefile, RendersAtomicallyKeepsGoingAndIsIncremental) {
   std::ofstream(d / "fake.sh") << "out=$2; in=$3\necho half > \"$out\"\n"
                                   "case \"$in\" in *bad_*) echo boom >&2; exit 1;; esac\necho solid > \"$out\"\n";
   MakefileSpec spec{{"piece_01", "bad_02"}, "sh " + shell_quote((d / "fake.sh").string()),
-                    {"mesh/shell.stl", "scad/puzzle.scad"}};
+                    {"mesh/shell.stl", "scad/puzzle.scad"}, {}, {}, {}, ""};
   write_text_atomic(d / "Makefile", output_makefile(spec));
   const std::string make = "make -s -C " + shell_quote(d.string());
   EXPECT_NE(run(make + " -n > " + shell_quote((d / "dry.txt").string())), -1);

@@ -30,8 +30,12 @@ TEST(WindingNumber, TreeAgreesWithBruteForce) {
     double exact = WindingNumber::brute_force(ball, q);
     // First-order clusters: within a few hundredths, far from the 1/2 that decides inside.
     EXPECT_NEAR(w(q), exact, 0.05) << q.x << " " << q.y << " " << q.z;
-    if (norm(q) < 48) EXPECT_NEAR(exact, 1, 1e-9);
-    if (norm(q) > 52) EXPECT_NEAR(exact, 0, 1e-9);
+    if (norm(q) < 48) {
+      EXPECT_NEAR(exact, 1, 1e-9);
+    }
+    if (norm(q) > 52) {
+      EXPECT_NEAR(exact, 0, 1e-9);
+    }
   }
 }
 

@@ -42,8 +42,8 @@ std::string contact_sheet(const SearchResult& r, const PatternFactory& factory, 
   std::string tiles;
   for (std::size_t k = 0; k < shown.size(); ++k) {
     const Candidate& c = r.candidates[shown[k]];
-    const double x = (k % cols) * (w + 10) + 10;
-    double y = top + (k / cols) * (map_h + caption + 10);
+    const double x = static_cast<double>(k % cols) * (w + 10) + 10;
+    double y = top + static_cast<double>(k / cols) * (map_h + caption + 10);
     std::string map;
     if (c.error.empty()) {
       Pattern p = rotated(factory(c.seed), c.rotation);

@@ -176,9 +176,8 @@ std::optional<std::filesystem::path> find_on_path(const std::string& name) {
   std::string_view rest(path);
   while (true) {
     auto colon = rest.find(':');
-    std::string dir(rest.substr(0, colon));
-    if (dir.empty()) dir = ".";
-    std::filesystem::path candidate = std::filesystem::path(dir) / name;
+    std::string_view dir = rest.substr(0, colon);
+    std::filesystem::path candidate = std::filesystem::path(dir.empty() ? std::string_view(".") : dir) / name;
     struct stat st {};
     if (::stat(candidate.c_str(), &st) == 0 && S_ISREG(st.st_mode) && ::access(candidate.c_str(), X_OK) == 0)
       return std::filesystem::absolute(candidate);
@@ -191,7 +190,10 @@ std::optional<std::filesystem::path> find_on_path(const std::string& name) {
 
 std::string command_line(const std::vector<std::string>& argv) {
   std::string out;
-  for (const auto& a : argv) out += (out.empty() ? "" : " ") + shell_quote(a);
+  for (const auto& a : argv) {
+    if (!out.empty()) out += ' ';
+    out += shell_quote(a);
+  }
   return out;
 }
 

@@ -30,10 +30,10 @@ std::string mouth_frame(const MouthLoop& m) {
   Vec3 helper = std::abs(n.z) < 0.9 ? Vec3{0, 0, 1} : Vec3{1, 0, 0};
   Vec3 u = normalized(cross(helper, n)), v = cross(n, u);
   auto row = [&](int i) {
-    return "[" + scad_number(u[i]) + ", " + scad_number(v[i]) + ", " + scad_number(n[i]) + ", " +
-           scad_number(m.centre[i]) + "]";
+    return fmt::format("[{}, {}, {}, {}]", scad_number(u[i]), scad_number(v[i]), scad_number(n[i]),
+                       scad_number(m.centre[i]));
   };
-  return "[" + row(0) + ", " + row(1) + ", " + row(2) + ", [0, 0, 0, 1]]";
+  return fmt::format("[{}, {}, {}, [0, 0, 0, 1]]", row(0), row(1), row(2));
 }
 
 std::string sites_list(const CoreLayout& layout) {
