@@ -14,7 +14,7 @@
 #include "sherd/mesh/read_mesh.h"
 #include "sherd/mesh/topology.h"
 #include "sherd/shell/shell.h"
-#include "sherd/shell/shell_scad.h"
+#include "sherd/scad/shell_scad.h"
 #include "shell_fixtures.h"
 
 namespace sherd {
@@ -81,7 +81,7 @@ TEST(Core, SphereShellCoreAndGapAddUpToTheArtefact) {
   CoreOptions co;
   co.spindle_diameter = 0;
   CoreLayout layout = core_layout(s, co);
-  TriMesh core = r.render("core_solid", core_scad(paths, layout, co));
+  TriMesh core = r.render("core_solid", core_scad(paths, layout, {}, co));
   expect_closed(core, "core");
   double artefact = signed_volume(s.outer);
   double gap = signed_volume(s.inner) - signed_volume(s.core);
@@ -89,7 +89,7 @@ TEST(Core, SphereShellCoreAndGapAddUpToTheArtefact) {
   EXPECT_NEAR(signed_volume(shell) + signed_volume(core) + gap, artefact, 0.005 * artefact);
 
   co.spindle_diameter = 8;
-  TriMesh holed = r.render("core", core_scad(paths, layout, co));
+  TriMesh holed = r.render("core", core_scad(paths, layout, {}, co));
   expect_closed(holed, "core with spindle hole");
   EXPECT_TRUE(axis_is_clear(holed)) << "the spindle hole does not go all the way through";
   EXPECT_FALSE(axis_is_clear(core));
@@ -117,10 +117,10 @@ TEST(Core, SectionsLieFlatAndAddUpToTheCore) {
     EXPECT_EQ(face.size(), 2u);
     pins += face.size();
   }
-  double core = signed_volume(r.render("core", core_scad(paths, layout, co)));
+  double core = signed_volume(r.render("core", core_scad(paths, layout, {}, co)));
   double sum = 0;
   for (int k = 0; k < co.sections; ++k) {
-    TriMesh sec = r.render("core_section_" + std::to_string(k), core_section_scad(k, paths, layout, co));
+    TriMesh sec = r.render("core_section_" + std::to_string(k), core_section_scad(k, paths, layout, {}, co));
     expect_closed(sec, "core section");
     Box b = bounding_box(sec);
     EXPECT_NEAR(b.min.z, 0, 1e-3) << "section " << k << " does not lie on z = 0";
@@ -152,7 +152,7 @@ TEST(Core, OpenUrnShellIsOpenAndTheCoreFillsToTheRim) {
 
   CoreOptions co;
   CoreLayout layout = core_layout(s, co);
-  TriMesh core = r.render("core", core_scad(paths, layout, co));
+  TriMesh core = r.render("core", core_scad(paths, layout, {}, co));
   expect_closed(core, "core");
   EXPECT_NEAR(bounding_box(core).max.z, profile.height(), 1e-3) << "the core must fill the cavity up to the rim";
   EXPECT_TRUE(axis_is_clear(core));
@@ -173,7 +173,7 @@ TEST(Core, BadSectionOptionsAreConfigErrors) {
   co = {};
   co.spindle_diameter = 6;
   CoreLayout layout = core_layout(s, co);
-  EXPECT_THROW(core_section_scad(4, ShellScadPaths{}, layout, co), ConfigError);
+  EXPECT_THROW(core_section_scad(4, ShellScadPaths{}, layout, {}, co), ConfigError);
 }
 
 }  // namespace

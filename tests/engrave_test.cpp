@@ -51,7 +51,7 @@ TEST(Engrave, NumberSitsOnTheInnerFaceAwayFromHolesAndIsShallow) {
       EXPECT_GT(off_axis, 3.1 + opt.hole_gap - 0.01);  // clear of the hole
     }
   }
-  EXPECT_FALSE(engraving_scad(*e).empty());
+  EXPECT_FALSE(e->solids.empty());
 }
 
 TEST(Engrave, NoRoomGivesNothing) {
@@ -90,7 +90,6 @@ TEST(GuideLines, GroovesTraceSharedEdgesOnceAndStraddleTheCore) {
     length += distance(g.vertices[0], g.vertices[2]) * 99.5 / norm(g.vertices[0]) - opt.width;
   }
   EXPECT_NEAR(length, circumference, 0.01 * circumference);
-  EXPECT_NE(solids_scad(grooves).find("[["), std::string::npos);
 }
 
 // Boxes that only touched face to face left the rendered core with coincident

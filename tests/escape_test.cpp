@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include "sherd/errors.h"
+#include "sherd/scad/literals.h"
 
 namespace sherd {
 namespace {
@@ -39,6 +40,8 @@ TEST(ScadNumber, NineSignificantDigits) {
   EXPECT_EQ(scad_number(-0.0), "0");
   EXPECT_EQ(scad_number(150), "150");
   EXPECT_THROW(scad_number(std::nan("")), OutputError);
+  EXPECT_EQ(scad_number(0.1234567891234, 11), "0.12345678912");
+  EXPECT_EQ(scad_number(3e-13, 11), "0");
 }
 
 void write_cube_stl(const fs::path& path) {
@@ -76,6 +79,19 @@ TEST(ScadStringLiteral, OpenScadImportsAnAwkwardPath) {
   EXPECT_GT(fs::file_size(out), 100u) << log_text;
   EXPECT_EQ(log_text.find("WARNING"), std::string::npos) << log_text;
   fs::remove_all(dir);
+}
+
+TEST(ScadLiterals, HolesListAxisRadiiAndRadius) {
+  EXPECT_EQ(holes_scad({{{0, 0, 1}, 98.5, 104.3, 3.1}}), "[[[0, 0, 1], 98.5, 104.3, 3.1]]");
+  EXPECT_EQ(holes_scad({}), "[]");
+}
+
+TEST(ScadLiterals, SolidsReverseTheirFacesForOpenScad) {
+  TriMesh t;
+  t.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  t.triangles = {{0, 1, 2}};
+  EXPECT_EQ(solids_scad({t}), "[[[[0, 0, 0], [1, 0, 0], [0, 1, 0]], [[0, 2, 1]]]]");
+  EXPECT_EQ(solids_scad({}), "[]");
 }
 
 }  // namespace

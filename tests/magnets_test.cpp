@@ -177,11 +177,6 @@ TEST(MagnetOptionsCheck, RejectsNonsense) {
   EXPECT_THROW(place_magnets({{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, empty, nullptr, opt, 0), ConfigError);
 }
 
-TEST(MagnetScad, HolesLiteralListsAxisRadiiAndRadius) {
-  EXPECT_EQ(holes_scad({{{0, 0, 1}, 98.5, 104.3, 3.1}}), "[[[0, 0, 1], 98.5, 104.3, 3.1]]");
-  EXPECT_EQ(holes_scad({}), "[]");
-}
-
 }  // namespace
 }  // namespace sherd
 

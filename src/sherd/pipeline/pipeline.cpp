@@ -311,7 +311,7 @@ void run_plan(const Config& c, const RunFlags& flags) {
   for (const auto& p : plan.pieces) {
     magnets += static_cast<int>(p.magnets.magnets.size());
     base += p.base;
-    engraved += !p.engraving_scad.empty();
+    engraved += !p.engraving.empty();
     for (const auto& problem : p.magnets.problems) say(flags, fmt::format("plan: warning: {}: {}", p.name, problem));
   }
   say(flags, fmt::format("plan: {} magnets, {} base pieces, {} numbers engraved", magnets, base, engraved));
@@ -396,12 +396,12 @@ void run_scad(const Config& c, const RunFlags& flags) {
     }
     s.comment = fmt::format("{} of puzzle \"{}\"{}", p->name, c.name(), p->base ? " (a fixed base piece: no magnets)" : "");
     if (mopt.paper_construction) {
-      s.paper_holes = paper_holes_scad(p->magnets.magnets, mopt, *paper_shell);
+      s.paper_holes = paper_holes(p->magnets.magnets, mopt, *paper_shell);
     } else {
       s.holes = piece_holes(p->magnets, mopt);
     }
     s.hole_sides = mopt.sides;
-    s.engraving = p->engraving_scad;
+    s.engraving = p->engraving;
     write_text_atomic(out.scad(p->name), piece_scad(s));
     mk.targets.push_back(p->name);
   }

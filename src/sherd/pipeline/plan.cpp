@@ -102,10 +102,34 @@ void plan_finishing(const Config& c, const Pattern& pattern, const Bvh& shell, c
       if ((e = engrave_number(p.index + 1, p.outline, shell, piece_holes(p.magnets, opt), plan.kerf, eo))) break;
     }
     if (!e) return;  // no room: the manifest says so (engraved: false)
-    p.engraving_scad = engraving_scad(*e);
+    p.engraving = e->solids;
     p.engraving_centre = e->centre;
     p.engraving_radius = e->radius;
   });
+}
+
+// Closed meshes as [{"vertices": [[x, y, z], ...], "triangles": [[a, b, c], ...]}, ...].
+json solids_json(const std::vector<TriMesh>& solids) {
+  json out = json::array();
+  for (const TriMesh& m : solids) {
+    json v = json::array(), t = json::array();
+    for (const Vec3& p : m.vertices) v.push_back(vec_json(p));
+    for (const auto& tri : m.triangles) t.push_back({tri[0], tri[1], tri[2]});
+    out.push_back({{"vertices", v}, {"triangles", t}});
+  }
+  return out;
+}
+
+std::vector<TriMesh> json_solids(const json& j) {
+  std::vector<TriMesh> out;
+  for (const auto& sj : j) {
+    TriMesh m;
+    for (const auto& v : sj.at("vertices")) m.vertices.push_back(json_vec(v));
+    for (const auto& t : sj.at("triangles"))
+      m.triangles.push_back({t.at(0).get<std::uint32_t>(), t.at(1).get<std::uint32_t>(), t.at(2).get<std::uint32_t>()});
+    out.push_back(std::move(m));
+  }
+  return out;
 }
 
 }  // namespace
@@ -191,7 +215,7 @@ json plan_to_json(const Plan& plan) {
     pieces.push_back({{"name", p.name}, {"index", p.index}, {"holds_material", p.holds_material},
                       {"rays", p.rays}, {"rays_hit", p.rays_hit}, {"outline", outline},
                       {"cap_directions", dirs}, {"cap_triangles", tris}, {"base", p.base},
-                      {"magnets", placement_to_json(p.magnets)}, {"engraving_scad", p.engraving_scad},
+                      {"magnets", placement_to_json(p.magnets)}, {"engraving", solids_json(p.engraving)},
                       {"engraving_centre", vec_json(p.engraving_centre)}, {"engraving_radius", p.engraving_radius}});
   }
   return {{"pattern_kind", plan.pattern_kind}, {"seed", plan.seed}, {"r_near", plan.r_near},
@@ -222,7 +246,7 @@ Plan plan_from_json(const json& j, const std::string& source) {
       p.sector.outline_size = static_cast<int>(p.outline.size());
       p.base = pj.at("base").get<bool>();
       p.magnets = placement_from_json(pj.at("magnets"), source);
-      p.engraving_scad = pj.at("engraving_scad").get<std::string>();
+      p.engraving = json_solids(pj.at("engraving"));
       p.engraving_centre = json_vec(pj.at("engraving_centre"));
       p.engraving_radius = pj.at("engraving_radius").get<double>();
       p.sector.r_near = plan.r_near;

@@ -23,7 +23,7 @@ struct PlannedPiece {
   int rays = 0, rays_hit = 0;  //!< the sampling behind holds_material
   bool base = false;           //!< a fixed base piece: no magnets, glued or fused to the core
   MagnetPlacement magnets;     //!< where its blind holes go
-  std::string engraving_scad;  //!< the engraved number as OpenSCAD solids; empty = none
+  std::vector<TriMesh> engraving;  //!< the engraved number's solids (Engraving::solids); empty = none
   Vec3 engraving_centre;       //!< where the number sits on the inner face
   double engraving_radius = 0; //!< every engraving vertex lies within this of its centre
 };

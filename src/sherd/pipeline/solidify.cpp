@@ -19,7 +19,7 @@
 #include "sherd/scad/emit.h"
 #include "sherd/shell/repair.h"
 #include "sherd/shell/shell.h"
-#include "sherd/shell/shell_scad.h"
+#include "sherd/scad/shell_scad.h"
 
 namespace sherd {
 
@@ -114,22 +114,23 @@ std::vector<std::string> write_core_scad(const Config& c, const Layout& out, con
     if (p.base) mp.base.push_back(p.index);
     outlines.push_back(p.outline);
   }
-  layout.magnet_holes = core_holes(mp, mopt);
-  layout.hole_sides = mopt.sides;
+  CoreCuts cuts;
+  cuts.magnet_holes = core_holes(mp, mopt);
+  cuts.hole_sides = mopt.sides;
   if (c.at("base.fuse").get<bool>())
     for (const auto& p : plan.pieces)
-      if (p.base && p.holds_material) layout.fused.push_back(sector_mesh(p.sector));
+      if (p.base && p.holds_material) cuts.fused.push_back(sector_mesh(p.sector));
   if (c.at("finish.guide_lines").get<bool>()) {
     Bvh core_bvh = build_bvh(read_mesh(out.mesh_dir() / "core_surface.stl"));
-    layout.grooves = solids_scad(guide_line_grooves(outlines, core_bvh, {}));
+    cuts.grooves = guide_line_grooves(outlines, core_bvh, {});
   }
   ShellScadPaths paths;
   std::vector<std::string> stems{"core"};
-  write_text_atomic(out.scad("core"), core_scad(paths, layout, core));
+  write_text_atomic(out.scad("core"), core_scad(paths, layout, cuts, core));
   if (core.sections > 1)
     for (int k = 0; k < core.sections; ++k) {
       stems.push_back(fmt::format("core_section_{}", k + 1));
-      write_text_atomic(out.scad(stems.back()), core_section_scad(k, paths, layout, core));
+      write_text_atomic(out.scad(stems.back()), core_section_scad(k, paths, layout, cuts, core));
     }
   return stems;
 }

@@ -71,7 +71,7 @@ bool run_verify(const Config& c, const RunFlags& flags) {
     const PlannedPiece& p = plan.pieces[i];
     PieceSpec spec{p.name, out.stl(p.name), p.outline, p.holds_material};
     json mj = {{"planned", p.magnets.planned}, {"placed", p.magnets.magnets.size()}, {"base", p.base},
-               {"engraved", !p.engraving_scad.empty()}, {"problems", json::array()}};
+               {"engraved", !p.engraving.empty()}, {"problems", json::array()}};
     for (const auto& problem : p.magnets.problems) mj["problems"].push_back("plan: " + problem);
     std::optional<TriMesh> mesh;
     try {
@@ -85,7 +85,7 @@ bool run_verify(const Config& c, const RunFlags& flags) {
         MagnetCheckOptions mco;
         mco.shell_clearance_at_origin = shell_clearance;
         mco.shell_vertices = &shell_vertices;
-        if (!p.engraving_scad.empty()) mco.allowed.push_back({p.engraving_centre, p.engraving_radius + 0.01});
+        if (!p.engraving.empty()) mco.allowed.push_back({p.engraving_centre, p.engraving_radius + 0.01});
         MagnetCheck mc = check_magnets(p.name, *mesh, shell_bvh, p.outline, plan.kerf, piece_holes(p.magnets, mopt),
                                        all_core_holes, mopt, mco);
         mj["found"] = mc.found;

@@ -18,8 +18,6 @@ namespace {
 // Segments a..g of a seven-segment digit, as bits (a = 1, b = 2, ... g = 64).
 constexpr int kDigits[10] = {0x3f, 0x06, 0x5b, 0x4f, 0x66, 0x6d, 0x7d, 0x07, 0x7f, 0x6f};
 
-std::string num(double x) { return std::abs(x) < 1e-12 ? "0" : fmt::format("{:.11g}", x); }
-
 //! First material entry along the line o + t d after t = from; NaN if none.
 double face_along(const Bvh& bvh, const Vec3& o, const Vec3& d, double from) {
   std::vector<double> h = ray_hits(bvh, o - 1e4 * d, d);
@@ -177,23 +175,6 @@ std::optional<Engraving> engrave_number(int number, const std::vector<Vec3>& out
   return std::nullopt;
 }
 
-
-std::string engraving_scad(const Engraving& e) { return solids_scad(e.solids); }
-
-std::string solids_scad(const std::vector<TriMesh>& solids) {
-  std::string s = "[";
-  for (std::size_t i = 0; i < solids.size(); ++i) {
-    const TriMesh& m = solids[i];
-    s += i ? ",\n  [[" : "[[";
-    for (std::size_t k = 0; k < m.vertices.size(); ++k)
-      s += fmt::format("{}[{}, {}, {}]", k ? ", " : "", num(m.vertices[k].x), num(m.vertices[k].y), num(m.vertices[k].z));
-    s += "], [";
-    for (std::size_t k = 0; k < m.triangles.size(); ++k)  // reversed: OpenSCAD wants clockwise
-      s += fmt::format("{}[{}, {}, {}]", k ? ", " : "", m.triangles[k][0], m.triangles[k][2], m.triangles[k][1]);
-    s += "]]";
-  }
-  return s + "]";
-}
 
 std::vector<TriMesh> guide_line_grooves(const std::vector<std::vector<Vec3>>& outlines, const Bvh& core,
                                         const GuideLineOptions& opt) {

@@ -42,12 +42,6 @@ std::vector<std::array<double, 4>> seven_segment_boxes(const std::string& text, 
 std::optional<Engraving> engrave_number(int number, const std::vector<Vec3>& outline, const Bvh& shell,
                                         const std::vector<HoleCylinder>& holes, double kerf, const EngraveOptions& opt);
 
-//! OpenSCAD literal [[points, faces], ...] of the solids (faces clockwise seen from outside).
-std::string engraving_scad(const Engraving& e);
-
-//! OpenSCAD literal [[points, faces], ...] of closed outward-oriented meshes.
-std::string solids_scad(const std::vector<TriMesh>& solids);
-
 //! Guide lines on the core: shallow grooves along every fragment edge.
 struct GuideLineOptions {
   double width = 1.0;    //!< groove width, mm
@@ -59,7 +53,7 @@ struct GuideLineOptions {
 //! reaching width / 2 past both ends of the stretch (neighbouring boxes overlap,
 //! never touch face to face), straddling the core surface from depth below it
 //! to 0.3 mm above, for
-//! sherd_core's `grooves` (CoreLayout::grooves = solids_scad(...)). Stretches
+//! sherd_core's `grooves`. Stretches
 //! whose ray from O misses the core are left out.
 std::vector<TriMesh> guide_line_grooves(const std::vector<std::vector<Vec3>>& outlines, const Bvh& core,
                                         const GuideLineOptions& opt);

@@ -18,12 +18,6 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-//! A number as OpenSCAD reads it back to within 1e-10 relative.
-std::string scad_number(double x) {
-  if (std::abs(x) < 1e-12) return "0";
-  return fmt::format("{:.11g}", x);
-}
-
 void check_options(const MagnetOptions& o) {
   if (!(o.diameter > 0) || !(o.height > 0))
     throw ConfigError(fmt::format("magnets.diameter ({}) and magnets.height ({}) must be > 0 mm", o.diameter, o.height));
@@ -408,28 +402,15 @@ std::vector<Vec3> read_magnet_points(const std::string& path) {
   return out;
 }
 
-std::string holes_scad(const std::vector<HoleCylinder>& holes) {
-  std::string s = "[";
-  for (std::size_t i = 0; i < holes.size(); ++i) {
-    const HoleCylinder& h = holes[i];
-    s += fmt::format("{}[[{}, {}, {}], {}, {}, {}]", i ? ",\n  " : "", scad_number(h.axis.x), scad_number(h.axis.y),
-                     scad_number(h.axis.z), scad_number(h.r0), scad_number(h.r1), scad_number(h.radius));
-  }
-  return s + "]";
-}
-
-std::string paper_holes_scad(const std::vector<Magnet>& magnets, const MagnetOptions& opt, const Bvh& shell) {
-  std::string s = "[";
-  for (std::size_t i = 0; i < magnets.size(); ++i) {
-    const Magnet& m = magnets[i];
+std::vector<PaperHole> paper_holes(const std::vector<Magnet>& magnets, const MagnetOptions& opt, const Bvh& shell) {
+  std::vector<PaperHole> out;
+  for (const Magnet& m : magnets) {
     std::vector<double> h = ray_hits(shell, {0, 0, 0}, m.direction);
     const double outer = h.size() >= 2 ? h[1] : m.piece_face_r + m.hole_depth + opt.skin;
     const double offset = (outer - m.piece_face_r) - m.hole_depth;
-    s += fmt::format("{}[[{}, {}, {}], {}, {}, {}]", i ? ",\n  " : "", scad_number(m.direction.x),
-                     scad_number(m.direction.y), scad_number(m.direction.z), scad_number(m.hole_diameter / 2),
-                     scad_number(offset), scad_number(2 * outer + 10));
+    out.push_back({m.direction, m.hole_diameter / 2, offset, 2 * outer + 10});
   }
-  return s + "]";
+  return out;
 }
 
 }  // namespace sherd

@@ -100,11 +100,15 @@ double prism_radius(double radius, int sides);
 //! planar wedges through O and each edge).
 double distance_to_walls(const std::vector<Vec3>& outline, const Vec3& p);
 
-//! OpenSCAD literal of holes: [[axis, r0, r1, radius], ...].
-std::string holes_scad(const std::vector<HoleCylinder>& holes);
+//! A hole by the paper's construction: the cylinder of `radius` from O along
+//! `axis` (to `length` mm) intersected with the piece, moved `offset` mm towards
+//! O, subtracted; offset = (wall thickness on the axis) - (hole depth).
+struct PaperHole {
+  Vec3 axis;
+  double radius = 0, offset = 0, length = 0;
+};
 
-//! OpenSCAD literal of the paper construction's holes: [[axis, radius, offset, r_cut], ...]
-//! where offset = (wall thickness on the axis) - (hole depth) is the translation inwards.
-std::string paper_holes_scad(const std::vector<Magnet>& magnets, const MagnetOptions& opt, const Bvh& shell);
+//! The paper construction's hole of every magnet, measured on the shell.
+std::vector<PaperHole> paper_holes(const std::vector<Magnet>& magnets, const MagnetOptions& opt, const Bvh& shell);
 
 }  // namespace sherd

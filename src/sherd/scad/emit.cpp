@@ -11,13 +11,13 @@
 #include "sherd/errors.h"
 #include "sherd/puzzle/cap_triangulation.h"
 #include "sherd/scad/escape.h"
+#include "sherd/scad/literals.h"
 
 namespace sherd {
 namespace {
 
 std::string vec(const Vec3& v, int digits) {
-  if (digits == 9) return fmt::format("[{}, {}, {}]", scad_number(v.x), scad_number(v.y), scad_number(v.z));
-  return fmt::format("[{:.17g}, {:.17g}, {:.17g}]", v.x, v.y, v.z);
+  return fmt::format("[{}, {}, {}]", scad_number(v.x, digits), scad_number(v.y, digits), scad_number(v.z, digits));
 }
 
 //! Every line of text as a `// ` comment line.
@@ -83,12 +83,12 @@ std::string piece_scad(const PieceScad& p) {
   }
   if (!p.paper_holes.empty()) {
     s += "// Magnet holes by the paper's construction: [axis, radius, offset, length].\n";
-    s += "paper_holes = " + p.paper_holes + ";\n";
+    s += "paper_holes = " + paper_holes_scad(p.paper_holes) + ";\n";
     extra += ", paper_holes = paper_holes";
   }
   if (!p.engraving.empty()) {
     s += "// The piece number, cut into the inner face.\n";
-    s += "engraving = " + p.engraving + ";\n";
+    s += "engraving = " + solids_scad(p.engraving) + ";\n";
     extra += ", engraving = engraving";
   }
   if (!extra.empty()) {

@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "sherd/mesh/mesh.h"
 #include "sherd/puzzle/magnets.h"
 #include "sherd/puzzle/sector.h"
 #include "sherd/vec3.h"
@@ -25,8 +26,8 @@ struct PieceScad {
   std::string shell_path;    //!< recorded in the header; the call uses params.scad's shell_file
   std::string comment;       //!< more header lines (parameters that made it), may be empty
   std::vector<HoleCylinder> holes;  //!< magnet holes (piece_hole()); empty = none
-  std::string paper_holes;   //!< paper_holes_scad() literal instead of holes; empty = none
-  std::string engraving;     //!< engraving_scad() literal of the engraved number; empty = none
+  std::vector<PaperHole> paper_holes;  //!< the paper's construction instead of holes; empty = none
+  std::vector<TriMesh> engraving;      //!< the engraved number's solids (Engraving::solids); empty = none
   int hole_sides = 32;       //!< MagnetOptions::sides
   //! If not empty: the piece imports this closed part of the shell near its
   //! sector (relative to scad/, e.g. "../mesh/chunks/piece_01.stl") instead of

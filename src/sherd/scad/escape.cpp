@@ -59,10 +59,10 @@ std::string scad_string_literal(const std::string& text) {
   return out;
 }
 
-std::string scad_number(double value) {
+std::string scad_number(double value, int digits) {
   if (!std::isfinite(value)) throw OutputError(fmt::format("cannot write the number {} into a .scad file", value));
-  if (value == 0) return "0";
-  return fmt::format("{:.9g}", value);
+  if (std::abs(value) < 1e-12) return "0";
+  return fmt::format("{:.{}g}", value, digits);
 }
 
 }  // namespace sherd

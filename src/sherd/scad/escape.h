@@ -10,8 +10,11 @@ namespace sherd {
 //! Throws OutputError for text that is not valid UTF-8 or holds a NUL byte.
 std::string scad_string_literal(const std::string& text);
 
-//! A number as OpenSCAD source: 9 significant digits, no exponent surprises
-//! ("1e-05" is valid OpenSCAD too), "-0" written as "0".
-std::string scad_number(double value);
+//! A number as OpenSCAD source, the one formatter of every number sherd writes:
+//! `digits` significant digits (9 read well; hole axes and engraved solids keep
+//! 11, a cap that would flip when rounded keeps 17), no exponent surprises
+//! ("1e-05" is valid OpenSCAD too), "0" for 0, -0 and anything below 1e-12 in
+//! size. Throws OutputError for NaN and infinity.
+std::string scad_number(double value, int digits = 9);
 
 }  // namespace sherd

@@ -18,11 +18,6 @@ if(NOT TARGET OpenVDB::openvdb)
 endif()
 
 # The library template is embedded at configure time, like scad/puzzle.scad.
-set(shell_scad_template ${CMAKE_CURRENT_SOURCE_DIR}/../../../scad-templates/shell.scad)
-file(READ ${shell_scad_template} SHERD_SHELL_SCAD)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${shell_scad_template})
-configure_file(shell_library.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/shell_library.cpp @ONLY)
-
 # OpenVDB is linked into a module of its own, which offset.cpp loads with
 # dlopen on first use (vdb_module.h): linked into sherd, its relocations cost
 # every sherd command about 60 ms at start, solidify or not.
@@ -31,9 +26,9 @@ target_include_directories(sherd_vdb PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(sherd_vdb PRIVATE OpenVDB::openvdb TBB::tbb sherd_warnings)
 
 sherd_stage(shell
-  SOURCES offset.cpp shell.cpp shell_scad.cpp repair.cpp self_intersection.cpp lod.cpp ${CMAKE_CURRENT_BINARY_DIR}/shell_library.cpp
-  TESTS shell_test.cpp core_test.cpp repair_test.cpp core_magnets_test.cpp lod_test.cpp
-  DEPS sherd_mesh sherd_scad meshoptimizer::meshoptimizer fmt::fmt ${CMAKE_DL_LIBS})
+  SOURCES offset.cpp shell.cpp core_layout.cpp repair.cpp self_intersection.cpp lod.cpp
+  TESTS shell_test.cpp repair_test.cpp lod_test.cpp
+  DEPS sherd_mesh meshoptimizer::meshoptimizer fmt::fmt ${CMAKE_DL_LIBS})
 target_compile_definitions(sherd_shell PRIVATE SHERD_VDB_MODULE_PATH="$<TARGET_FILE:sherd_vdb>")
 add_dependencies(sherd_shell sherd_vdb)
 
