@@ -1,4 +1,4 @@
-#include "sherd/puzzle/assembly_svg.h"
+#include "sherd/report/assembly_svg.h"
 
 #include <gtest/gtest.h>
 

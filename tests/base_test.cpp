@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "sherd/errors.h"
+#include "sherd/base/errors.h"
 #include "sherd/fracture/voronoi.h"
 
 namespace sherd {

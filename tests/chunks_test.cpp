@@ -10,7 +10,7 @@
 #include "sherd/mesh/read_mesh.h"
 #include "sherd/mesh/topology.h"
 #include "sherd/mesh/urn.h"
-#include "sherd/rng.h"
+#include "sherd/base/rng.h"
 
 namespace sherd {
 namespace {

@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "sherd/errors.h"
+#include "sherd/base/errors.h"
 
 namespace sherd {
 namespace {

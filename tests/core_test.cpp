@@ -8,7 +8,7 @@
 #include <numbers>
 #include <string>
 
-#include "sherd/errors.h"
+#include "sherd/base/errors.h"
 #include "sherd/mesh/measure.h"
 #include "sherd/mesh/raycast.h"
 #include "sherd/mesh/read_mesh.h"

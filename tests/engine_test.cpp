@@ -12,7 +12,7 @@
 #include <optional>
 #include <string>
 
-#include "sherd/errors.h"
+#include "sherd/base/errors.h"
 #include "sherd/render/process.h"
 
 namespace sherd {

@@ -7,7 +7,7 @@
 #include <numbers>
 
 #include "magnet_fixtures.h"
-#include "sherd/errors.h"
+#include "sherd/base/errors.h"
 #include "sherd/fracture/spherical_polygon.h"
 #include "sherd/mesh/measure.h"
 

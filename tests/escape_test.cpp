@@ -8,7 +8,7 @@
 #include <fstream>
 #include <unistd.h>
 
-#include "sherd/errors.h"
+#include "sherd/base/errors.h"
 #include "sherd/scad/literals.h"
 
 namespace sherd {

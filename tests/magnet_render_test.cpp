@@ -14,10 +14,10 @@
 #include "sherd/fracture/spherical_polygon.h"
 #include "sherd/mesh/read_mesh.h"
 #include "sherd/puzzle/engrave.h"
-#include "sherd/puzzle/magnet_check.h"
+#include "sherd/verify/magnet_check.h"
 #include "sherd/puzzle/sector.h"
 #include "sherd/scad/literals.h"
-#include "sherd/shell_quote.h"
+#include "sherd/base/shell_quote.h"
 
 namespace sherd {
 namespace {

@@ -8,10 +8,10 @@
 #include <numbers>
 
 #include "magnet_fixtures.h"
-#include "sherd/errors.h"
+#include "sherd/base/errors.h"
 #include "sherd/fracture/spherical_polygon.h"
 #include "sherd/mesh/raycast.h"
-#include "sherd/puzzle/magnet_check.h"
+#include "sherd/verify/magnet_check.h"
 
 namespace sherd {
 namespace {

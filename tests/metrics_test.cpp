@@ -7,7 +7,7 @@
 #include "sherd/fracture/spherical_polygon.h"
 #include "sherd/fracture/voronoi.h"
 #include "sherd/mesh/measure.h"
-#include "sherd/puzzle/metrics.h"
+#include "sherd/search/metrics.h"
 
 namespace sherd {
 namespace {

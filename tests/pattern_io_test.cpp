@@ -6,7 +6,7 @@
 #include <fstream>
 #include <unistd.h>
 
-#include "sherd/errors.h"
+#include "sherd/base/errors.h"
 #include "sherd/fracture/sphere.h"
 #include "sherd/fracture/voronoi.h"
 

@@ -9,7 +9,7 @@
 #include "sherd/mesh/measure.h"
 #include "sherd/mesh/topology.h"
 #include "sherd/mesh/urn.h"
-#include "sherd/rng.h"
+#include "sherd/base/rng.h"
 
 namespace sherd {
 namespace {

@@ -4,11 +4,11 @@
 
 #include <numbers>
 
-#include "sherd/errors.h"
+#include "sherd/base/errors.h"
 #include "sherd/mesh/measure.h"
 #include "sherd/mesh/topology.h"
 #include "sherd/mesh/urn.h"
-#include "sherd/rng.h"
+#include "sherd/base/rng.h"
 #include "sherd/shell/shell.h"
 #include "shell_fixtures.h"
 

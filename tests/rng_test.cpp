@@ -1,4 +1,4 @@
-#include "sherd/rng.h"
+#include "sherd/base/rng.h"
 
 #include <gtest/gtest.h>
 

@@ -6,8 +6,8 @@
 #include "sherd/fracture/sphere.h"
 #include "sherd/fracture/voronoi.h"
 #include "sherd/mesh/raycast.h"
-#include "sherd/puzzle/contact_sheet.h"
-#include "sherd/puzzle/search.h"
+#include "sherd/report/contact_sheet.h"
+#include "sherd/search/search.h"
 
 namespace sherd {
 namespace {

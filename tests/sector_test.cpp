@@ -7,13 +7,13 @@
 #include <numbers>
 #include <utility>
 
-#include "sherd/errors.h"
+#include "sherd/base/errors.h"
 #include "sherd/fracture/hierarchical.h"
 #include "sherd/fracture/sphere.h"
 #include "sherd/fracture/voronoi.h"
 #include "sherd/mesh/measure.h"
 #include "sherd/puzzle/cap_triangulation.h"
-#include "sherd/rng.h"
+#include "sherd/base/rng.h"
 
 namespace sherd {
 namespace {

@@ -7,7 +7,7 @@
 #include <regex>
 #include <string>
 
-#include "sherd/errors.h"
+#include "sherd/base/errors.h"
 #include "sherd/mesh/measure.h"
 #include "sherd/mesh/raycast.h"
 #include "sherd/mesh/topology.h"

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "sherd/rng.h"
+#include "sherd/base/rng.h"
 
 namespace sherd {
 namespace {

@@ -7,7 +7,7 @@
 
 #include "sherd/fracture/fractal_curve.h"
 #include "sherd/fracture/sphere.h"
-#include "sherd/rng.h"
+#include "sherd/base/rng.h"
 
 namespace sherd {
 namespace {

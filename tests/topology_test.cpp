@@ -4,7 +4,7 @@
 
 #include "mesh_fixtures.h"
 
-#include "sherd/errors.h"
+#include "sherd/base/errors.h"
 #include "sherd/mesh/weld.h"
 
 namespace sherd {

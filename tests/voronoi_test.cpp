@@ -9,7 +9,7 @@
 #include <map>
 #include <numbers>
 
-#include "sherd/errors.h"
+#include "sherd/base/errors.h"
 #include "sherd/fracture/sphere.h"
 
 namespace sherd {

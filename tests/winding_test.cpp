@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "sherd/rng.h"
+#include "sherd/base/rng.h"
 #include "shell_fixtures.h"
 
 namespace sherd {

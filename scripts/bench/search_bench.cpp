@@ -12,7 +12,7 @@
 #include "sherd/fracture/voronoi.h"
 #include "sherd/mesh/raycast.h"
 #include "sherd/mesh/urn.h"
-#include "sherd/puzzle/search.h"
+#include "sherd/search/search.h"
 
 int main(int argc, char** argv) {
   using namespace sherd;

@@ -10,7 +10,7 @@ vertices by exact position and counts:
   non-manifold edges used by three or more triangles (with boundary: every edge used != 2 times)
   components   connected parts, triangles joined through shared edges
   volume       signed volume (positive: outward-facing)
-  across       the piece's size across as sherd defines it (src/sherd/puzzle/metrics.h):
+  across       the piece's size across as sherd defines it (src/sherd/search/metrics.h):
                faces whose normal n and centroid direction u from O (the origin of the
                puzzle frame) have n.u > 0.02 are outer; c = the normalised outer-area-weighted
                mean of their centroids; the piece's vertices are projected on the plane

@@ -9,7 +9,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
-#include "sherd/errors.h"
+#include "sherd/base/errors.h"
 #include "sherd/fracture/pattern.h"
 #include "sherd/pipeline/commands.h"
 #include "sherd/pipeline/config.h"

@@ -6,7 +6,7 @@
 
 #include <fmt/format.h>
 
-#include "sherd/errors.h"
+#include "sherd/base/errors.h"
 #include "sherd/fracture/sphere.h"
 
 namespace sherd {

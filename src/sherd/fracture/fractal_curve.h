@@ -2,8 +2,8 @@
 
 #include <vector>
 
-#include "sherd/rng.h"
-#include "sherd/vec3.h"
+#include "sherd/base/rng.h"
+#include "sherd/base/vec3.h"
 
 namespace sherd {
 

@@ -9,10 +9,10 @@
 
 #include <fmt/format.h>
 
-#include "sherd/errors.h"
+#include "sherd/base/errors.h"
 #include "sherd/fracture/sphere.h"
 #include "sherd/fracture/spherical_polygon.h"
-#include "sherd/rng.h"
+#include "sherd/base/rng.h"
 
 namespace sherd {
 namespace {

@@ -7,7 +7,7 @@
 
 #include "sherd/fracture/fractal_curve.h"
 #include "sherd/fracture/pattern.h"
-#include "sherd/vec3.h"
+#include "sherd/base/vec3.h"
 
 namespace sherd {
 

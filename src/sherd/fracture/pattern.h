@@ -7,7 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "sherd/vec3.h"
+#include "sherd/base/vec3.h"
 
 namespace sherd {
 

@@ -2,7 +2,7 @@
 
 #include <vector>
 
-#include "sherd/vec3.h"
+#include "sherd/base/vec3.h"
 
 namespace sherd {
 

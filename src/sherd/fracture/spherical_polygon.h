@@ -3,7 +3,7 @@
 #include <optional>
 #include <vector>
 
-#include "sherd/vec3.h"
+#include "sherd/base/vec3.h"
 
 namespace sherd {
 

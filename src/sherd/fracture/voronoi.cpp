@@ -10,9 +10,9 @@
 #include <cstdio>
 #include <fmt/format.h>
 
-#include "sherd/errors.h"
+#include "sherd/base/errors.h"
 #include "sherd/fracture/sphere.h"
-#include "sherd/rng.h"
+#include "sherd/base/rng.h"
 
 // Qhull's reentrant C API (libqhull_r): the C++ wrapper headers of Qhull 2020
 // do not compile as C++20. Included last: it defines many macros.

@@ -6,7 +6,7 @@
 #include <cctype>
 #include <cmath>
 
-#include "sherd/errors.h"
+#include "sherd/base/errors.h"
 #include "sherd/mesh/measure.h"
 
 namespace sherd {

@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "sherd/vec3.h"
+#include "sherd/base/vec3.h"
 
 namespace sherd {
 

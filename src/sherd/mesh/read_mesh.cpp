@@ -14,7 +14,7 @@
 
 #include <unistd.h>
 
-#include "sherd/errors.h"
+#include "sherd/base/errors.h"
 
 namespace sherd {
 namespace {

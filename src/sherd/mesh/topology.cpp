@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <numeric>
 
-#include "sherd/errors.h"
+#include "sherd/base/errors.h"
 #include "sherd/mesh/measure.h"
 
 namespace sherd {

@@ -9,10 +9,10 @@
 
 #include <fmt/format.h>
 
-#include "sherd/errors.h"
+#include "sherd/base/errors.h"
 #include "sherd/fracture/hierarchical.h"
 #include "sherd/fracture/pattern_io.h"
-#include "sherd/fracture/pattern_svg.h"
+#include "sherd/report/pattern_svg.h"
 #include "sherd/fracture/sphere.h"
 #include "sherd/fracture/voronoi.h"
 #include "sherd/mesh/frame.h"
@@ -22,16 +22,17 @@
 #include "sherd/mesh/topology.h"
 #include "sherd/mesh/urn.h"
 #include "sherd/pipeline/layout.h"
-#include "sherd/pipeline/plan.h"
+#include "sherd/pipeline/options.h"
+#include "sherd/puzzle/plan.h"
 #include "sherd/pipeline/solidify.h"
 #include "sherd/pipeline/stage_util.h"
 #include "sherd/shell/lod.h"
 #include "sherd/shell/shell.h"
 #include "sherd/puzzle/chunks.h"
-#include "sherd/puzzle/assembly_svg.h"
-#include "sherd/puzzle/magnet_check.h"
+#include "sherd/report/assembly_svg.h"
+#include "sherd/verify/magnet_check.h"
 #include "sherd/puzzle/magnet_plan.h"
-#include "sherd/puzzle/metrics.h"
+#include "sherd/search/metrics.h"
 #include "sherd/render/driver.h"
 #include "sherd/render/engine.h"
 #include "sherd/scad/emit.h"
@@ -280,7 +281,7 @@ void run_plan(const Config& c, const RunFlags& flags) {
   std::optional<TriMesh> core;
   if (fs::exists(out.mesh_dir() / "core_surface.stl")) core = read_mesh(out.mesh_dir() / "core_surface.stl");
   TriMesh shell = read_mesh(out.shell());
-  Plan plan = make_plan(c, shell, read_pattern_json(out.pattern_json()), core ? &*core : nullptr);
+  Plan plan = make_plan(plan_options(c), shell, read_pattern_json(out.pattern_json()), core ? &*core : nullptr);
   write_json(out.plan(), plan_to_json(plan));
   // One closed chunk of the shell per piece (the shell near its sector), so
   // each render imports a fraction of the shell; see run_scad.

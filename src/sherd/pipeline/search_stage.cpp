@@ -7,16 +7,17 @@
 
 #include <fmt/format.h>
 
-#include "sherd/errors.h"
+#include "sherd/base/errors.h"
 #include "sherd/fracture/pattern.h"
 #include "sherd/mesh/raycast.h"
 #include "sherd/mesh/read_mesh.h"
 #include "sherd/pipeline/layout.h"
 #include "sherd/pipeline/pipeline.h"
-#include "sherd/pipeline/plan.h"
+#include "sherd/pipeline/options.h"
+#include "sherd/puzzle/plan.h"
 #include "sherd/pipeline/stage_util.h"
-#include "sherd/puzzle/contact_sheet.h"
-#include "sherd/puzzle/search.h"
+#include "sherd/report/contact_sheet.h"
+#include "sherd/search/search.h"
 #include "sherd/scad/emit.h"
 
 namespace sherd {

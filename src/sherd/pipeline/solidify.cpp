@@ -6,10 +6,11 @@
 
 #include <fmt/format.h>
 
-#include "sherd/errors.h"
+#include "sherd/base/errors.h"
 #include "sherd/mesh/raycast.h"
 #include "sherd/mesh/read_mesh.h"
-#include "sherd/pipeline/plan.h"
+#include "sherd/pipeline/options.h"
+#include "sherd/puzzle/plan.h"
 #include "sherd/pipeline/stage_util.h"
 #include "sherd/puzzle/engrave.h"
 #include "sherd/puzzle/magnet_plan.h"
@@ -92,16 +93,6 @@ CoreLayout read_core_layout(const Layout& out) {
 }
 
 }  // namespace
-
-CoreOptions core_options(const Config& c) {
-  CoreOptions core;
-  core.spindle_diameter = c.at("core.spindle_diameter").get<double>();
-  core.sections = c.at("core.sections").get<int>();
-  core.pin_diameter = c.at("core.pin_diameter").get<double>();
-  core.pin_length = c.at("core.pin_length").get<double>();
-  if (c.at("core.flat_bottom").is_number()) core.flat_bottom_z = c.at("core.flat_bottom").get<double>();
-  return core;
-}
 
 std::vector<std::string> write_core_scad(const Config& c, const Layout& out, const Plan& plan) {
   CoreOptions core = core_options(c);

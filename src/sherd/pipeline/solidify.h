@@ -32,10 +32,6 @@ struct ShellSurfaces;
 std::vector<std::string> write_core_inputs(const Config& config, const ShellSurfaces& surfaces, const Layout& out,
                                            std::vector<std::string>& notes);
 
-//! The core's options from the configuration (core.*).
-struct CoreOptions;
-CoreOptions core_options(const Config& config);
-
 //! scad/core.scad and scad/core_section_K.scad, with the core's magnet holes,
 //! fused base pieces and guide-line grooves of the plan; the stems written.
 struct Plan;

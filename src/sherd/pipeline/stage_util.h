@@ -11,10 +11,11 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "sherd/errors.h"
+#include "sherd/base/errors.h"
 #include "sherd/pipeline/layout.h"
 #include "sherd/pipeline/pipeline.h"
-#include "sherd/pipeline/plan.h"
+#include "sherd/pipeline/options.h"
+#include "sherd/puzzle/plan.h"
 #include "sherd/scad/emit.h"
 
 namespace sherd::stage {

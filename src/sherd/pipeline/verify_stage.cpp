@@ -7,12 +7,12 @@
 #include "sherd/mesh/raycast.h"
 #include "sherd/mesh/read_mesh.h"
 #include "sherd/mesh/topology.h"
-#include "sherd/parallel.h"
+#include "sherd/base/parallel.h"
 #include "sherd/pipeline/stage_util.h"
-#include "sherd/puzzle/assembly_svg.h"
-#include "sherd/puzzle/magnet_check.h"
+#include "sherd/report/assembly_svg.h"
+#include "sherd/verify/magnet_check.h"
 #include "sherd/puzzle/magnet_plan.h"
-#include "sherd/puzzle/metrics.h"
+#include "sherd/search/metrics.h"
 #include "sherd/verify/verify.h"
 
 namespace sherd {

@@ -6,7 +6,7 @@
 #include <limits>
 #include <numeric>
 
-#include "sherd/errors.h"
+#include "sherd/base/errors.h"
 
 namespace sherd {
 

@@ -8,7 +8,7 @@
 #include <queue>
 #include <unordered_map>
 
-#include "sherd/errors.h"
+#include "sherd/base/errors.h"
 
 namespace sherd {
 namespace {

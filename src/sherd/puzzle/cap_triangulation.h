@@ -3,7 +3,7 @@
 #include <array>
 #include <vector>
 
-#include "sherd/vec3.h"
+#include "sherd/base/vec3.h"
 
 namespace sherd {
 

@@ -5,16 +5,11 @@
 #include <string>
 #include <vector>
 
+#include "sherd/mesh/clip.h"
 #include "sherd/mesh/mesh.h"
-#include "sherd/vec3.h"
+#include "sherd/base/vec3.h"
 
 namespace sherd {
-
-//! A half-space: the points x with dot(normal, x) >= offset.
-struct HalfSpace {
-  Vec3 normal;        //!< unit length
-  double offset = 0;  //!< mm
-};
 
 //! How the shell is cut into per-piece chunks before rendering.
 struct ChunkOptions {
@@ -33,20 +28,6 @@ std::vector<HalfSpace> chunk_region(const std::vector<Vec3>& outline, const Chun
 
 //! True if p lies in every half-space (at least slack mm inside each).
 bool in_region(const std::vector<HalfSpace>& region, const Vec3& p, double slack = 0);
-
-//! Statistics of one plane cut.
-struct ClipStats {
-  std::size_t cap_loops = 0;      //!< closed cut curves
-  std::size_t forced_ears = 0;    //!< cap triangles clipped without a clean ear (0 for any ordinary input)
-  double offset_used = 0;         //!< the plane's offset after moving it off the vertices
-};
-
-//! The part of a closed, consistently oriented mesh on the kept side of the
-//! half-space, closed with a flat cap in the plane (moved towards the removed
-//! side by multiples of clearance_mm until no vertex lies within clearance_mm).
-//! The result is closed and oriented like the input. Throws GeometryError if
-//! the input's cut curve is not a set of closed loops (an open mesh).
-TriMesh clip_closed(const TriMesh& mesh, HalfSpace keep, double clearance_mm = 1e-3, ClipStats* stats = nullptr);
 
 //! mesh ∩ region, by one clip_closed per half-space; unused vertices dropped.
 TriMesh cut_chunk(const TriMesh& mesh, const std::vector<HalfSpace>& region, const ChunkOptions& opt = {});

@@ -9,7 +9,7 @@
 #include <numbers>
 #include <queue>
 
-#include "sherd/errors.h"
+#include "sherd/base/errors.h"
 #include "sherd/fracture/spherical_polygon.h"
 
 namespace sherd {

@@ -4,8 +4,8 @@
 
 #include <fmt/format.h>
 
-#include "sherd/errors.h"
-#include "sherd/parallel.h"
+#include "sherd/base/errors.h"
+#include "sherd/base/parallel.h"
 #include "sherd/puzzle/base.h"
 
 namespace sherd {

@@ -9,7 +9,7 @@
 #include <numbers>
 #include <sstream>
 
-#include "sherd/errors.h"
+#include "sherd/base/errors.h"
 #include "sherd/fracture/sphere.h"
 #include "sherd/fracture/spherical_polygon.h"
 

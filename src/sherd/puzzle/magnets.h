@@ -5,7 +5,7 @@
 
 #include "sherd/mesh/mesh.h"
 #include "sherd/mesh/raycast.h"
-#include "sherd/vec3.h"
+#include "sherd/base/vec3.h"
 
 namespace sherd {
 

@@ -5,7 +5,7 @@
 #include <fmt/format.h>
 #include <numbers>
 
-#include "sherd/errors.h"
+#include "sherd/base/errors.h"
 #include "sherd/puzzle/cap_triangulation.h"
 
 namespace sherd {

@@ -15,7 +15,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "sherd/errors.h"
+#include "sherd/base/errors.h"
 #include "sherd/render/job_files.h"
 #include "sherd/render/process.h"
 #include "sherd/render/progress.h"

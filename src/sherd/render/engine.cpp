@@ -11,7 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <unistd.h>
 
-#include "sherd/errors.h"
+#include "sherd/base/errors.h"
 #include "sherd/render/process.h"
 
 namespace sherd {

@@ -1,4 +1,4 @@
-#include "sherd/shell_quote.h"
+#include "sherd/base/shell_quote.h"
 #include "sherd/render/process.h"
 
 #include <fcntl.h>
@@ -17,7 +17,7 @@
 
 #include <fmt/format.h>
 
-#include "sherd/errors.h"
+#include "sherd/base/errors.h"
 
 extern char** environ;
 

@@ -3,7 +3,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
-#include "sherd/errors.h"
+#include "sherd/base/errors.h"
 
 namespace sherd {
 namespace {

@@ -12,5 +12,5 @@ configure_file(shell_library.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/shell_library.cp
 sherd_stage(scad
   SOURCES emit.cpp escape.cpp literals.cpp makefile.cpp shell_scad.cpp
           ${CMAKE_CURRENT_BINARY_DIR}/puzzle_library.cpp ${CMAKE_CURRENT_BINARY_DIR}/shell_library.cpp
-  TESTS escape_test.cpp scad_emit_test.cpp core_test.cpp core_magnets_test.cpp magnet_render_test.cpp
+  TESTS escape_test.cpp scad_emit_test.cpp core_test.cpp core_magnets_test.cpp
   DEPS sherd_base sherd_shell sherd_puzzle fmt::fmt)

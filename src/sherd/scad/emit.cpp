@@ -8,7 +8,7 @@
 #include <sstream>
 #include <unistd.h>
 
-#include "sherd/errors.h"
+#include "sherd/base/errors.h"
 #include "sherd/puzzle/cap_triangulation.h"
 #include "sherd/scad/escape.h"
 #include "sherd/scad/literals.h"

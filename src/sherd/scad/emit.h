@@ -9,7 +9,7 @@
 #include "sherd/mesh/mesh.h"
 #include "sherd/puzzle/magnets.h"
 #include "sherd/puzzle/sector.h"
-#include "sherd/vec3.h"
+#include "sherd/base/vec3.h"
 
 namespace sherd {
 

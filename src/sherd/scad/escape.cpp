@@ -3,7 +3,7 @@
 #include <cmath>
 #include <fmt/format.h>
 
-#include "sherd/errors.h"
+#include "sherd/base/errors.h"
 
 namespace sherd {
 namespace {

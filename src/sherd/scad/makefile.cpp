@@ -1,4 +1,4 @@
-#include "sherd/shell_quote.h"
+#include "sherd/base/shell_quote.h"
 #include "sherd/scad/makefile.h"
 
 #include <algorithm>
@@ -6,7 +6,7 @@
 #include <string_view>
 #include <fmt/format.h>
 
-#include "sherd/errors.h"
+#include "sherd/base/errors.h"
 
 namespace sherd {
 namespace {

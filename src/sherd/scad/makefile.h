@@ -1,6 +1,6 @@
 #pragma once
 
-#include "sherd/shell_quote.h"
+#include "sherd/base/shell_quote.h"
 
 #include <string>
 #include <utility>

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "sherd/errors.h"
+#include "sherd/base/errors.h"
 #include "sherd/scad/escape.h"
 #include "sherd/scad/literals.h"
 

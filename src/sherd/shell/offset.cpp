@@ -10,7 +10,7 @@
 #include <mutex>
 #include <string>
 
-#include "sherd/errors.h"
+#include "sherd/base/errors.h"
 #include "sherd/mesh/measure.h"
 #include "sherd/mesh/winding.h"
 #include "sherd/shell/vdb_module.h"

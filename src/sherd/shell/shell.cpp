@@ -7,7 +7,7 @@
 #include <numbers>
 #include <unordered_map>
 
-#include "sherd/errors.h"
+#include "sherd/base/errors.h"
 #include "sherd/mesh/measure.h"
 #include "sherd/mesh/raycast.h"
 #include "sherd/mesh/topology.h"

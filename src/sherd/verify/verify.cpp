@@ -5,7 +5,7 @@
 
 #include <fmt/format.h>
 
-#include "sherd/errors.h"
+#include "sherd/base/errors.h"
 #include "sherd/fracture/spherical_polygon.h"
 #include "sherd/mesh/measure.h"
 #include "sherd/mesh/read_mesh.h"

@@ -9,7 +9,7 @@
 #include "sherd/fracture/spherical_polygon.h"
 #include "sherd/mesh/measure.h"
 #include "sherd/mesh/mesh.h"
-#include "sherd/vec3.h"
+#include "sherd/base/vec3.h"
 
 namespace sherd {
 

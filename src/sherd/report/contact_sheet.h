@@ -2,7 +2,7 @@
 
 #include <string>
 
-#include "sherd/puzzle/search.h"
+#include "sherd/search/search.h"
 
 namespace sherd {
 

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -7,7 +8,7 @@
 
 #include "sherd/fracture/pattern.h"
 #include "sherd/mesh/mesh.h"
-#include "sherd/pipeline/config.h"
+#include "sherd/puzzle/base.h"
 #include "sherd/puzzle/magnets.h"
 #include "sherd/puzzle/sector.h"
 
@@ -44,12 +45,23 @@ inline Vec3 json_vec(const nlohmann::json& j) {
   return {j.at(0).get<double>(), j.at(1).get<double>(), j.at(2).get<double>()};
 }
 
+//! How the pieces are cut and finished (sector.*, base.*, magnets.*, finish.* of the configuration).
+struct PlanOptions {
+  double kerf = 0;                //!< gap between neighbouring pieces, mm
+  std::optional<double> r_near;   //!< sectors' near radius, mm; none = just inside the material at O
+  std::optional<double> r_far;    //!< sectors' far radius, mm; none = one that clears every sector's caps
+  double cap_edge_deg = 45;       //!< longest cap edge, degrees (SectorOptions::max_cap_edge_deg)
+  BaseOptions base;               //!< the fixed base pieces
+  bool magnets = true;            //!< magnet holes (only when there is a core to meet them)
+  MagnetOptions magnet;           //!< their sizes and rules
+  //! Magnet directions or points read from a file instead of placed; empty = placed.
+  std::vector<Vec3> magnet_points;
+  bool engrave = true;            //!< the piece number cut into the inner face
+};
+
 //! Sectors for every fragment of `pattern`, sized to `shell`, with the empty-sector check.
 //! `core` is the core's outer surface when the scan was solidified, else null.
-Plan make_plan(const Config& config, const TriMesh& shell, const Pattern& pattern, const TriMesh* core);
-
-//! The magnet options of the configuration (magnets.*, core.*).
-MagnetOptions magnet_options(const Config& config);
+Plan make_plan(const PlanOptions& options, const TriMesh& shell, const Pattern& pattern, const TriMesh* core);
 
 nlohmann::json plan_to_json(const Plan& plan);
 //! Reads plan.json written by plan_to_json; `source` names the file in errors.

@@ -2,7 +2,7 @@
 
 #include <cstdint>
 
-#include "sherd/vec3.h"
+#include "sherd/base/vec3.h"
 
 namespace sherd {
 

@@ -1,4 +1,4 @@
-#include "sherd/fracture/pattern_svg.h"
+#include "sherd/report/pattern_svg.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "sherd/puzzle/metrics.h"
+#include "sherd/search/metrics.h"
 
 #include <algorithm>
 #include <atomic>
@@ -8,7 +8,7 @@
 
 #include <fmt/format.h>
 
-#include "sherd/errors.h"
+#include "sherd/base/errors.h"
 #include "sherd/fracture/sphere.h"
 #include "sherd/fracture/spherical_polygon.h"
 #include "sherd/mesh/topology.h"

@@ -1,10 +1,10 @@
-#include "sherd/puzzle/assembly_svg.h"
+#include "sherd/report/assembly_svg.h"
 
 #include <fmt/format.h>
 
 #include <cmath>
 
-#include "sherd/fracture/pattern_svg.h"
+#include "sherd/report/pattern_svg.h"
 
 namespace sherd {
 namespace {

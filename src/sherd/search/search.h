@@ -10,7 +10,7 @@
 #include "sherd/fracture/pattern.h"
 #include "sherd/mesh/mesh.h"
 #include "sherd/mesh/raycast.h"
-#include "sherd/puzzle/metrics.h"
+#include "sherd/search/metrics.h"
 
 namespace sherd {
 

@@ -1,10 +1,10 @@
-#include "sherd/puzzle/contact_sheet.h"
+#include "sherd/report/contact_sheet.h"
 
 #include <cstdlib>
 
 #include <fmt/format.h>
 
-#include "sherd/fracture/pattern_svg.h"
+#include "sherd/report/pattern_svg.h"
 
 namespace sherd {
 namespace {

@@ -1,4 +1,4 @@
-#include "sherd/puzzle/magnet_check.h"
+#include "sherd/verify/magnet_check.h"
 
 #include <fmt/format.h>
 

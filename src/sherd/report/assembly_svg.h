@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "sherd/fracture/pattern.h"
-#include "sherd/vec3.h"
+#include "sherd/base/vec3.h"
 
 namespace sherd {
 

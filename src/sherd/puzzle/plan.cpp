@@ -1,14 +1,14 @@
-#include "sherd/pipeline/plan.h"
+#include "sherd/puzzle/plan.h"
 
 #include <algorithm>
 #include <optional>
 
 #include <fmt/format.h>
 
-#include "sherd/errors.h"
+#include "sherd/base/errors.h"
 #include "sherd/fracture/spherical_polygon.h"
 #include "sherd/mesh/raycast.h"
-#include "sherd/parallel.h"
+#include "sherd/base/parallel.h"
 #include "sherd/puzzle/base.h"
 #include "sherd/puzzle/engrave.h"
 #include "sherd/puzzle/magnet_plan.h"
@@ -58,37 +58,23 @@ void mark_sectors_with_vertices(const TriMesh& shell, const Pattern& pattern, Pl
   }
 }
 
-BaseOptions base_options(const Config& c) {
-  BaseOptions b;
-  const json& v = c.at("base.pieces");
-  if (v.is_array())
-    b.numbers = v.get<std::vector<int>>();
-  else
-    b.count = v.get<int>();
-  b.fuse_to_core = c.at("base.fuse").get<bool>();
-  return b;
-}
-
 // Magnets, base pieces and engraved numbers (paper sections 4.4 and 4.6).
-void plan_finishing(const Config& c, const Pattern& pattern, const Bvh& shell, const TriMesh* core, Plan& plan) {
-  std::vector<int> base = pick_base_pieces(pattern, base_options(c));
+void plan_finishing(const PlanOptions& o, const Pattern& pattern, const Bvh& shell, const TriMesh* core, Plan& plan) {
+  std::vector<int> base = pick_base_pieces(pattern, o.base);
   for (int i : base) plan.pieces[static_cast<std::size_t>(i)].base = true;
-  MagnetOptions opt = magnet_options(c);
+  const MagnetOptions& opt = o.magnet;
   // A magnet hole in a piece with no core hole to meet holds nothing.
-  if (c.at("magnets.enabled").get<bool>() && core) {
+  if (o.magnets && core) {
     std::vector<std::vector<Vec3>> outlines;
     std::vector<bool> holds;
     for (const auto& p : plan.pieces) outlines.push_back(p.outline), holds.push_back(p.holds_material);
     std::optional<Bvh> core_bvh;
     if (core) core_bvh = build_bvh(*core);
-    std::vector<Vec3> points;
-    std::string file = c.at("magnets.points").get<std::string>();
-    if (!file.empty()) points = read_magnet_points((c.base_dir / file).string());
     MagnetPlan mp = plan_magnets(outlines, holds, base, shell, core_bvh ? &*core_bvh : nullptr, opt, plan.kerf,
-                                 file.empty() ? nullptr : &points);
+                                 o.magnet_points.empty() ? nullptr : &o.magnet_points);
     for (std::size_t i = 0; i < plan.pieces.size(); ++i) plan.pieces[i].magnets = mp.pieces[i];
   }
-  if (!c.at("finish.engrave").get<bool>()) return;
+  if (!o.engrave) return;
   parallel_for(plan.pieces.size(), 0, [&](std::size_t i) {
     PlannedPiece& p = plan.pieces[i];
     if (!p.holds_material) return;
@@ -134,35 +120,17 @@ std::vector<TriMesh> json_solids(const json& j) {
 
 }  // namespace
 
-MagnetOptions magnet_options(const Config& c) {
-  MagnetOptions o;
-  o.diameter = c.at("magnets.diameter").get<double>();
-  o.height = c.at("magnets.height").get<double>();
-  o.diameter_clearance = c.at("magnets.diameter_clearance").get<double>();
-  o.depth_clearance = c.at("magnets.depth_clearance").get<double>();
-  o.edge_margin = c.at("magnets.edge_margin").get<double>();
-  o.skin = c.at("magnets.skin").get<double>();
-  o.k_min = c.at("magnets.k_min").get<int>();
-  o.k_max = c.at("magnets.k_max").get<int>();
-  o.area_per_magnet = c.at("magnets.area_per_magnet").get<double>();
-  o.paper_construction = c.at("magnets.paper_construction").get<bool>();
-  o.clearance = c.at("shell.clearance").get<double>();
-  o.spindle_diameter = c.at("core.spindle_diameter").get<double>();
-  o.sections = c.at("core.sections").get<int>();
-  return o;
-}
-
-Plan make_plan(const Config& c, const TriMesh& shell, const Pattern& pattern, const TriMesh* core) {
+Plan make_plan(const PlanOptions& o, const TriMesh& shell, const Pattern& pattern, const TriMesh* core) {
   Plan plan;
   plan.pattern_kind = pattern.kind;
   plan.seed = pattern.seed;
-  plan.kerf = c.at("sector.kerf").get<double>();
+  plan.kerf = o.kerf;
   Bvh bvh = build_bvh(shell);
   for (const auto& v : shell.vertices) plan.artefact_radius = std::max(plan.artefact_radius, norm(v));
 
   const Vec3 origin{};
-  if (c.at("sector.near").is_number()) {
-    plan.r_near = c.at("sector.near").get<double>();
+  if (o.r_near) {
+    plan.r_near = *o.r_near;
   } else {
     // Inside the material the pieces meet at O: keep the hole at the apex negligible.
     plan.r_near = is_inside(bvh, origin) ? 0.05 : std::max(0.05, 0.5 * distance_to_surface(bvh, origin));
@@ -175,7 +143,7 @@ Plan make_plan(const Config& c, const TriMesh& shell, const Pattern& pattern, co
   opt.r_near = plan.r_near;
   opt.r_far = 2 * plan.artefact_radius + 1;  // replaced below by one radius that suits every sector
   opt.kerf = plan.kerf;
-  opt.max_cap_edge_deg = c.at("sector.cap_edge_deg").get<double>();
+  opt.max_cap_edge_deg = o.cap_edge_deg;
   double r_far = 0;
   for (std::size_t i = 0; i < pattern.fragments.size(); ++i) {
     const Fragment& f = pattern.fragments[i];
@@ -194,12 +162,12 @@ Plan make_plan(const Config& c, const TriMesh& shell, const Pattern& pattern, co
     plan.pieces.push_back(std::move(piece));
   }
   mark_sectors_with_vertices(shell, pattern, plan);
-  plan.r_far = c.at("sector.far").is_number() ? c.at("sector.far").get<double>() : r_far;
+  plan.r_far = o.r_far ? *o.r_far : r_far;
   if (plan.r_far < r_far)
     throw ConfigError(fmt::format("sector.far = {} mm does not reach beyond the artefact: use at least {:.1f} mm or \"auto\"",
                                   plan.r_far, r_far));
   for (auto& p : plan.pieces) p.sector.r_far = plan.r_far;
-  plan_finishing(c, pattern, bvh, core, plan);
+  plan_finishing(o, pattern, bvh, core, plan);
   bool any_empty = std::any_of(plan.pieces.begin(), plan.pieces.end(), [](const PlannedPiece& p) { return !p.holds_material; });
   if (any_empty) plan.suggested_centre = farthest_interior_point(shell, bvh);
   return plan;

@@ -1,4 +1,4 @@
-#include "sherd/shell_quote.h"
+#include "sherd/base/shell_quote.h"
 
 #include <algorithm>
 #include <cctype>

@@ -1,0 +1,53 @@
+#include "sherd/pipeline/options.h"
+
+namespace sherd {
+
+MagnetOptions magnet_options(const Config& c) {
+  MagnetOptions o;
+  o.diameter = c.at("magnets.diameter").get<double>();
+  o.height = c.at("magnets.height").get<double>();
+  o.diameter_clearance = c.at("magnets.diameter_clearance").get<double>();
+  o.depth_clearance = c.at("magnets.depth_clearance").get<double>();
+  o.edge_margin = c.at("magnets.edge_margin").get<double>();
+  o.skin = c.at("magnets.skin").get<double>();
+  o.k_min = c.at("magnets.k_min").get<int>();
+  o.k_max = c.at("magnets.k_max").get<int>();
+  o.area_per_magnet = c.at("magnets.area_per_magnet").get<double>();
+  o.paper_construction = c.at("magnets.paper_construction").get<bool>();
+  o.clearance = c.at("shell.clearance").get<double>();
+  o.spindle_diameter = c.at("core.spindle_diameter").get<double>();
+  o.sections = c.at("core.sections").get<int>();
+  return o;
+}
+
+PlanOptions plan_options(const Config& c) {
+  PlanOptions o;
+  o.kerf = c.at("sector.kerf").get<double>();
+  if (c.at("sector.near").is_number()) o.r_near = c.at("sector.near").get<double>();
+  if (c.at("sector.far").is_number()) o.r_far = c.at("sector.far").get<double>();
+  o.cap_edge_deg = c.at("sector.cap_edge_deg").get<double>();
+  const nlohmann::json& base = c.at("base.pieces");
+  if (base.is_array())
+    o.base.numbers = base.get<std::vector<int>>();
+  else
+    o.base.count = base.get<int>();
+  o.base.fuse_to_core = c.at("base.fuse").get<bool>();
+  o.magnets = c.at("magnets.enabled").get<bool>();
+  o.magnet = magnet_options(c);
+  const std::string points = c.at("magnets.points").get<std::string>();
+  if (o.magnets && !points.empty()) o.magnet_points = read_magnet_points((c.base_dir / points).string());
+  o.engrave = c.at("finish.engrave").get<bool>();
+  return o;
+}
+
+CoreOptions core_options(const Config& c) {
+  CoreOptions core;
+  core.spindle_diameter = c.at("core.spindle_diameter").get<double>();
+  core.sections = c.at("core.sections").get<int>();
+  core.pin_diameter = c.at("core.pin_diameter").get<double>();
+  core.pin_length = c.at("core.pin_length").get<double>();
+  if (c.at("core.flat_bottom").is_number()) core.flat_bottom_z = c.at("core.flat_bottom").get<double>();
+  return core;
+}
+
+}  // namespace sherd

@@ -1,0 +1,22 @@
+#pragma once
+
+#include "sherd/pipeline/config.h"
+#include "sherd/puzzle/magnets.h"
+#include "sherd/puzzle/plan.h"
+#include "sherd/shell/core_layout.h"
+
+namespace sherd {
+
+//! The stages' typed options, read from the configuration's checked keys.
+
+//! magnets.*, with the core's clearance, spindle and sections they must respect.
+MagnetOptions magnet_options(const Config& config);
+
+//! sector.*, base.*, magnets.* and finish.engrave; reads magnets.points (a file
+//! beside the configuration) when it is set. Throws InputError for a bad file.
+PlanOptions plan_options(const Config& config);
+
+//! core.*.
+CoreOptions core_options(const Config& config);
+
+}  // namespace sherd
