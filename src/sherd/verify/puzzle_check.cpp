@@ -1,0 +1,124 @@
+#include "sherd/verify/puzzle_check.h"
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "sherd/base/errors.h"
+#include "sherd/base/parallel.h"
+#include "sherd/mesh/measure.h"
+#include "sherd/mesh/raycast.h"
+#include "sherd/mesh/read_mesh.h"
+#include "sherd/puzzle/magnet_plan.h"
+
+namespace sherd {
+namespace {
+
+CoreCheck check_core_stl(const std::string& name, const std::filesystem::path& stl) {
+  CoreCheck c;
+  c.name = name;
+  if (!std::filesystem::exists(stl)) {
+    c.problems = {fmt::format("{} is missing: run `sherd render`", stl.string())};
+    return c;
+  }
+  c.present = true;
+  c.topology = analyze(read_mesh(stl));
+  const TopologyReport& r = c.topology;
+  if (!(r.closed() && r.consistently_oriented && r.volume > 0)) c.problems = {r.summary()};
+  return c;
+}
+
+}  // namespace
+
+bool PuzzleCheck::ok() const {
+  if (!report.ok() || !core_hole_problems.empty()) return false;
+  for (const PieceVerdict& p : pieces)
+    if (!p.problems.empty()) return false;
+  for (const CoreCheck& c : core)
+    if (!c.ok()) return false;
+  return true;
+}
+
+PuzzleCheck check_puzzle(const Plan& plan, const Pattern& pattern, const TriMesh& shell,
+                         const std::function<std::filesystem::path(const std::string&)>& stl_of,
+                         const std::vector<std::string>& core_targets, const PuzzleCheckOptions& opt) {
+  // Magnet holes first: what they measure removed goes back into the volume sum.
+  const Bvh shell_bvh = build_bvh(shell);
+  const MagnetOptions& mopt = opt.magnets;
+  MagnetPlan mp;
+  for (const auto& p : plan.pieces) {
+    mp.pieces.push_back(p.magnets);
+    if (p.base) mp.base.push_back(p.index);
+  }
+  const std::vector<HoleCylinder> all_core_holes = core_holes(mp, mopt);
+  const double shell_clearance = clearance_at_origin(shell_bvh);
+  const PointSet shell_vertices(shell.vertices);
+  const bool has_core = !core_targets.empty();
+
+  // Each piece's STL is read once and checked on its own thread: its shape,
+  // its magnet holes and the size measures.
+  const std::size_t n = plan.pieces.size();
+  std::vector<PieceSpec> specs(n);
+  std::vector<PieceCheck> checks(n);
+  PuzzleCheck out;
+  out.pieces.resize(n);
+  parallel_for(n, 0, [&](std::size_t i) {
+    const PlannedPiece& p = plan.pieces[i];
+    PieceSpec spec{p.name, stl_of(p.name), p.outline, p.holds_material};
+    PieceVerdict& v = out.pieces[i];
+    v.magnets.planned = p.magnets.planned;
+    v.magnets.placed = p.magnets.magnets.size();
+    v.magnets.base = p.base;
+    v.magnets.engraved = !p.engraving.empty();
+    for (const auto& problem : p.magnets.problems) v.magnets.problems.push_back("plan: " + problem);
+    std::optional<TriMesh> mesh;
+    try {
+      if (std::filesystem::exists(spec.stl)) mesh = read_mesh(spec.stl);
+    } catch (const InputError&) {
+    }
+    if (!mesh) {
+      checks[i] = check_piece(spec, opt.verify);  // says what is wrong with the file
+    } else {
+      if (p.holds_material && !mopt.paper_construction) {
+        MagnetCheckOptions mco;
+        mco.shell_clearance_at_origin = shell_clearance;
+        mco.shell_vertices = &shell_vertices;
+        if (!p.engraving.empty()) mco.allowed.push_back({p.engraving_centre, p.engraving_radius + 0.01});
+        MagnetCheck mc = check_magnets(p.name, *mesh, shell_bvh, p.outline, plan.kerf, piece_holes(p.magnets, mopt),
+                                       all_core_holes, mopt, mco);
+        for (const auto& h : mc.holes) spec.removed_volume += h.removed_volume;
+        for (const auto& problem : mc.problems) v.magnets.problems.push_back(problem);
+        v.magnets.measured = std::move(mc);
+      }
+      checks[i] = check_piece_mesh(spec, *mesh, opt.verify);
+      v.metrics = measure_piece_stl(*mesh, pattern.fragments.at(static_cast<std::size_t>(p.index)));
+    }
+    specs[i] = std::move(spec);
+  });
+  out.report = sum_up(specs, std::move(checks), signed_volume(shell), opt.verify);
+
+  for (std::size_t i = 0; i < n; ++i) {
+    const PlannedPiece& planned = plan.pieces[i];
+    PieceVerdict& v = out.pieces[i];
+    if (v.magnets.measured && !v.magnets.measured->ok()) v.problems.push_back("magnets: " + v.magnets.problems.at(0));
+    // A fused base piece is printed as part of the core: its own STL only checks the cut.
+    // A sector with no material (it faces an open mouth) has no piece to print.
+    v.print = !(planned.base && opt.fused_base) && planned.holds_material;
+    PieceGates gates;
+    gates.printed = v.print;
+    gates.needs_magnets = has_core && opt.magnets_enabled && !planned.base;
+    gates.k_min = mopt.k_min;
+    gates.min_size_across = opt.min_size_across;
+    const int found = v.magnets.measured ? v.magnets.measured->found : static_cast<int>(v.magnets.placed);
+    for (const auto& problem :
+         gate_problems(out.report.pieces[i], v.metrics ? v.metrics->size_across : INFINITY, found, gates))
+      v.problems.push_back(problem);
+  }
+  // Core and sections: printable solids too, though in no sector.
+  for (const auto& t : core_targets) out.core.push_back(check_core_stl(t, stl_of(t)));
+  out.core_holes = all_core_holes.size();
+  if (has_core) out.core_hole_problems = check_core_holes(all_core_holes, mopt);
+  return out;
+}
+
+}  // namespace sherd

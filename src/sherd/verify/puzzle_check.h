@@ -1,0 +1,75 @@
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sherd/fracture/pattern.h"
+#include "sherd/mesh/mesh.h"
+#include "sherd/mesh/topology.h"
+#include "sherd/puzzle/magnets.h"
+#include "sherd/puzzle/plan.h"
+#include "sherd/search/metrics.h"
+#include "sherd/verify/magnet_check.h"
+#include "sherd/verify/verify.h"
+
+namespace sherd {
+
+//! One piece's magnets: as planned, and as measured on its STL.
+struct PieceMagnets {
+  int planned = 0;
+  std::size_t placed = 0;
+  bool base = false, engraved = false;
+  //! The plan's problems ("plan: ..."), then what the STL showed.
+  std::vector<std::string> problems;
+  //! The holes found in the STL; none when not measured (no STL, empty
+  //! sector, or the paper's construction, whose holes are not prisms).
+  std::optional<MagnetCheck> measured;
+};
+
+//! What verify found on one piece besides its shape (VerifyReport::pieces).
+struct PieceVerdict {
+  std::optional<PieceMetrics> metrics;  //!< size across and outer area measured on the STL
+  PieceMagnets magnets;
+  bool print = true;                    //!< printed on its own (not fused to the core, not an empty sector)
+  std::vector<std::string> problems;    //!< the magnets' and the quality gates' (shape problems are in the report)
+};
+
+//! The core or one core section.
+struct CoreCheck {
+  std::string name;
+  bool present = false;
+  TopologyReport topology;
+  std::vector<std::string> problems;
+  bool ok() const { return present && problems.empty(); }
+};
+
+//! Every check of a rendered puzzle.
+struct PuzzleCheck {
+  VerifyReport report;                        //!< shapes, sectors and the volume sum
+  std::vector<PieceVerdict> pieces;           //!< per report.pieces[i]
+  std::vector<CoreCheck> core;
+  std::size_t core_holes = 0;                 //!< magnet holes in the core
+  std::vector<std::string> core_hole_problems;
+  bool ok() const;
+};
+
+struct PuzzleCheckOptions {
+  VerifyOptions verify;
+  MagnetOptions magnets;
+  bool magnets_enabled = true;     //!< magnets.enabled: pieces need them when there is a core
+  bool fused_base = false;         //!< base.fuse: base pieces print as part of the core
+  double min_size_across = 50.8;   //!< mm, the size gate
+};
+
+//! Checks the STLs of a puzzle: each piece (its file `stl_of(name)`) for shape,
+//! sector, magnet holes and the quality gates, on its own thread; the volume
+//! sum; the core and its sections (`core_targets`, files `stl_of(name)`); the
+//! core's holes. Never throws for a bad or missing STL: that is a problem.
+PuzzleCheck check_puzzle(const Plan& plan, const Pattern& pattern, const TriMesh& shell,
+                         const std::function<std::filesystem::path(const std::string&)>& stl_of,
+                         const std::vector<std::string>& core_targets, const PuzzleCheckOptions& opt);
+
+}  // namespace sherd
