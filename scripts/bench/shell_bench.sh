@@ -6,7 +6,7 @@ set -eu
 build=${1:-build}
 triangles=${2:-1300000}
 voxel=${3:-0}
-bench="$build/src/sherd/shell/sherd_shell_bench"
+bench="$build/scripts/bench/sherd_shell_bench"
 [ -x "$bench" ] || { echo "shell_bench: build the target sherd_shell_bench in $build first" >&2; exit 1; }
 log=$(mktemp)
 /usr/bin/time -v "$bench" "$triangles" "$voxel" 2>"$log"

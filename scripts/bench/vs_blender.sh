@@ -57,7 +57,7 @@ EOF
     # it (importing the piece's chunk of the shell), and importing the whole
     # shell as the paper's pipeline did (its Table 2).
     scad="$work/sherd-$t/scad/piece_01.scad"
-    sed 's/^piece(chunk_file,/piece(shell_file,/' "$scad" > "$work/sherd-$t/scad/piece_01_whole_shell.scad"
+    sed 's/^sherd_piece(chunk_file,/sherd_piece(shell_file,/' "$scad" > "$work/sherd-$t/scad/piece_01_whole_shell.scad"
     for variant in piece_01 piece_01_whole_shell; do
       s0=$(date +%s.%N)
       openscad -o "$work/cgal-$variant.stl" "$work/sherd-$t/scad/$variant.scad" > "$work/cgal-$t-$variant.log" 2>&1 || true

@@ -32,7 +32,7 @@ struct Engine {
 struct EngineRequest {
   std::string engine = "auto";         //!< auto | manifold | cgal
   std::string openscad_path;           //!< --openscad PATH (native binary or the .mjs launcher)
-  std::filesystem::path sherd_root;    //!< holds scripts/ and node_modules/; empty = the source tree
+  std::filesystem::path sherd_root;    //!< holds scripts/ and node_modules/; empty = $SHERD_ROOT, else found above the program
 };
 
 //! Finds an engine: a native openscad with --backend=manifold, else the

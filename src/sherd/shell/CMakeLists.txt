@@ -34,6 +34,3 @@ add_dependencies(sherd_shell sherd_vdb)
 
 # Times make_shell_surfaces on a 1.3 M-triangle urn wall (scripts/bench/shell_bench.sh);
 # it borrows the test fixtures' surface of revolution.
-add_executable(sherd_shell_bench shell_bench_main.cpp)
-target_include_directories(sherd_shell_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-target_link_libraries(sherd_shell_bench PRIVATE sherd_shell sherd_warnings)
