@@ -17,7 +17,7 @@
 //              for the near cap (radius r_near) and the far cap (r_far). The
 //              caps are flat between points, so r_far must leave room
 //              (sherd chooses it so every flat triangle clears the artefact).
-module sector(dirs, cap, n_outline, r_near, r_far) {
+module sherd_sector(dirs, cap, n_outline, r_near, r_far) {
   n = len(dirs);
   near_cap = [for (t = cap) [t[0], t[1], t[2]]];
   far_cap = [for (t = cap) [n + t[0], n + t[2], n + t[1]]];
@@ -32,7 +32,7 @@ module sector(dirs, cap, n_outline, r_near, r_far) {
 
 // Corner order of a kerf slab, like a unit cube's (x + 2y + 4z): x radial
 // (near, far), y along the edge (start, end), z across the wall.
-_box_faces = [[1, 3, 2, 0], [6, 7, 5, 4], [4, 5, 1, 0], [3, 7, 6, 2], [2, 6, 4, 0], [5, 7, 3, 1]];
+sherd_box_faces = [[1, 3, 2, 0], [6, 7, 5, 4], [4, 5, 1, 0], [3, 7, 6, 2], [2, 6, 4, 0], [5, 7, 3, 1]];
 
 // The gap between neighbouring pieces: everything within kerf/2 of the
 // fracture surface (the walls of all outline edges). Each wall becomes a slab
@@ -41,7 +41,7 @@ _box_faces = [[1, 3, 2, 0], [6, 7, 5, 4], [4, 5, 1, 0], [3, 7, 6, 2], [2, 6, 4, 
 // cylinder of radius kerf/2 around the corner line) rounds the gap, so the gap
 // stays kerf wide along ragged fracture lines too. Neighbours cut the same
 // slabs from their side.
-module kerf_walls(outline, r_near, r_far, kerf, sides = 12) {
+module sherd_kerf_walls(outline, r_near, r_far, kerf, sides = 12) {
   m = len(outline);
   h = kerf / 2;
   r0 = 0.5 * r_near;   // past the near cap, inside the core
@@ -53,7 +53,7 @@ module kerf_walls(outline, r_near, r_far, kerf, sides = 12) {
     polyhedron(points = [for (k = [0 : 7])
                            (k % 2 == 1 ? r1 : r0) * (floor(k / 2) % 2 == 1 ? b : a)
                            + (k >= 4 ? h : -h) * nrm],
-               faces = _box_faces);
+               faces = sherd_box_faces);
   }
   for (i = [0 : m - 1]) {
     p = outline[(i + m - 1) % m];
@@ -61,13 +61,15 @@ module kerf_walls(outline, r_near, r_far, kerf, sides = 12) {
     r = outline[(i + 1) % m];
     // p . (q x r) < 0: the outline turns right at q, a reflex corner. Convex
     // corners need no post: the two slabs already cover them.
-    if (p * cross(q, r) < 0) kerf_post(q, r0, r1, h, sides);
+    if (p * cross(q, r) < 0) sherd_hole(q, r0, r1, h, sides);
   }
 }
 
 // A prism around the radial line through unit vector axis, from radius r0 to
-// r1, circumscribing a cylinder of radius h.
-module kerf_post(axis, r0, r1, h, sides) {
+// r1 mm from O, circumscribing a cylinder of radius h: the kerf's posts, the
+// pieces' magnet holes and (through shell_lib.scad) the core's, so a piece's
+// hole and the core's hole on the same axis share their corners.
+module sherd_hole(axis, r0, r1, h, sides) {
   u0 = cross(axis, abs(axis[0]) < 0.9 ? [1, 0, 0] : [0, 1, 0]);
   u = u0 / norm(u0);
   w = cross(axis, u);
@@ -81,13 +83,13 @@ module kerf_post(axis, r0, r1, h, sides) {
 }
 
 // The shell inside the sector, minus the kerf.
-module piece_body(shell_file, dirs, cap, n_outline, r_near, r_far, kerf = 0) {
+module sherd_piece_body(shell_file, dirs, cap, n_outline, r_near, r_far, kerf = 0) {
   difference() {
     intersection() {
       import(shell_file);
-      sector(dirs, cap, n_outline, r_near, r_far);
+      sherd_sector(dirs, cap, n_outline, r_near, r_far);
     }
-    if (kerf > 0) kerf_walls([for (i = [0 : n_outline - 1]) dirs[i]], r_near, r_far, kerf);
+    if (kerf > 0) sherd_kerf_walls([for (i = [0 : n_outline - 1]) dirs[i]], r_near, r_far, kerf);
   }
 }
 
@@ -103,15 +105,15 @@ module piece_body(shell_file, dirs, cap, n_outline, r_near, r_far, kerf = 0) {
 //                moved offset mm towards O, subtracted (the hole then ends
 //                offset mm before the outer face).
 //   engraving:   [[points, faces], ...] polyhedra cut into the inner face.
-module piece(shell_file, dirs, cap, n_outline, r_near, r_far, kerf = 0, holes = [], paper_holes = [],
-             engraving = [], hole_sides = 32) {
+module sherd_piece(shell_file, dirs, cap, n_outline, r_near, r_far, kerf = 0, holes = [], paper_holes = [],
+                   engraving = [], hole_sides = 32) {
   difference() {
-    piece_body(shell_file, dirs, cap, n_outline, r_near, r_far, kerf);
-    for (h = holes) kerf_post(h[0], h[1], h[2], h[3], hole_sides);
+    sherd_piece_body(shell_file, dirs, cap, n_outline, r_near, r_far, kerf);
+    for (h = holes) sherd_hole(h[0], h[1], h[2], h[3], hole_sides);
     for (h = paper_holes)
       translate(-h[2] * h[0]) intersection() {
-        piece_body(shell_file, dirs, cap, n_outline, r_near, r_far, kerf);
-        kerf_post(h[0], 0, h[3], h[1], hole_sides);
+        sherd_piece_body(shell_file, dirs, cap, n_outline, r_near, r_far, kerf);
+        sherd_hole(h[0], 0, h[3], h[1], hole_sides);
       }
     for (e = engraving) polyhedron(points = e[0], faces = e[1]);
   }

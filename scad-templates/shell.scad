@@ -2,6 +2,9 @@
 // shell.scad, core.scad and core_section_K.scad `use` this file; the offset
 // surfaces (outer, inner, core) come from sherd as STL. Edit freely.
 
+// sherd_hole: the magnet-hole prism the pieces use too.
+use <puzzle.scad>
+
 // The shell: the outer solid minus the cavity (the inward offset at t). At an
 // open mouth the cavity surface pokes out through the outer cap, so the
 // difference leaves the mouth open with a rim of width t.
@@ -47,22 +50,6 @@ module sherd_core(core, spindle_d, size, frame = undef, bottom_z = undef, holes 
     for (h = holes) sherd_hole(h[0], h[1], h[2], h[3], hole_sides);
     for (g = grooves) polyhedron(points = g[0], faces = g[1]);
   }
-}
-
-// A prism around the radial line through unit vector axis, from r0 to r1 mm
-// from O, circumscribing a cylinder of radius r (as puzzle.scad's kerf_post,
-// so piece and core holes share corners).
-module sherd_hole(axis, r0, r1, r, sides) {
-  u0 = cross(axis, abs(axis[0]) < 0.9 ? [1, 0, 0] : [0, 1, 0]);
-  u = u0 / norm(u0);
-  w = cross(axis, u);
-  rho = r / cos(180 / sides);
-  points = [for (ring = [0 : 1], j = [0 : sides - 1])
-              (ring == 0 ? r0 : r1) * axis + rho * (cos(360 * j / sides) * u + sin(360 * j / sides) * w)];
-  faces = concat([[for (j = [0 : sides - 1]) j]],
-                 [[for (j = [sides - 1 : -1 : 0]) sides + j]],
-                 [for (j = [0 : sides - 1]) [j, sides + j, sides + (j + 1) % sides, (j + 1) % sides]]);
-  polyhedron(points = points, faces = faces);
 }
 
 // The wedge between the vertical half-planes at angles a0 < a1 (degrees) through the z axis.

@@ -14,6 +14,7 @@
 #include "sherd/mesh/read_mesh.h"
 #include "sherd/mesh/topology.h"
 #include "sherd/shell/shell.h"
+#include "sherd/scad/emit.h"
 #include "sherd/scad/shell_scad.h"
 #include "shell_fixtures.h"
 
@@ -34,6 +35,7 @@ class Rendered {
     write_stl(s.inner, dir_ / "mesh/inner.stl");
     write_stl(s.core, dir_ / "mesh/core_surface.stl");
     write("shell_lib", shell_library_scad());
+    write("puzzle", puzzle_library_scad());
   }
   ~Rendered() { fs::remove_all(dir_); }
   void write(const std::string& name, const std::string& text) {

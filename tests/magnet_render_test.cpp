@@ -67,7 +67,7 @@ TEST(MagnetRender, PieceWithHolesAndNumberPassesTheChecks) {
   for (std::size_t i = 0; i < g.cap_triangles.size(); ++i)
     s += fmt::format("{}[{}, {}, {}]", i ? ", " : "", g.cap_triangles[i][0], g.cap_triangles[i][1], g.cap_triangles[i][2]);
   s += "];\n";
-  s += fmt::format("piece(\"shell.stl\", dirs, cap, {}, {}, {}, {}, holes = {}, engraving = {});\n", g.outline_size,
+  s += fmt::format("sherd_piece(\"shell.stl\", dirs, cap, {}, {}, {}, {}, holes = {}, engraving = {});\n", g.outline_size,
                    g.r_near, g.r_far, kerf, holes_scad(holes), solids_scad(engraving->solids));
   { std::ofstream(dir / "piece.scad") << s; }
   const int rc = std::system(("cd " + shell_quote(dir.string()) + " && " + cmd + " -o piece.stl piece.scad > log.txt 2>&1").c_str());
@@ -125,7 +125,7 @@ TEST(MagnetRender, PaperConstructionCutsTheSameHoles) {
   s += "];\ncap = [";
   for (std::size_t i = 0; i < g.cap_triangles.size(); ++i)
     s += fmt::format("{}[{}, {}, {}]", i ? ", " : "", g.cap_triangles[i][0], g.cap_triangles[i][1], g.cap_triangles[i][2]);
-  s += fmt::format("];\npiece(\"shell.stl\", dirs, cap, {}, {}, {}, 0, paper_holes = {});\n", g.outline_size, g.r_near,
+  s += fmt::format("];\nsherd_piece(\"shell.stl\", dirs, cap, {}, {}, {}, 0, paper_holes = {});\n", g.outline_size, g.r_near,
                    g.r_far, paper_holes_scad(paper_holes(placement.magnets, opt, bvh)));
   { std::ofstream(dir / "piece.scad") << s; }
   ASSERT_EQ(std::system(("cd " + shell_quote(dir.string()) + " && " + cmd + " -o piece.stl piece.scad > log.txt 2>&1").c_str()), 0);

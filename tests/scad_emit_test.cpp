@@ -245,7 +245,7 @@ double write_octant_piece(const fs::path& d, double kerf) {
   p.sector.r_far = far_radius_for(p.sector, half * std::sqrt(3.0));
   p.kerf = kerf;
   p.shell_path = "../mesh/cube.stl";
-  ParamsScad params{p.shell_path, p.sector.r_near, p.sector.r_far, kerf, "", {}};
+  ParamsScad params{p.shell_path, p.sector.r_near, p.sector.r_far, kerf, "", std::nullopt, {}};
   write_text_atomic(d / "scad" / "puzzle.scad", puzzle_library_scad());
   write_text_atomic(d / "scad" / "params.scad", params_scad(params));
   write_text_atomic(d / "scad" / "piece_01.scad", piece_scad(p));

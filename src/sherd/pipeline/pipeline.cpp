@@ -373,9 +373,13 @@ void run_scad(const Config& c, const RunFlags& flags) {
   params.r_near = plan.r_near;
   params.r_far = plan.r_far;
   params.kerf = plan.kerf;
+  MagnetOptions mopt = magnet_options(c);
+  const bool any_holes = !mopt.paper_construction && std::any_of(plan.pieces.begin(), plan.pieces.end(), [](const PlannedPiece& p) {
+    return !p.magnets.magnets.empty();
+  });
+  if (any_holes) params.magnet_hole_radius = (mopt.diameter + mopt.diameter_clearance) / 2;
   write_text_atomic(out.scad("params"), params_scad(params));
   MakefileSpec mk;
-  MagnetOptions mopt = magnet_options(c);
   std::optional<Bvh> paper_shell;  // the paper's hole construction needs the shell's faces
   if (mopt.paper_construction) paper_shell = build_bvh(read_mesh(out.shell()));
   for (const PlannedPiece* p : cut_pieces(plan)) {
@@ -402,6 +406,7 @@ void run_scad(const Config& c, const RunFlags& flags) {
       s.holes = piece_holes(p->magnets, mopt);
     }
     s.hole_sides = mopt.sides;
+    s.magnet_hole_radius = params.magnet_hole_radius;
     s.engraving = p->engraving;
     write_text_atomic(out.scad(p->name), piece_scad(s));
     mk.targets.push_back(p->name);
@@ -414,7 +419,7 @@ void run_scad(const Config& c, const RunFlags& flags) {
     }
   if (!mk.targets.empty() && fs::exists(out.scad("shell"))) {
     mk.mesh_targets = {"shell"};
-    mk.mesh_inputs = {"mesh/outer.stl", "mesh/inner.stl", "scad/shell_lib.scad"};
+    mk.mesh_inputs = {"mesh/outer.stl", "mesh/inner.stl", "scad/shell_lib.scad", "scad/puzzle.scad"};
     mk.shared_inputs.push_back("mesh/core_surface.stl");
   }
   try {
@@ -459,7 +464,7 @@ bool run_render(const Config& c, const RunFlags& flags) {
     j.name = t;
     j.scad = out.scad(t);
     j.output = out.stl(t);
-    j.inputs = {out.mesh_dir() / "core_surface.stl", out.scad("shell_lib")};
+    j.inputs = {out.mesh_dir() / "core_surface.stl", out.scad("shell_lib"), out.scad("puzzle")};
     if (c.at("base.fuse").get<bool>()) j.inputs.push_back(out.mesh_dir() / "outer.stl");  // the fused solid
     std::error_code ec;
     j.cost = static_cast<double>(fs::file_size(j.inputs.front(), ec));

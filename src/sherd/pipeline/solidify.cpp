@@ -142,6 +142,7 @@ std::vector<std::string> write_core_inputs(const Config& c, const ShellSurfaces&
   for (int k = 0; core.sections > 1 && k < core.sections; ++k) targets.push_back(fmt::format("core_section_{}", k + 1));
   std::filesystem::create_directories(out.scad_dir());
   write_text_atomic(out.scad("shell_lib"), shell_library_scad());
+  write_text_atomic(out.scad("puzzle"), puzzle_library_scad());  // shell_lib uses its sherd_hole
   return targets;
 }
 
@@ -184,7 +185,7 @@ Solidified solidify(const Config& c, const TriMesh& scan, const Layout& out, con
   job.name = "shell";
   job.scad = out.scad("shell");
   job.output = out.shell();
-  job.inputs = {out.mesh_dir() / "outer.stl", out.mesh_dir() / "inner.stl", out.scad("shell_lib")};
+  job.inputs = {out.mesh_dir() / "outer.stl", out.mesh_dir() / "inner.stl", out.scad("shell_lib"), out.scad("puzzle")};
   RenderOptions ro;
   ro.jobs = 1;
   ro.timeout_s = c.at("render.timeout").get<double>();

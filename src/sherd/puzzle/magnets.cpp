@@ -29,7 +29,7 @@ void check_options(const MagnetOptions& o) {
   if (!(o.grid_step > 0) || o.sides < 6) throw ConfigError("magnets.grid_step must be > 0 and magnets.sides >= 6");
 }
 
-//! Unit vectors u, w perpendicular to axis, chosen as puzzle.scad's magnet_hole and kerf_post do.
+//! Unit vectors u, w perpendicular to axis, chosen as puzzle.scad's sherd_hole does.
 void hole_frame(const Vec3& axis, Vec3& u, Vec3& w) {
   u = normalized(cross(axis, std::abs(axis.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0}));
   w = cross(axis, u);

@@ -77,8 +77,10 @@ std::string piece_scad(const PieceScad& p) {
   s += "];\n\n";
   std::string extra;
   if (!p.holes.empty()) {
-    s += "// Magnet holes: [axis, r0, r1, radius], from r0 (inside the inner face) to the bottom at r1, mm from O.\n";
-    s += "holes = " + holes_scad(p.holes) + ";\n";
+    s += "// Magnet holes: [axis, r0, r1, radius], from r0 (inside the inner face) to the bottom at r1, mm from O;\n"
+         "// magnet_hole_r is in params.scad.\n";
+    s += "holes = " + holes_scad(p.holes, p.magnet_hole_radius ? kMagnetHoleRadius : "",
+                                 p.magnet_hole_radius.value_or(0)) + ";\n";
     extra += ", holes = holes";
   }
   if (!p.paper_holes.empty()) {
@@ -103,7 +105,7 @@ std::string piece_scad(const PieceScad& p) {
     s += "chunk_file = " + scad_string_literal(p.chunk_path) + ";\n";
     solid = "chunk_file";
   }
-  s += "piece(" + solid + ", concat(outline, steiner), cap, len(outline), r_near, r_far, kerf" + extra + ");\n";
+  s += "sherd_piece(" + solid + ", concat(outline, steiner), cap, len(outline), r_near, r_far, kerf" + extra + ");\n";
   return s;
 }
 
@@ -120,6 +122,11 @@ std::string params_scad(const ParamsScad& p) {
   s += fmt::format("r_near = {};\nr_far = {};\n", scad_number(p.r_near), scad_number(p.r_far));
   s += "// Gap between neighbouring pieces, mm (0: pieces fit exactly).\n";
   s += fmt::format("kerf = {};\n", scad_number(p.kerf));
+  if (p.magnet_hole_radius) {
+    s += "// Magnet hole radius, mm: (magnets.diameter + magnets.diameter_clearance) / 2; each\n"
+         "// hole is a prism around that circle (so the magnet always fits). The holes name it.\n";
+    s += fmt::format("{} = {};\n", kMagnetHoleRadius, scad_number(*p.magnet_hole_radius, kHoleDigits));
+  }
   for (const auto& [name, value] : p.extra) {
     const bool ok = !name.empty() && !std::isdigit(static_cast<unsigned char>(name[0])) &&
                     std::all_of(name.begin(), name.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });

@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -29,6 +30,8 @@ struct PieceScad {
   std::vector<PaperHole> paper_holes;  //!< the paper's construction instead of holes; empty = none
   std::vector<TriMesh> engraving;      //!< the engraved number's solids (Engraving::solids); empty = none
   int hole_sides = 32;       //!< MagnetOptions::sides
+  //! params.scad's magnet_hole_r: holes of this radius name it; none = numbers.
+  std::optional<double> magnet_hole_radius;
   //! If not empty: the piece imports this closed part of the shell near its
   //! sector (relative to scad/, e.g. "../mesh/chunks/piece_01.stl") instead of
   //! params.scad's shell_file; the result is the same, the import smaller.
@@ -43,7 +46,8 @@ struct ParamsScad {
   double r_far = 0;        //!< far radius of every sector, mm (the largest any piece needs)
   double kerf = 0;         //!< gap between neighbouring pieces, mm
   std::string comment;     //!< header lines, may be empty
-  //! More named numbers (magnet sizes, ...), written as `name = value;`.
+  std::optional<double> magnet_hole_radius;  //!< written as magnet_hole_r; none = no magnets
+  //! More named numbers, written as `name = value;`.
   std::vector<std::pair<std::string, double>> extra;
 };
 

@@ -7,18 +7,17 @@
 namespace sherd {
 namespace {
 
-constexpr int kHoleDigits = 11;
-
 std::string number(double x) { return scad_number(x, kHoleDigits); }
 
 }  // namespace
 
-std::string holes_scad(const std::vector<HoleCylinder>& holes) {
+std::string holes_scad(const std::vector<HoleCylinder>& holes, const std::string& radius_name, double named_radius) {
   std::string s = "[";
   for (std::size_t i = 0; i < holes.size(); ++i) {
     const HoleCylinder& h = holes[i];
     s += fmt::format("{}[[{}, {}, {}], {}, {}, {}]", i ? ",\n  " : "", number(h.axis.x), number(h.axis.y),
-                     number(h.axis.z), number(h.r0), number(h.r1), number(h.radius));
+                     number(h.axis.z), number(h.r0), number(h.r1),
+                     !radius_name.empty() && h.radius == named_radius ? radius_name : number(h.radius));
   }
   return s + "]";
 }

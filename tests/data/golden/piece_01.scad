@@ -46,4 +46,4 @@ cap = [[5, 6, 4], [8, 9, 4], [10, 11, 4], [7, 16, 5], [13, 14, 6], [4, 12, 7], [
   [20, 21, 2], [19, 9, 8], [20, 2, 9], [1, 21, 19], [21, 1, 2], [21, 20, 19], [23, 24, 3], [22, 11, 10],
   [23, 3, 11], [2, 24, 22], [24, 2, 3], [24, 23, 22]];
 
-piece(shell_file, concat(outline, steiner), cap, len(outline), r_near, r_far, kerf);
+sherd_piece(shell_file, concat(outline, steiner), cap, len(outline), r_near, r_far, kerf);
