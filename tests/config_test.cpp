@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <regex>
+
 #include "sherd/base/errors.h"
 
 namespace sherd {
@@ -62,6 +64,21 @@ TEST(Config, OutOfRangeValuesNameTheFieldAndTheFix) {
   EXPECT_NE(error_of(json{{"input", "a.stl"}, {"mesh", {{"up", "w"}}}}).find("mesh.up"), std::string::npos);
   EXPECT_NE(error_of(json{{"input", "a.stl"}, {"render", {{"engine", "blender"}}}}).find("render.engine"), std::string::npos);
   EXPECT_NE(error_of(json{{"input", "a.stl"}, {"pattern", {{"pieces", "many"}}}}).find("must be a whole number"), std::string::npos);
+}
+
+TEST(Config, EveryKeyIsCheckedByItsRule) {
+  // A null is not a value (JSON's merge would drop the key): the key and the fix, no crash.
+  for (const char* k : {"input", "pattern.seed", "pattern.pieces", "sector.kerf"}) {
+    json user = {{"input", "a.stl"}};
+    user[json::json_pointer("/" + std::regex_replace(std::string(k), std::regex("\\."), "/"))] = nullptr;
+    EXPECT_NE(error_of(user).find(std::string(k) + " = null is not a value"), std::string::npos) << k;
+  }
+  // Every key's default passes its own rule; a value of the wrong kind fails it, naming the key.
+  for (const auto& k : config_keys()) {
+    json user = {{"input", "a.stl"}};
+    user[json::json_pointer("/" + std::regex_replace(k.key, std::regex("\\."), "/"))] = json::array({"x", "y"});
+    EXPECT_NE(error_of(user).find(k.key + " = "), std::string::npos) << k.key;
+  }
 }
 
 TEST(Config, MissingInputSaysWhatToAdd) {

@@ -15,92 +15,181 @@ namespace {
 using nlohmann::json;
 
 const json kAuto = "auto";
+constexpr double kBig = 1e300;
+
+KeyRule text() { return {}; }
+KeyRule flag() { return {KeyRule::Kind::flag, -kBig, kBig, false, "", {}, {}, ""}; }
+//! A number in [lo, hi] (lo excluded when lo_open); hi >= 1e300: no upper bound.
+KeyRule number(double lo, double hi, bool lo_open, std::string unit = "", std::vector<std::string> words = {}) {
+  return {KeyRule::Kind::number, lo, hi, lo_open, std::move(unit), std::move(words), {}, ""};
+}
+KeyRule positive(std::string unit, std::vector<std::string> words = {}) {
+  return number(0, kBig, true, std::move(unit), std::move(words));
+}
+KeyRule any_number() { return number(-kBig, kBig, false); }
+KeyRule whole(double lo = -kBig, double hi = kBig) { return {KeyRule::Kind::whole, lo, hi, false, "", {}, {}, ""}; }
+KeyRule choice(std::vector<std::string> words) {
+  return {KeyRule::Kind::choice, -kBig, kBig, false, "", std::move(words), {}, ""};
+}
+KeyRule custom(std::function<bool(const json&)> accepts, std::string expected) {
+  return {KeyRule::Kind::custom, -kBig, kBig, false, "", {}, std::move(accepts), std::move(expected)};
+}
+bool is_vector3(const json& v) {
+  return v.is_array() && v.size() == 3 && std::all_of(v.begin(), v.end(), [](const json& x) { return x.is_number(); });
+}
 
 std::vector<ConfigKey> make_keys() {
   return {
-      {"name", "", "Puzzle name; default: the input file's stem. Names the output folder."},
+      {"name", "", "Puzzle name; default: the input file's stem. Names the output folder.",
+       text()},
       {"input", "", "Artefact: a closed mesh (STL, OBJ, PLY, OFF, glTF...), or an urn profile .json "
-                    "(procedural artefact). Relative to the config file."},
-      {"output", "", "Output folder; default out/NAME. Relative to the current directory."},
-      {"mesh.up", "z", "Up axis of the input: x, y or z (scans often come y-up)."},
-      {"mesh.height", 300.0, "Height the artefact is scaled to, in mm (paper: 300)."},
+                    "(procedural artefact). Relative to the config file.",
+       text()},
+      {"output", "", "Output folder; default out/NAME. Relative to the current directory.",
+       text()},
+      {"mesh.up", "z", "Up axis of the input: x, y or z (scans often come y-up).",
+       choice({"x", "y", "z", "+x", "+y", "+z"})},
+      {"mesh.height", 300.0, "Height the artefact is scaled to, in mm (paper: 300).",
+       positive(" mm")},
       {"mesh.centre", kAuto,
        "Sphere centre O: \"auto\" (bounding-box centre), \"interior\" (the interior point farthest "
-       "from the surface) or [x, y, z] in mm in the scaled frame."},
-      {"mesh.triangles", 60000, "Triangle count when the input is a procedural urn profile."},
+       "from the surface) or [x, y, z] in mm in the scaled frame.",
+       custom([](const json& v) { return v == kAuto || v == "interior" || is_vector3(v); }, "must be \"auto\", \"interior\" or [x, y, z]")},
+      {"mesh.triangles", 60000, "Triangle count when the input is a procedural urn profile.",
+       whole(100, 20e6)},
       {"mesh.preview_triangles", 0, "Preview: simplify the shell to about this many triangles (paper: 800) to try "
-                                     "patterns fast; 0 = full resolution. `--preview` sets 800."},
+                                     "patterns fast; 0 = full resolution. `--preview` sets 800.",
+       whole(0, 1e9)},
       {"mesh.surface", "solid", "Procedural urn only: \"solid\" (the thick-walled pot) or \"outer\" (its outer "
-                                "wall as a scan sees it, open at the mouth; then shell.mode auto solidifies it)."},
+                                "wall as a scan sees it, open at the mouth; then shell.mode auto solidifies it).",
+       choice({"solid", "outer"})},
       {"shell.mode", kAuto,
        "\"given\": the input is already the shell (a thick-walled closed solid, no core); "
        "\"solidify\": the input is a scan's outer surface: make the shell and the core; "
        "\"auto\": given for a closed hollow shell (its core then fills the cavity around O), else solidify "
-       "(an open scan, or a closed solid such as a figurine)."},
-      {"shell.thickness", 10.0, "Wall thickness t of the shell, mm (paper: 10)."},
-      {"shell.clearance", 0.5, "Gap between the shell's inner face and the core, mm."},
-      {"shell.voxel", kAuto, "Level-set voxel size in mm (\"auto\": from t and the model size)."},
-      {"core.spindle_diameter", 20.0, "Through-hole along the up axis for the rotating base's spindle, mm; 0 = none."},
-      {"core.sections", 4, "Printable core sections, split by vertical planes through the axis (paper: 4)."},
-      {"core.pin_diameter", 5.0, "Alignment-pin hole diameter on the section faces, mm."},
-      {"core.pin_length", 16.0, "Alignment-pin hole length across a cut, mm."},
-      {"core.flat_bottom", "none", "Cut the core flat below this height in mm (\"none\": keep it whole)."},
-      {"repair.keep_all_components", false, "Keep every part of a scan (false: only the largest)."},
-      {"repair.max_hole_size", 0.2, "The longest open loop of a scan stays open (the mouth) if its boundary is longer than this times the model's diagonal; every other hole is filled."},
-      {"pattern.kind", "voronoi", "Fracture pattern: voronoi or hierarchical."},
-      {"pattern.pieces", 16, "Number of pieces N, 2 to 1000 (paper: 16)."},
+       "(an open scan, or a closed solid such as a figurine).",
+       choice({"auto", "given", "solidify"})},
+      {"shell.thickness", 10.0, "Wall thickness t of the shell, mm (paper: 10).",
+       positive(" mm")},
+      {"shell.clearance", 0.5, "Gap between the shell's inner face and the core, mm.",
+       number(0, 20, false, " mm")},
+      {"shell.voxel", kAuto, "Level-set voxel size in mm (\"auto\": from t and the model size).",
+       positive(" mm", {"auto"})},
+      {"core.spindle_diameter", 20.0, "Through-hole along the up axis for the rotating base's spindle, mm; 0 = none.",
+       number(0, 1000, false, " mm")},
+      {"core.sections", 4, "Printable core sections, split by vertical planes through the axis (paper: 4).",
+       whole(1, 32)},
+      {"core.pin_diameter", 5.0, "Alignment-pin hole diameter on the section faces, mm.",
+       number(0, 100, true, " mm")},
+      {"core.pin_length", 16.0, "Alignment-pin hole length across a cut, mm.",
+       number(0, 200, true, " mm")},
+      {"core.flat_bottom", "none", "Cut the core flat below this height in mm (\"none\": keep it whole).",
+       custom([](const json& v) { return v == "none" || v.is_number(); }, "must be \"none\" or a height in mm")},
+      {"repair.keep_all_components", false, "Keep every part of a scan (false: only the largest).",
+       flag()},
+      {"repair.max_hole_size", 0.2, "The longest open loop of a scan stays open (the mouth) if its boundary is longer than this times the model's diagonal; every other hole is filled.",
+       number(0, 10, false)},
+      {"pattern.kind", "voronoi", "Fracture pattern: voronoi or hierarchical.",
+       choice({"voronoi", "hierarchical"})},
+      {"pattern.pieces", 16, "Number of pieces N, 2 to 1000 (paper: 16).",
+       whole(2, 1000)},
       {"pattern.seed", kAuto, "Random seed; the same seed gives the same pattern on every machine. \"auto\": search "
                               "many seeds and rotations (search.*) for one whose pieces pass the gates, keep the best, "
-                              "record it in out/NAME/puzzle.json."},
-      {"search.candidates", 500, "Candidates (seeds x rotations) that pattern.seed \"auto\" and `sherd search` try."},
-      {"search.first_seed", 1, "First seed tried; then first_seed + 1, ..."},
-      {"search.rotations_per_seed", 10, "Random rotations tried per seed (the unrotated pattern included)."},
-      {"search.min_size_across", 50.8, "Reject a candidate with a piece narrower than this, mm (paper: 50.8 for ages 6-8)."},
-      {"search.require_one_component", true, "Reject a candidate with a piece cut into two or more parts."},
-      {"search.require_magnets", true, "Reject a candidate where magnets.k_min magnets do not fit a piece."},
+                              "record it in out/NAME/puzzle.json.",
+       custom([](const json& v) { return v == kAuto || v.is_number_unsigned() || (v.is_number_integer() && v.get<long long>() >= 0); }, "must be a whole number >= 0 or \"auto\"")},
+      {"search.candidates", 500, "Candidates (seeds x rotations) that pattern.seed \"auto\" and `sherd search` try.",
+       whole(1, 1e9)},
+      {"search.first_seed", 1, "First seed tried; then first_seed + 1, ...",
+       whole(1, 1e9)},
+      {"search.rotations_per_seed", 10, "Random rotations tried per seed (the unrotated pattern included).",
+       whole(1, 1e9)},
+      {"search.min_size_across", 50.8, "Reject a candidate with a piece narrower than this, mm (paper: 50.8 for ages 6-8).",
+       number(0, 1e4, false, " mm")},
+      {"search.require_one_component", true, "Reject a candidate with a piece cut into two or more parts.",
+       flag()},
+      {"search.require_magnets", true, "Reject a candidate where magnets.k_min magnets do not fit a piece.",
+       flag()},
       {"search.fewer_pieces", true, "When no pattern of pattern.pieces passes, use the most pieces that do (down to "
-                                    "3), with a warning; false: stop and say which count would pass."},
-      {"search.spike_width", 15.0, "Parts of a piece narrower than this (mm) count as spikes in the score."},
+                                    "3), with a warning; false: stop and say which count would pass.",
+       flag()},
+      {"search.spike_width", 15.0, "Parts of a piece narrower than this (mm) count as spikes in the score.",
+       number(0, 1e4, false, " mm")},
       {"pattern.rotation", "none",
-       "Rotation of the pattern: \"none\", \"random\" (drawn from the seed) or [rx, ry, rz] degrees."},
-      {"pattern.hierarchical.m", 6, "Sides of the initial fracture polygon (paper Table 1)."},
-      {"pattern.hierarchical.n", 6, "Recursive bisections of the fracture curve."},
-      {"pattern.hierarchical.R", 0.3, "Random jitter along the curve, in edge lengths."},
-      {"pattern.hierarchical.A", 0.1, "Lateral displacement amplitude, in edge lengths."},
-      {"pattern.hierarchical.rho", 0.5, "Fractal decay of R and A per level, 0 < rho <= 1."},
-      {"pattern.hierarchical.sigma", 0.0, "Smoothing strength of the final curve, 0 to 1."},
-      {"pattern.hierarchical.r", 4.0, "Largest area ratio of the two halves of a split (paper: 4)."},
-      {"pattern.hierarchical.max_attempts_per_split", 2000, "Attempts per split before giving up."},
-      {"sector.kerf", 0.0, "Gap between neighbouring pieces in mm, for print tolerance."},
-      {"sector.near", kAuto, "Near radius of the sectors in mm (\"auto\": inside the shell)."},
+       "Rotation of the pattern: \"none\", \"random\" (drawn from the seed) or [rx, ry, rz] degrees.",
+       custom([](const json& v) { return v == "none" || v == "random" || is_vector3(v); }, "must be \"none\", \"random\" or [rx, ry, rz] in degrees")},
+      {"pattern.hierarchical.m", 6, "Sides of the initial fracture polygon (paper Table 1).",
+       whole()},
+      {"pattern.hierarchical.n", 6, "Recursive bisections of the fracture curve.",
+       whole()},
+      {"pattern.hierarchical.R", 0.3, "Random jitter along the curve, in edge lengths.",
+       any_number()},
+      {"pattern.hierarchical.A", 0.1, "Lateral displacement amplitude, in edge lengths.",
+       any_number()},
+      {"pattern.hierarchical.rho", 0.5, "Fractal decay of R and A per level, 0 < rho <= 1.",
+       any_number()},
+      {"pattern.hierarchical.sigma", 0.0, "Smoothing strength of the final curve, 0 to 1.",
+       any_number()},
+      {"pattern.hierarchical.r", 4.0, "Largest area ratio of the two halves of a split (paper: 4).",
+       any_number()},
+      {"pattern.hierarchical.max_attempts_per_split", 2000, "Attempts per split before giving up.",
+       whole()},
+      {"sector.kerf", 0.0, "Gap between neighbouring pieces in mm, for print tolerance.",
+       number(0, 10, false, " mm")},
+      {"sector.near", kAuto, "Near radius of the sectors in mm (\"auto\": inside the shell).",
+       positive(" mm", {"auto"})},
       {"sector.cap_edge_deg", 45.0, "Longest edge of the sectors' cap triangulation, degrees of arc; "
-                                    "smaller: more points in each .scad, caps closer to spheres."},
-      {"sector.far", kAuto, "Far radius of the sectors in mm (\"auto\": beyond the artefact)."},
-      {"magnets.enabled", true, "Blind holes for disc magnets at matching points of piece and core."},
-      {"magnets.diameter", 6.0, "Magnet diameter, mm (paper: 6 mm N52 discs)."},
-      {"magnets.height", 4.0, "Magnet height, mm (paper: 4)."},
-      {"magnets.diameter_clearance", 0.2, "Hole diameter = magnet diameter + this, mm."},
-      {"magnets.depth_clearance", 0.3, "Hole depth = magnet height + this, mm."},
-      {"magnets.edge_margin", 4.0, "Least distance of a hole from a fracture edge on the inner face, mm."},
-      {"magnets.skin", 1.5, "Least material between a piece hole's bottom and the outer surface, mm."},
-      {"magnets.k_min", 1, "Magnets per piece, at least."},
-      {"magnets.k_max", 4, "Magnets per piece, at most."},
-      {"magnets.area_per_magnet", 2500.0, "One more magnet per this much inner-face area (mm²), from k_min up to k_max."},
-      {"magnets.points", "", "A file of points or directions (x y z per line) to place the holes at instead."},
-      {"magnets.paper_construction", false, "Make holes as the paper did (cylinder from O ∩ piece, moved inwards)."},
-      {"base.pieces", 0, "Fixed base: a number K (the K lowest pieces; paper: 7 of 16) or a list of piece numbers."},
-      {"base.fuse", false, "Fuse the base pieces to the core (else they print separately, to glue)."},
-      {"finish.engrave", true, "Engrave each piece's number on its inner face."},
-      {"finish.guide_lines", false, "Shallow grooves on the core tracing every fragment outline."},
-      {"render.engine", "auto", "OpenSCAD engine: auto, manifold or cgal."},
-      {"render.openscad", "", "Path of an openscad executable to use instead of searching."},
+                                    "smaller: more points in each .scad, caps closer to spheres.",
+       number(1, 90, false, " degrees")},
+      {"sector.far", kAuto, "Far radius of the sectors in mm (\"auto\": beyond the artefact).",
+       positive(" mm", {"auto"})},
+      {"magnets.enabled", true, "Blind holes for disc magnets at matching points of piece and core.",
+       flag()},
+      {"magnets.diameter", 6.0, "Magnet diameter, mm (paper: 6 mm N52 discs).",
+       number(0, 100, true, " mm")},
+      {"magnets.height", 4.0, "Magnet height, mm (paper: 4).",
+       number(0, 100, true, " mm")},
+      {"magnets.diameter_clearance", 0.2, "Hole diameter = magnet diameter + this, mm.",
+       number(0, 100, false, " mm")},
+      {"magnets.depth_clearance", 0.3, "Hole depth = magnet height + this, mm.",
+       number(0, 100, false, " mm")},
+      {"magnets.edge_margin", 4.0, "Least distance of a hole from a fracture edge on the inner face, mm.",
+       number(0, 100, false, " mm")},
+      {"magnets.skin", 1.5, "Least material between a piece hole's bottom and the outer surface, mm.",
+       number(0, 100, false, " mm")},
+      {"magnets.k_min", 1, "Magnets per piece, at least.",
+       whole(0, 64)},
+      {"magnets.k_max", 4, "Magnets per piece, at most.",
+       whole(0, 64)},
+      {"magnets.area_per_magnet", 2500.0, "One more magnet per this much inner-face area (mm²), from k_min up to k_max.",
+       positive(" mm²")},
+      {"magnets.points", "", "A file of points or directions (x y z per line) to place the holes at instead.",
+       custom([](const json& v) { return v.is_string(); }, "must be a file name")},
+      {"magnets.paper_construction", false, "Make holes as the paper did (cylinder from O ∩ piece, moved inwards).",
+       flag()},
+      {"base.pieces", 0, "Fixed base: a number K (the K lowest pieces; paper: 7 of 16) or a list of piece numbers.",
+       custom([](const json& v) { return (v.is_number_integer() && v.get<int>() >= 0) || (v.is_array() && std::all_of(v.begin(), v.end(), [](const json& x) { return x.is_number_integer(); })); }, "must be a count (e.g. 7) or a list of piece numbers (e.g. [1, 2, 5])")},
+      {"base.fuse", false, "Fuse the base pieces to the core (else they print separately, to glue).",
+       flag()},
+      {"finish.engrave", true, "Engrave each piece's number on its inner face.",
+       flag()},
+      {"finish.guide_lines", false, "Shallow grooves on the core tracing every fragment outline.",
+       flag()},
+      {"render.engine", "auto", "OpenSCAD engine: auto, manifold or cgal.",
+       choice({"auto", "manifold", "cgal"})},
+      {"render.openscad", "", "Path of an openscad executable to use instead of searching.",
+       text()},
       {"render.chunks", true, "Cut the shell into one closed chunk per piece first, so each render imports only "
-                              "the shell near its sector (same pieces, much faster on large scans)."},
-      {"render.jobs", 0, "Parallel render jobs; 0 = number of cores."},
-      {"render.timeout", 900.0, "Time-out per render job, in seconds."},
+                              "the shell near its sector (same pieces, much faster on large scans).",
+       flag()},
+      {"render.jobs", 0, "Parallel render jobs; 0 = number of cores.",
+       whole(0, 256)},
+      {"render.timeout", 900.0, "Time-out per render job, in seconds.",
+       positive(" s")},
       {"verify.volume_tolerance", 0.001, "Largest relative difference of the pieces' summed volume "
-                                         "from the shell's volume (kerf 0)."},
-      {"verify.sector_tolerance", 0.01, "How far (mm) a piece's vertex may lie outside its sector."},
+                                         "from the shell's volume (kerf 0).",
+       number(0, 1, true)},
+      {"verify.sector_tolerance", 0.01, "How far (mm) a piece's vertex may lie outside its sector.",
+       positive(" mm")},
   };
 }
 
@@ -196,100 +285,50 @@ void check_range(const std::string& source, const std::string& key, const json& 
                                : fmt::format("is out of range: use {}{} to {}{}", lo, unit, hi, unit));
 }
 
-// Value checks beyond the type: the messages name the key and what to use.
+// The rule of one key; the message names the key and what to use.
+void check_rule(const std::string& src, const ConfigKey& k, const json& v) {
+  const KeyRule& r = k.rule;
+  if (std::find(r.words.begin(), r.words.end(), v) != r.words.end()) return;
+  switch (r.kind) {
+    case KeyRule::Kind::text:
+      if (!v.is_string()) bad(src, k.key, v, "must be a string");
+      return;
+    case KeyRule::Kind::flag:
+      if (!v.is_boolean()) bad(src, k.key, v, "must be true or false");
+      return;
+    case KeyRule::Kind::whole:
+      integer(src, k.key, v);
+      check_range(src, k.key, v, r.lo, r.hi, r.lo_open, r.unit);
+      return;
+    case KeyRule::Kind::number:
+      check_range(src, k.key, v, r.lo, r.hi, r.lo_open, r.unit);
+      return;
+    case KeyRule::Kind::choice: {
+      std::string list;
+      for (const auto& w : r.words) list += (list.empty() ? "" : ", ") + w;
+      bad(src, k.key, v, "is not one of: " + list);
+    }
+    case KeyRule::Kind::custom:
+      if (!r.accepts(v)) bad(src, k.key, v, r.expected);
+      return;
+  }
+}
+
+// Every key against its rule in the key table, then the one rule across keys.
 void check_values(const json& tree, const std::string& src) {
-  auto get = [&](const char* k) -> const json& { return *find_dotted(tree, k); };
-  auto one_of = [&](const char* k, std::initializer_list<const char*> opts) {
-    const json& v = get(k);
-    if (v.is_string())
-      for (auto o : opts)
-        if (v.get<std::string>() == o) return;
-    std::string list;
-    for (auto o : opts) list += (list.empty() ? "" : ", ") + std::string(o);
-    bad(src, k, v, "is not one of: " + list);
-  };
-  auto auto_or_number = [&](const char* k) {
-    const json& v = get(k);
-    if (v == kAuto) return;
-    check_range(src, k, v, 0, 1e300, true, " mm");
-  };
-  for (const char* k : {"name", "input", "output", "render.openscad"})
-    if (!get(k).is_string()) bad(src, k, get(k), "must be a string");
-  one_of("mesh.up", {"x", "y", "z", "+x", "+y", "+z"});
-  check_range(src, "mesh.height", get("mesh.height"), 0, 1e300, true, " mm");
-  const json& c = get("mesh.centre");
-  if (!(c == kAuto || c == "interior" ||
-        (c.is_array() && c.size() == 3 && std::all_of(c.begin(), c.end(), [](const json& x) { return x.is_number(); }))))
-    bad(src, "mesh.centre", c, "must be \"auto\", \"interior\" or [x, y, z]");
-  one_of("shell.mode", {"auto", "given", "solidify"});
-  one_of("mesh.surface", {"solid", "outer"});
-  check_range(src, "shell.thickness", get("shell.thickness"), 0, 1e300, true, " mm");
-  check_range(src, "shell.clearance", get("shell.clearance"), 0, 20, false, " mm");
-  auto_or_number("shell.voxel");
-  check_range(src, "core.spindle_diameter", get("core.spindle_diameter"), 0, 1000, false, " mm");
-  integer(src, "core.sections", get("core.sections"));
-  check_range(src, "core.sections", get("core.sections"), 1, 32, false, "");
-  check_range(src, "core.pin_diameter", get("core.pin_diameter"), 0, 100, true, " mm");
-  check_range(src, "core.pin_length", get("core.pin_length"), 0, 200, true, " mm");
-  if (!(get("core.flat_bottom") == "none" || get("core.flat_bottom").is_number()))
-    bad(src, "core.flat_bottom", get("core.flat_bottom"), "must be \"none\" or a height in mm");
-  if (!get("repair.keep_all_components").is_boolean())
-    bad(src, "repair.keep_all_components", get("repair.keep_all_components"), "must be true or false");
-  check_range(src, "repair.max_hole_size", get("repair.max_hole_size"), 0, 10, false, "");
-  integer(src, "mesh.preview_triangles", get("mesh.preview_triangles"));
-  check_range(src, "mesh.preview_triangles", get("mesh.preview_triangles"), 0, 1e9, false, "");
-  integer(src, "mesh.triangles", get("mesh.triangles"));
-  check_range(src, "mesh.triangles", get("mesh.triangles"), 100, 20e6, false, "");
-  one_of("pattern.kind", {"voronoi", "hierarchical"});
-  integer(src, "pattern.pieces", get("pattern.pieces"));
-  check_range(src, "pattern.pieces", get("pattern.pieces"), 2, 1000, false, "");
-  const json& seed = get("pattern.seed");
-  if (seed != kAuto && !seed.is_number_unsigned() && !(seed.is_number_integer() && seed.get<long long>() >= 0))
-    bad(src, "pattern.seed", seed, "must be a whole number >= 0 or \"auto\"");
-  for (const char* k : {"search.candidates", "search.first_seed", "search.rotations_per_seed"}) {
-    integer(src, k, get(k));
-    check_range(src, k, get(k), 1, 1e9, false, "");
+  for (const ConfigKey& k : config_keys()) {
+    const json* v = find_dotted(tree, k.key);
+    // A JSON null removes the key in the merge: say so rather than read nothing.
+    if (!v)
+      bad(src, k.key, nullptr,
+          k.default_value == ""
+              ? std::string("is not a value: give a string")
+              : fmt::format("is not a value: leave the key out for its default ({})", k.default_value.dump()));
+    check_rule(src, k, *v);
   }
-  check_range(src, "search.min_size_across", get("search.min_size_across"), 0, 1e4, false, " mm");
-  check_range(src, "search.spike_width", get("search.spike_width"), 0, 1e4, false, " mm");
-  for (const char* k : {"search.require_one_component", "search.require_magnets", "search.fewer_pieces"})
-    if (!get(k).is_boolean()) bad(src, k, get(k), "must be true or false");
-  const json& rot = get("pattern.rotation");
-  if (!(rot == "none" || rot == "random" ||
-        (rot.is_array() && rot.size() == 3 && std::all_of(rot.begin(), rot.end(), [](const json& x) { return x.is_number(); }))))
-    bad(src, "pattern.rotation", rot, "must be \"none\", \"random\" or [rx, ry, rz] in degrees");
-  for (const char* k : {"pattern.hierarchical.m", "pattern.hierarchical.n", "pattern.hierarchical.max_attempts_per_split"})
-    integer(src, k, get(k));
-  for (const char* k : {"pattern.hierarchical.R", "pattern.hierarchical.A", "pattern.hierarchical.rho",
-                        "pattern.hierarchical.sigma", "pattern.hierarchical.r"})
-    number(src, k, get(k));
-  check_range(src, "sector.kerf", get("sector.kerf"), 0, 10, false, " mm");
-  check_range(src, "sector.cap_edge_deg", get("sector.cap_edge_deg"), 1, 90, false, " degrees");
-  auto_or_number("sector.near");
-  auto_or_number("sector.far");
-  for (const char* k : {"render.chunks", "magnets.enabled", "magnets.paper_construction", "base.fuse", "finish.engrave", "finish.guide_lines"})
-    if (!get(k).is_boolean()) bad(src, k, get(k), "must be true or false");
-  for (const char* k : {"magnets.diameter", "magnets.height"}) check_range(src, k, get(k), 0, 100, true, " mm");
-  for (const char* k : {"magnets.diameter_clearance", "magnets.depth_clearance", "magnets.edge_margin", "magnets.skin"})
-    check_range(src, k, get(k), 0, 100, false, " mm");
-  for (const char* k : {"magnets.k_min", "magnets.k_max"}) {
-    integer(src, k, get(k));
-    check_range(src, k, get(k), 0, 64, false, "");
-  }
-  if (get("magnets.k_max").get<int>() < get("magnets.k_min").get<int>())
-    bad(src, "magnets.k_max", get("magnets.k_max"), "must be at least magnets.k_min");
-  check_range(src, "magnets.area_per_magnet", get("magnets.area_per_magnet"), 0, 1e300, true, " mm²");
-  if (!get("magnets.points").is_string()) bad(src, "magnets.points", get("magnets.points"), "must be a file name");
-  const json& base = get("base.pieces");
-  if (!(base.is_number_integer() && base.get<int>() >= 0) &&
-      !(base.is_array() && std::all_of(base.begin(), base.end(), [](const json& x) { return x.is_number_integer(); })))
-    bad(src, "base.pieces", base, "must be a count (e.g. 7) or a list of piece numbers (e.g. [1, 2, 5])");
-  one_of("render.engine", {"auto", "manifold", "cgal"});
-  integer(src, "render.jobs", get("render.jobs"));
-  check_range(src, "render.jobs", get("render.jobs"), 0, 256, false, "");
-  check_range(src, "render.timeout", get("render.timeout"), 0, 1e300, true, " s");
-  check_range(src, "verify.volume_tolerance", get("verify.volume_tolerance"), 0, 1, true, "");
-  check_range(src, "verify.sector_tolerance", get("verify.sector_tolerance"), 0, 1e300, true, " mm");
+  const json& k_max = *find_dotted(tree, "magnets.k_max");
+  if (k_max.get<int>() < find_dotted(tree, "magnets.k_min")->get<int>())
+    bad(src, "magnets.k_max", k_max, "must be at least magnets.k_min");
 }
 
 json parse_override_value(const std::string& text) {

@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -13,11 +14,32 @@
 
 namespace sherd {
 
-//! One documented configuration key: its dotted name, default and meaning.
+//! The values a key takes. Checked for every key when a configuration is
+//! read; the message names the key and what to use.
+struct KeyRule {
+  enum class Kind {
+    text,    //!< a string (a name, a path)
+    flag,    //!< true or false
+    number,  //!< a number in [lo, hi] (lo excluded when lo_open)
+    whole,   //!< a whole number in [lo, hi]
+    choice,  //!< one of `words`
+    custom   //!< `accepts` decides; `expected` says what to use
+  };
+  Kind kind = Kind::text;
+  double lo = -1e308, hi = 1e308;
+  bool lo_open = false;
+  std::string unit;                //!< " mm", " s", ... after the bounds in messages
+  std::vector<std::string> words;  //!< choice: the words; number or whole: words taken instead ("auto")
+  std::function<bool(const nlohmann::json&)> accepts;  //!< custom
+  std::string expected;                                //!< custom: "must be ..."
+};
+
+//! One documented configuration key: its dotted name, default, meaning and rule.
 struct ConfigKey {
   std::string key;
   nlohmann::json default_value;
   std::string doc;
+  KeyRule rule;
 };
 
 //! Every key sherd understands, with its default: the single source of truth
