@@ -1,9 +1,7 @@
-#include "sherd/report/assembly_svg.h"
-
 #include <gtest/gtest.h>
 
-
 #include "sherd/fracture/voronoi.h"
+#include "sherd/report/assembly_svg.h"
 
 namespace sherd {
 namespace {
@@ -23,7 +21,9 @@ TEST(AssemblySheet, MapTableBaseAndMagnets) {
   for (int i = 0; i < 16; ++i) {
     AssemblyPiece p;
     p.base = i < 7;
-    if (!p.base) p.magnets.assign(static_cast<std::size_t>(1 + i % 3), pattern.fragments[static_cast<std::size_t>(i)].site);
+    if (!p.base)
+      p.magnets.assign(static_cast<std::size_t>(1 + i % 3),
+                       pattern.fragments[static_cast<std::size_t>(i)].site);
     sheet.pieces.push_back(p);
   }
   sheet.pieces[15].note = "room for only 2 of 3 magnets";

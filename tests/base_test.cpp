@@ -55,8 +55,10 @@ TEST(BasePieces, SevenOfSixteenVoronoiCellsAreBelowTheOthers) {
   double highest_base = -2, lowest_other = 2;
   for (int i = 0; i < 16; ++i) {
     const double z = p.fragments[static_cast<std::size_t>(i)].site.z;
-    if (is_base_piece(base, i)) highest_base = std::max(highest_base, z);
-    else lowest_other = std::min(lowest_other, z);
+    if (is_base_piece(base, i))
+      highest_base = std::max(highest_base, z);
+    else
+      lowest_other = std::min(lowest_other, z);
   }
   EXPECT_LE(highest_base, lowest_other);
 }

@@ -5,22 +5,25 @@
 #include <cmath>
 #include <filesystem>
 
+#include "sherd/base/rng.h"
 #include "sherd/fracture/voronoi.h"
 #include "sherd/mesh/measure.h"
 #include "sherd/mesh/read_mesh.h"
 #include "sherd/mesh/topology.h"
 #include "sherd/mesh/urn.h"
-#include "sherd/base/rng.h"
 
 namespace sherd {
 namespace {
 
-const std::filesystem::path kSaltdean = std::filesystem::path(SHERD_SOURCE_DIR) / "examples/saltdean-urn/profile.json";
+const std::filesystem::path kSaltdean =
+    std::filesystem::path(SHERD_SOURCE_DIR) / "examples/saltdean-urn/profile.json";
 
 TriMesh box(Vec3 lo, Vec3 hi) {
   TriMesh m;
-  for (int k = 0; k < 8; ++k) m.vertices.push_back({k & 1 ? hi.x : lo.x, k & 2 ? hi.y : lo.y, k & 4 ? hi.z : lo.z});
-  const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  for (int k = 0; k < 8; ++k)
+    m.vertices.push_back({k & 1 ? hi.x : lo.x, k & 2 ? hi.y : lo.y, k & 4 ? hi.z : lo.z});
+  const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
+                           {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
   for (const auto& q : quads) {
     m.triangles.push_back({std::uint32_t(q[0]), std::uint32_t(q[1]), std::uint32_t(q[2])});
     m.triangles.push_back({std::uint32_t(q[0]), std::uint32_t(q[2]), std::uint32_t(q[3])});
@@ -85,7 +88,8 @@ TEST(ClipClosed, UrnCutsWithHolesStayClosedAndAddUp) {
   for (int i = 0; i < 12; ++i) {
     HalfSpace h{rng.unit_vector(), 20 * rng.signed_unit()};
     ClipStats st;
-    TriMesh a = clip_closed(u, h, 1e-3, &st), c = clip_closed(u, flipped({h.normal, st.offset_used}));
+    TriMesh a = clip_closed(u, h, 1e-3, &st),
+            c = clip_closed(u, flipped({h.normal, st.offset_used}));
     expect_closed(a, "kept side");
     expect_closed(c, "other side");
     EXPECT_GE(st.cap_loops, 1u);
@@ -148,7 +152,8 @@ TEST(WriteChunks, FilesReadBackClosed) {
   vo.cells = 6;
   Pattern p = voronoi_pattern(vo, 5);
   std::vector<ChunkRequest> req;
-  for (size_t i = 0; i < p.fragments.size(); ++i) req.push_back({"piece_" + std::to_string(i), p.fragments[i].outline});
+  for (size_t i = 0; i < p.fragments.size(); ++i)
+    req.push_back({"piece_" + std::to_string(i), p.fragments[i].outline});
   auto dir = std::filesystem::temp_directory_path() / "sherd_chunks_test";
   std::filesystem::remove_all(dir);
   auto results = write_chunks(urn(), req, dir);

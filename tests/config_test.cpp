@@ -11,7 +11,8 @@ namespace {
 
 using nlohmann::json;
 
-std::string error_of(const json& user, std::vector<std::pair<std::string, std::string>> overrides = {}) {
+std::string error_of(const json& user,
+                     std::vector<std::pair<std::string, std::string>> overrides = {}) {
   try {
     resolve_config(user, "/tmp", "puzzle.json", overrides);
   } catch (const ConfigError& e) {
@@ -36,7 +37,8 @@ TEST(Config, EveryKeyIsDocumented) {
 
 TEST(Config, FileValuesThenOverridesWin) {
   json user = {{"input", "a.stl"}, {"pattern", {{"pieces", 8}, {"seed", 5}}}};
-  Config c = resolve_config(user, "/tmp", "p.json", {{"pattern.pieces", "12"}, {"pattern.kind", "hierarchical"}});
+  Config c = resolve_config(user, "/tmp", "p.json",
+                            {{"pattern.pieces", "12"}, {"pattern.kind", "hierarchical"}});
   EXPECT_EQ(c.at("pattern.pieces"), 12);
   EXPECT_EQ(c.at("pattern.seed"), 5);
   EXPECT_EQ(c.at("pattern.kind"), "hierarchical");
@@ -56,27 +58,41 @@ TEST(Config, UnknownOverrideIsAnError) {
 }
 
 TEST(Config, OutOfRangeValuesNameTheFieldAndTheFix) {
-  EXPECT_NE(error_of(json{{"input", "a.stl"}, {"pattern", {{"pieces", 1}}}}).find("pattern.pieces = 1 is out of range: use 2 to 1000"),
+  EXPECT_NE(error_of(json{{"input", "a.stl"}, {"pattern", {{"pieces", 1}}}})
+                .find("pattern.pieces = 1 is out of range: use 2 to 1000"),
             std::string::npos);
-  EXPECT_NE(error_of(json{{"input", "a.stl"}, {"pattern", {{"pieces", 1001}}}}).find("pattern.pieces"), std::string::npos);
-  EXPECT_NE(error_of(json{{"input", "a.stl"}, {"mesh", {{"height", 0}}}}).find("mesh.height = 0 must be > 0"), std::string::npos);
-  EXPECT_NE(error_of(json{{"input", "a.stl"}, {"mesh", {{"height", -5}}}}).find("mesh.height"), std::string::npos);
-  EXPECT_NE(error_of(json{{"input", "a.stl"}, {"mesh", {{"up", "w"}}}}).find("mesh.up"), std::string::npos);
-  EXPECT_NE(error_of(json{{"input", "a.stl"}, {"render", {{"engine", "blender"}}}}).find("render.engine"), std::string::npos);
-  EXPECT_NE(error_of(json{{"input", "a.stl"}, {"pattern", {{"pieces", "many"}}}}).find("must be a whole number"), std::string::npos);
+  EXPECT_NE(
+      error_of(json{{"input", "a.stl"}, {"pattern", {{"pieces", 1001}}}}).find("pattern.pieces"),
+      std::string::npos);
+  EXPECT_NE(error_of(json{{"input", "a.stl"}, {"mesh", {{"height", 0}}}})
+                .find("mesh.height = 0 must be > 0"),
+            std::string::npos);
+  EXPECT_NE(error_of(json{{"input", "a.stl"}, {"mesh", {{"height", -5}}}}).find("mesh.height"),
+            std::string::npos);
+  EXPECT_NE(error_of(json{{"input", "a.stl"}, {"mesh", {{"up", "w"}}}}).find("mesh.up"),
+            std::string::npos);
+  EXPECT_NE(
+      error_of(json{{"input", "a.stl"}, {"render", {{"engine", "blender"}}}}).find("render.engine"),
+      std::string::npos);
+  EXPECT_NE(error_of(json{{"input", "a.stl"}, {"pattern", {{"pieces", "many"}}}})
+                .find("must be a whole number"),
+            std::string::npos);
 }
 
 TEST(Config, EveryKeyIsCheckedByItsRule) {
   // A null is not a value (JSON's merge would drop the key): the key and the fix, no crash.
   for (const char* k : {"input", "pattern.seed", "pattern.pieces", "sector.kerf"}) {
     json user = {{"input", "a.stl"}};
-    user[json::json_pointer("/" + std::regex_replace(std::string(k), std::regex("\\."), "/"))] = nullptr;
-    EXPECT_NE(error_of(user).find(std::string(k) + " = null is not a value"), std::string::npos) << k;
+    user[json::json_pointer("/" + std::regex_replace(std::string(k), std::regex("\\."), "/"))] =
+        nullptr;
+    EXPECT_NE(error_of(user).find(std::string(k) + " = null is not a value"), std::string::npos)
+        << k;
   }
   // Every key's default passes its own rule; a value of the wrong kind fails it, naming the key.
   for (const auto& k : config_keys()) {
     json user = {{"input", "a.stl"}};
-    user[json::json_pointer("/" + std::regex_replace(k.key, std::regex("\\."), "/"))] = json::array({"x", "y"});
+    user[json::json_pointer("/" + std::regex_replace(k.key, std::regex("\\."), "/"))] =
+        json::array({"x", "y"});
     EXPECT_NE(error_of(user).find(k.key + " = "), std::string::npos) << k.key;
   }
 }

@@ -8,15 +8,15 @@
 #include <numbers>
 #include <string>
 
+#include "shell_fixtures.h"
 #include "sherd/base/errors.h"
 #include "sherd/mesh/measure.h"
 #include "sherd/mesh/raycast.h"
 #include "sherd/mesh/read_mesh.h"
 #include "sherd/mesh/topology.h"
-#include "sherd/shell/shell.h"
 #include "sherd/scad/emit.h"
 #include "sherd/scad/shell_scad.h"
-#include "shell_fixtures.h"
+#include "sherd/shell/shell.h"
 
 namespace sherd {
 namespace {
@@ -27,7 +27,8 @@ const char* kOpenscad = "/usr/bin/openscad";
 // A scratch output folder with mesh/ and scad/ like sherd's, holding the surfaces and the library.
 class Rendered {
  public:
-  Rendered(const std::string& name, const ShellSurfaces& s) : dir_(fs::temp_directory_path() / ("sherd_core_test_" + name)) {
+  Rendered(const std::string& name, const ShellSurfaces& s)
+      : dir_(fs::temp_directory_path() / ("sherd_core_test_" + name)) {
     fs::remove_all(dir_);
     fs::create_directories(dir_ / "mesh");
     fs::create_directories(dir_ / "scad");
@@ -46,7 +47,8 @@ class Rendered {
     write(name, text);
     fs::path out = dir_ / (name + ".stl");
     std::string cmd = std::string(kOpenscad) + " -q -o '" + out.string() + "' '" +
-                      (dir_ / "scad" / (name + ".scad")).string() + "' 2>'" + (dir_ / (name + ".log")).string() + "'";
+                      (dir_ / "scad" / (name + ".scad")).string() + "' 2>'" +
+                      (dir_ / (name + ".log")).string() + "'";
     int rc = std::system(cmd.c_str());
     EXPECT_EQ(rc, 0) << name << ".scad failed; see " << (dir_ / (name + ".log"));
     return rc == 0 ? read_mesh(out) : TriMesh{};
@@ -67,8 +69,9 @@ bool axis_is_clear(const TriMesh& m) {
   return ray_hits(bvh, {0, 0, b.min.z - 10}, {0, 0, 1}).empty();
 }
 
-#define REQUIRE_OPENSCAD() \
-  if (!fs::exists(kOpenscad)) GTEST_SKIP() << kOpenscad << " not installed (Debian package openscad)"
+#define REQUIRE_OPENSCAD()    \
+  if (!fs::exists(kOpenscad)) \
+  GTEST_SKIP() << kOpenscad << " not installed (Debian package openscad)"
 
 TEST(Core, SphereShellCoreAndGapAddUpToTheArtefact) {
   REQUIRE_OPENSCAD();
@@ -122,7 +125,8 @@ TEST(Core, SectionsLieFlatAndAddUpToTheCore) {
   double core = signed_volume(r.render("core", core_scad(paths, layout, {}, co)));
   double sum = 0;
   for (int k = 0; k < co.sections; ++k) {
-    TriMesh sec = r.render("core_section_" + std::to_string(k), core_section_scad(k, paths, layout, {}, co));
+    TriMesh sec =
+        r.render("core_section_" + std::to_string(k), core_section_scad(k, paths, layout, {}, co));
     expect_closed(sec, "core section");
     Box b = bounding_box(sec);
     EXPECT_NEAR(b.min.z, 0, 1e-3) << "section " << k << " does not lie on z = 0";
@@ -143,7 +147,9 @@ TEST(Core, OpenUrnShellIsOpenAndTheCoreFillsToTheRim) {
   ShellScadPaths paths;
   TriMesh shell = r.render("shell", shell_scad(paths));
   expect_closed(shell, "shell");
-  TriMesh overlap = r.render("overlap", "intersection() { import(\"../mesh/outer.stl\"); import(\"../mesh/inner.stl\"); }\n");
+  TriMesh overlap = r.render(
+      "overlap",
+      "intersection() { import(\"../mesh/outer.stl\"); import(\"../mesh/inner.stl\"); }\n");
   double artefact = signed_volume(s.outer);
   EXPECT_NEAR(signed_volume(shell) + signed_volume(overlap), artefact, 0.005 * artefact);
   // The mouth is open: a ray down the axis from above meets the shell only at the floor.
@@ -156,7 +162,8 @@ TEST(Core, OpenUrnShellIsOpenAndTheCoreFillsToTheRim) {
   CoreLayout layout = core_layout(s, co);
   TriMesh core = r.render("core", core_scad(paths, layout, {}, co));
   expect_closed(core, "core");
-  EXPECT_NEAR(bounding_box(core).max.z, profile.height(), 1e-3) << "the core must fill the cavity up to the rim";
+  EXPECT_NEAR(bounding_box(core).max.z, profile.height(), 1e-3)
+      << "the core must fill the cavity up to the rim";
   EXPECT_TRUE(axis_is_clear(core));
   EXPECT_LT(signed_volume(core), signed_volume(overlap));
 }
@@ -170,7 +177,8 @@ TEST(Core, BadSectionOptionsAreConfigErrors) {
   co.sections = 1;
   EXPECT_THROW(core_layout(s, co), ConfigError);
   co = {};
-  co.pin_length = 100;  // no room for such pins: the sections go without (they align on the spindle)
+  co.pin_length =
+      100;  // no room for such pins: the sections go without (they align on the spindle)
   for (const auto& face : core_layout(s, co).sites) EXPECT_TRUE(face.empty());
   co = {};
   co.spindle_diameter = 6;

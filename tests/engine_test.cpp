@@ -2,8 +2,6 @@
 
 #include <gtest/gtest.h>
 
-#include "render_fixtures.h"
-
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
@@ -12,6 +10,7 @@
 #include <optional>
 #include <string>
 
+#include "render_fixtures.h"
 #include "sherd/base/errors.h"
 #include "sherd/render/process.h"
 
@@ -55,7 +54,9 @@ fs::path empty_dir(const std::string& name) {
   return d;
 }
 
-bool has(const std::vector<std::string>& v, const std::string& s) { return std::find(v.begin(), v.end(), s) != v.end(); }
+bool has(const std::vector<std::string>& v, const std::string& s) {
+  return std::find(v.begin(), v.end(), s) != v.end();
+}
 
 TEST(FindEngine, PrefersNativeManifold) {
   PathGuard path((kFakes / "manifold").string() + ":" + (kFakes / "cgal").string());
@@ -95,7 +96,9 @@ TEST(FindEngine, UsesWasmPackageBeforeCgal) {
   Engine e = find_engine(request("auto", "", root));
   EXPECT_EQ(e.kind, EngineKind::Wasm);
   ASSERT_GE(e.argv_prefix.size(), 3u);
-  EXPECT_TRUE(std::any_of(e.argv_prefix.begin(), e.argv_prefix.end(), [](const std::string& a) { return fs::path(a).filename() == "openscad-wasm.mjs"; }));
+  EXPECT_TRUE(std::any_of(e.argv_prefix.begin(), e.argv_prefix.end(), [](const std::string& a) {
+    return fs::path(a).filename() == "openscad-wasm.mjs";
+  }));
   EXPECT_TRUE(has(e.argv_prefix, "--backend=manifold"));
   EXPECT_TRUE(has(e.worker_argv, "--worker"));
   EXPECT_TRUE(has(e.worker_flags, "--backend=manifold"));
@@ -108,7 +111,8 @@ TEST(FindEngine, NoneFoundSaysHowToInstall) {
     find_engine(request("auto", "", empty_dir("noroot")));
     FAIL() << "expected EngineError";
   } catch (const EngineError& e) {
-    EXPECT_NE(std::string(e.what()).find("no OpenSCAD engine found"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("no OpenSCAD engine found"), std::string::npos)
+        << e.what();
     EXPECT_NE(std::string(e.what()).find("scripts/bootstrap.sh"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("--openscad PATH"), std::string::npos) << e.what();
   }
@@ -157,23 +161,27 @@ TEST(FindEngine, ProbesAreRememberedUntilTheProgramChanges) {
   const fs::path fake = dir / "bin" / "openscad", runs = dir / "runs.log";
   auto write_fake = [&](const std::string& comment) {
     std::ofstream(fake) << "#!/bin/sh\n# " << comment << "\necho run >> '" << runs.string()
-                        << "'\nFAKE_VERSION=2025.01.01 FAKE_MANIFOLD=1 exec '" << (kFakes / "fake-engine.sh").string()
-                        << "' \"$@\"\n";
+                        << "'\nFAKE_VERSION=2025.01.01 FAKE_MANIFOLD=1 exec '"
+                        << (kFakes / "fake-engine.sh").string() << "' \"$@\"\n";
     fs::permissions(fake, fs::perms::owner_all);
   };
   auto count_runs = [&] {
     std::ifstream in(runs);
-    return static_cast<int>(std::count(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>(), '\n'));
+    return static_cast<int>(
+        std::count(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>(), '\n'));
   };
   write_fake("first");
   PathGuard path((dir / "bin").string() + ":/usr/bin:/bin");
-  EXPECT_EQ(find_engine(request("manifold", "", empty_dir("probe_cache_root"))).kind, EngineKind::NativeManifold);
+  EXPECT_EQ(find_engine(request("manifold", "", empty_dir("probe_cache_root"))).kind,
+            EngineKind::NativeManifold);
   const int first = count_runs();
   EXPECT_GE(first, 1);
-  EXPECT_EQ(find_engine(request("manifold", "", empty_dir("probe_cache_root"))).kind, EngineKind::NativeManifold);
+  EXPECT_EQ(find_engine(request("manifold", "", empty_dir("probe_cache_root"))).kind,
+            EngineKind::NativeManifold);
   EXPECT_EQ(count_runs(), first) << "the second search starts no program";
   write_fake("an upgrade, a longer file");
-  EXPECT_EQ(find_engine(request("manifold", "", empty_dir("probe_cache_root"))).version, "2025.01.01");
+  EXPECT_EQ(find_engine(request("manifold", "", empty_dir("probe_cache_root"))).version,
+            "2025.01.01");
   EXPECT_GT(count_runs(), first) << "a changed program is probed again";
 }
 

@@ -25,7 +25,9 @@ TEST(SevenSegment, SegmentCountsOfDigits) {
 TEST(SevenSegment, TextIsCentredAndAsTallAsAsked) {
   auto boxes = seven_segment_boxes("808", 7, 1);  // lit from the left edge to the right edge
   double x0 = 1e9, x1 = -1e9, y0 = 1e9, y1 = -1e9;
-  for (const auto& b : boxes) x0 = std::min(x0, b[0]), y0 = std::min(y0, b[1]), x1 = std::max(x1, b[2]), y1 = std::max(y1, b[3]);
+  for (const auto& b : boxes)
+    x0 = std::min(x0, b[0]), y0 = std::min(y0, b[1]), x1 = std::max(x1, b[2]),
+    y1 = std::max(y1, b[3]);
   EXPECT_NEAR(x0 + x1, 0, 1e-12);
   EXPECT_NEAR(y1 - y0, 7, 1e-12);
 }
@@ -45,7 +47,7 @@ TEST(Engrave, NumberSitsOnTheInnerFaceAwayFromHolesAndIsShallow) {
   for (const TriMesh& m : e->solids) {
     EXPECT_GT(signed_volume(m), 0);  // outward
     for (const Vec3& v : m.vertices) {
-      EXPECT_LE(norm(v), 100 + opt.depth + 0.05);   // never deeper than the engraving depth
+      EXPECT_LE(norm(v), 100 + opt.depth + 0.05);  // never deeper than the engraving depth
       EXPECT_GE(norm(v), 100 - 1.2);
       const double off_axis = norm(v - dot(v, c) * c);
       EXPECT_GT(off_axis, 3.1 + opt.hole_gap - 0.01);  // clear of the hole
@@ -56,7 +58,9 @@ TEST(Engrave, NumberSitsOnTheInnerFaceAwayFromHolesAndIsShallow) {
 
 TEST(Engrave, NoRoomGivesNothing) {
   const Bvh bvh = build_bvh(testing::sphere_shell(100, 110, 60));
-  EXPECT_FALSE(engrave_number(5, testing::ragged_fragment({1, 0, 0}, 0.03), bvh, {}, 0, EngraveOptions{}).has_value());
+  EXPECT_FALSE(
+      engrave_number(5, testing::ragged_fragment({1, 0, 0}, 0.03), bvh, {}, 0, EngraveOptions{})
+          .has_value());
 }
 
 }  // namespace
@@ -69,7 +73,8 @@ TEST(GuideLines, GroovesTraceSharedEdgesOnceAndStraddleTheCore) {
   const Bvh core = build_bvh(testing::sphere(99.5, 91));  // odd: no mesh edge along the equator
   // Two hemispheres share the equator: its edges are grooved once.
   std::vector<Vec3> top;
-  for (int i = 0; i < 8; ++i) top.push_back({std::cos(i * std::numbers::pi / 4), std::sin(i * std::numbers::pi / 4), 0});
+  for (int i = 0; i < 8; ++i)
+    top.push_back({std::cos(i * std::numbers::pi / 4), std::sin(i * std::numbers::pi / 4), 0});
   std::vector<Vec3> bottom(top.rbegin(), top.rend());
   GuideLineOptions opt;
   auto grooves = guide_line_grooves({top, bottom}, core, opt);
@@ -98,7 +103,8 @@ TEST(GuideLines, GroovesTraceSharedEdgesOnceAndStraddleTheCore) {
 TEST(GuideLines, NeighbouringGroovesOverlapByAWidth) {
   const Bvh core = build_bvh(testing::sphere(99.5, 91));
   std::vector<Vec3> top;
-  for (int i = 0; i < 8; ++i) top.push_back({std::cos(i * std::numbers::pi / 4), std::sin(i * std::numbers::pi / 4), 0});
+  for (int i = 0; i < 8; ++i)
+    top.push_back({std::cos(i * std::numbers::pi / 4), std::sin(i * std::numbers::pi / 4), 0});
   GuideLineOptions opt;
   auto grooves = guide_line_grooves({top}, core, opt);
   ASSERT_GT(grooves.size(), 8u);

@@ -1,12 +1,12 @@
 #include "sherd/scad/escape.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <unistd.h>
 
 #include "sherd/base/errors.h"
 #include "sherd/scad/literals.h"
@@ -51,7 +51,8 @@ void write_cube_stl(const fs::path& path) {
                         {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
   for (const auto& t : f) {
     out << "facet normal 0 0 0\nouter loop\n";
-    for (int v : t) out << "vertex " << (v & 1) << " " << ((v >> 1) & 1) << " " << ((v >> 2) & 1) << "\n";
+    for (int v : t)
+      out << "vertex " << (v & 1) << " " << ((v >> 1) & 1) << " " << ((v >> 2) & 1) << "\n";
     out << "endloop\nendfacet\n";
   }
   out << "endsolid cube\n";
@@ -69,11 +70,12 @@ TEST(ScadStringLiteral, OpenScadImportsAnAwkwardPath) {
   const fs::path scad = dir / "import.scad";
   std::ofstream(scad) << "import(" << scad_string_literal(stl.string()) << ");\n";
   const fs::path out = dir / "out.stl";
-  const std::string cmd = std::string(openscad) + " -o '" + out.string() + "' '" + scad.string() + "' > '" +
-                          (dir / "log.txt").string() + "' 2>&1";
+  const std::string cmd = std::string(openscad) + " -o '" + out.string() + "' '" + scad.string() +
+                          "' > '" + (dir / "log.txt").string() + "' 2>&1";
   const int rc = std::system(cmd.c_str());
   std::ifstream log(dir / "log.txt");
-  const std::string log_text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
+  const std::string log_text((std::istreambuf_iterator<char>(log)),
+                             std::istreambuf_iterator<char>());
   EXPECT_EQ(rc, 0) << log_text;
   ASSERT_TRUE(fs::exists(out)) << log_text;
   EXPECT_GT(fs::file_size(out), 100u) << log_text;

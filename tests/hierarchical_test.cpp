@@ -1,5 +1,7 @@
 #include "sherd/fracture/hierarchical.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -8,12 +10,10 @@
 #include <string>
 #include <tuple>
 
-#include <gtest/gtest.h>
-
 #include "sherd/base/errors.h"
+#include "sherd/base/rng.h"
 #include "sherd/fracture/sphere.h"
 #include "sherd/fracture/spherical_polygon.h"
-#include "sherd/base/rng.h"
 
 namespace sherd {
 namespace {
@@ -34,8 +34,8 @@ using VertexKey = std::tuple<double, double, double>;
 VertexKey key(const Vec3& v) { return {v.x, v.y, v.z}; }
 
 // Checks every invariant of one pattern; returns the number of failures seen.
-void check_pattern(const Pattern& p, const std::vector<SplitRecord>& splits, const HierarchicalOptions& opt,
-                   std::uint64_t seed, int samples) {
+void check_pattern(const Pattern& p, const std::vector<SplitRecord>& splits,
+                   const HierarchicalOptions& opt, std::uint64_t seed, int samples) {
   SCOPED_TRACE("seed " + std::to_string(seed));
   ASSERT_EQ(static_cast<int>(p.fragments.size()), opt.pieces);
   ASSERT_EQ(static_cast<int>(splits.size()), opt.pieces - 2);
@@ -82,7 +82,8 @@ void check_pattern(const Pattern& p, const std::vector<SplitRecord>& splits, con
   }
 }
 
-void run_seeds(const HierarchicalOptions& opt, std::uint64_t first, std::uint64_t count, int samples) {
+void run_seeds(const HierarchicalOptions& opt, std::uint64_t first, std::uint64_t count,
+               int samples) {
   for (std::uint64_t seed = first; seed < first + count; ++seed) {
     std::vector<SplitRecord> splits;
     const Pattern p = hierarchical_pattern(opt, seed, &splits);
@@ -91,9 +92,15 @@ void run_seeds(const HierarchicalOptions& opt, std::uint64_t first, std::uint64_
   }
 }
 
-TEST(Hierarchical, Fig10SettingsOverManySeeds) { run_seeds(preset(0.3, 0.1, 0.5, 0, 16), 1, 500, 40); }
-TEST(Hierarchical, StraightEdgesOverManySeeds) { run_seeds(preset(0.3, 0.03, 0.6, 0, 16), 1000, 200, 40); }
-TEST(Hierarchical, RaggedEdgesOverManySeeds) { run_seeds(preset(0.1, 0.3, 0.7, 0.5, 16), 2000, 200, 40); }
+TEST(Hierarchical, Fig10SettingsOverManySeeds) {
+  run_seeds(preset(0.3, 0.1, 0.5, 0, 16), 1, 500, 40);
+}
+TEST(Hierarchical, StraightEdgesOverManySeeds) {
+  run_seeds(preset(0.3, 0.03, 0.6, 0, 16), 1000, 200, 40);
+}
+TEST(Hierarchical, RaggedEdgesOverManySeeds) {
+  run_seeds(preset(0.1, 0.3, 0.7, 0.5, 16), 2000, 200, 40);
+}
 TEST(Hierarchical, FewPiecesOverManySeeds) {
   run_seeds(preset(0.3, 0.1, 0.5, 0, 2), 3000, 50, 100);
   run_seeds(preset(0.3, 0.1, 0.5, 0, 3), 3100, 50, 100);
@@ -104,7 +111,8 @@ TEST(Hierarchical, HundredPieces) { run_seeds(preset(0.3, 0.1, 0.5, 0, 100), 400
 
 TEST(Hierarchical, SameSeedSamePatternOtherSeedOtherPattern) {
   const auto opt = preset(0.3, 0.1, 0.5, 0, 16);
-  const Pattern a = hierarchical_pattern(opt, 7), b = hierarchical_pattern(opt, 7), c = hierarchical_pattern(opt, 8);
+  const Pattern a = hierarchical_pattern(opt, 7), b = hierarchical_pattern(opt, 7),
+                c = hierarchical_pattern(opt, 8);
   ASSERT_EQ(a.fragments.size(), b.fragments.size());
   for (std::size_t f = 0; f < a.fragments.size(); ++f) {
     EXPECT_EQ(a.fragments[f].outline, b.fragments[f].outline);
@@ -181,10 +189,12 @@ TEST(Hierarchical, OptionsFromJson) {
   EXPECT_DOUBLE_EQ(opt.curve.smoothing, 0.25);
   EXPECT_DOUBLE_EQ(opt.r, 3);
   EXPECT_EQ(hierarchical_options_from_json(to_json(opt)).curve.m, 8);
-  EXPECT_THROW(hierarchical_options_from_json(nlohmann::json::parse(R"({"hierarchical": {"mm": 3}})")),
-               ConfigError);
-  EXPECT_THROW(hierarchical_options_from_json(nlohmann::json::parse(R"({"hierarchical": {"A": "x"}})")),
-               ConfigError);
+  EXPECT_THROW(
+      hierarchical_options_from_json(nlohmann::json::parse(R"({"hierarchical": {"mm": 3}})")),
+      ConfigError);
+  EXPECT_THROW(
+      hierarchical_options_from_json(nlohmann::json::parse(R"({"hierarchical": {"A": "x"}})")),
+      ConfigError);
 }
 
 TEST(Hierarchical, PaperPresetsLoadAndGenerate) {

@@ -2,11 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include "shell_fixtures.h"
 #include "sherd/mesh/measure.h"
 #include "sherd/mesh/topology.h"
 #include "sherd/mesh/urn.h"
 #include "sherd/shell/shell.h"
-#include "shell_fixtures.h"
 
 namespace sherd {
 namespace {

@@ -4,8 +4,8 @@
 #include <numbers>
 #include <vector>
 
-#include "sherd/mesh/mesh.h"
 #include "sherd/base/vec3.h"
+#include "sherd/mesh/mesh.h"
 
 namespace sherd::testing {
 
@@ -17,14 +17,19 @@ inline void add_sphere(TriMesh& m, double r, int rings, bool inward) {
   for (int i = 1; i < rings; ++i)
     for (int j = 0; j < seg; ++j) {
       const double th = std::numbers::pi * i / rings, ph = 2 * std::numbers::pi * j / seg;
-      m.vertices.push_back({r * std::sin(th) * std::cos(ph), r * std::sin(th) * std::sin(ph), r * std::cos(th)});
+      m.vertices.push_back(
+          {r * std::sin(th) * std::cos(ph), r * std::sin(th) * std::sin(ph), r * std::cos(th)});
     }
   m.vertices.push_back({0, 0, -r});
   const auto south = static_cast<std::uint32_t>(m.vertices.size() - 1);
-  auto at = [&](int i, int j) { return base + 1 + static_cast<std::uint32_t>((i - 1) * seg + (j % seg)); };
+  auto at = [&](int i, int j) {
+    return base + 1 + static_cast<std::uint32_t>((i - 1) * seg + (j % seg));
+  };
   auto tri = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
-    if (inward) m.triangles.push_back({a, c, b});
-    else m.triangles.push_back({a, b, c});
+    if (inward)
+      m.triangles.push_back({a, c, b});
+    else
+      m.triangles.push_back({a, b, c});
   };
   for (int j = 0; j < seg; ++j) tri(base, at(1, j), at(1, j + 1));
   for (int i = 1; i + 1 < rings; ++i)

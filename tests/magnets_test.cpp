@@ -37,12 +37,14 @@ Bvh* SphereShell::shell_ = nullptr;
 Bvh* SphereShell::core_ = nullptr;
 
 //! The hole rim at the inner face stays inside the outline, edge_margin + kerf/2 from every wall.
-void expect_inside_with_margin(const std::vector<Vec3>& outline, const Magnet& m, const MagnetOptions& opt, double kerf) {
+void expect_inside_with_margin(const std::vector<Vec3>& outline, const Magnet& m,
+                               const MagnetOptions& opt, double kerf) {
   PolygonLocator loc(outline);
   for (const Vec3& p : hole_prism_points(piece_hole(m, opt), opt.sides)) {
     const Vec3 q = normalized(p);
     EXPECT_TRUE(loc.contains(q));
-    EXPECT_GE(distance_to_walls(outline, normalized(p) * (m.piece_face_r - 0.2)), opt.edge_margin + kerf / 2 - 0.05);
+    EXPECT_GE(distance_to_walls(outline, normalized(p) * (m.piece_face_r - 0.2)),
+              opt.edge_margin + kerf / 2 - 0.05);
   }
 }
 
@@ -90,8 +92,8 @@ TEST_F(SphereShell, CoreHoleSharesTheRadialLine) {
     EXPECT_NEAR(m.core_face_r, 99.5, 0.1);
     const HoleCylinder a = piece_hole(m, opt), b = core_hole(m, opt);
     EXPECT_LT(norm(cross(a.axis, b.axis)) * a.r1, 1e-9);
-    EXPECT_LT(b.r1, m.piece_face_r);        // the core hole never reaches the piece
-    EXPECT_GT(a.r0 + 1e-9, b.r1 - 10);      // both start near the gap
+    EXPECT_LT(b.r1, m.piece_face_r);    // the core hole never reaches the piece
+    EXPECT_GT(a.r0 + 1e-9, b.r1 - 10);  // both start near the gap
     EXPECT_GE(b.r1 - b.r0, opt.height + opt.depth_clearance);
   }
   EXPECT_TRUE(check_core_holes({core_hole(p.magnets[0], opt)}, opt).empty());
@@ -99,14 +101,16 @@ TEST_F(SphereShell, CoreHoleSharesTheRadialLine) {
 
 TEST_F(SphereShell, ThinWallIsReportedNotHoled) {
   const Bvh thin = build_bvh(sphere_shell(100, 104, 60));
-  MagnetPlacement p = place_magnets(ragged_fragment({1, 0, 0}, 0.3), thin, nullptr, MagnetOptions{}, 0);
+  MagnetPlacement p =
+      place_magnets(ragged_fragment({1, 0, 0}, 0.3), thin, nullptr, MagnetOptions{}, 0);
   EXPECT_TRUE(p.magnets.empty());
   ASSERT_EQ(p.problems.size(), 1u);
   EXPECT_NE(p.problems[0].find("wall too thin"), std::string::npos) << p.problems[0];
 }
 
 TEST_F(SphereShell, CoreHolesAvoidSpindleAndSectionCuts) {
-  // A fragment straddling the cut plane y = 0 near the x axis, and one at the top around the spindle.
+  // A fragment straddling the cut plane y = 0 near the x axis, and one at the top around the
+  // spindle.
   MagnetOptions opt;
   for (Vec3 c : {Vec3{1, 0, 0.1}, Vec3{0.05, 0.02, 1}}) {
     const auto outline = ragged_fragment(c, 0.35);
@@ -124,7 +128,8 @@ TEST_F(SphereShell, CoreHolesAvoidSpindleAndSectionCuts) {
   opt.sections = 0;
   problems = check_core_holes({spindle, cut}, opt);
   ASSERT_EQ(problems.size(), 1u);
-  EXPECT_NE(problems[0].find("core hole 1: opens into the spindle"), std::string::npos) << problems[0];
+  EXPECT_NE(problems[0].find("core hole 1: opens into the spindle"), std::string::npos)
+      << problems[0];
 }
 
 TEST_F(SphereShell, GivenPointsAreCheckedAndFailuresNamed) {
@@ -132,7 +137,8 @@ TEST_F(SphereShell, GivenPointsAreCheckedAndFailuresNamed) {
   const Vec3 centre = interior_point(outline);
   const Vec3 near_edge = normalized(outline[0] * 0.98 + centre * 0.02);
   const Vec3 elsewhere{-1, 0, 0};
-  MagnetPlacement p = magnets_at({centre * 50, near_edge, elsewhere}, outline, *shell_, nullptr, MagnetOptions{}, 0);
+  MagnetPlacement p = magnets_at({centre * 50, near_edge, elsewhere}, outline, *shell_, nullptr,
+                                 MagnetOptions{}, 0);
   ASSERT_EQ(p.magnets.size(), 1u);
   EXPECT_LT(distance(p.magnets[0].direction, normalized(centre)), 1e-12);
   ASSERT_EQ(p.problems.size(), 1u);
@@ -148,12 +154,13 @@ TEST_F(SphereShell, PointsInBasePiecesAreReported) {
     top.push_back({std::cos(a), std::sin(a), 0});
   }
   bottom.assign(top.rbegin(), top.rend());
-  auto placements = magnets_from_points({{0, 0, 1}, {0.3, 0.1, -1}}, {top, bottom}, {0}, *shell_, nullptr,
-                                        MagnetOptions{}, 0);
+  auto placements = magnets_from_points({{0, 0, 1}, {0.3, 0.1, -1}}, {top, bottom}, {0}, *shell_,
+                                        nullptr, MagnetOptions{}, 0);
   ASSERT_EQ(placements.size(), 2u);
   EXPECT_TRUE(placements[0].magnets.empty());
   ASSERT_EQ(placements[0].problems.size(), 1u);
-  EXPECT_NE(placements[0].problems[0].find("magnet point 1 lies in base piece 1"), std::string::npos);
+  EXPECT_NE(placements[0].problems[0].find("magnet point 1 lies in base piece 1"),
+            std::string::npos);
   EXPECT_EQ(placements[1].magnets.size(), 1u);
   EXPECT_TRUE(placements[1].problems.empty());
 }
@@ -174,7 +181,8 @@ TEST(MagnetOptionsCheck, RejectsNonsense) {
   Bvh empty;
   MagnetOptions opt;
   opt.k_max = 0;
-  EXPECT_THROW(place_magnets({{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, empty, nullptr, opt, 0), ConfigError);
+  EXPECT_THROW(place_magnets({{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, empty, nullptr, opt, 0),
+               ConfigError);
 }
 
 }  // namespace
@@ -186,7 +194,8 @@ namespace sherd {
 namespace {
 
 TEST_F(SphereShell, PlanSkipsBaseAndEmptyPiecesAndRoundTripsThroughJson) {
-  std::vector<std::vector<Vec3>> outlines{ragged_fragment({1, 0, 0.2}, 0.3), ragged_fragment({-1, 0, 0.2}, 0.3),
+  std::vector<std::vector<Vec3>> outlines{ragged_fragment({1, 0, 0.2}, 0.3),
+                                          ragged_fragment({-1, 0, 0.2}, 0.3),
                                           ragged_fragment({0, 1, 0.2}, 0.3)};
   MagnetOptions opt;
   MagnetPlan plan = plan_magnets(outlines, {true, true, false}, {1}, *shell_, core_, opt, 0.2);

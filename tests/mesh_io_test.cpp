@@ -1,17 +1,14 @@
-#include "sherd/mesh/read_mesh.h"
-
 #include <assimp/scene.h>
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <assimp/Exporter.hpp>
-
 #include <filesystem>
 #include <fstream>
 
-#include <unistd.h>
-
 #include "sherd/base/errors.h"
 #include "sherd/mesh/measure.h"
+#include "sherd/mesh/read_mesh.h"
 #include "sherd/mesh/topology.h"
 #include "sherd/mesh/weld.h"
 
@@ -22,8 +19,9 @@ namespace fs = std::filesystem;
 const fs::path kData = SHERD_TEST_DATA;
 
 fs::path temp_dir() {
-  fs::path d = fs::temp_directory_path() / ("sherd_mesh_io_" + std::to_string(::getpid()) + "_" +
-                                            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  fs::path d =
+      fs::temp_directory_path() / ("sherd_mesh_io_" + std::to_string(::getpid()) + "_" +
+                                   ::testing::UnitTest::GetInstance()->current_test_info()->name());
   fs::create_directories(d);
   return d;
 }
@@ -74,23 +72,25 @@ bool export_glb(const TriMesh& cube, const fs::path& path) {
   aiScene scene;
   scene.mRootNode = new aiNode();
   scene.mRootNode->mTransformation = aiMatrix4x4(1, 0, 0, 10, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1);
-  scene.mMaterials = new aiMaterial*[1]{new aiMaterial()};
+  scene.mMaterials = new aiMaterial* [1] { new aiMaterial() };
   scene.mNumMaterials = 1;
   auto* mesh = new aiMesh();
-  scene.mMeshes = new aiMesh*[1]{mesh};
+  scene.mMeshes = new aiMesh* [1] { mesh };
   scene.mNumMeshes = 1;
   scene.mRootNode->mMeshes = new unsigned[1]{0};
   scene.mRootNode->mNumMeshes = 1;
   mesh->mNumVertices = static_cast<unsigned>(cube.vertices.size());
   mesh->mVertices = new aiVector3D[cube.vertices.size()];
   for (std::size_t i = 0; i < cube.vertices.size(); ++i)
-    mesh->mVertices[i] = aiVector3D(float(cube.vertices[i].x), float(cube.vertices[i].y), float(cube.vertices[i].z));
+    mesh->mVertices[i] =
+        aiVector3D(float(cube.vertices[i].x), float(cube.vertices[i].y), float(cube.vertices[i].z));
   mesh->mNumFaces = static_cast<unsigned>(cube.triangles.size());
   mesh->mFaces = new aiFace[cube.triangles.size()];
   mesh->mPrimitiveTypes = aiPrimitiveType_TRIANGLE;
   for (std::size_t f = 0; f < cube.triangles.size(); ++f) {
     mesh->mFaces[f].mNumIndices = 3;
-    mesh->mFaces[f].mIndices = new unsigned[3]{cube.triangles[f][0], cube.triangles[f][1], cube.triangles[f][2]};
+    mesh->mFaces[f].mIndices =
+        new unsigned[3]{cube.triangles[f][0], cube.triangles[f][1], cube.triangles[f][2]};
   }
   Assimp::Exporter exporter;
   return exporter.Export(&scene, "glb2", path.string()) == AI_SUCCESS;
@@ -132,7 +132,8 @@ TEST(MeshIo, WriteToMissingFolderIsOutputError) {
 
 TEST(Weld, MergesExactDuplicatesAndDropsDegenerates) {
   TriMesh m;
-  m.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 0, 0}, {-0.0, 1, 0}, {1, 1, 0}, {5, 5, 5}, {1, 0, 1e-12}};
+  m.vertices = {{0, 0, 0},    {1, 0, 0}, {0, 1, 0}, {1, 0, 0},
+                {-0.0, 1, 0}, {1, 1, 0}, {5, 5, 5}, {1, 0, 1e-12}};
   m.triangles = {{0, 1, 2}, {3, 5, 4}, {1, 3, 6}, {0, 7, 2}};
   WeldStats s;
   TriMesh w = weld(m, &s);

@@ -1,13 +1,14 @@
-#include <cmath>
-#include <numbers>
+#include "sherd/search/metrics.h"
 
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
 
 #include "sherd/fracture/sphere.h"
 #include "sherd/fracture/spherical_polygon.h"
 #include "sherd/fracture/voronoi.h"
 #include "sherd/mesh/measure.h"
-#include "sherd/search/metrics.h"
 
 namespace sherd {
 namespace {
@@ -21,12 +22,14 @@ void add_sphere(TriMesh& m, double r, bool inward, int lat = 40, int lon = 80) {
   for (int i = 1; i < lat; ++i)
     for (int j = 0; j < lon; ++j) {
       double th = kPi * i / lat, ph = 2 * kPi * j / lon;
-      m.vertices.push_back({r * std::sin(th) * std::cos(ph), r * std::sin(th) * std::sin(ph), r * std::cos(th)});
+      m.vertices.push_back(
+          {r * std::sin(th) * std::cos(ph), r * std::sin(th) * std::sin(ph), r * std::cos(th)});
     }
   m.vertices.push_back({0, 0, -r});
   auto v = [&](int i, int j) { return base + 1 + (i - 1) * lon + (j % lon); };
   auto tri = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
-    m.triangles.push_back(inward ? std::array<std::uint32_t, 3>{a, c, b} : std::array<std::uint32_t, 3>{a, b, c});
+    m.triangles.push_back(inward ? std::array<std::uint32_t, 3>{a, c, b}
+                                 : std::array<std::uint32_t, 3>{a, b, c});
   };
   const auto south = static_cast<std::uint32_t>(m.vertices.size() - 1);
   for (int j = 0; j < lon; ++j) {
@@ -60,7 +63,8 @@ TEST(Metrics, MinWidthOfKnownShapes) {
   // Equilateral triangle of side 2: the width is its height.
   EXPECT_NEAR(min_width({{0, 0}, {2, 0}, {1, std::sqrt(3.0)}}), std::sqrt(3.0), 1e-6);
   std::vector<std::pair<double, double>> circle;
-  for (int k = 0; k < 720; ++k) circle.push_back({5 * std::cos(k * kPi / 360), 5 * std::sin(k * kPi / 360)});
+  for (int k = 0; k < 720; ++k)
+    circle.push_back({5 * std::cos(k * kPi / 360), 5 * std::sin(k * kPi / 360)});
   EXPECT_NEAR(min_width(circle), 10.0, 1e-3);
   EXPECT_EQ(min_width({{0, 0}, {1, 1}}), 0.0);
 }
@@ -85,8 +89,9 @@ TEST(Metrics, HemisphereOfASphereShell) {
   const double outer_area = surface_area(outer);
   for (const auto& p : m.pieces) {
     SCOPED_TRACE(p.centre.z);
-    EXPECT_NEAR(p.outer_area, outer_area / 2, 1e-6 * outer_area);  // the equator is a ring of the mesh
-    EXPECT_NEAR(p.size_across, 200 * std::cos(kPi / 80), 1e-5);   // the equator: a regular 80-gon
+    EXPECT_NEAR(p.outer_area, outer_area / 2,
+                1e-6 * outer_area);  // the equator is a ring of the mesh
+    EXPECT_NEAR(p.size_across, 200 * std::cos(kPi / 80), 1e-5);  // the equator: a regular 80-gon
     EXPECT_EQ(p.components, 1);
     EXPECT_EQ(p.magnets_fit, 1);
     EXPECT_GT(p.roundness, 0.95);
@@ -115,9 +120,12 @@ TEST(Metrics, VoronoiAreasAddUpAndMatchSolidAngles) {
     total += exact.pieces[i].outer_area;
     total_inner += exact.pieces[i].inner_area;
     // The mesh is a little smaller than the sphere: compare with the solid angle to 1 %.
-    EXPECT_NEAR(exact.pieces[i].outer_area, spherical_polygon_area(f.outline) * 1e4, 0.01 * exact.pieces[i].outer_area);
-    EXPECT_NEAR(est.pieces[i].outer_area, exact.pieces[i].outer_area, 0.04 * exact.pieces[i].outer_area);
-    EXPECT_NEAR(est.pieces[i].size_across, exact.pieces[i].size_across, 0.03 * exact.pieces[i].size_across);
+    EXPECT_NEAR(exact.pieces[i].outer_area, spherical_polygon_area(f.outline) * 1e4,
+                0.01 * exact.pieces[i].outer_area);
+    EXPECT_NEAR(est.pieces[i].outer_area, exact.pieces[i].outer_area,
+                0.04 * exact.pieces[i].outer_area);
+    EXPECT_NEAR(est.pieces[i].size_across, exact.pieces[i].size_across,
+                0.03 * exact.pieces[i].size_across);
   }
   EXPECT_NEAR(total, surface_area(outer), 1e-6 * total);
   EXPECT_NEAR(est.outer_area, total, 1e-6 * total);  // every triangle is binned once
@@ -134,12 +142,15 @@ TEST(Metrics, StlMeasureMatchesTheClip) {
     const Vec3 &a = shell.vertices[t[0]], &b = shell.vertices[t[1]], &c = shell.vertices[t[2]];
     if (a.z >= -1e-9 && b.z >= -1e-9 && c.z >= -1e-9) piece.triangles.push_back(t);
   }
-  piece.vertices = shell.vertices;  // unused vertices of the south lie at z < 0: drop them from the hull
+  piece.vertices =
+      shell.vertices;  // unused vertices of the south lie at z < 0: drop them from the hull
   TriMesh compact;
   std::vector<std::int64_t> map(piece.vertices.size(), -1);
   for (auto t : piece.triangles) {
     for (auto& i : t) {
-      if (map[i] < 0) map[i] = static_cast<std::int64_t>(compact.vertices.size()), compact.vertices.push_back(piece.vertices[i]);
+      if (map[i] < 0)
+        map[i] = static_cast<std::int64_t>(compact.vertices.size()),
+        compact.vertices.push_back(piece.vertices[i]);
       i = static_cast<std::uint32_t>(map[i]);
     }
     compact.triangles.push_back(t);
@@ -161,7 +172,9 @@ TEST(Metrics, NotchedFragmentCutsARingInTwo) {
   for (int k = 0; k < n; ++k)
     for (double r : {100.0, 90.0})
       for (double y : {-20.0, 20.0}) ring.vertices.push_back(p(r, 2 * kPi * k / n, y));
-  auto id = [&](int k, int ri, int yi) { return static_cast<std::uint32_t>(((k % n) * 2 + ri) * 2 + yi); };
+  auto id = [&](int k, int ri, int yi) {
+    return static_cast<std::uint32_t>(((k % n) * 2 + ri) * 2 + yi);
+  };
   auto quad = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d) {
     ring.triangles.push_back({a, b, c});
     ring.triangles.push_back({a, c, d});
@@ -179,12 +192,15 @@ TEST(Metrics, NotchedFragmentCutsARingInTwo) {
     return Vec3{std::cos(lat) * std::cos(lon), std::cos(lat) * std::sin(lon), std::sin(lat)};
   };
   Pattern c;
-  Fragment f{{dir(-30, -60), dir(30, -60), dir(30, -10), dir(-25, -10), dir(-25, 10), dir(30, 10), dir(30, 60), dir(-30, 60)},
-             dir(-28, 0), {1}};
+  Fragment f{{dir(-30, -60), dir(30, -60), dir(30, -10), dir(-25, -10), dir(-25, 10), dir(30, 10),
+              dir(30, 60), dir(-30, 60)},
+             dir(-28, 0),
+             {1}};
   ASSERT_TRUE(is_counter_clockwise(f.outline));
   c.fragments = {f, Fragment{reversed(f.outline), dir(180, 0), {0}}};
   std::vector<int> labels(grid.dir.size());
-  for (std::size_t i = 0; i < labels.size(); ++i) labels[i] = polygon_contains(f.outline, grid.dir[i]) ? 0 : 1;
+  for (std::size_t i = 0; i < labels.size(); ++i)
+    labels[i] = polygon_contains(f.outline, grid.dir[i]) ? 0 : 1;
   MetricOptions opt;
   PuzzleMetrics m = grid_metrics(c, labels, Mat3{}, grid, opt);
   judge(m, opt);
@@ -192,13 +208,16 @@ TEST(Metrics, NotchedFragmentCutsARingInTwo) {
   // The other piece holds the rest of the ring and, apart, the bit in the notch.
   EXPECT_EQ(m.pieces[1].components, 2);
   ASSERT_FALSE(m.pass);
-  EXPECT_NE(std::find(m.reasons.begin(), m.reasons.end(), "piece_01: 2 separate parts"), m.reasons.end());
+  EXPECT_NE(std::find(m.reasons.begin(), m.reasons.end(), "piece_01: 2 separate parts"),
+            m.reasons.end());
 }
 
 TEST(Metrics, JudgeNamesEveryRejection) {
   PuzzleMetrics m;
   m.pieces.resize(4);
-  for (auto& p : m.pieces) p.size_across = 80, p.components = 1, p.magnets_fit = 1, p.outer_area = 1000, p.inscribed_radius = 30;
+  for (auto& p : m.pieces)
+    p.size_across = 80, p.components = 1, p.magnets_fit = 1, p.outer_area = 1000,
+    p.inscribed_radius = 30;
   m.pieces[1].size_across = 40;
   m.pieces[2].empty = true;
   m.pieces[3].magnets_fit = 0;

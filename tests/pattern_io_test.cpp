@@ -1,10 +1,10 @@
 #include "sherd/fracture/pattern_io.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
-#include <unistd.h>
 
 #include "sherd/base/errors.h"
 #include "sherd/fracture/sphere.h"
@@ -16,7 +16,8 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path scratch_dir() {
-  const fs::path dir = fs::temp_directory_path() / ("sherd_pattern_io_" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("sherd_pattern_io_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   return dir;
 }
@@ -117,9 +118,7 @@ TEST(PatternIo, MissingOrCorruptFileIsAnInputError) {
   const fs::path dir = scratch_dir();
   const std::string missing = input_error([&] { read_pattern_json(dir / "nope.json"); });
   EXPECT_NE(missing.find("nope.json: cannot open"), std::string::npos) << missing;
-  {
-    std::ofstream(dir / "bad.json") << "{\"kind\": \"voronoi\", ";
-  }
+  { std::ofstream(dir / "bad.json") << "{\"kind\": \"voronoi\", "; }
   const std::string corrupt = input_error([&] { read_pattern_json(dir / "bad.json"); });
   EXPECT_NE(corrupt.find("bad.json: not valid JSON"), std::string::npos) << corrupt;
   EXPECT_EQ(corrupt.find('\n'), std::string::npos);

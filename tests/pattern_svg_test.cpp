@@ -2,10 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <numbers>
-#include <algorithm>
 #include <sstream>
 
 #include "sherd/fracture/sphere.h"
@@ -57,23 +57,28 @@ void expect_well_formed(const std::string& svg) {
   std::size_t pos = 0;
   while (true) {
     const std::size_t lt = svg.find('<', pos);
-    const std::string text = svg.substr(pos, lt == std::string::npos ? std::string::npos : lt - pos);
-    for (std::size_t amp = text.find('&'); amp != std::string::npos; amp = text.find('&', amp + 1)) {
+    const std::string text =
+        svg.substr(pos, lt == std::string::npos ? std::string::npos : lt - pos);
+    for (std::size_t amp = text.find('&'); amp != std::string::npos;
+         amp = text.find('&', amp + 1)) {
       const std::string entity = text.substr(amp, text.find(';', amp) - amp + 1);
       EXPECT_TRUE(entity == "&amp;" || entity == "&lt;" || entity == "&gt;" || entity == "&quot;" ||
-                  entity == "&apos;") << entity;
+                  entity == "&apos;")
+          << entity;
     }
     if (lt == std::string::npos) break;
     const std::size_t gt = svg.find('>', lt);
     ASSERT_NE(gt, std::string::npos);
     const std::string tag = svg.substr(lt + 1, gt - lt - 1);
     ASSERT_EQ(tag.find('<'), std::string::npos) << "'<' inside a tag";
-    ASSERT_EQ(std::count(tag.begin(), tag.end(), '"') % 2, 0) << "unbalanced quotes in <" << tag.substr(0, 40);
+    ASSERT_EQ(std::count(tag.begin(), tag.end(), '"') % 2, 0)
+        << "unbalanced quotes in <" << tag.substr(0, 40);
     pos = gt + 1;
     if (tag.front() == '?') continue;
     const bool closing = tag.front() == '/', self_closing = tag.back() == '/';
     const std::size_t name_begin = closing ? 1 : 0;
-    const std::string name = tag.substr(name_begin, tag.find_first_of(" /", name_begin) - name_begin);
+    const std::string name =
+        tag.substr(name_begin, tag.find_first_of(" /", name_begin) - name_begin);
     if (closing) {
       ASSERT_FALSE(open.empty()) << "stray </" << name << ">";
       ASSERT_EQ(open.back(), name);
@@ -104,7 +109,8 @@ std::map<std::string, double> fragment_areas(const std::string& svg) {
   std::map<std::string, double> areas;
   const std::string marker = "<path class=\"fragment\"";
   for (std::size_t p = svg.find(marker); p != std::string::npos; p = svg.find(marker, p + 1))
-    areas[attribute(svg, p, "data-piece")] = std::abs(path_area(attribute(svg, p, "d"))) / (scale * scale);
+    areas[attribute(svg, p, "data-piece")] =
+        std::abs(path_area(attribute(svg, p, "d"))) / (scale * scale);
   return areas;
 }
 
@@ -148,16 +154,16 @@ TEST(PatternSvg, FragmentAcrossTheSeamHasItsArea) {
                            from_lon_lat(kPi + 0.4, 0.3), from_lon_lat(kPi - 0.4, 0.3)};
   expect_areas_match(two_piece(square), 0.02);
   // And one that also covers the south pole while crossing the seam twice.
-  std::vector<Vec3> south{from_lon_lat(2.0, -0.2), from_lon_lat(-2.5, -0.1), from_lon_lat(-1.0, -1.2),
-                          from_lon_lat(0.5, -1.3)};
+  std::vector<Vec3> south{from_lon_lat(2.0, -0.2), from_lon_lat(-2.5, -0.1),
+                          from_lon_lat(-1.0, -1.2), from_lon_lat(0.5, -1.3)};
   expect_areas_match(two_piece(south), 0.02);
 }
 
 TEST(PatternSvg, ComplementOfAnInlandFragmentIsTheMapWithAHole) {
   // The second piece is everything but a square at longitude 0: on the map a
   // clockwise ring that never meets the seam.
-  std::vector<Vec3> square{from_lon_lat(-0.4, -0.3), from_lon_lat(0.4, -0.3), from_lon_lat(0.4, 0.3),
-                           from_lon_lat(-0.4, 0.3)};
+  std::vector<Vec3> square{from_lon_lat(-0.4, -0.3), from_lon_lat(0.4, -0.3),
+                           from_lon_lat(0.4, 0.3), from_lon_lat(-0.4, 0.3)};
   expect_areas_match(two_piece(square), 0.02);
 }
 

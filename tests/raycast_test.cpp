@@ -2,14 +2,13 @@
 
 #include <gtest/gtest.h>
 
-#include "mesh_fixtures.h"
-
 #include <cmath>
 
+#include "mesh_fixtures.h"
+#include "sherd/base/rng.h"
 #include "sherd/mesh/measure.h"
 #include "sherd/mesh/topology.h"
 #include "sherd/mesh/urn.h"
-#include "sherd/base/rng.h"
 
 namespace sherd {
 namespace {

@@ -9,7 +9,8 @@
 namespace sherd::test {
 
 //! EngineRequest without designated initializers (GCC warns about the fields left out).
-inline EngineRequest request(const std::string& engine, const std::string& path, const std::filesystem::path& root = {}) {
+inline EngineRequest request(const std::string& engine, const std::string& path,
+                             const std::filesystem::path& root = {}) {
   EngineRequest r;
   r.engine = engine;
   r.openscad_path = path;

@@ -4,13 +4,13 @@
 
 #include <numbers>
 
+#include "shell_fixtures.h"
 #include "sherd/base/errors.h"
+#include "sherd/base/rng.h"
 #include "sherd/mesh/measure.h"
 #include "sherd/mesh/topology.h"
 #include "sherd/mesh/urn.h"
-#include "sherd/base/rng.h"
 #include "sherd/shell/shell.h"
-#include "shell_fixtures.h"
 
 namespace sherd {
 namespace {
@@ -37,7 +37,9 @@ TEST(Repair, CleanScanPassesUnchanged) {
   ScanReport r;
   TriMesh out = repair_scan(s, {}, &r);
   EXPECT_EQ(out.triangles.size(), s.triangles.size());
-  EXPECT_EQ(r.duplicate_triangles + r.degenerate_triangles + r.non_manifold_edges + r.flipped_triangles, 0u);
+  EXPECT_EQ(
+      r.duplicate_triangles + r.degenerate_triangles + r.non_manifold_edges + r.flipped_triangles,
+      0u);
   EXPECT_EQ(r.components_found, 1u);
   EXPECT_EQ(r.boundary_loops, 0u);
   EXPECT_EQ(r.self_intersections, 0u);
@@ -103,7 +105,8 @@ TEST(Repair, SeveralComponentsKeepTheLargestOrAll) {
   EXPECT_EQ(r.components_kept, 1u);
   EXPECT_NEAR(signed_volume(out), signed_volume(uv_sphere(20, 16, 32)), 1e-6);
   ASSERT_FALSE(r.notes.empty());
-  EXPECT_NE(r.notes.front().find("kept the largest of 2 parts"), std::string::npos) << r.notes.front();
+  EXPECT_NE(r.notes.front().find("kept the largest of 2 parts"), std::string::npos)
+      << r.notes.front();
   RepairOptions all;
   all.keep_all_components = true;
   out = repair_scan(s, all, &r);
@@ -114,7 +117,8 @@ TEST(Repair, SeveralComponentsKeepTheLargestOrAll) {
 TEST(Repair, SmallHolesAreFilledAndTheMouthStaysOpen) {
   UrnProfile profile = read_urn_profile(SHERD_SOURCE_DIR "/examples/saltdean-urn/profile.json");
   TriMesh scan = testing::urn_outer_surface(profile, 64, 2);
-  for (std::size_t i : {880u, 500u, 200u}) scan.triangles.erase(scan.triangles.begin() + static_cast<long>(i));
+  for (std::size_t i : {880u, 500u, 200u})
+    scan.triangles.erase(scan.triangles.begin() + static_cast<long>(i));
   ASSERT_EQ(boundary_loops(scan).size(), 4u);
   ScanReport r;
   TriMesh out = repair_scan(scan, {}, &r);

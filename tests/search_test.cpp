@@ -1,13 +1,14 @@
-#include <cmath>
-#include <numbers>
+#include "sherd/search/search.h"
 
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
 
 #include "sherd/fracture/sphere.h"
 #include "sherd/fracture/voronoi.h"
 #include "sherd/mesh/raycast.h"
 #include "sherd/report/contact_sheet.h"
-#include "sherd/search/search.h"
 
 namespace sherd {
 namespace {
@@ -16,19 +17,24 @@ namespace {
 TriMesh shell() {
   TriMesh m;
   std::vector<Vec3> v{{1, 0, 0}, {0, 1, 0}, {-1, 0, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
-  std::vector<std::array<int, 3>> f{{0, 1, 4}, {1, 2, 4}, {2, 3, 4}, {3, 0, 4}, {1, 0, 5}, {2, 1, 5}, {3, 2, 5}, {0, 3, 5}};
+  std::vector<std::array<int, 3>> f{{0, 1, 4}, {1, 2, 4}, {2, 3, 4}, {3, 0, 4},
+                                    {1, 0, 5}, {2, 1, 5}, {3, 2, 5}, {0, 3, 5}};
   const int n = 24;
   for (double r : {100.0, 90.0})
     for (const auto& t : f) {
       auto base = static_cast<std::uint32_t>(m.vertices.size());
       for (int i = 0; i <= n; ++i)
         for (int j = 0; i + j <= n; ++j) {
-          Vec3 p = v[t[0]] * (double(n - i - j) / n) + v[t[1]] * (double(i) / n) + v[t[2]] * (double(j) / n);
+          Vec3 p = v[t[0]] * (double(n - i - j) / n) + v[t[1]] * (double(i) / n) +
+                   v[t[2]] * (double(j) / n);
           m.vertices.push_back(normalized(p) * r);
         }
-      auto id = [&](int i, int j) { return base + static_cast<std::uint32_t>(i * (n + 1) - i * (i - 1) / 2 + j); };
+      auto id = [&](int i, int j) {
+        return base + static_cast<std::uint32_t>(i * (n + 1) - i * (i - 1) / 2 + j);
+      };
       auto tri = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
-        m.triangles.push_back(r > 95 ? std::array<std::uint32_t, 3>{a, b, c} : std::array<std::uint32_t, 3>{a, c, b});
+        m.triangles.push_back(r > 95 ? std::array<std::uint32_t, 3>{a, b, c}
+                                     : std::array<std::uint32_t, 3>{a, c, b});
       };
       for (int i = 0; i < n; ++i)
         for (int j = 0; i + j < n; ++j) {
@@ -102,20 +108,24 @@ TEST(Search, RejectionsNameTheirReasons) {
   o.rotations_per_seed = 2;
   o.metrics.grid = 24;
   o.metrics.min_size_across = 400;  // more than the shell's diameter
-  o.metrics.require_one_component = false;  // on this coarse grid, crumbs would add reasons of their own
+  o.metrics.require_one_component =
+      false;  // on this coarse grid, crumbs would add reasons of their own
   SearchResult r = search_patterns(voronoi(6), s, bvh, o);
   EXPECT_EQ(r.chosen, -1);
   for (const auto& c : r.candidates) {
     EXPECT_FALSE(c.metrics.pass);
     ASSERT_EQ(c.metrics.reasons.size(), 6u);
-    EXPECT_NE(c.metrics.reasons[0].find("mm across, need 400"), std::string::npos) << c.metrics.reasons[0];
+    EXPECT_NE(c.metrics.reasons[0].find("mm across, need 400"), std::string::npos)
+        << c.metrics.reasons[0];
   }
   ContactSheetOptions sheet;
   sheet.top = 3;
   sheet.rejected = 2;
   std::string svg = contact_sheet(r, voronoi(6), sheet);
   std::size_t groups = 0;
-  for (auto at = svg.find("class=\"candidate\""); at != std::string::npos; at = svg.find("class=\"candidate\"", at + 1)) ++groups;
+  for (auto at = svg.find("class=\"candidate\""); at != std::string::npos;
+       at = svg.find("class=\"candidate\"", at + 1))
+    ++groups;
   EXPECT_EQ(groups, 2u);  // nothing passed: only the rejected ones
   EXPECT_NE(svg.find("rejected: piece_01:"), std::string::npos);
 }

@@ -8,12 +8,12 @@
 #include <utility>
 
 #include "sherd/base/errors.h"
+#include "sherd/base/rng.h"
 #include "sherd/fracture/hierarchical.h"
 #include "sherd/fracture/sphere.h"
 #include "sherd/fracture/voronoi.h"
 #include "sherd/mesh/measure.h"
 #include "sherd/puzzle/cap_triangulation.h"
-#include "sherd/base/rng.h"
 
 namespace sherd {
 namespace {
@@ -39,14 +39,16 @@ double gauss_bonnet_area(const std::vector<Vec3>& p) {
   return 2 * kPi - turning;
 }
 
-//! Every directed edge used once and its reverse once: closed, edge-manifold, consistently oriented.
+//! Every directed edge used once and its reverse once: closed, edge-manifold, consistently
+//! oriented.
 int bad_edges(const TriMesh& m) {
   std::map<std::pair<std::uint32_t, std::uint32_t>, int> count;
   for (const auto& t : m.triangles)
     for (int k = 0; k < 3; ++k) ++count[{t[k], t[(k + 1) % 3]}];
   int bad = 0;
   for (const auto& [e, c] : count)
-    if (c != 1 || count.count({e.second, e.first}) == 0 || count.at({e.second, e.first}) != 1) ++bad;
+    if (c != 1 || count.count({e.second, e.first}) == 0 || count.at({e.second, e.first}) != 1)
+      ++bad;
   return bad;
 }
 
@@ -62,7 +64,8 @@ std::vector<Vec3> lune(double alpha) {
   return {{0, 0, 1}, from_polar(kPi / 2, 0), {0, 0, -1}, from_polar(kPi / 2, alpha)};
 }
 
-//! Vertices at random longitudes on a small circle: convex like a Voronoi cell (or, past the equator, its complement).
+//! Vertices at random longitudes on a small circle: convex like a Voronoi cell (or, past the
+//! equator, its complement).
 std::vector<Vec3> convex_cell(Rng& rng, double radius) {
   const int k = 3 + static_cast<int>(rng.below(8));
   std::vector<double> lon;
@@ -77,7 +80,8 @@ std::vector<Vec3> convex_cell(Rng& rng, double radius) {
 std::vector<Vec3> ragged_star(Rng& rng, int k) {
   std::vector<Vec3> p;
   for (int i = 0; i < k; ++i)
-    p.push_back(from_polar((30 + 12 * rng.signed_unit()) * kDeg, 2 * kPi * (i + 0.3 * rng.signed_unit()) / k));
+    p.push_back(from_polar((30 + 12 * rng.signed_unit()) * kDeg,
+                           2 * kPi * (i + 0.3 * rng.signed_unit()) / k));
   return p;
 }
 
@@ -107,19 +111,22 @@ double far_cap_min_radius(const TriMesh& m, const SectorGeometry& g) {
     if (t[0] < n || t[1] < n || t[2] < n) continue;
     const Vec3 &a = m.vertices[t[0]], &b = m.vertices[t[1]], &c = m.vertices[t[2]];
     for (int i = 0; i <= 20; ++i)
-      for (int j = 0; i + j <= 20; ++j) best = std::min(best, norm(a + (b - a) * (i / 20.0) + (c - a) * (j / 20.0)));
+      for (int j = 0; i + j <= 20; ++j)
+        best = std::min(best, norm(a + (b - a) * (i / 20.0) + (c - a) * (j / 20.0)));
   }
   return best;
 }
 
-void check_sector(const std::vector<Vec3>& outline, const std::string& what, double max_edge_deg = 15) {
+void check_sector(const std::vector<Vec3>& outline, const std::string& what,
+                  double max_edge_deg = 15) {
   SCOPED_TRACE(what);
   SectorOptions opt;
   opt.r_near = 20;
   opt.max_cap_edge_deg = max_edge_deg;
   SectorGeometry g = sector_geometry(outline, opt);
   ASSERT_EQ(g.outline_size, static_cast<int>(outline.size()));
-  for (std::size_t i = 0; i < outline.size(); ++i) EXPECT_NEAR(distance(g.cap_directions[i], outline[i]), 0, 1e-12);
+  for (std::size_t i = 0; i < outline.size(); ++i)
+    EXPECT_NEAR(distance(g.cap_directions[i], outline[i]), 0, 1e-12);
   const double artefact_radius = 150;
   g.r_far = far_radius_for(g, artefact_radius);
   TriMesh m = sector_mesh(g);
@@ -127,7 +134,8 @@ void check_sector(const std::vector<Vec3>& outline, const std::string& what, dou
   // No flipped cap triangle: each one turns left seen from outside.
   double cap_area = 0;
   for (const auto& t : g.cap_triangles) {
-    const Vec3 &a = g.cap_directions[t[0]], &b = g.cap_directions[t[1]], &c = g.cap_directions[t[2]];
+    const Vec3 &a = g.cap_directions[t[0]], &b = g.cap_directions[t[1]],
+               &c = g.cap_directions[t[2]];
     EXPECT_GT(orient(a, b, c), 0);
     cap_area += solid_angle(a, b, c);
   }
@@ -172,7 +180,8 @@ TEST(Sector, ShortOutlineEdgesGiveShortCapEdges) {
 }
 
 TEST(Sector, Lunes) {
-  for (double alpha : {60.0, 120.0, 170.0}) check_sector(lune(alpha * kDeg), "lune " + std::to_string(alpha));
+  for (double alpha : {60.0, 120.0, 170.0})
+    check_sector(lune(alpha * kDeg), "lune " + std::to_string(alpha));
 }
 
 TEST(Sector, ConvexCells) {
@@ -185,7 +194,8 @@ TEST(Sector, ConvexCells) {
 
 TEST(Sector, RaggedStarShaped) {
   Rng rng(11);
-  for (int i = 0; i < 50; ++i) check_sector(ragged_star(rng, 40 + 8 * i), "ragged " + std::to_string(i));
+  for (int i = 0; i < 50; ++i)
+    check_sector(ragged_star(rng, 40 + 8 * i), "ragged " + std::to_string(i));
 }
 
 TEST(Sector, CombIsNotStarShaped) {
@@ -197,12 +207,11 @@ TEST(Sector, RejectsBadOutlines) {
   EXPECT_THROW(sector_geometry({{1, 0, 0}, {0, 1, 0}}, SectorOptions{}), GeometryError);
   EXPECT_THROW(sector_geometry({{1, 0, 0}, {-1, 0, 0}, {0, 0, 1}}, SectorOptions{}), GeometryError);
   // A bow tie crosses itself: its last ear is flipped.
-  EXPECT_THROW(sector_geometry({normalized(Vec3{-1, -1, 2}), normalized(Vec3{1, 1, 2}), normalized(Vec3{1, -1, 2}),
-                                normalized(Vec3{-1, 1, 2})},
+  EXPECT_THROW(sector_geometry({normalized(Vec3{-1, -1, 2}), normalized(Vec3{1, 1, 2}),
+                                normalized(Vec3{1, -1, 2}), normalized(Vec3{-1, 1, 2})},
                                SectorOptions{}),
                GeometryError);
 }
-
 
 //! Distance from x to the fracture surface: the wall wedges (plane through O
 //! and an outline edge, between the edge's two radial lines).
@@ -212,8 +221,10 @@ double fracture_distance(const std::vector<Vec3>& p, const Vec3& x) {
     const Vec3 &a = p[i], &b = p[(i + 1) % p.size()];
     const Vec3 n = normalized(cross(a, b));
     const Vec3 xp = x - n * dot(x, n);
-    if (dot(cross(a, xp), n) >= 0 && dot(cross(xp, b), n) >= 0) best = std::min(best, std::abs(dot(x, n)));
-    for (const Vec3* e : {&a, &b}) best = std::min(best, dot(x, *e) > 0 ? norm(x - *e * dot(x, *e)) : norm(x));
+    if (dot(cross(a, xp), n) >= 0 && dot(cross(xp, b), n) >= 0)
+      best = std::min(best, std::abs(dot(x, n)));
+    for (const Vec3* e : {&a, &b})
+      best = std::min(best, dot(x, *e) > 0 ? norm(x - *e * dot(x, *e)) : norm(x));
   }
   return best;
 }
@@ -261,7 +272,8 @@ void check_constant_gap(const std::vector<Vec3>& outline, const std::string& wha
     EXPECT_EQ(bad_edges(cutters.back()), 0);
     EXPECT_GT(signed_volume(cutters.back()), 0);
   }
-  const double slack = h * (1 / std::cos(kPi / 12) - 1);  // the posts are 12-gons around round corners
+  const double slack =
+      h * (1 / std::cos(kPi / 12) - 1);  // the posts are 12-gons around round corners
   Rng rng(5);
   int near_kept = 0, far_cut = 0, near_samples = 0;
   for (int i = 0; i < 20000; ++i) {
@@ -269,7 +281,8 @@ void check_constant_gap(const std::vector<Vec3>& outline, const std::string& wha
     const auto& t = g.cap_triangles[rng.below(g.cap_triangles.size())];
     double u = rng.uniform(), v = rng.uniform();
     if (u + v > 1) u = 1 - u, v = 1 - v;
-    const Vec3 &a = g.cap_directions[t[0]], &b = g.cap_directions[t[1]], &c = g.cap_directions[t[2]];
+    const Vec3 &a = g.cap_directions[t[0]], &b = g.cap_directions[t[1]],
+               &c = g.cap_directions[t[2]];
     const Vec3 dir = normalized(a + (b - a) * u + (c - a) * v);
     const Vec3 x = dir * rng.uniform(g.r_near + 3 * kerf, artefact_radius);
     const double dist = fracture_distance(outline, x);
@@ -289,7 +302,8 @@ void check_constant_gap(const std::vector<Vec3>& outline, const std::string& wha
 TEST(Kerf, GapIsConstantAlongConvexOutlines) {
   check_constant_gap(octant(), "octant");
   Rng rng(3);
-  for (int i = 0; i < 5; ++i) check_constant_gap(convex_cell(rng, 40 * kDeg), "cell " + std::to_string(i));
+  for (int i = 0; i < 5; ++i)
+    check_constant_gap(convex_cell(rng, 40 * kDeg), "cell " + std::to_string(i));
 }
 
 TEST(Kerf, GapIsConstantAlongRaggedOutlines) {
@@ -319,7 +333,8 @@ void check_pattern(const Pattern& pattern, const std::string& what) {
     ASSERT_EQ(bad_edges(m), 0) << "fragment " << i;
     double cap_area = 0;
     for (const auto& t : g.cap_triangles) {
-      const Vec3 &a = g.cap_directions[t[0]], &b = g.cap_directions[t[1]], &c = g.cap_directions[t[2]];
+      const Vec3 &a = g.cap_directions[t[0]], &b = g.cap_directions[t[1]],
+                 &c = g.cap_directions[t[2]];
       ASSERT_GT(orient(a, b, c), 0) << "fragment " << i;
       cap_area += solid_angle(a, b, c);
     }
@@ -334,16 +349,19 @@ TEST(SectorOnPatterns, VoronoiFromTwoToAThousandCells) {
   for (int cells : {2, 3, 4, 5, 16, 100, 1000}) {
     VoronoiOptions opt;
     opt.cells = cells;
-    for (std::uint64_t seed : {1u, 2u, 3u}) check_pattern(voronoi_pattern(opt, seed), "voronoi " + std::to_string(cells));
+    for (std::uint64_t seed : {1u, 2u, 3u})
+      check_pattern(voronoi_pattern(opt, seed), "voronoi " + std::to_string(cells));
   }
 }
 
 TEST(SectorOnPatterns, HierarchicalRaggedFragments) {
   HierarchicalOptions opt;
-  for (std::uint64_t seed = 1; seed <= 4; ++seed) check_pattern(hierarchical_pattern(opt, seed), "fig 10 seed " + std::to_string(seed));
+  for (std::uint64_t seed = 1; seed <= 4; ++seed)
+    check_pattern(hierarchical_pattern(opt, seed), "fig 10 seed " + std::to_string(seed));
   opt.curve.amplitude = 0.4;  // Fig. 6e-like: ragged
   opt.curve.jitter = 0.1;
-  for (std::uint64_t seed = 1; seed <= 4; ++seed) check_pattern(hierarchical_pattern(opt, seed), "ragged seed " + std::to_string(seed));
+  for (std::uint64_t seed = 1; seed <= 4; ++seed)
+    check_pattern(hierarchical_pattern(opt, seed), "ragged seed " + std::to_string(seed));
   opt.pieces = 2;
   check_pattern(hierarchical_pattern(opt, 1), "two halves");
   opt.pieces = 3;

@@ -22,11 +22,14 @@ inline TriMesh uv_sphere(double radius, int rings, int segments, Vec3 centre = {
     for (int j = 0; j < segments; ++j) {
       double th = 2 * std::numbers::pi * j / segments;
       m.vertices.push_back(centre + Vec3{radius * std::cos(phi) * std::cos(th),
-                                         radius * std::cos(phi) * std::sin(th), radius * std::sin(phi)});
+                                         radius * std::cos(phi) * std::sin(th),
+                                         radius * std::sin(phi)});
     }
   }
   m.vertices.push_back(centre + Vec3{0, 0, radius});
-  auto v = [&](int i, int j) { return static_cast<std::uint32_t>(1 + (i - 1) * segments + (j % segments)); };
+  auto v = [&](int i, int j) {
+    return static_cast<std::uint32_t>(1 + (i - 1) * segments + (j % segments));
+  };
   auto top = static_cast<std::uint32_t>(m.vertices.size() - 1);
   for (int j = 0; j < segments; ++j) {
     m.triangles.push_back({0, v(1, j + 1), v(1, j)});
@@ -40,8 +43,8 @@ inline TriMesh uv_sphere(double radius, int rings, int segments, Vec3 centre = {
 }
 
 //! A closed prism from z0 to z1 over a CCW outline that is star-shaped from `star`.
-inline TriMesh star_prism(const std::vector<std::pair<double, double>>& outline, std::pair<double, double> star,
-                          double z0, double z1) {
+inline TriMesh star_prism(const std::vector<std::pair<double, double>>& outline,
+                          std::pair<double, double> star, double z0, double z1) {
   TriMesh m;
   auto n = static_cast<std::uint32_t>(outline.size());
   for (auto [x, y] : outline) m.vertices.push_back({x, y, z0});
@@ -62,7 +65,8 @@ inline TriMesh star_prism(const std::vector<std::pair<double, double>>& outline,
 //! A 60 mm cube (0..60) with a fin 30 mm long and `fin` mm thick on its +x side, 60 mm tall.
 inline TriMesh box_with_fin(double fin) {
   double lo = 30 - fin / 2, hi = 30 + fin / 2;
-  return star_prism({{0, 0}, {60, 0}, {60, lo}, {90, lo}, {90, hi}, {60, hi}, {60, 60}, {0, 60}}, {30, 30}, 0, 60);
+  return star_prism({{0, 0}, {60, 0}, {60, lo}, {90, lo}, {90, hi}, {60, hi}, {60, 60}, {0, 60}},
+                    {30, 30}, 0, 60);
 }
 
 //! The urn's outer wall as a scan sees it: a surface of revolution closed at
@@ -83,7 +87,9 @@ inline TriMesh urn_outer_surface(const UrnProfile& p, int segments, int subdivid
       double th = 2 * std::numbers::pi * j / segments;
       m.vertices.push_back({r * std::cos(th), r * std::sin(th), z});
     }
-  auto v = [&](std::size_t i, int j) { return static_cast<std::uint32_t>(1 + i * segments + (j % segments)); };
+  auto v = [&](std::size_t i, int j) {
+    return static_cast<std::uint32_t>(1 + i * segments + (j % segments));
+  };
   for (int j = 0; j < segments; ++j) {
     m.triangles.push_back({0, v(0, j + 1), v(0, j)});
     for (std::size_t i = 0; i + 1 < rz.size(); ++i) {

@@ -7,12 +7,12 @@
 #include <regex>
 #include <string>
 
+#include "shell_fixtures.h"
 #include "sherd/base/errors.h"
 #include "sherd/mesh/measure.h"
 #include "sherd/mesh/raycast.h"
 #include "sherd/mesh/topology.h"
 #include "sherd/mesh/urn.h"
-#include "shell_fixtures.h"
 
 namespace sherd {
 namespace {
@@ -120,7 +120,8 @@ TEST(Shell, TooThickSaysTheLargestThatWorks) {
     message = e.what();
   }
   std::smatch m;
-  ASSERT_TRUE(std::regex_search(message, m, std::regex("use shell.thickness <= ([0-9.]+)"))) << message;
+  ASSERT_TRUE(std::regex_search(message, m, std::regex("use shell.thickness <= ([0-9.]+)")))
+      << message;
   double largest = std::stod(m[1]);
   EXPECT_GT(largest, 17);
   EXPECT_LT(largest, 20);
@@ -154,13 +155,15 @@ TEST(CavityCore, ClosedUrnGetsACoreInItsCavityClearOfTheWall) {
   TriMesh outer = make_urn(profile, 20000, UrnSurface::Outer);
   double cavity_volume = signed_volume(capped_copy(outer)) - signed_volume(urn);
   EXPECT_GT(signed_volume(cavity->core), 0.9 * cavity_volume);
-  EXPECT_GT(bounding_box(cavity->core).max.z, cavity->mouth->centre.z) << "through the mouth, to be clipped there";
+  EXPECT_GT(bounding_box(cavity->core).max.z, cavity->mouth->centre.z)
+      << "through the mouth, to be clipped there";
 }
 
 TEST(CavityCore, SolidBallOrArchHasNone) {
   EXPECT_FALSE(cavity_core_surfaces(uv_sphere(50, 24, 48), 0.5, 1.0)) << "O in the material";
   TriMesh off_centre = uv_sphere(50, 24, 48, {0, 0, 80});
-  EXPECT_FALSE(cavity_core_surfaces(off_centre, 0.5, 1.0)) << "O outside, looking at one side of a ball";
+  EXPECT_FALSE(cavity_core_surfaces(off_centre, 0.5, 1.0))
+      << "O outside, looking at one side of a ball";
 }
 
 // Two overlapping balls as one soup, as photogrammetry leaves them: the union
@@ -180,7 +183,8 @@ TEST(Shell, OverlappingPartsAreSolidifiedByTheirWindingNumber) {
   expect_closed(s.inner, "inner");
   expect_closed(s.core, "core");
   // The union of two balls of radius 40 whose centres are 30 apart.
-  const double d = 30, r = 40, lens = std::numbers::pi * (4 * r + d) * (2 * r - d) * (2 * r - d) / 12;
+  const double d = 30, r = 40,
+               lens = std::numbers::pi * (4 * r + d) * (2 * r - d) * (2 * r - d) / 12;
   const double union_volume = 2 * ball(r) - lens;
   EXPECT_NEAR(signed_volume(s.outer), union_volume, 0.02 * union_volume);
   EXPECT_GT(signed_volume(s.inner), 0.6 * union_volume);

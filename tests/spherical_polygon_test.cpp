@@ -1,13 +1,13 @@
 #include "sherd/fracture/spherical_polygon.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <numbers>
 
-#include <gtest/gtest.h>
-
+#include "sherd/base/rng.h"
 #include "sherd/fracture/fractal_curve.h"
 #include "sherd/fracture/sphere.h"
-#include "sherd/base/rng.h"
 
 namespace sherd {
 namespace {
@@ -28,7 +28,7 @@ std::vector<Vec3> lune() { return {{0, 0, 1}, {1, 0, 0}, {0, 0, -1}, {0, 1, 0}};
 std::vector<Vec3> square() { return {g(-0.2, -0.2), g(0.2, -0.2), g(0.2, 0.2), g(-0.2, 0.2)}; }
 // The square with a notch cut down from its top edge to y = -0.1.
 std::vector<Vec3> notched() {
-  return {g(-0.2, -0.2), g(0.2, -0.2),  g(0.2, 0.2),   g(0.05, 0.2),
+  return {g(-0.2, -0.2), g(0.2, -0.2),   g(0.2, 0.2),   g(0.05, 0.2),
           g(0.05, -0.1), g(-0.05, -0.1), g(-0.05, 0.2), g(-0.2, 0.2)};
 }
 // Regular polygon on the great circle spanned by e1, e2 (left side: e1 x e2 ... reversed).
@@ -77,8 +77,8 @@ TEST(SphericalPolygon, LuneHasAntipodalCornersAndAreaPi) {
 TEST(SphericalPolygon, NotchedSquareAreaAndContainment) {
   const auto p = notched();
   EXPECT_TRUE(is_simple(p));
-  EXPECT_NEAR(spherical_polygon_area(p), rect_area(-0.2, 0.2, -0.2, 0.2) - rect_area(-0.05, 0.05, -0.1, 0.2),
-              1e-13);
+  EXPECT_NEAR(spherical_polygon_area(p),
+              rect_area(-0.2, 0.2, -0.2, 0.2) - rect_area(-0.05, 0.05, -0.1, 0.2), 1e-13);
   EXPECT_FALSE(polygon_contains(p, g(0, 0.1)));     // in the notch
   EXPECT_TRUE(polygon_contains(p, g(-0.12, 0.1)));  // in an arm
   EXPECT_TRUE(polygon_contains(p, g(0, -0.15)));    // in the base
@@ -147,7 +147,8 @@ TEST(SphericalPolygon, NotchedSquareClippedAcrossArmsGivesTwoTips) {
   const auto in = clip_to_curve(notched(), curve, CurveSide::kInside);
   ASSERT_EQ(in.status, ClipResult::Status::kOk);
   ASSERT_EQ(in.pieces.size(), 1u);
-  EXPECT_NEAR(spherical_polygon_area(in.pieces[0]), spherical_polygon_area(notched()) - 2 * tip, 1e-12);
+  EXPECT_NEAR(spherical_polygon_area(in.pieces[0]), spherical_polygon_area(notched()) - 2 * tip,
+              1e-12);
   EXPECT_TRUE(is_simple(in.pieces[0]));
   EXPECT_FALSE(split_by_curve(notched(), curve).has_value());  // one side in two pieces
 }
@@ -176,7 +177,8 @@ TEST(SphericalPolygon, ClipByRandomCurvesConservesArea) {
     const auto in = clip_to_curve(notched(), curve, CurveSide::kInside);
     const auto out = clip_to_curve(notched(), curve, CurveSide::kOutside);
     if (in.status != ClipResult::Status::kOk || out.status != ClipResult::Status::kOk) continue;
-    EXPECT_NEAR(total_area(in.pieces) + total_area(out.pieces), spherical_polygon_area(notched()), 1e-12)
+    EXPECT_NEAR(total_area(in.pieces) + total_area(out.pieces), spherical_polygon_area(notched()),
+                1e-12)
         << "seed " << seed;
     for (const auto& p : in.pieces) EXPECT_TRUE(is_simple(p)) << "seed " << seed;
     for (const auto& p : out.pieces) EXPECT_TRUE(is_simple(p)) << "seed " << seed;

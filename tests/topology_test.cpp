@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include "mesh_fixtures.h"
-
 #include "sherd/base/errors.h"
 #include "sherd/mesh/weld.h"
 
@@ -59,7 +58,9 @@ TEST(Topology, OpenBoxHasFourBoundaryEdges) {
     FAIL() << "an open box passed";
   } catch (const GeometryError& e) {
     std::string msg = e.what();
-    EXPECT_NE(msg.find("box.stl is not closed: 4 boundary edges, 0 non-manifold edges"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("box.stl is not closed: 4 boundary edges, 0 non-manifold edges"),
+              std::string::npos)
+        << msg;
     EXPECT_EQ(msg.find('\n'), std::string::npos);
   }
 }

@@ -15,7 +15,8 @@
 namespace sherd {
 namespace {
 
-const std::filesystem::path kSaltdean = std::filesystem::path(SHERD_SOURCE_DIR) / "examples/saltdean-urn/profile.json";
+const std::filesystem::path kSaltdean =
+    std::filesystem::path(SHERD_SOURCE_DIR) / "examples/saltdean-urn/profile.json";
 
 class SaltdeanUrn : public ::testing::Test {
  protected:
@@ -115,7 +116,8 @@ TEST(Urn, JsonErrorsNameTheField) {
   };
   EXPECT_NE(bad(R"({"profile": [[10, 0]]})").find("profile"), std::string::npos);
   EXPECT_NE(bad(R"({"profile": [[10, 5], [10, 100]]})").find("profile[0]"), std::string::npos);
-  EXPECT_NE(bad(R"({"profile": [[10, 0], [10, 100], [10, 90]]})").find("profile[2]"), std::string::npos);
+  EXPECT_NE(bad(R"({"profile": [[10, 0], [10, 100], [10, 90]]})").find("profile[2]"),
+            std::string::npos);
   EXPECT_NE(bad(R"({"profile": [[10, 0], [-1, 100]]})").find("radius"), std::string::npos);
   EXPECT_NE(bad(R"({"wall_thickness": 0, "profile": [[10, 0], [10, 100]]})").find("wall_thickness"),
             std::string::npos);
@@ -135,7 +137,8 @@ namespace sherd {
 namespace {
 
 TEST(Urn, OuterSurfaceIsOpenOnlyAtTheMouth) {
-  UrnProfile p = read_urn_profile(std::filesystem::path(SHERD_SOURCE_DIR) / "examples/saltdean-urn/profile.json");
+  UrnProfile p = read_urn_profile(std::filesystem::path(SHERD_SOURCE_DIR) /
+                                  "examples/saltdean-urn/profile.json");
   TriMesh solid = make_urn(p, 20000);
   TriMesh outer = make_urn(p, 20000, UrnSurface::Outer);
   TopologyReport t = analyze(outer);

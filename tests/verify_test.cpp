@@ -26,7 +26,9 @@ TriMesh tetrahedron(Vec3 a, Vec3 b, Vec3 c, Vec3 d) {
 }
 
 fs::path temp_dir() {
-  fs::path d = fs::temp_directory_path() / ("sherd_verify_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
+  fs::path d =
+      fs::temp_directory_path() /
+      ("sherd_verify_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
   fs::create_directories(d);
   return d;
 }
@@ -90,7 +92,9 @@ TEST(Verify, GatesNameLoosePartsNarrowPiecesAndMissingMagnets) {
   EXPECT_TRUE(gate_problems(c, 80, 2, g).empty());
   p = gate_problems(c, 40, 0, g);
   ASSERT_EQ(p.size(), 2u);
-  EXPECT_NE(p[0].find("40.0 mm across, less than search.min_size_across = 50.8 mm"), std::string::npos) << p[0];
+  EXPECT_NE(p[0].find("40.0 mm across, less than search.min_size_across = 50.8 mm"),
+            std::string::npos)
+      << p[0];
   EXPECT_NE(p[1].find("0 magnet holes found, magnets.k_min is 1"), std::string::npos) << p[1];
   g.needs_magnets = false;  // a base piece, or a puzzle with no core
   EXPECT_EQ(gate_problems(c, 80, 0, g).size(), 0u);
@@ -100,7 +104,8 @@ TEST(Verify, GatesNameLoosePartsNarrowPiecesAndMissingMagnets) {
 
 TEST(Verify, PieceInTwoPartsReportsBothVolumes) {
   fs::path stl = temp_dir() / "two.stl";
-  TriMesh a = tetrahedron({10, 1, 1}, {1, 10, 1}, {1, 1, 10}, {20, 20, 20});  // mm: parts of 1.4 and 1.6 cm³
+  TriMesh a = tetrahedron({10, 1, 1}, {1, 10, 1}, {1, 1, 10},
+                          {20, 20, 20});  // mm: parts of 1.4 and 1.6 cm³
   TriMesh b = tetrahedron({50, 10, 10}, {10, 50, 10}, {10, 10, 50}, {52, 52, 52});
   const auto base = static_cast<std::uint32_t>(a.vertices.size());
   a.vertices.insert(a.vertices.end(), b.vertices.begin(), b.vertices.end());

@@ -2,9 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
-#include <algorithm>
 #include <functional>
 #include <map>
 #include <numbers>
@@ -67,10 +67,12 @@ void expect_edges_matched(const std::vector<Fragment>& cells) {
   std::vector<std::pair<Edge, int>> edges;
   for (int i = 0; i < static_cast<int>(cells.size()); ++i) {
     const auto& o = cells[i].outline;
-    for (std::size_t k = 0; k < o.size(); ++k) edges.push_back({{key(o[k]), key(o[(k + 1) % o.size()])}, i});
+    for (std::size_t k = 0; k < o.size(); ++k)
+      edges.push_back({{key(o[k]), key(o[(k + 1) % o.size()])}, i});
   }
   std::sort(edges.begin(), edges.end());
-  for (std::size_t k = 1; k < edges.size(); ++k) ASSERT_NE(edges[k - 1].first, edges[k].first) << "edge used twice";
+  for (std::size_t k = 1; k < edges.size(); ++k)
+    ASSERT_NE(edges[k - 1].first, edges[k].first) << "edge used twice";
   for (const auto& [edge, i] : edges) {
     const Edge back{edge.second, edge.first};
     auto it = std::lower_bound(edges.begin(), edges.end(), std::pair{back, -1});
@@ -164,7 +166,8 @@ TEST(Voronoi, SitesOnOneCircleGiveLunes) {
   for (double height : {0.0, 0.6}) {
     std::vector<Vec3> sites;
     const double r = std::sqrt(1 - height * height);
-    for (double phi : {0.1, 1.0, 2.5, 3.0, 4.4, 5.9}) sites.push_back({r * std::cos(phi), r * std::sin(phi), height});
+    for (double phi : {0.1, 1.0, 2.5, 3.0, 4.4, 5.9})
+      sites.push_back({r * std::cos(phi), r * std::sin(phi), height});
     const auto cells = spherical_voronoi(sites);
     EXPECT_NEAR(total_area(cells), 4 * kPi, 1e-12);
     expect_voronoi_vertices(cells);
@@ -180,7 +183,8 @@ TEST(Voronoi, CoCircularCubeCornersShareMergedVertices) {
     int k = 0;
     for (int x : {-1, 1})
       for (int y : {-1, 1})
-        for (int z : {-1, 1}) sites.push_back(normalized({x + jitter * (k++ % 3), y * 1.0, z * 1.0}));
+        for (int z : {-1, 1})
+          sites.push_back(normalized({x + jitter * (k++ % 3), y * 1.0, z * 1.0}));
     const auto cells = spherical_voronoi(sites);
     ASSERT_EQ(cells.size(), 8u);
     for (const Fragment& f : cells) {
@@ -224,7 +228,8 @@ TEST(Voronoi, OutOfRangeCellCountIsAConfigError) {
       voronoi_pattern(opt, 1);
       FAIL() << "no error for " << cells;
     } catch (const ConfigError& e) {
-      EXPECT_EQ(std::string(e.what()), fmt::format("pattern.pieces = {} is out of range: use 2 to 1000", cells));
+      EXPECT_EQ(std::string(e.what()),
+                fmt::format("pattern.pieces = {} is out of range: use 2 to 1000", cells));
     }
   }
   VoronoiOptions bad;

@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "sherd/base/rng.h"
 #include "shell_fixtures.h"
+#include "sherd/base/rng.h"
 
 namespace sherd {
 namespace {
@@ -48,7 +48,8 @@ TEST(WindingNumber, HolesAndDuplicatesStillTellInsideFromOutside) {
   soup.vertices = ball.vertices;
   for (std::size_t i = 0; i < ball.triangles.size(); ++i)
     if (i % 23 != 0) soup.triangles.push_back(ball.triangles[i]);  // ~4 % of the triangles missing
-  for (std::size_t i = 0; i < ball.triangles.size(); i += 5) soup.triangles.push_back(ball.triangles[i]);  // duplicates
+  for (std::size_t i = 0; i < ball.triangles.size(); i += 5)
+    soup.triangles.push_back(ball.triangles[i]);  // duplicates
   WindingNumber w(soup);
   int right = 0, total = 0;
   for (const Vec3& q : probes()) {

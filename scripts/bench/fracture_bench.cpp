@@ -1,7 +1,7 @@
 // Speed of the hierarchical fractal fracture (paper: "a few milliseconds").
-#include <cstdint>
-
 #include <benchmark/benchmark.h>
+
+#include <cstdint>
 
 #include "sherd/fracture/hierarchical.h"
 

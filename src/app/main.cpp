@@ -1,13 +1,13 @@
 // sherd command line: parses flags into overrides of the puzzle configuration
 // and calls one stage of the pipeline, or all of them.
+#include <fmt/format.h>
+
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <iostream>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <CLI/CLI.hpp>
-#include <fmt/format.h>
 
 #include "sherd/base/errors.h"
 #include "sherd/fracture/pattern.h"
@@ -32,7 +32,8 @@ struct StageOptions {
 };
 
 void add_stage_options(CLI::App* cmd, StageOptions& o) {
-  cmd->add_option("config", o.config, "Puzzle configuration (JSON); see `sherd config`")->required();
+  cmd->add_option("config", o.config, "Puzzle configuration (JSON); see `sherd config`")
+      ->required();
   cmd->add_option("--set", o.sets, "Override any key: --set pattern.pieces=8 (repeatable)");
   cmd->add_option("--input", o.input, "Artefact mesh or urn profile (input)");
   cmd->add_option("-o,--output", o.output, "Output folder (output)");
@@ -49,7 +50,8 @@ void add_stage_options(CLI::App* cmd, StageOptions& o) {
   cmd->add_option("--timeout", o.timeout, "Time-out per render job in s (render.timeout)");
   cmd->add_flag("--force", o.force, "Re-render pieces that are up to date");
   cmd->add_flag("--allow-empty", o.allow_empty, "Go on when some sectors hold no material");
-  cmd->add_flag("--preview", o.preview, "Try the pattern on an 800-triangle shell, in out/NAME-preview");
+  cmd->add_flag("--preview", o.preview,
+                "Try the pattern on an 800-triangle shell, in out/NAME-preview");
 }
 
 std::vector<std::pair<std::string, std::string>> overrides_of(const StageOptions& o) {
@@ -57,7 +59,8 @@ std::vector<std::pair<std::string, std::string>> overrides_of(const StageOptions
   for (const auto& s : o.sets) {
     auto eq = s.find('=');
     if (eq == std::string::npos || eq == 0)
-      throw sherd::ConfigError(fmt::format("--set {}: expected KEY=VALUE, e.g. --set pattern.pieces=8", s));
+      throw sherd::ConfigError(
+          fmt::format("--set {}: expected KEY=VALUE, e.g. --set pattern.pieces=8", s));
     out.emplace_back(s.substr(0, eq), s.substr(eq + 1));
   }
   auto str = [](const std::string& v) { return nlohmann::json(v).dump(); };
@@ -94,15 +97,25 @@ int main(int argc, char** argv) {
     const char* help;
     std::function<bool(const sherd::Config&, const sherd::RunFlags&)> run;
   };
-  auto ok = [](auto f) { return [f](const sherd::Config& c, const sherd::RunFlags& r) { f(c, r); return true; }; };
+  auto ok = [](auto f) {
+    return [f](const sherd::Config& c, const sherd::RunFlags& r) {
+      f(c, r);
+      return true;
+    };
+  };
   const std::vector<Stage> stages = {
       {"build", "Run every stage: prepare, pattern, plan, scad, render, verify", sherd::run_build},
-      {"prepare", "Read, check, scale and centre the artefact; write mesh/", ok(sherd::run_prepare)},
-      {"pattern", "Generate the fracture pattern: pattern.json, pattern.svg", ok(sherd::run_pattern)},
-      {"search", "Measure many candidate patterns on the shell, rank them, draw a contact sheet (search/)",
+      {"prepare", "Read, check, scale and centre the artefact; write mesh/",
+       ok(sherd::run_prepare)},
+      {"pattern", "Generate the fracture pattern: pattern.json, pattern.svg",
+       ok(sherd::run_pattern)},
+      {"search",
+       "Measure many candidate patterns on the shell, rank them, draw a contact sheet (search/)",
        ok(sherd::run_search)},
-      {"plan", "Build the sector of every piece and check each holds material", ok(sherd::run_plan)},
-      {"scad", "Write the editable .scad files and the output folder's Makefile", ok(sherd::run_scad)},
+      {"plan", "Build the sector of every piece and check each holds material",
+       ok(sherd::run_plan)},
+      {"scad", "Write the editable .scad files and the output folder's Makefile",
+       ok(sherd::run_scad)},
       {"render", "Render every piece's .scad to STL with OpenSCAD, in parallel", sherd::run_render},
       {"verify", "Check the STLs (closed, inside their sectors, volumes add up); manifest.json",
        sherd::run_verify},
@@ -115,13 +128,19 @@ int main(int argc, char** argv) {
   }
 
   sherd::UrnCommand urn;
-  auto* urn_cmd = app.add_subcommand("urn", "Generate the procedural urn (the bundled demo artefact) as STL");
-  urn_cmd->add_option("profile", urn.profile, "Urn profile JSON, e.g. examples/saltdean-urn/profile.json")->required();
+  auto* urn_cmd =
+      app.add_subcommand("urn", "Generate the procedural urn (the bundled demo artefact) as STL");
+  urn_cmd
+      ->add_option("profile", urn.profile,
+                   "Urn profile JSON, e.g. examples/saltdean-urn/profile.json")
+      ->required();
   urn_cmd->add_option("-o,--output", urn.output, "STL file to write")->required();
-  urn_cmd->add_option("-t,--triangles", urn.triangles, "Target triangle count (about 1 k to 1.3 M)");
+  urn_cmd->add_option("-t,--triangles", urn.triangles,
+                      "Target triangle count (about 1 k to 1.3 M)");
 
   sherd::ConfigCommand config_cmd;
-  auto* cfg = app.add_subcommand("config", "Print every configuration key with its default and meaning");
+  auto* cfg =
+      app.add_subcommand("config", "Print every configuration key with its default and meaning");
   cfg->add_flag("--json", config_cmd.json, "Print the defaults as one JSON document");
 
   try {
@@ -130,7 +149,8 @@ int main(int argc, char** argv) {
     return app.exit(e);
   }
 
-  std::filesystem::path out_dir;  // known once the configuration is read: long errors go to its logs/
+  std::filesystem::path
+      out_dir;  // known once the configuration is read: long errors go to its logs/
   try {
     if (urn_cmd->parsed()) return sherd::run_urn_command(urn);
     if (cfg->parsed()) return sherd::run_config_command(config_cmd);
@@ -146,7 +166,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "sherd: error: %s\n", sherd::error_line(e.what(), out_dir).c_str());
     return 2;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "sherd: internal error: %s\n", sherd::error_line(e.what(), out_dir).c_str());
+    std::fprintf(stderr, "sherd: internal error: %s\n",
+                 sherd::error_line(e.what(), out_dir).c_str());
     return 3;
   }
 }

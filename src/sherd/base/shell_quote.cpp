@@ -8,7 +8,8 @@ namespace sherd {
 
 std::string shell_quote(const std::string& word) {
   const bool plain = !word.empty() && std::all_of(word.begin(), word.end(), [](char c) {
-    return std::isalnum(static_cast<unsigned char>(c)) || std::string_view("_-./=+:,@%").find(c) != std::string_view::npos;
+    return std::isalnum(static_cast<unsigned char>(c)) ||
+           std::string_view("_-./=+:,@%").find(c) != std::string_view::npos;
   });
   if (plain) return word;
   std::string out = "'";

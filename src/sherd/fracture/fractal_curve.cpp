@@ -1,10 +1,10 @@
 #include "sherd/fracture/fractal_curve.h"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <numbers>
 #include <string>
-
-#include <fmt/format.h>
 
 #include "sherd/base/errors.h"
 #include "sherd/fracture/sphere.h"
@@ -13,7 +13,8 @@ namespace sherd {
 namespace {
 
 [[noreturn]] void out_of_range(const char* field, const std::string& value, const char* range) {
-  throw ConfigError(fmt::format("pattern.hierarchical.{} = {} is out of range: use {}", field, value, range));
+  throw ConfigError(
+      fmt::format("pattern.hierarchical.{} = {} is out of range: use {}", field, value, range));
 }
 
 // The tangent at p along the curve through its neighbours, and the mean arc
@@ -32,7 +33,8 @@ void local_frame(const Vec3& prev, const Vec3& p, const Vec3& next, Vec3& along,
 void validate(const FractalOptions& opt) {
   if (opt.m < 3 || opt.m > 64) out_of_range("m", std::to_string(opt.m), "3 to 64");
   if (opt.n < 0 || opt.n > 10) out_of_range("n", std::to_string(opt.n), "0 to 10");
-  if (!(opt.jitter >= 0 && opt.jitter <= 0.5)) out_of_range("R", fmt::format("{}", opt.jitter), "0 to 0.5");
+  if (!(opt.jitter >= 0 && opt.jitter <= 0.5))
+    out_of_range("R", fmt::format("{}", opt.jitter), "0 to 0.5");
   if (!(opt.amplitude >= 0 && opt.amplitude <= 1))
     out_of_range("A", fmt::format("{}", opt.amplitude), "0 to 1");
   if (!(opt.decay > 0 && opt.decay <= 1))
@@ -86,7 +88,8 @@ std::vector<Vec3> random_fractal_polygon(const FractalOptions& opt, Rng& rng) {
     std::vector<Vec3> out(p.size());
     for (int i = 0; i < size; ++i) {
       const Vec3 s = (p[i] + (p[(i + 1) % size] + p[(i - 1 + size) % size]) * w1 +
-                      (p[(i + 2) % size] + p[(i - 2 + size) % size]) * w2) / total;
+                      (p[(i + 2) % size] + p[(i - 2 + size) % size]) * w2) /
+                     total;
       out[i] = normalized(p[i] * (1 - opt.smoothing) + s * opt.smoothing);
     }
     p.swap(out);

@@ -1,5 +1,7 @@
 #include "sherd/fracture/hierarchical.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -7,12 +9,10 @@
 #include <string>
 #include <unordered_map>
 
-#include <fmt/format.h>
-
 #include "sherd/base/errors.h"
+#include "sherd/base/rng.h"
 #include "sherd/fracture/sphere.h"
 #include "sherd/fracture/spherical_polygon.h"
-#include "sherd/base/rng.h"
 
 namespace sherd {
 namespace {
@@ -25,8 +25,8 @@ constexpr double kHemisphereMargin = 1e-3;
 // Inserts x into the edge q -> p of another fragment (the neighbour across the
 // split edge p -> q), or into q -> other -> p when the other crossing of the
 // same split was inserted there first, keeping the points ordered from q.
-bool insert_on_reverse_edge(std::vector<std::vector<Vec3>>& outlines, std::size_t skip, const Vec3& p,
-                            const Vec3& q, const Vec3& x, const Vec3& other) {
+bool insert_on_reverse_edge(std::vector<std::vector<Vec3>>& outlines, std::size_t skip,
+                            const Vec3& p, const Vec3& q, const Vec3& x, const Vec3& other) {
   for (std::size_t f = 0; f < outlines.size(); ++f) {
     if (f == skip) continue;
     auto& o = outlines[f];
@@ -34,10 +34,12 @@ bool insert_on_reverse_edge(std::vector<std::vector<Vec3>>& outlines, std::size_
     for (std::size_t i = 0; i < n; ++i) {
       if (!(o[i] == q)) continue;
       std::size_t at;
-      if (o[(i + 1) % n] == p) at = i + 1;
+      if (o[(i + 1) % n] == p)
+        at = i + 1;
       else if (o[(i + 1) % n] == other && o[(i + 2) % n] == p)
         at = arc_length(q, x) < arc_length(q, other) ? i + 1 : i + 2;
-      else continue;
+      else
+        continue;
       if (at > n) at -= n;
       o.insert(o.begin() + static_cast<std::ptrdiff_t>(at == 0 ? n : at), x);
       return true;
@@ -65,7 +67,8 @@ std::uint64_t vertex_hash(const Vec3& v) {
 }
 
 // Fragments sharing an edge (same vertices, reversed), sorted and unique.
-std::vector<std::vector<int>> shared_edge_neighbours(const std::vector<std::vector<Vec3>>& outlines) {
+std::vector<std::vector<int>> shared_edge_neighbours(
+    const std::vector<std::vector<Vec3>>& outlines) {
   std::unordered_map<Key, int, KeyHash> owner;
   for (std::size_t f = 0; f < outlines.size(); ++f) {
     const auto& o = outlines[f];
@@ -85,11 +88,12 @@ std::vector<std::vector<int>> shared_edge_neighbours(const std::vector<std::vect
   return out;
 }
 
-void check_keys(const nlohmann::json& j, const char* where, std::initializer_list<const char*> known) {
+void check_keys(const nlohmann::json& j, const char* where,
+                std::initializer_list<const char*> known) {
   for (auto it = j.begin(); it != j.end(); ++it) {
     if (std::none_of(known.begin(), known.end(), [&](const char* k) { return it.key() == k; }))
-      throw ConfigError(fmt::format("{}.{} is not a known setting: remove it or check its spelling", where,
-                                    it.key()));
+      throw ConfigError(fmt::format("{}.{} is not a known setting: remove it or check its spelling",
+                                    where, it.key()));
   }
 }
 
@@ -99,7 +103,8 @@ void read(const nlohmann::json& j, const char* key, const char* where, T& out) {
   try {
     out = j.at(key).get<T>();
   } catch (const nlohmann::json::exception&) {
-    throw ConfigError(fmt::format("{}.{} = {} has the wrong type: use a number", where, key, j.at(key).dump()));
+    throw ConfigError(
+        fmt::format("{}.{} = {} has the wrong type: use a number", where, key, j.at(key).dump()));
   }
 }
 
@@ -107,10 +112,11 @@ void read(const nlohmann::json& j, const char* key, const char* where, T& out) {
 
 void validate(const HierarchicalOptions& opt) {
   if (opt.pieces < 2 || opt.pieces > 1000)
-    throw ConfigError(fmt::format("pattern.pieces = {} is out of range: use 2 to 1000", opt.pieces));
+    throw ConfigError(
+        fmt::format("pattern.pieces = {} is out of range: use 2 to 1000", opt.pieces));
   if (!(opt.r > 1 && opt.r <= 1e6))
-    throw ConfigError(fmt::format("pattern.hierarchical.r = {} is out of range: use a ratio above 1 (paper: 4)",
-                                  opt.r));
+    throw ConfigError(fmt::format(
+        "pattern.hierarchical.r = {} is out of range: use a ratio above 1 (paper: 4)", opt.r));
   if (opt.max_attempts_per_split < 1 || opt.max_attempts_per_split > 1000000)
     throw ConfigError(fmt::format(
         "pattern.hierarchical.max_attempts_per_split = {} is out of range: use 1 to 1000000",
@@ -125,7 +131,8 @@ HierarchicalOptions hierarchical_options_from_json(const nlohmann::json& pattern
   if (pattern.contains("hierarchical")) {
     const auto& h = pattern.at("hierarchical");
     if (!h.is_object()) throw ConfigError("pattern.hierarchical must be a JSON object");
-    check_keys(h, "pattern.hierarchical", {"m", "n", "R", "A", "rho", "sigma", "r", "max_attempts_per_split"});
+    check_keys(h, "pattern.hierarchical",
+               {"m", "n", "R", "A", "rho", "sigma", "r", "max_attempts_per_split"});
     const char* where = "pattern.hierarchical";
     read(h, "m", where, opt.curve.m);
     read(h, "n", where, opt.curve.n);
@@ -143,10 +150,16 @@ HierarchicalOptions hierarchical_options_from_json(const nlohmann::json& pattern
 nlohmann::json to_json(const HierarchicalOptions& opt) {
   return {{"pieces", opt.pieces},
           {"hierarchical",
-           {{"m", opt.curve.m}, {"n", opt.curve.n}, {"R", opt.curve.jitter}, {"A", opt.curve.amplitude},
-            {"rho", opt.curve.decay}, {"sigma", opt.curve.smoothing}, {"r", opt.r},
+           {{"m", opt.curve.m},
+            {"n", opt.curve.n},
+            {"R", opt.curve.jitter},
+            {"A", opt.curve.amplitude},
+            {"rho", opt.curve.decay},
+            {"sigma", opt.curve.smoothing},
+            {"r", opt.r},
             {"max_attempts_per_split", opt.max_attempts_per_split}}},
-          {"rotation_degrees", {opt.rotation_degrees.x, opt.rotation_degrees.y, opt.rotation_degrees.z}}};
+          {"rotation_degrees",
+           {opt.rotation_degrees.x, opt.rotation_degrees.y, opt.rotation_degrees.z}}};
 }
 
 Pattern hierarchical_pattern(const HierarchicalOptions& opt, std::uint64_t seed,
@@ -158,8 +171,8 @@ Pattern hierarchical_pattern(const HierarchicalOptions& opt, std::uint64_t seed,
     return ConfigError(fmt::format(
         "pattern.hierarchical: {} in {} attempts (pieces {}, r {}, m {}, n {}, R {}, A {}, rho {}, "
         "sigma {}, seed {}): raise r or max_attempts_per_split, or lower A or pieces",
-        what, opt.max_attempts_per_split, opt.pieces, opt.r, c.m, c.n, c.jitter, c.amplitude, c.decay,
-        c.smoothing, seed));
+        what, opt.max_attempts_per_split, opt.pieces, opt.r, c.m, c.n, c.jitter, c.amplitude,
+        c.decay, c.smoothing, seed));
   };
   // Algorithm 1: P and its complement, from a first curve that is simple.
   std::vector<std::vector<Vec3>> outlines;
@@ -200,9 +213,10 @@ Pattern hierarchical_pattern(const HierarchicalOptions& opt, std::uint64_t seed,
       const auto& old = outlines[f];
       for (int k = 0; k < 2; ++k) {
         const std::size_t e = static_cast<std::size_t>(split->polygon_edge[k]);
-        if (!insert_on_reverse_edge(outlines, f, old[e], old[(e + 1) % old.size()], split->crossing[k],
-                                    split->crossing[1 - k]))
-          throw GeometryError("hierarchical fracture: a split edge has no neighbour (internal error)");
+        if (!insert_on_reverse_edge(outlines, f, old[e], old[(e + 1) % old.size()],
+                                    split->crossing[k], split->crossing[1 - k]))
+          throw GeometryError(
+              "hierarchical fracture: a split edge has no neighbour (internal error)");
       }
       if (splits) splits->push_back({static_cast<int>(f), areas[f], a_in, a_out, attempt});
       outlines[f] = std::move(split->inside);
@@ -215,7 +229,8 @@ Pattern hierarchical_pattern(const HierarchicalOptions& opt, std::uint64_t seed,
       first_sides.push_back(false);
       done = true;
     }
-    if (!done) throw fail(fmt::format("no acceptable split of fragment {} of {}", f + 1, outlines.size()));
+    if (!done)
+      throw fail(fmt::format("no acceptable split of fragment {} of {}", f + 1, outlines.size()));
   }
   Pattern pattern;
   pattern.kind = "hierarchical";

@@ -1,33 +1,33 @@
 #pragma once
 
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
+#include "sherd/base/vec3.h"
 #include "sherd/fracture/fractal_curve.h"
 #include "sherd/fracture/pattern.h"
-#include "sherd/base/vec3.h"
 
 namespace sherd {
 
 //! Options of the hierarchical fractal fracture (paper section 4.2, Table 1,
 //! Algorithm 1).
 struct HierarchicalOptions {
-  int pieces = 16;                  //!< N: number of fragments, 2 to 1000
-  double r = 4;                     //!< r: largest area ratio of the halves of a split, above 1
-  FractalOptions curve;             //!< the fracture-line generator
-  int max_attempts_per_split = 2000;  //!< fresh curves tried per split before giving up, 1 to 1000000
-  Vec3 rotation_degrees{};          //!< Euler angles (x, then y, then z) applied to the result
+  int pieces = 16;       //!< N: number of fragments, 2 to 1000
+  double r = 4;          //!< r: largest area ratio of the halves of a split, above 1
+  FractalOptions curve;  //!< the fracture-line generator
+  int max_attempts_per_split =
+      2000;                 //!< fresh curves tried per split before giving up, 1 to 1000000
+  Vec3 rotation_degrees{};  //!< Euler angles (x, then y, then z) applied to the result
 };
 
 //! One accepted split of Algorithm 1, in order.
 struct SplitRecord {
-  int fragment = 0;           //!< index of the split fragment at that time
-  double area = 0;            //!< its area (steradians)
-  double area_inside = 0;     //!< area of the half inside the curve
-  double area_outside = 0;    //!< area of the half outside the curve
-  int attempts = 0;           //!< curves drawn for this split, including the accepted one
+  int fragment = 0;         //!< index of the split fragment at that time
+  double area = 0;          //!< its area (steradians)
+  double area_inside = 0;   //!< area of the half inside the curve
+  double area_outside = 0;  //!< area of the half outside the curve
+  int attempts = 0;         //!< curves drawn for this split, including the accepted one
 };
 
 //! Throws ConfigError naming the field (pattern.pieces, pattern.hierarchical.r,

@@ -1,11 +1,11 @@
 #pragma once
 
-#include <cstdint>
 #include <fmt/format.h>
+
+#include <cstdint>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "sherd/base/vec3.h"
 
@@ -25,10 +25,10 @@ struct Fragment {
 
 //! A partition of the unit sphere into fragments, with what made it.
 struct Pattern {
-  std::string kind;              //!< "voronoi" or "hierarchical"
-  std::uint64_t seed = 0;        //!< seed of the Rng that made it
-  Mat3 rotation;                 //!< rotation applied to the pattern after generation
-  nlohmann::json parameters;     //!< generator parameters, as the user gave them
+  std::string kind;           //!< "voronoi" or "hierarchical"
+  std::uint64_t seed = 0;     //!< seed of the Rng that made it
+  Mat3 rotation;              //!< rotation applied to the pattern after generation
+  nlohmann::json parameters;  //!< generator parameters, as the user gave them
   std::vector<Fragment> fragments;
 };
 

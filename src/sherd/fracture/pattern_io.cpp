@@ -1,12 +1,12 @@
 #include "sherd/fracture/pattern_io.h"
 
+#include <fmt/format.h>
+
 #include <cerrno>
 #include <cmath>
 #include <cstring>
 #include <fstream>
 #include <sstream>
-
-#include <fmt/format.h>
 
 #include "sherd/base/errors.h"
 #include "sherd/fracture/sphere.h"
@@ -48,7 +48,8 @@ class Reader {
 
   Vec3 unit_vec(const json& j, const std::string& field) const {
     const Vec3 v = vec(j, field);
-    if (std::abs(norm(v) - 1) > 1e-6) fail(field, fmt::format("must be a unit vector (its length is {})", norm(v)));
+    if (std::abs(norm(v) - 1) > 1e-6)
+      fail(field, fmt::format("must be a unit vector (its length is {})", norm(v)));
     return v;
   }
 
@@ -56,7 +57,8 @@ class Reader {
   std::string source_;
 };
 
-Fragment fragment_from_json(const json& j, const std::string& field, std::size_t count, const Reader& r) {
+Fragment fragment_from_json(const json& j, const std::string& field, std::size_t count,
+                            const Reader& r) {
   Fragment f;
   const json& outline = r.member(j, "outline", field);
   if (!outline.is_array() || outline.size() < 3)
@@ -111,7 +113,8 @@ Pattern pattern_from_json(const json& j, const std::string& source_name) {
     r.fail("seed", "must be a non-negative integer");
   p.seed = seed.get<std::uint64_t>();
   const json& rotation = r.member(j, "rotation", "");
-  if (!rotation.is_array() || rotation.size() != 3) r.fail("rotation", "must be 3 rows of 3 numbers");
+  if (!rotation.is_array() || rotation.size() != 3)
+    r.fail("rotation", "must be 3 rows of 3 numbers");
   for (int i = 0; i < 3; ++i) {
     const Vec3 row = r.vec(rotation[i], fmt::format("rotation[{}]", i));
     for (int k = 0; k < 3; ++k) p.rotation.m[i][k] = row[k];
@@ -119,9 +122,11 @@ Pattern pattern_from_json(const json& j, const std::string& source_name) {
   p.parameters = r.member(j, "parameters", "");
   if (!p.parameters.is_object()) r.fail("parameters", "must be a JSON object");
   const json& fragments = r.member(j, "fragments", "");
-  if (!fragments.is_array() || fragments.size() < 2) r.fail("fragments", "must be an array of at least 2 fragments");
+  if (!fragments.is_array() || fragments.size() < 2)
+    r.fail("fragments", "must be an array of at least 2 fragments");
   for (std::size_t i = 0; i < fragments.size(); ++i)
-    p.fragments.push_back(fragment_from_json(fragments[i], fmt::format("fragments[{}]", i), fragments.size(), r));
+    p.fragments.push_back(
+        fragment_from_json(fragments[i], fmt::format("fragments[{}]", i), fragments.size(), r));
   return p;
 }
 
@@ -142,19 +147,23 @@ void write_pattern_json(const Pattern& pattern, const std::filesystem::path& pat
   tmp += ".tmp";
   {
     std::ofstream file(tmp, std::ios::binary | std::ios::trunc);
-    if (!file) throw OutputError(fmt::format("{}: cannot write: {}", tmp.string(), std::strerror(errno)));
+    if (!file)
+      throw OutputError(fmt::format("{}: cannot write: {}", tmp.string(), std::strerror(errno)));
     file << out.str();
     file.close();
     if (!file) throw OutputError(fmt::format("{}: write failed (disk full?)", tmp.string()));
   }
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
-  if (ec) throw OutputError(fmt::format("{}: cannot rename from {}: {}", path.string(), tmp.string(), ec.message()));
+  if (ec)
+    throw OutputError(
+        fmt::format("{}: cannot rename from {}: {}", path.string(), tmp.string(), ec.message()));
 }
 
 Pattern read_pattern_json(const std::filesystem::path& path) {
   std::ifstream file(path, std::ios::binary);
-  if (!file) throw InputError(fmt::format("{}: cannot open: {}", path.string(), std::strerror(errno)));
+  if (!file)
+    throw InputError(fmt::format("{}: cannot open: {}", path.string(), std::strerror(errno)));
   json j;
   try {
     j = json::parse(file);

@@ -15,10 +15,10 @@ constexpr double kFourPi = 4.0 * std::numbers::pi;
 Vec3 fan_apex(const std::vector<Vec3>& outline) {
   Vec3 sum{};
   for (const Vec3& v : outline) sum += v;
-  const std::array<Vec3, 9> fixed = {Vec3{1, 0, 0},  Vec3{0, 1, 0},  Vec3{0, 0, 1},
-                                     Vec3{-1, 0, 0}, Vec3{0, -1, 0}, Vec3{0, 0, -1},
-                                     Vec3{0.48, 0.6, 0.64}, Vec3{-0.6, 0.64, -0.48},
-                                     Vec3{0.64, -0.48, -0.6}};
+  const std::array<Vec3, 9> fixed = {
+      Vec3{1, 0, 0},         Vec3{0, 1, 0},           Vec3{0, 0, 1},
+      Vec3{-1, 0, 0},        Vec3{0, -1, 0},          Vec3{0, 0, -1},
+      Vec3{0.48, 0.6, 0.64}, Vec3{-0.6, 0.64, -0.48}, Vec3{0.64, -0.48, -0.6}};
   Vec3 best = normalized(sum);
   double best_score = -1;
   if (norm(sum) > 1e-6) {

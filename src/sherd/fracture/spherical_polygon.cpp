@@ -107,27 +107,32 @@ bool chain_is_simple(const std::vector<Vec3>& v, bool closed, const SphericalTol
   if (closed && n == 3) return true;
   EdgeSet set(v, closed);
   bool simple = true;
-  set.for_each_candidate_pair(set, [&](int i, int j) {
-    if (j <= i) return true;
-    const bool adjacent = j == i + 1 || (closed && i == 0 && j == edges - 1);
-    if (adjacent) return true;
-    const double e = 2 * std::max(tol.orientation, tol.vertex);
-    const double sc = dot(set.normal(i), set.start(j)), sd = dot(set.normal(i), set.end(j));
-    if ((sc > e && sd > e) || (sc < -e && sd < -e)) return true;
-    if (arcs_cross(set.start(i), set.end(i), set.start(j), set.end(j), tol) != ArcCrossing::kNone) {
-      simple = false;
-      return false;
-    }
-    return true;
-  }, true);
+  set.for_each_candidate_pair(
+      set,
+      [&](int i, int j) {
+        if (j <= i) return true;
+        const bool adjacent = j == i + 1 || (closed && i == 0 && j == edges - 1);
+        if (adjacent) return true;
+        const double e = 2 * std::max(tol.orientation, tol.vertex);
+        const double sc = dot(set.normal(i), set.start(j)), sd = dot(set.normal(i), set.end(j));
+        if ((sc > e && sd > e) || (sc < -e && sd < -e)) return true;
+        if (arcs_cross(set.start(i), set.end(i), set.start(j), set.end(j), tol) !=
+            ArcCrossing::kNone) {
+          simple = false;
+          return false;
+        }
+        return true;
+      },
+      true);
   return simple;
 }
-
 
 struct Ball {
   Vec3 centre;
   double radius2 = -1;  // squared radius; negative: empty
-  bool holds(const Vec3& p) const { return squared_norm(p - centre) <= radius2 * (1 + 1e-12) + 1e-18; }
+  bool holds(const Vec3& p) const {
+    return squared_norm(p - centre) <= radius2 * (1 + 1e-12) + 1e-18;
+  }
 };
 
 // The ball with all of the (up to 4) support points on its boundary.
@@ -150,7 +155,8 @@ Ball ball_through(const Vec3* s, int count) {
   const double det = dot(ab, cross(ac, ad));
   if (std::abs(det) <= 1e-18) return ball_through(s, 3);
   const Vec3 o = (cross(ac, ad) * squared_norm(ab) + cross(ad, ab) * squared_norm(ac) +
-                  cross(ab, ac) * squared_norm(ad)) / (2 * det);
+                  cross(ab, ac) * squared_norm(ad)) /
+                 (2 * det);
   return {a + o, squared_norm(o)};
 }
 
@@ -180,10 +186,10 @@ Ball smallest_ball(const std::vector<Vec3>& points) {
 }
 
 struct Crossing {
-  int pe = 0;       // polygon edge
-  double pt = 0;    // arc length along the polygon edge
-  int ce = 0;       // curve edge
-  double ct = 0;    // arc length along the curve edge
+  int pe = 0;     // polygon edge
+  double pt = 0;  // arc length along the polygon edge
+  int ce = 0;     // curve edge
+  double ct = 0;  // arc length along the curve edge
   Vec3 x;
   bool entering = false;  // the curve enters the polygon's region here
 };
@@ -278,8 +284,10 @@ std::optional<std::vector<std::vector<Vec3>>> walk(const std::vector<Vec3>& poly
       const int b = inside ? by_c[(pos_c[a] + 1) % k] : by_c[(pos_c[a] - 1 + k) % k];
       if (used[b] || xs[b].entering == inside) return std::nullopt;
       used[b] = 1;
-      if (inside) append_forward(curve, xs[a].ce, xs[a].ct, xs[b].ce, xs[b].ct, piece);
-      else append_backward(curve, xs[a].ce, xs[a].ct, xs[b].ce, xs[b].ct, piece);
+      if (inside)
+        append_forward(curve, xs[a].ce, xs[a].ct, xs[b].ce, xs[b].ct, piece);
+      else
+        append_backward(curve, xs[a].ce, xs[a].ct, xs[b].ce, xs[b].ct, piece);
       piece.push_back(xs[b].x);
       const int next = by_p[(pos_p[b] + 1) % k];
       append_forward(polygon, xs[b].pe, xs[b].pt, xs[next].pe, xs[next].pt, piece);
@@ -366,7 +374,8 @@ std::optional<Vec3> hemisphere_centre(const std::vector<Vec3>& outline, double m
   return hemisphere_centre(outline, margin, spherical_polygon_area(outline));
 }
 
-std::optional<Vec3> hemisphere_centre(const std::vector<Vec3>& outline, double margin, double area) {
+std::optional<Vec3> hemisphere_centre(const std::vector<Vec3>& outline, double margin,
+                                      double area) {
   if (outline.size() < 3 || area >= 2 * kPi) return std::nullopt;
   // The smallest ball around points of the unit sphere has radius below 1
   // exactly when they fit an open hemisphere, and its centre's direction is
@@ -392,15 +401,19 @@ ClipResult clip_to_curve(const std::vector<Vec3>& polygon, const std::vector<Vec
     const bool curve_in_polygon = polygon_contains(polygon, curve.front());
     const bool polygon_on_side =
         polygon_contains(curve, polygon.front()) == (side == CurveSide::kInside);
-    if (curve_in_polygon && polygon_on_side) result.status = ClipResult::Status::kHole;
+    if (curve_in_polygon && polygon_on_side)
+      result.status = ClipResult::Status::kHole;
     else if (curve_in_polygon)
       result.pieces.push_back(side == CurveSide::kInside ? curve : reversed(curve));
-    else if (polygon_on_side) result.pieces.push_back(polygon);
+    else if (polygon_on_side)
+      result.pieces.push_back(polygon);
     return result;
   }
   auto pieces = walk(polygon, curve, *xs, side);
-  if (!pieces) result.status = ClipResult::Status::kDegenerate;
-  else result.pieces = std::move(*pieces);
+  if (!pieces)
+    result.status = ClipResult::Status::kDegenerate;
+  else
+    result.pieces = std::move(*pieces);
   return result;
 }
 
@@ -458,7 +471,8 @@ PolygonLocator::PolygonLocator(const std::vector<Vec3>& outline) : outline_(outl
   double clearance = 0.25 * arc_length(a, b);
   for (std::size_t i = 0; i < outline.size(); ++i)
     if (i != best)
-      clearance = std::min(clearance, distance_to_arc(mid, outline[i], outline[(i + 1) % outline.size()]));
+      clearance =
+          std::min(clearance, distance_to_arc(mid, outline[i], outline[(i + 1) % outline.size()]));
   reference_ = normalized(mid + left * std::tan(0.5 * clearance));
   reference_inside_ = true;
 }
@@ -490,7 +504,8 @@ bool PolygonLocator::contains(const Vec3& p) const {
     // Too close to the antipode for one minor arc: go by way of a point at
     // right angles to the reference.
     Vec3 w = p - reference_ * dot(p, reference_);
-    if (norm(w) < 1e-6) w = cross(reference_, std::abs(reference_.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0});
+    if (norm(w) < 1e-6)
+      w = cross(reference_, std::abs(reference_.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0});
     w = normalized(w);
     count = crossings(reference_, w) + crossings(w, p);
   }

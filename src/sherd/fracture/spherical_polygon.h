@@ -14,9 +14,9 @@ namespace sherd {
 //! Tolerances of the kernel's predicates; a configuration within them counts
 //! as degenerate (touching, tangent, coincident) rather than being guessed.
 struct SphericalTolerance {
-  double orientation = 1e-13;  //!< |det(a, b, c)| below this is "collinear"
-  double vertex = 1e-9;        //!< radians; closer vertices are near-duplicates
-  double crossing_sine = 1e-7; //!< sine of the smallest accepted crossing angle
+  double orientation = 1e-13;   //!< |det(a, b, c)| below this is "collinear"
+  double vertex = 1e-9;         //!< radians; closer vertices are near-duplicates
+  double crossing_sine = 1e-7;  //!< sine of the smallest accepted crossing angle
 };
 
 //! The orientation of two arcs relative to each other.
@@ -88,9 +88,9 @@ enum class CurveSide { kInside, kOutside };
 //! Result of clipping a polygon by a closed curve.
 struct ClipResult {
   enum class Status { kOk, kDegenerate, kHole };
-  Status status = Status::kOk;         //!< kHole: the result is an annulus, not a polygon
-  std::vector<std::vector<Vec3>> pieces; //!< simple CCW outlines, empty if nothing is left
-  int crossings = 0;                   //!< transversal crossings of the two boundaries
+  Status status = Status::kOk;            //!< kHole: the result is an annulus, not a polygon
+  std::vector<std::vector<Vec3>> pieces;  //!< simple CCW outlines, empty if nothing is left
+  int crossings = 0;                      //!< transversal crossings of the two boundaries
 };
 
 //! The intersection of the region of a simple polygon with the inside (left)

@@ -1,18 +1,18 @@
 #include "sherd/fracture/voronoi.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <numeric>
 #include <sstream>
 #include <unordered_map>
 
-#include <cstdio>
-#include <fmt/format.h>
-
 #include "sherd/base/errors.h"
-#include "sherd/fracture/sphere.h"
 #include "sherd/base/rng.h"
+#include "sherd/fracture/sphere.h"
 
 // Qhull's reentrant C API (libqhull_r): the C++ wrapper headers of Qhull 2020
 // do not compile as C++20. Included last: it defines many macros.
@@ -91,9 +91,9 @@ std::vector<Fragment> lune_cells(const std::vector<Vec3>& sites, const Vec3& n) 
 }
 
 struct HullFacet {
-  std::vector<int> sites;      // point ids of the facet's vertices
-  std::vector<int> neighbours; // indices of adjacent facets
-  Vec3 normal;                 // outward unit normal = Voronoi vertex
+  std::vector<int> sites;       // point ids of the facet's vertices
+  std::vector<int> neighbours;  // indices of adjacent facets
+  Vec3 normal;                  // outward unit normal = Voronoi vertex
 };
 
 struct HullError {
@@ -113,8 +113,8 @@ std::vector<HullFacet> convex_hull(const std::vector<Vec3>& sites) {
   qhT* qh = &qh_storage;
   qh_zero(qh, messages);
   char command[] = "qhull";
-  const int status = qh_new_qhull(qh, 3, static_cast<int>(sites.size()), coords.data(), False, command,
-                                  nullptr, messages);
+  const int status = qh_new_qhull(qh, 3, static_cast<int>(sites.size()), coords.data(), False,
+                                  command, nullptr, messages);
   std::vector<HullFacet> facets;
   if (status == 0) {
     std::unordered_map<const facetT*, int> index_of;
@@ -143,7 +143,9 @@ std::vector<HullFacet> convex_hull(const std::vector<Vec3>& sites) {
   return facets;
 }
 
-bool contains(const std::vector<int>& v, int x) { return std::find(v.begin(), v.end(), x) != v.end(); }
+bool contains(const std::vector<int>& v, int x) {
+  return std::find(v.begin(), v.end(), x) != v.end();
+}
 
 int find_root(std::vector<int>& parent, int i) {
   while (parent[i] != i) i = parent[i] = parent[parent[i]];
@@ -176,8 +178,10 @@ std::vector<Fragment> hull_cells(const std::vector<Vec3>& sites) {
   std::vector<Fragment> cells(count);
   for (int s = 0; s < count; ++s) {
     if (incident[s].size() < 3)
-      throw GeometryError(fmt::format("Voronoi site {} is not a vertex of the sites' convex hull: "
-                                      "sites too close together or not on the unit sphere", s));
+      throw GeometryError(
+          fmt::format("Voronoi site {} is not a vertex of the sites' convex hull: "
+                      "sites too close together or not on the unit sphere",
+                      s));
     // Walk the facets around s through shared edges (hull adjacency).
     std::vector<int> ring{incident[s][0]};
     int prev = -1;
@@ -189,17 +193,21 @@ std::vector<Fragment> hull_cells(const std::vector<Vec3>& sites) {
           next = g;
           break;
         }
-      if (next < 0) throw GeometryError(fmt::format("Voronoi cell {}: hull facets around the site do not close", s));
+      if (next < 0)
+        throw GeometryError(
+            fmt::format("Voronoi cell {}: hull facets around the site do not close", s));
       if (next == ring.front()) break;
       if (ring.size() > incident[s].size())
-        throw GeometryError(fmt::format("Voronoi cell {}: hull facets around the site do not close", s));
+        throw GeometryError(
+            fmt::format("Voronoi cell {}: hull facets around the site do not close", s));
       prev = cur;
       ring.push_back(next);
     }
     // Orient CCW seen from outside.
     double turn = 0;
     for (std::size_t k = 0; k < ring.size(); ++k)
-      turn += dot(sites[s], cross(facets[ring[k]].normal, facets[ring[(k + 1) % ring.size()]].normal));
+      turn +=
+          dot(sites[s], cross(facets[ring[k]].normal, facets[ring[(k + 1) % ring.size()]].normal));
     if (turn < 0) std::reverse(ring.begin(), ring.end());
 
     Fragment& f = cells[s];
@@ -212,7 +220,8 @@ std::vector<Fragment> hull_cells(const std::vector<Vec3>& sites) {
       f.neighbours.push_back(shared_other_site(facets[a], facets[b], s));
     }
     if (f.outline.size() < 3)
-      throw GeometryError(fmt::format("Voronoi cell {} collapsed to {} vertices", s, f.outline.size()));
+      throw GeometryError(
+          fmt::format("Voronoi cell {} collapsed to {} vertices", s, f.outline.size()));
     std::sort(f.neighbours.begin(), f.neighbours.end());
     f.neighbours.erase(std::unique(f.neighbours.begin(), f.neighbours.end()), f.neighbours.end());
   }
@@ -222,7 +231,9 @@ std::vector<Fragment> hull_cells(const std::vector<Vec3>& sites) {
 }  // namespace
 
 std::vector<Fragment> spherical_voronoi(const std::vector<Vec3>& sites) {
-  if (sites.size() < 2) throw GeometryError(fmt::format("spherical Voronoi needs at least 2 sites, got {}", sites.size()));
+  if (sites.size() < 2)
+    throw GeometryError(
+        fmt::format("spherical Voronoi needs at least 2 sites, got {}", sites.size()));
   const Vec3 n = common_plane_normal(sites, kCoplanarTol);
   if (squared_norm(n) > 0) return lune_cells(sites, n);
   try {
@@ -230,7 +241,8 @@ std::vector<Fragment> spherical_voronoi(const std::vector<Vec3>& sites) {
   } catch (const HullError& e) {
     const Vec3 flat = common_plane_normal(sites, 1e-8);
     if (squared_norm(flat) > 0) return lune_cells(sites, flat);
-    throw GeometryError(fmt::format("Qhull failed on {} Voronoi sites: {}", sites.size(), e.message));
+    throw GeometryError(
+        fmt::format("Qhull failed on {} Voronoi sites: {}", sites.size(), e.message));
   }
 }
 
@@ -238,10 +250,11 @@ Pattern voronoi_pattern(const VoronoiOptions& opt, std::uint64_t seed) {
   if (opt.cells < 2 || opt.cells > 1000)
     throw ConfigError(fmt::format("pattern.pieces = {} is out of range: use 2 to 1000", opt.cells));
   if (opt.rotation != "none" && opt.rotation != "random")
-    throw ConfigError(fmt::format("pattern.rotation = \"{}\" is unknown: use \"none\" or \"random\"", opt.rotation));
+    throw ConfigError(fmt::format(
+        "pattern.rotation = \"{}\" is unknown: use \"none\" or \"random\"", opt.rotation));
   if (!(opt.min_separation >= 0 && opt.min_separation < 0.1))
-    throw ConfigError(fmt::format("pattern.min_separation = {} is out of range: use 0 to 0.1 radians",
-                                  opt.min_separation));
+    throw ConfigError(fmt::format(
+        "pattern.min_separation = {} is out of range: use 0 to 0.1 radians", opt.min_separation));
 
   Rng rng(seed);
   const double cos_min = std::cos(opt.min_separation);
@@ -250,8 +263,9 @@ Pattern voronoi_pattern(const VoronoiOptions& opt, std::uint64_t seed) {
   const long max_draws = 1000L * opt.cells;
   for (long draws = 0; static_cast<int>(sites.size()) < opt.cells; ++draws) {
     if (draws >= max_draws)
-      throw ConfigError(fmt::format("pattern.min_separation = {} is too large for {} pieces: use a smaller value",
-                                    opt.min_separation, opt.cells));
+      throw ConfigError(
+          fmt::format("pattern.min_separation = {} is too large for {} pieces: use a smaller value",
+                      opt.min_separation, opt.cells));
     const Vec3 v = rng.unit_vector();
     bool too_close = false;
     for (const Vec3& s : sites)

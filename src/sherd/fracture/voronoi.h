@@ -4,17 +4,17 @@
 #include <string>
 #include <vector>
 
-#include "sherd/fracture/pattern.h"
 #include "sherd/base/vec3.h"
+#include "sherd/fracture/pattern.h"
 
 namespace sherd {
 
 //! Options of the spherical Voronoi fracture pattern (paper section 4.1).
 struct VoronoiOptions {
-  int cells = 16;                  //!< number of fragments, 2 to 1000
-  std::string rotation = "none";   //!< "none" | "random": a uniformly random rotation
-  Vec3 rotation_degrees{};         //!< Euler angles (x, then y, then z), applied after "random"
-  double min_separation = 1e-4;    //!< radians; a site closer than this to an earlier one is re-drawn
+  int cells = 16;                 //!< number of fragments, 2 to 1000
+  std::string rotation = "none";  //!< "none" | "random": a uniformly random rotation
+  Vec3 rotation_degrees{};        //!< Euler angles (x, then y, then z), applied after "random"
+  double min_separation = 1e-4;  //!< radians; a site closer than this to an earlier one is re-drawn
 };
 
 //! Voronoi cells of distinct unit-vector sites on the unit sphere, one

@@ -1,11 +1,11 @@
 #include "sherd/mesh/clip.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <unordered_map>
-
-#include <fmt/format.h>
 
 #include "sherd/base/errors.h"
 
@@ -29,7 +29,9 @@ double area2(const Node& a, const Node& b, const Node& c) {
   return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
 }
 
-double squared_norm2(const Node& a, const Node& b) { return (b.x - a.x) * (b.x - a.x) + (b.y - a.y) * (b.y - a.y); }
+double squared_norm2(const Node& a, const Node& b) {
+  return (b.x - a.x) * (b.x - a.x) + (b.y - a.y) * (b.y - a.y);
+}
 
 bool in_triangle(const Node& a, const Node& b, const Node& c, const Node& p) {
   return area2(a, b, p) >= 0 && area2(b, c, p) >= 0 && area2(c, a, p) >= 0;
@@ -37,7 +39,8 @@ bool in_triangle(const Node& a, const Node& b, const Node& c, const Node& p) {
 
 double loop_area(const std::vector<Node>& pts) {
   double s = 0;
-  for (size_t i = 0, j = pts.size() - 1; i < pts.size(); j = i++) s += pts[j].x * pts[i].y - pts[i].x * pts[j].y;
+  for (size_t i = 0, j = pts.size() - 1; i < pts.size(); j = i++)
+    s += pts[j].x * pts[i].y - pts[i].x * pts[j].y;
   return s / 2;
 }
 
@@ -52,7 +55,8 @@ bool inside_loop(const std::vector<Node>& loop, double x, double y) {
 
 class Cap {
  public:
-  Cap(std::vector<std::array<std::uint32_t, 3>>& out, ClipStats* stats) : out_(out), stats_(stats) {}
+  Cap(std::vector<std::array<std::uint32_t, 3>>& out, ClipStats* stats)
+      : out_(out), stats_(stats) {}
 
   // Triangulates outer (counter-clockwise) with holes (clockwise).
   void fill(const std::vector<Node>& outer, std::vector<const std::vector<Node>*> holes) {
@@ -156,8 +160,12 @@ class Cap {
   // of walking the whole loop. The flags follow every relinking, so the
   // answers (and the triangles) are the same as a walk's.
   bool reflex(int i) { return area2(at(at(i).prev), at(i), at(at(i).next)) <= 0; }
-  int cell(double v, double v0) const { return std::clamp(static_cast<int>((v - v0) * inv_cell_), 0, grid_ - 1); }
-  void index(int i) { cells_[static_cast<size_t>(cell(at(i).y, y0_) * grid_ + cell(at(i).x, x0_))].push_back(i); }
+  int cell(double v, double v0) const {
+    return std::clamp(static_cast<int>((v - v0) * inv_cell_), 0, grid_ - 1);
+  }
+  void index(int i) {
+    cells_[static_cast<size_t>(cell(at(i).y, y0_) * grid_ + cell(at(i).x, x0_))].push_back(i);
+  }
   void update(int i) {
     const bool r = reflex(i);
     if (r && !reflex_[static_cast<size_t>(i)]) index(i);
@@ -203,16 +211,21 @@ class Cap {
     const Node &a = at(ia), &b = at(e), &c = at(ic);
     double ar = area2(a, b, c);
     if (strict ? ar <= 0 : ar < 0) return false;
-    const double longest = std::max({squared_norm2(a, b), squared_norm2(b, c), squared_norm2(c, a)});
+    const double longest =
+        std::max({squared_norm2(a, b), squared_norm2(b, c), squared_norm2(c, a)});
     if (ar <= 1e-6 * longest) return !blocked_walking(a, b, c);  // some angle's sine under 1e-6
     // The ear's box, a rounding's width larger on every side.
     const double eps = 1e-9 * (1 + std::abs(a.x) + std::abs(a.y));
-    const int cx0 = cell(std::min({a.x, b.x, c.x}) - eps, x0_), cx1 = cell(std::max({a.x, b.x, c.x}) + eps, x0_);
-    const int cy0 = cell(std::min({a.y, b.y, c.y}) - eps, y0_), cy1 = cell(std::max({a.y, b.y, c.y}) + eps, y0_);
+    const int cx0 = cell(std::min({a.x, b.x, c.x}) - eps, x0_),
+              cx1 = cell(std::max({a.x, b.x, c.x}) + eps, x0_);
+    const int cy0 = cell(std::min({a.y, b.y, c.y}) - eps, y0_),
+              cy1 = cell(std::max({a.y, b.y, c.y}) + eps, y0_);
     for (int cy = cy0; cy <= cy1; ++cy)
       for (int cx = cx0; cx <= cx1; ++cx)
         for (int p : cells_[static_cast<size_t>(cy * grid_ + cx)]) {
-          if (gone_[static_cast<size_t>(p)] || !reflex_[static_cast<size_t>(p)] || p == ia || p == e || p == ic) continue;
+          if (gone_[static_cast<size_t>(p)] || !reflex_[static_cast<size_t>(p)] || p == ia ||
+              p == e || p == ic)
+            continue;
           const Node& q = at(p);
           if (q.id == a.id || q.id == b.id || q.id == c.id) continue;
           if (in_triangle(a, b, c, q)) return false;
@@ -307,7 +320,8 @@ TriMesh clip_closed(const TriMesh& mesh, HalfSpace keep, double clearance_mm, Cl
       std::uint32_t lo = std::min(a, b), hi = std::max(a, b);
       double t = s[lo] / (s[lo] - s[hi]);
       it->second = static_cast<std::uint32_t>(out.vertices.size());
-      out.vertices.push_back(as_float(mesh.vertices[lo] + t * (mesh.vertices[hi] - mesh.vertices[lo])));
+      out.vertices.push_back(
+          as_float(mesh.vertices[lo] + t * (mesh.vertices[hi] - mesh.vertices[lo])));
     }
     return it->second;
   };
@@ -385,7 +399,8 @@ TriMesh clip_closed(const TriMesh& mesh, HalfSpace keep, double clearance_mm, Cl
     } else if (-areas[h] < 1e-6) {
       fill[h] = true;  // a speck that rounding turned over: close it on its own
     } else {
-      throw GeometryError("chunk cut: a cut curve runs the wrong way round (inconsistent orientation)");
+      throw GeometryError(
+          "chunk cut: a cut curve runs the wrong way round (inconsistent orientation)");
     }
   }
   Cap cap(out.triangles, stats);

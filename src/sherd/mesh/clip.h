@@ -2,8 +2,8 @@
 
 #include <cstddef>
 
-#include "sherd/mesh/mesh.h"
 #include "sherd/base/vec3.h"
+#include "sherd/mesh/mesh.h"
 
 namespace sherd {
 
@@ -15,9 +15,10 @@ struct HalfSpace {
 
 //! Statistics of one plane cut.
 struct ClipStats {
-  std::size_t cap_loops = 0;      //!< closed cut curves
-  std::size_t forced_ears = 0;    //!< cap triangles clipped without a clean ear (0 for any ordinary input)
-  double offset_used = 0;         //!< the plane's offset after moving it off the vertices
+  std::size_t cap_loops = 0;  //!< closed cut curves
+  std::size_t forced_ears =
+      0;                   //!< cap triangles clipped without a clean ear (0 for any ordinary input)
+  double offset_used = 0;  //!< the plane's offset after moving it off the vertices
 };
 
 //! The part of a closed, consistently oriented mesh on the kept side of the
@@ -25,6 +26,7 @@ struct ClipStats {
 //! side by multiples of clearance_mm until no vertex lies within clearance_mm).
 //! The result is closed and oriented like the input. Throws GeometryError if
 //! the input's cut curve is not a set of closed loops (an open mesh).
-TriMesh clip_closed(const TriMesh& mesh, HalfSpace keep, double clearance_mm = 1e-3, ClipStats* stats = nullptr);
+TriMesh clip_closed(const TriMesh& mesh, HalfSpace keep, double clearance_mm = 1e-3,
+                    ClipStats* stats = nullptr);
 
 }  // namespace sherd

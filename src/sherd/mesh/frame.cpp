@@ -34,7 +34,9 @@ Framed put_in_frame(const TriMesh& mesh, const FrameOptions& opt) {
   Box box = bounding_box(f.mesh);
   if (box.empty() || !(box.size().z > 0))
     throw GeometryError(fmt::format("the mesh has no height along its up axis ({}); check mesh.up",
-                                    opt.up == Axis::X ? "x" : opt.up == Axis::Y ? "y" : "z"));
+                                    opt.up == Axis::X   ? "x"
+                                    : opt.up == Axis::Y ? "y"
+                                                        : "z"));
   f.scale = opt.height / box.size().z;
   f.centre = opt.centre ? *opt.centre : box.centre() * f.scale;
   for (Vec3& v : f.mesh.vertices) v = v * f.scale - f.centre;
@@ -48,7 +50,8 @@ Axis parse_axis(std::string text) {
   if (axis == "x") return Axis::X;
   if (axis == "y") return Axis::Y;
   if (axis == "z") return Axis::Z;
-  throw ConfigError(fmt::format("mesh.up = \"{}\" is not an axis; use x, y or z (the scan's up direction)", text));
+  throw ConfigError(fmt::format(
+      "mesh.up = \"{}\" is not an axis; use x, y or z (the scan's up direction)", text));
 }
 
 }  // namespace sherd

@@ -12,9 +12,10 @@ enum class Axis { X, Y, Z };
 
 //! How to place a scan in the puzzle frame.
 struct FrameOptions {
-  Axis up = Axis::Z;            //!< the scan's up axis; becomes +z
-  double height = 300;          //!< height along z after scaling, mm
-  std::optional<Vec3> centre;   //!< sphere centre O in the rotated, scaled mesh (before centring); default: box centre
+  Axis up = Axis::Z;           //!< the scan's up axis; becomes +z
+  double height = 300;         //!< height along z after scaling, mm
+  std::optional<Vec3> centre;  //!< sphere centre O in the rotated, scaled mesh (before centring);
+                               //!< default: box centre
 };
 
 //! A mesh in the puzzle frame: +z up, the sphere centre O at the origin.

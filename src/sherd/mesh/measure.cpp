@@ -23,7 +23,8 @@ double signed_volume(const TriMesh& mesh) {
   Vec3 ref = mesh.vertices.empty() ? Vec3{} : mesh.vertices.front();
   double v = 0;
   for (const auto& t : mesh.triangles) {
-    Vec3 a = mesh.vertices[t[0]] - ref, b = mesh.vertices[t[1]] - ref, c = mesh.vertices[t[2]] - ref;
+    Vec3 a = mesh.vertices[t[0]] - ref, b = mesh.vertices[t[1]] - ref,
+         c = mesh.vertices[t[2]] - ref;
     v += dot(a, cross(b, c));
   }
   return v / 6.0;

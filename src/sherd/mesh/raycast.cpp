@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <numbers>
 #include <limits>
+#include <numbers>
 
 namespace sherd {
 namespace {
@@ -31,7 +31,8 @@ struct Builder {
   void build(std::uint32_t node, std::uint32_t begin, std::uint32_t end, int depth) {
     float lo[3] = {1e30f, 1e30f, 1e30f}, hi[3] = {-1e30f, -1e30f, -1e30f};
     for (std::uint32_t i = begin; i < end; ++i)
-      for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], items[i].c[k]), hi[k] = std::max(hi[k], items[i].c[k]);
+      for (int k = 0; k < 3; ++k)
+        lo[k] = std::min(lo[k], items[i].c[k]), hi[k] = std::max(hi[k], items[i].c[k]);
     float ext[3] = {hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]};
     if (end - begin <= kLeafSize || (ext[0] <= 0 && ext[1] <= 0 && ext[2] <= 0)) {
       Vec3 blo{1e300, 1e300, 1e300}, bhi{-1e300, -1e300, -1e300};
@@ -108,7 +109,8 @@ double hit_triangle(const Bvh::Tri& t, const Vec3& o, const Vec3& d) {
 // against tmax again when it is taken off (a box entered before tmax is still
 // hit after tmax shrinks, as long as it is entered before the new tmax).
 template <class Hit>
-void walk_ray(const Bvh& bvh, const Vec3& origin, const Vec3& dir, const double& tmax, bool nearest_first, Hit&& hit) {
+void walk_ray(const Bvh& bvh, const Vec3& origin, const Vec3& dir, const double& tmax,
+              bool nearest_first, Hit&& hit) {
   if (bvh.empty()) return;
   const double inf = std::numeric_limits<double>::infinity();
   const Vec3 inv{1 / dir.x, 1 / dir.y, 1 / dir.z};
@@ -160,7 +162,8 @@ Vec3 closest_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3
   double vb = d5 * d2 - d1 * d6;
   if (vb <= 0 && d2 >= 0 && d6 <= 0) return a + ac * (d2 / (d2 - d6));
   double va = d3 * d6 - d5 * d4;
-  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) return b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6)));
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)
+    return b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6)));
   double denom = 1 / (va + vb + vc);
   return a + ab * (vb * denom) + ac * (vc * denom);
 }
@@ -260,7 +263,8 @@ Bvh near_ray(const Bvh& bvh, Vec3 origin, Vec3 dir, double radius) {
   while (top > 0) {
     const Bvh::Node& n = bvh.nodes[stack[--top]];
     const Bvh::Node grown{n.lo - grow, n.hi + grow, n.first, n.count};
-    if (hit_box(grown, origin, inv, std::numeric_limits<double>::infinity()) == std::numeric_limits<double>::infinity())
+    if (hit_box(grown, origin, inv, std::numeric_limits<double>::infinity()) ==
+        std::numeric_limits<double>::infinity())
       continue;
     if (n.count > 0) {
       for (std::uint32_t i = n.first; i < n.first + n.count; ++i) {
@@ -375,7 +379,8 @@ Vec3 farthest_interior_point(const TriMesh& mesh, const Bvh& bvh) {
         for (double t : raw)
           if (hits.empty() || t - hits.back() > tol) hits.push_back(t);
         if (hits.size() % 2 != 0) continue;  // grazed an edge: parity unknown
-        for (std::size_t k = 0; k + 1 < hits.size(); k += 2) candidates.push_back(o + dir * (0.5 * (hits[k] + hits[k + 1])));
+        for (std::size_t k = 0; k + 1 < hits.size(); k += 2)
+          candidates.push_back(o + dir * (0.5 * (hits[k] + hits[k + 1])));
       }
   }
   struct Scored {
@@ -384,7 +389,8 @@ Vec3 farthest_interior_point(const TriMesh& mesh, const Bvh& bvh) {
   };
   std::vector<Scored> scored;
   for (const Vec3& c : candidates) scored.push_back({distance_to_surface(bvh, c), c});
-  std::sort(scored.begin(), scored.end(), [](const Scored& a, const Scored& b) { return a.d > b.d; });
+  std::sort(scored.begin(), scored.end(),
+            [](const Scored& a, const Scored& b) { return a.d > b.d; });
   std::vector<Vec3> dirs;
   for (int x = -1; x <= 1; ++x)
     for (int y = -1; y <= 1; ++y)

@@ -13,15 +13,16 @@ namespace sherd {
 //! depend on the mesh's lifetime.
 struct Bvh {
   struct Node {
-    Vec3 lo, hi;            //!< box of everything below
-    std::uint32_t first;    //!< leaf: first entry in tris; inner: index of the left child (right = left + 1)
-    std::uint32_t count;    //!< leaf: number of triangles; 0 for inner nodes
+    Vec3 lo, hi;  //!< box of everything below
+    std::uint32_t
+        first;  //!< leaf: first entry in tris; inner: index of the left child (right = left + 1)
+    std::uint32_t count;  //!< leaf: number of triangles; 0 for inner nodes
   };
   struct Tri {
     Vec3 a, b, c;
   };
-  std::vector<Node> nodes;  //!< nodes[0] is the root
-  std::vector<Tri> tris;    //!< triangles in leaf order
+  std::vector<Node> nodes;         //!< nodes[0] is the root
+  std::vector<Tri> tris;           //!< triangles in leaf order
   std::vector<std::uint32_t> ids;  //!< original triangle index of each entry in tris
   bool empty() const { return tris.empty(); }
   //! Box of the whole mesh.

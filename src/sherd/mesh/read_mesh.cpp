@@ -3,6 +3,7 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 #include <fmt/format.h>
+#include <unistd.h>
 
 #include <assimp/Importer.hpp>
 #include <cmath>
@@ -11,8 +12,6 @@
 #include <fstream>
 #include <memory>
 #include <system_error>
-
-#include <unistd.h>
 
 #include "sherd/base/errors.h"
 
@@ -46,8 +45,9 @@ bool read_binary_stl(const std::filesystem::path& path, TriMesh& out, WeldStats*
     for (int k = 0; k < 3; ++k) {
       Vec3 p{f[3 * k], f[3 * k + 1], f[3 * k + 2]};
       if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
-        throw InputError(fmt::format("{}: has vertices with NaN or infinite coordinates; repair it in a mesh editor",
-                                     path.string()));
+        throw InputError(fmt::format(
+            "{}: has vertices with NaN or infinite coordinates; repair it in a mesh editor",
+            path.string()));
       tri[k] = welder.add(p);
     }
     if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2])
@@ -80,7 +80,8 @@ void append_node(const aiScene* scene, const aiNode* node, TriMesh& out) {
     for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
       const aiFace& face = mesh->mFaces[f];
       if (face.mNumIndices != 3) continue;  // points and lines
-      out.triangles.push_back({base + face.mIndices[0], base + face.mIndices[1], base + face.mIndices[2]});
+      out.triangles.push_back(
+          {base + face.mIndices[0], base + face.mIndices[1], base + face.mIndices[2]});
     }
   }
   for (unsigned c = 0; c < node->mNumChildren; ++c) append_node(scene, node->mChildren[c], out);
@@ -98,11 +99,13 @@ TriMesh read_with_assimp(const std::filesystem::path& path) {
       if (c == '\n' || c == '\r') c = ' ';
     while (!why.empty() && (why.back() == '.' || why.back() == ' ')) why.pop_back();
     if (why.find("no valid faces") != std::string::npos)  // assimp's words for a point cloud
-      throw InputError(fmt::format("{}: holds points but no faces (a point cloud, not a surface); reconstruct a "
-                                   "surface first (MeshLab: Filters > Remeshing > Screened Poisson) and export "
-                                   "that mesh",
-                                   path.string()));
-    throw InputError(fmt::format("{}: cannot read the mesh ({}); {}", path.string(), why, formats_hint()));
+      throw InputError(
+          fmt::format("{}: holds points but no faces (a point cloud, not a surface); reconstruct a "
+                      "surface first (MeshLab: Filters > Remeshing > Screened Poisson) and export "
+                      "that mesh",
+                      path.string()));
+    throw InputError(
+        fmt::format("{}: cannot read the mesh ({}); {}", path.string(), why, formats_hint()));
   }
   TriMesh out;
   append_node(scene, scene->mRootNode, out);
@@ -116,7 +119,8 @@ TriMesh read_mesh(const std::filesystem::path& path, WeldStats* stats) {
   if (!std::filesystem::exists(path, ec))
     throw InputError(fmt::format("{}: no such file", path.string()));
   if (std::filesystem::is_directory(path, ec))
-    throw InputError(fmt::format("{}: is a folder, not a mesh file; give the path of the scan", path.string()));
+    throw InputError(
+        fmt::format("{}: is a folder, not a mesh file; give the path of the scan", path.string()));
   if (std::filesystem::file_size(path, ec) == 0)
     throw InputError(fmt::format("{}: the file is empty; {}", path.string(), formats_hint()));
   TriMesh mesh;
@@ -124,24 +128,28 @@ TriMesh read_mesh(const std::filesystem::path& path, WeldStats* stats) {
     TriMesh raw = read_with_assimp(path);
     for (const Vec3& v : raw.vertices)
       if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z))
-        throw InputError(fmt::format("{}: has vertices with NaN or infinite coordinates; repair it in a mesh editor",
-                                     path.string()));
+        throw InputError(fmt::format(
+            "{}: has vertices with NaN or infinite coordinates; repair it in a mesh editor",
+            path.string()));
     mesh = weld(raw, stats);
   }
   if (mesh.triangles.empty())
-    throw InputError(fmt::format("{}: contains no triangles; {} with faces, not only points or lines",
-                                 path.string(), formats_hint()));
+    throw InputError(
+        fmt::format("{}: contains no triangles; {} with faces, not only points or lines",
+                    path.string(), formats_hint()));
   return mesh;
 }
 
 void write_stl(const TriMesh& mesh, const std::filesystem::path& path) {
   auto dir = path.parent_path().empty() ? std::filesystem::path(".") : path.parent_path();
-  auto tmp = dir / fmt::format(".{}.tmp{}", path.filename().string(), static_cast<unsigned>(::getpid()));
+  auto tmp =
+      dir / fmt::format(".{}.tmp{}", path.filename().string(), static_cast<unsigned>(::getpid()));
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     if (!out)
-      throw OutputError(fmt::format("{}: cannot write (folder missing or not writable); check the output folder",
-                                    path.string()));
+      throw OutputError(
+          fmt::format("{}: cannot write (folder missing or not writable); check the output folder",
+                      path.string()));
     std::vector<char> buf(84 + 50 * mesh.triangles.size(), 0);
     const char header[] = "binary STL written by sherd";
     std::memcpy(buf.data(), header, sizeof header - 1);
@@ -161,14 +169,16 @@ void write_stl(const TriMesh& mesh, const std::filesystem::path& path) {
     if (!out) {
       std::error_code ignored;
       std::filesystem::remove(tmp, ignored);
-      throw OutputError(fmt::format("{}: write failed (disk full?); free space and run again", path.string()));
+      throw OutputError(
+          fmt::format("{}: write failed (disk full?); free space and run again", path.string()));
     }
   }
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
   if (ec) {
     std::filesystem::remove(tmp, ec);
-    throw OutputError(fmt::format("{}: cannot replace the file ({}); check permissions", path.string(), ec.message()));
+    throw OutputError(fmt::format("{}: cannot replace the file ({}); check permissions",
+                                  path.string(), ec.message()));
   }
 }
 

@@ -13,9 +13,9 @@ namespace {
 
 // A directed half of an edge; sorting by key groups the uses of each edge.
 struct HalfEdge {
-  std::uint64_t key;    // (min vertex << 32) | max vertex
+  std::uint64_t key;  // (min vertex << 32) | max vertex
   std::uint32_t tri;
-  bool forward;         // traversed from the smaller to the larger vertex
+  bool forward;  // traversed from the smaller to the larger vertex
 };
 
 // Sorted by (key, tri): a counting sort by the smaller vertex, then each
@@ -38,10 +38,14 @@ std::vector<HalfEdge> sorted_half_edges(const TriMesh& mesh) {
       h[next[lo]++] = {(lo << 32) | hi, t, a < b};
     }
   }
-  auto before = [](const HalfEdge& x, const HalfEdge& y) { return x.key != y.key ? x.key < y.key : x.tri < y.tri; };
+  auto before = [](const HalfEdge& x, const HalfEdge& y) {
+    return x.key != y.key ? x.key < y.key : x.tri < y.tri;
+  };
   for (std::size_t v = 0; v + 1 < begin.size(); ++v)
-    for (std::size_t i = begin[v] + 1; i < begin[v + 1]; ++i)  // insertion sort: buckets hold a handful
-      for (std::size_t j = i; j > begin[v] && before(h[j], h[j - 1]); --j) std::swap(h[j], h[j - 1]);
+    for (std::size_t i = begin[v] + 1; i < begin[v + 1];
+         ++i)  // insertion sort: buckets hold a handful
+      for (std::size_t j = i; j > begin[v] && before(h[j], h[j - 1]); --j)
+        std::swap(h[j], h[j - 1]);
   return h;
 }
 
@@ -82,13 +86,15 @@ std::vector<std::uint32_t> label_components(const TriMesh& mesh, const std::vect
 }  // namespace
 
 std::string TopologyReport::summary() const {
-  std::string s = fmt::format("{} triangles, {} vertices, {} component{}, ", triangles, vertices, components,
-                              components == 1 ? "" : "s");
+  std::string s = fmt::format("{} triangles, {} vertices, {} component{}, ", triangles, vertices,
+                              components, components == 1 ? "" : "s");
   if (closed())
     s += "closed";
   else
-    s += fmt::format("open ({} boundary edges, {} non-manifold edges)", boundary_edges, non_manifold_edges);
-  s += consistently_oriented ? ", oriented" : fmt::format(", {} misoriented edges", misoriented_edges);
+    s += fmt::format("open ({} boundary edges, {} non-manifold edges)", boundary_edges,
+                     non_manifold_edges);
+  s += consistently_oriented ? ", oriented"
+                             : fmt::format(", {} misoriented edges", misoriented_edges);
   s += fmt::format(", volume {:.6g} mm³", volume);
   return s;
 }
@@ -101,7 +107,8 @@ TopologyReport analyze(const TriMesh& mesh) {
   auto h = sorted_half_edges(mesh);
   auto note_bad = [&](std::uint64_t key) {
     if (r.sample_bad_edges.size() < 5)
-      r.sample_bad_edges.emplace_back(static_cast<std::uint32_t>(key >> 32), static_cast<std::uint32_t>(key));
+      r.sample_bad_edges.emplace_back(static_cast<std::uint32_t>(key >> 32),
+                                      static_cast<std::uint32_t>(key));
   };
   for (std::size_t i = 0; i < h.size();) {
     std::size_t j = i;
@@ -159,13 +166,15 @@ void require_closed(const TopologyReport& report, const std::string& what) {
     example = fmt::format(" (e.g. vertices {}-{})", report.sample_bad_edges[0].first,
                           report.sample_bad_edges[0].second);
   if (!report.closed())
-    throw GeometryError(fmt::format("{} is not closed: {} boundary edges, {} non-manifold edges{}; "
-                                    "repair it in a mesh editor or use a closed solid",
-                                    what, report.boundary_edges, report.non_manifold_edges, example));
+    throw GeometryError(
+        fmt::format("{} is not closed: {} boundary edges, {} non-manifold edges{}; "
+                    "repair it in a mesh editor or use a closed solid",
+                    what, report.boundary_edges, report.non_manifold_edges, example));
   if (!report.consistently_oriented)
-    throw GeometryError(fmt::format("{} is closed but not consistently oriented: {} edges are walked the same way "
-                                    "by both triangles; recalculate normals in a mesh editor",
-                                    what, report.misoriented_edges));
+    throw GeometryError(
+        fmt::format("{} is closed but not consistently oriented: {} edges are walked the same way "
+                    "by both triangles; recalculate normals in a mesh editor",
+                    what, report.misoriented_edges));
 }
 
 }  // namespace sherd

@@ -25,7 +25,8 @@ struct TopologyReport {
 
   //! No boundary and no non-manifold edge.
   bool closed() const { return boundary_edges == 0 && non_manifold_edges == 0; }
-  //! One line such as "1200 triangles, 602 vertices, 1 component, closed, oriented, volume 1.00e+06 mm³".
+  //! One line such as "1200 triangles, 602 vertices, 1 component, closed, oriented, volume 1.00e+06
+  //! mm³".
   std::string summary() const;
 };
 

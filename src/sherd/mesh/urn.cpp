@@ -28,7 +28,8 @@ std::vector<RZ> spline(const std::vector<RZ>& p) {
   std::size_t n = p.size();
   auto at = [&](std::ptrdiff_t i) -> RZ {
     if (i < 0) return {2 * p[0].r - p[1].r, 2 * p[0].z - p[1].z};
-    if (i >= static_cast<std::ptrdiff_t>(n)) return {2 * p[n - 1].r - p[n - 2].r, 2 * p[n - 1].z - p[n - 2].z};
+    if (i >= static_cast<std::ptrdiff_t>(n))
+      return {2 * p[n - 1].r - p[n - 2].r, 2 * p[n - 1].z - p[n - 2].z};
     return p[static_cast<std::size_t>(i)];
   };
   std::vector<RZ> out{p[0]};
@@ -72,26 +73,33 @@ Meridian build_meridian(const UrnProfile& p) {
       double l1 = std::hypot(d1r, d1z), l2 = std::hypot(d2r, d2z);
       double turn = std::asin(std::clamp((d1r * d2z - d1z * d2r) / (l1 * l2), -1.0, 1.0));
       if (turn / (0.5 * (l1 + l2)) * t > 0.9)
-        throw GeometryError(fmt::format("{}: the profile bends too tightly near height {:.1f} mm for a {} mm wall; "
-                                        "smooth the profile or thin the wall",
-                                        p.name, outer[k].z, t));
+        throw GeometryError(
+            fmt::format("{}: the profile bends too tightly near height {:.1f} mm for a {} mm wall; "
+                        "smooth the profile or thin the wall",
+                        p.name, outer[k].z, t));
     }
   }
   // Keep the part of the offset between the floor (z = t) and the rim (z = h).
   std::vector<RZ> inner;
   std::size_t k = 0;
   while (k < offset.size() && offset[k].z < t) ++k;
-  if (k == offset.size()) throw GeometryError(fmt::format("{}: the wall never rises above the floor", p.name));
+  if (k == offset.size())
+    throw GeometryError(fmt::format("{}: the wall never rises above the floor", p.name));
   inner.push_back(k == 0 ? RZ{offset[0].r, t}
-                         : lerp(offset[k - 1], offset[k], (t - offset[k - 1].z) / (offset[k].z - offset[k - 1].z)));
+                         : lerp(offset[k - 1], offset[k],
+                                (t - offset[k - 1].z) / (offset[k].z - offset[k - 1].z)));
   for (; k < offset.size() && offset[k].z < h; ++k)
     if (offset[k].z > inner.back().z) inner.push_back(offset[k]);
-  inner.push_back(k == offset.size() ? RZ{offset.back().r, h}
-                                     : lerp(offset[k - 1], offset[k], (h - offset[k - 1].z) / (offset[k].z - offset[k - 1].z)));
+  inner.push_back(k == offset.size()
+                      ? RZ{offset.back().r, h}
+                      : lerp(offset[k - 1], offset[k],
+                             (h - offset[k - 1].z) / (offset[k].z - offset[k - 1].z)));
   for (const RZ& q : inner)
     if (q.r < 0.5)
-      throw GeometryError(fmt::format("{}: the inner wall reaches the axis at height {:.1f} mm; "
-                                      "widen the profile or thin the wall", p.name, q.z));
+      throw GeometryError(
+          fmt::format("{}: the inner wall reaches the axis at height {:.1f} mm; "
+                      "widen the profile or thin the wall",
+                      p.name, q.z));
   std::reverse(inner.begin(), inner.end());
   Meridian m;
   m.pieces[0] = {{0, 0}, outer.front()};
@@ -112,7 +120,8 @@ double groove_depth(const UrnProfile& p, double theta, double z) {
   double d = 0;
   for (const auto& g : p.grooves) d = std::max(d, g.depth * bump(z - g.height, g.width));
   for (const auto& w : p.waves)
-    d = std::max(d, w.depth * bump(z - w.height - w.amplitude * std::sin(w.count * theta), w.width));
+    d = std::max(d,
+                 w.depth * bump(z - w.height - w.amplitude * std::sin(w.count * theta), w.width));
   return d;
 }
 
@@ -129,9 +138,11 @@ std::vector<RZ> resample(const std::vector<RZ>& poly, std::size_t segments) {
   std::size_t i = 1;
   for (std::size_t s = 1; s < segments; ++s) {
     double target = total * double(s) / double(segments);
-    while (i + 1 < poly.size() && walked + dist(poly[i - 1], poly[i]) < target) walked += dist(poly[i - 1], poly[i]), ++i;
+    while (i + 1 < poly.size() && walked + dist(poly[i - 1], poly[i]) < target)
+      walked += dist(poly[i - 1], poly[i]), ++i;
     double seg = dist(poly[i - 1], poly[i]);
-    out.push_back(lerp(poly[i - 1], poly[i], seg > 0 ? std::clamp((target - walked) / seg, 0.0, 1.0) : 0.0));
+    out.push_back(
+        lerp(poly[i - 1], poly[i], seg > 0 ? std::clamp((target - walked) / seg, 0.0, 1.0) : 0.0));
   }
   out.push_back(poly.back());
   return out;
@@ -160,7 +171,8 @@ std::vector<std::size_t> allocate(const std::vector<double>& len, std::size_t to
 
 double number(const nlohmann::json& j, const char* key, double fallback, const std::string& where) {
   if (!j.contains(key)) {
-    if (std::isnan(fallback)) throw ConfigError(fmt::format("{}: {} is missing; give it in millimetres", where, key));
+    if (std::isnan(fallback))
+      throw ConfigError(fmt::format("{}: {} is missing; give it in millimetres", where, key));
     return fallback;
   }
   if (!j[key].is_number()) throw ConfigError(fmt::format("{}: {} must be a number", where, key));
@@ -172,28 +184,36 @@ double number(const nlohmann::json& j, const char* key, double fallback, const s
 }  // namespace
 
 UrnProfile urn_profile_from_json(const nlohmann::json& j, const std::string& where) {
-  if (!j.is_object()) throw ConfigError(fmt::format("{}: expected a JSON object with a \"profile\" list", where));
+  if (!j.is_object())
+    throw ConfigError(fmt::format("{}: expected a JSON object with a \"profile\" list", where));
   UrnProfile p;
   p.name = j.value("name", std::string("urn"));
   p.wall_thickness = number(j, "wall_thickness", 10, where);
   if (!(p.wall_thickness > 0))
-    throw ConfigError(fmt::format("{}: wall_thickness = {} must be > 0 (millimetres)", where, p.wall_thickness));
+    throw ConfigError(
+        fmt::format("{}: wall_thickness = {} must be > 0 (millimetres)", where, p.wall_thickness));
   if (!j.contains("profile") || !j["profile"].is_array() || j["profile"].size() < 2)
-    throw ConfigError(fmt::format("{}: profile must be a list of at least two [radius, height] points", where));
+    throw ConfigError(
+        fmt::format("{}: profile must be a list of at least two [radius, height] points", where));
   const auto& pts = j["profile"];
   for (std::size_t i = 0; i < pts.size(); ++i) {
     const auto& q = pts[i];
     if (!q.is_array() || q.size() != 2 || !q[0].is_number() || !q[1].is_number())
-      throw ConfigError(fmt::format("{}: profile[{}] must be [radius, height] in millimetres", where, i));
+      throw ConfigError(
+          fmt::format("{}: profile[{}] must be [radius, height] in millimetres", where, i));
     double r = q[0].get<double>(), z = q[1].get<double>();
-    if (!(r > 0)) throw ConfigError(fmt::format("{}: profile[{}] radius = {} must be > 0", where, i, r));
-    if (i == 0 && z != 0) throw ConfigError(fmt::format("{}: profile[0] height = {} must be 0 (the foot)", where, z));
+    if (!(r > 0))
+      throw ConfigError(fmt::format("{}: profile[{}] radius = {} must be > 0", where, i, r));
+    if (i == 0 && z != 0)
+      throw ConfigError(fmt::format("{}: profile[0] height = {} must be 0 (the foot)", where, z));
     if (i > 0 && !(z > p.outer.back().second))
-      throw ConfigError(fmt::format("{}: profile[{}] height = {} must be above the previous point's", where, i, z));
+      throw ConfigError(fmt::format(
+          "{}: profile[{}] height = {} must be above the previous point's", where, i, z));
     p.outer.emplace_back(r, z);
   }
   if (!(p.height() > 2 * p.wall_thickness))
-    throw ConfigError(fmt::format("{}: the pot ({} mm) must be taller than twice wall_thickness", where, p.height()));
+    throw ConfigError(fmt::format("{}: the pot ({} mm) must be taller than twice wall_thickness",
+                                  where, p.height()));
   for (const auto& g : j.value("grooves", nlohmann::json::array())) {
     std::string at = where + ": grooves[]";
     UrnGroove u;
@@ -201,7 +221,8 @@ UrnProfile urn_profile_from_json(const nlohmann::json& j, const std::string& whe
     u.width = number(g, "width", u.width, at);
     u.depth = number(g, "depth", u.depth, at);
     if (!(u.width > 0) || !(u.depth >= 0) || !(u.depth < p.wall_thickness))
-      throw ConfigError(fmt::format("{}: grooves need width > 0 and 0 <= depth < wall_thickness", where));
+      throw ConfigError(
+          fmt::format("{}: grooves need width > 0 and 0 <= depth < wall_thickness", where));
     p.grooves.push_back(u);
   }
   for (const auto& w : j.value("waves", nlohmann::json::array())) {
@@ -213,7 +234,8 @@ UrnProfile urn_profile_from_json(const nlohmann::json& j, const std::string& whe
     u.width = number(w, "width", u.width, at);
     u.depth = number(w, "depth", u.depth, at);
     if (!(u.width > 0) || !(u.depth >= 0) || !(u.depth < p.wall_thickness) || u.count < 0)
-      throw ConfigError(fmt::format("{}: waves need width > 0, count >= 0 and 0 <= depth < wall_thickness", where));
+      throw ConfigError(fmt::format(
+          "{}: waves need width > 0, count >= 0 and 0 <= depth < wall_thickness", where));
     p.waves.push_back(u);
   }
   return p;
@@ -221,12 +243,14 @@ UrnProfile urn_profile_from_json(const nlohmann::json& j, const std::string& whe
 
 UrnProfile read_urn_profile(const std::filesystem::path& path) {
   std::ifstream in(path);
-  if (!in) throw InputError(fmt::format("{}: cannot open the urn profile; check the path", path.string()));
+  if (!in)
+    throw InputError(fmt::format("{}: cannot open the urn profile; check the path", path.string()));
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(in);
   } catch (const nlohmann::json::exception& e) {
-    throw InputError(fmt::format("{}: not valid JSON ({}); fix the syntax", path.string(), e.what()));
+    throw InputError(
+        fmt::format("{}: not valid JSON ({}); fix the syntax", path.string(), e.what()));
   }
   return urn_profile_from_json(j, path.string());
 }
@@ -244,7 +268,8 @@ TriMesh make_urn(const UrnProfile& p, std::size_t target_triangles, UrnSurface s
   for (double l : len) total_len += l;
   // T = 2 N (S - 1) for N angular and S meridian segments; make both spacings alike.
   double half = std::max(100.0, 0.5 * double(target_triangles));
-  auto n_ang = static_cast<std::size_t>(std::max(8.0, std::round(std::sqrt(half * 2 * std::numbers::pi * rmax / total_len))));
+  auto n_ang = static_cast<std::size_t>(
+      std::max(8.0, std::round(std::sqrt(half * 2 * std::numbers::pi * rmax / total_len))));
   auto segs = static_cast<std::size_t>(std::max(6.0, std::round(half / double(n_ang)))) + 1;
   auto per_piece = allocate(len, segs);
 
@@ -255,7 +280,8 @@ TriMesh make_urn(const UrnProfile& p, std::size_t target_triangles, UrnSurface s
   std::vector<Ring> rings;  // meridian points from the base pole to the floor pole
   for (int i = 0; i < pieces; ++i) {
     auto pts = resample(m.pieces[i], per_piece[static_cast<std::size_t>(i)]);
-    for (std::size_t k = (i == 0 ? 0 : 1); k < pts.size(); ++k) rings.push_back({pts[k], i == Meridian::kOuter});
+    for (std::size_t k = (i == 0 ? 0 : 1); k < pts.size(); ++k)
+      rings.push_back({pts[k], i == Meridian::kOuter});
   }
   TriMesh mesh;
   // The solid ends in a pole on the floor; the outer surface at the open rim.
@@ -270,7 +296,9 @@ TriMesh make_urn(const UrnProfile& p, std::size_t target_triangles, UrnSurface s
     }
   if (surface == UrnSurface::Solid) mesh.vertices.push_back({0, 0, rings[last].q.z});
   const auto top = static_cast<std::uint32_t>(mesh.vertices.size() - 1);
-  auto v = [&](std::size_t i, std::uint32_t j) { return static_cast<std::uint32_t>(1 + (i - 1) * n_ang) + j % n32; };
+  auto v = [&](std::size_t i, std::uint32_t j) {
+    return static_cast<std::uint32_t>(1 + (i - 1) * n_ang) + j % n32;
+  };
   // Normal cross(angular, meridian) points out of the section, i.e. outward.
   for (std::uint32_t j = 0; j < n32; ++j) mesh.triangles.push_back({v(1, j), 0, v(1, j + 1)});
   for (std::size_t i = 1; i + 1 < last; ++i)
@@ -279,7 +307,8 @@ TriMesh make_urn(const UrnProfile& p, std::size_t target_triangles, UrnSurface s
       mesh.triangles.push_back({v(i + 1, j), v(i, j + 1), v(i + 1, j + 1)});
     }
   if (surface == UrnSurface::Solid)
-    for (std::uint32_t j = 0; j < n32; ++j) mesh.triangles.push_back({v(last - 1, j), v(last - 1, j + 1), top});
+    for (std::uint32_t j = 0; j < n32; ++j)
+      mesh.triangles.push_back({v(last - 1, j), v(last - 1, j + 1), top});
   return mesh;
 }
 

@@ -13,7 +13,8 @@ double triangle_solid_angle(const Vec3& a, const Vec3& b, const Vec3& c) {
   return 2 * std::atan2(numerator, denominator);
 }
 
-WindingNumber::WindingNumber(const TriMesh& soup, double beta) : bvh_(build_bvh(soup)), beta_(beta) {
+WindingNumber::WindingNumber(const TriMesh& soup, double beta)
+    : bvh_(build_bvh(soup)), beta_(beta) {
   clusters_.resize(bvh_.nodes.size());
   if (!bvh_.empty()) fit(0);
 }
@@ -83,7 +84,8 @@ double WindingNumber::operator()(const Vec3& q) const {
 double WindingNumber::brute_force(const TriMesh& soup, const Vec3& q) {
   double total = 0;
   for (const auto& t : soup.triangles)
-    total += triangle_solid_angle(soup.vertices[t[0]] - q, soup.vertices[t[1]] - q, soup.vertices[t[2]] - q);
+    total += triangle_solid_angle(soup.vertices[t[0]] - q, soup.vertices[t[1]] - q,
+                                  soup.vertices[t[2]] - q);
   return total / (4 * std::numbers::pi);
 }
 

@@ -2,9 +2,9 @@
 
 #include <vector>
 
+#include "sherd/base/vec3.h"
 #include "sherd/mesh/mesh.h"
 #include "sherd/mesh/raycast.h"
-#include "sherd/base/vec3.h"
 
 namespace sherd {
 

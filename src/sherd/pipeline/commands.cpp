@@ -1,10 +1,9 @@
 #include "sherd/pipeline/commands.h"
 
-#include <fstream>
+#include <fmt/format.h>
 
 #include <cstdio>
-
-#include <fmt/format.h>
+#include <fstream>
 
 #include "sherd/mesh/read_mesh.h"
 #include "sherd/mesh/topology.h"
@@ -26,7 +25,8 @@ int run_config_command(const ConfigCommand& cmd) {
     return 0;
   }
   for (const auto& k : config_keys())
-    std::printf("%s\n", fmt::format("{:<32} {:<10} {}", k.key, k.default_value.dump(), k.doc).c_str());
+    std::printf("%s\n",
+                fmt::format("{:<32} {:<10} {}", k.key, k.default_value.dump(), k.doc).c_str());
   return 0;
 }
 
@@ -41,10 +41,12 @@ std::string error_line(const std::string& message, const std::filesystem::path& 
     std::error_code ec;
     std::filesystem::create_directories(out / "logs", ec);
     std::ofstream log(out / "logs" / "error.log", std::ios::trunc);
-    if (log << message << "\n") where = " (whole message: " + (out / "logs" / "error.log").string() + ")";
+    if (log << message << "\n")
+      where = " (whole message: " + (out / "logs" / "error.log").string() + ")";
   }
   std::size_t cut = kLongest - 40;
-  while (cut > 0 && (static_cast<unsigned char>(line[cut]) & 0xC0) == 0x80) --cut;  // not inside a UTF-8 character
+  while (cut > 0 && (static_cast<unsigned char>(line[cut]) & 0xC0) == 0x80)
+    --cut;  // not inside a UTF-8 character
   return line.substr(0, cut) + " ..." + where;
 }
 

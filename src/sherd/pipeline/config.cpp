@@ -1,11 +1,11 @@
 #include "sherd/pipeline/config.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <functional>
-
-#include <fmt/format.h>
 
 #include "sherd/base/errors.h"
 
@@ -20,33 +20,37 @@ constexpr double kBig = 1e300;
 KeyRule text() { return {}; }
 KeyRule flag() { return {KeyRule::Kind::flag, -kBig, kBig, false, "", {}, {}, ""}; }
 //! A number in [lo, hi] (lo excluded when lo_open); hi >= 1e300: no upper bound.
-KeyRule number(double lo, double hi, bool lo_open, std::string unit = "", std::vector<std::string> words = {}) {
+KeyRule number(double lo, double hi, bool lo_open, std::string unit = "",
+               std::vector<std::string> words = {}) {
   return {KeyRule::Kind::number, lo, hi, lo_open, std::move(unit), std::move(words), {}, ""};
 }
 KeyRule positive(std::string unit, std::vector<std::string> words = {}) {
   return number(0, kBig, true, std::move(unit), std::move(words));
 }
 KeyRule any_number() { return number(-kBig, kBig, false); }
-KeyRule whole(double lo = -kBig, double hi = kBig) { return {KeyRule::Kind::whole, lo, hi, false, "", {}, {}, ""}; }
+KeyRule whole(double lo = -kBig, double hi = kBig) {
+  return {KeyRule::Kind::whole, lo, hi, false, "", {}, {}, ""};
+}
 KeyRule choice(std::vector<std::string> words) {
   return {KeyRule::Kind::choice, -kBig, kBig, false, "", std::move(words), {}, ""};
 }
 KeyRule custom(std::function<bool(const json&)> accepts, std::string expected) {
-  return {KeyRule::Kind::custom, -kBig, kBig, false, "", {}, std::move(accepts), std::move(expected)};
+  return {KeyRule::Kind::custom, -kBig, kBig, false, "", {}, std::move(accepts),
+          std::move(expected)};
 }
 bool is_vector3(const json& v) {
-  return v.is_array() && v.size() == 3 && std::all_of(v.begin(), v.end(), [](const json& x) { return x.is_number(); });
+  return v.is_array() && v.size() == 3 &&
+         std::all_of(v.begin(), v.end(), [](const json& x) { return x.is_number(); });
 }
 
 std::vector<ConfigKey> make_keys() {
   return {
-      {"name", "", "Puzzle name; default: the input file's stem. Names the output folder.",
+      {"name", "", "Puzzle name; default: the input file's stem. Names the output folder.", text()},
+      {"input", "",
+       "Artefact: a closed mesh (STL, OBJ, PLY, OFF, glTF...), or an urn profile .json "
+       "(procedural artefact). Relative to the config file.",
        text()},
-      {"input", "", "Artefact: a closed mesh (STL, OBJ, PLY, OFF, glTF...), or an urn profile .json "
-                    "(procedural artefact). Relative to the config file.",
-       text()},
-      {"output", "", "Output folder; default out/NAME. Relative to the current directory.",
-       text()},
+      {"output", "", "Output folder; default out/NAME. Relative to the current directory.", text()},
       {"mesh.up", "z", "Up axis of the input: x, y or z (scans often come y-up).",
        choice({"x", "y", "z", "+x", "+y", "+z"})},
       {"mesh.height", 300.0, "Height the artefact is scaled to, in mm (paper: 300).",
@@ -54,73 +58,91 @@ std::vector<ConfigKey> make_keys() {
       {"mesh.centre", kAuto,
        "Sphere centre O: \"auto\" (bounding-box centre), \"interior\" (the interior point farthest "
        "from the surface) or [x, y, z] in mm in the scaled frame.",
-       custom([](const json& v) { return v == kAuto || v == "interior" || is_vector3(v); }, "must be \"auto\", \"interior\" or [x, y, z]")},
+       custom([](const json& v) { return v == kAuto || v == "interior" || is_vector3(v); },
+              "must be \"auto\", \"interior\" or [x, y, z]")},
       {"mesh.triangles", 60000, "Triangle count when the input is a procedural urn profile.",
        whole(100, 20e6)},
-      {"mesh.preview_triangles", 0, "Preview: simplify the shell to about this many triangles (paper: 800) to try "
-                                     "patterns fast; 0 = full resolution. `--preview` sets 800.",
+      {"mesh.preview_triangles", 0,
+       "Preview: simplify the shell to about this many triangles (paper: 800) to try "
+       "patterns fast; 0 = full resolution. `--preview` sets 800.",
        whole(0, 1e9)},
-      {"mesh.surface", "solid", "Procedural urn only: \"solid\" (the thick-walled pot) or \"outer\" (its outer "
-                                "wall as a scan sees it, open at the mouth; then shell.mode auto solidifies it).",
+      {"mesh.surface", "solid",
+       "Procedural urn only: \"solid\" (the thick-walled pot) or \"outer\" (its outer "
+       "wall as a scan sees it, open at the mouth; then shell.mode auto solidifies it).",
        choice({"solid", "outer"})},
       {"shell.mode", kAuto,
        "\"given\": the input is already the shell (a thick-walled closed solid, no core); "
        "\"solidify\": the input is a scan's outer surface: make the shell and the core; "
-       "\"auto\": given for a closed hollow shell (its core then fills the cavity around O), else solidify "
+       "\"auto\": given for a closed hollow shell (its core then fills the cavity around O), else "
+       "solidify "
        "(an open scan, or a closed solid such as a figurine).",
        choice({"auto", "given", "solidify"})},
-      {"shell.thickness", 10.0, "Wall thickness t of the shell, mm (paper: 10).",
-       positive(" mm")},
+      {"shell.thickness", 10.0, "Wall thickness t of the shell, mm (paper: 10).", positive(" mm")},
       {"shell.clearance", 0.5, "Gap between the shell's inner face and the core, mm.",
        number(0, 20, false, " mm")},
       {"shell.voxel", kAuto, "Level-set voxel size in mm (\"auto\": from t and the model size).",
        positive(" mm", {"auto"})},
-      {"core.spindle_diameter", 20.0, "Through-hole along the up axis for the rotating base's spindle, mm; 0 = none.",
+      {"core.spindle_diameter", 20.0,
+       "Through-hole along the up axis for the rotating base's spindle, mm; 0 = none.",
        number(0, 1000, false, " mm")},
-      {"core.sections", 4, "Printable core sections, split by vertical planes through the axis (paper: 4).",
+      {"core.sections", 4,
+       "Printable core sections, split by vertical planes through the axis (paper: 4).",
        whole(1, 32)},
       {"core.pin_diameter", 5.0, "Alignment-pin hole diameter on the section faces, mm.",
        number(0, 100, true, " mm")},
       {"core.pin_length", 16.0, "Alignment-pin hole length across a cut, mm.",
        number(0, 200, true, " mm")},
-      {"core.flat_bottom", "none", "Cut the core flat below this height in mm (\"none\": keep it whole).",
-       custom([](const json& v) { return v == "none" || v.is_number(); }, "must be \"none\" or a height in mm")},
+      {"core.flat_bottom", "none",
+       "Cut the core flat below this height in mm (\"none\": keep it whole).",
+       custom([](const json& v) { return v == "none" || v.is_number(); },
+              "must be \"none\" or a height in mm")},
       {"repair.keep_all_components", false, "Keep every part of a scan (false: only the largest).",
        flag()},
-      {"repair.max_hole_size", 0.2, "The longest open loop of a scan stays open (the mouth) if its boundary is longer than this times the model's diagonal; every other hole is filled.",
+      {"repair.max_hole_size", 0.2,
+       "The longest open loop of a scan stays open (the mouth) if its boundary is longer than this "
+       "times the model's diagonal; every other hole is filled.",
        number(0, 10, false)},
       {"pattern.kind", "voronoi", "Fracture pattern: voronoi or hierarchical.",
        choice({"voronoi", "hierarchical"})},
-      {"pattern.pieces", 16, "Number of pieces N, 2 to 1000 (paper: 16).",
-       whole(2, 1000)},
-      {"pattern.seed", kAuto, "Random seed; the same seed gives the same pattern on every machine. \"auto\": search "
-                              "many seeds and rotations (search.*) for one whose pieces pass the gates, keep the best, "
-                              "record it in out/NAME/puzzle.json.",
-       custom([](const json& v) { return v == kAuto || v.is_number_unsigned() || (v.is_number_integer() && v.get<long long>() >= 0); }, "must be a whole number >= 0 or \"auto\"")},
-      {"search.candidates", 500, "Candidates (seeds x rotations) that pattern.seed \"auto\" and `sherd search` try.",
+      {"pattern.pieces", 16, "Number of pieces N, 2 to 1000 (paper: 16).", whole(2, 1000)},
+      {"pattern.seed", kAuto,
+       "Random seed; the same seed gives the same pattern on every machine. \"auto\": search "
+       "many seeds and rotations (search.*) for one whose pieces pass the gates, keep the best, "
+       "record it in out/NAME/puzzle.json.",
+       custom(
+           [](const json& v) {
+             return v == kAuto || v.is_number_unsigned() ||
+                    (v.is_number_integer() && v.get<long long>() >= 0);
+           },
+           "must be a whole number >= 0 or \"auto\"")},
+      {"search.candidates", 500,
+       "Candidates (seeds x rotations) that pattern.seed \"auto\" and `sherd search` try.",
        whole(1, 1e9)},
-      {"search.first_seed", 1, "First seed tried; then first_seed + 1, ...",
-       whole(1, 1e9)},
-      {"search.rotations_per_seed", 10, "Random rotations tried per seed (the unrotated pattern included).",
-       whole(1, 1e9)},
-      {"search.min_size_across", 50.8, "Reject a candidate with a piece narrower than this, mm (paper: 50.8 for ages 6-8).",
+      {"search.first_seed", 1, "First seed tried; then first_seed + 1, ...", whole(1, 1e9)},
+      {"search.rotations_per_seed", 10,
+       "Random rotations tried per seed (the unrotated pattern included).", whole(1, 1e9)},
+      {"search.min_size_across", 50.8,
+       "Reject a candidate with a piece narrower than this, mm (paper: 50.8 for ages 6-8).",
        number(0, 1e4, false, " mm")},
-      {"search.require_one_component", true, "Reject a candidate with a piece cut into two or more parts.",
+      {"search.require_one_component", true,
+       "Reject a candidate with a piece cut into two or more parts.", flag()},
+      {"search.require_magnets", true,
+       "Reject a candidate where magnets.k_min magnets do not fit a piece.", flag()},
+      {"search.fewer_pieces", true,
+       "When no pattern of pattern.pieces passes, use the most pieces that do (down to "
+       "3), with a warning; false: stop and say which count would pass.",
        flag()},
-      {"search.require_magnets", true, "Reject a candidate where magnets.k_min magnets do not fit a piece.",
-       flag()},
-      {"search.fewer_pieces", true, "When no pattern of pattern.pieces passes, use the most pieces that do (down to "
-                                    "3), with a warning; false: stop and say which count would pass.",
-       flag()},
-      {"search.spike_width", 15.0, "Parts of a piece narrower than this (mm) count as spikes in the score.",
+      {"search.spike_width", 15.0,
+       "Parts of a piece narrower than this (mm) count as spikes in the score.",
        number(0, 1e4, false, " mm")},
       {"pattern.rotation", "none",
-       "Rotation of the pattern: \"none\", \"random\" (drawn from the seed) or [rx, ry, rz] degrees.",
-       custom([](const json& v) { return v == "none" || v == "random" || is_vector3(v); }, "must be \"none\", \"random\" or [rx, ry, rz] in degrees")},
+       "Rotation of the pattern: \"none\", \"random\" (drawn from the seed) or [rx, ry, rz] "
+       "degrees.",
+       custom([](const json& v) { return v == "none" || v == "random" || is_vector3(v); },
+              "must be \"none\", \"random\" or [rx, ry, rz] in degrees")},
       {"pattern.hierarchical.m", 6, "Sides of the initial fracture polygon (paper Table 1).",
        whole()},
-      {"pattern.hierarchical.n", 6, "Recursive bisections of the fracture curve.",
-       whole()},
+      {"pattern.hierarchical.n", 6, "Recursive bisections of the fracture curve.", whole()},
       {"pattern.hierarchical.R", 0.3, "Random jitter along the curve, in edge lengths.",
        any_number()},
       {"pattern.hierarchical.A", 0.1, "Lateral displacement amplitude, in edge lengths.",
@@ -137,56 +159,65 @@ std::vector<ConfigKey> make_keys() {
        number(0, 10, false, " mm")},
       {"sector.near", kAuto, "Near radius of the sectors in mm (\"auto\": inside the shell).",
        positive(" mm", {"auto"})},
-      {"sector.cap_edge_deg", 45.0, "Longest edge of the sectors' cap triangulation, degrees of arc; "
-                                    "smaller: more points in each .scad, caps closer to spheres.",
+      {"sector.cap_edge_deg", 45.0,
+       "Longest edge of the sectors' cap triangulation, degrees of arc; "
+       "smaller: more points in each .scad, caps closer to spheres.",
        number(1, 90, false, " degrees")},
       {"sector.far", kAuto, "Far radius of the sectors in mm (\"auto\": beyond the artefact).",
        positive(" mm", {"auto"})},
-      {"magnets.enabled", true, "Blind holes for disc magnets at matching points of piece and core.",
-       flag()},
+      {"magnets.enabled", true,
+       "Blind holes for disc magnets at matching points of piece and core.", flag()},
       {"magnets.diameter", 6.0, "Magnet diameter, mm (paper: 6 mm N52 discs).",
        number(0, 100, true, " mm")},
-      {"magnets.height", 4.0, "Magnet height, mm (paper: 4).",
-       number(0, 100, true, " mm")},
+      {"magnets.height", 4.0, "Magnet height, mm (paper: 4).", number(0, 100, true, " mm")},
       {"magnets.diameter_clearance", 0.2, "Hole diameter = magnet diameter + this, mm.",
        number(0, 100, false, " mm")},
       {"magnets.depth_clearance", 0.3, "Hole depth = magnet height + this, mm.",
        number(0, 100, false, " mm")},
-      {"magnets.edge_margin", 4.0, "Least distance of a hole from a fracture edge on the inner face, mm.",
+      {"magnets.edge_margin", 4.0,
+       "Least distance of a hole from a fracture edge on the inner face, mm.",
        number(0, 100, false, " mm")},
-      {"magnets.skin", 1.5, "Least material between a piece hole's bottom and the outer surface, mm.",
+      {"magnets.skin", 1.5,
+       "Least material between a piece hole's bottom and the outer surface, mm.",
        number(0, 100, false, " mm")},
-      {"magnets.k_min", 1, "Magnets per piece, at least.",
-       whole(0, 64)},
-      {"magnets.k_max", 4, "Magnets per piece, at most.",
-       whole(0, 64)},
-      {"magnets.area_per_magnet", 2500.0, "One more magnet per this much inner-face area (mm²), from k_min up to k_max.",
+      {"magnets.k_min", 1, "Magnets per piece, at least.", whole(0, 64)},
+      {"magnets.k_max", 4, "Magnets per piece, at most.", whole(0, 64)},
+      {"magnets.area_per_magnet", 2500.0,
+       "One more magnet per this much inner-face area (mm²), from k_min up to k_max.",
        positive(" mm²")},
-      {"magnets.points", "", "A file of points or directions (x y z per line) to place the holes at instead.",
+      {"magnets.points", "",
+       "A file of points or directions (x y z per line) to place the holes at instead.",
        custom([](const json& v) { return v.is_string(); }, "must be a file name")},
-      {"magnets.paper_construction", false, "Make holes as the paper did (cylinder from O ∩ piece, moved inwards).",
-       flag()},
-      {"base.pieces", 0, "Fixed base: a number K (the K lowest pieces; paper: 7 of 16) or a list of piece numbers.",
-       custom([](const json& v) { return (v.is_number_integer() && v.get<int>() >= 0) || (v.is_array() && std::all_of(v.begin(), v.end(), [](const json& x) { return x.is_number_integer(); })); }, "must be a count (e.g. 7) or a list of piece numbers (e.g. [1, 2, 5])")},
-      {"base.fuse", false, "Fuse the base pieces to the core (else they print separately, to glue).",
-       flag()},
-      {"finish.engrave", true, "Engrave each piece's number on its inner face.",
-       flag()},
+      {"magnets.paper_construction", false,
+       "Make holes as the paper did (cylinder from O ∩ piece, moved inwards).", flag()},
+      {"base.pieces", 0,
+       "Fixed base: a number K (the K lowest pieces; paper: 7 of 16) or a list of piece numbers.",
+       custom(
+           [](const json& v) {
+             return (v.is_number_integer() && v.get<int>() >= 0) ||
+                    (v.is_array() && std::all_of(v.begin(), v.end(), [](const json& x) {
+                       return x.is_number_integer();
+                     }));
+           },
+           "must be a count (e.g. 7) or a list of piece numbers (e.g. [1, 2, 5])")},
+      {"base.fuse", false,
+       "Fuse the base pieces to the core (else they print separately, to glue).", flag()},
+      {"finish.engrave", true, "Engrave each piece's number on its inner face.", flag()},
       {"finish.guide_lines", false, "Shallow grooves on the core tracing every fragment outline.",
        flag()},
       {"render.engine", "auto", "OpenSCAD engine: auto, manifold or cgal.",
        choice({"auto", "manifold", "cgal"})},
       {"render.openscad", "", "Path of an openscad executable to use instead of searching.",
        text()},
-      {"render.chunks", true, "Cut the shell into one closed chunk per piece first, so each render imports only "
-                              "the shell near its sector (same pieces, much faster on large scans).",
+      {"render.chunks", true,
+       "Cut the shell into one closed chunk per piece first, so each render imports only "
+       "the shell near its sector (same pieces, much faster on large scans).",
        flag()},
-      {"render.jobs", 0, "Parallel render jobs; 0 = number of cores.",
-       whole(0, 256)},
-      {"render.timeout", 900.0, "Time-out per render job, in seconds.",
-       positive(" s")},
-      {"verify.volume_tolerance", 0.001, "Largest relative difference of the pieces' summed volume "
-                                         "from the shell's volume (kerf 0).",
+      {"render.jobs", 0, "Parallel render jobs; 0 = number of cores.", whole(0, 256)},
+      {"render.timeout", 900.0, "Time-out per render job, in seconds.", positive(" s")},
+      {"verify.volume_tolerance", 0.001,
+       "Largest relative difference of the pieces' summed volume "
+       "from the shell's volume (kerf 0).",
        number(0, 1, true)},
       {"verify.sector_tolerance", 0.01, "How far (mm) a piece's vertex may lie outside its sector.",
        positive(" mm")},
@@ -254,8 +285,9 @@ void check_unknown(const json& node, const std::string& prefix, const std::strin
     bool known = std::any_of(config_keys().begin(), config_keys().end(),
                              [&](const ConfigKey& k) { return k.key == dotted; });
     if (!known)
-      throw ConfigError(fmt::format("{}: unknown key \"{}\"; did you mean \"{}\"? (`sherd config` lists every key)",
-                                    source, dotted, nearest_config_key(dotted)));
+      throw ConfigError(fmt::format(
+          "{}: unknown key \"{}\"; did you mean \"{}\"? (`sherd config` lists every key)", source,
+          dotted, nearest_config_key(dotted)));
   }
 }
 
@@ -281,8 +313,9 @@ void check_range(const std::string& source, const std::string& key, const json& 
   bool ok = (lo_open ? x > lo : x >= lo) && x <= hi;
   if (!ok)
     bad(source, key, v,
-        lo_open && hi >= 1e300 ? fmt::format("must be > {}{}", lo, unit)
-                               : fmt::format("is out of range: use {}{} to {}{}", lo, unit, hi, unit));
+        lo_open && hi >= 1e300
+            ? fmt::format("must be > {}{}", lo, unit)
+            : fmt::format("is out of range: use {}{} to {}{}", lo, unit, hi, unit));
 }
 
 // The rule of one key; the message names the key and what to use.
@@ -323,7 +356,8 @@ void check_values(const json& tree, const std::string& src) {
       bad(src, k.key, nullptr,
           k.default_value == ""
               ? std::string("is not a value: give a string")
-              : fmt::format("is not a value: leave the key out for its default ({})", k.default_value.dump()));
+              : fmt::format("is not a value: leave the key out for its default ({})",
+                            k.default_value.dump()));
     check_rule(src, k, *v);
   }
   const json& k_max = *find_dotted(tree, "magnets.k_max");
@@ -359,7 +393,8 @@ std::string nearest_config_key(const std::string& key) {
   // "pieces" both find "pattern.pieces".
   std::string leaf = key.substr(key.rfind('.') == std::string::npos ? 0 : key.rfind('.') + 1);
   for (const auto& k : config_keys()) {
-    std::string kleaf = k.key.substr(k.key.rfind('.') == std::string::npos ? 0 : k.key.rfind('.') + 1);
+    std::string kleaf =
+        k.key.substr(k.key.rfind('.') == std::string::npos ? 0 : k.key.rfind('.') + 1);
     std::size_t d = std::min(edit_distance(key, k.key), edit_distance(leaf, kleaf) + 1);
     if (d < best_d) best_d = d, best = k.key;
   }
@@ -385,7 +420,8 @@ Config resolve_config(const json& user, const std::filesystem::path& base_dir,
                       const std::string& source_name,
                       const std::vector<std::pair<std::string, std::string>>& overrides) {
   if (!user.is_object())
-    throw ConfigError(fmt::format("{}: the configuration must be a JSON object {{...}}", source_name));
+    throw ConfigError(
+        fmt::format("{}: the configuration must be a JSON object {{...}}", source_name));
   check_unknown(user, "", source_name);
   json tree = default_config_json();
   tree.merge_patch(user);
@@ -393,12 +429,15 @@ Config resolve_config(const json& user, const std::filesystem::path& base_dir,
     bool known = std::any_of(config_keys().begin(), config_keys().end(),
                              [&](const ConfigKey& k) { return k.key == key; });
     if (!known)
-      throw ConfigError(fmt::format("--set {}: unknown key; did you mean \"{}\"?", key, nearest_config_key(key)));
+      throw ConfigError(
+          fmt::format("--set {}: unknown key; did you mean \"{}\"?", key, nearest_config_key(key)));
     set_dotted(tree, key, parse_override_value(text));
   }
   check_values(tree, source_name);
   if (tree["input"].get<std::string>().empty())
-    throw ConfigError(fmt::format("{}: \"input\" is missing: give the artefact mesh, e.g. \"input\": \"urn.stl\"", source_name));
+    throw ConfigError(
+        fmt::format("{}: \"input\" is missing: give the artefact mesh, e.g. \"input\": \"urn.stl\"",
+                    source_name));
   if (tree["name"].get<std::string>().empty())
     tree["name"] = std::filesystem::path(tree["input"].get<std::string>()).stem().string();
   if (tree["output"].get<std::string>().empty())
@@ -413,14 +452,16 @@ Config load_config(const std::filesystem::path& file,
                    const std::vector<std::pair<std::string, std::string>>& overrides) {
   std::ifstream in(file);
   if (!in)
-    throw InputError(fmt::format("{}: cannot open the configuration file (does it exist?)", file.string()));
+    throw InputError(
+        fmt::format("{}: cannot open the configuration file (does it exist?)", file.string()));
   json user;
   try {
     user = json::parse(in);
   } catch (const json::parse_error& e) {
     throw ConfigError(fmt::format("{}: not valid JSON: {}", file.string(), e.what()));
   }
-  return resolve_config(user, std::filesystem::absolute(file).parent_path(), file.string(), overrides);
+  return resolve_config(user, std::filesystem::absolute(file).parent_path(), file.string(),
+                        overrides);
 }
 
 }  // namespace sherd

@@ -4,11 +4,10 @@
 #include <filesystem>
 #include <functional>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "sherd/base/vec3.h"
 
@@ -28,8 +27,9 @@ struct KeyRule {
   Kind kind = Kind::text;
   double lo = -1e308, hi = 1e308;
   bool lo_open = false;
-  std::string unit;                //!< " mm", " s", ... after the bounds in messages
-  std::vector<std::string> words;  //!< choice: the words; number or whole: words taken instead ("auto")
+  std::string unit;  //!< " mm", " s", ... after the bounds in messages
+  std::vector<std::string>
+      words;  //!< choice: the words; number or whole: words taken instead ("auto")
   std::function<bool(const nlohmann::json&)> accepts;  //!< custom
   std::string expected;                                //!< custom: "must be ..."
 };

@@ -20,7 +20,9 @@ struct Layout {
   std::filesystem::path pattern_svg() const { return root / "pattern.svg"; }
   std::filesystem::path plan() const { return root / "plan.json"; }
   std::filesystem::path scad_dir() const { return root / "scad"; }
-  std::filesystem::path scad(const std::string& stem) const { return scad_dir() / (stem + ".scad"); }
+  std::filesystem::path scad(const std::string& stem) const {
+    return scad_dir() / (stem + ".scad");
+  }
   std::filesystem::path stl_dir() const { return root / "stl"; }
   std::filesystem::path stl(const std::string& stem) const { return stl_dir() / (stem + ".stl"); }
   std::filesystem::path logs_dir() const { return root / "logs"; }

@@ -35,7 +35,8 @@ PlanOptions plan_options(const Config& c) {
   o.magnets = c.at("magnets.enabled").get<bool>();
   o.magnet = magnet_options(c);
   const std::string points = c.at("magnets.points").get<std::string>();
-  if (o.magnets && !points.empty()) o.magnet_points = read_magnet_points((c.base_dir / points).string());
+  if (o.magnets && !points.empty())
+    o.magnet_points = read_magnet_points((c.base_dir / points).string());
   o.engrave = c.at("finish.engrave").get<bool>();
   return o;
 }
@@ -46,7 +47,8 @@ CoreOptions core_options(const Config& c) {
   core.sections = c.at("core.sections").get<int>();
   core.pin_diameter = c.at("core.pin_diameter").get<double>();
   core.pin_length = c.at("core.pin_length").get<double>();
-  if (c.at("core.flat_bottom").is_number()) core.flat_bottom_z = c.at("core.flat_bottom").get<double>();
+  if (c.at("core.flat_bottom").is_number())
+    core.flat_bottom_z = c.at("core.flat_bottom").get<double>();
   return core;
 }
 

@@ -1,5 +1,7 @@
 #include "sherd/pipeline/pipeline.h"
 
+#include <fmt/format.h>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -7,12 +9,9 @@
 #include <optional>
 #include <thread>
 
-#include <fmt/format.h>
-
 #include "sherd/base/errors.h"
 #include "sherd/fracture/hierarchical.h"
 #include "sherd/fracture/pattern_io.h"
-#include "sherd/report/pattern_svg.h"
 #include "sherd/fracture/sphere.h"
 #include "sherd/fracture/voronoi.h"
 #include "sherd/mesh/frame.h"
@@ -23,20 +22,21 @@
 #include "sherd/mesh/urn.h"
 #include "sherd/pipeline/layout.h"
 #include "sherd/pipeline/options.h"
-#include "sherd/puzzle/plan.h"
 #include "sherd/pipeline/solidify.h"
 #include "sherd/pipeline/stage_util.h"
-#include "sherd/shell/lod.h"
-#include "sherd/shell/shell.h"
 #include "sherd/puzzle/chunks.h"
-#include "sherd/report/assembly_svg.h"
-#include "sherd/verify/magnet_check.h"
 #include "sherd/puzzle/magnet_plan.h"
-#include "sherd/search/metrics.h"
+#include "sherd/puzzle/plan.h"
 #include "sherd/render/driver.h"
 #include "sherd/render/engine.h"
+#include "sherd/report/assembly_svg.h"
+#include "sherd/report/pattern_svg.h"
 #include "sherd/scad/emit.h"
 #include "sherd/scad/makefile.h"
+#include "sherd/search/metrics.h"
+#include "sherd/shell/lod.h"
+#include "sherd/shell/shell.h"
+#include "sherd/verify/magnet_check.h"
 #include "sherd/verify/verify.h"
 
 namespace sherd {
@@ -46,25 +46,24 @@ using nlohmann::json;
 using namespace stage;
 namespace fs = std::filesystem;
 
-
-
-
-
 // The artefact as a closed solid in millimetres, from a mesh file or an urn profile.
 TriMesh load_artefact(const Config& c, const RunFlags& flags) {
   fs::path in = c.input();
   if (!fs::exists(in))
-    throw InputError(fmt::format("{}: no such file; check \"input\" in the puzzle configuration", in.string()));
+    throw InputError(
+        fmt::format("{}: no such file; check \"input\" in the puzzle configuration", in.string()));
   if (in.extension() == ".json") {
     auto t = c.at("mesh.triangles").get<std::size_t>();
-    say(flags, fmt::format("prepare: generating the procedural urn from {} ({} triangles)", in.string(), t));
+    say(flags, fmt::format("prepare: generating the procedural urn from {} ({} triangles)",
+                           in.string(), t));
     auto surface = c.at("mesh.surface") == "outer" ? UrnSurface::Outer : UrnSurface::Solid;
     return make_urn(read_urn_profile(in), t, surface);
   }
   WeldStats stats;
   TriMesh mesh = read_mesh(in, &stats);
-  say(flags, fmt::format("prepare: read {} ({} vertices welded to {}, {} degenerate triangles dropped)",
-                         in.string(), stats.vertices_in, stats.vertices_out, stats.degenerate_dropped));
+  say(flags,
+      fmt::format("prepare: read {} ({} vertices welded to {}, {} degenerate triangles dropped)",
+                  in.string(), stats.vertices_in, stats.vertices_out, stats.degenerate_dropped));
   return mesh;
 }
 
@@ -86,19 +85,25 @@ struct ShellChoice {
 // hollowed like an open scan, so that the puzzle has a core). The mean wall
 // thickness 2V/A tells them apart: a thin-walled shell counts both faces in
 // A, so 2V/A is its wall; a ball of radius R gives 2R/3.
-ShellChoice choose_shell_mode(const TriMesh& framed, const TopologyReport& report, double thickness) {
-  if (!report.closed()) return {"solidify", "the scan is open: solidifying it into a shell and a core"};
+ShellChoice choose_shell_mode(const TriMesh& framed, const TopologyReport& report,
+                              double thickness) {
+  if (!report.closed())
+    return {"solidify", "the scan is open: solidifying it into a shell and a core"};
   double area = surface_area(framed), volume = signed_volume(framed);
   if (!report.consistently_oriented || volume <= 0)
-    return {"solidify", "the mesh is closed but not oriented outward: repairing and solidifying it"};
+    return {"solidify",
+            "the mesh is closed but not oriented outward: repairing and solidifying it"};
   double wall = 2 * volume / area;
   if (wall <= 1.5 * thickness)
-    return {"given", fmt::format("the mesh is closed and already a hollow shell (mean wall {:.1f} mm): kept as the "
-                                 "shell (shell.mode=solidify hollows it instead)",
-                                 wall)};
-  return {"solidify", fmt::format("the mesh is a closed solid (mean thickness {:.0f} mm): hollowing it into a "
-                                  "{} mm shell and a core",
-                                  wall, thickness)};
+    return {"given",
+            fmt::format(
+                "the mesh is closed and already a hollow shell (mean wall {:.1f} mm): kept as the "
+                "shell (shell.mode=solidify hollows it instead)",
+                wall)};
+  return {"solidify",
+          fmt::format("the mesh is a closed solid (mean thickness {:.0f} mm): hollowing it into a "
+                      "{} mm shell and a core",
+                      wall, thickness)};
 }
 
 }  // namespace
@@ -116,7 +121,8 @@ FrameOptions frame_options(const Config& c) {
   f.up = parse_axis(c.at("mesh.up").get<std::string>());
   f.height = c.at("mesh.height").get<double>();
   const json& centre = c.at("mesh.centre");
-  if (centre.is_array()) f.centre = Vec3{centre[0].get<double>(), centre[1].get<double>(), centre[2].get<double>()};
+  if (centre.is_array())
+    f.centre = Vec3{centre[0].get<double>(), centre[1].get<double>(), centre[2].get<double>()};
   return f;
 }
 
@@ -142,7 +148,8 @@ void run_prepare(const Config& c, const RunFlags& flags) {
       append_part(kept, part);
     }
     if (dropped > 0 && !kept.triangles.empty()) {
-      say(flags, fmt::format("prepare: dropped {} triangles of zero area that touched nothing else", dropped));
+      say(flags, fmt::format("prepare: dropped {} triangles of zero area that touched nothing else",
+                             dropped));
       raw = std::move(kept);
       report = analyze(raw);
     }
@@ -153,7 +160,8 @@ void run_prepare(const Config& c, const RunFlags& flags) {
 
   Framed framed = put_in_frame(raw, frame_options(c));
   if (mode == "auto") {
-    ShellChoice choice = choose_shell_mode(framed.mesh, report, c.at("shell.thickness").get<double>());
+    ShellChoice choice =
+        choose_shell_mode(framed.mesh, report, c.at("shell.thickness").get<double>());
     mode = choice.mode;
     say(flags, "prepare: " + choice.reason);
   }
@@ -169,7 +177,8 @@ void run_prepare(const Config& c, const RunFlags& flags) {
       Vec3 o = farthest_interior_point(solid, bvh);
       for (auto& v : framed.mesh.vertices) v -= o;
       framed.centre += o;
-      say(flags, fmt::format("prepare: centre O moved by [{:.1f}, {:.1f}, {:.1f}] mm to the interior point farthest "
+      say(flags, fmt::format("prepare: centre O moved by [{:.1f}, {:.1f}, {:.1f}] mm to the "
+                             "interior point farthest "
                              "from the surface ({:.1f} mm from it){}",
                              o.x, o.y, o.z, distance_to_surface(bvh, o),
                              centre == "auto" ? ": the box centre lies outside the solid" : ""));
@@ -178,41 +187,51 @@ void run_prepare(const Config& c, const RunFlags& flags) {
   write_stl(framed.mesh, out.artefact());
   json solid = json::object();
   std::error_code gone;
-  fs::remove(out.mesh_dir() / "core_surface.stl", gone);  // a core of an earlier run must not outlive it
+  fs::remove(out.mesh_dir() / "core_surface.stl",
+             gone);  // a core of an earlier run must not outlive it
   if (mode == "given") {
     // A hollow closed solid is already the shell; its core fills the cavity around O.
     write_stl(framed.mesh, out.shell());
     ShellOptions so;
     so.thickness = c.at("shell.thickness").get<double>();
     if (c.at("shell.voxel").is_number()) so.voxel = c.at("shell.voxel").get<double>();
-    const double voxel = shell_voxel(framed.mesh, so), clearance = c.at("shell.clearance").get<double>();
+    const double voxel = shell_voxel(framed.mesh, so),
+                 clearance = c.at("shell.clearance").get<double>();
     if (auto cavity = cavity_core_surfaces(framed.mesh, clearance, voxel)) {
       std::vector<std::string> notes;
       std::vector<std::string> targets = write_core_inputs(c, *cavity, out, notes);
       for (const auto& n : notes) say(flags, "prepare: note: " + n);
       solid = {{"core_targets", targets}, {"voxel_mm", voxel}, {"cavity_core", true}};
-      say(flags, fmt::format("prepare: core in the shell's cavity, {} mm clear of its wall ({} triangles at {:.2f} mm "
+      say(flags, fmt::format("prepare: core in the shell's cavity, {} mm clear of its wall ({} "
+                             "triangles at {:.2f} mm "
                              "voxels{})",
-                             clearance, cavity->core.triangles.size(), voxel, cavity->mouth ? ", below the mouth" : ""));
+                             clearance, cavity->core.triangles.size(), voxel,
+                             cavity->mouth ? ", below the mouth" : ""));
     } else {
-      say(flags, "prepare: warning: no cavity around O for a core, so the pieces get no magnets; shell.mode=solidify "
-                 "makes a shell and core from the outer surface");
+      say(flags,
+          "prepare: warning: no cavity around O for a core, so the pieces get no magnets; "
+          "shell.mode=solidify "
+          "makes a shell and core from the outer surface");
     }
   } else {
     Solidified s = solidify(c, framed.mesh, out, flags);
-    solid = {{"core_targets", s.core_targets}, {"voxel_mm", s.voxel}, {"shell_volume_mm3", s.shell_volume},
+    solid = {{"core_targets", s.core_targets},
+             {"voxel_mm", s.voxel},
+             {"shell_volume_mm3", s.shell_volume},
              {"repairs", s.notes}};
   }
   if (auto target = c.at("mesh.preview_triangles").get<std::size_t>(); target > 0) {
-    // Paper Fig. 10: try patterns on a simplified shell, then apply the chosen one at full resolution.
+    // Paper Fig. 10: try patterns on a simplified shell, then apply the chosen one at full
+    // resolution.
     TriMesh full = read_mesh(out.shell());
     write_stl(full, out.mesh_dir() / "shell_full.stl");
     TriMesh lod = simplify(full, target);
     TopologyReport t = analyze(lod);
     require_closed(t, "the preview shell");
     write_stl(lod, out.shell());
-    say(flags, fmt::format("prepare: preview shell: {} of {} triangles ({:+.2f} % volume)", lod.triangles.size(),
-                           full.triangles.size(), 100 * (t.volume / signed_volume(full) - 1)));
+    say(flags, fmt::format("prepare: preview shell: {} of {} triangles ({:+.2f} % volume)",
+                           lod.triangles.size(), full.triangles.size(),
+                           100 * (t.volume / signed_volume(full) - 1)));
   }
   Box box = bounding_box(framed.mesh);
   json rep = {{"input", c.input().string()},
@@ -233,9 +252,10 @@ void run_prepare(const Config& c, const RunFlags& flags) {
   resolved["input"] = c.input().string();
   resolved["output"] = out.root.string();
   write_json(out.config(), resolved);
-  say(flags, fmt::format("prepare: {:.0f} x {:.0f} x {:.0f} mm, scale {:.4g}, written to {} ({:.1f} s)",
-                         box.size().x, box.size().y, box.size().z, framed.scale, out.mesh_dir().string(),
-                         seconds_since(t0)));
+  say(flags,
+      fmt::format("prepare: {:.0f} x {:.0f} x {:.0f} mm, scale {:.4g}, written to {} ({:.1f} s)",
+                  box.size().x, box.size().y, box.size().z, framed.scale, out.mesh_dir().string(),
+                  seconds_since(t0)));
 }
 
 Pattern make_pattern(const Config& c) {
@@ -253,8 +273,10 @@ Pattern make_pattern(const Config& c) {
   }
   if (rot != "none") {
     // A rotation drawn from its own stream, so rotating never changes the shapes.
-    Mat3 q = rot == "random" ? Rng(seed ^ 0x5eed0f5eedULL).rotation()
-                             : rotation_from_euler_degrees({rot[0].get<double>(), rot[1].get<double>(), rot[2].get<double>()});
+    Mat3 q = rot == "random"
+                 ? Rng(seed ^ 0x5eed0f5eedULL).rotation()
+                 : rotation_from_euler_degrees(
+                       {rot[0].get<double>(), rot[1].get<double>(), rot[2].get<double>()});
     p = rotated(p, q);
   }
   return p;
@@ -267,21 +289,26 @@ void run_pattern(const Config& c, const RunFlags& flags) {
   Pattern p = c.at("pattern.seed") == "auto" ? run_search(c, flags) : make_pattern(c);
   write_pattern_json(p, out.pattern_json());
   SvgOptions svg;
-  svg.title = fmt::format("{}: {} pattern, {} pieces, seed {}", c.name(), p.kind, p.fragments.size(), p.seed);
+  svg.title = fmt::format("{}: {} pattern, {} pieces, seed {}", c.name(), p.kind,
+                          p.fragments.size(), p.seed);
   write_text_atomic(out.pattern_svg(), pattern_svg(p, svg));
-  say(flags, fmt::format("pattern: {} {} fragments (seed {}) in {:.3f} s: {}", p.fragments.size(), p.kind,
-                         p.seed, seconds_since(t0), out.pattern_svg().string()));
+  say(flags, fmt::format("pattern: {} {} fragments (seed {}) in {:.3f} s: {}", p.fragments.size(),
+                         p.kind, p.seed, seconds_since(t0), out.pattern_svg().string()));
 }
 
 void run_plan(const Config& c, const RunFlags& flags) {
   Layout out(c.output());
-  if (!fs::exists(out.shell())) throw InputError(fmt::format("{} is missing: run `sherd prepare` first", out.shell().string()));
+  if (!fs::exists(out.shell()))
+    throw InputError(fmt::format("{} is missing: run `sherd prepare` first", out.shell().string()));
   if (!fs::exists(out.pattern_json()))
-    throw InputError(fmt::format("{} is missing: run `sherd pattern` first", out.pattern_json().string()));
+    throw InputError(
+        fmt::format("{} is missing: run `sherd pattern` first", out.pattern_json().string()));
   std::optional<TriMesh> core;
-  if (fs::exists(out.mesh_dir() / "core_surface.stl")) core = read_mesh(out.mesh_dir() / "core_surface.stl");
+  if (fs::exists(out.mesh_dir() / "core_surface.stl"))
+    core = read_mesh(out.mesh_dir() / "core_surface.stl");
   TriMesh shell = read_mesh(out.shell());
-  Plan plan = make_plan(plan_options(c), shell, read_pattern_json(out.pattern_json()), core ? &*core : nullptr);
+  Plan plan = make_plan(plan_options(c), shell, read_pattern_json(out.pattern_json()),
+                        core ? &*core : nullptr);
   write_json(out.plan(), plan_to_json(plan));
   // One closed chunk of the shell per piece (the shell near its sector), so
   // each render imports a fraction of the shell; see run_scad.
@@ -297,43 +324,56 @@ void run_plan(const Config& c, const RunFlags& flags) {
       triangles += r.triangles;
       files += !r.file.empty();
       if (!r.failure.empty())
-        say(flags, fmt::format("plan: note: {} imports the whole shell (slower, the same piece): its chunk cut failed: {}",
+        say(flags, fmt::format("plan: note: {} imports the whole shell (slower, the same piece): "
+                               "its chunk cut failed: {}",
                                r.name, r.failure));
     }
-    say(flags, fmt::format("plan: {} chunks of the shell for {} pieces, {:.2f} shells in all, in {:.2f} s", files,
-                           requests.size(), double(triangles) / double(shell.triangles.size()), seconds_since(t0)));
+    say(flags,
+        fmt::format("plan: {} chunks of the shell for {} pieces, {:.2f} shells in all, in {:.2f} s",
+                    files, requests.size(), double(triangles) / double(shell.triangles.size()),
+                    seconds_since(t0)));
   }
   std::vector<std::string> empty;
   for (const auto& piece : plan.pieces)
     if (!piece.holds_material) empty.push_back(piece.name);
-  say(flags, fmt::format("plan: {} sectors, near radius {:.2f} mm, far radius {:.1f} mm", plan.pieces.size(),
-                         plan.r_near, plan.r_far));
+  say(flags, fmt::format("plan: {} sectors, near radius {:.2f} mm, far radius {:.1f} mm",
+                         plan.pieces.size(), plan.r_near, plan.r_far));
   int magnets = 0, base = 0, engraved = 0;
   for (const auto& p : plan.pieces) {
     magnets += static_cast<int>(p.magnets.magnets.size());
     base += p.base;
     engraved += !p.engraving.empty();
-    for (const auto& problem : p.magnets.problems) say(flags, fmt::format("plan: warning: {}: {}", p.name, problem));
+    for (const auto& problem : p.magnets.problems)
+      say(flags, fmt::format("plan: warning: {}: {}", p.name, problem));
   }
-  say(flags, fmt::format("plan: {} magnets, {} base pieces, {} numbers engraved", magnets, base, engraved));
+  say(flags, fmt::format("plan: {} magnets, {} base pieces, {} numbers engraved", magnets, base,
+                         engraved));
   if (!empty.empty()) {
-    std::string names = empty.size() <= 6 ? fmt::format("{}", fmt::join(empty, ", "))
-                                          : fmt::format("{}, ... and {} more", fmt::join(empty.begin(), empty.begin() + 4, ", "),
-                                                        empty.size() - 4);
+    std::string names =
+        empty.size() <= 6
+            ? fmt::format("{}", fmt::join(empty, ", "))
+            : fmt::format("{}, ... and {} more", fmt::join(empty.begin(), empty.begin() + 4, ", "),
+                          empty.size() - 4);
     // The suggestion in the frame --centre takes: the scaled input, before centring.
     json rep = read_json(out.mesh_report(), "prepare");
     const json& o = rep["centre_in_scaled_input"];
-    Vec3 at = Vec3{o[0].get<double>(), o[1].get<double>(), o[2].get<double>()} + plan.suggested_centre;
+    Vec3 at =
+        Vec3{o[0].get<double>(), o[1].get<double>(), o[2].get<double>()} + plan.suggested_centre;
     if (faces_mouth(out)) {
-      // O is enclosed but for an open mouth: those sectors look out through it, with nothing to cut.
-      say(flags, fmt::format("plan: note: {} of {} sectors face the open mouth and hold no material ({}): the puzzle "
-                             "has {} pieces",
-                             empty.size(), plan.pieces.size(), names, plan.pieces.size() - empty.size()));
+      // O is enclosed but for an open mouth: those sectors look out through it, with nothing to
+      // cut.
+      say(flags,
+          fmt::format("plan: note: {} of {} sectors face the open mouth and hold no material ({}): "
+                      "the puzzle "
+                      "has {} pieces",
+                      empty.size(), plan.pieces.size(), names, plan.pieces.size() - empty.size()));
       return;
     }
     std::string msg = fmt::format(
-        "{} of {} sectors hold no material ({}): the centre O lies outside the solid; use --centre interior "
-        "(O at {:.1f},{:.1f},{:.1f}, the interior point farthest from the surface) or --allow-empty",
+        "{} of {} sectors hold no material ({}): the centre O lies outside the solid; use --centre "
+        "interior "
+        "(O at {:.1f},{:.1f},{:.1f}, the interior point farthest from the surface) or "
+        "--allow-empty",
         empty.size(), plan.pieces.size(), names, at.x, at.y, at.z);
     if (!flags.allow_empty) throw GeometryError(msg);
     say(flags, "plan: warning: " + msg);
@@ -347,8 +387,6 @@ namespace {
 
 using namespace stage;
 
-
-
 // The pieces that get a .scad and an STL: those whose sector holds material.
 std::vector<const PlannedPiece*> cut_pieces(const Plan& plan) {
   std::vector<const PlannedPiece*> out;
@@ -357,9 +395,13 @@ std::vector<const PlannedPiece*> cut_pieces(const Plan& plan) {
   return out;
 }
 
-fs::path chunk_file(const Layout& out, const std::string& piece) { return out.mesh_dir() / "chunks" / (piece + ".stl"); }
+fs::path chunk_file(const Layout& out, const std::string& piece) {
+  return out.mesh_dir() / "chunks" / (piece + ".stl");
+}
 
-std::vector<std::string> shared_inputs() { return {"mesh/shell.stl", "scad/puzzle.scad", "scad/params.scad"}; }
+std::vector<std::string> shared_inputs() {
+  return {"mesh/shell.stl", "scad/puzzle.scad", "scad/params.scad"};
+}
 
 }  // namespace
 
@@ -374,9 +416,10 @@ void run_scad(const Config& c, const RunFlags& flags) {
   params.r_far = plan.r_far;
   params.kerf = plan.kerf;
   MagnetOptions mopt = magnet_options(c);
-  const bool any_holes = !mopt.paper_construction && std::any_of(plan.pieces.begin(), plan.pieces.end(), [](const PlannedPiece& p) {
-    return !p.magnets.magnets.empty();
-  });
+  const bool any_holes =
+      !mopt.paper_construction &&
+      std::any_of(plan.pieces.begin(), plan.pieces.end(),
+                  [](const PlannedPiece& p) { return !p.magnets.magnets.empty(); });
   if (any_holes) params.magnet_hole_radius = (mopt.diameter + mopt.diameter_clearance) / 2;
   write_text_atomic(out.scad("params"), params_scad(params));
   MakefileSpec mk;
@@ -399,7 +442,8 @@ void run_scad(const Config& c, const RunFlags& flags) {
       mk.target_inputs.push_back({p->name, {"mesh/chunks/" + p->name + ".stl"}});
       mk.chunk_source = fs::relative(out.shell(), out.root).generic_string();
     }
-    s.comment = fmt::format("{} of puzzle \"{}\"{}", p->name, c.name(), p->base ? " (a fixed base piece: no magnets)" : "");
+    s.comment = fmt::format("{} of puzzle \"{}\"{}", p->name, c.name(),
+                            p->base ? " (a fixed base piece: no magnets)" : "");
     if (mopt.paper_construction) {
       s.paper_holes = paper_holes(p->magnets.magnets, mopt, *paper_shell);
     } else {
@@ -415,11 +459,13 @@ void run_scad(const Config& c, const RunFlags& flags) {
   if (!core_targets(out).empty())
     for (const auto& t : write_core_scad(c, out, plan)) {
       mk.targets.push_back(t);
-      if (c.at("base.fuse").get<bool>()) mk.target_inputs.push_back({t, {"mesh/outer.stl"}});  // the fused solid
+      if (c.at("base.fuse").get<bool>())
+        mk.target_inputs.push_back({t, {"mesh/outer.stl"}});  // the fused solid
     }
   if (!mk.targets.empty() && fs::exists(out.scad("shell"))) {
     mk.mesh_targets = {"shell"};
-    mk.mesh_inputs = {"mesh/outer.stl", "mesh/inner.stl", "scad/shell_lib.scad", "scad/puzzle.scad"};
+    mk.mesh_inputs = {"mesh/outer.stl", "mesh/inner.stl", "scad/shell_lib.scad",
+                      "scad/puzzle.scad"};
     mk.shared_inputs.push_back("mesh/core_surface.stl");
   }
   try {
@@ -429,8 +475,8 @@ void run_scad(const Config& c, const RunFlags& flags) {
     say(flags, fmt::format("scad: warning: {}", e.what()));
   }
   write_text_atomic(out.makefile(), output_makefile(mk));
-  say(flags, fmt::format("scad: {} pieces in {} (render without sherd: make -C {} -j2)", mk.targets.size(),
-                         out.scad_dir().string(), out.root.string()));
+  say(flags, fmt::format("scad: {} pieces in {} (render without sherd: make -C {} -j2)",
+                         mk.targets.size(), out.scad_dir().string(), out.root.string()));
 }
 
 bool run_render(const Config& c, const RunFlags& flags) {
@@ -443,15 +489,17 @@ bool run_render(const Config& c, const RunFlags& flags) {
     RenderJob j;
     j.name = p->name;
     j.scad = out.scad(p->name);
-    if (!fs::exists(j.scad)) throw InputError(fmt::format("{} is missing: run `sherd scad` first", j.scad.string()));
+    if (!fs::exists(j.scad))
+      throw InputError(fmt::format("{} is missing: run `sherd scad` first", j.scad.string()));
     j.output = out.stl(p->name);
     for (const auto& rel : shared_inputs()) j.inputs.push_back(out.root / rel);
     // What a piece costs grows with the mesh it imports: its chunk, else the shell.
     std::error_code ec;
     if (const fs::path chunk = chunk_file(out, p->name); fs::exists(chunk)) {
       if (fs::last_write_time(chunk) < fs::last_write_time(out.shell()))
-        throw InputError(fmt::format("{} is older than {}: run `sherd plan` to cut the chunks from the new shell",
-                                     chunk.string(), out.shell().string()));
+        throw InputError(fmt::format(
+            "{} is older than {}: run `sherd plan` to cut the chunks from the new shell",
+            chunk.string(), out.shell().string()));
       j.inputs.push_back(chunk);
       j.cost = static_cast<double>(fs::file_size(chunk, ec));
     } else {
@@ -465,7 +513,8 @@ bool run_render(const Config& c, const RunFlags& flags) {
     j.scad = out.scad(t);
     j.output = out.stl(t);
     j.inputs = {out.mesh_dir() / "core_surface.stl", out.scad("shell_lib"), out.scad("puzzle")};
-    if (c.at("base.fuse").get<bool>()) j.inputs.push_back(out.mesh_dir() / "outer.stl");  // the fused solid
+    if (c.at("base.fuse").get<bool>())
+      j.inputs.push_back(out.mesh_dir() / "outer.stl");  // the fused solid
     std::error_code ec;
     j.cost = static_cast<double>(fs::file_size(j.inputs.front(), ec));
     jobs.push_back(std::move(j));
@@ -509,13 +558,18 @@ bool run_render(const Config& c, const RunFlags& flags) {
     if (changed) write_stl(mesh, out.stl(r.name));
   }
   if (needles + specks > 0)
-    say(flags, fmt::format("render: dropped {} needle triangles and {} specks under {} mm³ from the STLs", needles,
-                           specks, kSpeckVolume));
+    say(flags,
+        fmt::format("render: dropped {} needle triangles and {} specks under {} mm³ from the STLs",
+                    needles, specks, kSpeckVolume));
   json log = {{"engine", engine.name()}, {"wall_seconds", wall}, {"jobs", json::array()}};
   // Keep the figures of pieces rendered by an earlier run when this one found them up to date.
-  json previous = fs::exists(out.render_log()) ? read_json(out.render_log(), "render") : json::object();
+  json previous =
+      fs::exists(out.render_log()) ? read_json(out.render_log(), "render") : json::object();
   for (const auto& r : results) {
-    json entry = {{"name", r.name}, {"status", to_string(r.status)}, {"seconds", r.seconds}, {"engine", engine.name()},
+    json entry = {{"name", r.name},
+                  {"status", to_string(r.status)},
+                  {"seconds", r.seconds},
+                  {"engine", engine.name()},
                   {"message", r.message}};
     if (r.status == JobStatus::UpToDate && previous.contains("jobs"))
       for (const auto& pj : previous["jobs"])
@@ -528,8 +582,6 @@ bool run_render(const Config& c, const RunFlags& flags) {
   return all_ok(results);
 }
 
-
-
 bool run_build(const Config& c, const RunFlags& build_flags) {
   // Find the engine and start its workers on a thread of their own, so Node's
   // start and the WebAssembly's compilation overlap the C++ stages. A failure
@@ -539,7 +591,8 @@ bool run_build(const Config& c, const RunFlags& build_flags) {
   flags.workers = &workers;
   std::jthread starter([&] {
     try {
-      workers.start(likely_worker_argv(engine_request(c)));  // before the probes, which start programs
+      workers.start(
+          likely_worker_argv(engine_request(c)));  // before the probes, which start programs
       const Engine engine = configured_engine(c);
       if (engine.worker_argv.empty())
         workers.stop();  // a guess that a native engine overruled
@@ -564,10 +617,14 @@ bool run_build(const Config& c, const RunFlags& build_flags) {
       workers.stop();
       return rendered && verified;
     }
-    json chosen = read_json(Layout(c.output()).root / "search" / "candidates.json", "search")["chosen"];
-    flags.rejected_candidates.emplace_back(chosen.at("seed").get<std::uint64_t>(), chosen.at("rotation_index").get<int>());
-    say(flags, fmt::format("build: seed {} rotation {} passed the search but not verify; trying the next candidate",
-                           flags.rejected_candidates.back().first, flags.rejected_candidates.back().second));
+    json chosen =
+        read_json(Layout(c.output()).root / "search" / "candidates.json", "search")["chosen"];
+    flags.rejected_candidates.emplace_back(chosen.at("seed").get<std::uint64_t>(),
+                                           chosen.at("rotation_index").get<int>());
+    say(flags, fmt::format("build: seed {} rotation {} passed the search but not verify; trying "
+                           "the next candidate",
+                           flags.rejected_candidates.back().first,
+                           flags.rejected_candidates.back().second));
   }
 }
 

@@ -1,11 +1,10 @@
 #pragma once
 
 #include <cstdint>
-#include <utility>
-#include <vector>
-
 #include <functional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "sherd/pipeline/config.h"
 
@@ -18,11 +17,12 @@ using Reporter = std::function<void(const std::string&)>;
 
 //! Flags of `sherd render` / `sherd build` that are not part of the puzzle.
 struct RunFlags {
-  bool force = false;          //!< re-render pieces that are up to date
-  bool allow_empty = false;    //!< go on when a sector holds no material
-  Reporter report;             //!< progress lines; null = stderr
+  bool force = false;             //!< re-render pieces that are up to date
+  bool allow_empty = false;       //!< go on when a sector holds no material
+  Reporter report;                //!< progress lines; null = stderr
   WorkerPool* workers = nullptr;  //!< engine workers started ahead (sherd build); null = per render
-  //! Search candidates (seed, rotation index) whose rendered pieces failed verify: not chosen again.
+  //! Search candidates (seed, rotation index) whose rendered pieces failed verify: not chosen
+  //! again.
   std::vector<std::pair<std::uint64_t, int>> rejected_candidates;
 };
 

@@ -1,24 +1,24 @@
 // `sherd search` and pattern.seed "auto": the paper's "generate a large number
 // of solutions automatically and then pick up the best", measured, not by eye.
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <map>
-
-#include <fmt/format.h>
 
 #include "sherd/base/errors.h"
 #include "sherd/fracture/pattern.h"
 #include "sherd/mesh/raycast.h"
 #include "sherd/mesh/read_mesh.h"
 #include "sherd/pipeline/layout.h"
-#include "sherd/pipeline/pipeline.h"
 #include "sherd/pipeline/options.h"
-#include "sherd/puzzle/plan.h"
+#include "sherd/pipeline/pipeline.h"
 #include "sherd/pipeline/stage_util.h"
+#include "sherd/puzzle/plan.h"
 #include "sherd/report/contact_sheet.h"
-#include "sherd/search/search.h"
 #include "sherd/scad/emit.h"
+#include "sherd/search/search.h"
 
 namespace sherd {
 namespace {
@@ -34,7 +34,8 @@ SearchOptions search_options(const Config& c) {
   o.rotate = o.rotations_per_seed > 1;
   o.metrics.min_size_across = c.at("search.min_size_across").get<double>();
   o.metrics.require_one_component = c.at("search.require_one_component").get<bool>();
-  o.metrics.require_magnets = c.at("search.require_magnets").get<bool>() && c.at("magnets.enabled").get<bool>();
+  o.metrics.require_magnets =
+      c.at("search.require_magnets").get<bool>() && c.at("magnets.enabled").get<bool>();
   o.metrics.spike_width = c.at("search.spike_width").get<double>();
   o.metrics.magnets = magnet_options(c);
   o.metrics.kerf = c.at("sector.kerf").get<double>();
@@ -43,7 +44,8 @@ SearchOptions search_options(const Config& c) {
 
 // The largest number of pieces below `pieces` for which a short search finds a
 // passing pattern, or 0: what to suggest when none at `pieces` passes.
-int most_pieces_that_pass(const Config& c, const TriMesh& shell, const Bvh& bvh, SearchOptions opt, int pieces) {
+int most_pieces_that_pass(const Config& c, const TriMesh& shell, const Bvh& bvh, SearchOptions opt,
+                          int pieces) {
   opt.candidates = std::min(opt.candidates, 60);
   opt.verify = 2;
   const int step = std::max(1, pieces / 8);
@@ -65,15 +67,18 @@ int most_pieces_that_pass(const Config& c, const TriMesh& shell, const Bvh& bvh,
 Pattern run_search(const Config& c, const RunFlags& flags) {
   auto say = [&](const std::string& line) { stage::say(flags, line); };
   Layout out(c.output());
-  if (!fs::exists(out.shell())) throw InputError(fmt::format("{} is missing: run `sherd prepare` first", out.shell().string()));
+  if (!fs::exists(out.shell()))
+    throw InputError(fmt::format("{} is missing: run `sherd prepare` first", out.shell().string()));
   TriMesh shell = read_mesh(out.shell());
   Bvh bvh = build_bvh(shell);
   std::optional<Bvh> core;
-  if (fs::exists(out.mesh_dir() / "core_surface.stl")) core = build_bvh(read_mesh(out.mesh_dir() / "core_surface.stl"));
+  if (fs::exists(out.mesh_dir() / "core_surface.stl"))
+    core = build_bvh(read_mesh(out.mesh_dir() / "core_surface.stl"));
   SearchOptions opt = search_options(c);
   opt.core = core ? &*core : nullptr;
   opt.rejected = flags.rejected_candidates;
-  opt.metrics.require_magnets = opt.metrics.require_magnets && core;  // no core, no magnets (see plan)
+  opt.metrics.require_magnets =
+      opt.metrics.require_magnets && core;     // no core, no magnets (see plan)
   opt.metrics.allow_empty = faces_mouth(out);  // a sector over an open mouth has nothing to cut
   // Each candidate: the configured pattern with another seed, unrotated (the search rotates).
   PatternFactory factory = [&c](std::uint64_t seed) {
@@ -82,8 +87,8 @@ Pattern run_search(const Config& c, const RunFlags& flags) {
     copy.values["pattern"]["rotation"] = "none";
     return make_pattern(copy);
   };
-  say(fmt::format("search: {} candidates of {} pieces on {} triangles", opt.candidates, c.at("pattern.pieces").get<int>(),
-                  shell.triangles.size()));
+  say(fmt::format("search: {} candidates of {} pieces on {} triangles", opt.candidates,
+                  c.at("pattern.pieces").get<int>(), shell.triangles.size()));
   SearchResult r = search_patterns(factory, shell, bvh, opt);
 
   fs::path dir = out.root / "search";
@@ -98,14 +103,19 @@ Pattern run_search(const Config& c, const RunFlags& flags) {
   std::map<std::string, int> reasons;
   for (const auto& cand : r.candidates) {
     if (cand.metrics.pass) ++passing;
-    for (const auto& why : cand.metrics.reasons) ++reasons[why.substr(why.find(':') == std::string::npos ? 0 : why.find(':') + 2)];
+    for (const auto& why : cand.metrics.reasons)
+      ++reasons[why.substr(why.find(':') == std::string::npos ? 0 : why.find(':') + 2)];
   }
-  say(fmt::format("search: {} candidates in {:.1f} s: {} pass", r.candidates.size(), r.seconds, passing));
+  say(fmt::format("search: {} candidates in {:.1f} s: {} pass", r.candidates.size(), r.seconds,
+                  passing));
   for (int k = 0; k < std::min<int>(5, static_cast<int>(r.ranking.size())); ++k) {
-    const Candidate& cand = r.candidates[static_cast<std::size_t>(r.ranking[static_cast<std::size_t>(k)])];
-    say(fmt::format("search:   #{} seed {} rotation {} score {:.3f}, narrowest piece {:.1f} mm, area cv {:.2f}{}", k + 1,
-                    cand.seed, cand.rotation_index, cand.metrics.score, cand.metrics.min_size_across,
-                    cand.metrics.area_cv, cand.metrics.pass ? "" : " (rejected)"));
+    const Candidate& cand =
+        r.candidates[static_cast<std::size_t>(r.ranking[static_cast<std::size_t>(k)])];
+    say(fmt::format(
+        "search:   #{} seed {} rotation {} score {:.3f}, narrowest piece {:.1f} mm, area cv "
+        "{:.2f}{}",
+        k + 1, cand.seed, cand.rotation_index, cand.metrics.score, cand.metrics.min_size_across,
+        cand.metrics.area_cv, cand.metrics.pass ? "" : " (rejected)"));
   }
   for (const auto& note : r.verify_notes) say("search: " + note);
   say(fmt::format("search: {}", (dir / "contact_sheet.svg").string()));
@@ -120,9 +130,10 @@ Pattern run_search(const Config& c, const RunFlags& flags) {
     const int pieces = c.at("pattern.pieces").get<int>();
     const int fits = most_pieces_that_pass(c, shell, bvh, opt, pieces);
     if (c.at("search.fewer_pieces").get<bool>() && fits >= std::min(pieces, 3)) {
-      say(fmt::format("search: warning: no pattern of {} pieces passes; {} pieces do, so the puzzle has {} "
-                      "(search.fewer_pieces = false stops instead)",
-                      pieces, fits, fits));
+      say(fmt::format(
+          "search: warning: no pattern of {} pieces passes; {} pieces do, so the puzzle has {} "
+          "(search.fewer_pieces = false stops instead)",
+          pieces, fits, fits));
       Config fewer = c;
       fewer.values["pattern"]["pieces"] = fits;
       fewer.values["search"]["fewer_pieces"] = false;
@@ -131,30 +142,37 @@ Pattern run_search(const Config& c, const RunFlags& flags) {
     const std::string& commonest = common.empty() ? std::string() : common.front().second;
     std::string fix =
         fits > 0 ? fmt::format("{} pieces pass: use --pieces {}", fits, fits)
-        : commonest.find("separate parts") != std::string::npos || commonest.find("loose chip") != std::string::npos
-            ? "no count of pieces passes: sectors from one centre O cut this shape's limbs into separate parts; "
+        : commonest.find("separate parts") != std::string::npos ||
+                commonest.find("loose chip") != std::string::npos
+            ? "no count of pieces passes: sectors from one centre O cut this shape's limbs into "
+              "separate parts; "
               "try another mesh.centre [x, y, z], or search.require_one_component = false"
         : commonest.find("magnets") != std::string::npos
-            ? "no count of pieces passes: the inner faces are too small for magnets; try smaller magnets "
+            ? "no count of pieces passes: the inner faces are too small for magnets; try smaller "
+              "magnets "
               "(magnets.diameter) or magnets.edge_margin"
             : "no count of pieces passes: relax search.min_size_across";
     const Candidate& best = r.candidates[static_cast<std::size_t>(r.ranking.front())];
     // The fix first: a long line is cut at its end.
-    throw ConfigError(fmt::format("search: none of {} candidates of {} pieces passed; {} (at best the narrowest piece "
-                                  "is {:.0f} mm across; {})",
-                                  r.candidates.size(), pieces, fix, best.metrics.min_size_across, why));
+    throw ConfigError(fmt::format(
+        "search: none of {} candidates of {} pieces passed; {} (at best the narrowest piece "
+        "is {:.0f} mm across; {})",
+        r.candidates.size(), pieces, fix, best.metrics.min_size_across, why));
   }
   const Candidate& best = r.candidates[static_cast<std::size_t>(r.chosen)];
-  say(fmt::format("search: chosen seed {} rotation [{:.3f}, {:.3f}, {:.3f}], exact score {:.3f}, narrowest piece {:.1f} mm",
-                  best.seed, best.euler_degrees.x, best.euler_degrees.y, best.euler_degrees.z, r.chosen_exact.score,
-                  r.chosen_exact.min_size_across));
+  say(
+      fmt::format("search: chosen seed {} rotation [{:.3f}, {:.3f}, {:.3f}], exact score {:.3f}, "
+                  "narrowest piece {:.1f} mm",
+                  best.seed, best.euler_degrees.x, best.euler_degrees.y, best.euler_degrees.z,
+                  r.chosen_exact.score, r.chosen_exact.min_size_across));
   // Reproducible: the resolved configuration records the choice.
   if (fs::exists(out.config())) {
     std::ifstream in(out.config());
     json resolved = json::parse(in);
     resolved["pattern"]["seed"] = best.seed;
     resolved["pattern"]["pieces"] = c.at("pattern.pieces");
-    resolved["pattern"]["rotation"] = {best.euler_degrees.x, best.euler_degrees.y, best.euler_degrees.z};
+    resolved["pattern"]["rotation"] = {best.euler_degrees.x, best.euler_degrees.y,
+                                       best.euler_degrees.z};
     write_text_atomic(out.config(), resolved.dump(2) + "\n");
   }
   return r.chosen_pattern;

@@ -1,26 +1,26 @@
 #include "sherd/pipeline/solidify.h"
 
+#include <fmt/format.h>
+
 #include <fstream>
 #include <map>
 #include <mutex>
 
-#include <fmt/format.h>
-
 #include "sherd/base/errors.h"
 #include "sherd/mesh/raycast.h"
 #include "sherd/mesh/read_mesh.h"
+#include "sherd/mesh/topology.h"
 #include "sherd/pipeline/options.h"
-#include "sherd/puzzle/plan.h"
 #include "sherd/pipeline/stage_util.h"
 #include "sherd/puzzle/engrave.h"
 #include "sherd/puzzle/magnet_plan.h"
-#include "sherd/mesh/topology.h"
+#include "sherd/puzzle/plan.h"
 #include "sherd/render/driver.h"
 #include "sherd/render/engine.h"
 #include "sherd/scad/emit.h"
+#include "sherd/scad/shell_scad.h"
 #include "sherd/shell/repair.h"
 #include "sherd/shell/shell.h"
-#include "sherd/scad/shell_scad.h"
 
 namespace sherd {
 
@@ -49,7 +49,6 @@ namespace {
 
 using nlohmann::json;
 
-
 std::filesystem::path layout_file(const Layout& out) { return out.mesh_dir() / "core_layout.json"; }
 
 // The core's layout outlives prepare: the scad stage adds the magnet holes.
@@ -64,7 +63,9 @@ void write_core_layout(const Layout& out, const CoreLayout& l) {
   if (l.mouth) {
     json pts = json::array();
     for (const auto& p : l.mouth->points) pts.push_back(vec_json(p));
-    j["mouth"] = {{"points", pts}, {"centre", vec_json(l.mouth->centre)}, {"normal", vec_json(l.mouth->normal)},
+    j["mouth"] = {{"points", pts},
+                  {"centre", vec_json(l.mouth->centre)},
+                  {"normal", vec_json(l.mouth->normal)},
                   {"radius", l.mouth->radius}};
   }
   write_text_atomic(layout_file(out), j.dump() + "\n");
@@ -72,7 +73,9 @@ void write_core_layout(const Layout& out, const CoreLayout& l) {
 
 CoreLayout read_core_layout(const Layout& out) {
   std::ifstream in(layout_file(out));
-  if (!in) throw InputError(fmt::format("{} is missing: run `sherd prepare` first", layout_file(out).string()));
+  if (!in)
+    throw InputError(
+        fmt::format("{} is missing: run `sherd prepare` first", layout_file(out).string()));
   json j = json::parse(in);
   CoreLayout l;
   l.size = j.at("size").get<double>();
@@ -126,27 +129,30 @@ std::vector<std::string> write_core_scad(const Config& c, const Layout& out, con
   return stems;
 }
 
-std::vector<std::string> write_core_inputs(const Config& c, const ShellSurfaces& s, const Layout& out,
-                                           std::vector<std::string>& notes) {
+std::vector<std::string> write_core_inputs(const Config& c, const ShellSurfaces& s,
+                                           const Layout& out, std::vector<std::string>& notes) {
   write_stl(s.core, out.mesh_dir() / "core_surface.stl");
   // The core's .scad waits for the plan (its magnet holes); its layout is kept.
   CoreOptions core = core_options(c);
   CoreLayout layout = core_layout(s, core);
   for (std::size_t j = 0; core.sections > 1 && j < layout.sites.size(); ++j)
     if (layout.sites[j].empty())
-      notes.push_back(fmt::format("no room for alignment pins on core cut face {} (core.pin_length {} mm, "
-                                  "core.pin_diameter {} mm): those sections align on the spindle only",
-                                  j, core.pin_length, core.pin_diameter));
+      notes.push_back(
+          fmt::format("no room for alignment pins on core cut face {} (core.pin_length {} mm, "
+                      "core.pin_diameter {} mm): those sections align on the spindle only",
+                      j, core.pin_length, core.pin_diameter));
   write_core_layout(out, layout);
   std::vector<std::string> targets{"core"};
-  for (int k = 0; core.sections > 1 && k < core.sections; ++k) targets.push_back(fmt::format("core_section_{}", k + 1));
+  for (int k = 0; core.sections > 1 && k < core.sections; ++k)
+    targets.push_back(fmt::format("core_section_{}", k + 1));
   std::filesystem::create_directories(out.scad_dir());
   write_text_atomic(out.scad("shell_lib"), shell_library_scad());
   write_text_atomic(out.scad("puzzle"), puzzle_library_scad());  // shell_lib uses its sherd_hole
   return targets;
 }
 
-Solidified solidify(const Config& c, const TriMesh& scan, const Layout& out, const RunFlags& flags) {
+Solidified solidify(const Config& c, const TriMesh& scan, const Layout& out,
+                    const RunFlags& flags) {
   auto say = [&](const std::string& line) { stage::say(flags, line); };
   Solidified result;
 
@@ -162,21 +168,26 @@ Solidified solidify(const Config& c, const TriMesh& scan, const Layout& out, con
   opt.thickness = c.at("shell.thickness").get<double>();
   opt.clearance = c.at("shell.clearance").get<double>();
   if (c.at("shell.voxel").is_number()) opt.voxel = c.at("shell.voxel").get<double>();
-  say(fmt::format("prepare: solidifying: shell {} mm, core clearance {} mm", opt.thickness, opt.clearance));
+  say(fmt::format("prepare: solidifying: shell {} mm, core clearance {} mm", opt.thickness,
+                  opt.clearance));
   ShellSurfaces s = make_shell_surfaces(repaired, opt);
   result.voxel = s.voxel;
   if (s.by_winding_number) {
-    result.notes.push_back("its inside told by its winding number (a flood fill leaked through the scan): the outer "
-                           "surface is remeshed at the voxel size");
+    result.notes.push_back(
+        "its inside told by its winding number (a flood fill leaked through the scan): the outer "
+        "surface is remeshed at the voxel size");
     say("prepare: note: " + result.notes.back());
   }
   write_stl(s.outer, out.mesh_dir() / "outer.stl");
   write_stl(s.inner, out.mesh_dir() / "inner.stl");
-  say(fmt::format("prepare: offset surfaces at {:.2f} mm voxels: inner {} triangles, core {} triangles{}", s.voxel,
-                  s.inner.triangles.size(), s.core.triangles.size(), s.mouth ? ", mouth left open" : ""));
+  say(fmt::format(
+      "prepare: offset surfaces at {:.2f} mm voxels: inner {} triangles, core {} triangles{}",
+      s.voxel, s.inner.triangles.size(), s.core.triangles.size(),
+      s.mouth ? ", mouth left open" : ""));
 
   result.core_targets = write_core_inputs(c, s, out, result.notes);
-  for (std::size_t k = scan_report.notes.size(); k < result.notes.size(); ++k) say("prepare: note: " + result.notes[k]);
+  for (std::size_t k = scan_report.notes.size(); k < result.notes.size(); ++k)
+    say("prepare: note: " + result.notes[k]);
   ShellScadPaths paths;
   write_text_atomic(out.scad("shell"), shell_scad(paths));
 
@@ -185,7 +196,8 @@ Solidified solidify(const Config& c, const TriMesh& scan, const Layout& out, con
   job.name = "shell";
   job.scad = out.scad("shell");
   job.output = out.shell();
-  job.inputs = {out.mesh_dir() / "outer.stl", out.mesh_dir() / "inner.stl", out.scad("shell_lib"), out.scad("puzzle")};
+  job.inputs = {out.mesh_dir() / "outer.stl", out.mesh_dir() / "inner.stl", out.scad("shell_lib"),
+                out.scad("puzzle")};
   RenderOptions ro;
   ro.jobs = 1;
   ro.timeout_s = c.at("render.timeout").get<double>();
@@ -195,7 +207,8 @@ Solidified solidify(const Config& c, const TriMesh& scan, const Layout& out, con
   ro.pool = flags.workers;
   Engine engine = configured_engine(c);
   auto results = render_jobs(engine, {job}, ro);
-  if (!all_ok(results)) throw GeometryError(fmt::format("prepare: rendering the shell failed: {}", summary(results)));
+  if (!all_ok(results))
+    throw GeometryError(fmt::format("prepare: rendering the shell failed: {}", summary(results)));
   TriMesh shell = read_mesh(out.shell());
   TopologyReport t = analyze(shell);
   require_closed(t, out.shell().string());

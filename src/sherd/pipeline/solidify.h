@@ -12,25 +12,27 @@ namespace sherd {
 
 //! What solidifying a scan produced, for report.json and the later stages.
 struct Solidified {
-  std::vector<std::string> core_targets;  //!< "core", "core_section_1", ...: scad/X.scad -> stl/X.stl
-  double voxel = 0;                        //!< level-set voxel used, mm
-  double shell_volume = 0;                 //!< of the rendered mesh/shell.stl, mm³
-  std::vector<std::string> notes;          //!< what the scan repair did
+  std::vector<std::string>
+      core_targets;                //!< "core", "core_section_1", ...: scad/X.scad -> stl/X.stl
+  double voxel = 0;                //!< level-set voxel used, mm
+  double shell_volume = 0;         //!< of the rendered mesh/shell.stl, mm³
+  std::vector<std::string> notes;  //!< what the scan repair did
 };
 
 //! Paper step 1 for a raw scan (already in the puzzle frame): repairs it,
 //! computes the offset surfaces (mesh/outer, inner, core_surface.stl), writes
 //! scad/shell.scad, core.scad and core_section_K.scad, and renders
 //! mesh/shell.stl with OpenSCAD, since every piece imports it.
-Solidified solidify(const Config& config, const TriMesh& scan, const Layout& out, const RunFlags& flags);
+Solidified solidify(const Config& config, const TriMesh& scan, const Layout& out,
+                    const RunFlags& flags);
 
 //! The core's inputs from offset surfaces: mesh/core_surface.stl, its layout
 //! (mesh/core_layout.json) and scad/shell_lib.scad; the targets to render
 //! ("core", "core_section_1", ...).
 struct ShellSurfaces;
 //! `notes` receives what could not be done as asked (pins without room).
-std::vector<std::string> write_core_inputs(const Config& config, const ShellSurfaces& surfaces, const Layout& out,
-                                           std::vector<std::string>& notes);
+std::vector<std::string> write_core_inputs(const Config& config, const ShellSurfaces& surfaces,
+                                           const Layout& out, std::vector<std::string>& notes);
 
 //! scad/core.scad and scad/core_section_K.scad, with the core's magnet holes,
 //! fused base pieces and guide-line grooves of the plan; the stems written.

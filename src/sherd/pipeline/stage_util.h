@@ -1,20 +1,20 @@
 #pragma once
 
 // Small helpers the pipeline's stage files share (not part of the public API).
+#include <fmt/format.h>
+
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
-#include <fmt/format.h>
-#include <nlohmann/json.hpp>
-
 #include "sherd/base/errors.h"
 #include "sherd/pipeline/layout.h"
-#include "sherd/pipeline/pipeline.h"
 #include "sherd/pipeline/options.h"
+#include "sherd/pipeline/pipeline.h"
 #include "sherd/puzzle/plan.h"
 #include "sherd/scad/emit.h"
 
@@ -43,15 +43,19 @@ inline void write_json(const fs::path& path, const json& j) {
 //! A file an earlier stage wrote; the error says which stage to run.
 inline json read_json(const fs::path& path, const char* stage) {
   std::ifstream in(path);
-  if (!in) throw InputError(fmt::format("{} is missing: run `sherd {}` first", path.string(), stage));
+  if (!in)
+    throw InputError(fmt::format("{} is missing: run `sherd {}` first", path.string(), stage));
   try {
     return json::parse(in);
   } catch (const json::parse_error& e) {
-    throw InputError(fmt::format("{}: not valid JSON ({}); run `sherd {}` again", path.string(), e.what(), stage));
+    throw InputError(fmt::format("{}: not valid JSON ({}); run `sherd {}` again", path.string(),
+                                 e.what(), stage));
   }
 }
 
-inline Plan read_plan(const Layout& out) { return plan_from_json(read_json(out.plan(), "plan"), out.plan().string()); }
+inline Plan read_plan(const Layout& out) {
+  return plan_from_json(read_json(out.plan(), "plan"), out.plan().string());
+}
 
 // Core and core sections made by solidify, rendered with the pieces.
 inline std::vector<std::string> core_targets(const Layout& out) {

@@ -26,19 +26,26 @@ void write_assembly_sheet(const Config& c, const Layout& out, const Plan& plan) 
     if (!p.magnets.problems.empty()) a.note = p.magnets.problems.front();
     sheet.pieces.push_back(a);
   }
-  write_text_atomic(out.root / "assembly.html", assembly_html(read_pattern_json(out.pattern_json()), sheet));
+  write_text_atomic(out.root / "assembly.html",
+                    assembly_html(read_pattern_json(out.pattern_json()), sheet));
 }
 
 // One piece's magnets as manifest.json reports them.
 json magnets_json(const PieceMagnets& m) {
-  json j = {{"planned", m.planned}, {"placed", m.placed}, {"base", m.base}, {"engraved", m.engraved},
+  json j = {{"planned", m.planned},
+            {"placed", m.placed},
+            {"base", m.base},
+            {"engraved", m.engraved},
             {"problems", m.problems}};
   if (m.measured) {
     j["found"] = m.measured->found;
     json holes = json::array();
     for (const auto& h : m.measured->holes)
-      holes.push_back({{"designed_mm3", h.designed_volume}, {"removed_mm3", h.removed_volume},
-                       {"edge_distance_mm", h.edge_distance}, {"skin_mm", h.skin}, {"core_offset_mm", h.core_offset}});
+      holes.push_back({{"designed_mm3", h.designed_volume},
+                       {"removed_mm3", h.removed_volume},
+                       {"edge_distance_mm", h.edge_distance},
+                       {"skin_mm", h.skin},
+                       {"core_offset_mm", h.core_offset}});
     j["holes"] = holes;
     j["ok"] = m.measured->ok();
   }
@@ -53,8 +60,12 @@ json core_json(const CoreCheck& c) {
     return entry;
   }
   const TopologyReport& r = c.topology;
-  entry.update({{"ok", c.ok()}, {"closed", r.closed()}, {"oriented", r.consistently_oriented}, {"volume_mm3", r.volume},
-                {"triangles", r.triangles}, {"components", r.components}});
+  entry.update({{"ok", c.ok()},
+                {"closed", r.closed()},
+                {"oriented", r.consistently_oriented},
+                {"volume_mm3", r.volume},
+                {"triangles", r.triangles},
+                {"components", r.components}});
   if (!c.ok()) entry["problems"] = c.problems;
   return entry;
 }
@@ -72,18 +83,21 @@ bool run_verify(const Config& c, const RunFlags& flags) {
   opt.magnets_enabled = c.at("magnets.enabled").get<bool>();
   opt.fused_base = c.at("base.fuse").get<bool>();
   opt.min_size_across = c.at("search.min_size_across").get<double>();
-  const PuzzleCheck check = check_puzzle(plan, read_pattern_json(out.pattern_json()), read_mesh(out.shell()),
-                                         [&](const std::string& name) { return out.stl(name); }, core_targets(out), opt);
+  const PuzzleCheck check = check_puzzle(
+      plan, read_pattern_json(out.pattern_json()), read_mesh(out.shell()),
+      [&](const std::string& name) { return out.stl(name); }, core_targets(out), opt);
   const VerifyReport& report = check.report;
 
   json manifest = report_to_json(report);
-  json render_log = fs::exists(out.render_log()) ? read_json(out.render_log(), "render") : json::object();
+  json render_log =
+      fs::exists(out.render_log()) ? read_json(out.render_log(), "render") : json::object();
   // Size across and outer area measured on the STLs (the paper's 50.8 mm rule),
   // beside the search's estimate when the seed was chosen by `search`.
   json chosen = json::object();
   if (fs::exists(out.root / "search" / "candidates.json")) {
     json cands = read_json(out.root / "search" / "candidates.json", "search");
-    if (cands.contains("chosen") && cands["chosen"].is_object() && cands["chosen"].value("seed", std::uint64_t{0}) == plan.seed)
+    if (cands.contains("chosen") && cands["chosen"].is_object() &&
+        cands["chosen"].value("seed", std::uint64_t{0}) == plan.seed)
       chosen = cands["chosen"]["exact"];
   }
   for (std::size_t i = 0; i < manifest["pieces"].size(); ++i) {
@@ -96,9 +110,11 @@ bool run_verify(const Config& c, const RunFlags& flags) {
       pm["outer_area_mm2"] = m.outer_area;
       if (chosen.contains("pieces")) {
         const json& e = chosen["pieces"][static_cast<std::size_t>(planned.index)];
-        pm["search_estimate"] = {{"size_across_mm", e["size_across_mm"]}, {"outer_area_mm2", e["outer_area_mm2"]},
-                                 {"size_error", std::abs(e["size_across_mm"].get<double>() / m.size_across - 1)},
-                                 {"area_error", std::abs(e["outer_area_mm2"].get<double>() / m.outer_area - 1)}};
+        pm["search_estimate"] = {
+            {"size_across_mm", e["size_across_mm"]},
+            {"outer_area_mm2", e["outer_area_mm2"]},
+            {"size_error", std::abs(e["size_across_mm"].get<double>() / m.size_across - 1)},
+            {"area_error", std::abs(e["outer_area_mm2"].get<double>() / m.outer_area - 1)}};
       }
     }
     pm["magnets"] = magnets_json(v.magnets);
@@ -111,7 +127,8 @@ bool run_verify(const Config& c, const RunFlags& flags) {
     pm["stl"] = (fs::path("stl") / (pm["name"].get<std::string>() + ".stl")).string();
     pm["scad"] = (fs::path("scad") / (pm["name"].get<std::string>() + ".scad")).string();
     for (const auto& j : render_log.value("jobs", json::array()))
-      if (j["name"] == pm["name"]) pm["render"] = {{"seconds", j["seconds"]}, {"engine", j["engine"]}};
+      if (j["name"] == pm["name"])
+        pm["render"] = {{"seconds", j["seconds"]}, {"engine", j["engine"]}};
   }
   json core = json::array();
   for (const CoreCheck& cc : check.core) {
@@ -120,25 +137,29 @@ bool run_verify(const Config& c, const RunFlags& flags) {
     core.push_back(core_json(cc));
   }
   manifest["core"] = core;
-  manifest["core_magnet_holes"] = {{"count", check.core_holes}, {"problems", check.core_hole_problems}};
+  manifest["core_magnet_holes"] = {{"count", check.core_holes},
+                                   {"problems", check.core_hole_problems}};
   for (const auto& problem : check.core_hole_problems) {
     say(flags, "verify: core hole: " + problem);
     manifest["ok"] = false;
   }
   write_assembly_sheet(c, out, plan);
   manifest["puzzle"] = c.name();
-  manifest["pattern"] = {{"kind", plan.pattern_kind}, {"seed", plan.seed}, {"pieces", plan.pieces.size()}};
+  manifest["pattern"] = {
+      {"kind", plan.pattern_kind}, {"seed", plan.seed}, {"pieces", plan.pieces.size()}};
   manifest["sectors"] = {{"r_near", plan.r_near}, {"r_far", plan.r_far}, {"kerf", plan.kerf}};
   manifest["config"] = "puzzle.json";
   write_json(out.manifest(), manifest);
 
   for (const auto& pm : manifest["pieces"])
-    say(flags, fmt::format("verify: {} {:>10.0f} mm³ {:>7} triangles {} magnets  {}{}", pm["name"].get<std::string>(),
-                           pm["volume_mm3"].get<double>(), pm["triangles"].get<std::size_t>(),
-                           pm["magnets"].value("found", 0), pm["ok"].get<bool>() ? "ok" : pm["problems"][0].get<std::string>(),
-                           pm["print"].get<bool>()        ? ""
-                           : pm["present"].get<bool>() ? " (fused to the core: print core.stl, not this one)"
-                                                       : " (no material in its sector: nothing to print)"));
+    say(flags, fmt::format("verify: {} {:>10.0f} mm³ {:>7} triangles {} magnets  {}{}",
+                           pm["name"].get<std::string>(), pm["volume_mm3"].get<double>(),
+                           pm["triangles"].get<std::size_t>(), pm["magnets"].value("found", 0),
+                           pm["ok"].get<bool>() ? "ok" : pm["problems"][0].get<std::string>(),
+                           pm["print"].get<bool>() ? ""
+                           : pm["present"].get<bool>()
+                               ? " (fused to the core: print core.stl, not this one)"
+                               : " (no material in its sector: nothing to print)"));
   for (const auto& problem : report.problems) say(flags, "verify: " + problem);
   bool ok = manifest["ok"].get<bool>();
   say(flags, fmt::format("verify: {} — pieces {:.6g} mm³, shell {:.6g} mm³ ({:.4f} % apart); {}",

@@ -16,7 +16,8 @@ std::vector<int> pick_base_pieces(const Pattern& pattern, const BaseOptions& opt
   if (!opt.numbers.empty()) {
     for (int number : opt.numbers) {
       if (number < 1 || number > n)
-        throw ConfigError(fmt::format("base.pieces lists piece {}; pieces are numbered 1 to {}", number, n));
+        throw ConfigError(
+            fmt::format("base.pieces lists piece {}; pieces are numbered 1 to {}", number, n));
       if (std::find(out.begin(), out.end(), number - 1) != out.end())
         throw ConfigError(fmt::format("base.pieces lists piece {} twice", number));
       out.push_back(number - 1);
@@ -25,16 +26,19 @@ std::vector<int> pick_base_pieces(const Pattern& pattern, const BaseOptions& opt
     return out;
   }
   if (opt.count < 0 || opt.count > n)
-    throw ConfigError(fmt::format("base.pieces is {}; it must be between 0 and the {} pieces", opt.count, n));
+    throw ConfigError(
+        fmt::format("base.pieces is {}; it must be between 0 and the {} pieces", opt.count, n));
   std::vector<int> order(static_cast<std::size_t>(n));
   std::iota(order.begin(), order.end(), 0);
   auto lowest_vertex = [&](int i) {
     double z = std::numeric_limits<double>::infinity();
-    for (const Vec3& v : pattern.fragments[static_cast<std::size_t>(i)].outline) z = std::min(z, v.z);
+    for (const Vec3& v : pattern.fragments[static_cast<std::size_t>(i)].outline)
+      z = std::min(z, v.z);
     return z;
   };
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
-    const double za = pattern.fragments[static_cast<std::size_t>(a)].site.z, zb = pattern.fragments[static_cast<std::size_t>(b)].site.z;
+    const double za = pattern.fragments[static_cast<std::size_t>(a)].site.z,
+                 zb = pattern.fragments[static_cast<std::size_t>(b)].site.z;
     if (za != zb) return za < zb;
     return lowest_vertex(a) < lowest_vertex(b);
   });

@@ -8,9 +8,9 @@ namespace sherd {
 
 //! The fixed base: pieces that get no magnets (paper: 7 of 16).
 struct BaseOptions {
-  int count = 0;               //!< base.pieces as a number: the K lowest fragments
-  std::vector<int> numbers;    //!< base.pieces as a list of 1-based piece numbers (wins over count)
-  bool fuse_to_core = false;   //!< union them into core.scad instead of printing them to glue
+  int count = 0;              //!< base.pieces as a number: the K lowest fragments
+  std::vector<int> numbers;   //!< base.pieces as a list of 1-based piece numbers (wins over count)
+  bool fuse_to_core = false;  //!< union them into core.scad instead of printing them to glue
 };
 
 //! Fragment indices (0-based, ascending) of the base: the given numbers, or the

@@ -1,9 +1,10 @@
 #include "sherd/puzzle/cap_triangulation.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <fmt/format.h>
 #include <numbers>
 #include <queue>
 #include <unordered_map>
@@ -59,7 +60,8 @@ std::vector<std::array<int, 3>> ear_clip(const std::vector<Vec3>& p) {
     for (int v = next[next[i]]; v != prev[i]; v = next[v]) {
       const Vec3& q = p[v];
       // Closed test: a vertex on the diagonal blocks the ear too.
-      if (orient(a, b, q) >= -1e-15 && orient(b, c, q) >= -1e-15 && orient(c, a, q) >= -1e-15) return -1.0;
+      if (orient(a, b, q) >= -1e-15 && orient(b, c, q) >= -1e-15 && orient(c, a, q) >= -1e-15)
+        return -1.0;
     }
     return roundness(a, b, c);
   };
@@ -76,8 +78,10 @@ std::vector<std::array<int, 3>> ear_clip(const std::vector<Vec3>& p) {
     } while (i != start);
     if (best < 0)
       throw GeometryError(fmt::format(
-          "sector outline: no ear left to clip with {} of {} vertices remaining; the outline is not a simple "
-          "counter-clockwise spherical polygon (check the fragment for self-intersections)", left, n));
+          "sector outline: no ear left to clip with {} of {} vertices remaining; the outline is "
+          "not a simple "
+          "counter-clockwise spherical polygon (check the fragment for self-intersections)",
+          left, n));
     triangles.push_back({prev[best], best, next[best]});
     next[prev[best]] = next[best];
     prev[next[best]] = prev[best];
@@ -87,8 +91,9 @@ std::vector<std::array<int, 3>> ear_clip(const std::vector<Vec3>& p) {
   }
   int a = start, b = next[a], c = next[b];
   if (orient(p[a], p[b], p[c]) <= 0)
-    throw GeometryError("sector outline: the last ear is flipped; the outline is not a simple counter-clockwise "
-                        "spherical polygon");
+    throw GeometryError(
+        "sector outline: the last ear is flipped; the outline is not a simple counter-clockwise "
+        "spherical polygon");
   triangles.push_back({a, b, c});
   return triangles;
 }
@@ -148,7 +153,9 @@ void refine_cap(CapTriangulation& cap, int outline_size, double max_edge_rad) {
   // order. Entries go stale when their edge is split; they are checked when
   // popped, and every new triangle pushes its edges again.
   using Entry = std::pair<double, std::uint64_t>;
-  auto later = [](const Entry& a, const Entry& b) { return a.first < b.first || (a.first == b.first && a.second > b.second); };
+  auto later = [](const Entry& a, const Entry& b) {
+    return a.first < b.first || (a.first == b.first && a.second > b.second);
+  };
   std::priority_queue<Entry, std::vector<Entry>, decltype(later)> queue(later);
   auto push_edges = [&](int t) {
     for (int k = 0; k < 3; ++k) {
@@ -178,7 +185,8 @@ void refine_cap(CapTriangulation& cap, int outline_size, double max_edge_rad) {
       unlink(t);
       auto tri = tris[t];
       // Rotate so the split edge comes first: (x, y, w) with {x, y} = {u, v}.
-      while (!((tri[0] == u && tri[1] == v) || (tri[0] == v && tri[1] == u))) tri = {tri[1], tri[2], tri[0]};
+      while (!((tri[0] == u && tri[1] == v) || (tri[0] == v && tri[1] == u)))
+        tri = {tri[1], tri[2], tri[0]};
       tris[t] = {tri[0], m, tri[2]};
       tris.push_back({m, tri[1], tri[2]});
       const int t2 = static_cast<int>(tris.size()) - 1;

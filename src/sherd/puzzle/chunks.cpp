@@ -1,12 +1,12 @@
 #include "sherd/puzzle/chunks.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <numbers>
-
-#include <fmt/format.h>
 
 #include "sherd/base/errors.h"
 #include "sherd/base/parallel.h"
@@ -40,8 +40,11 @@ std::vector<HalfSpace> chunk_region(const std::vector<Vec3>& outline, const Chun
     double h = dot(u, mean);
     pts.push_back({dot(u, e1) / h, dot(u, e2) / h, u});
   }
-  std::sort(pts.begin(), pts.end(), [](const P2& a, const P2& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
-  auto turn = [](const P2& o, const P2& a, const P2& b) { return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x); };
+  std::sort(pts.begin(), pts.end(),
+            [](const P2& a, const P2& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
+  auto turn = [](const P2& o, const P2& a, const P2& b) {
+    return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
+  };
   std::vector<P2> hull(2 * pts.size());
   size_t k = 0;
   for (size_t i = 0; i < pts.size(); ++i) {
@@ -64,38 +67,42 @@ std::vector<HalfSpace> chunk_region(const std::vector<Vec3>& outline, const Chun
 }
 
 bool in_region(const std::vector<HalfSpace>& region, const Vec3& p, double slack) {
-  return std::all_of(region.begin(), region.end(), [&](const HalfSpace& h) { return dot(h.normal, p) >= h.offset + slack; });
+  return std::all_of(region.begin(), region.end(),
+                     [&](const HalfSpace& h) { return dot(h.normal, p) >= h.offset + slack; });
 }
 
-TriMesh cut_chunk(const TriMesh& mesh, const std::vector<HalfSpace>& region, const ChunkOptions& opt) {
+TriMesh cut_chunk(const TriMesh& mesh, const std::vector<HalfSpace>& region,
+                  const ChunkOptions& opt) {
   TriMesh m = mesh;
   for (const auto& h : region) m = clip_closed(m, h, opt.clearance_mm);
   return m;
 }
 
-std::vector<ChunkResult> write_chunks(const TriMesh& shell, const std::vector<ChunkRequest>& requests,
+std::vector<ChunkResult> write_chunks(const TriMesh& shell,
+                                      const std::vector<ChunkRequest>& requests,
                                       const std::filesystem::path& dir, const ChunkOptions& opt) {
   std::vector<ChunkResult> results(requests.size());
   std::filesystem::create_directories(dir);
-  parallel_for(requests.size(), static_cast<unsigned>(std::max(1, opt.threads)), [&](std::size_t i) {
-    auto t0 = std::chrono::steady_clock::now();
-    ChunkResult& r = results[i];
-    r.name = requests[i].name;
-    auto region = chunk_region(requests[i].outline, opt);
-    if (!region.empty()) {
-      // A cut that fails costs speed, not the piece: it imports the whole shell.
-      try {
-        TriMesh chunk = cut_chunk(shell, region, opt);
-        r.triangles = chunk.triangles.size();
-        r.file = dir / (r.name + ".stl");
-        write_stl(chunk, r.file);
-      } catch (const GeometryError& e) {
-        r.file.clear();
-        r.failure = e.what();
-      }
-    }
-    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  });
+  parallel_for(
+      requests.size(), static_cast<unsigned>(std::max(1, opt.threads)), [&](std::size_t i) {
+        auto t0 = std::chrono::steady_clock::now();
+        ChunkResult& r = results[i];
+        r.name = requests[i].name;
+        auto region = chunk_region(requests[i].outline, opt);
+        if (!region.empty()) {
+          // A cut that fails costs speed, not the piece: it imports the whole shell.
+          try {
+            TriMesh chunk = cut_chunk(shell, region, opt);
+            r.triangles = chunk.triangles.size();
+            r.file = dir / (r.name + ".stl");
+            write_stl(chunk, r.file);
+          } catch (const GeometryError& e) {
+            r.file.clear();
+            r.failure = e.what();
+          }
+        }
+        r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      });
   return results;
 }
 

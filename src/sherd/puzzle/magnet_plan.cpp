@@ -1,8 +1,8 @@
 #include "sherd/puzzle/magnet_plan.h"
 
-#include <algorithm>
-
 #include <fmt/format.h>
+
+#include <algorithm>
 
 #include "sherd/base/errors.h"
 #include "sherd/base/parallel.h"
@@ -10,9 +10,10 @@
 
 namespace sherd {
 
-MagnetPlan plan_magnets(const std::vector<std::vector<Vec3>>& outlines, const std::vector<bool>& holds_material,
-                        const std::vector<int>& base, const Bvh& shell, const Bvh* core, const MagnetOptions& opt,
-                        double kerf, const std::vector<Vec3>* points) {
+MagnetPlan plan_magnets(const std::vector<std::vector<Vec3>>& outlines,
+                        const std::vector<bool>& holds_material, const std::vector<int>& base,
+                        const Bvh& shell, const Bvh* core, const MagnetOptions& opt, double kerf,
+                        const std::vector<Vec3>* points) {
   MagnetPlan plan;
   plan.base = base;
   if (points) {
@@ -54,7 +55,10 @@ nlohmann::json placement_to_json(const MagnetPlacement& p) {
                     {"core_hole_depth", m.core_hole_depth},
                     {"edge_distance", m.edge_distance},
                     {"skin", m.skin}});
-  return {{"planned", p.planned}, {"inner_area", p.inner_area}, {"magnets", mags}, {"problems", p.problems}};
+  return {{"planned", p.planned},
+          {"inner_area", p.inner_area},
+          {"magnets", mags},
+          {"problems", p.problems}};
 }
 
 MagnetPlacement placement_from_json(const nlohmann::json& j, const std::string& source) {
@@ -66,7 +70,8 @@ MagnetPlacement placement_from_json(const nlohmann::json& j, const std::string& 
     for (const auto& m : j.at("magnets")) {
       Magnet g;
       const auto d = m.at("direction").get<std::vector<double>>();
-      if (d.size() != 3) throw InputError(fmt::format("{}: magnet direction needs 3 numbers", source));
+      if (d.size() != 3)
+        throw InputError(fmt::format("{}: magnet direction needs 3 numbers", source));
       g.direction = {d[0], d[1], d[2]};
       g.piece_face_r = m.at("piece_face_r").get<double>();
       g.core_face_r = m.at("core_face_r").get<double>();
@@ -79,7 +84,8 @@ MagnetPlacement placement_from_json(const nlohmann::json& j, const std::string& 
     }
     return p;
   } catch (const nlohmann::json::exception& e) {
-    throw InputError(fmt::format("{}: bad magnets entry ({}); re-run `sherd plan`", source, e.what()));
+    throw InputError(
+        fmt::format("{}: bad magnets entry ({}); re-run `sherd plan`", source, e.what()));
   }
 }
 

@@ -1,8 +1,7 @@
 #pragma once
 
-#include <vector>
-
 #include <nlohmann/json.hpp>
+#include <vector>
 
 #include "sherd/mesh/raycast.h"
 #include "sherd/puzzle/magnets.h"
@@ -11,16 +10,18 @@ namespace sherd {
 
 //! Magnets of every piece of a puzzle, in pattern order.
 struct MagnetPlan {
-  std::vector<MagnetPlacement> pieces;  //!< one per fragment; empty for base pieces and empty sectors
-  std::vector<int> base;                //!< base fragment indices (pick_base_pieces)
+  std::vector<MagnetPlacement>
+      pieces;             //!< one per fragment; empty for base pieces and empty sectors
+  std::vector<int> base;  //!< base fragment indices (pick_base_pieces)
 };
 
 //! Places magnets on every fragment that holds material and is not a base
 //! piece; with `points` (read_magnet_points) the given points instead (every
 //! rejected point named in its piece's problems).
-MagnetPlan plan_magnets(const std::vector<std::vector<Vec3>>& outlines, const std::vector<bool>& holds_material,
-                        const std::vector<int>& base, const Bvh& shell, const Bvh* core, const MagnetOptions& opt,
-                        double kerf, const std::vector<Vec3>* points = nullptr);
+MagnetPlan plan_magnets(const std::vector<std::vector<Vec3>>& outlines,
+                        const std::vector<bool>& holds_material, const std::vector<int>& base,
+                        const Bvh& shell, const Bvh* core, const MagnetOptions& opt, double kerf,
+                        const std::vector<Vec3>* points = nullptr);
 
 //! Every piece hole and every core hole of the plan.
 std::vector<HoleCylinder> piece_holes(const MagnetPlacement& p, const MagnetOptions& opt);

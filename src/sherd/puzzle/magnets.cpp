@@ -20,13 +20,18 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 void check_options(const MagnetOptions& o) {
   if (!(o.diameter > 0) || !(o.height > 0))
-    throw ConfigError(fmt::format("magnets.diameter ({}) and magnets.height ({}) must be > 0 mm", o.diameter, o.height));
-  if (!(o.diameter_clearance >= 0) || !(o.depth_clearance >= 0) || !(o.edge_margin >= 0) || !(o.skin >= 0))
-    throw ConfigError("magnets.diameter_clearance, depth_clearance, edge_margin and skin must be >= 0 mm");
+    throw ConfigError(fmt::format("magnets.diameter ({}) and magnets.height ({}) must be > 0 mm",
+                                  o.diameter, o.height));
+  if (!(o.diameter_clearance >= 0) || !(o.depth_clearance >= 0) || !(o.edge_margin >= 0) ||
+      !(o.skin >= 0))
+    throw ConfigError(
+        "magnets.diameter_clearance, depth_clearance, edge_margin and skin must be >= 0 mm");
   if (o.k_min < 0 || o.k_max < o.k_min)
-    throw ConfigError(fmt::format("magnets.k_min ({}) and k_max ({}) need 0 <= k_min <= k_max", o.k_min, o.k_max));
+    throw ConfigError(fmt::format("magnets.k_min ({}) and k_max ({}) need 0 <= k_min <= k_max",
+                                  o.k_min, o.k_max));
   if (!(o.area_per_magnet > 0)) throw ConfigError("magnets.area_per_magnet must be > 0 mm²");
-  if (!(o.grid_step > 0) || o.sides < 6) throw ConfigError("magnets.grid_step must be > 0 and magnets.sides >= 6");
+  if (!(o.grid_step > 0) || o.sides < 6)
+    throw ConfigError("magnets.grid_step must be > 0 and magnets.sides >= 6");
 }
 
 //! Unit vectors u, w perpendicular to axis, chosen as puzzle.scad's sherd_hole does.
@@ -62,8 +67,8 @@ ClearAtO clear_at_o(const Bvh& shell, const Bvh* core, const MagnetOptions& opt)
   return {clear_around_origin(shell, r), core && clear_around_origin(*core, r)};
 }
 
-Candidate evaluate(const Vec3& d, const std::vector<Vec3>& outline, const Bvh& shell, const Bvh* core,
-                   const MagnetOptions& opt, double kerf, const ClearAtO& clear) {
+Candidate evaluate(const Vec3& d, const std::vector<Vec3>& outline, const Bvh& shell,
+                   const Bvh* core, const MagnetOptions& opt, double kerf, const ClearAtO& clear) {
   Candidate c;
   Magnet& m = c.magnet;
   m.direction = d;
@@ -90,14 +95,16 @@ Candidate evaluate(const Vec3& d, const std::vector<Vec3>& outline, const Bvh& s
   const double wall_per_mm = distance_to_walls(outline, d);
   if (m.piece_face_r * wall_per_mm - rh < opt.edge_margin + kerf / 2) {
     m.edge_distance = m.piece_face_r * wall_per_mm - rh;
-    c.failure = fmt::format("{:.2f} mm from a fracture edge, need {}", m.edge_distance, opt.edge_margin + kerf / 2);
+    c.failure = fmt::format("{:.2f} mm from a fracture edge, need {}", m.edge_distance,
+                            opt.edge_margin + kerf / 2);
     c.near_edge = true;
     return c;
   }
   std::vector<std::pair<double, double>> walls;
   c.face_min = kInf, c.face_max = -kInf;
   for (const Vec3& o : offsets) {
-    auto iv = interval_at_or_after(line_hits_beyond(shell, o, d, clear.shell), 0.5 * m.piece_face_r);
+    auto iv =
+        interval_at_or_after(line_hits_beyond(shell, o, d, clear.shell), 0.5 * m.piece_face_r);
     if (!(iv.first <= iv.second) || std::abs(iv.first - m.piece_face_r) > 2 * rh) {
       c.failure = "the inner face is broken or too steep over the hole";
       return c;
@@ -111,12 +118,14 @@ Candidate evaluate(const Vec3& d, const std::vector<Vec3>& outline, const Bvh& s
   m.skin = kInf;
   for (const auto& iv : walls) m.skin = std::min(m.skin, iv.second - bottom);
   if (m.skin < opt.skin) {
-    c.failure = fmt::format("wall too thin: {:.2f} mm left beyond the hole, need {}", m.skin, opt.skin);
+    c.failure =
+        fmt::format("wall too thin: {:.2f} mm left beyond the hole, need {}", m.skin, opt.skin);
     return c;
   }
   m.edge_distance = distance_to_walls(outline, c.face_min * d) - rh;
   if (m.edge_distance < opt.edge_margin + kerf / 2) {
-    c.failure = fmt::format("{:.2f} mm from a fracture edge, need {}", m.edge_distance, opt.edge_margin + kerf / 2);
+    c.failure = fmt::format("{:.2f} mm from a fracture edge, need {}", m.edge_distance,
+                            opt.edge_margin + kerf / 2);
     c.near_edge = true;
     return c;
   }
@@ -168,9 +177,12 @@ Candidate evaluate(const Vec3& d, const std::vector<Vec3>& outline, const Bvh& s
       const double a = 2 * std::numbers::pi * k / opt.sections;
       const Vec3 along{std::cos(a), std::sin(a), 0}, n{-std::sin(a), std::cos(a), 0};
       double lo = kInf, hi = -kInf, reach = -kInf;
-      for (const Vec3& p : pts) lo = std::min(lo, dot(p, n)), hi = std::max(hi, dot(p, n)), reach = std::max(reach, dot(p, along));
+      for (const Vec3& p : pts)
+        lo = std::min(lo, dot(p, n)), hi = std::max(hi, dot(p, n)),
+        reach = std::max(reach, dot(p, along));
       if (reach > 0 && lo < opt.skin && hi > -opt.skin) {
-        c.failure = fmt::format("the core hole would cross the section cut at {:.0f} deg", 360.0 * k / opt.sections);
+        c.failure = fmt::format("the core hole would cross the section cut at {:.0f} deg",
+                                360.0 * k / opt.sections);
         return c;
       }
     }
@@ -204,7 +216,9 @@ int magnets_for_area(double area, const MagnetOptions& opt) {
   return static_cast<int>(std::clamp(opt.k_min + extra, double(opt.k_min), double(opt.k_max)));
 }
 
-double prism_radius(double radius, int sides) { return radius / std::cos(std::numbers::pi / sides); }
+double prism_radius(double radius, int sides) {
+  return radius / std::cos(std::numbers::pi / sides);
+}
 
 double distance_to_walls(const std::vector<Vec3>& outline, const Vec3& p) {
   double best = kInf;
@@ -218,8 +232,10 @@ double distance_to_walls(const std::vector<Vec3>& outline, const Vec3& p) {
     const Vec3 n = normalized(cross(a, b));
     const Vec3 q = p - dot(p, n) * n;
     double dist;
-    if (dot(cross(a, q), n) >= 0 && dot(cross(q, b), n) >= 0 && dot(q, a + b) > 0) dist = std::abs(dot(p, n));
-    else dist = std::min(to_ray(a), to_ray(b));
+    if (dot(cross(a, q), n) >= 0 && dot(cross(q, b), n) >= 0 && dot(q, a + b) > 0)
+      dist = std::abs(dot(p, n));
+    else
+      dist = std::min(to_ray(a), to_ray(b));
     best = std::min(best, dist);
   }
   return best;
@@ -228,14 +244,16 @@ double distance_to_walls(const std::vector<Vec3>& outline, const Vec3& p) {
 HoleCylinder piece_hole(const Magnet& m, const MagnetOptions& opt) {
   // Open past the nearest face point over the disc: a steep face is up to a radius closer.
   const double rh = prism_radius(m.hole_diameter / 2, opt.sides);
-  return {m.direction, m.piece_face_r - rh - opt.overshoot, m.piece_face_r + m.hole_depth, m.hole_diameter / 2};
+  return {m.direction, m.piece_face_r - rh - opt.overshoot, m.piece_face_r + m.hole_depth,
+          m.hole_diameter / 2};
 }
 
 HoleCylinder core_hole(const Magnet& m, const MagnetOptions& opt) {
   const double rh = prism_radius(m.hole_diameter / 2, opt.sides);
   // Stop short of the piece face so the core hole never reaches the piece.
   const double top = std::min(m.core_face_r + rh + opt.overshoot, m.piece_face_r - 0.01);
-  return {m.direction, m.core_face_r - m.core_hole_depth, std::max(top, m.core_face_r), m.hole_diameter / 2};
+  return {m.direction, m.core_face_r - m.core_hole_depth, std::max(top, m.core_face_r),
+          m.hole_diameter / 2};
 }
 
 std::vector<Vec3> hole_prism_points(const HoleCylinder& h, int sides) {
@@ -266,7 +284,8 @@ MagnetPlacement place_magnets(const std::vector<Vec3>& outline, const Bvh& shell
   // (every piece has candidates near its walls), so it wins.
   std::string last_failure, last_edge_failure;
   const ClearAtO clear = clear_at_o(shell, core, opt);
-  double cap = 1;  // cosine of the smallest cap about centre holding the outline: skip the rest cheaply
+  double cap =
+      1;  // cosine of the smallest cap about centre holding the outline: skip the rest cheaply
   for (const Vec3& v : outline) cap = std::min(cap, dot(v, centre));
   if (cap < 0.05) cap = -2;  // a cap of 90 degrees or more is not convex: no shortcut
   // A coarse grid first; the fine one only where the coarse one finds too little
@@ -278,8 +297,10 @@ MagnetPlacement place_magnets(const std::vector<Vec3>& outline, const Bvh& shell
       ++tried;
       Candidate c = evaluate(d, outline, shell, core, opt, kerf, clear);
       if (c.magnet.piece_face_r > 0) faces.push_back(c.magnet.piece_face_r);
-      if (c.failure.empty()) good.push_back(std::move(c));
-      else (c.near_edge ? last_edge_failure : last_failure) = c.failure;
+      if (c.failure.empty())
+        good.push_back(std::move(c));
+      else
+        (c.near_edge ? last_edge_failure : last_failure) = c.failure;
     }
     if (good.size() >= static_cast<std::size_t>(3 * std::max(1, opt.k_max))) break;
   }
@@ -288,18 +309,21 @@ MagnetPlacement place_magnets(const std::vector<Vec3>& outline, const Bvh& shell
   out.planned = magnets_for_area(out.inner_area, opt);
   if (good.empty()) {
     if (out.planned > 0)
-      out.problems.push_back(fmt::format("no room for a magnet among {} candidates (last: {})", tried,
+      out.problems.push_back(fmt::format("no room for a magnet among {} candidates (last: {})",
+                                         tried,
                                          !last_failure.empty()        ? last_failure
                                          : !last_edge_failure.empty() ? last_edge_failure
                                                                       : "none inside the outline"));
     return out;
   }
-  auto first = std::max_element(good.begin(), good.end(), [](const Candidate& a, const Candidate& b) {
-    return a.magnet.edge_distance < b.magnet.edge_distance;
-  });
+  auto first =
+      std::max_element(good.begin(), good.end(), [](const Candidate& a, const Candidate& b) {
+        return a.magnet.edge_distance < b.magnet.edge_distance;
+      });
   std::vector<Vec3> chosen;
   auto face_point = [](const Magnet& m) { return m.piece_face_r * m.direction; };
-  if (out.planned > 0) out.magnets.push_back(first->magnet), chosen.push_back(face_point(first->magnet));
+  if (out.planned > 0)
+    out.magnets.push_back(first->magnet), chosen.push_back(face_point(first->magnet));
   const double spacing = opt.diameter + opt.diameter_clearance + 2 * opt.skin;
   while (static_cast<int>(out.magnets.size()) < out.planned) {
     double best = 0;
@@ -310,7 +334,8 @@ MagnetPlacement place_magnets(const std::vector<Vec3>& outline, const Bvh& shell
       if (nearest > best) best = nearest, pick = &c;
     }
     if (!pick || best < spacing) {
-      out.problems.push_back(fmt::format("room for only {} of {} magnets", out.magnets.size(), out.planned));
+      out.problems.push_back(
+          fmt::format("room for only {} of {} magnets", out.magnets.size(), out.planned));
       break;
     }
     out.magnets.push_back(pick->magnet);
@@ -319,8 +344,9 @@ MagnetPlacement place_magnets(const std::vector<Vec3>& outline, const Bvh& shell
   return out;
 }
 
-MagnetPlacement magnets_at(const std::vector<Vec3>& points, const std::vector<Vec3>& outline, const Bvh& shell,
-                           const Bvh* core, const MagnetOptions& opt, double kerf) {
+MagnetPlacement magnets_at(const std::vector<Vec3>& points, const std::vector<Vec3>& outline,
+                           const Bvh& shell, const Bvh* core, const MagnetOptions& opt,
+                           double kerf) {
   check_options(opt);
   MagnetPlacement out;
   PolygonLocator locator(outline);
@@ -332,9 +358,13 @@ MagnetPlacement magnets_at(const std::vector<Vec3>& points, const std::vector<Ve
     if (c.failure.empty()) {
       bool overlaps = false;
       for (const Magnet& m : out.magnets)
-        overlaps |= distance(m.piece_face_r * m.direction, c.magnet.piece_face_r * d) < opt.diameter + opt.diameter_clearance + opt.skin;
-      if (overlaps) out.problems.push_back(fmt::format("magnet point {}: overlaps an earlier point's hole", i + 1));
-      else out.magnets.push_back(c.magnet);
+        overlaps |= distance(m.piece_face_r * m.direction, c.magnet.piece_face_r * d) <
+                    opt.diameter + opt.diameter_clearance + opt.skin;
+      if (overlaps)
+        out.problems.push_back(
+            fmt::format("magnet point {}: overlaps an earlier point's hole", i + 1));
+      else
+        out.magnets.push_back(c.magnet);
     } else {
       out.problems.push_back(fmt::format("magnet point {}: {}", i + 1, c.failure));
     }
@@ -345,8 +375,9 @@ MagnetPlacement magnets_at(const std::vector<Vec3>& points, const std::vector<Ve
 
 std::vector<MagnetPlacement> magnets_from_points(const std::vector<Vec3>& points,
                                                  const std::vector<std::vector<Vec3>>& outlines,
-                                                 const std::vector<int>& base_pieces, const Bvh& shell,
-                                                 const Bvh* core, const MagnetOptions& opt, double kerf) {
+                                                 const std::vector<int>& base_pieces,
+                                                 const Bvh& shell, const Bvh* core,
+                                                 const MagnetOptions& opt, double kerf) {
   std::vector<MagnetPlacement> out(outlines.size());
   std::vector<PolygonLocator> locators;
   for (const auto& o : outlines) locators.emplace_back(o);
@@ -355,12 +386,16 @@ std::vector<MagnetPlacement> magnets_from_points(const std::vector<Vec3>& points
     for (std::size_t f = 0; f < outlines.size() && owner[i] < 0; ++f)
       if (locators[f].contains(normalized(points[i]))) owner[i] = static_cast<int>(f);
   for (std::size_t f = 0; f < outlines.size(); ++f) {
-    const bool base = std::find(base_pieces.begin(), base_pieces.end(), static_cast<int>(f)) != base_pieces.end();
+    const bool base =
+        std::find(base_pieces.begin(), base_pieces.end(), static_cast<int>(f)) != base_pieces.end();
     std::vector<Vec3> mine;
     for (std::size_t i = 0; i < points.size(); ++i)
       if (owner[i] == static_cast<int>(f)) {
-        if (base) out[f].problems.push_back(fmt::format("magnet point {} lies in base piece {}; base pieces get no magnets", i + 1, f + 1));
-        else mine.push_back(points[i]);
+        if (base)
+          out[f].problems.push_back(fmt::format(
+              "magnet point {} lies in base piece {}; base pieces get no magnets", i + 1, f + 1));
+        else
+          mine.push_back(points[i]);
       }
     if (!base) {
       // Keep the file's numbering in the messages.
@@ -370,7 +405,8 @@ std::vector<MagnetPlacement> magnets_from_points(const std::vector<Vec3>& points
         if (owner[i] == static_cast<int>(f)) {
           const std::string local = fmt::format("magnet point {}:", ++j);
           for (auto& msg : p.problems)
-            if (msg.rfind(local, 0) == 0) msg = fmt::format("magnet point {}:", i + 1) + msg.substr(local.size());
+            if (msg.rfind(local, 0) == 0)
+              msg = fmt::format("magnet point {}:", i + 1) + msg.substr(local.size());
         }
       out[f].magnets = std::move(p.magnets);
       out[f].problems.insert(out[f].problems.end(), p.problems.begin(), p.problems.end());
@@ -385,7 +421,9 @@ std::vector<MagnetPlacement> magnets_from_points(const std::vector<Vec3>& points
 
 std::vector<Vec3> read_magnet_points(const std::string& path) {
   std::ifstream in(path);
-  if (!in) throw InputError(fmt::format("{}: cannot open the magnet points file; check magnets.points", path));
+  if (!in)
+    throw InputError(
+        fmt::format("{}: cannot open the magnet points file; check magnets.points", path));
   std::vector<Vec3> out;
   int line_no = 0;
   for (std::string line; std::getline(in, line);) {
@@ -396,13 +434,15 @@ std::vector<Vec3> read_magnet_points(const std::string& path) {
     Vec3 p;
     if (!(s >> p.x)) continue;
     if (!(s >> p.y >> p.z) || norm(p) == 0)
-      throw InputError(fmt::format("{}:{}: need three numbers x y z (not all 0) a line", path, line_no));
+      throw InputError(
+          fmt::format("{}:{}: need three numbers x y z (not all 0) a line", path, line_no));
     out.push_back(p);
   }
   return out;
 }
 
-std::vector<PaperHole> paper_holes(const std::vector<Magnet>& magnets, const MagnetOptions& opt, const Bvh& shell) {
+std::vector<PaperHole> paper_holes(const std::vector<Magnet>& magnets, const MagnetOptions& opt,
+                                   const Bvh& shell) {
   std::vector<PaperHole> out;
   for (const Magnet& m : magnets) {
     std::vector<double> h = ray_hits(shell, {0, 0, 0}, m.direction);

@@ -3,9 +3,9 @@
 #include <string>
 #include <vector>
 
+#include "sherd/base/vec3.h"
 #include "sherd/mesh/mesh.h"
 #include "sherd/mesh/raycast.h"
-#include "sherd/base/vec3.h"
 
 namespace sherd {
 
@@ -13,20 +13,21 @@ namespace sherd {
 struct MagnetOptions {
   double diameter = 6, height = 4;  //!< the magnet, mm (paper: N52 disc, 6 x 4)
   double diameter_clearance = 0.2;  //!< hole diameter = diameter + this
-  double depth_clearance = 0.3;     //!< hole depth = height + this, below the deepest face point over the disc
-  double edge_margin = 4;           //!< least distance of a hole from a fracture edge (plus kerf/2), mm
-  double skin = 1.5;                //!< least material beyond a hole's bottom (and around core holes), mm
-  int k_min = 1, k_max = 4;         //!< magnets per piece
-  //! mm² of inner face per extra magnet: k = clamp(k_min + floor(area / area_per_magnet), k_min, k_max),
-  //! area = the fragment's solid angle times the median inner-face radius squared.
+  double depth_clearance =
+      0.3;  //!< hole depth = height + this, below the deepest face point over the disc
+  double edge_margin = 4;    //!< least distance of a hole from a fracture edge (plus kerf/2), mm
+  double skin = 1.5;         //!< least material beyond a hole's bottom (and around core holes), mm
+  int k_min = 1, k_max = 4;  //!< magnets per piece
+  //! mm² of inner face per extra magnet: k = clamp(k_min + floor(area / area_per_magnet), k_min,
+  //! k_max), area = the fragment's solid angle times the median inner-face radius squared.
   double area_per_magnet = 2500;
   bool paper_construction = false;  //!< emit the paper's cylinder-intersect-translate holes instead
-  double clearance = 0.5;           //!< gap between piece inner face and core, when there is no core mesh
-  double overshoot = 1;             //!< holes start this far outside the face, so they open cleanly, mm
-  double grid_step = 1.5;           //!< candidate spacing on the inner face, mm
-  int sides = 32;                   //!< sides of the hole prism (it circumscribes the hole circle)
-  double spindle_diameter = 20;     //!< core holes keep skin from this hole along z; 0 = none
-  int sections = 4;                 //!< core holes keep skin from the cut planes at 360 k / sections deg; 0 = none
+  double clearance = 0.5;  //!< gap between piece inner face and core, when there is no core mesh
+  double overshoot = 1;    //!< holes start this far outside the face, so they open cleanly, mm
+  double grid_step = 1.5;  //!< candidate spacing on the inner face, mm
+  int sides = 32;          //!< sides of the hole prism (it circumscribes the hole circle)
+  double spindle_diameter = 20;  //!< core holes keep skin from this hole along z; 0 = none
+  int sections = 4;  //!< core holes keep skin from the cut planes at 360 k / sections deg; 0 = none
 };
 
 //! One magnet pair: a piece hole and a core hole on the same radial line.
@@ -71,17 +72,20 @@ MagnetPlacement place_magnets(const std::vector<Vec3>& outline, const Bvh& shell
 //! Magnets at given points or directions (the paper's hand placement): every
 //! point inside `outline` is checked like a candidate; each one that fails is
 //! named in problems, never dropped silently. Points outside the outline are ignored.
-MagnetPlacement magnets_at(const std::vector<Vec3>& points, const std::vector<Vec3>& outline, const Bvh& shell,
-                           const Bvh* core, const MagnetOptions& opt, double kerf);
+MagnetPlacement magnets_at(const std::vector<Vec3>& points, const std::vector<Vec3>& outline,
+                           const Bvh& shell, const Bvh* core, const MagnetOptions& opt,
+                           double kerf);
 
 //! Assigns each given point to the fragment containing it; a point in a base
 //! piece becomes a problem of that piece's placement. One placement per outline.
 std::vector<MagnetPlacement> magnets_from_points(const std::vector<Vec3>& points,
                                                  const std::vector<std::vector<Vec3>>& outlines,
-                                                 const std::vector<int>& base_pieces, const Bvh& shell,
-                                                 const Bvh* core, const MagnetOptions& opt, double kerf);
+                                                 const std::vector<int>& base_pieces,
+                                                 const Bvh& shell, const Bvh* core,
+                                                 const MagnetOptions& opt, double kerf);
 
-//! Reads directions or points from a text file, three numbers a line (# comments). Throws InputError.
+//! Reads directions or points from a text file, three numbers a line (# comments). Throws
+//! InputError.
 std::vector<Vec3> read_magnet_points(const std::string& path);
 
 //! The piece's hole: from just outside the inner face to hole_depth beyond piece_face_r.
@@ -109,6 +113,7 @@ struct PaperHole {
 };
 
 //! The paper construction's hole of every magnet, measured on the shell.
-std::vector<PaperHole> paper_holes(const std::vector<Magnet>& magnets, const MagnetOptions& opt, const Bvh& shell);
+std::vector<PaperHole> paper_holes(const std::vector<Magnet>& magnets, const MagnetOptions& opt,
+                                   const Bvh& shell);
 
 }  // namespace sherd

@@ -1,14 +1,14 @@
 #include "sherd/puzzle/plan.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <optional>
 
-#include <fmt/format.h>
-
 #include "sherd/base/errors.h"
+#include "sherd/base/parallel.h"
 #include "sherd/fracture/spherical_polygon.h"
 #include "sherd/mesh/raycast.h"
-#include "sherd/base/parallel.h"
 #include "sherd/puzzle/base.h"
 #include "sherd/puzzle/engrave.h"
 #include "sherd/puzzle/magnet_plan.h"
@@ -18,13 +18,13 @@ namespace {
 
 using nlohmann::json;
 
-
 // Directions spread over the fragment: its site and points in every cap
 // triangle (the cap triangulation covers the fragment with small triangles).
 std::vector<Vec3> sample_directions(const Fragment& f, const SectorGeometry& g) {
   std::vector<Vec3> dirs{f.site};
   for (const auto& t : g.cap_triangles) {
-    const Vec3 &a = g.cap_directions[t[0]], &b = g.cap_directions[t[1]], &c = g.cap_directions[t[2]];
+    const Vec3 &a = g.cap_directions[t[0]], &b = g.cap_directions[t[1]],
+               &c = g.cap_directions[t[2]];
     dirs.push_back(normalized(a + b + c));
     dirs.push_back(normalized(a * 4 + b + c));
     dirs.push_back(normalized(a + b * 4 + c));
@@ -59,7 +59,8 @@ void mark_sectors_with_vertices(const TriMesh& shell, const Pattern& pattern, Pl
 }
 
 // Magnets, base pieces and engraved numbers (paper sections 4.4 and 4.6).
-void plan_finishing(const PlanOptions& o, const Pattern& pattern, const Bvh& shell, const TriMesh* core, Plan& plan) {
+void plan_finishing(const PlanOptions& o, const Pattern& pattern, const Bvh& shell,
+                    const TriMesh* core, Plan& plan) {
   std::vector<int> base = pick_base_pieces(pattern, o.base);
   for (int i : base) plan.pieces[static_cast<std::size_t>(i)].base = true;
   const MagnetOptions& opt = o.magnet;
@@ -67,11 +68,12 @@ void plan_finishing(const PlanOptions& o, const Pattern& pattern, const Bvh& she
   if (o.magnets && core) {
     std::vector<std::vector<Vec3>> outlines;
     std::vector<bool> holds;
-    for (const auto& p : plan.pieces) outlines.push_back(p.outline), holds.push_back(p.holds_material);
+    for (const auto& p : plan.pieces)
+      outlines.push_back(p.outline), holds.push_back(p.holds_material);
     std::optional<Bvh> core_bvh;
     if (core) core_bvh = build_bvh(*core);
-    MagnetPlan mp = plan_magnets(outlines, holds, base, shell, core_bvh ? &*core_bvh : nullptr, opt, plan.kerf,
-                                 o.magnet_points.empty() ? nullptr : &o.magnet_points);
+    MagnetPlan mp = plan_magnets(outlines, holds, base, shell, core_bvh ? &*core_bvh : nullptr, opt,
+                                 plan.kerf, o.magnet_points.empty() ? nullptr : &o.magnet_points);
     for (std::size_t i = 0; i < plan.pieces.size(); ++i) plan.pieces[i].magnets = mp.pieces[i];
   }
   if (!o.engrave) return;
@@ -84,8 +86,11 @@ void plan_finishing(const PlanOptions& o, const Pattern& pattern, const Bvh& she
       EngraveOptions eo;
       eo.height = height;
       eo.stroke = std::min(eo.stroke, height / 6);
-      eo.shell_reach = plan.artefact_radius;  // the farthest shell vertex from O, found by make_plan
-      if ((e = engrave_number(p.index + 1, p.outline, shell, piece_holes(p.magnets, opt), plan.kerf, eo))) break;
+      eo.shell_reach =
+          plan.artefact_radius;  // the farthest shell vertex from O, found by make_plan
+      if ((e = engrave_number(p.index + 1, p.outline, shell, piece_holes(p.magnets, opt), plan.kerf,
+                              eo)))
+        break;
     }
     if (!e) return;  // no room: the manifest says so (engraved: false)
     p.engraving = e->solids;
@@ -112,7 +117,8 @@ std::vector<TriMesh> json_solids(const json& j) {
     TriMesh m;
     for (const auto& v : sj.at("vertices")) m.vertices.push_back(json_vec(v));
     for (const auto& t : sj.at("triangles"))
-      m.triangles.push_back({t.at(0).get<std::uint32_t>(), t.at(1).get<std::uint32_t>(), t.at(2).get<std::uint32_t>()});
+      m.triangles.push_back({t.at(0).get<std::uint32_t>(), t.at(1).get<std::uint32_t>(),
+                             t.at(2).get<std::uint32_t>()});
     out.push_back(std::move(m));
   }
   return out;
@@ -120,24 +126,29 @@ std::vector<TriMesh> json_solids(const json& j) {
 
 }  // namespace
 
-Plan make_plan(const PlanOptions& o, const TriMesh& shell, const Pattern& pattern, const TriMesh* core) {
+Plan make_plan(const PlanOptions& o, const TriMesh& shell, const Pattern& pattern,
+               const TriMesh* core) {
   Plan plan;
   plan.pattern_kind = pattern.kind;
   plan.seed = pattern.seed;
   plan.kerf = o.kerf;
   Bvh bvh = build_bvh(shell);
-  for (const auto& v : shell.vertices) plan.artefact_radius = std::max(plan.artefact_radius, norm(v));
+  for (const auto& v : shell.vertices)
+    plan.artefact_radius = std::max(plan.artefact_radius, norm(v));
 
   const Vec3 origin{};
   if (o.r_near) {
     plan.r_near = *o.r_near;
   } else {
     // Inside the material the pieces meet at O: keep the hole at the apex negligible.
-    plan.r_near = is_inside(bvh, origin) ? 0.05 : std::max(0.05, 0.5 * distance_to_surface(bvh, origin));
+    plan.r_near =
+        is_inside(bvh, origin) ? 0.05 : std::max(0.05, 0.5 * distance_to_surface(bvh, origin));
   }
   if (plan.r_near >= plan.artefact_radius)
-    throw ConfigError(fmt::format("sector.near = {} mm lies beyond the artefact (radius {:.1f} mm): use a smaller value or \"auto\"",
-                                  plan.r_near, plan.artefact_radius));
+    throw ConfigError(
+        fmt::format("sector.near = {} mm lies beyond the artefact (radius {:.1f} mm): use a "
+                    "smaller value or \"auto\"",
+                    plan.r_near, plan.artefact_radius));
 
   SectorOptions opt;
   opt.r_near = plan.r_near;
@@ -156,7 +167,8 @@ Plan make_plan(const PlanOptions& o, const TriMesh& shell, const Pattern& patter
     for (const Vec3& d : sample_directions(f, piece.sector)) {
       ++piece.rays;
       auto hits = ray_hits(bvh, origin, d);
-      if (std::any_of(hits.begin(), hits.end(), [&](double t) { return t > plan.r_near; })) ++piece.rays_hit;
+      if (std::any_of(hits.begin(), hits.end(), [&](double t) { return t > plan.r_near; }))
+        ++piece.rays_hit;
     }
     piece.holds_material = piece.rays_hit > 0;
     plan.pieces.push_back(std::move(piece));
@@ -164,11 +176,13 @@ Plan make_plan(const PlanOptions& o, const TriMesh& shell, const Pattern& patter
   mark_sectors_with_vertices(shell, pattern, plan);
   plan.r_far = o.r_far ? *o.r_far : r_far;
   if (plan.r_far < r_far)
-    throw ConfigError(fmt::format("sector.far = {} mm does not reach beyond the artefact: use at least {:.1f} mm or \"auto\"",
-                                  plan.r_far, r_far));
+    throw ConfigError(fmt::format(
+        "sector.far = {} mm does not reach beyond the artefact: use at least {:.1f} mm or \"auto\"",
+        plan.r_far, r_far));
   for (auto& p : plan.pieces) p.sector.r_far = plan.r_far;
   plan_finishing(o, pattern, bvh, core, plan);
-  bool any_empty = std::any_of(plan.pieces.begin(), plan.pieces.end(), [](const PlannedPiece& p) { return !p.holds_material; });
+  bool any_empty = std::any_of(plan.pieces.begin(), plan.pieces.end(),
+                               [](const PlannedPiece& p) { return !p.holds_material; });
   if (any_empty) plan.suggested_centre = farthest_interior_point(shell, bvh);
   return plan;
 }
@@ -180,15 +194,28 @@ json plan_to_json(const Plan& plan) {
     for (const auto& v : p.outline) outline.push_back(vec_json(v));
     for (const auto& v : p.sector.cap_directions) dirs.push_back(vec_json(v));
     for (const auto& t : p.sector.cap_triangles) tris.push_back({t[0], t[1], t[2]});
-    pieces.push_back({{"name", p.name}, {"index", p.index}, {"holds_material", p.holds_material},
-                      {"rays", p.rays}, {"rays_hit", p.rays_hit}, {"outline", outline},
-                      {"cap_directions", dirs}, {"cap_triangles", tris}, {"base", p.base},
-                      {"magnets", placement_to_json(p.magnets)}, {"engraving", solids_json(p.engraving)},
-                      {"engraving_centre", vec_json(p.engraving_centre)}, {"engraving_radius", p.engraving_radius}});
+    pieces.push_back({{"name", p.name},
+                      {"index", p.index},
+                      {"holds_material", p.holds_material},
+                      {"rays", p.rays},
+                      {"rays_hit", p.rays_hit},
+                      {"outline", outline},
+                      {"cap_directions", dirs},
+                      {"cap_triangles", tris},
+                      {"base", p.base},
+                      {"magnets", placement_to_json(p.magnets)},
+                      {"engraving", solids_json(p.engraving)},
+                      {"engraving_centre", vec_json(p.engraving_centre)},
+                      {"engraving_radius", p.engraving_radius}});
   }
-  return {{"pattern_kind", plan.pattern_kind}, {"seed", plan.seed}, {"r_near", plan.r_near},
-          {"r_far", plan.r_far}, {"kerf", plan.kerf}, {"artefact_radius", plan.artefact_radius},
-          {"suggested_centre", vec_json(plan.suggested_centre)}, {"pieces", pieces}};
+  return {{"pattern_kind", plan.pattern_kind},
+          {"seed", plan.seed},
+          {"r_near", plan.r_near},
+          {"r_far", plan.r_far},
+          {"kerf", plan.kerf},
+          {"artefact_radius", plan.artefact_radius},
+          {"suggested_centre", vec_json(plan.suggested_centre)},
+          {"pieces", pieces}};
 }
 
 Plan plan_from_json(const json& j, const std::string& source) {
@@ -210,7 +237,9 @@ Plan plan_from_json(const json& j, const std::string& source) {
       p.rays_hit = pj.at("rays_hit").get<int>();
       for (const auto& v : pj.at("outline")) p.outline.push_back(json_vec(v));
       for (const auto& v : pj.at("cap_directions")) p.sector.cap_directions.push_back(json_vec(v));
-      for (const auto& t : pj.at("cap_triangles")) p.sector.cap_triangles.push_back({t.at(0).get<int>(), t.at(1).get<int>(), t.at(2).get<int>()});
+      for (const auto& t : pj.at("cap_triangles"))
+        p.sector.cap_triangles.push_back(
+            {t.at(0).get<int>(), t.at(1).get<int>(), t.at(2).get<int>()});
       p.sector.outline_size = static_cast<int>(p.outline.size());
       p.base = pj.at("base").get<bool>();
       p.magnets = placement_from_json(pj.at("magnets"), source);
@@ -223,7 +252,8 @@ Plan plan_from_json(const json& j, const std::string& source) {
     }
     return plan;
   } catch (const json::exception& e) {
-    throw InputError(fmt::format("{}: not a plan written by `sherd plan` ({}); run `sherd plan` again", source, e.what()));
+    throw InputError(fmt::format(
+        "{}: not a plan written by `sherd plan` ({}); run `sherd plan` again", source, e.what()));
   }
 }
 

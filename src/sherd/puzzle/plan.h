@@ -1,10 +1,9 @@
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "sherd/fracture/pattern.h"
 #include "sherd/mesh/mesh.h"
@@ -24,9 +23,10 @@ struct PlannedPiece {
   int rays = 0, rays_hit = 0;  //!< the sampling behind holds_material
   bool base = false;           //!< a fixed base piece: no magnets, glued or fused to the core
   MagnetPlacement magnets;     //!< where its blind holes go
-  std::vector<TriMesh> engraving;  //!< the engraved number's solids (Engraving::solids); empty = none
-  Vec3 engraving_centre;       //!< where the number sits on the inner face
-  double engraving_radius = 0; //!< every engraving vertex lies within this of its centre
+  std::vector<TriMesh>
+      engraving;                //!< the engraved number's solids (Engraving::solids); empty = none
+  Vec3 engraving_centre;        //!< where the number sits on the inner face
+  double engraving_radius = 0;  //!< every engraving vertex lies within this of its centre
 };
 
 //! Every piece of the puzzle, in the frame where O is the origin.
@@ -45,23 +45,26 @@ inline Vec3 json_vec(const nlohmann::json& j) {
   return {j.at(0).get<double>(), j.at(1).get<double>(), j.at(2).get<double>()};
 }
 
-//! How the pieces are cut and finished (sector.*, base.*, magnets.*, finish.* of the configuration).
+//! How the pieces are cut and finished (sector.*, base.*, magnets.*, finish.* of the
+//! configuration).
 struct PlanOptions {
-  double kerf = 0;                //!< gap between neighbouring pieces, mm
-  std::optional<double> r_near;   //!< sectors' near radius, mm; none = just inside the material at O
-  std::optional<double> r_far;    //!< sectors' far radius, mm; none = one that clears every sector's caps
-  double cap_edge_deg = 45;       //!< longest cap edge, degrees (SectorOptions::max_cap_edge_deg)
-  BaseOptions base;               //!< the fixed base pieces
-  bool magnets = true;            //!< magnet holes (only when there is a core to meet them)
-  MagnetOptions magnet;           //!< their sizes and rules
+  double kerf = 0;               //!< gap between neighbouring pieces, mm
+  std::optional<double> r_near;  //!< sectors' near radius, mm; none = just inside the material at O
+  std::optional<double>
+      r_far;  //!< sectors' far radius, mm; none = one that clears every sector's caps
+  double cap_edge_deg = 45;  //!< longest cap edge, degrees (SectorOptions::max_cap_edge_deg)
+  BaseOptions base;          //!< the fixed base pieces
+  bool magnets = true;       //!< magnet holes (only when there is a core to meet them)
+  MagnetOptions magnet;      //!< their sizes and rules
   //! Magnet directions or points read from a file instead of placed; empty = placed.
   std::vector<Vec3> magnet_points;
-  bool engrave = true;            //!< the piece number cut into the inner face
+  bool engrave = true;  //!< the piece number cut into the inner face
 };
 
 //! Sectors for every fragment of `pattern`, sized to `shell`, with the empty-sector check.
 //! `core` is the core's outer surface when the scan was solidified, else null.
-Plan make_plan(const PlanOptions& options, const TriMesh& shell, const Pattern& pattern, const TriMesh* core);
+Plan make_plan(const PlanOptions& options, const TriMesh& shell, const Pattern& pattern,
+               const TriMesh* core);
 
 nlohmann::json plan_to_json(const Plan& plan);
 //! Reads plan.json written by plan_to_json; `source` names the file in errors.

@@ -1,8 +1,9 @@
 #include "sherd/puzzle/sector.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
-#include <fmt/format.h>
 #include <numbers>
 
 #include "sherd/base/errors.h"
@@ -13,21 +14,26 @@ namespace {
 
 std::vector<Vec3> checked_outline(const std::vector<Vec3>& outline) {
   if (outline.size() < 3)
-    throw GeometryError(fmt::format("sector outline: {} vertices; a fragment needs at least 3", outline.size()));
+    throw GeometryError(
+        fmt::format("sector outline: {} vertices; a fragment needs at least 3", outline.size()));
   std::vector<Vec3> p;
   p.reserve(outline.size());
   for (const Vec3& v : outline) {
     if (!(norm(v) > 0.5 && norm(v) < 2))
-      throw GeometryError("sector outline: a vertex is not a unit vector (or is NaN); outlines live on the unit sphere");
+      throw GeometryError(
+          "sector outline: a vertex is not a unit vector (or is NaN); outlines live on the unit "
+          "sphere");
     p.push_back(normalized(v));
   }
   for (std::size_t i = 0; i < p.size(); ++i) {
     const Vec3& a = p[i];
     const Vec3& b = p[(i + 1) % p.size()];
     if (norm(cross(a, b)) < 1e-12)
-      throw GeometryError(fmt::format(
-          "sector outline: edge {} joins {} points; split edges of half a circle or more, and remove "
-          "duplicate vertices", i, dot(a, b) > 0 ? "two coincident" : "two antipodal"));
+      throw GeometryError(
+          fmt::format("sector outline: edge {} joins {} points; split edges of half a circle or "
+                      "more, and remove "
+                      "duplicate vertices",
+                      i, dot(a, b) > 0 ? "two coincident" : "two antipodal"));
   }
   return p;
 }
@@ -49,7 +55,8 @@ double origin_distance(const Vec3& a, const Vec3& b, const Vec3& c) {
   const double vb = d5 * d2 - d1 * d6;
   if (vb <= 0 && d2 >= 0 && d6 <= 0) return norm(a + ac * (d2 / (d2 - d6)));
   const double va = d3 * d6 - d5 * d4;
-  if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0) return norm(b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6))));
+  if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0)
+    return norm(b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6))));
   const double denom = 1 / (va + vb + vc);
   return norm(a + ab * (vb * denom) + ac * (vc * denom));
 }
@@ -60,10 +67,12 @@ SectorGeometry sector_geometry(const std::vector<Vec3>& outline, const SectorOpt
   if (!(opt.r_near > 0))
     throw ConfigError(fmt::format("sector: r_near = {} must be positive", opt.r_near));
   if (opt.r_far != 0 && !(opt.r_far > opt.r_near))
-    throw ConfigError(fmt::format("sector: r_far = {} must exceed r_near = {} (or be 0 to set later)", opt.r_far,
-                                  opt.r_near));
+    throw ConfigError(
+        fmt::format("sector: r_far = {} must exceed r_near = {} (or be 0 to set later)", opt.r_far,
+                    opt.r_near));
   if (!(opt.max_cap_edge_deg > 0.1))
-    throw ConfigError(fmt::format("sector: max_cap_edge_deg = {} must be above 0.1", opt.max_cap_edge_deg));
+    throw ConfigError(
+        fmt::format("sector: max_cap_edge_deg = {} must be above 0.1", opt.max_cap_edge_deg));
   const std::vector<Vec3> p = checked_outline(outline);
   CapTriangulation cap = triangulate_spherical_polygon(p);
   refine_cap(cap, static_cast<int>(p.size()), opt.max_cap_edge_deg * std::numbers::pi / 180);
@@ -79,7 +88,8 @@ SectorGeometry sector_geometry(const std::vector<Vec3>& outline, const SectorOpt
 double min_cap_plane_distance(const SectorGeometry& g) {
   double best = 1;
   for (const auto& t : g.cap_triangles)
-    best = std::min(best, origin_distance(g.cap_directions[t[0]], g.cap_directions[t[1]], g.cap_directions[t[2]]));
+    best = std::min(best, origin_distance(g.cap_directions[t[0]], g.cap_directions[t[1]],
+                                          g.cap_directions[t[2]]));
   return best;
 }
 
@@ -91,7 +101,8 @@ double far_radius_for(const SectorGeometry& g, double artefact_radius) {
 
 TriMesh sector_mesh(const SectorGeometry& g) {
   if (!(g.r_far > g.r_near && g.r_near > 0))
-    throw ConfigError(fmt::format("sector: need 0 < r_near < r_far, got r_near = {}, r_far = {}", g.r_near, g.r_far));
+    throw ConfigError(fmt::format("sector: need 0 < r_near < r_far, got r_near = {}, r_far = {}",
+                                  g.r_near, g.r_far));
   TriMesh mesh;
   const auto n = static_cast<std::uint32_t>(g.cap_directions.size());
   for (const Vec3& d : g.cap_directions) mesh.vertices.push_back(d * g.r_near);
@@ -118,8 +129,8 @@ double sector_mesh_volume(const SectorGeometry& g) {
   return sum / 6 * (std::pow(g.r_far, 3) - std::pow(g.r_near, 3));
 }
 
-std::vector<std::array<Vec3, 8>> kerf_slabs(const std::vector<Vec3>& outline, double r_near, double r_far,
-                                            double kerf) {
+std::vector<std::array<Vec3, 8>> kerf_slabs(const std::vector<Vec3>& outline, double r_near,
+                                            double r_far, double kerf) {
   const std::vector<Vec3> p = checked_outline(outline);
   const double h = kerf / 2, r0 = 0.5 * r_near, r1 = 1.05 * r_far;
   std::vector<std::array<Vec3, 8>> slabs;
@@ -138,8 +149,8 @@ std::vector<std::array<Vec3, 8>> kerf_slabs(const std::vector<Vec3>& outline, do
   return slabs;
 }
 
-std::vector<std::vector<Vec3>> kerf_posts(const std::vector<Vec3>& outline, double r_near, double r_far,
-                                          double kerf, int sides) {
+std::vector<std::vector<Vec3>> kerf_posts(const std::vector<Vec3>& outline, double r_near,
+                                          double r_far, double kerf, int sides) {
   const std::vector<Vec3> p = checked_outline(outline);
   const double r0 = 0.5 * r_near, r1 = 1.05 * r_far;
   // Circumscribed, so the polygonal post contains the round one.
@@ -148,8 +159,10 @@ std::vector<std::vector<Vec3>> kerf_posts(const std::vector<Vec3>& outline, doub
   const std::size_t m = p.size();
   for (std::size_t i = 0; i < m; ++i) {
     const Vec3& axis = p[i];
-    if (orient(p[(i + m - 1) % m], axis, p[(i + 1) % m]) >= 0) continue;  // convex: the slabs cover it
-    const Vec3 u = normalized(std::abs(axis.x) < 0.9 ? cross(axis, Vec3{1, 0, 0}) : cross(axis, Vec3{0, 1, 0}));
+    if (orient(p[(i + m - 1) % m], axis, p[(i + 1) % m]) >= 0)
+      continue;  // convex: the slabs cover it
+    const Vec3 u = normalized(std::abs(axis.x) < 0.9 ? cross(axis, Vec3{1, 0, 0})
+                                                     : cross(axis, Vec3{0, 1, 0}));
     const Vec3 w = cross(axis, u);
     std::vector<Vec3> post;
     for (int ring = 0; ring < 2; ++ring)
@@ -166,7 +179,8 @@ TriMesh slab_mesh(const std::array<Vec3, 8>& slab) {
   TriMesh mesh;
   mesh.vertices.assign(slab.begin(), slab.end());
   // Unit-cube faces, counter-clockwise seen from outside, as quads.
-  const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
+                           {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
   for (const auto& q : quads) {
     mesh.triangles.push_back({std::uint32_t(q[0]), std::uint32_t(q[1]), std::uint32_t(q[2])});
     mesh.triangles.push_back({std::uint32_t(q[0]), std::uint32_t(q[2]), std::uint32_t(q[3])});

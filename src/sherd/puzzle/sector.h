@@ -3,17 +3,17 @@
 #include <array>
 #include <vector>
 
-#include "sherd/mesh/mesh.h"
 #include "sherd/base/vec3.h"
+#include "sherd/mesh/mesh.h"
 
 namespace sherd {
 
 //! How a fragment outline becomes a sector polyhedron.
 struct SectorOptions {
-  double r_near = 1.0;            //!< near cap radius (must lie inside the core)
-  double r_far = 0;               //!< far cap radius; 0 = must be set (see far_radius_for)
-  double max_cap_edge_deg = 15;   //!< longest interior cap edge, in degrees of arc
-  double kerf = 0;                //!< gap between neighbouring pieces, in mm
+  double r_near = 1.0;           //!< near cap radius (must lie inside the core)
+  double r_far = 0;              //!< far cap radius; 0 = must be set (see far_radius_for)
+  double max_cap_edge_deg = 15;  //!< longest interior cap edge, in degrees of arc
+  double kerf = 0;               //!< gap between neighbouring pieces, in mm
 };
 
 //! A triangulated spherical cap over a fragment outline, and its two radii.

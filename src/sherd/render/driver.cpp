@@ -1,5 +1,6 @@
 #include "sherd/render/driver.h"
 
+#include <fmt/format.h>
 #include <poll.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -10,10 +11,8 @@
 #include <chrono>
 #include <deque>
 #include <fstream>
-#include <thread>
-
-#include <fmt/format.h>
 #include <nlohmann/json.hpp>
+#include <thread>
 
 #include "sherd/base/errors.h"
 #include "sherd/render/job_files.h"
@@ -106,9 +105,10 @@ void Batch::start(Slot& slot, int job) {
   slot.output.clear();
   slot.line_buf.clear();
   slot.started = Clock::now();
-  slot.deadline = opt_.timeout_s > 0 ? slot.started + std::chrono::duration_cast<Clock::duration>(
-                                                          std::chrono::duration<double>(opt_.timeout_s))
-                                     : Clock::time_point::max();
+  slot.deadline = opt_.timeout_s > 0
+                      ? slot.started + std::chrono::duration_cast<Clock::duration>(
+                                           std::chrono::duration<double>(opt_.timeout_s))
+                      : Clock::time_point::max();
   running_gb_ += j.memory_gb;
   std::error_code ec;
   fs::create_directories(temp.parent_path(), ec);
@@ -126,9 +126,11 @@ void Batch::start(Slot& slot, int job) {
 void Batch::start_worker_job(Slot& slot, const RenderJob& j, const fs::path& temp) {
   auto args = engine_.worker_flags;
   args.insert(args.end(), {"-o", temp.string(), fs::absolute(j.scad).string()});
-  slot.command = command_line(engine_.argv_prefix) + " " + command_line({"-o", temp.string(), args.back()}) +
+  slot.command = command_line(engine_.argv_prefix) + " " +
+                 command_line({"-o", temp.string(), args.back()}) +
                  "   # via worker: " + command_line(engine_.worker_argv);
-  nlohmann::json line = {{"id", slot.job}, {"args", args}, {"cwd", fs::absolute(j.scad).parent_path().string()}};
+  nlohmann::json line = {
+      {"id", slot.job}, {"args", args}, {"cwd", fs::absolute(j.scad).parent_path().string()}};
   const std::string text = line.dump() + "\n";
   for (int attempt = 0; attempt < 2; ++attempt) {
     if (slot.child.pid < 0 && opt_.pool && attempt == 0) slot.child = opt_.pool->take(engine_);
@@ -144,7 +146,8 @@ void Batch::start_worker_job(Slot& slot, const RenderJob& j, const fs::path& tem
     if (off == text.size()) return;
     kill_child(slot.child);  // the worker had died while idle: replace it once
   }
-  throw EngineError(fmt::format("cannot send a job to the engine worker {}", command_line(engine_.worker_argv)));
+  throw EngineError(
+      fmt::format("cannot send a job to the engine worker {}", command_line(engine_.worker_argv)));
 }
 
 // Reads what the slot's child printed and ends the job if the child is done.
@@ -182,7 +185,8 @@ void Batch::service(Slot& slot) {
     }
     slot.output += reply.value("stdout", std::string()) + reply.value("stderr", std::string());
     int code = reply.value("code", 1);
-    finish(slot, JobStatus::Rendered, (code & 0xff) << 8, "");  // as a wait status: exited with code
+    finish(slot, JobStatus::Rendered, (code & 0xff) << 8,
+           "");  // as a wait status: exited with code
     return;
   }
   if (!open) {
@@ -226,7 +230,8 @@ void Batch::finish(Slot& slot, JobStatus status, int wait_status, std::string wh
       fs::rename(temp, j.output, ec);
       if (ec) {
         r.status = JobStatus::Failed;
-        why = fmt::format("cannot rename {} to {}: {}", temp.string(), j.output.string(), ec.message());
+        why = fmt::format("cannot rename {} to {}: {}", temp.string(), j.output.string(),
+                          ec.message());
       }
     }
   }
@@ -248,7 +253,8 @@ void Batch::write_log(const Slot& slot, JobResult& r) {
   fs::create_directories(opt_.log_dir, ec);
   r.log = opt_.log_dir / (r.name + ".log");
   std::ofstream log(r.log);
-  log << "# job: " << r.name << "\n# engine: " << engine_.name() << "\n# command: " << slot.command << "\n"
+  log << "# job: " << r.name << "\n# engine: " << engine_.name() << "\n# command: " << slot.command
+      << "\n"
       << retried_[static_cast<size_t>(slot.job)] << slot.output
       << (slot.output.empty() || slot.output.back() == '\n' ? "" : "\n")
       << fmt::format("# result: {} after {:.2f} s", to_string(r.status), r.seconds)
@@ -268,17 +274,19 @@ std::vector<JobResult> Batch::run() {
     return jobs_[static_cast<size_t>(a)].cost > jobs_[static_cast<size_t>(b)].cost;
   });
   int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  int parallel = std::clamp(opt_.jobs > 0 ? opt_.jobs : cores, 1, std::max<int>(1, static_cast<int>(queue_.size())));
+  int parallel = std::clamp(opt_.jobs > 0 ? opt_.jobs : cores, 1,
+                            std::max<int>(1, static_cast<int>(queue_.size())));
   budget_gb_ = opt_.memory_budget_gb > 0 ? opt_.memory_budget_gb : 0.75 * physical_memory_gb();
   progress_ = std::make_unique<Progress>(static_cast<int>(queue_.size()), opt_.on_line);
   if (queue_.empty()) {
-    if (!jobs_.empty()) progress_->note(fmt::format("render: all {} output(s) up to date", jobs_.size()));
+    if (!jobs_.empty())
+      progress_->note(fmt::format("render: all {} output(s) up to date", jobs_.size()));
     return results_;
   }
-  progress_->note(fmt::format("render: {} job(s) with {}, {} at a time{}", queue_.size(), engine_.name(), parallel,
-                              queue_.size() < jobs_.size()
-                                  ? fmt::format(" ({} up to date)", jobs_.size() - queue_.size())
-                                  : ""));
+  progress_->note(fmt::format(
+      "render: {} job(s) with {}, {} at a time{}", queue_.size(), engine_.name(), parallel,
+      queue_.size() < jobs_.size() ? fmt::format(" ({} up to date)", jobs_.size() - queue_.size())
+                                   : ""));
   slots_.resize(static_cast<size_t>(parallel));
   StopSignals signals;
   bool cancelled = false;
@@ -310,7 +318,8 @@ std::vector<JobResult> Batch::run() {
       if (!s.busy()) continue;
       if (!cancelled) service(s);
       if (s.busy() && Clock::now() >= s.deadline)
-        finish(s, JobStatus::TimedOut, -1, fmt::format("timed out after {:g} s (the engine was killed)", opt_.timeout_s));
+        finish(s, JobStatus::TimedOut, -1,
+               fmt::format("timed out after {:g} s (the engine was killed)", opt_.timeout_s));
       if (s.busy()) running.push_back(jobs_[static_cast<size_t>(s.job)].name);
     }
     progress_->tick(running);
@@ -326,7 +335,8 @@ std::vector<JobResult> Batch::run() {
     results_[static_cast<size_t>(j)].status = JobStatus::Cancelled;
     results_[static_cast<size_t>(j)].message = "cancelled before it started";
   }
-  if (cancelled) progress_->note("render: cancelled; finished outputs kept, unfinished ones removed");
+  if (cancelled)
+    progress_->note("render: cancelled; finished outputs kept, unfinished ones removed");
   return results_;
 }
 
@@ -357,11 +367,16 @@ std::vector<JobResult> render_jobs(const Engine& engine, const std::vector<Rende
 
 std::string to_string(JobStatus status) {
   switch (status) {
-    case JobStatus::Rendered: return "rendered";
-    case JobStatus::UpToDate: return "up to date";
-    case JobStatus::Failed: return "failed";
-    case JobStatus::TimedOut: return "timed out";
-    case JobStatus::Cancelled: return "cancelled";
+    case JobStatus::Rendered:
+      return "rendered";
+    case JobStatus::UpToDate:
+      return "up to date";
+    case JobStatus::Failed:
+      return "failed";
+    case JobStatus::TimedOut:
+      return "timed out";
+    case JobStatus::Cancelled:
+      return "cancelled";
   }
   return "unknown";
 }
@@ -374,9 +389,10 @@ bool all_ok(const std::vector<JobResult>& results) {
 
 std::string summary(const std::vector<JobResult>& results) {
   std::string counts;
-  for (JobStatus s : {JobStatus::Rendered, JobStatus::UpToDate, JobStatus::Failed, JobStatus::TimedOut,
-                      JobStatus::Cancelled}) {
-    auto n = std::count_if(results.begin(), results.end(), [&](const JobResult& r) { return r.status == s; });
+  for (JobStatus s : {JobStatus::Rendered, JobStatus::UpToDate, JobStatus::Failed,
+                      JobStatus::TimedOut, JobStatus::Cancelled}) {
+    auto n = std::count_if(results.begin(), results.end(),
+                           [&](const JobResult& r) { return r.status == s; });
     if (n > 0) counts += fmt::format("{}{} {}", counts.empty() ? "" : ", ", n, to_string(s));
   }
   std::string out = counts.empty() ? "nothing to render" : counts;

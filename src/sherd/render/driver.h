@@ -12,11 +12,11 @@ namespace sherd {
 
 //! One OpenSCAD run: scad → output (the output's extension picks the format).
 struct RenderJob {
-  std::string name;                              //!< e.g. "piece_03"; also the log's file name
+  std::string name;  //!< e.g. "piece_03"; also the log's file name
   std::filesystem::path scad;
   std::filesystem::path output;
-  std::vector<std::filesystem::path> inputs;     //!< files the output depends on besides scad
-  double memory_gb = 0;                          //!< peak memory estimate, 0 = unknown
+  std::vector<std::filesystem::path> inputs;  //!< files the output depends on besides scad
+  double memory_gb = 0;                       //!< peak memory estimate, 0 = unknown
   //! Relative amount of work (e.g. the bytes it imports); costlier jobs start
   //! first, so that no long job is left running alone at the end.
   double cost = 0;
@@ -29,19 +29,19 @@ enum class JobStatus { Rendered, UpToDate, Failed, TimedOut, Cancelled };
 struct JobResult {
   std::string name;
   JobStatus status = JobStatus::Failed;
-  double seconds = 0;          //!< wall time of the render (0 if not run)
-  int exit_code = 0;           //!< the engine's exit code, or -1 if killed
-  std::string message;         //!< one line: why it failed
-  std::filesystem::path log;   //!< the job's log file, if one was written
+  double seconds = 0;         //!< wall time of the render (0 if not run)
+  int exit_code = 0;          //!< the engine's exit code, or -1 if killed
+  std::string message;        //!< one line: why it failed
+  std::filesystem::path log;  //!< the job's log file, if one was written
 };
 
 //! Knobs of render_jobs.
 struct RenderOptions {
-  int jobs = 0;                      //!< parallel jobs; 0 = number of cores
-  double timeout_s = 900;            //!< per job; <= 0 = none
-  std::filesystem::path log_dir;     //!< NAME.log per job; empty = no logs
-  bool force = false;                //!< render even what is up to date
-  double memory_budget_gb = 0;       //!< bound on the sum of running memory_gb; 0 = 75% of RAM
+  int jobs = 0;                   //!< parallel jobs; 0 = number of cores
+  double timeout_s = 900;         //!< per job; <= 0 = none
+  std::filesystem::path log_dir;  //!< NAME.log per job; empty = no logs
+  bool force = false;             //!< render even what is up to date
+  double memory_budget_gb = 0;    //!< bound on the sum of running memory_gb; 0 = 75% of RAM
   std::function<void(const std::string&)> on_line;  //!< plain progress lines instead of stderr
   //! Workers to use before starting new ones, and to keep idle ones for the
   //! next call; null = workers live for this call only.

@@ -1,5 +1,7 @@
 #include "sherd/render/job_files.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cctype>
 #include <cstdint>
@@ -7,15 +9,14 @@
 #include <sstream>
 #include <vector>
 
-#include <fmt/format.h>
-
 namespace sherd {
 namespace {
 
 namespace fs = std::filesystem;
 
 std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(s.begin(), s.end(), s.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return s;
 }
 
@@ -39,7 +40,8 @@ std::string output_problem(const fs::path& file) {
   in.read(head.data(), static_cast<std::streamsize>(head.size()));
   if (size >= 84) {
     std::uint32_t n = 0;
-    for (int i = 3; i >= 0; --i) n = (n << 8) | static_cast<unsigned char>(head[80 + static_cast<size_t>(i)]);
+    for (int i = 3; i >= 0; --i)
+      n = (n << 8) | static_cast<unsigned char>(head[80 + static_cast<size_t>(i)]);
     if (84 + 50 * static_cast<std::uintmax_t>(n) == size) return "";
   }
   if (std::string(head.begin(), head.end()).rfind("solid", 0) == 0) {
@@ -57,7 +59,8 @@ void remove_temp_files(const fs::path& temp) {
   std::error_code ec;
   fs::remove(temp, ec);
   const std::string prefix = temp.filename().string();
-  for (const auto& entry : fs::directory_iterator(temp.parent_path().empty() ? "." : temp.parent_path(), ec)) {
+  for (const auto& entry :
+       fs::directory_iterator(temp.parent_path().empty() ? "." : temp.parent_path(), ec)) {
     if (entry.path().filename().string().rfind(prefix, 0) == 0) fs::remove(entry.path(), ec);
   }
 }

@@ -1,7 +1,7 @@
-#include "sherd/base/shell_quote.h"
 #include "sherd/render/process.h"
 
 #include <fcntl.h>
+#include <fmt/format.h>
 #include <poll.h>
 #include <signal.h>
 #include <spawn.h>
@@ -15,9 +15,8 @@
 #include <cstring>
 #include <vector>
 
-#include <fmt/format.h>
-
 #include "sherd/base/errors.h"
+#include "sherd/base/shell_quote.h"
 
 extern char** environ;
 
@@ -36,7 +35,8 @@ struct Pipe {
 
 Pipe make_pipe() {
   int fds[2];
-  if (::pipe2(fds, O_CLOEXEC) != 0) throw EngineError(fmt::format("cannot create a pipe: {}", std::strerror(errno)));
+  if (::pipe2(fds, O_CLOEXEC) != 0)
+    throw EngineError(fmt::format("cannot create a pipe: {}", std::strerror(errno)));
   return {fds[0], fds[1]};
 }
 
@@ -83,7 +83,8 @@ Child spawn_child(const std::vector<std::string>& argv, const SpawnOptions& opt)
   posix_spawnattr_setsigmask(&attr, &none);
   posix_spawnattr_setsigdefault(&attr, &defaults);
   posix_spawnattr_setpgroup(&attr, 0);
-  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP | POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF);
+  posix_spawnattr_setflags(&attr,
+                           POSIX_SPAWN_SETPGROUP | POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF);
 
   std::vector<char*> args;
   for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
@@ -149,14 +150,16 @@ CaptureResult run_capture(const std::vector<std::string>& argv, double timeout_s
   const auto deadline = Clock::now() + std::chrono::duration<double>(timeout_s);
   bool open = true;
   while (open) {
-    auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now()).count();
+    auto left =
+        std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now()).count();
     if (left <= 0) {
       result.timed_out = true;
       kill_child(child);
       return result;
     }
     pollfd p{child.out_fd, POLLIN, 0};
-    if (::poll(&p, 1, static_cast<int>(left)) > 0) open = read_available(child.out_fd, result.output);
+    if (::poll(&p, 1, static_cast<int>(left)) > 0)
+      open = read_available(child.out_fd, result.output);
   }
   // The pipe closed: the child is exiting (any lingering descendants are killed with its group).
   int status = 0;
@@ -177,16 +180,17 @@ std::optional<std::filesystem::path> find_on_path(const std::string& name) {
   while (true) {
     auto colon = rest.find(':');
     std::string_view dir = rest.substr(0, colon);
-    std::filesystem::path candidate = std::filesystem::path(dir.empty() ? std::string_view(".") : dir) / name;
+    std::filesystem::path candidate =
+        std::filesystem::path(dir.empty() ? std::string_view(".") : dir) / name;
     struct stat st {};
-    if (::stat(candidate.c_str(), &st) == 0 && S_ISREG(st.st_mode) && ::access(candidate.c_str(), X_OK) == 0)
+    if (::stat(candidate.c_str(), &st) == 0 && S_ISREG(st.st_mode) &&
+        ::access(candidate.c_str(), X_OK) == 0)
       return std::filesystem::absolute(candidate);
     if (colon == std::string_view::npos) break;
     rest.remove_prefix(colon + 1);
   }
   return std::nullopt;
 }
-
 
 std::string command_line(const std::vector<std::string>& argv) {
   std::string out;
@@ -202,7 +206,8 @@ std::string describe_wait_status(int status) {
   if (WIFSIGNALED(status)) {
     int sig = WTERMSIG(status);
     const char* abbrev = ::sigabbrev_np(sig);
-    return fmt::format("killed by SIG{} ({})", abbrev ? abbrev : std::to_string(sig), ::strsignal(sig));
+    return fmt::format("killed by SIG{} ({})", abbrev ? abbrev : std::to_string(sig),
+                       ::strsignal(sig));
   }
   return fmt::format("ended with wait status {}", status);
 }

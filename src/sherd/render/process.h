@@ -1,13 +1,13 @@
 #pragma once
 
-#include "sherd/base/shell_quote.h"
-
 #include <sys/types.h>
 
 #include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "sherd/base/shell_quote.h"
 
 namespace sherd {
 
@@ -52,7 +52,6 @@ CaptureResult run_capture(const std::vector<std::string>& argv, double timeout_s
 
 //! The absolute path of an executable `name` on $PATH, if there is one.
 std::optional<std::filesystem::path> find_on_path(const std::string& name);
-
 
 //! argv as one shell command line.
 std::string command_line(const std::vector<std::string>& argv);

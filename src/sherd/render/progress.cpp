@@ -1,10 +1,9 @@
 #include "sherd/render/progress.h"
 
+#include <fmt/format.h>
 #include <unistd.h>
 
 #include <cstdio>
-
-#include <fmt/format.h>
 
 namespace sherd {
 namespace {
@@ -53,11 +52,13 @@ void Progress::tick(const std::vector<std::string>& running) {
   double elapsed = std::chrono::duration<double>(now - start_).count();
   constexpr int width = 24;
   int filled = done_ * width / total_;
-  std::string eta = done_ > 0 ? "ETA " + clock_text(elapsed / done_ * (total_ - done_)) : "ETA --:--";
+  std::string eta =
+      done_ > 0 ? "ETA " + clock_text(elapsed / done_ * (total_ - done_)) : "ETA --:--";
   std::string names;
   for (const auto& n : running_) names += (names.empty() ? "" : " ") + n;
   if (names.size() > 40) names = names.substr(0, 37) + "...";
-  std::fprintf(stderr, "\r\033[K[%s%s] %d/%d  %s  %s  %s", std::string(static_cast<size_t>(filled), '#').c_str(),
+  std::fprintf(stderr, "\r\033[K[%s%s] %d/%d  %s  %s  %s",
+               std::string(static_cast<size_t>(filled), '#').c_str(),
                std::string(static_cast<size_t>(width - filled), '.').c_str(), done_, total_,
                clock_text(elapsed).c_str(), eta.c_str(), names.c_str());
   std::fflush(stderr);

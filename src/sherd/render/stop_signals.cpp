@@ -21,7 +21,8 @@ void on_stop_signal(int) {
 }  // namespace
 
 StopSignals::StopSignals() {
-  if (::pipe2(fds_, O_CLOEXEC | O_NONBLOCK) != 0) throw EngineError("cannot create a pipe for signal handling");
+  if (::pipe2(fds_, O_CLOEXEC | O_NONBLOCK) != 0)
+    throw EngineError("cannot create a pipe for signal handling");
   g_wake_fd = fds_[1];
   struct sigaction sa {};
   sa.sa_handler = on_stop_signal;

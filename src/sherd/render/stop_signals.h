@@ -21,7 +21,8 @@ class StopSignals {
  private:
   int fds_[2] = {-1, -1};
   bool stopped_ = false;
-  struct sigaction old_int_ {}, old_term_ {}, old_pipe_ {};
+  struct sigaction old_int_ {
+  }, old_term_{}, old_pipe_{};
 };
 
 }  // namespace sherd

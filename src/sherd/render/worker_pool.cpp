@@ -8,7 +8,8 @@
 namespace sherd {
 
 WorkerPool::WorkerPool(int size)
-    : size_(size > 0 ? size : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()))) {}
+    : size_(size > 0 ? size : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()))) {
+}
 
 WorkerPool::~WorkerPool() { stop(); }
 

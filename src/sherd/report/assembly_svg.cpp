@@ -9,11 +9,11 @@
 namespace sherd {
 namespace {
 
-
 //! Dots for the magnets, placed through the map ellipse pattern_svg drew (its
 //! centre and radii fix the projection's offset and scale).
 std::string magnet_dots(const std::string& svg, const AssemblySheet& sheet) {
-  // Plain finds, not std::regex: libstdc++'s regex recurses per character and overflows on long SVGs.
+  // Plain finds, not std::regex: libstdc++'s regex recurses per character and overflows on long
+  // SVGs.
   auto number_after = [&](std::size_t from, const std::string& key, double& value) {
     const std::size_t at = svg.find(key, from);
     if (at == std::string::npos) return false;
@@ -26,11 +26,13 @@ std::string magnet_dots(const std::string& svg, const AssemblySheet& sheet) {
       !number_after(e, "rx=\"", rx))
     return "";
   const double scale = rx / (2 * std::sqrt(2.0));
-  std::string out = "<g class=\"magnets\" fill=\"#1a4fd6\" stroke=\"white\" stroke-width=\"0.6\">\n";
+  std::string out =
+      "<g class=\"magnets\" fill=\"#1a4fd6\" stroke=\"white\" stroke-width=\"0.6\">\n";
   for (const AssemblyPiece& p : sheet.pieces)
     for (const Vec3& d : p.magnets) {
       const auto [x, y] = hammer_projection(d);
-      out += fmt::format("<circle cx=\"{:.2f}\" cy=\"{:.2f}\" r=\"3\"/>\n", cx + scale * x, cy - scale * y);
+      out += fmt::format("<circle cx=\"{:.2f}\" cy=\"{:.2f}\" r=\"3\"/>\n", cx + scale * x,
+                         cy - scale * y);
     }
   return out + "</g>\n";
 }
@@ -38,10 +40,14 @@ std::string magnet_dots(const std::string& svg, const AssemblySheet& sheet) {
 }  // namespace
 
 std::string polarity_rule() {
-  return "Every magnet in a piece sits with its NORTH face out of the hole (towards the core); every magnet in the "
-         "core sits with its SOUTH face out of the hole (towards the pieces). Mark each magnet's north face with a "
-         "pen (a compass needle's south end points at it) before gluing. Then every piece attracts at every core "
-         "position and no two pieces repel: a lost piece can be reprinted and fitted without sorting magnets.";
+  return "Every magnet in a piece sits with its NORTH face out of the hole (towards the core); "
+         "every magnet in the "
+         "core sits with its SOUTH face out of the hole (towards the pieces). Mark each magnet's "
+         "north face with a "
+         "pen (a compass needle's south end points at it) before gluing. Then every piece attracts "
+         "at every core "
+         "position and no two pieces repel: a lost piece can be reprinted and fitted without "
+         "sorting magnets.";
 }
 
 std::string assembly_html(const Pattern& pattern, const AssemblySheet& sheet) {
@@ -50,9 +56,12 @@ std::string assembly_html(const Pattern& pattern, const AssemblySheet& sheet) {
   opt.width = sheet.map_width;
   int magnets = 0, base = 0;
   for (int i = 0; i < count; ++i) {
-    const AssemblyPiece p = i < static_cast<int>(sheet.pieces.size()) ? sheet.pieces[i] : AssemblyPiece{};
+    const AssemblyPiece p =
+        i < static_cast<int>(sheet.pieces.size()) ? sheet.pieces[i] : AssemblyPiece{};
     opt.highlight.push_back(p.base);
-    opt.notes.push_back(!p.printed ? "no piece" : p.base ? "base" : fmt::format("{} mag.", p.magnets.size()));
+    opt.notes.push_back(!p.printed ? "no piece"
+                        : p.base   ? "base"
+                                   : fmt::format("{} mag.", p.magnets.size()));
     magnets += static_cast<int>(p.magnets.size());
     base += p.base ? 1 : 0;
   }
@@ -62,23 +71,32 @@ std::string assembly_html(const Pattern& pattern, const AssemblySheet& sheet) {
   svg.erase(0, svg.find("<svg"));  // inline: no XML declaration
   std::string html = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
   html += fmt::format("<title>{} — assembly sheet</title>\n", xml_escape(sheet.title));
-  html += "<style>body{font-family:sans-serif;margin:2em;max-width:60em}table{border-collapse:collapse}"
-          "td,th{border:1px solid #999;padding:0.2em 0.6em;text-align:left}tr.base{background:#fde8e8}"
-          ".rule{border:2px solid #1a4fd6;padding:0.6em;margin:1em 0}</style>\n</head>\n<body>\n";
+  html +=
+      "<style>body{font-family:sans-serif;margin:2em;max-width:60em}table{border-collapse:collapse}"
+      "td,th{border:1px solid #999;padding:0.2em 0.6em;text-align:left}tr.base{background:#fde8e8}"
+      ".rule{border:2px solid #1a4fd6;padding:0.6em;margin:1em 0}</style>\n</head>\n<body>\n";
   html += fmt::format("<h1>{} — assembly sheet</h1>\n", xml_escape(sheet.title));
-  html += fmt::format("<p>{} pieces of a {} pattern (seed {}); {} base pieces ({}), outlined in red; {} magnet pairs, "
-                      "shown as blue dots. Each piece's number is engraved on its inner face.</p>\n",
-                      count, xml_escape(pattern.kind), pattern.seed, base,
-                      sheet.base_fused ? "fused to the core" : "printed separately: glue them to the core first",
-                      magnets);
+  html += fmt::format(
+      "<p>{} pieces of a {} pattern (seed {}); {} base pieces ({}), outlined in red; {} magnet "
+      "pairs, "
+      "shown as blue dots. Each piece's number is engraved on its inner face.</p>\n",
+      count, xml_escape(pattern.kind), pattern.seed, base,
+      sheet.base_fused ? "fused to the core" : "printed separately: glue them to the core first",
+      magnets);
   html += "<figure>\n" + svg + "</figure>\n";
   html += "<p class=\"rule\"><b>Polarity.</b> " + xml_escape(polarity_rule()) + "</p>\n";
-  html += "<table>\n<tr><th>Piece</th><th>Role</th><th>Magnets</th><th>Reprint</th><th>Note</th></tr>\n";
+  html +=
+      "<table>\n<tr><th>Piece</th><th>Role</th><th>Magnets</th><th>Reprint</th><th>Note</th></"
+      "tr>\n";
   for (int i = 0; i < count; ++i) {
-    const AssemblyPiece p = i < static_cast<int>(sheet.pieces.size()) ? sheet.pieces[i] : AssemblyPiece{};
+    const AssemblyPiece p =
+        i < static_cast<int>(sheet.pieces.size()) ? sheet.pieces[i] : AssemblyPiece{};
     const std::string name = piece_name(i, count), number = name.substr(6);
-    html += fmt::format("<tr{}><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n", p.base ? " class=\"base\"" : "",
-                        number, !p.printed ? "none (no material)" : p.base ? "base" : "magnets",
+    html += fmt::format("<tr{}><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+                        p.base ? " class=\"base\"" : "", number,
+                        !p.printed ? "none (no material)"
+                        : p.base   ? "base"
+                                   : "magnets",
                         p.base || !p.printed ? "—" : std::to_string(p.magnets.size()),
                         p.printed ? "stl/" + name + ".stl" : "—", xml_escape(p.note));
   }

@@ -3,25 +3,25 @@
 #include <string>
 #include <vector>
 
-#include "sherd/fracture/pattern.h"
 #include "sherd/base/vec3.h"
+#include "sherd/fracture/pattern.h"
 
 namespace sherd {
 
 //! One row of the assembly sheet, by fragment index.
 struct AssemblyPiece {
-  bool base = false;                 //!< a fixed base piece (glued or fused), no magnets
-  bool printed = true;               //!< false when the sector holds no material (no piece)
-  std::vector<Vec3> magnets;         //!< hole directions from O (unit vectors)
-  std::string note;                  //!< free text for the table (e.g. a magnet problem); may be empty
+  bool base = false;          //!< a fixed base piece (glued or fused), no magnets
+  bool printed = true;        //!< false when the sector holds no material (no piece)
+  std::vector<Vec3> magnets;  //!< hole directions from O (unit vectors)
+  std::string note;           //!< free text for the table (e.g. a magnet problem); may be empty
 };
 
 //! What the sheet shows besides the pattern.
 struct AssemblySheet {
-  std::string title;                 //!< e.g. the puzzle name
-  std::vector<AssemblyPiece> pieces; //!< one per fragment, in pattern order
-  bool base_fused = false;           //!< base pieces are part of the core print
-  double map_width = 900;            //!< px
+  std::string title;                  //!< e.g. the puzzle name
+  std::vector<AssemblyPiece> pieces;  //!< one per fragment, in pattern order
+  bool base_fused = false;            //!< base pieces are part of the core print
+  double map_width = 900;             //!< px
 };
 
 //! The polarity rule printed on the sheet: every piece magnet one way, every

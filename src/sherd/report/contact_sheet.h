@@ -8,11 +8,11 @@ namespace sherd {
 
 //! What the contact sheet shows.
 struct ContactSheetOptions {
-  int top = 8;             //!< best candidates shown
-  int rejected = 4;        //!< best-scoring rejected candidates shown after them
+  int top = 8;       //!< best candidates shown
+  int rejected = 4;  //!< best-scoring rejected candidates shown after them
   int columns = 4;
-  double tile_width = 320; //!< px per pattern map
-  std::string title;       //!< caption of the sheet
+  double tile_width = 320;  //!< px per pattern map
+  std::string title;        //!< caption of the sheet
 };
 
 //! An SVG sheet like the paper's Fig. 10: the top candidates and a few

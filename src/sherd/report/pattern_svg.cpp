@@ -1,10 +1,10 @@
 #include "sherd/report/pattern_svg.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-
-#include <fmt/format.h>
 
 #include "sherd/fracture/sphere.h"
 
@@ -41,7 +41,8 @@ std::vector<Vec3> sampled_ring(const std::vector<Vec3>& outline) {
     const Vec3& a = outline[i];
     const Vec3& b = outline[(i + 1) % outline.size()];
     const int steps = std::max(1, static_cast<int>(std::ceil(arc_length(a, b) / kStep)));
-    for (int k = 0; k < steps; ++k) ring.push_back(normalized(a * (1.0 - k / double(steps)) + b * (k / double(steps))));
+    for (int k = 0; k < steps; ++k)
+      ring.push_back(normalized(a * (1.0 - k / double(steps)) + b * (k / double(steps))));
   }
   return ring;
 }
@@ -101,7 +102,8 @@ std::vector<std::vector<Point>> map_rings(const std::vector<Vec3>& outline) {
         const double gap = std::fmod(chains[k].s_in - c.s_out + 4, 2);
         if (gap < best) best = gap, next = k;
       }
-      for (double s = kStep / kPi * 2; s < best; s += kStep / kPi * 2) out.push_back(rim_point(c.s_out + s));
+      for (double s = kStep / kPi * 2; s < best; s += kStep / kPi * 2)
+        out.push_back(rim_point(c.s_out + s));
       cur = next;
     }
     rings.push_back(std::move(out));
@@ -119,7 +121,6 @@ double shoelace(const std::vector<Point>& ring) {
   return a / 2;
 }
 
-
 // Soft, well separated colours: golden-angle hues at high lightness.
 std::string soft_colour(int i) {
   const double h = std::fmod(i * 137.50776405, 360.0);
@@ -127,12 +128,18 @@ std::string soft_colour(int i) {
   const double c = (1 - std::abs(2 * l - 1)) * s;
   const double x = c * (1 - std::abs(std::fmod(h / 60, 2) - 1));
   double r = 0, g = 0, b = 0;
-  if (h < 60) r = c, g = x;
-  else if (h < 120) r = x, g = c;
-  else if (h < 180) g = c, b = x;
-  else if (h < 240) g = x, b = c;
-  else if (h < 300) r = x, b = c;
-  else r = c, b = x;
+  if (h < 60)
+    r = c, g = x;
+  else if (h < 120)
+    r = x, g = c;
+  else if (h < 180)
+    g = c, b = x;
+  else if (h < 240)
+    g = x, b = c;
+  else if (h < 300)
+    r = x, b = c;
+  else
+    r = c, b = x;
   const double m = l - c / 2;
   auto byte = [&](double v) { return static_cast<int>(std::lround((v + m) * 255)); };
   return fmt::format("#{:02x}{:02x}{:02x}", byte(r), byte(g), byte(b));
@@ -144,12 +151,23 @@ std::string xml_escape(const std::string& text) {
   std::string out;
   for (char c : text) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&apos;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -169,17 +187,22 @@ std::string pattern_svg(const Pattern& pattern, const SvgOptions& options) {
   const double title_h = options.title.empty() ? 0 : 28;
   const double cx = options.width / 2, cy = title_h + margin + kSqrt2 * scale;
   const double height = title_h + 2 * margin + 2 * kSqrt2 * scale;
-  auto px = [&](const Point& p) { return fmt::format("{:.2f},{:.2f}", cx + scale * p.first, cy - scale * p.second); };
+  auto px = [&](const Point& p) {
+    return fmt::format("{:.2f},{:.2f}", cx + scale * p.first, cy - scale * p.second);
+  };
 
   const int count = static_cast<int>(pattern.fragments.size());
   std::string svg = fmt::format(
       "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-      "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{0:.0f}\" height=\"{1:.0f}\" viewBox=\"0 0 {0:.0f} {1:.0f}\">\n"
+      "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{0:.0f}\" height=\"{1:.0f}\" viewBox=\"0 "
+      "0 {0:.0f} {1:.0f}\">\n"
       "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n",
       options.width, height);
   if (!options.title.empty())
-    svg += fmt::format("<text x=\"{:.1f}\" y=\"22\" text-anchor=\"middle\" font-family=\"sans-serif\" "
-                       "font-size=\"18\">{}</text>\n", cx, xml_escape(options.title));
+    svg += fmt::format(
+        "<text x=\"{:.1f}\" y=\"22\" text-anchor=\"middle\" font-family=\"sans-serif\" "
+        "font-size=\"18\">{}</text>\n",
+        cx, xml_escape(options.title));
   svg += "<g stroke=\"#333\" stroke-width=\"0.8\" stroke-linejoin=\"round\">\n";
   for (int i = 0; i < count; ++i) {
     const std::vector<std::vector<Point>> rings = map_rings(pattern.fragments[i].outline);
@@ -188,33 +211,47 @@ std::string pattern_svg(const Pattern& pattern, const SvgOptions& options) {
     std::string d;
     if (signed_area < 0) {  // a single clockwise ring: the fragment is the rest of the map
       d += "M";
-      for (double s = 0; s < 2; s += kStep / kPi * 2) { d += ' '; d += px(rim_point(s)); }
+      for (double s = 0; s < 2; s += kStep / kPi * 2) {
+        d += ' ';
+        d += px(rim_point(s));
+      }
       d += " Z ";
     }
     for (const auto& r : rings) {
       d += "M";
-      for (const Point& p : r) { d += ' '; d += px(p); }
+      for (const Point& p : r) {
+        d += ' ';
+        d += px(p);
+      }
       d += " Z ";
     }
     const bool bold = i < static_cast<int>(options.highlight.size()) && options.highlight[i];
-    svg += fmt::format("<path class=\"fragment\" data-piece=\"{}\" fill=\"{}\" fill-rule=\"evenodd\"{} d=\"{}\"/>\n",
-                       piece_name(i, count).substr(6), soft_colour(i),
-                       bold ? " stroke=\"#b00\" stroke-width=\"2.2\"" : "", d);
+    svg += fmt::format(
+        "<path class=\"fragment\" data-piece=\"{}\" fill=\"{}\" fill-rule=\"evenodd\"{} "
+        "d=\"{}\"/>\n",
+        piece_name(i, count).substr(6), soft_colour(i),
+        bold ? " stroke=\"#b00\" stroke-width=\"2.2\"" : "", d);
   }
   svg += "</g>\n";
-  svg += fmt::format("<ellipse cx=\"{:.2f}\" cy=\"{:.2f}\" rx=\"{:.2f}\" ry=\"{:.2f}\" fill=\"none\" stroke=\"black\" "
-                     "stroke-width=\"1.5\"/>\n", cx, cy, 2 * kSqrt2 * scale, kSqrt2 * scale);
+  svg += fmt::format(
+      "<ellipse cx=\"{:.2f}\" cy=\"{:.2f}\" rx=\"{:.2f}\" ry=\"{:.2f}\" fill=\"none\" "
+      "stroke=\"black\" "
+      "stroke-width=\"1.5\"/>\n",
+      cx, cy, 2 * kSqrt2 * scale, kSqrt2 * scale);
   // About a third of a typical fragment's width on the map.
   const double font = std::clamp(0.3 * scale * std::sqrt(4 * kPi / std::max(count, 1)), 6.0, 16.0);
-  svg += fmt::format("<g font-family=\"sans-serif\" text-anchor=\"middle\" font-size=\"{:.1f}\">\n", font);
+  svg += fmt::format("<g font-family=\"sans-serif\" text-anchor=\"middle\" font-size=\"{:.1f}\">\n",
+                     font);
   for (int i = 0; i < count; ++i) {
     const Point p = hammer_projection(pattern.fragments[i].site);
     const double x = cx + scale * p.first, y = cy - scale * p.second;
     svg += fmt::format("<text x=\"{:.2f}\" y=\"{:.2f}\" dy=\"0.35em\">{}</text>\n", x, y,
                        piece_name(i, count).substr(6));
     if (i < static_cast<int>(options.notes.size()) && !options.notes[i].empty())
-      svg += fmt::format("<text x=\"{:.2f}\" y=\"{:.2f}\" dy=\"0.35em\" font-size=\"{:.1f}\" fill=\"#555\">{}</text>\n",
-                         x, y + font, 0.7 * font, xml_escape(options.notes[i]));
+      svg += fmt::format(
+          "<text x=\"{:.2f}\" y=\"{:.2f}\" dy=\"0.35em\" font-size=\"{:.1f}\" "
+          "fill=\"#555\">{}</text>\n",
+          x, y + font, 0.7 * font, xml_escape(options.notes[i]));
   }
   svg += "</g>\n</svg>\n";
   return svg;

@@ -4,17 +4,17 @@
 #include <utility>
 #include <vector>
 
-#include "sherd/fracture/pattern.h"
 #include "sherd/base/vec3.h"
+#include "sherd/fracture/pattern.h"
 
 namespace sherd {
 
 //! What pattern_svg draws besides the fragments.
 struct SvgOptions {
-  double width = 900;               //!< image width in px; the height follows
-  std::vector<std::string> notes;   //!< extra text under each piece number; may be empty
-  std::vector<bool> highlight;      //!< pieces to outline boldly (e.g. base pieces); may be empty
-  std::string title;                //!< caption above the map
+  double width = 900;              //!< image width in px; the height follows
+  std::vector<std::string> notes;  //!< extra text under each piece number; may be empty
+  std::vector<bool> highlight;     //!< pieces to outline boldly (e.g. base pieces); may be empty
+  std::string title;               //!< caption above the map
 };
 
 //! Hammer projection of unit vector v (z up, longitude 0 at +x, seam at -x):

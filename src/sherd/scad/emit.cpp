@@ -1,12 +1,13 @@
 #include "sherd/scad/emit.h"
 
+#include <fmt/format.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
-#include <fmt/format.h>
 #include <fstream>
 #include <sstream>
-#include <unistd.h>
 
 #include "sherd/base/errors.h"
 #include "sherd/puzzle/cap_triangulation.h"
@@ -17,14 +18,16 @@ namespace sherd {
 namespace {
 
 std::string vec(const Vec3& v, int digits) {
-  return fmt::format("[{}, {}, {}]", scad_number(v.x, digits), scad_number(v.y, digits), scad_number(v.z, digits));
+  return fmt::format("[{}, {}, {}]", scad_number(v.x, digits), scad_number(v.y, digits),
+                     scad_number(v.z, digits));
 }
 
 //! Every line of text as a `// ` comment line.
 std::string comment_lines(const std::string& text) {
   std::string out;
   std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) out += line.empty() ? "//\n" : "// " + line + "\n";
+  for (std::string line; std::getline(in, line);)
+    out += line.empty() ? "//\n" : "// " + line + "\n";
   return out;
 }
 
@@ -48,17 +51,21 @@ std::string piece_scad(const PieceScad& p) {
   const SectorGeometry& g = p.sector;
   const int n = g.outline_size;
   if (n < 3 || static_cast<int>(g.cap_directions.size()) < n || g.cap_triangles.empty())
-    throw GeometryError(fmt::format("{}: sector has no cap triangulation; run sector_geometry() first", p.name));
+    throw GeometryError(
+        fmt::format("{}: sector has no cap triangulation; run sector_geometry() first", p.name));
   const int digits = digits_for(g);
   std::string s;
-  s += fmt::format("// {}: fragment {} of {} of a {} pattern, seed {}.\n", p.name, p.index + 1, p.count,
-                   p.pattern_kind, p.seed);
-  s += fmt::format("// Made with r_near = {}, r_far = {}, kerf = {}, shell {}.\n", scad_number(g.r_near),
-                   scad_number(g.r_far), scad_number(p.kerf), scad_string_literal(p.shell_path));
+  s += fmt::format("// {}: fragment {} of {} of a {} pattern, seed {}.\n", p.name, p.index + 1,
+                   p.count, p.pattern_kind, p.seed);
+  s += fmt::format("// Made with r_near = {}, r_far = {}, kerf = {}, shell {}.\n",
+                   scad_number(g.r_near), scad_number(g.r_far), scad_number(p.kerf),
+                   scad_string_literal(p.shell_path));
   s += comment_lines(p.comment);
-  s += "// Edit the points and re-render with `make stl/" + p.name + ".stl` in the output folder.\n\n";
+  s += "// Edit the points and re-render with `make stl/" + p.name +
+       ".stl` in the output folder.\n\n";
   s += "use <puzzle.scad>\ninclude <params.scad>\n\n";
-  s += "// Fragment outline: unit vectors from the centre O, counter-clockwise seen from outside.\n";
+  s +=
+      "// Fragment outline: unit vectors from the centre O, counter-clockwise seen from outside.\n";
   for (int i = 0; i < n; ++i) s += fmt::format("p{} = {};\n", i, vec(g.cap_directions[i], digits));
   s += "outline = [";
   for (int i = 0; i < n; ++i) s += fmt::format("{}p{}", i ? ", " : "", i);
@@ -66,21 +73,26 @@ std::string piece_scad(const PieceScad& p) {
   s += "// Steiner points inside the outline, so the flat caps stay close to spheres.\n";
   s += "steiner = [";
   for (std::size_t i = n; i < g.cap_directions.size(); ++i)
-    s += fmt::format("{}\n  {}", i > static_cast<std::size_t>(n) ? "," : "", vec(g.cap_directions[i], digits));
+    s += fmt::format("{}\n  {}", i > static_cast<std::size_t>(n) ? "," : "",
+                     vec(g.cap_directions[i], digits));
   s += g.cap_directions.size() > static_cast<std::size_t>(n) ? "\n];\n" : "];\n";
   s += "// Cap triangles over concat(outline, steiner), counter-clockwise seen from outside.\n";
   s += "cap = [";
   for (std::size_t i = 0; i < g.cap_triangles.size(); ++i) {
     const auto& t = g.cap_triangles[i];
-    s += fmt::format("{}[{}, {}, {}]", i == 0 ? "" : (i % 8 == 0 ? ",\n  " : ", "), t[0], t[1], t[2]);
+    s += fmt::format("{}[{}, {}, {}]", i == 0 ? "" : (i % 8 == 0 ? ",\n  " : ", "), t[0], t[1],
+                     t[2]);
   }
   s += "];\n\n";
   std::string extra;
   if (!p.holes.empty()) {
-    s += "// Magnet holes: [axis, r0, r1, radius], from r0 (inside the inner face) to the bottom at r1, mm from O;\n"
+    s += "// Magnet holes: [axis, r0, r1, radius], from r0 (inside the inner face) to the bottom "
+         "at r1, mm from O;\n"
          "// magnet_hole_r is in params.scad.\n";
-    s += "holes = " + holes_scad(p.holes, p.magnet_hole_radius ? kMagnetHoleRadius : "",
-                                 p.magnet_hole_radius.value_or(0)) + ";\n";
+    s += "holes = " +
+         holes_scad(p.holes, p.magnet_hole_radius ? kMagnetHoleRadius : "",
+                    p.magnet_hole_radius.value_or(0)) +
+         ";\n";
     extra += ", holes = holes";
   }
   if (!p.paper_holes.empty()) {
@@ -99,22 +111,26 @@ std::string piece_scad(const PieceScad& p) {
   }
   std::string solid = "shell_file";
   if (!p.chunk_path.empty()) {
-    s += fmt::format("// The shell within {} mm of this sector's walls, cut by sherd so the import is small;\n"
-                     "// to move the outline further than that, write shell_file instead of chunk_file.\n",
-                     scad_number(p.chunk_margin));
+    s += fmt::format(
+        "// The shell within {} mm of this sector's walls, cut by sherd so the import is small;\n"
+        "// to move the outline further than that, write shell_file instead of chunk_file.\n",
+        scad_number(p.chunk_margin));
     s += "chunk_file = " + scad_string_literal(p.chunk_path) + ";\n";
     solid = "chunk_file";
   }
-  s += "sherd_piece(" + solid + ", concat(outline, steiner), cap, len(outline), r_near, r_far, kerf" + extra + ");\n";
+  s += "sherd_piece(" + solid +
+       ", concat(outline, steiner), cap, len(outline), r_near, r_far, kerf" + extra + ");\n";
   return s;
 }
 
 std::string params_scad(const ParamsScad& p) {
   if (!(p.r_near > 0 && p.r_far > p.r_near))
-    throw ConfigError(fmt::format("params.scad: need 0 < r_near < r_far, got r_near = {}, r_far = {}", p.r_near,
-                                  p.r_far));
-  if (!(p.kerf >= 0)) throw ConfigError(fmt::format("params.scad: kerf = {} must be 0 or more", p.kerf));
-  std::string s = "// params.scad: parameters shared by every piece; edit here to change them all.\n";
+    throw ConfigError(fmt::format(
+        "params.scad: need 0 < r_near < r_far, got r_near = {}, r_far = {}", p.r_near, p.r_far));
+  if (!(p.kerf >= 0))
+    throw ConfigError(fmt::format("params.scad: kerf = {} must be 0 or more", p.kerf));
+  std::string s =
+      "// params.scad: parameters shared by every piece; edit here to change them all.\n";
   s += comment_lines(p.comment);
   s += "\n// The shell (the artefact's 10 mm skin), relative to this folder.\n";
   s += fmt::format("shell_file = {};\n", scad_string_literal(p.shell_path));
@@ -125,22 +141,29 @@ std::string params_scad(const ParamsScad& p) {
   if (p.magnet_hole_radius) {
     s += "// Magnet hole radius, mm: (magnets.diameter + magnets.diameter_clearance) / 2; each\n"
          "// hole is a prism around that circle (so the magnet always fits). The holes name it.\n";
-    s += fmt::format("{} = {};\n", kMagnetHoleRadius, scad_number(*p.magnet_hole_radius, kHoleDigits));
+    s += fmt::format("{} = {};\n", kMagnetHoleRadius,
+                     scad_number(*p.magnet_hole_radius, kHoleDigits));
   }
   for (const auto& [name, value] : p.extra) {
     const bool ok = !name.empty() && !std::isdigit(static_cast<unsigned char>(name[0])) &&
-                    std::all_of(name.begin(), name.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
-    if (!ok) throw ConfigError(fmt::format("params.scad: \"{}\" is not an OpenSCAD variable name", name));
+                    std::all_of(name.begin(), name.end(), [](char c) {
+                      return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+                    });
+    if (!ok)
+      throw ConfigError(fmt::format("params.scad: \"{}\" is not an OpenSCAD variable name", name));
     s += fmt::format("{} = {};\n", name, scad_number(value));
   }
   return s;
 }
 
 void write_text_atomic(const std::filesystem::path& path, const std::string& text) {
-  const std::filesystem::path tmp = path.string() + fmt::format(".tmp{}", static_cast<long>(::getpid()));
+  const std::filesystem::path tmp =
+      path.string() + fmt::format(".tmp{}", static_cast<long>(::getpid()));
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw OutputError(fmt::format("cannot write {}: check that its folder exists and is writable", tmp.string()));
+    if (!out)
+      throw OutputError(fmt::format("cannot write {}: check that its folder exists and is writable",
+                                    tmp.string()));
     out << text;
     out.close();
     if (!out) {
@@ -152,7 +175,8 @@ void write_text_atomic(const std::filesystem::path& path, const std::string& tex
   std::filesystem::rename(tmp, path, ec);
   if (ec) {
     std::remove(tmp.c_str());
-    throw OutputError(fmt::format("cannot rename {} to {}: {}", tmp.string(), path.string(), ec.message()));
+    throw OutputError(
+        fmt::format("cannot rename {} to {}: {}", tmp.string(), path.string(), ec.message()));
   }
 }
 

@@ -1,7 +1,8 @@
 #include "sherd/scad/escape.h"
 
-#include <cmath>
 #include <fmt/format.h>
+
+#include <cmath>
 
 #include "sherd/base/errors.h"
 
@@ -11,7 +12,11 @@ namespace {
 //! Length of the UTF-8 sequence starting at s[i], or 0 if it is not valid UTF-8.
 std::size_t utf8_length(const std::string& s, std::size_t i) {
   const auto c = static_cast<unsigned char>(s[i]);
-  std::size_t len = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xe ? 3 : (c >> 3) == 0x1e ? 4 : 0;
+  std::size_t len = c < 0x80           ? 1
+                    : (c >> 5) == 0x6  ? 2
+                    : (c >> 4) == 0xe  ? 3
+                    : (c >> 3) == 0x1e ? 4
+                                       : 0;
   if (len == 0 || i + len > s.size()) return 0;
   std::uint32_t cp = len == 1 ? c : len == 2 ? (c & 0x1fu) : len == 3 ? (c & 0x0fu) : (c & 0x07u);
   for (std::size_t k = 1; k < len; ++k) {
@@ -33,20 +38,31 @@ std::string scad_string_literal(const std::string& text) {
     const char c = text[i];
     const std::size_t len = utf8_length(text, i);
     if (len == 0)
-      throw OutputError(fmt::format("path \"{}\" is not valid UTF-8, which OpenSCAD cannot read; rename the file",
-                                    text));
+      throw OutputError(fmt::format(
+          "path \"{}\" is not valid UTF-8, which OpenSCAD cannot read; rename the file", text));
     if (len > 1) {
       out.append(text, i, len);  // OpenSCAD reads its source as UTF-8
       i += len;
       continue;
     }
     switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\t': out += "\\t"; break;
-      case '\n': out += "\\n"; break;
-      case '\r': out += "\\r"; break;
-      case '\0': throw OutputError("a path written into a .scad file holds a NUL byte");
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
+      case '\0':
+        throw OutputError("a path written into a .scad file holds a NUL byte");
       default:
         if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
           out += fmt::format("\\x{:02x}", static_cast<unsigned>(static_cast<unsigned char>(c)));
@@ -60,7 +76,8 @@ std::string scad_string_literal(const std::string& text) {
 }
 
 std::string scad_number(double value, int digits) {
-  if (!std::isfinite(value)) throw OutputError(fmt::format("cannot write the number {} into a .scad file", value));
+  if (!std::isfinite(value))
+    throw OutputError(fmt::format("cannot write the number {} into a .scad file", value));
   if (std::abs(value) < 1e-12) return "0";
   return fmt::format("{:.{}g}", value, digits);
 }

@@ -1,12 +1,13 @@
-#include "sherd/base/shell_quote.h"
 #include "sherd/scad/makefile.h"
+
+#include <fmt/format.h>
 
 #include <algorithm>
 #include <cctype>
 #include <string_view>
-#include <fmt/format.h>
 
 #include "sherd/base/errors.h"
+#include "sherd/base/shell_quote.h"
 
 namespace sherd {
 namespace {
@@ -16,16 +17,16 @@ namespace {
 void check_make_word(const std::string& word, const char* what) {
   const bool ok = !word.empty() && word.find("..") == std::string::npos && word.front() != '/' &&
                   std::all_of(word.begin(), word.end(), [](char c) {
-                    return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.' ||
-                           c == '/' || c == '+';
+                    return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' ||
+                           c == '.' || c == '/' || c == '+';
                   });
   if (!ok)
-    throw OutputError(fmt::format("Makefile: {} \"{}\" must be a relative name of letters, digits and _ - . / +",
-                                  what, word));
+    throw OutputError(
+        fmt::format("Makefile: {} \"{}\" must be a relative name of letters, digits and _ - . / +",
+                    what, word));
 }
 
 }  // namespace
-
 
 std::string output_makefile(const MakefileSpec& spec) {
   if (spec.targets.empty()) throw OutputError("Makefile: no targets to render");
@@ -37,7 +38,8 @@ std::string output_makefile(const MakefileSpec& spec) {
     throw OutputError("Makefile: the engine command must be one line");
   // In a make variable, $ starts a reference and # a comment.
   std::string engine;
-  for (char c : spec.engine_command) engine += c == '$' ? std::string("$$") : c == '#' ? std::string("\\#") : std::string(1, c);
+  for (char c : spec.engine_command)
+    engine += c == '$' ? std::string("$$") : c == '#' ? std::string("\\#") : std::string(1, c);
 
   std::string s;
   s += "# Renders every scad/X.scad to stl/X.stl; written by sherd, runs without it:\n";
@@ -47,7 +49,8 @@ std::string output_makefile(const MakefileSpec& spec) {
   s += "# Each STL is written to a temporary file and renamed, so an interrupted or\n";
   s += "# failed render never leaves a half-written STL; logs/X.log keeps the output.\n\n";
   s += "OPENSCAD ?= " + engine + "\n";
-  s += "# Node parses every certificate NODE_EXTRA_CA_CERTS names when it starts; the engine needs none.\n";
+  s += "# Node parses every certificate NODE_EXTRA_CA_CERTS names when it starts; the engine needs "
+       "none.\n";
   s += "unexport NODE_EXTRA_CA_CERTS\n\n";
   s += "TARGETS :=";
   for (const auto& t : spec.targets) s += " " + t;
@@ -57,7 +60,8 @@ std::string output_makefile(const MakefileSpec& spec) {
   s += "all: $(TARGETS:%=stl/%.stl)\n\n";
   s += "stl/%.stl: scad/%.scad $(SHARED) | stl logs\n";
   s += "\t@echo \"render $*\"\n";
-  s += "\t@$(OPENSCAD) -o stl/$*.tmp.stl scad/$*.scad > logs/$*.log 2>&1 && mv -f stl/$*.tmp.stl $@ \\\n";
+  s += "\t@$(OPENSCAD) -o stl/$*.tmp.stl scad/$*.scad > logs/$*.log 2>&1 && mv -f stl/$*.tmp.stl "
+       "$@ \\\n";
   s += "\t  || { rm -f stl/$*.tmp.stl; echo \"failed: $* (see logs/$*.log)\" >&2; exit 1; }\n\n";
   if (!spec.mesh_targets.empty()) {
     // Intermediate solids (the shell) that the pieces import: rendered first, the same way.
@@ -67,11 +71,13 @@ std::string output_makefile(const MakefileSpec& spec) {
     for (const auto& i : spec.mesh_inputs) s += " " + i;
     s += "\n\n$(MESH_TARGETS:%=mesh/%.stl): mesh/%.stl: scad/%.scad $(MESH_INPUTS) | logs\n";
     s += "\t@echo \"render $*\"\n";
-    s += "\t@$(OPENSCAD) -o mesh/$*.tmp.stl scad/$*.scad > logs/$*.log 2>&1 && mv -f mesh/$*.tmp.stl $@ \\\n";
+    s += "\t@$(OPENSCAD) -o mesh/$*.tmp.stl scad/$*.scad > logs/$*.log 2>&1 && mv -f "
+         "mesh/$*.tmp.stl $@ \\\n";
     s += "\t  || { rm -f mesh/$*.tmp.stl; echo \"failed: $* (see logs/$*.log)\" >&2; exit 1; }\n\n";
   }
   if (!spec.target_inputs.empty()) {
-    // Per-target inputs (the chunk of the shell a piece imports): extra prerequisites of the rule above.
+    // Per-target inputs (the chunk of the shell a piece imports): extra prerequisites of the rule
+    // above.
     for (const auto& [target, inputs] : spec.target_inputs) {
       check_make_word(target, "target");
       s += "stl/" + target + ".stl:";
@@ -86,11 +92,14 @@ std::string output_makefile(const MakefileSpec& spec) {
   if (!spec.chunk_source.empty()) {
     check_make_word(spec.chunk_source, "chunk source");
     s += "# mesh/chunks/X.stl is the shell near piece X's sector, cut by `sherd plan` so that the\n"
-         "# piece imports less. When " + spec.chunk_source + " is newer, a chunk becomes a copy of the\n"
+         "# piece imports less. When " +
+         spec.chunk_source +
+         " is newer, a chunk becomes a copy of the\n"
          "# whole shell: the same piece, rendered more slowly, until `sherd plan` cuts it again.\n";
     s += "mesh/chunks/%.stl: " + spec.chunk_source + "\n";
     s += "\t@echo \"chunk $* (a copy of the whole shell)\"\n";
-    s += "\t@cp " + spec.chunk_source + " mesh/chunks/$*.tmp.stl && mv -f mesh/chunks/$*.tmp.stl $@\n\n";
+    s += "\t@cp " + spec.chunk_source +
+         " mesh/chunks/$*.tmp.stl && mv -f mesh/chunks/$*.tmp.stl $@\n\n";
   }
   s += "stl logs:\n\tmkdir -p $@\n\n";
   s += "clean:\n\trm -f $(TARGETS:%=stl/%.stl) $(TARGETS:%=stl/%.tmp.stl)\n";

@@ -10,10 +10,11 @@ namespace sherd {
 
 //! Paths as the emitted .scad files name them (relative to the scad/ folder).
 struct ShellScadPaths {
-  std::string library = "shell_lib.scad";         //!< copy of scad-templates/shell.scad (shell_library_scad())
-  std::string outer = "../mesh/outer.stl";         //!< ShellSurfaces::outer
-  std::string inner = "../mesh/inner.stl";         //!< ShellSurfaces::inner
-  std::string core = "../mesh/core_surface.stl";   //!< ShellSurfaces::core
+  std::string library =
+      "shell_lib.scad";  //!< copy of scad-templates/shell.scad (shell_library_scad())
+  std::string outer = "../mesh/outer.stl";        //!< ShellSurfaces::outer
+  std::string inner = "../mesh/inner.stl";        //!< ShellSurfaces::inner
+  std::string core = "../mesh/core_surface.stl";  //!< ShellSurfaces::core
 };
 
 //! What the plan cuts into (or adds to) the core besides its layout.
@@ -23,7 +24,7 @@ struct CoreCuts {
   //! Base pieces fused to the core: the sector_mesh() of each; the core gains
   //! the artefact's solid (outer surface) within them.
   std::vector<TriMesh> fused;
-  std::vector<TriMesh> grooves;            //!< guide_line_grooves(); empty = none
+  std::vector<TriMesh> grooves;  //!< guide_line_grooves(); empty = none
 };
 
 //! The library text (scad-templates/shell.scad, embedded at build time).

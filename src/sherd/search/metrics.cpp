@@ -1,12 +1,12 @@
 #include "sherd/search/metrics.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <numbers>
 #include <thread>
-
-#include <fmt/format.h>
 
 #include "sherd/base/errors.h"
 #include "sherd/fracture/sphere.h"
@@ -36,7 +36,10 @@ int cube_cell(const Vec3& d, int n) {
   double m = comp(d, a);
   int f = 2 * a + (m < 0 ? 1 : 0);
   double u = comp(d, (a + 1) % 3) / std::abs(m), v = comp(d, (a + 2) % 3) / std::abs(m);
-  auto idx = [n](double w) { return std::clamp(static_cast<int>(std::floor((std::atan(w) / kQuarter + 1) / 2 * n)), 0, n - 1); };
+  auto idx = [n](double w) {
+    return std::clamp(static_cast<int>(std::floor((std::atan(w) / kQuarter + 1) / 2 * n)), 0,
+                      n - 1);
+  };
   return (f * n + idx(v)) * n + idx(u);
 }
 
@@ -44,8 +47,10 @@ int cube_cell(const Vec3& d, int n) {
 
 int ShellGrid::cell_of(const Vec3& d) const { return cube_cell(d, n); }
 
-ShellGrid make_shell_grid(const TriMesh& shell, const Bvh& bvh, int n, double facing_cosine, int threads) {
-  if (n < 4 || n > 1024) throw ConfigError(fmt::format("search.grid = {} is out of range: use 4 to 1024", n));
+ShellGrid make_shell_grid(const TriMesh& shell, const Bvh& bvh, int n, double facing_cosine,
+                          int threads) {
+  if (n < 4 || n > 1024)
+    throw ConfigError(fmt::format("search.grid = {} is out of range: use 4 to 1024", n));
   ShellGrid g;
   g.n = n;
   const int cells = 6 * n * n;
@@ -57,8 +62,10 @@ ShellGrid make_shell_grid(const TriMesh& shell, const Bvh& bvh, int n, double fa
       for (int i = 0; i < n; ++i) {
         int c = (f * n + j) * n + i;
         g.dir[c] = cube_dir(f, i + 0.5, j + 0.5, n);
-        g.neighbours[c] = {cube_cell(cube_dir(f, i + 1.5, j + 0.5, n), n), cube_cell(cube_dir(f, i - 0.5, j + 0.5, n), n),
-                           cube_cell(cube_dir(f, i + 0.5, j + 1.5, n), n), cube_cell(cube_dir(f, i + 0.5, j - 0.5, n), n)};
+        g.neighbours[c] = {cube_cell(cube_dir(f, i + 1.5, j + 0.5, n), n),
+                           cube_cell(cube_dir(f, i - 0.5, j + 0.5, n), n),
+                           cube_cell(cube_dir(f, i + 0.5, j + 1.5, n), n),
+                           cube_cell(cube_dir(f, i + 0.5, j - 0.5, n), n)};
       }
   const bool inside = is_inside(bvh, Vec3{});
   std::vector<std::vector<std::pair<double, double>>> per_cell(cells);
@@ -86,7 +93,8 @@ ShellGrid make_shell_grid(const TriMesh& shell, const Bvh& bvh, int n, double fa
   g.inner_area.assign(cells, 0);
   g.outer_moment.assign(cells, Vec3{});
   for (const auto& tri : shell.triangles) {
-    const Vec3 &a = shell.vertices[tri[0]], &b = shell.vertices[tri[1]], &c = shell.vertices[tri[2]];
+    const Vec3 &a = shell.vertices[tri[0]], &b = shell.vertices[tri[1]],
+               &c = shell.vertices[tri[2]];
     Vec3 nrm = cross(b - a, c - a), centroid = (a + b + c) / 3;
     double area = norm(nrm) / 2, r = norm(centroid);
     if (area <= 0 || r <= 0) continue;
@@ -112,7 +120,8 @@ PatternLocator::PatternLocator(const Pattern& pattern, double max_edge_deg, doub
       for (int k = 0; k < 3; ++k) tri.v[k] = cap.directions[t[k]];
       for (int k = 0; k < 3; ++k) tri.n[k] = normalized(cross(tri.v[k], tri.v[(k + 1) % 3]));
       tri.centre = normalized(tri.v[0] + tri.v[1] + tri.v[2]);
-      tri.cos_radius = std::min({dot(tri.centre, tri.v[0]), dot(tri.centre, tri.v[1]), dot(tri.centre, tri.v[2])});
+      tri.cos_radius = std::min(
+          {dot(tri.centre, tri.v[0]), dot(tri.centre, tri.v[1]), dot(tri.centre, tri.v[2])});
       tri.fragment = static_cast<int>(f);
       tris_.push_back(tri);
     }
@@ -131,21 +140,26 @@ PatternLocator::PatternLocator(const Pattern& pattern, double max_edge_deg, doub
       for (int i = 0; i < m_; ++i) {
         int b = (f * m_ + j) * m_ + i;
         Vec3 c = cube_dir(f, i + 0.5, j + 0.5, m_);
-        double cb = std::min({dot(c, cube_dir(f, i, j, m_)), dot(c, cube_dir(f, i + 1, j, m_)),
-                              dot(c, cube_dir(f, i, j + 1, m_)), dot(c, cube_dir(f, i + 1, j + 1, m_))});
+        double cb =
+            std::min({dot(c, cube_dir(f, i, j, m_)), dot(c, cube_dir(f, i + 1, j, m_)),
+                      dot(c, cube_dir(f, i, j + 1, m_)), dot(c, cube_dir(f, i + 1, j + 1, m_))});
         cb = std::max(-1.0, cb - 1e-9);
         double sb = std::sqrt(std::max(0.0, 1 - cb * cb));
         centre[b] = c;
         cos_r[b] = cb * ci - sb * si;  // cos(rb + inflate)
         sin_r[b] = std::sqrt(std::max(0.0, 1 - cos_r[b] * cos_r[b]));
-        adjacent[b] = {cube_cell(cube_dir(f, i + 1.5, j + 0.5, m_), m_), cube_cell(cube_dir(f, i - 0.5, j + 0.5, m_), m_),
-                       cube_cell(cube_dir(f, i + 0.5, j + 1.5, m_), m_), cube_cell(cube_dir(f, i + 0.5, j - 0.5, m_), m_)};
+        adjacent[b] = {cube_cell(cube_dir(f, i + 1.5, j + 0.5, m_), m_),
+                       cube_cell(cube_dir(f, i - 0.5, j + 0.5, m_), m_),
+                       cube_cell(cube_dir(f, i + 0.5, j + 1.5, m_), m_),
+                       cube_cell(cube_dir(f, i + 0.5, j - 0.5, m_), m_)};
       }
   std::vector<int> mark(nb, -1), queue;
   for (int t = 0; t < static_cast<int>(tris_.size()); ++t) {
     const Tri& tri = tris_[t];
     double ct = tri.cos_radius, st = std::sqrt(std::max(0.0, 1 - ct * ct));
-    auto touches = [&](int b) { return dot(centre[b], tri.centre) >= cos_r[b] * ct - sin_r[b] * st - 1e-9; };
+    auto touches = [&](int b) {
+      return dot(centre[b], tri.centre) >= cos_r[b] * ct - sin_r[b] * st - 1e-9;
+    };
     queue.assign(1, bucket_of(tri.centre));
     mark[queue[0]] = t;
     for (std::size_t h = 0; h < queue.size(); ++h) {
@@ -167,7 +181,8 @@ int PatternLocator::locate(const Vec3& d) const { return locate(d, nullptr); }
 int PatternLocator::locate(const Vec3& d, int* hint) const {
   if (hint && *hint >= 0) {
     const Tri& tri = tris_[*hint];
-    if (dot(tri.n[0], d) >= 0 && dot(tri.n[1], d) >= 0 && dot(tri.n[2], d) >= 0) return tri.fragment;
+    if (dot(tri.n[0], d) >= 0 && dot(tri.n[1], d) >= 0 && dot(tri.n[2], d) >= 0)
+      return tri.fragment;
   }
   double best = -1e300;
   int fragment = 0;
@@ -198,7 +213,8 @@ double min_width(std::vector<std::pair<double, double>> p) {
   p.erase(std::unique(p.begin(), p.end()), p.end());
   if (p.size() < 3) return 0;
   auto cr = [](const auto& o, const auto& a, const auto& b) {
-    return (a.first - o.first) * (b.second - o.second) - (a.second - o.second) * (b.first - o.first);
+    return (a.first - o.first) * (b.second - o.second) -
+           (a.second - o.second) * (b.first - o.first);
   };
   std::vector<std::pair<double, double>> h(2 * p.size());
   std::size_t k = 0;
@@ -251,7 +267,8 @@ double projected_width(const std::vector<Vec3>& pts, const Vec3& c) {
   return min_width(std::move(p));
 }
 
-void add_polygon(const std::vector<Vec3>& poly, double fc, PieceMetrics& m, Vec3& moment, std::vector<Vec3>& pts) {
+void add_polygon(const std::vector<Vec3>& poly, double fc, PieceMetrics& m, Vec3& moment,
+                 std::vector<Vec3>& pts) {
   Vec3 nrm{}, centroid{};
   for (std::size_t i = 1; i + 1 < poly.size(); ++i) {
     Vec3 n = cross(poly[i] - poly[0], poly[i + 1] - poly[0]);
@@ -285,8 +302,9 @@ std::vector<Vec3> clip(const std::vector<Vec3>& poly, const Vec3& n) {
 
 }  // namespace
 
-PuzzleMetrics measure_metrics(const Pattern& pattern, const TriMesh& shell, const Bvh& bvh, const ShellGrid& grid,
-                              const MetricOptions& opt, const Bvh* core, int threads) {
+PuzzleMetrics measure_metrics(const Pattern& pattern, const TriMesh& shell, const Bvh& bvh,
+                              const ShellGrid& grid, const MetricOptions& opt, const Bvh* core,
+                              int threads) {
   double inflate = 0;
   for (const auto& t : shell.triangles) {
     Vec3 c = shell.vertices[t[0]] + shell.vertices[t[1]] + shell.vertices[t[2]];
@@ -294,7 +312,8 @@ PuzzleMetrics measure_metrics(const Pattern& pattern, const TriMesh& shell, cons
     c = normalized(c);
     for (int k = 0; k < 3; ++k)
       if (norm(shell.vertices[t[k]]) > 0)
-        inflate = std::max(inflate, std::acos(std::clamp(dot(c, normalized(shell.vertices[t[k]])), -1.0, 1.0)));
+        inflate = std::max(
+            inflate, std::acos(std::clamp(dot(c, normalized(shell.vertices[t[k]])), -1.0, 1.0)));
   }
   PatternLocator loc(pattern, opt.locator_edge_deg, inflate + 1e-6);
   std::vector<int> labels(grid.dir.size());
@@ -319,7 +338,9 @@ PuzzleMetrics measure_metrics(const Pattern& pattern, const TriMesh& shell, cons
       if (dot(c, st.centre) < cs * ct - ss * sn - 1e-9) continue;
       std::vector<Vec3> poly = tri;
       for (int k = 0; k < 3 && poly.size() >= 3; ++k) poly = clip(poly, st.n[k]);
-      if (poly.size() >= 3) add_polygon(poly, opt.facing_cosine, out.pieces[st.fragment], moment[st.fragment], pts[st.fragment]);
+      if (poly.size() >= 3)
+        add_polygon(poly, opt.facing_cosine, out.pieces[st.fragment], moment[st.fragment],
+                    pts[st.fragment]);
     }
   }
   for (std::size_t f = 0; f < nf; ++f) {
@@ -334,10 +355,12 @@ PuzzleMetrics measure_metrics(const Pattern& pattern, const TriMesh& shell, cons
       for (std::size_t f = next++; f < nf; f = next++) {
         PieceMetrics& p = out.pieces[f];
         if (p.empty) continue;
-        MagnetPlacement mp = place_magnets(pattern.fragments[f].outline, bvh, core, opt.magnets, opt.kerf);
+        MagnetPlacement mp =
+            place_magnets(pattern.fragments[f].outline, bvh, core, opt.magnets, opt.kerf);
         p.magnets_fit = std::min<int>(static_cast<int>(mp.magnets.size()), opt.magnets.k_min);
         double best = -1e300;
-        for (const auto& m : mp.magnets) best = std::max(best, m.edge_distance - opt.magnets.edge_margin - opt.kerf / 2);
+        for (const auto& m : mp.magnets)
+          best = std::max(best, m.edge_distance - opt.magnets.edge_margin - opt.kerf / 2);
         if (!mp.magnets.empty()) p.magnet_margin = best;
       }
     };
@@ -350,12 +373,14 @@ PuzzleMetrics measure_metrics(const Pattern& pattern, const TriMesh& shell, cons
   return out;
 }
 
-PieceMetrics measure_piece_stl(const TriMesh& piece, const Fragment& fragment, const MetricOptions& opt) {
+PieceMetrics measure_piece_stl(const TriMesh& piece, const Fragment& fragment,
+                               const MetricOptions& opt) {
   PieceMetrics m;
   Vec3 moment{};
   std::vector<Vec3> pts;
-  for (const auto& t : piece.triangles) add_polygon({piece.vertices[t[0]], piece.vertices[t[1]], piece.vertices[t[2]]},
-                                                   opt.facing_cosine, m, moment, pts);
+  for (const auto& t : piece.triangles)
+    add_polygon({piece.vertices[t[0]], piece.vertices[t[1]], piece.vertices[t[2]]},
+                opt.facing_cosine, m, moment, pts);
   pts = piece.vertices;
   m.centre = norm(moment) > 0 ? normalized(moment) : fragment.site;
   m.size_across = projected_width(pts, m.centre);
@@ -386,14 +411,17 @@ void judge(PuzzleMetrics& pm, const MetricOptions& opt) {
     pm.min_roundness = std::min(pm.min_roundness, p.roundness);
     pm.max_spike_fraction = std::max(pm.max_spike_fraction, p.spike_fraction);
     if (p.size_across < opt.min_size_across)
-      pm.reasons.push_back(fmt::format("{}: {:.1f} mm across, need {}", name, p.size_across, opt.min_size_across));
+      pm.reasons.push_back(
+          fmt::format("{}: {:.1f} mm across, need {}", name, p.size_across, opt.min_size_across));
     if (opt.require_one_component && p.components > 1)
       pm.reasons.push_back(fmt::format("{}: {} separate parts", name, p.components));
     else if (opt.require_one_component && p.crumbs > 0)  // verify rejects a loose chip of any size
-      pm.reasons.push_back(fmt::format("{}: {} loose chip{}", name, p.crumbs, p.crumbs > 1 ? "s" : ""));
+      pm.reasons.push_back(
+          fmt::format("{}: {} loose chip{}", name, p.crumbs, p.crumbs > 1 ? "s" : ""));
     if (opt.require_magnets && p.magnets_fit < opt.magnets.k_min)
-      pm.reasons.push_back(fmt::format("{}: room for {} of {} magnets ({:.1f} mm short of the edge margin)", name,
-                                       p.magnets_fit, opt.magnets.k_min, -std::min(0.0, p.magnet_margin)));
+      pm.reasons.push_back(
+          fmt::format("{}: room for {} of {} magnets ({:.1f} mm short of the edge margin)", name,
+                      p.magnets_fit, opt.magnets.k_min, -std::min(0.0, p.magnet_margin)));
   }
   if (used == 0) {
     pm.min_size_across = pm.min_roundness = 0;
@@ -403,8 +431,10 @@ void judge(PuzzleMetrics& pm, const MetricOptions& opt) {
   pm.outer_area = sum;
   pm.area_cv = mean > 0 ? std::sqrt(std::max(0.0, sum2 / used - mean * mean)) / mean : 0;
   pm.pass = pm.reasons.empty();
-  double margin = std::clamp((pm.min_size_across - opt.min_size_across) / std::max(opt.min_size_across, 1e-9), 0.0, 1.0);
-  pm.score = opt.w_size * margin + opt.w_balance * (1 - std::min(pm.area_cv, 1.0)) + opt.w_round * pm.min_roundness +
+  double margin = std::clamp(
+      (pm.min_size_across - opt.min_size_across) / std::max(opt.min_size_across, 1e-9), 0.0, 1.0);
+  pm.score = opt.w_size * margin + opt.w_balance * (1 - std::min(pm.area_cv, 1.0)) +
+             opt.w_round * pm.min_roundness +
              opt.w_spike * (1 - std::min(pm.max_spike_fraction, 1.0));
 }
 

@@ -2,16 +2,15 @@
 
 #include <array>
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
+#include "sherd/base/vec3.h"
 #include "sherd/fracture/pattern.h"
 #include "sherd/mesh/mesh.h"
 #include "sherd/mesh/raycast.h"
 #include "sherd/puzzle/magnets.h"
-#include "sherd/base/vec3.h"
 
 namespace sherd {
 
@@ -45,18 +44,20 @@ namespace sherd {
 
 //! Thresholds, the search grid and the score's weights.
 struct MetricOptions {
-  double min_size_across = 50.8;       //!< hard: every piece at least this across, mm
-  bool require_one_component = true;   //!< hard: no piece in two or more parts
-  bool require_magnets = true;         //!< hard: k_min magnets fit in every piece
-  bool allow_empty = false;            //!< a sector with no material is not a rejection
-  MagnetOptions magnets;               //!< k_min, sizes and margins of the fit test
-  double kerf = 0;                     //!< mm, as sector.kerf
-  double facing_cosine = 0.02;         //!< outer / inner / side face split (see above)
-  double spike_width = 15;             //!< mm: parts narrower than this are spikes
-  double min_component_share = 0.02;   //!< smaller parts are crumbs, not components
-  double min_chip_volume = 50;         //!< mm³: smaller crumbs are specks that render drops (verify's kSpeckVolume)
-  int grid = 64;                       //!< search grid: cube-map cells per face edge (6 grid² rays)
-  double locator_edge_deg = 8;         //!< fragments are cut into spherical triangles this small for point location
+  double min_size_across = 50.8;      //!< hard: every piece at least this across, mm
+  bool require_one_component = true;  //!< hard: no piece in two or more parts
+  bool require_magnets = true;        //!< hard: k_min magnets fit in every piece
+  bool allow_empty = false;           //!< a sector with no material is not a rejection
+  MagnetOptions magnets;              //!< k_min, sizes and margins of the fit test
+  double kerf = 0;                    //!< mm, as sector.kerf
+  double facing_cosine = 0.02;        //!< outer / inner / side face split (see above)
+  double spike_width = 15;            //!< mm: parts narrower than this are spikes
+  double min_component_share = 0.02;  //!< smaller parts are crumbs, not components
+  double min_chip_volume =
+      50;         //!< mm³: smaller crumbs are specks that render drops (verify's kSpeckVolume)
+  int grid = 64;  //!< search grid: cube-map cells per face edge (6 grid² rays)
+  double locator_edge_deg =
+      8;  //!< fragments are cut into spherical triangles this small for point location
   //! Score weights (score in [0, 1], higher is better): margin of the smallest
   //! size across over the minimum (full at +100 %), area balance (1 - cv),
   //! roundness of the least round piece, and 1 - the largest spike fraction.
@@ -65,13 +66,14 @@ struct MetricOptions {
 
 //! One piece's figures; areas in mm², lengths in mm.
 struct PieceMetrics {
-  bool empty = false;            //!< the sector holds no shell material
+  bool empty = false;  //!< the sector holds no shell material
   double outer_area = 0, inner_area = 0;
-  Vec3 centre;                   //!< unit
+  Vec3 centre;  //!< unit
   double size_across = 0;
   int components = 0, crumbs = 0;
-  int magnets_fit = 0;           //!< magnets the fit test found room for (up to k_min)
-  double magnet_margin = 0;      //!< best room left beyond edge_margin for a hole, mm (negative: none fits)
+  int magnets_fit = 0;  //!< magnets the fit test found room for (up to k_min)
+  double magnet_margin =
+      0;  //!< best room left beyond edge_margin for a hole, mm (negative: none fits)
   double inscribed_radius = 0, roundness = 0, spike_fraction = 0;
 };
 
@@ -79,9 +81,10 @@ struct PieceMetrics {
 struct PuzzleMetrics {
   std::vector<PieceMetrics> pieces;
   double area_cv = 0, min_size_across = 0, min_roundness = 0, max_spike_fraction = 0;
-  double outer_area = 0;                //!< sum over pieces, mm²
+  double outer_area = 0;  //!< sum over pieces, mm²
   bool pass = false;
-  std::vector<std::string> reasons;     //!< why rejected, one line each ("piece_03: 41.2 mm across, need 50.8")
+  std::vector<std::string>
+      reasons;  //!< why rejected, one line each ("piece_03: 41.2 mm across, need 50.8")
   double score = 0;
 };
 
@@ -89,20 +92,21 @@ struct PuzzleMetrics {
 //! radial intervals inside the material and the outer / inner face area of
 //! the triangles whose centroid direction falls in the cell.
 struct ShellGrid {
-  int n = 0;                                      //!< cells per face edge
-  double cell_angle = 0;                          //!< radians, mean cell size
-  std::vector<Vec3> dir;                          //!< cell centre directions
-  std::vector<std::array<int, 4>> neighbours;     //!< four edge neighbours (across cube faces too)
-  std::vector<int> first;                         //!< intervals of cell i: [first[i], first[i + 1])
+  int n = 0;                                   //!< cells per face edge
+  double cell_angle = 0;                       //!< radians, mean cell size
+  std::vector<Vec3> dir;                       //!< cell centre directions
+  std::vector<std::array<int, 4>> neighbours;  //!< four edge neighbours (across cube faces too)
+  std::vector<int> first;                      //!< intervals of cell i: [first[i], first[i + 1])
   std::vector<std::pair<double, double>> intervals;  //!< (t_in, t_out), mm from O
-  std::vector<double> outer_area, inner_area;     //!< per cell, mm²
-  std::vector<Vec3> outer_moment;                 //!< per cell: sum of outer area times centroid
+  std::vector<double> outer_area, inner_area;        //!< per cell, mm²
+  std::vector<Vec3> outer_moment;                    //!< per cell: sum of outer area times centroid
   //! Cell whose cube-map square contains direction d (any length).
   int cell_of(const Vec3& d) const;
 };
 
 //! Casts the grid's rays and bins the triangles; about 25 k rays for n = 64.
-ShellGrid make_shell_grid(const TriMesh& shell, const Bvh& bvh, int n, double facing_cosine = 0.02, int threads = 1);
+ShellGrid make_shell_grid(const TriMesh& shell, const Bvh& bvh, int n, double facing_cosine = 0.02,
+                          int threads = 1);
 
 //! Point location on a pattern: every fragment cut into small convex
 //! spherical triangles, bucketed on a coarse cube map.
@@ -135,26 +139,28 @@ class PatternLocator {
 //! Fast estimate for `pattern` = base rotated by `rotation` (base is what
 //! `locator` was built on), everything from the grid: areas to about a cell
 //! along the outlines, size across from the outline sampled on the grid.
-PuzzleMetrics estimate_metrics(const Pattern& base, const PatternLocator& locator, const Mat3& rotation,
-                               const ShellGrid& grid, const MetricOptions& opt);
+PuzzleMetrics estimate_metrics(const Pattern& base, const PatternLocator& locator,
+                               const Mat3& rotation, const ShellGrid& grid,
+                               const MetricOptions& opt);
 
 //! The grid figures of a pattern whose fragment of grid cell c is labels[c]
 //! (pattern = base rotated by rotation): areas and centres, size across from
 //! the outlines sampled on the grid, components, inscribed radius, spikes and
 //! the fast magnet fit (thickness and edge distance on grid rays); not judged.
-PuzzleMetrics grid_metrics(const Pattern& base, const std::vector<int>& labels, const Mat3& rotation,
-                           const ShellGrid& grid, const MetricOptions& opt);
+PuzzleMetrics grid_metrics(const Pattern& base, const std::vector<int>& labels,
+                           const Mat3& rotation, const ShellGrid& grid, const MetricOptions& opt);
 
 //! Exact figures for one pattern: areas, centres and size across from the
 //! shell's triangles clipped to every fragment's cone; components, roundness
 //! and spikes from the grid; magnets by place_magnets (core may be null) on `threads` threads.
 PuzzleMetrics measure_metrics(const Pattern& pattern, const TriMesh& shell, const Bvh& bvh,
-                              const ShellGrid& grid, const MetricOptions& opt, const Bvh* core = nullptr,
-                              int threads = 1);
+                              const ShellGrid& grid, const MetricOptions& opt,
+                              const Bvh* core = nullptr, int threads = 1);
 
 //! Area, centre, size across and components (split_components) of a rendered
 //! piece (kerf 0), by the definitions above, to compare with measure_metrics.
-PieceMetrics measure_piece_stl(const TriMesh& piece, const Fragment& fragment, const MetricOptions& opt = {});
+PieceMetrics measure_piece_stl(const TriMesh& piece, const Fragment& fragment,
+                               const MetricOptions& opt = {});
 
 //! Hard constraints (reasons) and the score from the pieces' figures.
 void judge(PuzzleMetrics& metrics, const MetricOptions& opt);

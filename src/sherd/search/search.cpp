@@ -1,18 +1,18 @@
 #include "sherd/search/search.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
-#include <memory>
 #include <cmath>
+#include <memory>
 #include <numeric>
 #include <thread>
 
-#include <fmt/format.h>
-
 #include "sherd/base/errors.h"
-#include "sherd/fracture/sphere.h"
 #include "sherd/base/rng.h"
+#include "sherd/fracture/sphere.h"
 
 namespace sherd {
 namespace {
@@ -31,7 +31,8 @@ struct UnionFind {
 };
 
 // Multi-source breadth-first distance (in grid steps) within equal labels.
-std::vector<int> grid_distance(const ShellGrid& g, const std::vector<int>& labels, std::vector<int> queue, int limit) {
+std::vector<int> grid_distance(const ShellGrid& g, const std::vector<int>& labels,
+                               std::vector<int> queue, int limit) {
   std::vector<int> d(g.dir.size(), -1);
   for (int c : queue) d[c] = 0;
   for (std::size_t h = 0; h < queue.size(); ++h) {
@@ -44,10 +45,12 @@ std::vector<int> grid_distance(const ShellGrid& g, const std::vector<int>& label
 }
 
 // The fast magnet test of one fragment on its deepest grid rays.
-void fit_magnets(const std::vector<Vec3>& outline, const std::vector<int>& cells, const std::vector<Vec3>& query,
-                 const ShellGrid& g, const MetricOptions& opt, PieceMetrics& p) {
+void fit_magnets(const std::vector<Vec3>& outline, const std::vector<int>& cells,
+                 const std::vector<Vec3>& query, const ShellGrid& g, const MetricOptions& opt,
+                 PieceMetrics& p) {
   const MagnetOptions& mo = opt.magnets;
-  const double rh = (mo.diameter + mo.diameter_clearance) / 2, spacing = mo.diameter + mo.diameter_clearance + 2 * mo.skin;
+  const double rh = (mo.diameter + mo.diameter_clearance) / 2,
+               spacing = mo.diameter + mo.diameter_clearance + 2 * mo.skin;
   std::vector<Vec3> placed;
   bool thick = false;
   p.magnet_margin = -1e9;
@@ -62,7 +65,8 @@ void fit_magnets(const std::vector<Vec3>& outline, const std::vector<int>& cells
     double margin = distance_to_walls(outline, at) - rh - mo.edge_margin - opt.kerf / 2;
     p.magnet_margin = std::max(p.magnet_margin, margin);
     if (margin < 0) continue;
-    if (std::all_of(placed.begin(), placed.end(), [&](const Vec3& q) { return distance(q, at) >= spacing; }))
+    if (std::all_of(placed.begin(), placed.end(),
+                    [&](const Vec3& q) { return distance(q, at) >= spacing; }))
       placed.push_back(at);
     if (static_cast<int>(placed.size()) >= mo.k_min) break;
   }
@@ -72,8 +76,8 @@ void fit_magnets(const std::vector<Vec3>& outline, const std::vector<int>& cells
 
 }  // namespace
 
-PuzzleMetrics grid_metrics(const Pattern& base, const std::vector<int>& labels, const Mat3& q, const ShellGrid& g,
-                           const MetricOptions& opt) {
+PuzzleMetrics grid_metrics(const Pattern& base, const std::vector<int>& labels, const Mat3& q,
+                           const ShellGrid& g, const MetricOptions& opt) {
   const int nf = static_cast<int>(base.fragments.size());
   const int cells = static_cast<int>(g.dir.size());
   const Mat3 qt = transpose(q);
@@ -153,7 +157,8 @@ PuzzleMetrics grid_metrics(const Pattern& base, const std::vector<int>& labels, 
     std::stable_sort(m.begin(), m.end(), [&](int a, int b) { return depth[a] > depth[b]; });
     double r = rcount[f] ? rsum[f] / rcount[f] : 0;
     for (std::size_t k = 0; k < std::min<std::size_t>(m.size(), 8); ++k)
-      p.inscribed_radius = std::max(p.inscribed_radius, distance_to_walls(outline, query[m[k]] * r));
+      p.inscribed_radius =
+          std::max(p.inscribed_radius, distance_to_walls(outline, query[m[k]] * r));
     fit_magnets(outline, m, query, g, opt, p);
     // Size across: the piece's rays inside the fragment and along its outline.
     std::vector<Vec3> pts;
@@ -178,7 +183,8 @@ PuzzleMetrics grid_metrics(const Pattern& base, const std::vector<int>& labels, 
     p.size_across = 0;
     if (pts.size() >= 3) {
       Vec3 c = p.centre;
-      Vec3 e1 = normalized(std::abs(c.x) < 0.9 ? cross(c, Vec3{1, 0, 0}) : cross(c, Vec3{0, 1, 0})), e2 = cross(c, e1);
+      Vec3 e1 = normalized(std::abs(c.x) < 0.9 ? cross(c, Vec3{1, 0, 0}) : cross(c, Vec3{0, 1, 0})),
+           e2 = cross(c, e1);
       std::vector<std::pair<double, double>> xy;
       for (const auto& v : pts) xy.push_back({dot(v, e1), dot(v, e2)});
       p.size_across = min_width(std::move(xy));
@@ -187,12 +193,14 @@ PuzzleMetrics grid_metrics(const Pattern& base, const std::vector<int>& labels, 
   return out;
 }
 
-PuzzleMetrics estimate_metrics(const Pattern& base, const PatternLocator& locator, const Mat3& rotation,
-                               const ShellGrid& grid, const MetricOptions& opt) {
+PuzzleMetrics estimate_metrics(const Pattern& base, const PatternLocator& locator,
+                               const Mat3& rotation, const ShellGrid& grid,
+                               const MetricOptions& opt) {
   const Mat3 qt = transpose(rotation);
   std::vector<int> labels(grid.dir.size());
   int hint = -1;
-  for (std::size_t c = 0; c < grid.dir.size(); ++c) labels[c] = locator.locate(qt * grid.dir[c], &hint);
+  for (std::size_t c = 0; c < grid.dir.size(); ++c)
+    labels[c] = locator.locate(qt * grid.dir[c], &hint);
   PuzzleMetrics m = grid_metrics(base, labels, rotation, grid, opt);
   judge(m, opt);
   return m;
@@ -200,15 +208,19 @@ PuzzleMetrics estimate_metrics(const Pattern& base, const PatternLocator& locato
 
 Mat3 candidate_rotation(std::uint64_t seed, int k) {
   if (k == 0) return Mat3{};
-  return Rng(seed * 0x9E3779B97F4A7C15ULL ^ (static_cast<std::uint64_t>(k) * 0xD1B54A32D192ED03ULL)).rotation();
+  return Rng(seed * 0x9E3779B97F4A7C15ULL ^ (static_cast<std::uint64_t>(k) * 0xD1B54A32D192ED03ULL))
+      .rotation();
 }
 
 SearchResult search_patterns(const PatternFactory& factory, const TriMesh& shell, const Bvh& bvh,
                              const SearchOptions& o) {
-  if (o.candidates < 1) throw ConfigError(fmt::format("search.candidates = {}: use at least 1", o.candidates));
+  if (o.candidates < 1)
+    throw ConfigError(fmt::format("search.candidates = {}: use at least 1", o.candidates));
   if (o.rotations_per_seed < 1)
-    throw ConfigError(fmt::format("search.rotations_per_seed = {}: use at least 1", o.rotations_per_seed));
-  if (o.threads < 1) throw ConfigError(fmt::format("search.threads = {}: use at least 1", o.threads));
+    throw ConfigError(
+        fmt::format("search.rotations_per_seed = {}: use at least 1", o.rotations_per_seed));
+  if (o.threads < 1)
+    throw ConfigError(fmt::format("search.threads = {}: use at least 1", o.threads));
   auto t0 = std::chrono::steady_clock::now();
   const int per_seed = o.rotate ? o.rotations_per_seed : 1;
   const int seeds = (o.candidates + per_seed - 1) / per_seed;
@@ -262,12 +274,14 @@ SearchResult search_patterns(const PatternFactory& factory, const TriMesh& shell
     if (x.metrics.pass != y.metrics.pass) return x.metrics.pass;
     return x.metrics.score > y.metrics.score;  // stable: ties keep seed, rotation order
   });
-  for (std::size_t r = 0; r < res.ranking.size(); ++r) res.candidates[res.ranking[r]].rank = static_cast<int>(r) + 1;
+  for (std::size_t r = 0; r < res.ranking.size(); ++r)
+    res.candidates[res.ranking[r]].rank = static_cast<int>(r) + 1;
   int tried = 0;
   for (int idx : res.ranking) {
     const Candidate& c = res.candidates[idx];
     if (!c.metrics.pass) break;
-    if (std::find(o.rejected.begin(), o.rejected.end(), std::make_pair(c.seed, c.rotation_index)) != o.rejected.end())
+    if (std::find(o.rejected.begin(), o.rejected.end(), std::make_pair(c.seed, c.rotation_index)) !=
+        o.rejected.end())
       continue;
     if (tried++ >= o.verify) break;
     Pattern p = rotated(factory(c.seed), c.rotation);
@@ -278,8 +292,9 @@ SearchResult search_patterns(const PatternFactory& factory, const TriMesh& shell
       res.chosen_pattern = std::move(p);
       break;
     }
-    res.verify_notes.push_back(fmt::format("seed {} rotation {}: passed the estimate, not the exact check: {}", c.seed,
-                                           c.rotation_index, fmt::join(exact.reasons, "; ")));
+    res.verify_notes.push_back(
+        fmt::format("seed {} rotation {}: passed the estimate, not the exact check: {}", c.seed,
+                    c.rotation_index, fmt::join(exact.reasons, "; ")));
   }
   res.verify_seconds = since(t2);
   res.seconds = since(t0);
@@ -301,31 +316,47 @@ nlohmann::json candidates_json(const SearchResult& r, const SearchOptions& o) {
   json chosen = nullptr;
   if (r.chosen >= 0) {
     const Candidate& c = r.candidates[r.chosen];
-    chosen = {{"seed", c.seed}, {"rotation_index", c.rotation_index},
-              {"rotation_degrees", {c.euler_degrees.x, c.euler_degrees.y, c.euler_degrees.z}}, {"rank", c.rank},
+    chosen = {{"seed", c.seed},
+              {"rotation_index", c.rotation_index},
+              {"rotation_degrees", {c.euler_degrees.x, c.euler_degrees.y, c.euler_degrees.z}},
+              {"rank", c.rank},
               {"exact", to_json(r.chosen_exact)}};
   }
   const MetricOptions& m = o.metrics;
-  json opts = {{"candidates", o.candidates}, {"first_seed", o.first_seed}, {"rotate", o.rotate},
-               {"rotations_per_seed", o.rotations_per_seed}, {"verify", o.verify},
-               {"min_size_across_mm", m.min_size_across}, {"require_one_component", m.require_one_component},
-               {"require_magnets", m.require_magnets}, {"k_min", m.magnets.k_min}, {"spike_width_mm", m.spike_width},
-               {"grid", m.grid}, {"weights", {{"size", m.w_size}, {"balance", m.w_balance}, {"round", m.w_round}, {"spike", m.w_spike}}}};
-  return {{"options", opts}, {"seconds", r.seconds}, {"chosen", chosen}, {"verify_notes", r.verify_notes},
+  json opts = {
+      {"candidates", o.candidates},
+      {"first_seed", o.first_seed},
+      {"rotate", o.rotate},
+      {"rotations_per_seed", o.rotations_per_seed},
+      {"verify", o.verify},
+      {"min_size_across_mm", m.min_size_across},
+      {"require_one_component", m.require_one_component},
+      {"require_magnets", m.require_magnets},
+      {"k_min", m.magnets.k_min},
+      {"spike_width_mm", m.spike_width},
+      {"grid", m.grid},
+      {"weights",
+       {{"size", m.w_size}, {"balance", m.w_balance}, {"round", m.w_round}, {"spike", m.w_spike}}}};
+  return {{"options", opts},
+          {"seconds", r.seconds},
+          {"chosen", chosen},
+          {"verify_notes", r.verify_notes},
           {"candidates", cands}};
 }
 
 std::string candidates_csv(const SearchResult& r) {
-  std::string s = "rank,seed,rotation_index,rx,ry,rz,pass,score,min_size_across_mm,area_cv,min_roundness,"
-                  "max_spike_fraction,reasons\n";
+  std::string s =
+      "rank,seed,rotation_index,rx,ry,rz,pass,score,min_size_across_mm,area_cv,min_roundness,"
+      "max_spike_fraction,reasons\n";
   for (int idx : r.ranking) {
     const Candidate& c = r.candidates[idx];
     std::string why = fmt::format("{}", fmt::join(c.metrics.reasons, "; "));
     std::replace(why.begin(), why.end(), '"', '\'');
-    s += fmt::format("{},{},{},{:.6f},{:.6f},{:.6f},{},{:.4f},{:.2f},{:.4f},{:.3f},{:.3f},\"{}\"\n", c.rank, c.seed,
-                     c.rotation_index, c.euler_degrees.x, c.euler_degrees.y, c.euler_degrees.z,
-                     c.metrics.pass ? "pass" : "fail", c.metrics.score, c.metrics.min_size_across, c.metrics.area_cv,
-                     c.metrics.min_roundness, c.metrics.max_spike_fraction, why);
+    s += fmt::format("{},{},{},{:.6f},{:.6f},{:.6f},{},{:.4f},{:.2f},{:.4f},{:.3f},{:.3f},\"{}\"\n",
+                     c.rank, c.seed, c.rotation_index, c.euler_degrees.x, c.euler_degrees.y,
+                     c.euler_degrees.z, c.metrics.pass ? "pass" : "fail", c.metrics.score,
+                     c.metrics.min_size_across, c.metrics.area_cv, c.metrics.min_roundness,
+                     c.metrics.max_spike_fraction, why);
   }
   return s;
 }

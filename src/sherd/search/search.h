@@ -2,10 +2,9 @@
 
 #include <cstdint>
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "sherd/fracture/pattern.h"
 #include "sherd/mesh/mesh.h"
@@ -19,14 +18,14 @@ using PatternFactory = std::function<Pattern(std::uint64_t seed)>;
 
 //! Which candidates to try and how to judge them.
 struct SearchOptions {
-  int candidates = 500;             //!< seeds x rotations evaluated
-  std::uint64_t first_seed = 1;     //!< seeds first_seed, first_seed + 1, ...
-  bool rotate = true;               //!< random rotations of each seed (false: every seed unrotated)
-  int rotations_per_seed = 10;      //!< with rotate: candidates per seed (rotation 0 included)
-  int threads = 2;                  //!< worker threads; the result does not depend on it
-  int verify = 5;                   //!< best candidates re-measured exactly before one is chosen
+  int candidates = 500;          //!< seeds x rotations evaluated
+  std::uint64_t first_seed = 1;  //!< seeds first_seed, first_seed + 1, ...
+  bool rotate = true;            //!< random rotations of each seed (false: every seed unrotated)
+  int rotations_per_seed = 10;   //!< with rotate: candidates per seed (rotation 0 included)
+  int threads = 2;               //!< worker threads; the result does not depend on it
+  int verify = 5;                //!< best candidates re-measured exactly before one is chosen
   MetricOptions metrics;
-  const Bvh* core = nullptr;        //!< core mesh for the exact magnet check; null: clearance rule
+  const Bvh* core = nullptr;  //!< core mesh for the exact magnet check; null: clearance rule
   //! Candidates (seed, rotation index) not to choose: their rendered pieces failed verify.
   std::vector<std::pair<std::uint64_t, int>> rejected;
 };
@@ -34,23 +33,24 @@ struct SearchOptions {
 //! One evaluated candidate.
 struct Candidate {
   std::uint64_t seed = 0;
-  int rotation_index = 0;           //!< 0: unrotated; k: rotation drawn for (seed, k)
-  Mat3 rotation;                    //!< applied to the seed's pattern
-  Vec3 euler_degrees;               //!< the same as pattern.rotation [rx, ry, rz]
-  PuzzleMetrics metrics;            //!< the grid estimate
-  std::string error;                //!< pattern generation failed: its message (then rejected)
-  int rank = 0;                     //!< 1 = best; passing candidates first
+  int rotation_index = 0;  //!< 0: unrotated; k: rotation drawn for (seed, k)
+  Mat3 rotation;           //!< applied to the seed's pattern
+  Vec3 euler_degrees;      //!< the same as pattern.rotation [rx, ry, rz]
+  PuzzleMetrics metrics;   //!< the grid estimate
+  std::string error;       //!< pattern generation failed: its message (then rejected)
+  int rank = 0;            //!< 1 = best; passing candidates first
 };
 
 //! Every candidate in evaluation order, and the chosen one measured exactly.
 struct SearchResult {
   std::vector<Candidate> candidates;
-  std::vector<int> ranking;         //!< candidate indices, best first
-  int chosen = -1;                  //!< index of the best candidate that passed the exact check, -1: none
-  PuzzleMetrics chosen_exact;       //!< its exact metrics (measure_metrics)
-  Pattern chosen_pattern;           //!< its pattern, rotated
-  std::vector<std::string> verify_notes;  //!< candidates that passed the estimate but not the exact check
-  double seconds = 0;                     //!< wall time of the whole search
+  std::vector<int> ranking;  //!< candidate indices, best first
+  int chosen = -1;           //!< index of the best candidate that passed the exact check, -1: none
+  PuzzleMetrics chosen_exact;  //!< its exact metrics (measure_metrics)
+  Pattern chosen_pattern;      //!< its pattern, rotated
+  std::vector<std::string>
+      verify_notes;    //!< candidates that passed the estimate but not the exact check
+  double seconds = 0;  //!< wall time of the whole search
   double grid_seconds = 0, evaluate_seconds = 0, verify_seconds = 0;  //!< its parts
 };
 

@@ -11,11 +11,11 @@ namespace sherd {
 struct CoreOptions {
   double spindle_diameter = 20;         //!< through-hole along z for the rotating base; 0 = none
   std::optional<double> flat_bottom_z;  //!< cut everything below this z (a flat bottom)
-  int sections = 4;                     //!< printable sections K (>= 2), split by vertical planes through z
-  double pin_diameter = 5;              //!< alignment-pin hole diameter, mm (pin + clearance)
-  double pin_length = 16;               //!< hole length across a cut, mm (half into each section)
-  int pins_per_face = 2;                //!< pins on each cut face
-  double pin_skin = 1.5;                //!< least material around a pin hole, mm
+  int sections = 4;         //!< printable sections K (>= 2), split by vertical planes through z
+  double pin_diameter = 5;  //!< alignment-pin hole diameter, mm (pin + clearance)
+  double pin_length = 16;   //!< hole length across a cut, mm (half into each section)
+  int pins_per_face = 2;    //!< pins on each cut face
+  double pin_skin = 1.5;    //!< least material around a pin hole, mm
 };
 
 //! A pin site on a cut face: distance from the z axis and height.

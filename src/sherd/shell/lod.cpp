@@ -17,18 +17,20 @@ TriMesh collapse(const TriMesh& mesh, std::size_t target_triangles, float relati
   std::vector<float> positions;
   positions.reserve(3 * mesh.vertices.size());
   for (const Vec3& v : mesh.vertices)
-    positions.insert(positions.end(), {static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z)});
+    positions.insert(positions.end(),
+                     {static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z)});
   std::vector<unsigned int> indices;
   indices.reserve(3 * mesh.triangles.size());
   for (const auto& t : mesh.triangles) indices.insert(indices.end(), t.begin(), t.end());
   std::vector<unsigned int> out(indices.size());
   float error = 0;
-  std::size_t n = meshopt_simplify(out.data(), indices.data(), indices.size(), positions.data(), mesh.vertices.size(),
-                                   3 * sizeof(float), 3 * target_triangles, relative_error, meshopt_SimplifyLockBorder,
-                                   &error);
+  std::size_t n = meshopt_simplify(out.data(), indices.data(), indices.size(), positions.data(),
+                                   mesh.vertices.size(), 3 * sizeof(float), 3 * target_triangles,
+                                   relative_error, meshopt_SimplifyLockBorder, &error);
   TriMesh result;
   result.vertices = mesh.vertices;
-  for (std::size_t i = 0; i + 2 < n; i += 3) result.triangles.push_back({out[i], out[i + 1], out[i + 2]});
+  for (std::size_t i = 0; i + 2 < n; i += 3)
+    result.triangles.push_back({out[i], out[i + 1], out[i + 2]});
   return weld(result);  // drops the unused vertices
 }
 

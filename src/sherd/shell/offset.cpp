@@ -47,7 +47,8 @@ void* vdb_module() {
       }
       tried.push_back(p + ": no " + kVdbLevelSetsSymbol);
     }
-    failure = "cannot load sherd's OpenVDB module (" + (tried.empty() ? std::string("no path") : tried.front()) +
+    failure = "cannot load sherd's OpenVDB module (" +
+              (tried.empty() ? std::string("no path") : tried.front()) +
               "); rebuild with `make` or point SHERD_VDB_MODULE at libsherd_vdb.so";
   });
   if (!handle) throw GeometryError(failure);
@@ -58,7 +59,9 @@ template <typename Fn>
 Fn vdb_function(const char* symbol) {
   void* handle = vdb_module();
   auto fn = reinterpret_cast<Fn>(dlsym(handle, symbol));
-  if (!fn) throw GeometryError(std::string("sherd's OpenVDB module has no ") + symbol + ": rebuild with `make`");
+  if (!fn)
+    throw GeometryError(std::string("sherd's OpenVDB module has no ") + symbol +
+                        ": rebuild with `make`");
   return fn;
 }
 
@@ -75,11 +78,13 @@ void orient_outward(std::vector<TriMesh>& meshes) {
 }
 
 // Signed distance meshed at each isovalue, outward oriented.
-std::vector<TriMesh> level_sets(const TriMesh& mesh, double voxel, float band, const std::vector<double>& isovalues,
-                                double adaptivity, double& most_negative) {
+std::vector<TriMesh> level_sets(const TriMesh& mesh, double voxel, float band,
+                                const std::vector<double>& isovalues, double adaptivity,
+                                double& most_negative) {
   std::vector<TriMesh> out;
   std::string error;
-  if (!load_level_sets()(&mesh, voxel, band, isovalues.data(), isovalues.size(), adaptivity, &out, &most_negative, &error))
+  if (!load_level_sets()(&mesh, voxel, band, isovalues.data(), isovalues.size(), adaptivity, &out,
+                         &most_negative, &error))
     throw GeometryError("OpenVDB: " + error);
   orient_outward(out);
   return out;
@@ -102,21 +107,23 @@ LevelSetOffsets level_set_offsets(const TriMesh& closed, double voxel,
   return out;
 }
 
-LevelSetOffsets winding_level_set_offsets(const TriMesh& soup, double voxel, const std::vector<double>& depths,
-                                          double adaptivity) {
+LevelSetOffsets winding_level_set_offsets(const TriMesh& soup, double voxel,
+                                          const std::vector<double>& depths, double adaptivity) {
   double deepest_wanted = 0;
   for (double d : depths) deepest_wanted = std::max(deepest_wanted, d);
   const float band = static_cast<float>(deepest_wanted / voxel + 3.0);
   const WindingNumber winding(soup);
-  const std::function<bool(const Vec3&)> inside = [&winding](const Vec3& p) { return winding(p) > 0.5; };
+  const std::function<bool(const Vec3&)> inside = [&winding](const Vec3& p) {
+    return winding(p) > 0.5;
+  };
   std::vector<double> isovalues;
   for (double d : depths) isovalues.push_back(-d);
   LevelSetOffsets out;
   double lo = 0;
   std::string error;
-  if (!vdb_function<VdbWindingLevelSets>(kVdbWindingLevelSetsSymbol)(&soup, voxel, band, &inside, isovalues.data(),
-                                                                     isovalues.size(), adaptivity, &out.surfaces, &lo,
-                                                                     &error))
+  if (!vdb_function<VdbWindingLevelSets>(kVdbWindingLevelSetsSymbol)(
+          &soup, voxel, band, &inside, isovalues.data(), isovalues.size(), adaptivity,
+          &out.surfaces, &lo, &error))
     throw GeometryError("OpenVDB: " + error);
   orient_outward(out.surfaces);
   out.deepest = -lo;

@@ -24,8 +24,8 @@ LevelSetOffsets level_set_offsets(const TriMesh& closed, double voxel,
 //! (gaps, flipped, overlapping or self-intersecting parts): the sign comes
 //! from its generalized winding number (mesh/winding.h), so a depth of 0
 //! meshes a closed outer surface for it.
-LevelSetOffsets winding_level_set_offsets(const TriMesh& soup, double voxel, const std::vector<double>& depths,
-                                          double adaptivity);
+LevelSetOffsets winding_level_set_offsets(const TriMesh& soup, double voxel,
+                                          const std::vector<double>& depths, double adaptivity);
 
 //! Largest interior distance of a closed mesh (full interior fill), mm.
 double deepest_interior_distance(const TriMesh& closed, double voxel);

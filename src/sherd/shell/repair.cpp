@@ -23,7 +23,8 @@ std::uint64_t edge_key(std::uint32_t a, std::uint32_t b) {
 }
 
 // Triangles of each undirected edge.
-std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> edge_triangles(const std::vector<Tri>& tris) {
+std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> edge_triangles(
+    const std::vector<Tri>& tris) {
   std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> m;
   m.reserve(tris.size() * 2);
   for (std::uint32_t t = 0; t < tris.size(); ++t)
@@ -41,7 +42,8 @@ bool traverses(const Tri& t, std::uint32_t a, std::uint32_t b) {
 void flip(Tri& t) { std::swap(t[1], t[2]); }
 
 double area(const TriMesh& m, const Tri& t) {
-  return 0.5 * norm(cross(m.vertices[t[1]] - m.vertices[t[0]], m.vertices[t[2]] - m.vertices[t[0]]));
+  return 0.5 *
+         norm(cross(m.vertices[t[1]] - m.vertices[t[0]], m.vertices[t[2]] - m.vertices[t[0]]));
 }
 
 void drop_duplicates(TriMesh& m, ScanReport& r) {
@@ -51,8 +53,10 @@ void drop_duplicates(TriMesh& m, ScanReport& r) {
     if (area(m, t) == 0) ++r.zero_area_triangles;
     Tri s = t;
     std::sort(s.begin(), s.end());
-    if (seen.insert(std::string(reinterpret_cast<const char*>(s.data()), sizeof(s))).second) kept.push_back(t);
-    else ++r.duplicate_triangles;
+    if (seen.insert(std::string(reinterpret_cast<const char*>(s.data()), sizeof(s))).second)
+      kept.push_back(t);
+    else
+      ++r.duplicate_triangles;
   }
   m.triangles = std::move(kept);
 }
@@ -128,7 +132,8 @@ std::vector<std::vector<std::uint32_t>> simple_loops(const std::vector<std::uint
   std::unordered_map<std::uint32_t, std::size_t> at;  // vertex -> its position on the stack
   for (std::uint32_t v : loop) {
     if (auto it = at.find(v); it != at.end()) {
-      std::vector<std::uint32_t> sub(stack.begin() + static_cast<std::ptrdiff_t>(it->second), stack.end());
+      std::vector<std::uint32_t> sub(stack.begin() + static_cast<std::ptrdiff_t>(it->second),
+                                     stack.end());
       for (std::size_t k = 1; k < sub.size(); ++k) at.erase(sub[k]);
       stack.resize(it->second + 1);
       if (sub.size() >= 3) out.push_back(std::move(sub));
@@ -197,14 +202,16 @@ TriMesh repair_scan(const TriMesh& scan, const RepairOptions& opt, ScanReport* r
   r.degenerate_triangles = ws.degenerate_dropped;
   drop_duplicates(m, r);
   drop_non_manifold(m, r);
-  if (m.triangles.empty()) throw GeometryError("the scan has no usable triangles left after removing degenerate ones");
+  if (m.triangles.empty())
+    throw GeometryError("the scan has no usable triangles left after removing degenerate ones");
   std::vector<Tri> before = m.triangles;
 
   std::size_t parts = 0;
   std::vector<std::uint32_t> label = orient(m, r, parts);
   r.components_found = parts;
   std::vector<double> part_area(parts, 0);
-  for (std::size_t t = 0; t < m.triangles.size(); ++t) part_area[label[t]] += area(m, m.triangles[t]);
+  for (std::size_t t = 0; t < m.triangles.size(); ++t)
+    part_area[label[t]] += area(m, m.triangles[t]);
   std::size_t largest = std::max_element(part_area.begin(), part_area.end()) - part_area.begin();
   if (!opt.keep_all_components && parts > 1) {
     std::vector<Tri> kept, kept_before;
@@ -213,8 +220,9 @@ TriMesh repair_scan(const TriMesh& scan, const RepairOptions& opt, ScanReport* r
     m.triangles = std::move(kept);
     before = std::move(kept_before);
     double total = std::accumulate(part_area.begin(), part_area.end(), 0.0);
-    r.notes.push_back(fmt::format("kept the largest of {} parts ({:.1f} % of the area); repair.keep_all_components keeps all",
-                                  parts, 100 * part_area[largest] / total));
+    r.notes.push_back(fmt::format(
+        "kept the largest of {} parts ({:.1f} % of the area); repair.keep_all_components keeps all",
+        parts, 100 * part_area[largest] / total));
   } else if (parts > 1) {
     r.notes.push_back(fmt::format("kept all {} parts (repair.keep_all_components)", parts));
   }
@@ -234,7 +242,8 @@ TriMesh repair_scan(const TriMesh& scan, const RepairOptions& opt, ScanReport* r
     std::size_t mouth = loops.size();
     double longest = opt.max_hole_size * diagonal;
     for (std::size_t i = 0; i < loops.size() && !opt.fill_all_holes; ++i)
-      if (double len = loop_length(m, loops[i]); len > longest && mouth_like(m, loops[i], extent)) longest = len, mouth = i;
+      if (double len = loop_length(m, loops[i]); len > longest && mouth_like(m, loops[i], extent))
+        longest = len, mouth = i;
     for (std::size_t i = 0; i < loops.size(); ++i) {
       if (i != mouth) {
         fill(m, loops[i]);
@@ -269,17 +278,27 @@ TriMesh repair_scan(const TriMesh& scan, const RepairOptions& opt, ScanReport* r
   m = compact(m);
   r.self_intersections = count_self_intersections(m, opt.intersection_samples, &r.triangles_tested);
   r.triangles_out = m.triangles.size();
-  if (r.degenerate_triangles) r.notes.push_back(fmt::format("dropped {} degenerate triangles", r.degenerate_triangles));
-  if (r.duplicate_triangles) r.notes.push_back(fmt::format("dropped {} duplicate triangles", r.duplicate_triangles));
+  if (r.degenerate_triangles)
+    r.notes.push_back(fmt::format("dropped {} degenerate triangles", r.degenerate_triangles));
+  if (r.duplicate_triangles)
+    r.notes.push_back(fmt::format("dropped {} duplicate triangles", r.duplicate_triangles));
   if (r.non_manifold_edges)
-    r.notes.push_back(fmt::format("{} non-manifold edges: dropped {} triangles", r.non_manifold_edges, r.non_manifold_dropped));
-  if (r.flipped_triangles) r.notes.push_back(fmt::format("turned {} triangles to a consistent orientation", r.flipped_triangles));
-  if (r.orientation_conflicts) r.notes.push_back(fmt::format("{} edges cannot be oriented consistently (a non-orientable part)", r.orientation_conflicts));
+    r.notes.push_back(fmt::format("{} non-manifold edges: dropped {} triangles",
+                                  r.non_manifold_edges, r.non_manifold_dropped));
+  if (r.flipped_triangles)
+    r.notes.push_back(
+        fmt::format("turned {} triangles to a consistent orientation", r.flipped_triangles));
+  if (r.orientation_conflicts)
+    r.notes.push_back(
+        fmt::format("{} edges cannot be oriented consistently (a non-orientable part)",
+                    r.orientation_conflicts));
   if (r.holes_filled) r.notes.push_back(fmt::format("filled {} holes", r.holes_filled));
   if (r.loops_left_open) r.notes.push_back("left the longest open loop open: the mouth");
   if (r.self_intersections)
-    r.notes.push_back(fmt::format("{} self-intersecting triangle pairs among {} tested (not fixed; the level set tolerates them)",
-                                  r.self_intersections, r.triangles_tested));
+    r.notes.push_back(
+        fmt::format("{} self-intersecting triangle pairs among {} tested (not fixed; the level set "
+                    "tolerates them)",
+                    r.self_intersections, r.triangles_tested));
   return m;
 }
 

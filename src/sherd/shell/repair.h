@@ -10,9 +10,12 @@ namespace sherd {
 
 //! What repair_scan may change.
 struct RepairOptions {
-  bool keep_all_components = false;  //!< false: keep only the largest part (by area); true: keep all
-  double max_hole_size = 0.2;        //!< the longest loop stays open (the mouth) if longer than this times the box diagonal and close to a plane; all others are filled
-  bool fill_all_holes = false;       //!< also fill larger loops (a scan with no mouth)
+  bool keep_all_components =
+      false;  //!< false: keep only the largest part (by area); true: keep all
+  double max_hole_size =
+      0.2;  //!< the longest loop stays open (the mouth) if longer than this times the box diagonal
+            //!< and close to a plane; all others are filled
+  bool fill_all_holes = false;               //!< also fill larger loops (a scan with no mouth)
   std::size_t intersection_samples = 20000;  //!< triangles tested for self-intersection (0 = all)
 };
 
@@ -20,22 +23,25 @@ struct RepairOptions {
 struct ScanReport {
   std::size_t triangles_in = 0;
   std::size_t triangles_out = 0;
-  std::size_t vertices_merged = 0;        //!< vertices at the same position welded
-  std::size_t degenerate_triangles = 0;   //!< triangles using a vertex twice, dropped
-  std::size_t zero_area_triangles = 0;    //!< distinct but collinear vertices, kept (removing would open the surface)
-  std::size_t duplicate_triangles = 0;    //!< same three vertices as an earlier triangle, dropped
-  std::size_t non_manifold_edges = 0;     //!< edges with three or more triangles
-  std::size_t non_manifold_dropped = 0;   //!< triangles dropped so that every edge has at most two
-  std::size_t flipped_triangles = 0;      //!< turned to agree with their neighbours and face outward
-  std::size_t orientation_conflicts = 0;  //!< edges that no orientation could make agree (non-orientable)
+  std::size_t vertices_merged = 0;       //!< vertices at the same position welded
+  std::size_t degenerate_triangles = 0;  //!< triangles using a vertex twice, dropped
+  std::size_t zero_area_triangles =
+      0;  //!< distinct but collinear vertices, kept (removing would open the surface)
+  std::size_t duplicate_triangles = 0;   //!< same three vertices as an earlier triangle, dropped
+  std::size_t non_manifold_edges = 0;    //!< edges with three or more triangles
+  std::size_t non_manifold_dropped = 0;  //!< triangles dropped so that every edge has at most two
+  std::size_t flipped_triangles = 0;     //!< turned to agree with their neighbours and face outward
+  std::size_t orientation_conflicts =
+      0;  //!< edges that no orientation could make agree (non-orientable)
   std::size_t components_found = 0;
   std::size_t components_kept = 0;
-  std::size_t boundary_loops = 0;         //!< open loops found (after the repairs above)
+  std::size_t boundary_loops = 0;  //!< open loops found (after the repairs above)
   std::size_t holes_filled = 0;
-  std::size_t loops_left_open = 0;        //!< large loops kept open: the mouth
-  std::size_t self_intersections = 0;     //!< intersecting pairs among the sampled triangles (reported, not fixed)
-  std::size_t triangles_tested = 0;       //!< triangles tested for self-intersection
-  std::vector<std::string> notes;         //!< one line per finding, for the user
+  std::size_t loops_left_open = 0;  //!< large loops kept open: the mouth
+  std::size_t self_intersections =
+      0;  //!< intersecting pairs among the sampled triangles (reported, not fixed)
+  std::size_t triangles_tested = 0;  //!< triangles tested for self-intersection
+  std::vector<std::string> notes;    //!< one line per finding, for the user
 };
 
 //! Cleans a raw scan for make_shell_surfaces: welds, drops degenerate and
@@ -48,6 +54,7 @@ TriMesh repair_scan(const TriMesh& scan, const RepairOptions& opt, ScanReport* r
 
 //! Pairs of triangles sharing no vertex that intersect, among up to `samples`
 //! triangles spread over the mesh (0 = all); `tested` receives the count tested.
-std::size_t count_self_intersections(const TriMesh& mesh, std::size_t samples, std::size_t* tested = nullptr);
+std::size_t count_self_intersections(const TriMesh& mesh, std::size_t samples,
+                                     std::size_t* tested = nullptr);
 
 }  // namespace sherd

@@ -35,12 +35,14 @@ bool triangles_cross(const Bvh::Tri& x, const Bvh::Tri& y) {
 }
 
 bool boxes_overlap(Vec3 lo1, Vec3 hi1, Vec3 lo2, Vec3 hi2) {
-  return lo1.x <= hi2.x && lo2.x <= hi1.x && lo1.y <= hi2.y && lo2.y <= hi1.y && lo1.z <= hi2.z && lo2.z <= hi1.z;
+  return lo1.x <= hi2.x && lo2.x <= hi1.x && lo1.y <= hi2.y && lo2.y <= hi1.y && lo1.z <= hi2.z &&
+         lo2.z <= hi1.z;
 }
 
 }  // namespace
 
-std::size_t count_self_intersections(const TriMesh& mesh, std::size_t samples, std::size_t* tested) {
+std::size_t count_self_intersections(const TriMesh& mesh, std::size_t samples,
+                                     std::size_t* tested) {
   std::size_t n = mesh.triangles.size();
   if (tested) *tested = 0;
   if (n < 2) return 0;
@@ -54,8 +56,10 @@ std::size_t count_self_intersections(const TriMesh& mesh, std::size_t samples, s
   for (std::size_t t = 0; t < n; t += stride) {
     ++done;
     const Bvh::Tri& tri = bvh.tris[slot[t]];
-    Vec3 lo{std::min({tri.a.x, tri.b.x, tri.c.x}), std::min({tri.a.y, tri.b.y, tri.c.y}), std::min({tri.a.z, tri.b.z, tri.c.z})};
-    Vec3 hi{std::max({tri.a.x, tri.b.x, tri.c.x}), std::max({tri.a.y, tri.b.y, tri.c.y}), std::max({tri.a.z, tri.b.z, tri.c.z})};
+    Vec3 lo{std::min({tri.a.x, tri.b.x, tri.c.x}), std::min({tri.a.y, tri.b.y, tri.c.y}),
+            std::min({tri.a.z, tri.b.z, tri.c.z})};
+    Vec3 hi{std::max({tri.a.x, tri.b.x, tri.c.x}), std::max({tri.a.y, tri.b.y, tri.c.y}),
+            std::max({tri.a.z, tri.b.z, tri.c.z})};
     const auto& vt = mesh.triangles[t];
     stack.assign(1, 0);
     while (!stack.empty()) {

@@ -20,12 +20,15 @@ namespace {
 
 void check_options(const ShellOptions& opt) {
   if (!(opt.thickness > 0))
-    throw ConfigError(fmt::format("shell.thickness is {} mm; it must be > 0 (default 10)", opt.thickness));
+    throw ConfigError(
+        fmt::format("shell.thickness is {} mm; it must be > 0 (default 10)", opt.thickness));
   if (!(opt.clearance >= 0))
-    throw ConfigError(fmt::format("shell.clearance is {} mm; it must be >= 0 (default 0.5)", opt.clearance));
+    throw ConfigError(
+        fmt::format("shell.clearance is {} mm; it must be >= 0 (default 0.5)", opt.clearance));
   if (!(opt.voxel >= 0) || opt.voxel > opt.thickness / 2)
-    throw ConfigError(fmt::format("shell.voxel is {} mm; use 0 (auto) or a value in (0, thickness/2 = {}]",
-                                  opt.voxel, opt.thickness / 2));
+    throw ConfigError(
+        fmt::format("shell.voxel is {} mm; use 0 (auto) or a value in (0, thickness/2 = {}]",
+                    opt.voxel, opt.thickness / 2));
   if (!(opt.adaptivity >= 0 && opt.adaptivity <= 1))
     throw ConfigError(fmt::format("shell.adaptivity is {}; it must be in [0, 1]", opt.adaptivity));
 }
@@ -56,10 +59,13 @@ MouthLoop describe_mouth(const TriMesh& mesh, const std::vector<std::uint32_t>& 
   m.centre = m.centre / static_cast<double>(loop.size());
   Vec3 n;
   for (std::size_t i = 0; i < loop.size(); ++i) {
-    Vec3 a = mesh.vertices[loop[i]] - m.centre, b = mesh.vertices[loop[(i + 1) % loop.size()]] - m.centre;
+    Vec3 a = mesh.vertices[loop[i]] - m.centre,
+         b = mesh.vertices[loop[(i + 1) % loop.size()]] - m.centre;
     n += cross(b, a);  // the cap's winding, so the normal points out of the solid
   }
-  if (norm(n) == 0) throw GeometryError("the scan's open boundary loop (the mouth) is degenerate: it encloses no area");
+  if (norm(n) == 0)
+    throw GeometryError(
+        "the scan's open boundary loop (the mouth) is degenerate: it encloses no area");
   m.normal = normalized(n);
   for (const Vec3& p : m.points) m.radius = std::max(m.radius, distance(p, m.centre));
   return m;
@@ -101,7 +107,8 @@ TriMesh largest_part(const TriMesh& mesh) {
 double fan_solid_angle(const TriMesh& mesh, const std::vector<std::uint32_t>& loop, Vec3 centre) {
   double total = 0;
   for (std::size_t i = 0; i < loop.size(); ++i)
-    total += triangle_solid_angle(mesh.vertices[loop[i]], mesh.vertices[loop[(i + 1) % loop.size()]], centre);
+    total += triangle_solid_angle(mesh.vertices[loop[i]],
+                                  mesh.vertices[loop[(i + 1) % loop.size()]], centre);
   return std::abs(total);
 }
 
@@ -119,7 +126,8 @@ TriMesh faces_towards_origin(const TriMesh& shell) {
 
 }  // namespace
 
-std::optional<ShellSurfaces> cavity_core_surfaces(const TriMesh& shell, double clearance, double voxel) {
+std::optional<ShellSurfaces> cavity_core_surfaces(const TriMesh& shell, double clearance,
+                                                  double voxel) {
   TriMesh facing = faces_towards_origin(shell);
   if (facing.triangles.empty()) return std::nullopt;
   std::vector<TriMesh> parts = split_components(facing);
@@ -132,7 +140,8 @@ std::optional<ShellSurfaces> cavity_core_surfaces(const TriMesh& shell, double c
   // The longest open loop is the mouth; shorter ones are where the split by
   // facing frayed (at a rim or a crease): capped.
   auto loops = boundary_loops(wall);
-  std::sort(loops.begin(), loops.end(), [&](const auto& a, const auto& b) { return a.size() > b.size(); });
+  std::sort(loops.begin(), loops.end(),
+            [&](const auto& a, const auto& b) { return a.size() > b.size(); });
   ShellSurfaces out;
   out.voxel = voxel;
   out.outer = shell;
@@ -205,8 +214,8 @@ namespace {
 // The winding-number surfaces: the outer one from `capped` (the scan, its
 // mouth closed by a fan), the offsets from the closed surface of `extended`
 // (the scan extended through its mouth; the same soup when it has none).
-ShellSurfaces winding_surfaces(const TriMesh& capped, const TriMesh& extended, const ShellOptions& opt,
-                               const std::optional<MouthLoop>& mouth) {
+ShellSurfaces winding_surfaces(const TriMesh& capped, const TriMesh& extended,
+                               const ShellOptions& opt, const std::optional<MouthLoop>& mouth) {
   check_options(opt);
   ShellSurfaces out;
   out.voxel = shell_voxel(capped, opt);
@@ -218,7 +227,8 @@ ShellSurfaces winding_surfaces(const TriMesh& capped, const TriMesh& extended, c
   auto closed_surface = [&](const TriMesh& soup) {
     TriMesh s = largest_part(winding_level_set_offsets(soup, out.voxel, {0}, 0).surfaces[0]);
     if (s.triangles.empty())
-      throw GeometryError("the scan encloses nothing, even by its winding number: it is not a closed surface");
+      throw GeometryError(
+          "the scan encloses nothing, even by its winding number: it is not a closed surface");
     return s;
   };
   out.outer = closed_surface(capped);
@@ -228,9 +238,10 @@ ShellSurfaces winding_surfaces(const TriMesh& capped, const TriMesh& extended, c
   out.inner = std::move(sets.surfaces[0]);
   out.core = std::move(sets.surfaces[1]);
   if (out.core.triangles.empty())
-    throw GeometryError(fmt::format(
-        "the scan encloses no solid {} mm deep, even by its winding number: too thin for a {} mm shell and a core",
-        tc, t));
+    throw GeometryError(
+        fmt::format("the scan encloses no solid {} mm deep, even by its winding number: too thin "
+                    "for a {} mm shell and a core",
+                    tc, t));
   if (opt.keep_largest_cavity) {
     out.inner = largest_part(out.inner);
     out.core = largest_part(out.core);
@@ -252,14 +263,16 @@ ShellSurfaces make_shell_surfaces(const TriMesh& scan_outer, const ShellOptions&
   // left): inside and outside by its winding number instead.
   if (topo.non_manifold_edges > 0 && loops.empty()) return winding_shell_surfaces(scan_outer, opt);
   if (topo.non_manifold_edges > 0)
-    throw GeometryError(fmt::format("the scan still has {} non-manifold edges (three or more triangles on one edge) "
-                                    "after sherd's repair; clean it in a mesh editor (MeshLab: Filters > Cleaning and "
-                                    "Repairing) and run again",
-                                    topo.non_manifold_edges));
+    throw GeometryError(fmt::format(
+        "the scan still has {} non-manifold edges (three or more triangles on one edge) "
+        "after sherd's repair; clean it in a mesh editor (MeshLab: Filters > Cleaning and "
+        "Repairing) and run again",
+        topo.non_manifold_edges));
   if (loops.size() > 1)
     throw GeometryError(fmt::format(
         "the scan has {} open boundary loops; only one (the mouth) may stay open: fill the others "
-        "(raise repair.max_hole_size) or close them in a mesh editor", loops.size()));
+        "(raise repair.max_hole_size) or close them in a mesh editor",
+        loops.size()));
 
   ShellSurfaces out;
   out.voxel = shell_voxel(scan_outer, opt);
@@ -272,8 +285,9 @@ ShellSurfaces make_shell_surfaces(const TriMesh& scan_outer, const ShellOptions&
     solid = extend_through_mouth(scan_outer, loops[0], *out.mouth, tc + 4 * out.voxel);
   }
   if (signed_volume(out.outer) <= 0)
-    throw GeometryError("the scan encloses no volume (a flat or inside-out surface that sherd's repair could not "
-                        "orient); check it in a mesh editor");
+    throw GeometryError(
+        "the scan encloses no volume (a flat or inside-out surface that sherd's repair could not "
+        "orient); check it in a mesh editor");
 
   LevelSetOffsets sets = level_set_offsets(solid, out.voxel, {t, tc}, opt.adaptivity);
   out.deepest = sets.deepest;
@@ -292,14 +306,16 @@ ShellSurfaces make_shell_surfaces(const TriMesh& scan_outer, const ShellOptions&
     }
     double largest = std::floor((sets.deepest - opt.clearance - out.voxel) * 10) / 10;
     if (largest < 2)  // no puzzle has a 2 mm shell: say what the scan is
-      throw GeometryError(fmt::format(
-          "the scan is a thin surface, at most {:.1f} mm thick (a thin-walled shell or a relief), too thin for a "
-          "{} mm shell and a core: it needs a scan of the closed solid",
-          2 * sets.deepest, t));
-    throw GeometryError(fmt::format(
-        "shell.thickness {} mm is too large for this model: its deepest interior point is {:.1f} mm "
-        "from the surface; use shell.thickness <= {:.1f} (with clearance {} mm)",
-        t, sets.deepest, largest, opt.clearance));
+      throw GeometryError(
+          fmt::format("the scan is a thin surface, at most {:.1f} mm thick (a thin-walled shell or "
+                      "a relief), too thin for a "
+                      "{} mm shell and a core: it needs a scan of the closed solid",
+                      2 * sets.deepest, t));
+    throw GeometryError(
+        fmt::format("shell.thickness {} mm is too large for this model: its deepest interior point "
+                    "is {:.1f} mm "
+                    "from the surface; use shell.thickness <= {:.1f} (with clearance {} mm)",
+                    t, sets.deepest, largest, opt.clearance));
   }
   if (opt.keep_largest_cavity) {
     out.inner = largest_part(out.inner);

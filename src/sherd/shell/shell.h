@@ -10,10 +10,11 @@ namespace sherd {
 
 //! How to solidify a scan into shell and core.
 struct ShellOptions {
-  double thickness = 10;     //!< wall thickness t of the shell, mm
-  double clearance = 0.5;    //!< gap between the shell's inner face and the core, mm
-  double voxel = 0;          //!< level-set voxel, mm; 0 = auto: min(t / 10, diagonal / 150), at least diagonal / 1500
-  double adaptivity = 0;     //!< OpenVDB meshing adaptivity in [0, 1]; 0 = uniform quads
+  double thickness = 10;   //!< wall thickness t of the shell, mm
+  double clearance = 0.5;  //!< gap between the shell's inner face and the core, mm
+  double voxel =
+      0;  //!< level-set voxel, mm; 0 = auto: min(t / 10, diagonal / 150), at least diagonal / 1500
+  double adaptivity = 0;            //!< OpenVDB meshing adaptivity in [0, 1]; 0 = uniform quads
   bool keep_largest_cavity = true;  //!< drop isolated inner pockets (a thick handle stays solid)
 };
 
@@ -27,13 +28,15 @@ struct MouthLoop {
 
 //! Offset surfaces from which OpenSCAD makes shell and core.
 struct ShellSurfaces {
-  TriMesh outer;   //!< closed outer solid at scan resolution; an open mouth capped by a fan
-  TriMesh inner;   //!< level set at -t, closed, outward; at an open mouth it pokes out through the cap
-  TriMesh core;    //!< level set at -(t + clearance); at an open mouth clip it below the mouth plane
+  TriMesh outer;  //!< closed outer solid at scan resolution; an open mouth capped by a fan
+  TriMesh
+      inner;  //!< level set at -t, closed, outward; at an open mouth it pokes out through the cap
+  TriMesh core;  //!< level set at -(t + clearance); at an open mouth clip it below the mouth plane
   std::optional<MouthLoop> mouth;  //!< set when the scan was open
   double voxel = 0;                //!< the voxel used, mm
   double deepest = 0;              //!< largest interior distance seen (at least t + clearance), mm
-  bool by_winding_number = false;  //!< inside told by the winding number; `outer` is then its level set too
+  bool by_winding_number =
+      false;  //!< inside told by the winding number; `outer` is then its level set too
 };
 
 //! Shell surfaces of a closed triangle soup whose inside OpenVDB's flood fill
@@ -70,6 +73,7 @@ ShellSurfaces make_shell_surfaces(const TriMesh& scan_outer, const ShellOptions&
 //! mouth plane, as for a solidified scan). `outer` is the shell itself,
 //! `inner` is left empty. Nothing when the faces looking at O enclose no
 //! cavity (O in the material, or not a vessel seen from O).
-std::optional<ShellSurfaces> cavity_core_surfaces(const TriMesh& shell, double clearance, double voxel);
+std::optional<ShellSurfaces> cavity_core_surfaces(const TriMesh& shell, double clearance,
+                                                  double voxel);
 
 }  // namespace sherd

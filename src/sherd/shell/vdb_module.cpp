@@ -6,7 +6,6 @@
 #include <openvdb/tools/MeshToVolume.h>
 #include <openvdb/tools/SignedFloodFill.h>
 #include <openvdb/tools/VolumeToMesh.h>
-
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
@@ -32,7 +31,8 @@ VdbMesh vdb_mesh(const TriMesh& mesh) {
   VdbMesh m;
   m.points.reserve(mesh.vertices.size());
   for (const Vec3& v : mesh.vertices)
-    m.points.emplace_back(static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z));
+    m.points.emplace_back(static_cast<float>(v.x), static_cast<float>(v.y),
+                          static_cast<float>(v.z));
   m.tris.reserve(mesh.triangles.size());
   for (const auto& t : mesh.triangles) m.tris.emplace_back(t[0], t[1], t[2]);
   return m;
@@ -42,8 +42,8 @@ openvdb::FloatGrid::Ptr signed_distance(const TriMesh& mesh, double voxel, float
   init_openvdb();
   auto xform = openvdb::math::Transform::createLinearTransform(voxel);
   VdbMesh m = vdb_mesh(mesh);
-  return openvdb::tools::meshToSignedDistanceField<openvdb::FloatGrid>(*xform, m.points, m.tris, m.quads, 3.0f,
-                                                                      interior_voxels);
+  return openvdb::tools::meshToSignedDistanceField<openvdb::FloatGrid>(
+      *xform, m.points, m.tris, m.quads, 3.0f, interior_voxels);
 }
 
 openvdb::FloatGrid::Ptr winding_distance(const TriMesh& mesh, double voxel, float band,
@@ -51,7 +51,8 @@ openvdb::FloatGrid::Ptr winding_distance(const TriMesh& mesh, double voxel, floa
   init_openvdb();
   auto xform = openvdb::math::Transform::createLinearTransform(voxel);
   VdbMesh m = vdb_mesh(mesh);
-  auto grid = openvdb::tools::meshToUnsignedDistanceField<openvdb::FloatGrid>(*xform, m.points, m.tris, m.quads, band);
+  auto grid = openvdb::tools::meshToUnsignedDistanceField<openvdb::FloatGrid>(
+      *xform, m.points, m.tris, m.quads, band);
   std::vector<openvdb::Coord> coords;
   for (auto it = grid->cbeginValueOn(); it; ++it) coords.push_back(it.getCoord());
   std::vector<char> in(coords.size(), 0);
@@ -106,7 +107,8 @@ bool mesh_levels(MakeGrid make, const double* isovalues, std::size_t levels, dou
     auto grid = make();
     *lowest = most_negative(*grid);
     out->clear();
-    for (std::size_t i = 0; i < levels; ++i) out->push_back(mesh_level(*grid, isovalues[i], adaptivity));
+    for (std::size_t i = 0; i < levels; ++i)
+      out->push_back(mesh_level(*grid, isovalues[i], adaptivity));
     return true;
   } catch (const std::exception& e) {
     *error = e.what();
@@ -120,16 +122,18 @@ bool mesh_levels(MakeGrid make, const double* isovalues, std::size_t levels, dou
 }  // namespace sherd
 
 extern "C" __attribute__((visibility("default"))) bool sherd_vdb_level_sets(
-    const sherd::TriMesh* mesh, double voxel, float band, const double* isovalues, std::size_t levels,
-    double adaptivity, std::vector<sherd::TriMesh>* out, double* most_negative, std::string* error) {
-  return sherd::mesh_levels([&] { return sherd::signed_distance(*mesh, voxel, band); }, isovalues, levels,
-                            adaptivity, out, most_negative, error);
+    const sherd::TriMesh* mesh, double voxel, float band, const double* isovalues,
+    std::size_t levels, double adaptivity, std::vector<sherd::TriMesh>* out, double* most_negative,
+    std::string* error) {
+  return sherd::mesh_levels([&] { return sherd::signed_distance(*mesh, voxel, band); }, isovalues,
+                            levels, adaptivity, out, most_negative, error);
 }
 
 extern "C" __attribute__((visibility("default"))) bool sherd_vdb_winding_level_sets(
-    const sherd::TriMesh* mesh, double voxel, float band, const std::function<bool(const sherd::Vec3&)>* inside,
-    const double* isovalues, std::size_t levels, double adaptivity, std::vector<sherd::TriMesh>* out,
-    double* most_negative, std::string* error) {
-  return sherd::mesh_levels([&] { return sherd::winding_distance(*mesh, voxel, band, *inside); }, isovalues, levels,
-                            adaptivity, out, most_negative, error);
+    const sherd::TriMesh* mesh, double voxel, float band,
+    const std::function<bool(const sherd::Vec3&)>* inside, const double* isovalues,
+    std::size_t levels, double adaptivity, std::vector<sherd::TriMesh>* out, double* most_negative,
+    std::string* error) {
+  return sherd::mesh_levels([&] { return sherd::winding_distance(*mesh, voxel, band, *inside); },
+                            isovalues, levels, adaptivity, out, most_negative, error);
 }

@@ -16,9 +16,9 @@ namespace sherd {
 //! Signed distance of `mesh` on a grid of `voxel` mm (interior band of `band`
 //! voxels), meshed at each isovalue into out[i] in OpenVDB's winding; the most
 //! negative distance seen goes to *most_negative. False, with *error, on failure.
-using VdbLevelSets = bool (*)(const TriMesh* mesh, double voxel, float band, const double* isovalues,
-                              std::size_t levels, double adaptivity, std::vector<TriMesh>* out,
-                              double* most_negative, std::string* error);
+using VdbLevelSets = bool (*)(const TriMesh* mesh, double voxel, float band,
+                              const double* isovalues, std::size_t levels, double adaptivity,
+                              std::vector<TriMesh>* out, double* most_negative, std::string* error);
 
 //! The symbol the module exports.
 inline constexpr const char* kVdbLevelSetsSymbol = "sherd_vdb_level_sets";
@@ -30,9 +30,10 @@ inline constexpr const char* kVdbLevelSetsSymbol = "sherd_vdb_level_sets";
 //! triangle soups whose inside a flood fill cannot find (gaps, overlapping
 //! and self-intersecting parts), with a generalized winding number.
 using VdbWindingLevelSets = bool (*)(const TriMesh* mesh, double voxel, float band,
-                                     const std::function<bool(const Vec3&)>* inside, const double* isovalues,
-                                     std::size_t levels, double adaptivity, std::vector<TriMesh>* out,
-                                     double* most_negative, std::string* error);
+                                     const std::function<bool(const Vec3&)>* inside,
+                                     const double* isovalues, std::size_t levels, double adaptivity,
+                                     std::vector<TriMesh>* out, double* most_negative,
+                                     std::string* error);
 inline constexpr const char* kVdbWindingLevelSetsSymbol = "sherd_vdb_winding_level_sets";
 
 }  // namespace sherd

@@ -43,22 +43,29 @@ std::array<double, N> integrate(const Tri2& t, int s, F&& f) {
     return std::array<double, 2>{t[0][0] + a * (t[1][0] - t[0][0]) + b * (t[2][0] - t[0][0]),
                                  t[0][1] + a * (t[1][1] - t[0][1]) + b * (t[2][1] - t[0][1])};
   };
-  const double area = std::abs((t[1][0] - t[0][0]) * (t[2][1] - t[0][1]) - (t[2][0] - t[0][0]) * (t[1][1] - t[0][1])) / 2;
+  const double area = std::abs((t[1][0] - t[0][0]) * (t[2][1] - t[0][1]) -
+                               (t[2][0] - t[0][0]) * (t[1][1] - t[0][1])) /
+                      2;
   const double sub = area / (s * s);
   std::array<double, N> sum{};
   for (int i = 0; i < s; ++i)
     for (int j = 0; i + j < s; ++j)
       for (int up = 0; up < (i + j + 1 < s ? 2 : 1); ++up) {
         std::array<std::array<double, 2>, 3> c;
-        if (up == 0) c = {at(double(i) / s, double(j) / s), at(double(i + 1) / s, double(j) / s), at(double(i) / s, double(j + 1) / s)};
-        else c = {at(double(i + 1) / s, double(j) / s), at(double(i + 1) / s, double(j + 1) / s), at(double(i) / s, double(j + 1) / s)};
+        if (up == 0)
+          c = {at(double(i) / s, double(j) / s), at(double(i + 1) / s, double(j) / s),
+               at(double(i) / s, double(j + 1) / s)};
+        else
+          c = {at(double(i + 1) / s, double(j) / s), at(double(i + 1) / s, double(j + 1) / s),
+               at(double(i) / s, double(j + 1) / s)};
         // Interior points (1/6, 1/6, 2/3) of each sub-triangle: exact for quadratics and never on
         // an edge, where the integrand jumps (the hole wall).
         for (int k = 0; k < 3; ++k) {
           const auto& p = c[k];
           const auto& q = c[(k + 1) % 3];
           const auto& r = c[(k + 2) % 3];
-          const std::array<double, N> v = f((p[0] + q[0]) / 6 + 2 * r[0] / 3, (p[1] + q[1]) / 6 + 2 * r[1] / 3);
+          const std::array<double, N> v =
+              f((p[0] + q[0]) / 6 + 2 * r[0] / 3, (p[1] + q[1]) / 6 + 2 * r[1] / 3);
           for (std::size_t n = 0; n < N; ++n) sum[n] += sub / 3 * v[n];
         }
       }
@@ -103,26 +110,32 @@ HoleVolumes measure_hole(const Bvh& before, const Bvh& after, const HoleCylinder
   // 1e4 back (line_hits): cast them in the triangles near the axis only.
   const Vec3 start = clear ? Vec3{0, 0, 0} : -1e4 * h.axis;
   const double reach = rho2 * (1 + 1e-9) + 1e-9;
-  const Bvh before_near = near_ray(before, start, h.axis, reach), after_near = near_ray(after, start, h.axis, reach);
+  const Bvh before_near = near_ray(before, start, h.axis, reach),
+            after_near = near_ray(after, start, h.axis, reach);
   auto sample = [&](double x, double y) {
     const Vec3 o = x * f.u + y * f.w;
     const std::vector<double> b = line_hits_beyond(before_near, o, h.axis, clear);
-    return std::array<double, 2>{material(b, h.r0, h.r1),
-                                 material(b, lo, top) - material(line_hits_beyond(after_near, o, h.axis, clear), lo, top)};
+    return std::array<double, 2>{
+        material(b, h.r0, h.r1),
+        material(b, lo, top) - material(line_hits_beyond(after_near, o, h.axis, clear), lo, top)};
   };
   for (int j = 0; j < sides; ++j) {
     const double a0 = 2 * std::numbers::pi * j / sides, a1 = 2 * std::numbers::pi * (j + 1) / sides;
-    const std::array<double, 2> p0{rho * std::cos(a0), rho * std::sin(a0)}, p1{rho * std::cos(a1), rho * std::sin(a1)};
-    const std::array<double, 2> q0{rho2 * std::cos(a0), rho2 * std::sin(a0)}, q1{rho2 * std::cos(a1), rho2 * std::sin(a1)};
+    const std::array<double, 2> p0{rho * std::cos(a0), rho * std::sin(a0)},
+        p1{rho * std::cos(a1), rho * std::sin(a1)};
+    const std::array<double, 2> q0{rho2 * std::cos(a0), rho2 * std::sin(a0)},
+        q1{rho2 * std::cos(a1), rho2 * std::sin(a1)};
     const auto inner = integrate<2>(Tri2{{{0, 0}, p0, p1}}, 2, sample);
     v.designed += inner[0];
-    v.removed += inner[1] + integrate<2>(Tri2{{p0, q0, q1}}, 1, sample)[1] + integrate<2>(Tri2{{p0, q1, p1}}, 1, sample)[1];
+    v.removed += inner[1] + integrate<2>(Tri2{{p0, q0, q1}}, 1, sample)[1] +
+                 integrate<2>(Tri2{{p0, q1, p1}}, 1, sample)[1];
   }
   return v;
 }
 
 MagnetCheck check_magnets(const std::string& name, const TriMesh& piece, const Bvh& shell,
-                          const std::vector<Vec3>& outline, double kerf, const std::vector<HoleCylinder>& holes,
+                          const std::vector<Vec3>& outline, double kerf,
+                          const std::vector<HoleCylinder>& holes,
                           const std::vector<HoleCylinder>& core_holes, const MagnetOptions& opt,
                           const MagnetCheckOptions& check) {
   MagnetCheck out;
@@ -130,8 +143,8 @@ MagnetCheck check_magnets(const std::string& name, const TriMesh& piece, const B
   out.planned = static_cast<int>(holes.size());
   const Bvh piece_bvh = build_bvh(piece);
   const int n = opt.sides;
-  const double shell_clearance =
-      check.shell_clearance_at_origin ? *check.shell_clearance_at_origin : clearance_at_origin(shell);
+  const double shell_clearance = check.shell_clearance_at_origin ? *check.shell_clearance_at_origin
+                                                                 : clearance_at_origin(shell);
   for (std::size_t hi = 0; hi < holes.size(); ++hi) {
     const HoleCylinder& h = holes[hi];
     HoleMeasure m;
@@ -143,44 +156,57 @@ MagnetCheck check_magnets(const std::string& name, const TriMesh& piece, const B
     std::vector<double> axis = line_hits_beyond(shell, {0, 0, 0}, h.axis, clear);
     double face = h.r0;
     for (double t : axis)
-      if (t > h.r0) { face = t; break; }
+      if (t > h.r0) {
+        face = t;
+        break;
+      }
     m.nominal_volume = std::numbers::pi * h.radius * h.radius * (h.r1 - face);
     m.edge_distance = distance_to_walls(outline, face * h.axis) - rho;
     std::vector<double> ph = line_hits_beyond(piece_bvh, {0, 0, 0}, h.axis, clear);
     m.skin = -1;
     for (std::size_t i = 0; i + 1 < ph.size(); i += 2)
-      if (ph[i + 1] > h.r1) { m.skin = ph[i + 1] - std::max(ph[i], h.r1); break; }
+      if (ph[i + 1] > h.r1) {
+        m.skin = ph[i + 1] - std::max(ph[i], h.r1);
+        break;
+      }
     for (int j = 0; j < 16; ++j) {
       const double a = 2 * std::numbers::pi * (j + 0.5) / 16;
       const Vec3 o = (rho + 0.5) * (std::cos(a) * f.u + std::sin(a) * f.w);
-      if (material(line_hits_beyond(piece_bvh, o, h.axis, clear), h.r0, h.r1) <= 0) ++m.open_rim_lines;
+      if (material(line_hits_beyond(piece_bvh, o, h.axis, clear), h.r0, h.r1) <= 0)
+        ++m.open_rim_lines;
     }
     for (const HoleCylinder& c : core_holes)
       if (dot(c.axis, h.axis) > 0) {
         const double off = norm(cross(c.axis, h.axis)) * h.r1;
         if (m.core_offset < 0 || off < m.core_offset) m.core_offset = off;
       }
-    m.found = m.designed_volume > 0 &&
-              std::abs(m.removed_volume - m.designed_volume) <= check.volume_tolerance * m.designed_volume;
+    m.found = m.designed_volume > 0 && std::abs(m.removed_volume - m.designed_volume) <=
+                                           check.volume_tolerance * m.designed_volume;
     const std::string label = fmt::format("{} hole {}", name, hi + 1);
     if (!m.found)
-      out.problems.push_back(fmt::format("{}: removed {:.2f} mm³, designed {:.2f} mm³ (more than {:.0f} % apart)", label,
-                                         m.removed_volume, m.designed_volume, 100 * check.volume_tolerance));
+      out.problems.push_back(
+          fmt::format("{}: removed {:.2f} mm³, designed {:.2f} mm³ (more than {:.0f} % apart)",
+                      label, m.removed_volume, m.designed_volume, 100 * check.volume_tolerance));
     if (m.edge_distance < opt.edge_margin + kerf / 2 - 1e-6)
-      out.problems.push_back(fmt::format("{}: {:.2f} mm from a fracture edge, need {}", label, m.edge_distance,
-                                         opt.edge_margin + kerf / 2));
+      out.problems.push_back(fmt::format("{}: {:.2f} mm from a fracture edge, need {}", label,
+                                         m.edge_distance, opt.edge_margin + kerf / 2));
     if (m.skin < opt.skin - 0.01)
-      out.problems.push_back(fmt::format("{}: {:.2f} mm of skin beyond the bottom, need {}", label, m.skin, opt.skin));
+      out.problems.push_back(
+          fmt::format("{}: {:.2f} mm of skin beyond the bottom, need {}", label, m.skin, opt.skin));
     if (m.open_rim_lines > 0)
-      out.problems.push_back(fmt::format("{}: no material beside the hole on {} of 16 lines (breaks out)", label, m.open_rim_lines));
+      out.problems.push_back(
+          fmt::format("{}: no material beside the hole on {} of 16 lines (breaks out)", label,
+                      m.open_rim_lines));
     if (m.core_offset < 0 || m.core_offset > check.axis_tolerance)
-      out.problems.push_back(m.core_offset < 0 ? fmt::format("{}: no core hole on its radial line", label)
-                                               : fmt::format("{}: nearest core hole axis {:.3f} mm away, need <= {}",
-                                                             label, m.core_offset, check.axis_tolerance));
+      out.problems.push_back(
+          m.core_offset < 0 ? fmt::format("{}: no core hole on its radial line", label)
+                            : fmt::format("{}: nearest core hole axis {:.3f} mm away, need <= {}",
+                                          label, m.core_offset, check.axis_tolerance));
     if (m.found) ++out.found;
     out.holes.push_back(m);
   }
-  // Every vertex must lie on the shell, a fracture wall (kerf slabs and posts), a planned hole or an allowed region.
+  // Every vertex must lie on the shell, a fracture wall (kerf slabs and posts), a planned hole or
+  // an allowed region.
   const double wall = kerf / 2 / std::cos(std::numbers::pi / 12) + check.surface_tolerance;
   for (const Vec3& v : piece.vertices) {
     bool ok = false;
@@ -196,12 +222,14 @@ MagnetCheck check_magnets(const std::string& name, const TriMesh& piece, const B
     if (!ok) ++out.unexplained_vertices;
   }
   if (out.unexplained_vertices > 0)
-    out.problems.push_back(fmt::format("{}: {} vertices lie on no shell face, wall or planned hole (an unplanned hole?)",
-                                       name, out.unexplained_vertices));
+    out.problems.push_back(fmt::format(
+        "{}: {} vertices lie on no shell face, wall or planned hole (an unplanned hole?)", name,
+        out.unexplained_vertices));
   return out;
 }
 
-std::vector<std::string> check_core_holes(const std::vector<HoleCylinder>& core_holes, const MagnetOptions& opt) {
+std::vector<std::string> check_core_holes(const std::vector<HoleCylinder>& core_holes,
+                                          const MagnetOptions& opt) {
   std::vector<std::string> problems;
   for (std::size_t i = 0; i < core_holes.size(); ++i) {
     const HoleCylinder& h = core_holes[i];
@@ -211,16 +239,21 @@ std::vector<std::string> check_core_holes(const std::vector<HoleCylinder>& core_
       // z axis is a corner or lies on the near ring, whose distance is at least r0 |d_xy| - rho.
       const double near = h.r0 * std::hypot(h.axis.x, h.axis.y) - prism_radius(h.radius, opt.sides);
       if (near < opt.spindle_diameter / 2)
-        problems.push_back(fmt::format("core hole {}: opens into the spindle hole ({:.2f} mm from the axis, spindle radius {})",
-                                       i + 1, near, opt.spindle_diameter / 2));
+        problems.push_back(
+            fmt::format("core hole {}: opens into the spindle hole ({:.2f} mm from the axis, "
+                        "spindle radius {})",
+                        i + 1, near, opt.spindle_diameter / 2));
     }
     for (int k = 0; k < opt.sections; ++k) {
       const double a = 2 * std::numbers::pi * k / opt.sections;
       const Vec3 along{std::cos(a), std::sin(a), 0}, nrm{-std::sin(a), std::cos(a), 0};
       double lo = kInf, hi = -kInf, reach = -kInf;
-      for (const Vec3& p : pts) lo = std::min(lo, dot(p, nrm)), hi = std::max(hi, dot(p, nrm)), reach = std::max(reach, dot(p, along));
+      for (const Vec3& p : pts)
+        lo = std::min(lo, dot(p, nrm)), hi = std::max(hi, dot(p, nrm)),
+        reach = std::max(reach, dot(p, along));
       if (reach > 0 && lo < 0 && hi > 0)
-        problems.push_back(fmt::format("core hole {}: crosses the section cut at {:.0f} deg", i + 1, 360.0 * k / opt.sections));
+        problems.push_back(fmt::format("core hole {}: crosses the section cut at {:.0f} deg", i + 1,
+                                       360.0 * k / opt.sections));
     }
   }
   return problems;

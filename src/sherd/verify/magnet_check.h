@@ -13,14 +13,16 @@ namespace sherd {
 
 //! What the mesh says about one planned piece hole.
 struct HoleMeasure {
-  double designed_volume = 0;  //!< mm³: the hole prism within the shell (what the hole should remove)
-  double removed_volume = 0;   //!< mm³: shell minus piece, measured around the hole
-  double nominal_volume = 0;   //!< mm³: pi r² (r1 - axis face), for the report
-  double edge_distance = 0;    //!< mm from the rim to the nearest fracture wall
-  double skin = 0;             //!< mm of piece material beyond the bottom, on the axis
-  int open_rim_lines = 0;      //!< lines just outside the rim with no piece material (a breakout)
-  double core_offset = -1;     //!< mm between this hole's axis and the nearest core hole's, at the face; -1 = none
-  bool found = false;          //!< removed within the volume tolerance of designed
+  double designed_volume =
+      0;  //!< mm³: the hole prism within the shell (what the hole should remove)
+  double removed_volume = 0;  //!< mm³: shell minus piece, measured around the hole
+  double nominal_volume = 0;  //!< mm³: pi r² (r1 - axis face), for the report
+  double edge_distance = 0;   //!< mm from the rim to the nearest fracture wall
+  double skin = 0;            //!< mm of piece material beyond the bottom, on the axis
+  int open_rim_lines = 0;     //!< lines just outside the rim with no piece material (a breakout)
+  double core_offset =
+      -1;  //!< mm between this hole's axis and the nearest core hole's, at the face; -1 = none
+  bool found = false;  //!< removed within the volume tolerance of designed
 };
 
 //! The magnet checks of one piece.
@@ -44,16 +46,18 @@ class PointSet {
     std::size_t operator()(const Vec3& p) const;
   };
   struct Same {
-    bool operator()(const Vec3& a, const Vec3& b) const { return a.x == b.x && a.y == b.y && a.z == b.z; }
+    bool operator()(const Vec3& a, const Vec3& b) const {
+      return a.x == b.x && a.y == b.y && a.z == b.z;
+    }
   };
   std::unordered_set<Vec3, Hash, Same> points_;
 };
 
 //! Tolerances of check_magnets.
 struct MagnetCheckOptions {
-  double volume_tolerance = 0.01;  //!< relative, removed vs designed
-  double axis_tolerance = 0.05;    //!< mm, piece vs core hole axis at the piece face
-  double surface_tolerance = 1e-3; //!< mm, a vertex "on" the shell or a wall
+  double volume_tolerance = 0.01;   //!< relative, removed vs designed
+  double axis_tolerance = 0.05;     //!< mm, piece vs core hole axis at the piece face
+  double surface_tolerance = 1e-3;  //!< mm, a vertex "on" the shell or a wall
   //! Regions (centre, radius) where other features (the engraved number) may add vertices.
   std::vector<std::pair<Vec3, double>> allowed;
   //! clearance_at_origin of the shell, when the caller has it (one query for
@@ -67,7 +71,8 @@ struct MagnetCheckOptions {
 //! Hole volumes measured by line integrals parallel to the hole's axis.
 struct HoleVolumes {
   double designed = 0;  //!< mm³ of `before` inside the hole prism
-  double removed = 0;   //!< mm³ of `before` missing from `after` within the prism and a 1 mm ring around it
+  double removed =
+      0;  //!< mm³ of `before` missing from `after` within the prism and a 1 mm ring around it
 };
 
 //! What the hole h removed from solid `before` to give solid `after` (both closed
@@ -83,11 +88,13 @@ HoleVolumes measure_hole(const Bvh& before, const Bvh& after, const HoleCylinder
 //! from the fracture walls, skin, a core hole on the same axis, and no
 //! vertices unexplained by shell, walls (kerf) or planned holes.
 MagnetCheck check_magnets(const std::string& name, const TriMesh& piece, const Bvh& shell,
-                          const std::vector<Vec3>& outline, double kerf, const std::vector<HoleCylinder>& holes,
+                          const std::vector<Vec3>& outline, double kerf,
+                          const std::vector<HoleCylinder>& holes,
                           const std::vector<HoleCylinder>& core_holes, const MagnetOptions& opt,
                           const MagnetCheckOptions& check = {});
 
 //! Problems of core holes: opening into the spindle hole or crossing a section cut.
-std::vector<std::string> check_core_holes(const std::vector<HoleCylinder>& core_holes, const MagnetOptions& opt);
+std::vector<std::string> check_core_holes(const std::vector<HoleCylinder>& core_holes,
+                                          const MagnetOptions& opt);
 
 }  // namespace sherd

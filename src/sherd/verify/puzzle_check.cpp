@@ -1,8 +1,8 @@
 #include "sherd/verify/puzzle_check.h"
 
-#include <cmath>
-
 #include <fmt/format.h>
+
+#include <cmath>
 
 #include "sherd/base/errors.h"
 #include "sherd/base/parallel.h"
@@ -41,7 +41,8 @@ bool PuzzleCheck::ok() const {
 
 PuzzleCheck check_puzzle(const Plan& plan, const Pattern& pattern, const TriMesh& shell,
                          const std::function<std::filesystem::path(const std::string&)>& stl_of,
-                         const std::vector<std::string>& core_targets, const PuzzleCheckOptions& opt) {
+                         const std::vector<std::string>& core_targets,
+                         const PuzzleCheckOptions& opt) {
   // Magnet holes first: what they measure removed goes back into the volume sum.
   const Bvh shell_bvh = build_bvh(shell);
   const MagnetOptions& mopt = opt.magnets;
@@ -83,9 +84,10 @@ PuzzleCheck check_puzzle(const Plan& plan, const Pattern& pattern, const TriMesh
         MagnetCheckOptions mco;
         mco.shell_clearance_at_origin = shell_clearance;
         mco.shell_vertices = &shell_vertices;
-        if (!p.engraving.empty()) mco.allowed.push_back({p.engraving_centre, p.engraving_radius + 0.01});
-        MagnetCheck mc = check_magnets(p.name, *mesh, shell_bvh, p.outline, plan.kerf, piece_holes(p.magnets, mopt),
-                                       all_core_holes, mopt, mco);
+        if (!p.engraving.empty())
+          mco.allowed.push_back({p.engraving_centre, p.engraving_radius + 0.01});
+        MagnetCheck mc = check_magnets(p.name, *mesh, shell_bvh, p.outline, plan.kerf,
+                                       piece_holes(p.magnets, mopt), all_core_holes, mopt, mco);
         for (const auto& h : mc.holes) spec.removed_volume += h.removed_volume;
         for (const auto& problem : mc.problems) v.magnets.problems.push_back(problem);
         v.magnets.measured = std::move(mc);
@@ -100,7 +102,8 @@ PuzzleCheck check_puzzle(const Plan& plan, const Pattern& pattern, const TriMesh
   for (std::size_t i = 0; i < n; ++i) {
     const PlannedPiece& planned = plan.pieces[i];
     PieceVerdict& v = out.pieces[i];
-    if (v.magnets.measured && !v.magnets.measured->ok()) v.problems.push_back("magnets: " + v.magnets.problems.at(0));
+    if (v.magnets.measured && !v.magnets.measured->ok())
+      v.problems.push_back("magnets: " + v.magnets.problems.at(0));
     // A fused base piece is printed as part of the core: its own STL only checks the cut.
     // A sector with no material (it faces an open mouth) has no piece to print.
     v.print = !(planned.base && opt.fused_base) && planned.holds_material;
@@ -109,9 +112,10 @@ PuzzleCheck check_puzzle(const Plan& plan, const Pattern& pattern, const TriMesh
     gates.needs_magnets = has_core && opt.magnets_enabled && !planned.base;
     gates.k_min = mopt.k_min;
     gates.min_size_across = opt.min_size_across;
-    const int found = v.magnets.measured ? v.magnets.measured->found : static_cast<int>(v.magnets.placed);
-    for (const auto& problem :
-         gate_problems(out.report.pieces[i], v.metrics ? v.metrics->size_across : INFINITY, found, gates))
+    const int found =
+        v.magnets.measured ? v.magnets.measured->found : static_cast<int>(v.magnets.placed);
+    for (const auto& problem : gate_problems(
+             out.report.pieces[i], v.metrics ? v.metrics->size_across : INFINITY, found, gates))
       v.problems.push_back(problem);
   }
   // Core and sections: printable solids too, though in no sector.

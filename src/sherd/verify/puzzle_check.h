@@ -33,8 +33,9 @@ struct PieceMagnets {
 struct PieceVerdict {
   std::optional<PieceMetrics> metrics;  //!< size across and outer area measured on the STL
   PieceMagnets magnets;
-  bool print = true;                    //!< printed on its own (not fused to the core, not an empty sector)
-  std::vector<std::string> problems;    //!< the magnets' and the quality gates' (shape problems are in the report)
+  bool print = true;  //!< printed on its own (not fused to the core, not an empty sector)
+  std::vector<std::string>
+      problems;  //!< the magnets' and the quality gates' (shape problems are in the report)
 };
 
 //! The core or one core section.
@@ -48,10 +49,10 @@ struct CoreCheck {
 
 //! Every check of a rendered puzzle.
 struct PuzzleCheck {
-  VerifyReport report;                        //!< shapes, sectors and the volume sum
-  std::vector<PieceVerdict> pieces;           //!< per report.pieces[i]
+  VerifyReport report;               //!< shapes, sectors and the volume sum
+  std::vector<PieceVerdict> pieces;  //!< per report.pieces[i]
   std::vector<CoreCheck> core;
-  std::size_t core_holes = 0;                 //!< magnet holes in the core
+  std::size_t core_holes = 0;  //!< magnet holes in the core
   std::vector<std::string> core_hole_problems;
   bool ok() const;
 };
@@ -59,9 +60,9 @@ struct PuzzleCheck {
 struct PuzzleCheckOptions {
   VerifyOptions verify;
   MagnetOptions magnets;
-  bool magnets_enabled = true;     //!< magnets.enabled: pieces need them when there is a core
-  bool fused_base = false;         //!< base.fuse: base pieces print as part of the core
-  double min_size_across = 50.8;   //!< mm, the size gate
+  bool magnets_enabled = true;    //!< magnets.enabled: pieces need them when there is a core
+  bool fused_base = false;        //!< base.fuse: base pieces print as part of the core
+  double min_size_across = 50.8;  //!< mm, the size gate
 };
 
 //! Checks the STLs of a puzzle: each piece (its file `stl_of(name)`) for shape,
@@ -70,6 +71,7 @@ struct PuzzleCheckOptions {
 //! core's holes. Never throws for a bad or missing STL: that is a problem.
 PuzzleCheck check_puzzle(const Plan& plan, const Pattern& pattern, const TriMesh& shell,
                          const std::function<std::filesystem::path(const std::string&)>& stl_of,
-                         const std::vector<std::string>& core_targets, const PuzzleCheckOptions& opt);
+                         const std::vector<std::string>& core_targets,
+                         const PuzzleCheckOptions& opt);
 
 }  // namespace sherd

@@ -1,9 +1,9 @@
 #include "sherd/verify/verify.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
-
-#include <fmt/format.h>
 
 #include "sherd/base/errors.h"
 #include "sherd/fracture/spherical_polygon.h"
@@ -27,10 +27,12 @@ double distance_to_wall(const Vec3& a, const Vec3& b, const Vec3& p) {
 }  // namespace
 
 bool VerifyReport::ok() const {
-  return problems.empty() && std::all_of(pieces.begin(), pieces.end(), [](const PieceCheck& p) { return p.ok(); });
+  return problems.empty() &&
+         std::all_of(pieces.begin(), pieces.end(), [](const PieceCheck& p) { return p.ok(); });
 }
 
-double distance_outside_sector(const std::vector<Vec3>& outline, const PolygonLocator& locator, const Vec3& p) {
+double distance_outside_sector(const std::vector<Vec3>& outline, const PolygonLocator& locator,
+                               const Vec3& p) {
   double r = norm(p);
   if (r < 1e-9) return 0;
   if (locator.contains(p / r)) return 0;
@@ -44,7 +46,8 @@ PieceCheck check_piece(const PieceSpec& spec, const VerifyOptions& opt) {
   PieceCheck c;
   c.name = spec.name;
   if (!std::filesystem::exists(spec.stl)) {
-    if (spec.holds_material) c.problems.push_back(fmt::format("{} is missing: run `sherd render`", spec.stl.string()));
+    if (spec.holds_material)
+      c.problems.push_back(fmt::format("{} is missing: run `sherd render`", spec.stl.string()));
     return c;
   }
   try {
@@ -67,22 +70,28 @@ PieceCheck check_piece_mesh(const PieceSpec& spec, const TriMesh& mesh, const Ve
   c.volume = t.volume;
   c.box = bounding_box(mesh);
   if (t.components > 1) {
-    for (const TriMesh& part : split_components(mesh)) c.part_volumes.push_back(signed_volume(part));
+    for (const TriMesh& part : split_components(mesh))
+      c.part_volumes.push_back(signed_volume(part));
     std::sort(c.part_volumes.rbegin(), c.part_volumes.rend());
   }
   if (!c.closed)
-    c.problems.push_back(fmt::format("not closed: {} boundary and {} non-manifold edges", t.boundary_edges, t.non_manifold_edges));
-  if (!c.oriented) c.problems.push_back(fmt::format("inconsistently oriented ({} edges)", t.misoriented_edges));
-  if (t.volume <= 0) c.problems.push_back(fmt::format("volume {:.3g} mm³ is not positive", t.volume));
+    c.problems.push_back(fmt::format("not closed: {} boundary and {} non-manifold edges",
+                                     t.boundary_edges, t.non_manifold_edges));
+  if (!c.oriented)
+    c.problems.push_back(fmt::format("inconsistently oriented ({} edges)", t.misoriented_edges));
+  if (t.volume <= 0)
+    c.problems.push_back(fmt::format("volume {:.3g} mm³ is not positive", t.volume));
   PolygonLocator locator(spec.outline);
-  for (const auto& v : mesh.vertices) c.max_outside = std::max(c.max_outside, distance_outside_sector(spec.outline, locator, v));
+  for (const auto& v : mesh.vertices)
+    c.max_outside = std::max(c.max_outside, distance_outside_sector(spec.outline, locator, v));
   if (c.max_outside > opt.sector_tolerance)
-    c.problems.push_back(fmt::format("a vertex lies {:.3f} mm outside its sector (tolerance {} mm)", c.max_outside, opt.sector_tolerance));
+    c.problems.push_back(fmt::format("a vertex lies {:.3f} mm outside its sector (tolerance {} mm)",
+                                     c.max_outside, opt.sector_tolerance));
   return c;
 }
 
-std::vector<std::string> gate_problems(const PieceCheck& check, double size_across, int magnets_found,
-                                       const PieceGates& gates) {
+std::vector<std::string> gate_problems(const PieceCheck& check, double size_across,
+                                       int magnets_found, const PieceGates& gates) {
   std::vector<std::string> problems;
   if (!gates.printed || !check.present || check.triangles == 0) return problems;
   // Specks (below kSpeckVolume) are not pieces; a chip a child can hold and lose is.
@@ -93,28 +102,32 @@ std::vector<std::string> gate_problems(const PieceCheck& check, double size_acro
     for (std::size_t i = 0; i < parts_held && i < 3; ++i)
       parts += fmt::format("{}{:.1f} cm³", i ? ", " : "", check.part_volumes[i] / 1000);
     if (parts_held > 3) parts += ", ...";
-    problems.push_back(fmt::format("in {} parts ({}): a loose part is lost; try another pattern.seed (or \"auto\")",
-                                   parts_held, parts));
+    problems.push_back(fmt::format(
+        "in {} parts ({}): a loose part is lost; try another pattern.seed (or \"auto\")",
+        parts_held, parts));
   }
   if (size_across < gates.min_size_across)
-    problems.push_back(fmt::format("{:.1f} mm across, less than search.min_size_across = {} mm: fewer "
-                                   "pattern.pieces or another pattern.seed",
-                                   size_across, gates.min_size_across));
+    problems.push_back(
+        fmt::format("{:.1f} mm across, less than search.min_size_across = {} mm: fewer "
+                    "pattern.pieces or another pattern.seed",
+                    size_across, gates.min_size_across));
   if (gates.needs_magnets && magnets_found < gates.k_min)
-    problems.push_back(fmt::format("{} magnet hole{} found, magnets.k_min is {}: its inner face has no room; "
-                                   "another pattern.seed, or fewer pattern.pieces",
-                                   magnets_found, magnets_found == 1 ? "" : "s", gates.k_min));
+    problems.push_back(
+        fmt::format("{} magnet hole{} found, magnets.k_min is {}: its inner face has no room; "
+                    "another pattern.seed, or fewer pattern.pieces",
+                    magnets_found, magnets_found == 1 ? "" : "s", gates.k_min));
   return problems;
 }
 
-VerifyReport verify_pieces(const std::vector<PieceSpec>& pieces, double shell_volume, const VerifyOptions& opt) {
+VerifyReport verify_pieces(const std::vector<PieceSpec>& pieces, double shell_volume,
+                           const VerifyOptions& opt) {
   std::vector<PieceCheck> checks;
   for (const auto& spec : pieces) checks.push_back(check_piece(spec, opt));
   return sum_up(pieces, std::move(checks), shell_volume, opt);
 }
 
-VerifyReport sum_up(const std::vector<PieceSpec>& pieces, std::vector<PieceCheck> checks, double shell_volume,
-                    const VerifyOptions& opt) {
+VerifyReport sum_up(const std::vector<PieceSpec>& pieces, std::vector<PieceCheck> checks,
+                    double shell_volume, const VerifyOptions& opt) {
   VerifyReport r;
   r.shell_volume = shell_volume;
   for (std::size_t i = 0; i < pieces.size(); ++i) {
@@ -125,11 +138,14 @@ VerifyReport sum_up(const std::vector<PieceSpec>& pieces, std::vector<PieceCheck
     r.pieces_volume += c.volume + (c.present ? spec.removed_volume : 0);
     r.pieces.push_back(std::move(c));
   }
-  r.relative_volume_error = shell_volume > 0 ? std::abs(r.pieces_volume - shell_volume) / shell_volume : 0;
+  r.relative_volume_error =
+      shell_volume > 0 ? std::abs(r.pieces_volume - shell_volume) / shell_volume : 0;
   r.volume_checked = opt.check_volume_sum;
   if (opt.check_volume_sum && r.relative_volume_error > opt.volume_tolerance)
-    r.problems.push_back(fmt::format("pieces (with their holes) add up to {:.6g} mm³ but the shell holds {:.6g} mm³ ({:.3f} % apart, tolerance {:.3f} %)",
-                                     r.pieces_volume, shell_volume, 100 * r.relative_volume_error, 100 * opt.volume_tolerance));
+    r.problems.push_back(fmt::format(
+        "pieces (with their holes) add up to {:.6g} mm³ but the shell holds {:.6g} mm³ ({:.3f} % "
+        "apart, tolerance {:.3f} %)",
+        r.pieces_volume, shell_volume, 100 * r.relative_volume_error, 100 * opt.volume_tolerance));
   return r;
 }
 
@@ -137,15 +153,28 @@ nlohmann::json report_to_json(const VerifyReport& r) {
   using nlohmann::json;
   json pieces = json::array();
   for (const auto& c : r.pieces) {
-    json box = c.present ? json{{"min", {c.box.min.x, c.box.min.y, c.box.min.z}}, {"max", {c.box.max.x, c.box.max.y, c.box.max.z}}}
+    json box = c.present ? json{{"min", {c.box.min.x, c.box.min.y, c.box.min.z}},
+                                {"max", {c.box.max.x, c.box.max.y, c.box.max.z}}}
                          : json(nullptr);
-    pieces.push_back({{"name", c.name}, {"present", c.present}, {"triangles", c.triangles}, {"components", c.components},
-                      {"closed", c.closed}, {"oriented", c.oriented}, {"volume_mm3", c.volume}, {"bounding_box", box},
-                      {"max_outside_sector_mm", c.max_outside}, {"ok", c.ok()}, {"problems", c.problems}});
+    pieces.push_back({{"name", c.name},
+                      {"present", c.present},
+                      {"triangles", c.triangles},
+                      {"components", c.components},
+                      {"closed", c.closed},
+                      {"oriented", c.oriented},
+                      {"volume_mm3", c.volume},
+                      {"bounding_box", box},
+                      {"max_outside_sector_mm", c.max_outside},
+                      {"ok", c.ok()},
+                      {"problems", c.problems}});
   }
-  return {{"ok", r.ok()}, {"shell_volume_mm3", r.shell_volume}, {"pieces_volume_mm3", r.pieces_volume},
-          {"relative_volume_error", r.relative_volume_error}, {"volume_checked", r.volume_checked},
-          {"problems", r.problems}, {"pieces", pieces}};
+  return {{"ok", r.ok()},
+          {"shell_volume_mm3", r.shell_volume},
+          {"pieces_volume_mm3", r.pieces_volume},
+          {"relative_volume_error", r.relative_volume_error},
+          {"volume_checked", r.volume_checked},
+          {"problems", r.problems},
+          {"pieces", pieces}};
 }
 
 }  // namespace sherd

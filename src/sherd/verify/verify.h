@@ -1,15 +1,14 @@
 #pragma once
 
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
+#include "sherd/base/vec3.h"
 #include "sherd/fracture/spherical_polygon.h"
 #include "sherd/mesh/measure.h"
 #include "sherd/mesh/mesh.h"
-#include "sherd/base/vec3.h"
 
 namespace sherd {
 
@@ -17,9 +16,10 @@ namespace sherd {
 struct PieceSpec {
   std::string name;
   std::filesystem::path stl;
-  std::vector<Vec3> outline;  //!< fragment outline, CCW unit vectors
-  bool holds_material = true; //!< the plan expects material in this sector
-  double removed_volume = 0;  //!< mm³ the piece lacks by design (magnet holes), added back in the volume sum
+  std::vector<Vec3> outline;   //!< fragment outline, CCW unit vectors
+  bool holds_material = true;  //!< the plan expects material in this sector
+  double removed_volume =
+      0;  //!< mm³ the piece lacks by design (magnet holes), added back in the volume sum
 };
 
 //! What verify measured on one piece.
@@ -29,10 +29,11 @@ struct PieceCheck {
   std::size_t triangles = 0;
   std::size_t components = 0;
   bool closed = false, oriented = false;
-  double volume = 0;          //!< mm³
+  double volume = 0;  //!< mm³
   Box box;
-  double max_outside = 0;     //!< largest distance (mm) of a vertex outside its sector
-  std::vector<double> part_volumes;  //!< mm³ of each part, largest first, when the piece has several
+  double max_outside = 0;  //!< largest distance (mm) of a vertex outside its sector
+  std::vector<double>
+      part_volumes;  //!< mm³ of each part, largest first, when the piece has several
   std::vector<std::string> problems;  //!< one line each; empty when the piece passes
   bool ok() const { return problems.empty(); }
 };
@@ -56,16 +57,16 @@ inline constexpr double kSpeckVolume = 50.0;
 //! What the gates find wrong with a piece, one line each: in several parts
 //! (with their volumes), narrower than min_size_across, fewer than k_min
 //! magnet holes found in the STL.
-std::vector<std::string> gate_problems(const PieceCheck& check, double size_across, int magnets_found,
-                                       const PieceGates& gates);
+std::vector<std::string> gate_problems(const PieceCheck& check, double size_across,
+                                       int magnets_found, const PieceGates& gates);
 
 //! The whole puzzle's verdict.
 struct VerifyReport {
   std::vector<PieceCheck> pieces;
   double shell_volume = 0, pieces_volume = 0;
   double relative_volume_error = 0;
-  bool volume_checked = false;          //!< false with a kerf (volumes then do not add up)
-  std::vector<std::string> problems;    //!< puzzle-wide problems
+  bool volume_checked = false;        //!< false with a kerf (volumes then do not add up)
+  std::vector<std::string> problems;  //!< puzzle-wide problems
   bool ok() const;
 };
 
@@ -77,7 +78,8 @@ struct VerifyOptions {
 
 //! Distance (mm) by which point p lies outside the cone from O over the
 //! outline; 0 inside. `locator` answers point-in-polygon for the same outline.
-double distance_outside_sector(const std::vector<Vec3>& outline, const PolygonLocator& locator, const Vec3& p);
+double distance_outside_sector(const std::vector<Vec3>& outline, const PolygonLocator& locator,
+                               const Vec3& p);
 
 //! Checks one STL against its spec.
 PieceCheck check_piece(const PieceSpec& spec, const VerifyOptions& opt);
@@ -86,12 +88,13 @@ PieceCheck check_piece(const PieceSpec& spec, const VerifyOptions& opt);
 PieceCheck check_piece_mesh(const PieceSpec& spec, const TriMesh& mesh, const VerifyOptions& opt);
 
 //! Checks every piece and that their volumes add up to the shell's.
-VerifyReport verify_pieces(const std::vector<PieceSpec>& pieces, double shell_volume, const VerifyOptions& opt);
+VerifyReport verify_pieces(const std::vector<PieceSpec>& pieces, double shell_volume,
+                           const VerifyOptions& opt);
 
 //! The verdict from a check per piece (checks[i] of pieces[i]): flags pieces
 //! that came back empty and adds the volumes up.
-VerifyReport sum_up(const std::vector<PieceSpec>& pieces, std::vector<PieceCheck> checks, double shell_volume,
-                    const VerifyOptions& opt);
+VerifyReport sum_up(const std::vector<PieceSpec>& pieces, std::vector<PieceCheck> checks,
+                    double shell_volume, const VerifyOptions& opt);
 
 //! Per-piece and total figures, for manifest.json.
 nlohmann::json report_to_json(const VerifyReport& report);
