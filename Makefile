@@ -9,7 +9,7 @@ JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 CMAKE_FLAGS ?=
 SHERD := $(BUILD)/src/app/sherd
 
-.PHONY: all bootstrap build demo test bench paper-patterns scan-corpus clean
+.PHONY: all bootstrap build demo test bench paper-patterns scan-corpus format format-check clean
 
 all: build
 
@@ -38,6 +38,14 @@ paper-patterns: build
 # build/scan-corpus/table.md and table.json.
 scan-corpus: build
 	bash scripts/scan-corpus/run.sh SMALL=$(or $(SMALL),0) SHERD=$(SHERD) WORK=$(BUILD)/scan-corpus
+
+# The C++ sources against .clang-format: format-check fails on any difference, format rewrites them.
+FORMAT_FILES = $(shell find src tests scripts/bench -name '*.cpp' -o -name '*.h' | sort)
+format-check: bootstrap
+	@clang-format --dry-run --Werror $(FORMAT_FILES) && echo "format-check: $(words $(FORMAT_FILES)) files follow .clang-format"
+
+format: bootstrap
+	@clang-format -i $(FORMAT_FILES) && echo "format: $(words $(FORMAT_FILES)) files formatted"
 
 clean:
 	rm -rf $(BUILD)

@@ -9,8 +9,9 @@ root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 
 # PACKAGES (Debian 12 names; add to this list, one per word)
 # libcgal-demo: CGAL's data set (real scans for tests/corpus/corpus.json, `make scan-corpus`).
+# clang-format: `make format-check` (CI) against the committed .clang-format.
 packages=(
-  build-essential cmake pkg-config make
+  build-essential cmake pkg-config make clang-format
   libfmt-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libassimp-dev libqhull-dev
