@@ -14,6 +14,7 @@
 #include "sherd/pipeline/commands.h"
 #include "sherd/pipeline/config.h"
 #include "sherd/pipeline/pipeline.h"
+#include "sherd/pipeline/run_lock.h"
 
 #ifndef SHERD_VERSION
 #define SHERD_VERSION "0.0.0"
@@ -26,7 +27,7 @@ struct StageOptions {
   std::vector<std::string> sets;
   std::optional<std::string> input, output, kind, up, engine, openscad, centre;
   std::optional<int> pieces, jobs;
-  std::optional<unsigned long long> seed;
+  std::optional<std::string> seed;  // text, checked by pattern.seed's rule like the file's value
   std::optional<double> height, kerf, timeout;
   bool force = false, allow_empty = false, preview = false;
 };
@@ -38,7 +39,7 @@ void add_stage_options(CLI::App* cmd, StageOptions& o) {
   cmd->add_option("--input", o.input, "Artefact mesh or urn profile (input)");
   cmd->add_option("-o,--output", o.output, "Output folder (output)");
   cmd->add_option("-n,--pieces", o.pieces, "Number of pieces (pattern.pieces)");
-  cmd->add_option("--seed", o.seed, "Pattern seed (pattern.seed)");
+  cmd->add_option("--seed", o.seed, "Pattern seed, a whole number >= 0 or auto (pattern.seed)");
   cmd->add_option("--kind", o.kind, "voronoi or hierarchical (pattern.kind)");
   cmd->add_option("--height", o.height, "Scale the artefact to this height in mm (mesh.height)");
   cmd->add_option("--up", o.up, "Up axis of the input: x, y or z (mesh.up)");
@@ -76,7 +77,7 @@ std::vector<std::pair<std::string, std::string>> overrides_of(const StageOptions
   }
   if (o.pieces) out.emplace_back("pattern.pieces", std::to_string(*o.pieces));
   if (o.jobs) out.emplace_back("render.jobs", std::to_string(*o.jobs));
-  if (o.seed) out.emplace_back("pattern.seed", std::to_string(*o.seed));
+  if (o.seed) out.emplace_back("pattern.seed", *o.seed);
   if (o.height) out.emplace_back("mesh.height", fmt::format("{}", *o.height));
   if (o.kerf) out.emplace_back("sector.kerf", fmt::format("{}", *o.kerf));
   if (o.timeout) out.emplace_back("render.timeout", fmt::format("{}", *o.timeout));
@@ -158,6 +159,7 @@ int main(int argc, char** argv) {
     if (o.preview && !o.output)  // a preview never overwrites the full-resolution puzzle
       config.values["output"] = config.at("output").get<std::string>() + "-preview";
     out_dir = config.output();
+    const sherd::RunLock lock(out_dir);  // one run per output folder at a time
     sherd::RunFlags flags;
     flags.force = o.force;
     flags.allow_empty = o.allow_empty;

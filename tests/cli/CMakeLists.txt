@@ -91,3 +91,20 @@ add_test(NAME scan_corpus.small
 set_tests_properties(scan_corpus.small PROPERTIES TIMEOUT 2400 RUN_SERIAL TRUE LABELS scan_corpus)
 add_test(NAME scan_corpus.checker COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/scripts/check_stls_test.py)
 set_tests_properties(scan_corpus.checker PROPERTIES TIMEOUT 120 LABELS scan_corpus)
+
+# Faults (issue 13): values out of their sane range or of the wrong kind on the command line,
+# and two runs into one output folder.
+sherd_cli_error(huge-height "mesh.height = 1000000000 must be > 0 mm and at most 3000 mm" ${SHERD} prepare ${CLI}/data/cube.json --height 1e9)
+sherd_cli_error(negative-seed "pattern.seed = -1 must be a whole number >= 0" ${SHERD} pattern ${CLI}/data/cube.json --seed=-1)
+sherd_cli_error(huge-seed "pattern.seed = 1e\\+30 must be a whole number >= 0" ${SHERD} pattern ${CLI}/data/cube.json --seed 1e30)
+add_test(NAME cli.faults.output-in-use COMMAND bash ${CLI}/run_lock.sh ${SHERD} ${CLI}/data/cube.json ${CMAKE_CURRENT_BINARY_DIR}/out-lock)
+set_tests_properties(cli.error.huge-height cli.error.negative-seed cli.error.huge-seed cli.faults.output-in-use
+                     PROPERTIES LABELS faults)
+add_test(NAME cli.faults.resolved-seed-recorded COMMAND bash ${CLI}/resolved_seed.sh ${SHERD} ${CLI}/data/cube.json ${CMAKE_CURRENT_BINARY_DIR}/out-seed)
+set_tests_properties(cli.faults.resolved-seed-recorded PROPERTIES LABELS faults)
+# An output folder that cannot be made (here under /proc, as on a read-only mount): the input-error exit, one line.
+sherd_cli_error(output-not-writable "cannot create the output folder /proc/sherd-no/out: .*choose another with -o" ${SHERD} pattern ${CLI}/data/cube.json -o /proc/sherd-no/out)
+set_tests_properties(cli.error.output-not-writable PROPERTIES LABELS faults)
+add_test(NAME cli.faults.stale-stl-fails-verify
+         COMMAND bash ${CLI}/stale_stl.sh ${SHERD} ${PROJECT_SOURCE_DIR}/examples/saltdean-urn/puzzle.json ${CMAKE_CURRENT_BINARY_DIR}/out-stale)
+set_tests_properties(cli.faults.stale-stl-fails-verify PROPERTIES LABELS faults)

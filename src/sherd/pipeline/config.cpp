@@ -53,8 +53,8 @@ std::vector<ConfigKey> make_keys() {
       {"output", "", "Output folder; default out/NAME. Relative to the current directory.", text()},
       {"mesh.up", "z", "Up axis of the input: x, y or z (scans often come y-up).",
        choice({"x", "y", "z", "+x", "+y", "+z"})},
-      {"mesh.height", 300.0, "Height the artefact is scaled to, in mm (paper: 300).",
-       positive(" mm")},
+      {"mesh.height", 300.0, "Height the artefact is scaled to, in mm (paper: 300); at most 3000.",
+       number(0, 3000, true, " mm")},
       {"mesh.centre", kAuto,
        "Sphere centre O: \"auto\" (bounding-box centre), \"interior\" (the interior point farthest "
        "from the surface) or [x, y, z] in mm in the scaled frame.",
@@ -313,9 +313,9 @@ void check_range(const std::string& source, const std::string& key, const json& 
   bool ok = (lo_open ? x > lo : x >= lo) && x <= hi;
   if (!ok)
     bad(source, key, v,
-        lo_open && hi >= 1e300
-            ? fmt::format("must be > {}{}", lo, unit)
-            : fmt::format("is out of range: use {}{} to {}{}", lo, unit, hi, unit));
+        !lo_open      ? fmt::format("is out of range: use {}{} to {}{}", lo, unit, hi, unit)
+        : hi >= 1e300 ? fmt::format("must be > {}{}", lo, unit)
+                      : fmt::format("must be > {}{} and at most {}{}", lo, unit, hi, unit));
 }
 
 // The rule of one key; the message names the key and what to use.

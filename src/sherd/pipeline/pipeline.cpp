@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "sherd/base/errors.h"
+#include "sherd/base/shell_quote.h"
 #include "sherd/fracture/hierarchical.h"
 #include "sherd/fracture/pattern_io.h"
 #include "sherd/fracture/sphere.h"
@@ -286,7 +287,14 @@ void run_pattern(const Config& c, const RunFlags& flags) {
   auto t0 = std::chrono::steady_clock::now();
   Layout out(c.output());
   fs::create_directories(out.root);
-  Pattern p = c.at("pattern.seed") == "auto" ? run_search(c, flags) : make_pattern(c);
+  const bool searched = c.at("pattern.seed") == "auto";
+  Pattern p = searched ? run_search(c, flags) : make_pattern(c);
+  // puzzle.json records the pattern this run made (the search records its own choice).
+  if (!searched && fs::exists(out.config())) {
+    json resolved = read_json(out.config(), "pattern");
+    resolved["pattern"] = c.at("pattern");
+    write_json(out.config(), resolved);
+  }
   write_pattern_json(p, out.pattern_json());
   SvgOptions svg;
   svg.title = fmt::format("{}: {} pattern, {} pieces, seed {}", c.name(), p.kind,
@@ -295,6 +303,15 @@ void run_pattern(const Config& c, const RunFlags& flags) {
   say(flags, fmt::format("pattern: {} {} fragments (seed {}) in {:.3f} s: {}", p.fragments.size(),
                          p.kind, p.seed, seconds_since(t0), out.pattern_svg().string()));
 }
+
+namespace {
+
+// The intermediate chunk a piece imports: mesh/chunks/chunk_NN.stl (not a printable piece).
+std::string chunk_stem(const std::string& piece) {
+  return piece.rfind("piece_", 0) == 0 ? "chunk_" + piece.substr(6) : "chunk_" + piece;
+}
+
+}  // namespace
 
 void run_plan(const Config& c, const RunFlags& flags) {
   Layout out(c.output());
@@ -318,7 +335,7 @@ void run_plan(const Config& c, const RunFlags& flags) {
     auto t0 = std::chrono::steady_clock::now();
     std::vector<ChunkRequest> requests;
     for (const auto& p : plan.pieces)
-      if (p.holds_material) requests.push_back({p.name, p.outline});
+      if (p.holds_material) requests.push_back({chunk_stem(p.name), p.outline});
     std::size_t triangles = 0, files = 0;
     for (const auto& r : write_chunks(shell, requests, out.mesh_dir() / "chunks")) {
       triangles += r.triangles;
@@ -326,7 +343,7 @@ void run_plan(const Config& c, const RunFlags& flags) {
       if (!r.failure.empty())
         say(flags, fmt::format("plan: note: {} imports the whole shell (slower, the same piece): "
                                "its chunk cut failed: {}",
-                               r.name, r.failure));
+                               "piece_" + r.name.substr(6), r.failure));
     }
     say(flags,
         fmt::format("plan: {} chunks of the shell for {} pieces, {:.2f} shells in all, in {:.2f} s",
@@ -396,7 +413,7 @@ std::vector<const PlannedPiece*> cut_pieces(const Plan& plan) {
 }
 
 fs::path chunk_file(const Layout& out, const std::string& piece) {
-  return out.mesh_dir() / "chunks" / (piece + ".stl");
+  return out.mesh_dir() / "chunks" / (chunk_stem(piece) + ".stl");
 }
 
 std::vector<std::string> shared_inputs() {
@@ -437,9 +454,9 @@ void run_scad(const Config& c, const RunFlags& flags) {
     s.kerf = plan.kerf;
     s.shell_path = params.shell_path;
     if (fs::exists(chunk_file(out, p->name))) {
-      s.chunk_path = "../mesh/chunks/" + p->name + ".stl";
+      s.chunk_path = "../mesh/chunks/" + chunk_stem(p->name) + ".stl";
       s.chunk_margin = ChunkOptions{}.margin_mm;
-      mk.target_inputs.push_back({p->name, {"mesh/chunks/" + p->name + ".stl"}});
+      mk.target_inputs.push_back({p->name, {"mesh/chunks/" + chunk_stem(p->name) + ".stl"}});
       mk.chunk_source = fs::relative(out.shell(), out.root).generic_string();
     }
     s.comment = fmt::format("{} of puzzle \"{}\"{}", p->name, c.name(),
@@ -475,8 +492,9 @@ void run_scad(const Config& c, const RunFlags& flags) {
     say(flags, fmt::format("scad: warning: {}", e.what()));
   }
   write_text_atomic(out.makefile(), output_makefile(mk));
-  say(flags, fmt::format("scad: {} pieces in {} (render without sherd: make -C {} -j2)",
-                         mk.targets.size(), out.scad_dir().string(), out.root.string()));
+  say(flags,
+      fmt::format("scad: {} pieces in {} (render without sherd: make -C {} -j2)", mk.targets.size(),
+                  out.scad_dir().string(), shell_quote(out.root.string())));
 }
 
 bool run_render(const Config& c, const RunFlags& flags) {

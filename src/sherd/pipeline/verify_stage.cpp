@@ -83,6 +83,7 @@ bool run_verify(const Config& c, const RunFlags& flags) {
   opt.magnets_enabled = c.at("magnets.enabled").get<bool>();
   opt.fused_base = c.at("base.fuse").get<bool>();
   opt.min_size_across = c.at("search.min_size_across").get<double>();
+  opt.scad_of = [&](const std::string& name) { return out.scad(name); };
   const PuzzleCheck check = check_puzzle(
       plan, read_pattern_json(out.pattern_json()), read_mesh(out.shell()),
       [&](const std::string& name) { return out.stl(name); }, core_targets(out), opt);

@@ -28,6 +28,18 @@ CoreCheck check_core_stl(const std::string& name, const std::filesystem::path& s
   return c;
 }
 
+// "X.stl is older than X.scad: ..." when the STL was not rendered from the .scad as it is now.
+std::optional<std::string> out_of_date(const std::filesystem::path& stl,
+                                       const std::filesystem::path& scad) {
+  std::error_code e1, e2;
+  const auto t_stl = std::filesystem::last_write_time(stl, e1);
+  const auto t_scad = std::filesystem::last_write_time(scad, e2);
+  if (e1 || e2 || t_stl >= t_scad) return std::nullopt;
+  return fmt::format(
+      "{} is older than {}: run `sherd render` (the STL is not what the .scad now says)",
+      stl.filename().string(), scad.filename().string());
+}
+
 }  // namespace
 
 bool PuzzleCheck::ok() const {
@@ -107,6 +119,9 @@ PuzzleCheck check_puzzle(const Plan& plan, const Pattern& pattern, const TriMesh
     // A fused base piece is printed as part of the core: its own STL only checks the cut.
     // A sector with no material (it faces an open mouth) has no piece to print.
     v.print = !(planned.base && opt.fused_base) && planned.holds_material;
+    if (opt.scad_of)
+      if (auto stale = out_of_date(stl_of(planned.name), opt.scad_of(planned.name)))
+        v.problems.push_back(*stale);
     PieceGates gates;
     gates.printed = v.print;
     gates.needs_magnets = has_core && opt.magnets_enabled && !planned.base;
@@ -119,7 +134,12 @@ PuzzleCheck check_puzzle(const Plan& plan, const Pattern& pattern, const TriMesh
       v.problems.push_back(problem);
   }
   // Core and sections: printable solids too, though in no sector.
-  for (const auto& t : core_targets) out.core.push_back(check_core_stl(t, stl_of(t)));
+  for (const auto& t : core_targets) {
+    out.core.push_back(check_core_stl(t, stl_of(t)));
+    if (opt.scad_of && out.core.back().present)
+      if (auto stale = out_of_date(stl_of(t), opt.scad_of(t)))
+        out.core.back().problems.push_back(*stale);
+  }
   out.core_holes = all_core_holes.size();
   if (has_core) out.core_hole_problems = check_core_holes(all_core_holes, mopt);
   return out;
