@@ -164,6 +164,9 @@ int main(int argc, char** argv) {
     flags.force = o.force;
     flags.allow_empty = o.allow_empty;
     return chosen->run(config, flags) ? 0 : 1;
+  } catch (const sherd::Interrupted& e) {
+    std::fprintf(stderr, "sherd: %s\n", sherd::error_line(e.what(), out_dir).c_str());
+    return 130;
   } catch (const sherd::Error& e) {
     std::fprintf(stderr, "sherd: error: %s\n", sherd::error_line(e.what(), out_dir).c_str());
     return 2;

@@ -42,4 +42,11 @@ class OutputError : public Error {
   using Error::Error;
 };
 
+//! The run was stopped by SIGINT or SIGTERM (Ctrl-C): finished files are kept,
+//! unfinished ones removed; the CLI exits with 130.
+class Interrupted : public Error {
+ public:
+  using Error::Error;
+};
+
 }  // namespace sherd

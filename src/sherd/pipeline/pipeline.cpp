@@ -548,6 +548,7 @@ bool run_render(const Config& c, const RunFlags& flags) {
   auto t0 = std::chrono::steady_clock::now();
   std::vector<JobResult> results = render_jobs(engine, jobs, opt);
   double wall = seconds_since(t0);
+  throw_if_interrupted(results, "render");  // no clean-up or log of a half run: the re-run does it
   // Engines leave needles (triangles with two corners at one point) that
   // slicers and mesh checkers count as non-manifold edges; without them the
   // surface is the same and stays closed.

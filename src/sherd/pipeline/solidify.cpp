@@ -207,6 +207,7 @@ Solidified solidify(const Config& c, const TriMesh& scan, const Layout& out,
   ro.pool = flags.workers;
   Engine engine = configured_engine(c);
   auto results = render_jobs(engine, {job}, ro);
+  stage::throw_if_interrupted(results, "prepare");
   if (!all_ok(results))
     throw GeometryError(fmt::format("prepare: rendering the shell failed: {}", summary(results)));
   TriMesh shell = read_mesh(out.shell());

@@ -16,6 +16,7 @@
 #include "sherd/pipeline/options.h"
 #include "sherd/pipeline/pipeline.h"
 #include "sherd/puzzle/plan.h"
+#include "sherd/render/driver.h"
 #include "sherd/scad/emit.h"
 
 namespace sherd::stage {
@@ -29,6 +30,17 @@ inline void say(const RunFlags& flags, const std::string& line) {
     flags.report(line);
   else
     std::fprintf(stderr, "%s\n", line.c_str());
+}
+
+//! Throws Interrupted when a signal cancelled some of `results` (the driver
+//! has kept the finished outputs and removed the unfinished ones).
+inline void throw_if_interrupted(const std::vector<JobResult>& results, const char* stage) {
+  for (const auto& r : results)
+    if (r.status == JobStatus::Cancelled)
+      throw Interrupted(
+          fmt::format("{}: interrupted: {}; finished files kept, run the same command "
+                      "again to do the rest",
+                      stage, summary(results)));
 }
 
 inline double seconds_since(std::chrono::steady_clock::time_point t0) {
