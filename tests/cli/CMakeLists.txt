@@ -108,3 +108,6 @@ set_tests_properties(cli.error.output-not-writable PROPERTIES LABELS faults)
 add_test(NAME cli.faults.stale-stl-fails-verify
          COMMAND bash ${CLI}/stale_stl.sh ${SHERD} ${PROJECT_SOURCE_DIR}/examples/saltdean-urn/puzzle.json ${CMAKE_CURRENT_BINARY_DIR}/out-stale)
 set_tests_properties(cli.faults.stale-stl-fails-verify PROPERTIES LABELS faults)
+add_test(NAME cli.faults.sigint-during-render
+         COMMAND bash ${CLI}/interrupt.sh ${SHERD} ${PROJECT_SOURCE_DIR}/examples/saltdean-urn/puzzle.json ${CMAKE_CURRENT_BINARY_DIR}/out-sigint)
+set_tests_properties(cli.faults.sigint-during-render PROPERTIES LABELS faults)
