@@ -9,6 +9,7 @@ root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 
 # PACKAGES (Debian 12 names; add to this list, one per word)
 # libcgal-demo: CGAL's data set (real scans for tests/corpus/corpus.json, `make scan-corpus`).
+# prusa-slicer: slices the plates of `sherd print` (headless CLI); libzip-dev: writes their 3MF.
 packages=(
   build-essential cmake pkg-config make
   libfmt-dev libcli11-dev nlohmann-json3-dev
@@ -18,6 +19,7 @@ packages=(
   openscad nodejs npm
   python3 bc time librsvg2-bin
   libcgal-demo
+  prusa-slicer libzip-dev
 )
 
 missing=()

@@ -7,7 +7,10 @@ foreach(t IN LISTS test_objects)
 endforeach()
 add_executable(sherd_tests ${objects})
 target_link_libraries(sherd_tests PRIVATE ${test_objects} GTest::gtest_main)
-gtest_discover_tests(sherd_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+gtest_discover_tests(sherd_tests TEST_FILTER "-Print*" DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+# The print stage's cases, named print.* and labelled print (ctest -R print, ctest -L print).
+gtest_discover_tests(sherd_tests TEST_FILTER "Print*" TEST_PREFIX "print." DISCOVERY_TIMEOUT 60
+                     PROPERTIES TIMEOUT 600 LABELS print)
 
 # CLI tests: what a user sees (see tests/cli/).
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)

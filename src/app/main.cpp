@@ -106,6 +106,9 @@ int main(int argc, char** argv) {
       {"render", "Render every piece's .scad to STL with OpenSCAD, in parallel", sherd::run_render},
       {"verify", "Check the STLs (closed, inside their sectors, volumes add up); manifest.json",
        sherd::run_verify},
+      {"print", "Orient, pack and slice the printed parts (PrusaSlicer): print/ plates, G-code, time, "
+                "filament, bill of materials. CONFIG may be the output folder itself",
+       sherd::run_print_stage},
   };
   const Stage* chosen = nullptr;
   for (const auto& s : stages) {
@@ -134,7 +137,13 @@ int main(int argc, char** argv) {
   try {
     if (urn_cmd->parsed()) return sherd::run_urn_command(urn);
     if (cfg->parsed()) return sherd::run_config_command(config_cmd);
-    sherd::Config config = sherd::load_config(o.config, overrides_of(o));
+    // `sherd print OUT`: an output folder stands for its own resolved puzzle.json.
+    auto overrides = overrides_of(o);
+    if (chosen->name == std::string("print") && std::filesystem::is_directory(o.config)) {
+      if (!o.output) overrides.emplace_back("output", nlohmann::json(o.config).dump());
+      o.config = (std::filesystem::path(o.config) / "puzzle.json").string();
+    }
+    sherd::Config config = sherd::load_config(o.config, overrides);
     if (o.preview && !o.output)  // a preview never overwrites the full-resolution puzzle
       config.values["output"] = config.at("output").get<std::string>() + "-preview";
     out_dir = config.output();

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "sherd/errors.h"
+#include "sherd/print/print_plan.h"
 
 namespace sherd {
 namespace {
@@ -101,6 +102,27 @@ std::vector<ConfigKey> make_keys() {
       {"verify.volume_tolerance", 0.001, "Largest relative difference of the pieces' summed volume "
                                          "from the shell's volume (kerf 0)."},
       {"verify.sector_tolerance", 0.01, "How far (mm) a piece's vertex may lie outside its sector."},
+      {"print.enabled", false, "`sherd build` also plans the print (`sherd print`): plates, slicing, bill."},
+      {"print.bed", json::array({250, 210, 210}), "Printer build volume [x, y, z], mm."},
+      {"print.margin", 5.0, "Gap between parts on a plate and from the bed's edge, mm."},
+      {"print.overhang_deg", 45.0, "A face tilted more than this from vertical, facing down, needs support; the "
+                                   "orientation of each part minimises that area."},
+      {"print.outer_slack", 0.15, "Keep a piece's outer (painted) face off supports when that costs at most this "
+                                  "fraction more support area."},
+      {"print.layer_height", 0.2, "Layer height of the pieces, mm (paper: 0.2)."},
+      {"print.core_layer_height", 0.4, "Layer height of the core and its sections, mm (paper: 0.4); they get plates "
+                                       "of their own."},
+      {"print.infill", 0.12, "Infill density, 0 to 1 (paper: 12 %)."},
+      {"print.slicer", "", "Path of prusa-slicer; empty: the one on PATH (Debian's PrusaSlicer 2.5)."},
+      {"print.profile", "", "PrusaSlicer .ini to slice with; empty: sherd's bundled PLA profile "
+                            "(print-profiles/pla_fdm.ini). Copied to print/profile.ini."},
+      {"print.slice", true, "Slice the plates (false: only orient, pack and write the 3MF plates)."},
+      {"print.slice_timeout", 1800.0, "Time-out per plate for the slicer, s."},
+      {"print.price.currency", "GBP", "Currency of the cost line."},
+      {"print.price.filament_per_kg", 25.0, "Price of PLA filament per kg."},
+      {"print.price.magnet", 0.2, "Price of one magnet."},
+      {"print.price.plaster_per_kg", 4.0, "Price of plaster per kg."},
+      {"print.price.machine_per_hour", 0.0, "Printer time per hour (energy, wear); 0 = not counted."},
   };
 }
 
@@ -194,6 +216,15 @@ void check_range(const std::string& source, const std::string& key, const json& 
     bad(source, key, v,
         lo_open && hi >= 1e300 ? fmt::format("must be > {}{}", lo, unit)
                                : fmt::format("is out of range: use {}{} to {}{}", lo, unit, hi, unit));
+}
+
+// The print.* keys are checked by the print stage itself.
+void check_print_values(const json& tree, const std::string& src) {
+  try {
+    print_options(tree);
+  } catch (const ConfigError& e) {
+    throw ConfigError(fmt::format("{}: {}", src, e.what()));
+  }
 }
 
 // Value checks beyond the type: the messages name the key and what to use.
@@ -290,6 +321,7 @@ void check_values(const json& tree, const std::string& src) {
   check_range(src, "render.timeout", get("render.timeout"), 0, 1e300, true, " s");
   check_range(src, "verify.volume_tolerance", get("verify.volume_tolerance"), 0, 1, true, "");
   check_range(src, "verify.sector_tolerance", get("verify.sector_tolerance"), 0, 1e300, true, " mm");
+  check_print_values(tree, src);
 }
 
 json parse_override_value(const std::string& text) {

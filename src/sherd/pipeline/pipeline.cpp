@@ -556,6 +556,7 @@ bool run_build(const Config& c, const RunFlags& build_flags) {
     bool verified = run_verify(c, flags);
     if (verified || !searched || !rendered || attempt == 2) {
       workers.stop();
+      if (rendered && verified && c.at("print.enabled").get<bool>()) run_print_stage(c, flags);
       return rendered && verified;
     }
     json chosen = read_json(Layout(c.output()).root / "search" / "candidates.json", "search")["chosen"];

@@ -1,0 +1,129 @@
+#include "sherd/print/pack.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "sherd/errors.h"
+
+namespace sherd {
+namespace {
+
+struct P2 {
+  double x, y;
+};
+
+double cross2(const P2& o, const P2& a, const P2& b) {
+  return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
+}
+
+// Andrew's monotone chain.
+std::vector<P2> convex_hull_2d(std::vector<P2> p) {
+  std::sort(p.begin(), p.end(),
+            [](const P2& a, const P2& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
+  p.erase(std::unique(p.begin(), p.end(),
+                      [](const P2& a, const P2& b) { return a.x == b.x && a.y == b.y; }),
+          p.end());
+  if (p.size() < 3) return p;
+  std::vector<P2> h(2 * p.size());
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    while (k >= 2 && cross2(h[k - 2], h[k - 1], p[i]) <= 0) --k;
+    h[k++] = p[i];
+  }
+  for (std::size_t i = p.size() - 1, t = k + 1; i > 0; --i) {
+    while (k >= t && cross2(h[k - 2], h[k - 1], p[i - 1]) <= 0) --k;
+    h[k++] = p[i - 1];
+  }
+  h.resize(k - 1);
+  return h;
+}
+
+bool fits(double w, double d, const Bed& bed, double margin) {
+  return w <= bed.x - 2 * margin && d <= bed.y - 2 * margin;
+}
+
+}  // namespace
+
+Footprint min_area_footprint(const std::vector<Vec3>& points) {
+  std::vector<P2> pts;
+  pts.reserve(points.size());
+  for (const Vec3& v : points) pts.push_back({v.x, v.y});
+  std::vector<P2> hull = convex_hull_2d(std::move(pts));
+  Footprint best;
+  double best_area = 1e300;
+  auto try_angle = [&](double a) {
+    const double c = std::cos(a), s = std::sin(a);
+    double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+    for (const P2& p : hull) {
+      const double x = c * p.x - s * p.y, y = s * p.x + c * p.y;
+      x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+    }
+    if ((x1 - x0) * (y1 - y0) < best_area - 1e-9) {
+      best_area = (x1 - x0) * (y1 - y0);
+      best = {a, x1 - x0, y1 - y0};
+    }
+  };
+  try_angle(0);
+  for (std::size_t i = 0; i < hull.size(); ++i) {
+    const P2& a = hull[i];
+    const P2& b = hull[(i + 1) % hull.size()];
+    try_angle(-std::atan2(b.y - a.y, b.x - a.x));  // this edge along X
+  }
+  if (best.depth > best.width) {
+    best.angle += std::acos(0.0);
+    std::swap(best.width, best.depth);
+  }
+  return best;
+}
+
+std::string fit_problem(const PackItem& item, const Bed& bed, double margin) {
+  if (item.height <= bed.z &&
+      (fits(item.width, item.depth, bed, margin) || fits(item.depth, item.width, bed, margin)))
+    return "";
+  return fmt::format(
+      "{} is {:.0f} × {:.0f} × {:.0f} mm in its flattest orientation, larger than the bed "
+      "{:.0f} × {:.0f} × {:.0f} mm less {:.0f} mm margins (print.bed, print.margin): use a larger "
+      "bed, more pieces (pattern.pieces) or more core sections (core.sections)",
+      item.name, item.width, item.depth, item.height, bed.x, bed.y, bed.z, margin);
+}
+
+std::vector<Placement> shelf_pack(const std::vector<PackItem>& items, const Bed& bed,
+                                  double margin) {
+  for (const PackItem& it : items)
+    if (std::string p = fit_problem(it, bed, margin); !p.empty()) throw GeometryError(p);
+  std::vector<Placement> out(items.size());
+  std::vector<std::size_t> order(items.size());
+  std::iota(order.begin(), order.end(), 0);
+  // Rows are as deep as their first (deepest) part.
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return std::min(items[a].width, items[a].depth) > std::min(items[b].width, items[b].depth);
+  });
+  int plate = 0;
+  double row_y = margin, row_depth = 0, x = margin;
+  for (std::size_t i : order) {
+    const PackItem& it = items[i];
+    // Lie the longer side along X unless only the other way fits the bed.
+    bool turned = !fits(it.width, it.depth, bed, margin);
+    double w = turned ? it.depth : it.width, d = turned ? it.width : it.depth;
+    if (x + w > bed.x - margin) {  // next row
+      row_y += row_depth + margin;
+      x = margin;
+      row_depth = 0;
+    }
+    if (row_y + d > bed.y - margin) {  // next plate
+      ++plate;
+      row_y = margin;
+      x = margin;
+      row_depth = 0;
+    }
+    out[i] = {plate, x, row_y, turned};
+    x += w + margin;
+    row_depth = std::max(row_depth, d);
+  }
+  return out;
+}
+
+}  // namespace sherd

@@ -1,0 +1,50 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "sherd/mesh/mesh.h"
+#include "sherd/vec3.h"
+
+namespace sherd {
+
+//! A printer's build volume, mm.
+struct Bed {
+  double x = 250, y = 210, z = 210;
+};
+
+//! The smallest rectangle around a part's footprint (its vertices seen from above).
+struct Footprint {
+  double angle = 0;  //!< rotation about Z (radians) that makes the rectangle axis-aligned
+  double width = 0;  //!< along X after that rotation (the longer side)
+  double depth = 0;  //!< along Y
+};
+
+//! Least-area bounding rectangle of the XY projection of `points` (each edge
+//! of their 2D convex hull tried as a side), turned so that width >= depth.
+Footprint min_area_footprint(const std::vector<Vec3>& points);
+
+//! One part to place: its footprint after orientation, and its height.
+struct PackItem {
+  std::string name;
+  double width = 0, depth = 0, height = 0;
+};
+
+//! Where a part lies on which plate: the corner of its footprint, mm.
+struct Placement {
+  int plate = 0;        //!< 0-based
+  double x = 0, y = 0;  //!< the footprint's minimum corner on the bed
+  bool turned = false;  //!< footprint turned by 90° to fit
+};
+
+//! Shelf packing: items by decreasing depth, in rows along X, rows along Y,
+//! a new plate when a row does not fit; `margin` between parts and from the
+//! bed's edges. Throws GeometryError naming the first part that does not fit
+//! an empty bed.
+std::vector<Placement> shelf_pack(const std::vector<PackItem>& items, const Bed& bed,
+                                  double margin);
+
+//! "piece_03 is 260 × 40 × 30 mm lying down, larger than the bed ..." or "" when it fits.
+std::string fit_problem(const PackItem& item, const Bed& bed, double margin);
+
+}  // namespace sherd
