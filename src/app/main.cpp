@@ -123,6 +123,14 @@ int main(int argc, char** argv) {
   urn_cmd->add_option("-o,--output", urn.output, "STL file to write")->required();
   urn_cmd->add_option("-t,--triangles", urn.triangles, "Target triangle count (about 1 k to 1.3 M)");
 
+  std::string reprint_out, reprint_piece;
+  auto* reprint_cmd = app.add_subcommand(
+      "reprint", "Render one piece again from its output folder alone (moved anywhere), check it "
+                 "against the original, and slice a plate for it (print/reprint_PIECE/)");
+  reprint_cmd->add_option("out", reprint_out, "The puzzle's output folder")->required();
+  reprint_cmd->add_option("piece", reprint_piece, "The piece: 3, 03 or piece_03")->required();
+  reprint_cmd->add_option("--set", o.sets, "Override any key: --set print.bed=[300,300,300]");
+
   sherd::ConfigCommand config_cmd;
   auto* cfg = app.add_subcommand("config", "Print every configuration key with its default and meaning");
   cfg->add_flag("--json", config_cmd.json, "Print the defaults as one JSON document");
@@ -137,6 +145,14 @@ int main(int argc, char** argv) {
   try {
     if (urn_cmd->parsed()) return sherd::run_urn_command(urn);
     if (cfg->parsed()) return sherd::run_config_command(config_cmd);
+    if (reprint_cmd->parsed()) {
+      auto overrides = overrides_of(o);
+      overrides.emplace_back("output", nlohmann::json(reprint_out).dump());
+      sherd::Config config =
+          sherd::load_config(std::filesystem::path(reprint_out) / "puzzle.json", overrides);
+      out_dir = config.output();
+      return sherd::run_reprint(config, reprint_piece, sherd::RunFlags{}) ? 0 : 1;
+    }
     // `sherd print OUT`: an output folder stands for its own resolved puzzle.json.
     auto overrides = overrides_of(o);
     if (chosen->name == std::string("print") && std::filesystem::is_directory(o.config)) {

@@ -93,11 +93,12 @@ add_test(NAME scan_corpus.checker COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/sc
 set_tests_properties(scan_corpus.checker PROPERTIES TIMEOUT 120 LABELS scan_corpus)
 
 # The print plan (issue 16): plates sliced by PrusaSlicer, totals that add up,
-# every part on one plate, a moved output folder, a bed too small (tests/cli/e2e_print.sh).
+# every part on one plate, a moved output folder, piece 03 reprinted from it byte-identical,
+# a bed too small (tests/cli/e2e_print.sh).
 add_test(NAME e2e.print-plan-sliced
          COMMAND bash ${CLI}/e2e_print.sh ${SHERD} ${CMAKE_CURRENT_BINARY_DIR}/e2e-print)
 set_tests_properties(e2e.print-plan-sliced PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE LABELS print
-                     PASS_REGULAR_EXPRESSION "print-ok.*print-ok.*ok: exit 2")
+                     PASS_REGULAR_EXPRESSION "print-ok.*print-ok.*reprint-ok.*ok: exit 2.*ok: exit 2")
 sherd_cli_error(print-before-build "manifest.json is missing: run `sherd build` first"
                 ${SHERD} print ${CLI}/data/cube.json -o ${CMAKE_CURRENT_BINARY_DIR}/out-print-none)
 set_tests_properties(cli.error.print-before-build PROPERTIES LABELS print)

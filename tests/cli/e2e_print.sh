@@ -3,7 +3,8 @@
 # resolution, its core in 4 sections, 290 mm long: a 360 mm bed) built with
 # print.enabled, so `sherd build` slices its plates with PrusaSlicer; then the
 # output folder is moved and `sherd print` plans it again from the folder alone
-# (without slicing, to save time), and a bed too small for a piece is refused by name.
+# (without slicing, to save time), piece 03 is reprinted from it byte-identical,
+# and a bed too small for a piece is refused by name.
 #   e2e_print.sh SHERD WORKDIR
 set -euo pipefail
 sherd=$1 work=$2
@@ -47,5 +48,14 @@ check "$work/out" sliced
 mv "$work/out" "$work/moved"
 "$sherd" print "$work/moved" --set print.slice=false 2> "$work/print.log" || { tail -n 20 "$work/print.log"; exit 1; }
 check "$work/moved" plates-only
+# A lost piece, reprinted from the moved folder alone: the same STL bytes, a plate of its own.
+"$sherd" reprint "$work/moved" 3 2> "$work/reprint.log" || { tail -n 20 "$work/reprint.log"; exit 1; }
+grep -q "reprint: piece_03 is byte-identical to stl/piece_03.stl" "$work/reprint.log" || { cat "$work/reprint.log"; exit 1; }
+cmp "$work/moved/stl/piece_03.stl" "$work/moved/print/reprint_piece_03/piece_03.stl"
+test -s "$work/moved/print/reprint_piece_03/plate_1.gcode"
+python3 -c "import json,sys; j=json.load(open(sys.argv[1])); assert [p['name'] for p in j['parts']] == ['piece_03'], j['parts']" \
+  "$work/moved/print/reprint_piece_03/print.json"
+echo "reprint-ok"
+bash "$root/tests/cli/expect_error.sh" "no piece piece_99 in this puzzle; its parts: piece_01, " "$sherd" reprint "$work/moved" 99
 bash "$root/tests/cli/expect_error.sh" "piece_0[1-8] \(stl/piece_0[1-8].stl, .*\) does not fit the bed 40 × 40 × 40 mm" \
   "$sherd" print "$work/moved" --set "print.bed=[40,40,40]" --set print.slice=false

@@ -1,6 +1,6 @@
 # The orchestrator: configuration, the plan, and the stages in order for `sherd build`.
 sherd_stage(pipeline
-  SOURCES config.cpp plan.cpp solidify.cpp search_stage.cpp pipeline.cpp verify_stage.cpp print_stage.cpp commands.cpp
+  SOURCES config.cpp plan.cpp solidify.cpp search_stage.cpp pipeline.cpp verify_stage.cpp print_stage.cpp reprint_stage.cpp commands.cpp
   TESTS config_test.cpp
   DEPS sherd_base sherd_fracture sherd_mesh sherd_shell sherd_puzzle sherd_scad sherd_render sherd_verify sherd_print
        nlohmann_json::nlohmann_json fmt::fmt)

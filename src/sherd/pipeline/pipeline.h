@@ -54,6 +54,10 @@ bool run_verify(const Config& config, const RunFlags& flags);
 //! Stage 7 (optional, print.enabled in build): orient, pack and slice the
 //! printed parts; print/ with plates, G-code, print.json and print.html.
 bool run_print_stage(const Config& config, const RunFlags& flags);
+//! `sherd reprint OUT PIECE`: renders one piece again from the output folder
+//! alone, compares it with the STL there, and slices a plate for it in
+//! print/reprint_PIECE/.
+bool run_reprint(const Config& config, const std::string& piece, const RunFlags& flags);
 //! All stages in order; false when rendering or verification failed.
 bool run_build(const Config& config, const RunFlags& flags);
 

@@ -132,10 +132,13 @@ std::string duration(double seconds) {
 
 // The printed parts of the output folder: pieces with "print" true, and the
 // core's sections (or the whole core when it is not split).
-std::vector<Part> printed_parts(const json& manifest) {
+std::vector<Part> printed_parts(const json& manifest, const std::vector<std::string>& only) {
+  auto wanted = [&](const std::string& name) {
+    return only.empty() || std::find(only.begin(), only.end(), name) != only.end();
+  };
   std::vector<Part> parts;
   for (const json& p : manifest.value("pieces", json::array())) {
-    if (!p.value("print", false)) continue;
+    if (!p.value("print", false) || !wanted(p.at("name").get<std::string>())) continue;
     Part part;
     part.name = p.at("name").get<std::string>();
     part.kind = "piece";
@@ -150,6 +153,7 @@ std::vector<Part> printed_parts(const json& manifest) {
     (c.at("name").get<std::string>().find("section") != std::string::npos ? sections : core)
         .push_back(&c);
   for (const json* c : sections.empty() ? core : sections) {
+    if (!wanted(c->at("name").get<std::string>())) continue;
     Part part;
     part.name = c->at("name").get<std::string>();
     part.kind = "core";
@@ -166,6 +170,21 @@ json rotation_json(const Mat3& r) {
 }
 
 }  // namespace
+
+std::string file_checksum(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return "";
+  std::uint64_t h = 1469598103934665603ull;
+  std::vector<char> buf(1 << 16);
+  while (in) {
+    in.read(buf.data(), static_cast<std::streamsize>(buf.size()));
+    for (std::streamsize i = 0; i < in.gcount(); ++i) {
+      h ^= static_cast<unsigned char>(buf[static_cast<std::size_t>(i)]);
+      h *= 1099511628211ull;
+    }
+  }
+  return fmt::format("{:016x}", h);
+}
 
 const std::string& bundled_profile() {
   static const std::string text = kBundledProfile;
@@ -225,7 +244,10 @@ PrintSummary run_print(const fs::path& out, const PrintOptions& opt,
                                    manifest_path.string(), e.what()));
     }
   }
-  std::vector<Part> parts = printed_parts(manifest);
+  std::vector<Part> parts = printed_parts(manifest, opt.only);
+  if (parts.empty() && !opt.only.empty())
+    throw InputError(
+        fmt::format("{}: no printed part is named {}", manifest_path.string(), opt.only.front()));
   if (parts.empty())
     throw InputError(fmt::format("{}: no piece has \"print\": true; run `sherd build` first",
                                  manifest_path.string()));
@@ -237,7 +259,7 @@ PrintSummary run_print(const fs::path& out, const PrintOptions& opt,
   oo.outer_slack = opt.outer_slack;
   parallel_for(parts.size(), 0, [&](std::size_t i) {
     Part& p = parts[i];
-    const fs::path stl = out / p.stl;
+    const fs::path stl = opt.stl_for.count(p.name) ? opt.stl_for.at(p.name) : out / p.stl;
     if (!fs::exists(stl))
       throw InputError(fmt::format("{} ({}) is missing: run `sherd render`", stl.string(), p.name));
     TriMesh mesh = read_mesh(stl);
@@ -309,7 +331,10 @@ PrintSummary run_print(const fs::path& out, const PrintOptions& opt,
     }
   }
 
-  const fs::path dir = out / "print";
+  const fs::path dir = out / opt.folder;
+  // Logs of a reprint's plates do not overwrite those of the whole puzzle.
+  const std::string log_prefix =
+      opt.folder == "print" ? "" : fs::path(opt.folder).filename().string() + "_";
   fs::create_directories(dir);
   for (const auto& e : fs::directory_iterator(dir))  // plates of an earlier run
     if (e.path().filename().string().rfind("plate_", 0) == 0) fs::remove(e.path());
@@ -331,8 +356,8 @@ PrintSummary run_print(const fs::path& out, const PrintOptions& opt,
     write_3mf(dir / (pl.name + ".3mf"), objects,
               fmt::format("{} {}", manifest.value("puzzle", ""), pl.name));
   }
-  say(fmt::format("print: {} parts on {} plates of {:.0f} × {:.0f} mm (print/plate_N.3mf)",
-                  parts.size(), plates.size(), opt.bed.x, opt.bed.y));
+  say(fmt::format("print: {} parts on {} plates of {:.0f} × {:.0f} mm ({}/plate_N.3mf)",
+                  parts.size(), plates.size(), opt.bed.x, opt.bed.y, opt.folder));
 
   // A part that fits no bed is an error, but the others are planned all the same.
   std::vector<std::string> misfits;
@@ -367,7 +392,7 @@ PrintSummary run_print(const fs::path& out, const PrintOptions& opt,
                        fmt::format("{}", opt.bed.z)};
       pl.slice = slice(slicer, job);
       fs::create_directories(out / "logs");
-      write_text(out / "logs" / ("slice_" + pl.name + ".log"), pl.slice.log);
+      write_text(out / "logs" / ("slice_" + log_prefix + pl.name + ".log"), pl.slice.log);
       if (!pl.slice.ok) {
         errors.push_back(
             fmt::format("{} ({}): {}", pl.name, plate_parts_list(pl, parts), pl.slice.error));
@@ -388,7 +413,7 @@ PrintSummary run_print(const fs::path& out, const PrintOptions& opt,
   json j;
   j["puzzle"] = manifest.value("puzzle", "");
   j["slicer"] = {{"program", slicer_name}, {"version", version}, {"sliced", opt.slice}};
-  j["profile"] = "print/profile.ini";
+  j["profile"] = opt.folder + "/profile.ini";
   j["settings"] = {{"bed_mm", {opt.bed.x, opt.bed.y, opt.bed.z}},
                    {"margin_mm", opt.margin},
                    {"overhang_deg", opt.overhang_deg},
@@ -406,12 +431,12 @@ PrintSummary run_print(const fs::path& out, const PrintOptions& opt,
     json pj = {{"name", pl.name},
                {"group", pl.group},
                {"layer_height_mm", pl.layer_height},
-               {"3mf", "print/" + pl.name + ".3mf"},
+               {"3mf", opt.folder + "/" + pl.name + ".3mf"},
                {"parts", json::array()}};
     for (std::size_t i : pl.parts) pj["parts"].push_back(parts[i].name);
     if (opt.slice && pl.slice.ok) {
       const GcodeEstimate& e = pl.slice.estimate;
-      pj.update({{"gcode", "print/" + pl.name + ".gcode"},
+      pj.update({{"gcode", opt.folder + "/" + pl.name + ".gcode"},
                  {"seconds", e.seconds},
                  {"time", duration(e.seconds)},
                  {"filament_m", e.filament_mm / 1000},
@@ -453,7 +478,9 @@ PrintSummary run_print(const fs::path& out, const PrintOptions& opt,
                {"outer_on_supports_mm2", p.orient.overhang.outer_area},
                {"overhang_as_modelled_mm2", p.orient.as_modelled.area},
                {"bed_contact_mm2", p.orient.overhang.contact},
-               {"magnets", p.magnets}};
+               {"magnets", p.magnets},
+               {"stl_checksum",
+                file_checksum(opt.stl_for.count(p.name) ? opt.stl_for.at(p.name) : out / p.stl)}};
     if (opt.slice && pl.slice.ok)
       pj["supports"] = pl.slice.estimate.objects_with_supports.count(p.name) > 0;
     j["parts"].push_back(pj);
@@ -517,18 +544,17 @@ PrintSummary run_print(const fs::path& out, const PrintOptions& opt,
   if (!misfits.empty())
     throw GeometryError(misfits.size() == 1
                             ? misfits.front()
-                            : fmt::format("{} (and {} more parts; see print/print.json)",
-                                          misfits.front(), misfits.size() - 1));
+                            : fmt::format("{} (and {} more parts; see {}/print.json)",
+                                          misfits.front(), misfits.size() - 1, opt.folder));
   if (!errors.empty())
     throw EngineError(fmt::format(
-        "{}{}; see logs/slice_{}.log", errors.front(),
+        "{}{}; see logs/slice_{}{}.log", errors.front(),
         errors.size() > 1 ? fmt::format(" (and {} more plates)", errors.size() - 1) : "",
-        errors.front().substr(0, errors.front().find(' '))));
+        log_prefix, errors.front().substr(0, errors.front().find(' '))));
   if (opt.slice)
-    say(fmt::format(
-        "print: {} plates, {}, {:.0f} g of PLA, {} magnets, {:.2f} {} (print/print.html)",
-        sum.plates, duration(sum.seconds), sum.filament_g, sum.magnets, cost["total"].get<double>(),
-        pr.currency));
+    say(fmt::format("print: {} plates, {}, {:.0f} g of PLA, {} magnets, {:.2f} {} ({}/print.html)",
+                    sum.plates, duration(sum.seconds), sum.filament_g, sum.magnets,
+                    cost["total"].get<double>(), pr.currency, opt.folder));
   return sum;
 }
 

@@ -2,8 +2,10 @@
 
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "sherd/print/pack.h"
 
@@ -36,8 +38,12 @@ struct PrintOptions {
   double magnet_diameter = 6, magnet_height = 4;  //!< magnets.diameter, magnets.height
   double hole_diameter_clearance = 0.2;           //!< magnets.diameter_clearance
   double hole_depth_clearance = 0.3;              //!< magnets.depth_clearance
-  double plaster_cover = 1.0;                     //!< plaster over each hole, mm (sanded back)
-  double plaster_density = 1.6;                   //!< g/cm³ of mixed plaster
+  std::vector<std::string> only;  //!< plan only these parts (`sherd reprint`); empty = all
+  std::string folder = "print";   //!< where in the output folder the plan goes
+  //! STL to use instead of the manifest's for a part (a reprint that differs).
+  std::map<std::string, std::filesystem::path> stl_for;
+  double plaster_cover = 1.0;    //!< plaster over each hole, mm (sanded back)
+  double plaster_density = 1.6;  //!< g/cm³ of mixed plaster
 };
 
 //! The options from a resolved configuration tree (puzzle.json). Throws
@@ -46,6 +52,9 @@ PrintOptions print_options(const nlohmann::json& config);
 
 //! The profile bundled with sherd (print-profiles/pla_fdm.ini), as text.
 const std::string& bundled_profile();
+
+//! FNV-1a (64 bit) of a file's bytes as 16 hex digits, or "" when it cannot be read.
+std::string file_checksum(const std::filesystem::path& path);
 
 //! What `sherd print` made.
 struct PrintSummary {
