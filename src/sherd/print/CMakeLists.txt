@@ -10,7 +10,7 @@ file(READ ${profile} SHERD_BUNDLED_PROFILE)
 configure_file(bundled_profile.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/sherd/print/bundled_profile.h @ONLY)
 
 sherd_stage(print
-  SOURCES orient.cpp pack.cpp write_3mf.cpp slicer.cpp report.cpp print_plan.cpp
+  SOURCES orient.cpp pack.cpp write_3mf.cpp slicer.cpp report.cpp print_options.cpp print_plan.cpp
   TESTS print_test.cpp
   DEPS sherd_base sherd_mesh sherd_render PkgConfig::LIBZIP Qhull::qhull_r nlohmann_json::nlohmann_json fmt::fmt)
 target_include_directories(sherd_print PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
