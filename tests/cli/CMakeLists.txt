@@ -102,3 +102,6 @@ set_tests_properties(e2e.print-plan-sliced PROPERTIES TIMEOUT 900 RUN_SERIAL TRU
 sherd_cli_error(print-before-build "manifest.json is missing: run `sherd build` first"
                 ${SHERD} print ${CLI}/data/cube.json -o ${CMAKE_CURRENT_BINARY_DIR}/out-print-none)
 set_tests_properties(cli.error.print-before-build PROPERTIES LABELS print)
+sherd_cli_error(print-bad-bed "print.bed = \\[250,210\\] must be \\[x, y, z\\] in mm"
+                ${SHERD} print ${CLI}/data/cube.json --set "print.bed=[250,210]")
+set_tests_properties(cli.error.print-bad-bed PROPERTIES LABELS print)

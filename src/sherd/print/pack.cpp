@@ -94,34 +94,53 @@ std::vector<Placement> shelf_pack(const std::vector<PackItem>& items, const Bed&
                                   double margin) {
   for (const PackItem& it : items)
     if (std::string p = fit_problem(it, bed, margin); !p.empty()) throw GeometryError(p);
-  std::vector<Placement> out(items.size());
   std::vector<std::size_t> order(items.size());
   std::iota(order.begin(), order.end(), 0);
-  // Rows are as deep as their first (deepest) part.
+  // Deepest first: each shelf is as deep as its first part.
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
     return std::min(items[a].width, items[a].depth) > std::min(items[b].width, items[b].depth);
   });
-  int plate = 0;
-  double row_y = margin, row_depth = 0, x = margin;
+  // First fit: every part goes on the first shelf of the first plate with room
+  // for it (either way round), else on a new shelf, else on a new plate.
+  struct Shelf {
+    double y, depth, x;  // x: where the next part would start
+  };
+  std::vector<std::vector<Shelf>> plates;
+  std::vector<Placement> out(items.size());
+  const double right = bed.x - margin, top = bed.y - margin;
   for (std::size_t i : order) {
     const PackItem& it = items[i];
-    // Lie the longer side along X unless only the other way fits the bed.
-    bool turned = !fits(it.width, it.depth, bed, margin);
-    double w = turned ? it.depth : it.width, d = turned ? it.width : it.depth;
-    if (x + w > bed.x - margin) {  // next row
-      row_y += row_depth + margin;
-      x = margin;
-      row_depth = 0;
+    bool placed = false;
+    for (std::size_t pl = 0; pl < plates.size() && !placed; ++pl) {
+      for (Shelf& sh : plates[pl]) {
+        for (bool turned : {false, true}) {
+          const double w = turned ? it.depth : it.width, d = turned ? it.width : it.depth;
+          if (d <= sh.depth && sh.x + w <= right) {
+            out[i] = {static_cast<int>(pl), sh.x, sh.y, turned};
+            sh.x += w + margin;
+            placed = true;
+            break;
+          }
+        }
+        if (placed) break;
+      }
+      if (placed) break;
+      const double y =
+          plates[pl].empty() ? margin : plates[pl].back().y + plates[pl].back().depth + margin;
+      const bool turned = !fits(it.width, it.depth, bed, margin);
+      const double w = turned ? it.depth : it.width, d = turned ? it.width : it.depth;
+      if (y + d <= top && margin + w <= right) {
+        plates[pl].push_back({y, d, margin + w + margin});
+        out[i] = {static_cast<int>(pl), margin, y, turned};
+        placed = true;
+      }
     }
-    if (row_y + d > bed.y - margin) {  // next plate
-      ++plate;
-      row_y = margin;
-      x = margin;
-      row_depth = 0;
+    if (!placed) {
+      const bool turned = !fits(it.width, it.depth, bed, margin);
+      const double w = turned ? it.depth : it.width, d = turned ? it.width : it.depth;
+      plates.push_back({{margin, d, margin + w + margin}});
+      out[i] = {static_cast<int>(plates.size() - 1), margin, margin, turned};
     }
-    out[i] = {plate, x, row_y, turned};
-    x += w + margin;
-    row_depth = std::max(row_depth, d);
   }
   return out;
 }

@@ -37,10 +37,11 @@ struct Placement {
   bool turned = false;  //!< footprint turned by 90° to fit
 };
 
-//! Shelf packing: items by decreasing depth, in rows along X, rows along Y,
-//! a new plate when a row does not fit; `margin` between parts and from the
-//! bed's edges. Throws GeometryError naming the first part that does not fit
-//! an empty bed.
+//! Shelf packing, first fit: items by decreasing depth; each goes on the
+//! first shelf (a row along X) of the first plate with room for it either way
+//! round, else on a new shelf, else on a new plate; `margin` between parts and
+//! from the bed's edges. Throws GeometryError naming the first part that does
+//! not fit an empty bed.
 std::vector<Placement> shelf_pack(const std::vector<PackItem>& items, const Bed& bed,
                                   double margin);
 
