@@ -10,6 +10,7 @@ root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 # PACKAGES (Debian 12 names; add to this list, one per word)
 # libcgal-demo: CGAL's data set (real scans for tests/corpus/corpus.json, `make scan-corpus`).
 # clang-format: `make format-check` (CI) against the committed .clang-format.
+# prusa-slicer: slices the plates of `sherd print` (headless CLI); libzip-dev: writes their 3MF.
 packages=(
   build-essential cmake pkg-config make clang-format
   libfmt-dev libcli11-dev nlohmann-json3-dev
@@ -19,6 +20,7 @@ packages=(
   openscad nodejs npm
   python3 bc time librsvg2-bin
   libcgal-demo
+  prusa-slicer libzip-dev
 )
 
 missing=()

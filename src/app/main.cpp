@@ -120,6 +120,10 @@ int main(int argc, char** argv) {
       {"render", "Render every piece's .scad to STL with OpenSCAD, in parallel", sherd::run_render},
       {"verify", "Check the STLs (closed, inside their sectors, volumes add up); manifest.json",
        sherd::run_verify},
+      {"print",
+       "Orient, pack and slice the printed parts (PrusaSlicer): print/ plates, G-code, time, "
+       "filament, bill of materials. CONFIG may be the output folder itself",
+       sherd::run_print_stage},
   };
   const Stage* chosen = nullptr;
   for (const auto& s : stages) {
@@ -139,6 +143,15 @@ int main(int argc, char** argv) {
   urn_cmd->add_option("-t,--triangles", urn.triangles,
                       "Target triangle count (about 1 k to 1.3 M)");
 
+  std::string reprint_out, reprint_piece;
+  auto* reprint_cmd = app.add_subcommand(
+      "reprint",
+      "Render one piece again from its output folder alone (moved anywhere), check it "
+      "against the original, and slice a plate for it (print/reprint_PIECE/)");
+  reprint_cmd->add_option("out", reprint_out, "The puzzle's output folder")->required();
+  reprint_cmd->add_option("piece", reprint_piece, "The piece: 3, 03 or piece_03")->required();
+  reprint_cmd->add_option("--set", o.sets, "Override any key: --set print.bed=[300,300,300]");
+
   sherd::ConfigCommand config_cmd;
   auto* cfg =
       app.add_subcommand("config", "Print every configuration key with its default and meaning");
@@ -155,7 +168,21 @@ int main(int argc, char** argv) {
   try {
     if (urn_cmd->parsed()) return sherd::run_urn_command(urn);
     if (cfg->parsed()) return sherd::run_config_command(config_cmd);
-    sherd::Config config = sherd::load_config(o.config, overrides_of(o));
+    if (reprint_cmd->parsed()) {
+      auto overrides = overrides_of(o);
+      overrides.emplace_back("output", nlohmann::json(reprint_out).dump());
+      sherd::Config config =
+          sherd::load_config(std::filesystem::path(reprint_out) / "puzzle.json", overrides);
+      out_dir = config.output();
+      return sherd::run_reprint(config, reprint_piece, sherd::RunFlags{}) ? 0 : 1;
+    }
+    // `sherd print OUT`: an output folder stands for its own resolved puzzle.json.
+    auto overrides = overrides_of(o);
+    if (chosen->name == std::string("print") && std::filesystem::is_directory(o.config)) {
+      if (!o.output) overrides.emplace_back("output", nlohmann::json(o.config).dump());
+      o.config = (std::filesystem::path(o.config) / "puzzle.json").string();
+    }
+    sherd::Config config = sherd::load_config(o.config, overrides);
     if (o.preview && !o.output)  // a preview never overwrites the full-resolution puzzle
       config.values["output"] = config.at("output").get<std::string>() + "-preview";
     out_dir = config.output();

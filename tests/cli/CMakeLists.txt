@@ -111,3 +111,16 @@ set_tests_properties(cli.faults.stale-stl-fails-verify PROPERTIES LABELS faults)
 add_test(NAME cli.faults.sigint-during-render
          COMMAND bash ${CLI}/interrupt.sh ${SHERD} ${PROJECT_SOURCE_DIR}/examples/saltdean-urn/puzzle.json ${CMAKE_CURRENT_BINARY_DIR}/out-sigint)
 set_tests_properties(cli.faults.sigint-during-render PROPERTIES LABELS faults)
+# The print plan (issue 16): plates sliced by PrusaSlicer, totals that add up,
+# every part on one plate, a moved output folder, piece 03 reprinted from it byte-identical,
+# a bed too small (tests/cli/e2e_print.sh).
+add_test(NAME e2e.print-plan-sliced
+         COMMAND bash ${CLI}/e2e_print.sh ${SHERD} ${CMAKE_CURRENT_BINARY_DIR}/e2e-print)
+set_tests_properties(e2e.print-plan-sliced PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE LABELS print
+                     PASS_REGULAR_EXPRESSION "print-ok.*print-ok.*reprint-ok.*ok: exit 2.*ok: exit 2")
+sherd_cli_error(print-before-build "manifest.json is missing: run `sherd build` first"
+                ${SHERD} print ${CLI}/data/cube.json -o ${CMAKE_CURRENT_BINARY_DIR}/out-print-none)
+set_tests_properties(cli.error.print-before-build PROPERTIES LABELS print)
+sherd_cli_error(print-bad-bed "print.bed = \\[250,210\\] must be \\[x, y, z\\] in mm"
+                ${SHERD} print ${CLI}/data/cube.json --set "print.bed=[250,210]")
+set_tests_properties(cli.error.print-bad-bed PROPERTIES LABELS print)

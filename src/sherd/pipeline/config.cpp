@@ -221,7 +221,48 @@ std::vector<ConfigKey> make_keys() {
        number(0, 1, true)},
       {"verify.sector_tolerance", 0.01, "How far (mm) a piece's vertex may lie outside its sector.",
        positive(" mm")},
-  };
+      {"print.enabled", false,
+       "`sherd build` also plans the print (`sherd print`): plates, slicing, bill.", flag()},
+      {"print.bed", json::array({250, 210, 210}), "Printer build volume [x, y, z], mm.",
+       custom(
+           [](const json& v) {
+             return is_vector3(v) && std::all_of(v.begin(), v.end(),
+                                                 [](const json& x) { return x.get<double>() > 0; });
+           },
+           "must be [x, y, z] in mm, e.g. [250, 210, 210]")},
+      {"print.margin", 5.0, "Gap between parts on a plate and from the bed's edge, mm.",
+       number(0, 100, false, " mm")},
+      {"print.overhang_deg", 45.0,
+       "A face tilted more than this from vertical, facing down, needs support; the "
+       "orientation of each part minimises that area.",
+       number(1, 89, false, " degrees")},
+      {"print.outer_slack", 0.15,
+       "Keep a piece's outer (painted) face off supports when that costs at most this "
+       "fraction more support area.",
+       number(0, 10, false)},
+      {"print.layer_height", 0.2, "Layer height of the pieces, mm (paper: 0.2).",
+       number(0.05, 1, false, " mm")},
+      {"print.core_layer_height", 0.4,
+       "Layer height of the core and its sections, mm (paper: 0.4); they get plates "
+       "of their own.",
+       number(0.05, 1, false, " mm")},
+      {"print.infill", 0.12, "Infill density, 0 to 1 (paper: 12 %).", number(0, 1, false)},
+      {"print.slicer", "",
+       "Path of prusa-slicer; empty: the one on PATH (Debian's PrusaSlicer 2.5).", text()},
+      {"print.profile", "",
+       "PrusaSlicer .ini to slice with; empty: sherd's bundled PLA profile "
+       "(print-profiles/pla_fdm.ini). Copied to print/profile.ini.",
+       text()},
+      {"print.slice", true, "Slice the plates (false: only orient, pack and write the 3MF plates).",
+       flag()},
+      {"print.slice_timeout", 1800.0, "Time-out per plate for the slicer, s.",
+       number(1, 1e6, false, " s")},
+      {"print.price.currency", "GBP", "Currency of the cost line.", text()},
+      {"print.price.filament_per_kg", 25.0, "Price of PLA filament per kg.", number(0, 1e6, false)},
+      {"print.price.magnet", 0.2, "Price of one magnet.", number(0, 1e6, false)},
+      {"print.price.plaster_per_kg", 4.0, "Price of plaster per kg.", number(0, 1e6, false)},
+      {"print.price.machine_per_hour", 0.0,
+       "Printer time per hour (energy, wear); 0 = not counted.", number(0, 1e6, false)}};
 }
 
 void set_dotted(json& tree, const std::string& dotted, const json& value) {
