@@ -94,23 +94,28 @@ bool run_reprint(const Config& c, const std::string& piece_arg, const RunFlags& 
       opt.stl_for[name] = fresh;
     }
   } else {
-    // The STL was lost too: the checksum the last `sherd print` recorded, if any.
-    std::string recorded_sum;
-    if (const fs::path pj = out.root / "print" / "print.json"; fs::exists(pj))
+    // The STL was lost too: the checksum verify recorded in manifest.json, else
+    // the one the last `sherd print` recorded.
+    std::string recorded_sum = entry->value("stl_checksum", "");
+    const char* recorded_in = "manifest.json";
+    if (const fs::path pj = out.root / "print" / "print.json";
+        recorded_sum.empty() && fs::exists(pj)) {
+      recorded_in = "print/print.json";
       for (const json& p : read_json(pj, "print").value("parts", json::array()))
         if (p.value("name", "") == name) recorded_sum = p.value("stl_checksum", "");
+    }
     const std::string sum = file_checksum(fresh);
     say(flags,
         recorded_sum.empty()
             ? fmt::format("reprint: stl/{}.stl was missing and is rendered again; no checksum "
-                          "recorded to compare with (print/print.json), its volume is checked",
+                          "recorded to compare with, its volume is checked",
                           name)
         : recorded_sum == sum
-            ? fmt::format("reprint: {} is byte-identical to the STL print/print.json records ({})",
-                          name, sum)
-            : fmt::format("reprint: {} differs from the STL print/print.json records ({} against "
-                          "{}); its volume is checked",
-                          name, sum, recorded_sum));
+            ? fmt::format("reprint: {} is byte-identical to the STL {} records ({})", name,
+                          recorded_in, sum)
+            : fmt::format("reprint: {} differs from the STL {} records ({} against {}); its "
+                          "volume is checked",
+                          name, recorded_in, sum, recorded_sum));
   }
   if (recorded_volume > 0 && std::abs(volume / recorded_volume - 1) > tolerance)
     throw GeometryError(

@@ -1,6 +1,7 @@
 // `sherd verify`: checks every STL and writes manifest.json.
 #include <cmath>
 
+#include "sherd/base/checksum.h"
 #include "sherd/fracture/pattern_io.h"
 #include "sherd/mesh/read_mesh.h"
 #include "sherd/pipeline/stage_util.h"
@@ -127,6 +128,9 @@ bool run_verify(const Config& c, const RunFlags& flags) {
     }
     pm["stl"] = (fs::path("stl") / (pm["name"].get<std::string>() + ".stl")).string();
     pm["scad"] = (fs::path("scad") / (pm["name"].get<std::string>() + ".scad")).string();
+    // The bytes a reprint must give again (sherd reprint), once the STL itself is lost.
+    if (const std::string sum = file_checksum(out.stl(planned.name)); !sum.empty())
+      pm["stl_checksum"] = sum;
     for (const auto& j : render_log.value("jobs", json::array()))
       if (j["name"] == pm["name"])
         pm["render"] = {{"seconds", j["seconds"]}, {"engine", j["engine"]}};
@@ -136,6 +140,8 @@ bool run_verify(const Config& c, const RunFlags& flags) {
     say(flags, fmt::format("verify: {} {}", cc.name, cc.ok() ? "ok" : cc.problems.at(0)));
     if (!cc.ok()) manifest["ok"] = false;
     core.push_back(core_json(cc));
+    if (const std::string sum = file_checksum(out.stl(cc.name)); !sum.empty())
+      core.back()["stl_checksum"] = sum;
   }
   manifest["core"] = core;
   manifest["core_magnet_holes"] = {{"count", check.core_holes},

@@ -55,21 +55,6 @@ bool flag(const json& c, const std::string& key, bool fallback) {
 }
 }  // namespace
 
-std::string file_checksum(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return "";
-  std::uint64_t h = 1469598103934665603ull;
-  std::vector<char> buf(1 << 16);
-  while (in) {
-    in.read(buf.data(), static_cast<std::streamsize>(buf.size()));
-    for (std::streamsize i = 0; i < in.gcount(); ++i) {
-      h ^= static_cast<unsigned char>(buf[static_cast<std::size_t>(i)]);
-      h *= 1099511628211ull;
-    }
-  }
-  return fmt::format("{:016x}", h);
-}
-
 const std::string& bundled_profile() {
   static const std::string text = kBundledProfile;
   return text;

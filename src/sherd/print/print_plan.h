@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "sherd/base/checksum.h"
 #include "sherd/print/pack.h"
 
 namespace sherd {
@@ -52,9 +53,6 @@ PrintOptions print_options(const nlohmann::json& config);
 
 //! The profile bundled with sherd (print-profiles/pla_fdm.ini), as text.
 const std::string& bundled_profile();
-
-//! FNV-1a (64 bit) of a file's bytes as 16 hex digits, or "" when it cannot be read.
-std::string file_checksum(const std::filesystem::path& path);
 
 //! What `sherd print` made.
 struct PrintSummary {

@@ -1,0 +1,13 @@
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+namespace sherd {
+
+//! A file's FNV-1a 64-bit checksum as 16 hex digits ("" if it cannot be read):
+//! manifest.json and print.json record it per STL, so a reprint can be checked
+//! byte for byte once the original is lost.
+std::string file_checksum(const std::filesystem::path& path);
+
+}  // namespace sherd
