@@ -2,33 +2,12 @@
 
 #include <fmt/format.h>
 
+#include "sherd/base/xml.h"
+
 namespace sherd {
 namespace {
 
 using nlohmann::json;
-
-std::string esc(const std::string& s) {
-  std::string out;
-  for (char ch : s) {
-    switch (ch) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += ch;
-    }
-  }
-  return out;
-}
 
 std::string str(const json& j, const char* key) {
   return j.contains(key) ? j[key].get<std::string>() : "";
@@ -54,9 +33,9 @@ std::string plate_svg(const json& plate, const json& parts, const json& bed) {
         "<rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"{:.1f}\" height=\"{:.1f}\" "
         "class=\"part{}\"><title>{} {:.0f} × {:.0f} × "
         "{:.0f} mm</title></rect><text x=\"{:.1f}\" y=\"{:.1f}\">{}</text>",
-        x * s, (by - y - d) * s, w * s, d * s, sup ? " sup" : "", esc(str(p, "name")), w, d,
+        x * s, (by - y - d) * s, w * s, d * s, sup ? " sup" : "", xml_escape(str(p, "name")), w, d,
         p["size_mm"][2].get<double>(), (x + w / 2) * s, (by - y - d / 2) * s + 4,
-        esc(str(p, "name").substr(str(p, "name").find('_') + 1)));
+        xml_escape(str(p, "name").substr(str(p, "name").find('_') + 1)));
   }
   return svg + "</svg>";
 }
@@ -67,17 +46,17 @@ std::string print_html(const json& j) {
   const json& t = j["totals"];
   const json& bill = j["bill"];
   const json& cost = j["cost"];
-  const std::string cur = esc(str(cost, "currency"));
+  const std::string cur = xml_escape(str(cost, "currency"));
   std::string h;
   h += "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n";
-  h += fmt::format("<title>{} — print plan</title>\n", esc(str(j, "puzzle")));
+  h += fmt::format("<title>{} — print plan</title>\n", xml_escape(str(j, "puzzle")));
   h += "<style>body{font:14px/1.4 "
        "sans-serif;margin:2em;max-width:70em}table{border-collapse:collapse;margin:1em 0}"
        "td,th{border:1px solid #ccc;padding:.25em .6em;text-align:left}td.n{text-align:right}"
        ".bed{fill:#f4f4f4;stroke:#888}.part{fill:#cfe3f7;stroke:#36c}.sup{fill:#f7dccf;stroke:#c63}"
        "svg text{font-size:11px;text-anchor:middle}.plates{display:flex;flex-wrap:wrap;gap:1.5em}"
        ".err{color:#b00}</style></head><body>\n";
-  h += fmt::format("<h1>{} — print plan</h1>\n", esc(str(j, "puzzle")));
+  h += fmt::format("<h1>{} — print plan</h1>\n", xml_escape(str(j, "puzzle")));
   const json& st = j["settings"];
   h += fmt::format(
       "<p>PLA on an FDM printer, bed {:.0f} × {:.0f} × {:.0f} mm; pieces at {} mm layers, core at "
@@ -87,17 +66,17 @@ std::string print_html(const json& j) {
       "<code>{}</code>; the times and filament are the slicer's own estimates.</p>\n",
       st["bed_mm"][0].get<double>(), st["bed_mm"][1].get<double>(), st["bed_mm"][2].get<double>(),
       num(st, "layer_height_mm"), num(st, "core_layer_height_mm"), 100 * num(st, "infill"),
-      num(st, "overhang_deg"), esc(j["slicer"].value("version", std::string("no slicer"))),
-      esc(str(j, "profile")));
+      num(st, "overhang_deg"), xml_escape(j["slicer"].value("version", std::string("no slicer"))),
+      xml_escape(str(j, "profile")));
   for (const json& e : j["errors"])
-    h += fmt::format("<p class=\"err\">Error: {}</p>\n", esc(e.get<std::string>()));
+    h += fmt::format("<p class=\"err\">Error: {}</p>\n", xml_escape(e.get<std::string>()));
 
   h += fmt::format(
       "<h2>Totals</h2>\n<table><tr><th>plates</th><td class=\"n\">{}</td></tr>"
       "<tr><th>parts</th><td class=\"n\">{}</td></tr><tr><th>print time</th><td class=\"n\">{} "
       "({:.1f} h)</td></tr><tr><th>filament</th><td class=\"n\">{:.1f} m, {:.0f} "
       "g</td></tr></table>\n",
-      t["plates"].get<int>(), t["parts"].get<int>(), esc(str(t, "time")), num(t, "hours"),
+      t["plates"].get<int>(), t["parts"].get<int>(), xml_escape(str(t, "time")), num(t, "hours"),
       num(t, "filament_m"), num(t, "filament_g"));
 
   h += "<h2>Plates</h2>\n<table><tr><th>plate</th><th>parts</th><th>layer</th><th>time</"
@@ -106,7 +85,7 @@ std::string print_html(const json& j) {
   for (const json& p : j["plates"]) {
     std::string names;
     for (const json& n : p["parts"])
-      names += (names.empty() ? "" : ", ") + esc(n.get<std::string>());
+      names += (names.empty() ? "" : ", ") + xml_escape(n.get<std::string>());
     std::string sup =
         p.contains("supports")
             ? (p["supports"].get<bool>()
@@ -117,21 +96,22 @@ std::string print_html(const json& j) {
         "<tr><td>{}</td><td>{}</td><td class=\"n\">{} mm</td><td class=\"n\">{}</td><td "
         "class=\"n\">{}</td><td>{}</td>"
         "<td><a href=\"{}\">3mf</a>{}</td></tr>\n",
-        esc(str(p, "name")), names, num(p, "layer_height_mm"),
-        p.contains("error") ? "<span class=\"err\">" + esc(str(p, "error")) + "</span>"
-                            : esc(str(p, "time")),
+        xml_escape(str(p, "name")), names, num(p, "layer_height_mm"),
+        p.contains("error") ? "<span class=\"err\">" + xml_escape(str(p, "error")) + "</span>"
+                            : xml_escape(str(p, "time")),
         p.contains("filament_g")
             ? fmt::format("{:.1f} m, {:.0f} g", num(p, "filament_m"), num(p, "filament_g"))
             : "",
-        sup, esc(p["name"].get<std::string>() + ".3mf"),
-        p.contains("gcode") ? fmt::format(" <a href=\"{}.gcode\">gcode</a>", esc(str(p, "name")))
-                            : "");
+        sup, xml_escape(p["name"].get<std::string>() + ".3mf"),
+        p.contains("gcode")
+            ? fmt::format(" <a href=\"{}.gcode\">gcode</a>", xml_escape(str(p, "name")))
+            : "");
   }
   h += "</table>\n<div class=\"plates\">\n";
   for (const json& p : j["plates"])
     h += fmt::format(
         "<figure>{}<figcaption>{} (blue: no supports, orange: supports)</figcaption></figure>\n",
-        plate_svg(p, j["parts"], st["bed_mm"]), esc(str(p, "name")));
+        plate_svg(p, j["parts"], st["bed_mm"]), xml_escape(str(p, "name")));
   h += "</div>\n";
 
   h += "<h2>Parts</h2>\n<table><tr><th>part</th><th>plate</th><th>size on the "
@@ -140,14 +120,14 @@ std::string print_html(const json& j) {
   for (const json& p : j["parts"])
     if (p.contains("error"))
       h += fmt::format("<tr><td>{}</td><td colspan=\"6\" class=\"err\">{}</td></tr>\n",
-                       esc(str(p, "name")), esc(str(p, "error")));
+                       xml_escape(str(p, "name")), xml_escape(str(p, "error")));
     else
       h += fmt::format(
           "<tr><td>{}</td><td>{}</td><td class=\"n\">{:.0f} × {:.0f} × {:.0f} mm</td><td "
           "class=\"n\">{:.0f} mm²</td>"
           "<td class=\"n\">{:.0f} mm²</td><td class=\"n\">{:.0f} mm²</td><td "
           "class=\"n\">{}</td></tr>\n",
-          esc(str(p, "name")), esc(str(p, "plate")), p["size_mm"][0].get<double>(),
+          xml_escape(str(p, "name")), xml_escape(str(p, "plate")), p["size_mm"][0].get<double>(),
           p["size_mm"][1].get<double>(), p["size_mm"][2].get<double>(), num(p, "overhang_mm2"),
           num(p, "overhang_as_modelled_mm2"), num(p, "outer_on_supports_mm2"),
           p.value("magnets", 0));
@@ -161,10 +141,10 @@ std::string print_html(const json& j) {
       "{}.</td></tr>"
       "<tr><th>plaster</th><td class=\"n\">{:.0f} g</td><td>{} holes: {}</td></tr></table>\n",
       num(bill["filament"], "kg"), num(bill["filament"], "m"),
-      esc(str(bill["filament"], "material")), m["count"].get<int>(), esc(str(m, "size")),
-      m["in_pieces"].get<int>(), m["in_core"].get<int>(), esc(str(m, "polarity")),
-      num(bill["plaster"], "g"), bill["plaster"]["holes"].get<int>(),
-      esc(str(bill["plaster"], "how")));
+      xml_escape(str(bill["filament"], "material")), m["count"].get<int>(),
+      xml_escape(str(m, "size")), m["in_pieces"].get<int>(), m["in_core"].get<int>(),
+      xml_escape(str(m, "polarity")), num(bill["plaster"], "g"),
+      bill["plaster"]["holes"].get<int>(), xml_escape(str(bill["plaster"], "how")));
   const json& pr = cost["prices"];
   h += fmt::format(
       "<h2>Cost</h2>\n<table><tr><th>filament</th><td class=\"n\">{:.2f} {}</td><td>at {} "

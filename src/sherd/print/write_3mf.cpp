@@ -4,6 +4,7 @@
 #include <zip.h>
 
 #include "sherd/base/errors.h"
+#include "sherd/base/xml.h"
 
 namespace sherd {
 namespace {
@@ -22,29 +23,6 @@ const char* kRels =
  <Relationship Target="/3D/3dmodel.model" Id="rel0" Type="http://schemas.microsoft.com/3dmanufacturing/2013/01/3dmodel"/>
 </Relationships>
 )";
-
-std::string xml_escape(const std::string& s) {
-  std::string out;
-  for (char ch : s) {
-    switch (ch) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += ch;
-    }
-  }
-  return out;
-}
 
 // Adds a file from memory; libzip copies nothing until zip_close, so `text`
 // must outlive the archive.

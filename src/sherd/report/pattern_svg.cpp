@@ -147,32 +147,6 @@ std::string soft_colour(int i) {
 
 }  // namespace
 
-std::string xml_escape(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&apos;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
-
 std::pair<double, double> hammer_projection(const Vec3& v) {
   const Vec3 u = normalized(v);
   const double lat = std::asin(std::clamp(u.z, -1.0, 1.0));

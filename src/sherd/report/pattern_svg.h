@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "sherd/base/vec3.h"
+#include "sherd/base/xml.h"
 #include "sherd/fracture/pattern.h"
 
 namespace sherd {
@@ -26,8 +27,5 @@ std::pair<double, double> hammer_projection(const Vec3& v);
 //! fill-rule evenodd, edges sampled along great circles, split at the seam),
 //! its piece number at its site, the map outline and a title.
 std::string pattern_svg(const Pattern& pattern, const SvgOptions& options = {});
-
-//! Text made safe for XML and HTML content and attribute values.
-std::string xml_escape(const std::string& text);
 
 }  // namespace sherd
