@@ -35,8 +35,7 @@ PlanOptions plan_options(const Config& c) {
   o.magnets = c.at("magnets.enabled").get<bool>();
   o.magnet = magnet_options(c);
   const std::string points = c.at("magnets.points").get<std::string>();
-  if (o.magnets && !points.empty())
-    o.magnet_points = read_magnet_points((c.base_dir / points).string());
+  if (!points.empty()) o.magnet_points_file = (c.base_dir / points).string();
   o.engrave = c.at("finish.engrave").get<bool>();
   return o;
 }

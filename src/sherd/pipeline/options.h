@@ -12,8 +12,8 @@ namespace sherd {
 //! magnets.*, with the core's clearance, spindle and sections they must respect.
 MagnetOptions magnet_options(const Config& config);
 
-//! sector.*, base.*, magnets.* and finish.engrave; reads magnets.points (a file
-//! beside the configuration) when it is set. Throws InputError for a bad file.
+//! sector.*, base.*, magnets.* and finish.engrave (magnets.points resolved
+//! against the configuration's folder).
 PlanOptions plan_options(const Config& config);
 
 //! core.*.

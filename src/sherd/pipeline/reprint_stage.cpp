@@ -123,7 +123,8 @@ bool run_reprint(const Config& c, const std::string& piece_arg, const RunFlags& 
                     "(more than verify.volume_tolerance = {} apart); see {}",
                     name, volume, recorded_volume, tolerance, fresh.string()));
   run_print(out.root, opt, [&](const std::string& line) { say(flags, line); });
-  say(flags, fmt::format("reprint: {} ready to print: {}/plate_1.gcode", name, opt.folder));
+  say(flags, fmt::format("reprint: {} ready to print: {}/plate_1.{}", name, opt.folder,
+                         opt.slice ? "gcode" : "3mf (not sliced: print.slice is false)"));
   return true;
 }
 

@@ -72,8 +72,10 @@ void plan_finishing(const PlanOptions& o, const Pattern& pattern, const Bvh& she
       outlines.push_back(p.outline), holds.push_back(p.holds_material);
     std::optional<Bvh> core_bvh;
     if (core) core_bvh = build_bvh(*core);
+    std::vector<Vec3> points;
+    if (!o.magnet_points_file.empty()) points = read_magnet_points(o.magnet_points_file);
     MagnetPlan mp = plan_magnets(outlines, holds, base, shell, core_bvh ? &*core_bvh : nullptr, opt,
-                                 plan.kerf, o.magnet_points.empty() ? nullptr : &o.magnet_points);
+                                 plan.kerf, o.magnet_points_file.empty() ? nullptr : &points);
     for (std::size_t i = 0; i < plan.pieces.size(); ++i) plan.pieces[i].magnets = mp.pieces[i];
   }
   if (!o.engrave) return;

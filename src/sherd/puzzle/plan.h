@@ -56,8 +56,9 @@ struct PlanOptions {
   BaseOptions base;          //!< the fixed base pieces
   bool magnets = true;       //!< magnet holes (only when there is a core to meet them)
   MagnetOptions magnet;      //!< their sizes and rules
-  //! Magnet directions or points read from a file instead of placed; empty = placed.
-  std::vector<Vec3> magnet_points;
+  //! A file of magnet directions or points to use instead of placing them
+  //! (read_magnet_points, read only when magnets are cut); empty = placed.
+  std::string magnet_points_file;
   bool engrave = true;  //!< the piece number cut into the inner face
 };
 
