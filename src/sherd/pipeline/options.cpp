@@ -51,4 +51,31 @@ CoreOptions core_options(const Config& c) {
   return core;
 }
 
+PrintOptions print_options(const Config& c) {
+  PrintOptions o;
+  o.enabled = c.at("print.enabled").get<bool>();
+  const nlohmann::json& bed = c.at("print.bed");
+  o.bed = {bed[0].get<double>(), bed[1].get<double>(), bed[2].get<double>()};
+  o.margin = c.at("print.margin").get<double>();
+  o.overhang_deg = c.at("print.overhang_deg").get<double>();
+  o.layer_height = c.at("print.layer_height").get<double>();
+  o.core_layer_height = c.at("print.core_layer_height").get<double>();
+  o.infill = c.at("print.infill").get<double>();
+  o.outer_slack = c.at("print.outer_slack").get<double>();
+  o.slicer = c.at("print.slicer").get<std::string>();
+  o.profile = c.at("print.profile").get<std::string>();
+  o.slice = c.at("print.slice").get<bool>();
+  o.slice_timeout = c.at("print.slice_timeout").get<double>();
+  o.prices.currency = c.at("print.price.currency").get<std::string>();
+  o.prices.filament_per_kg = c.at("print.price.filament_per_kg").get<double>();
+  o.prices.magnet = c.at("print.price.magnet").get<double>();
+  o.prices.plaster_per_kg = c.at("print.price.plaster_per_kg").get<double>();
+  o.prices.machine_per_hour = c.at("print.price.machine_per_hour").get<double>();
+  o.magnet_diameter = c.at("magnets.diameter").get<double>();
+  o.magnet_height = c.at("magnets.height").get<double>();
+  o.hole_diameter_clearance = c.at("magnets.diameter_clearance").get<double>();
+  o.hole_depth_clearance = c.at("magnets.depth_clearance").get<double>();
+  return o;
+}
+
 }  // namespace sherd

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "sherd/pipeline/config.h"
+#include "sherd/print/print_plan.h"
 #include "sherd/puzzle/magnets.h"
 #include "sherd/puzzle/plan.h"
 #include "sherd/shell/core_layout.h"
@@ -18,5 +19,8 @@ PlanOptions plan_options(const Config& config);
 
 //! core.*.
 CoreOptions core_options(const Config& config);
+
+//! print.*, with the magnet sizes the bill of materials counts.
+PrintOptions print_options(const Config& config);
 
 }  // namespace sherd

@@ -4,6 +4,7 @@
 
 #include "sherd/mesh/measure.h"
 #include "sherd/mesh/read_mesh.h"
+#include "sherd/pipeline/options.h"
 #include "sherd/pipeline/solidify.h"
 #include "sherd/pipeline/stage_util.h"
 #include "sherd/print/print_plan.h"
@@ -75,7 +76,7 @@ bool run_reprint(const Config& c, const std::string& piece_arg, const RunFlags& 
   }
   const fs::path fresh = dir / (name + ".stl");
   fs::copy_file(stl, fresh, fs::copy_options::overwrite_existing);
-  PrintOptions opt = print_options(c.values);
+  PrintOptions opt = print_options(c);
   opt.only = {name};
   opt.folder = "print/reprint_" + name;
   const double volume = signed_volume(read_mesh(fresh));

@@ -47,10 +47,6 @@ struct PrintOptions {
   double plaster_density = 1.6;  //!< g/cm³ of mixed plaster
 };
 
-//! The options from a resolved configuration tree (puzzle.json). Throws
-//! ConfigError naming the key for a value out of range.
-PrintOptions print_options(const nlohmann::json& config);
-
 //! The profile bundled with sherd (print-profiles/pla_fdm.ini), as text.
 const std::string& bundled_profile();
 
