@@ -120,6 +120,10 @@ int main(int argc, char** argv) {
       {"render", "Render every piece's .scad to STL with OpenSCAD, in parallel", sherd::run_render},
       {"verify", "Check the STLs (closed, inside their sectors, volumes add up); manifest.json",
        sherd::run_verify},
+      {"viewer",
+       "Write puzzle.glb (every printed part, named) and viewer.html (the puzzle in 3D and to "
+       "play, offline). CONFIG may be the output folder itself",
+       sherd::run_viewer_stage},
       {"print",
        "Orient, pack and slice the printed parts (PrusaSlicer): print/ plates, G-code, time, "
        "filament, bill of materials. CONFIG may be the output folder itself",
@@ -178,7 +182,8 @@ int main(int argc, char** argv) {
     }
     // `sherd print OUT`: an output folder stands for its own resolved puzzle.json.
     auto overrides = overrides_of(o);
-    if (chosen->name == std::string("print") && std::filesystem::is_directory(o.config)) {
+    if ((chosen->name == std::string("print") || chosen->name == std::string("viewer")) &&
+        std::filesystem::is_directory(o.config)) {
       if (!o.output) overrides.emplace_back("output", nlohmann::json(o.config).dump());
       o.config = (std::filesystem::path(o.config) / "puzzle.json").string();
     }

@@ -221,6 +221,13 @@ std::vector<ConfigKey> make_keys() {
        number(0, 1, true)},
       {"verify.sector_tolerance", 0.01, "How far (mm) a piece's vertex may lie outside its sector.",
        positive(" mm")},
+      {"viewer.enabled", true,
+       "`sherd build` also writes puzzle.glb and viewer.html (`sherd viewer`): the puzzle in 3D, "
+       "and a puzzle to play in a browser, offline.",
+       flag()},
+      {"viewer.max_triangles", 200000,
+       "Triangles in puzzle.glb and viewer.html at most (meshes simplified for display).",
+       whole(1000, 300000)},
       {"print.enabled", false,
        "`sherd build` also plans the print (`sherd print`): plates, slicing, bill.", flag()},
       {"print.bed", json::array({250, 210, 210}), "Printer build volume [x, y, z], mm.",

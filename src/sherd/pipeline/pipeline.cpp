@@ -634,6 +634,7 @@ bool run_build(const Config& c, const RunFlags& build_flags) {
     bool verified = run_verify(c, flags);
     if (verified || !searched || !rendered || attempt == 2) {
       workers.stop();
+      if (rendered && verified && c.at("viewer.enabled").get<bool>()) run_viewer_stage(c, flags);
       if (rendered && verified && c.at("print.enabled").get<bool>()) run_print_stage(c, flags);
       return rendered && verified;
     }

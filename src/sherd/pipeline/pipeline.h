@@ -51,6 +51,9 @@ void run_scad(const Config& config, const RunFlags& flags);
 bool run_render(const Config& config, const RunFlags& flags);
 //! Stage 6: check the STLs and write manifest.json; false when a check failed.
 bool run_verify(const Config& config, const RunFlags& flags);
+//! After verify (viewer.enabled in build): puzzle.glb (every printed part as a
+//! named node) and viewer.html (the 3D viewer and web puzzle, offline).
+bool run_viewer_stage(const Config& config, const RunFlags& flags);
 //! Stage 7 (optional, print.enabled in build): orient, pack and slice the
 //! printed parts; print/ with plates, G-code, print.json and print.html.
 bool run_print_stage(const Config& config, const RunFlags& flags);

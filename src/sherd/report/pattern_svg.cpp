@@ -121,7 +121,8 @@ double shoelace(const std::vector<Point>& ring) {
   return a / 2;
 }
 
-// Soft, well separated colours: golden-angle hues at high lightness.
+}  // namespace
+
 std::string soft_colour(int i) {
   const double h = std::fmod(i * 137.50776405, 360.0);
   const double s = 0.55, l = i % 2 ? 0.80 : 0.72;
@@ -144,8 +145,6 @@ std::string soft_colour(int i) {
   auto byte = [&](double v) { return static_cast<int>(std::lround((v + m) * 255)); };
   return fmt::format("#{:02x}{:02x}{:02x}", byte(r), byte(g), byte(b));
 }
-
-}  // namespace
 
 std::pair<double, double> hammer_projection(const Vec3& v) {
   const Vec3 u = normalized(v);

@@ -22,6 +22,10 @@ struct SvgOptions {
 //! the map of the sphere is the ellipse x^2/8 + y^2/2 <= 1 (area 4 pi), y up.
 std::pair<double, double> hammer_projection(const Vec3& v);
 
+//! The colour of piece i on the map and in the viewer: golden-angle hues at high
+//! lightness, soft and well separated ("#rrggbb").
+std::string soft_colour(int i);
+
 //! An equal-area map (Hammer) of the whole pattern as a standalone SVG
 //! document: one filled, outlined path per fragment (class "fragment",
 //! fill-rule evenodd, edges sampled along great circles, split at the seam),
