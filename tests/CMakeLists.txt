@@ -23,3 +23,14 @@ if(SHERD_NODE)
   add_test(NAME scripts.wasm-invokes COMMAND ${SHERD_NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/scripts/wasm_invokes_test.mjs)
   set_tests_properties(scripts.wasm-invokes PROPERTIES TIMEOUT 300)
 endif()
+
+# puzzle.glb and viewer.html of a real small puzzle: the GLB read independently, the page played
+# in Debian's chromium (puppeteer-core); a skip, not a pass, where chromium cannot start.
+find_program(SHERD_PYTHON3 python3)
+if(SHERD_NODE AND SHERD_PYTHON3)
+  add_test(NAME viewer.browser-play
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer/browser_e2e.sh $<TARGET_FILE:sherd>
+                   ${CMAKE_CURRENT_BINARY_DIR}/viewer-browser)
+  set_tests_properties(viewer.browser-play PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE SKIP_RETURN_CODE 77
+                       LABELS viewer)
+endif()
