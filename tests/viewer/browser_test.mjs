@@ -1,10 +1,11 @@
 // viewer.html in a real browser: Debian's chromium, headless, driven by puppeteer-core.
 //   node browser_test.mjs OUT/viewer.html SHOT_DIR
 // Exit 0 when every check passes, 1 when one fails, 77 (ctest's skip) when chromium cannot start.
-import { existsSync, mkdirSync, mkdtempSync, rmSync, writeFileSync } from "node:fs";
+import { existsSync, mkdirSync, writeFileSync } from "node:fs";
 import { tmpdir } from "node:os";
 import { join, resolve } from "node:path";
 import { pathToFileURL } from "node:url";
+import { launchChromium } from "../../scripts/chromium.mjs";
 
 const [page_path, shots = join(tmpdir(), `sherd-viewer-shots-${process.pid}`)] = process.argv.slice(2);
 if (!page_path || !existsSync(page_path)) {
@@ -12,38 +13,15 @@ if (!page_path || !existsSync(page_path)) {
   process.exit(1);
 }
 const SKIP = 77;
-const chromium = process.env.CHROMIUM || "/usr/bin/chromium";
-if (!existsSync(chromium)) {
-  console.log(`SKIP: ${chromium} is not installed (Debian package chromium; scripts/bootstrap.sh installs it)`);
-  process.exit(SKIP);
-}
-let puppeteer;
+let chrome;
 try {
-  puppeteer = (await import("puppeteer-core")).default;
+  chrome = await launchChromium();
 } catch (e) {
-  console.log(`SKIP: puppeteer-core is not installed (npm ci, from package-lock.json): ${e.message}`);
+  console.log(`SKIP: ${e.message}`);
   process.exit(SKIP);
 }
-
+const browser = chrome.browser;
 mkdirSync(shots, { recursive: true });
-const profile = mkdtempSync(join(tmpdir(), "sherd-viewer-chromium-"));
-let browser;
-try {
-  browser = await puppeteer.launch({
-    executablePath: chromium,
-    headless: true,
-    userDataDir: profile,
-    defaultViewport: { width: 1280, height: 800 },
-    args: ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
-           "--disable-background-networking", "--disable-component-update", "--disable-sync",
-           "--use-angle=swiftshader", "--enable-unsafe-swiftshader", "--mute-audio"],
-    timeout: 60000,
-  });
-} catch (e) {
-  console.log(`SKIP: chromium cannot start here: ${String(e.message).split("\n")[0]}`);
-  rmSync(profile, { recursive: true, force: true });
-  process.exit(SKIP);
-}
 
 let passed = 0, failed = 0;
 function check(name, ok, detail = "") {
@@ -68,8 +46,9 @@ try {
   check("the page loads from file:// and starts", ready, `${loadMs} ms to ready`);
   if (!ready) throw new Error(`viewer did not start: ${errors.join(" | ")}`);
   await sleep(300);
-  const facts = await page.evaluate(() => ({ triangles: sherd.triangles, parts: sherd.parts.length, script_ms: sherd.loadMs }));
-  console.log(`info: ${facts.parts} parts, ${facts.triangles} triangles, page script ${facts.script_ms.toFixed(0)} ms, load ${loadMs} ms`);
+  const facts = await page.evaluate(() => ({ triangles: sherd.triangles, parts: sherd.parts.length, script_ms: sherd.scriptMs, ready_ms: sherd.readyMs }));
+  console.log(`info: ${facts.parts} parts, ${facts.triangles} triangles; ready ${facts.ready_ms.toFixed(0)} ms after opening ` +
+              `(the viewer's own script ${facts.script_ms.toFixed(0)} ms), load event ${loadMs} ms`);
   check("no console error", errors.length === 0, errors.join(" | "));
   check("no request leaves the machine", requests.length === 0, requests.join(" "));
 
@@ -171,8 +150,7 @@ try {
 } catch (e) {
   check("the browser test ran to its end", false, String(e && e.stack || e));
 } finally {
-  await browser.close();
-  rmSync(profile, { recursive: true, force: true });
+  await chrome.close();
 }
 console.log(`screenshots: ${shots}`);
 console.log(`${passed} passed, ${failed} failed`);

@@ -225,6 +225,10 @@ std::vector<ConfigKey> make_keys() {
        "`sherd build` also writes puzzle.glb and viewer.html (`sherd viewer`): the puzzle in 3D, "
        "and a puzzle to play in a browser, offline.",
        flag()},
+      {"viewer.pictures", true,
+       "Render pictures/ (the exploded puzzle, each piece) for assembly.html in headless "
+       "chromium, when it is installed.",
+       flag()},
       {"viewer.max_triangles", 200000,
        "Triangles in puzzle.glb and viewer.html at most (meshes simplified for display).",
        whole(1000, 300000)},

@@ -78,4 +78,9 @@ inline std::vector<std::string> core_targets(const Layout& out) {
   return t;
 }
 
+//! assembly.html, the sheet staff assemble from: map, base pieces, magnets per piece,
+//! polarity, and the pictures in pictures/ when `sherd viewer` has rendered them
+//! (verify_stage.cpp).
+void write_assembly_sheet(const Config& c, const Layout& out, const Plan& plan);
+
 }  // namespace sherd::stage

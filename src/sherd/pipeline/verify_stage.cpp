@@ -14,23 +14,6 @@ namespace {
 
 using namespace stage;
 
-// The sheet staff assemble from: map, base pieces, magnets per piece, polarity.
-void write_assembly_sheet(const Config& c, const Layout& out, const Plan& plan) {
-  AssemblySheet sheet;
-  sheet.title = c.name();
-  sheet.base_fused = c.at("base.fuse").get<bool>();
-  for (const auto& p : plan.pieces) {
-    AssemblyPiece a;
-    a.base = p.base;
-    a.printed = p.holds_material;
-    for (const auto& m : p.magnets.magnets) a.magnets.push_back(m.direction);
-    if (!p.magnets.problems.empty()) a.note = p.magnets.problems.front();
-    sheet.pieces.push_back(a);
-  }
-  write_text_atomic(out.root / "assembly.html",
-                    assembly_html(read_pattern_json(out.pattern_json()), sheet));
-}
-
 // One piece's magnets as manifest.json reports them.
 json magnets_json(const PieceMagnets& m) {
   json j = {{"planned", m.planned},
@@ -72,6 +55,30 @@ json core_json(const CoreCheck& c) {
 }
 
 }  // namespace
+
+// The sheet staff assemble from: map, base pieces, magnets per piece, polarity.
+void stage::write_assembly_sheet(const Config& c, const Layout& out, const Plan& plan) {
+  AssemblySheet sheet;
+  sheet.title = c.name();
+  sheet.base_fused = c.at("base.fuse").get<bool>();
+  // The pictures `sherd viewer` rendered, where they are.
+  auto picture = [&](const std::string& name) {
+    const fs::path rel = fs::path("pictures") / (name + ".png");
+    return fs::exists(out.root / rel) ? rel.generic_string() : std::string();
+  };
+  sheet.exploded_picture = picture("exploded");
+  for (const auto& p : plan.pieces) {
+    sheet.thumbnails.push_back(p.holds_material ? picture(p.name) : "");
+    AssemblyPiece a;
+    a.base = p.base;
+    a.printed = p.holds_material;
+    for (const auto& m : p.magnets.magnets) a.magnets.push_back(m.direction);
+    if (!p.magnets.problems.empty()) a.note = p.magnets.problems.front();
+    sheet.pieces.push_back(a);
+  }
+  write_text_atomic(out.root / "assembly.html",
+                    assembly_html(read_pattern_json(out.pattern_json()), sheet));
+}
 
 bool run_verify(const Config& c, const RunFlags& flags) {
   Layout out(c.output());

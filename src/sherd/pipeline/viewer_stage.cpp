@@ -4,6 +4,7 @@
 #include "sherd/mesh/read_mesh.h"
 #include "sherd/pipeline/stage_util.h"
 #include "sherd/report/assembly_svg.h"
+#include "sherd/render/process.h"
 #include "sherd/report/pattern_svg.h"
 #include "sherd/viewer/viewer_html.h"
 #include "sherd/viewer/write_glb.h"
@@ -85,6 +86,36 @@ ViewerScene scene_of(const Config& c, const Layout& out) {
   return scene;
 }
 
+// pictures/ for the assembly sheet, from viewer.html in headless chromium
+// (scripts/viewer-pictures.mjs); the sheet is written again with them. Without chromium
+// the sheet keeps its map and table, and the line says why.
+void render_pictures(const Config& c, const Layout& out, const fs::path& root,
+                     const RunFlags& flags) {
+  std::error_code ec;
+  fs::remove_all(out.root / "pictures", ec);  // none of an earlier puzzle
+  const fs::path script = root / "scripts" / "viewer-pictures.mjs";
+  const auto node = find_on_path("node");
+  if (!node || !fs::exists(script)) {
+    say(flags, "viewer: no pictures for assembly.html: node or scripts/viewer-pictures.mjs is "
+               "missing (run scripts/bootstrap.sh)");
+    return;
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  const CaptureResult r =
+      run_capture({node->string(), script.string(), out.root.string()}, 300);
+  if (r.exit_code != 0) {
+    std::string why = r.timed_out ? "timed out after 300 s" : r.output;
+    while (!why.empty() && (why.back() == '\n' || why.back() == ' ')) why.pop_back();
+    if (const auto nl = why.rfind('\n'); nl != std::string::npos) why = why.substr(nl + 1);
+    say(flags, fmt::format("viewer: no pictures for assembly.html: {}", why));
+    fs::remove_all(out.root / "pictures", ec);
+  } else {
+    say(flags, fmt::format("viewer: pictures/ (exploded view, every piece) in {:.1f} s",
+                           seconds_since(t0)));
+  }
+  write_assembly_sheet(c, out, read_plan(out));
+}
+
 std::string megabytes(std::size_t bytes) {
   return fmt::format("{:.1f} MB", static_cast<double>(bytes) / 1e6);
 }
@@ -113,6 +144,7 @@ bool run_viewer_stage(const Config& c, const RunFlags& flags) {
   write_text_atomic(out.root / "viewer.html", html);
   say(flags, fmt::format("{}; viewer.html, {} (three {})", line, megabytes(html.size()),
                          three->version));
+  if (c.at("viewer.pictures").get<bool>()) render_pictures(c, out, root, flags);
   return true;
 }
 

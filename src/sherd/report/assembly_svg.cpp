@@ -37,6 +37,35 @@ std::string magnet_dots(const std::string& svg, const AssemblySheet& sheet) {
   return out + "</g>\n";
 }
 
+// Where the map's directions are on the artefact: up (+z, the top edge of the map) and the
+// front (longitude 0, +x: the middle of the map, which the viewer shows first).
+std::string orientation_marks(const std::string& svg) {
+  const std::size_t e = svg.find("<ellipse ");
+  auto number_after = [&](const std::string& key) {
+    const std::size_t at = svg.find(key, e);
+    return at == std::string::npos ? 0.0 : std::stod(svg.substr(at + key.size(), 32));
+  };
+  if (e == std::string::npos) return "";
+  const double cx = number_after("cx=\""), cy = number_after("cy=\""), ry = number_after("ry=\"");
+  return fmt::format(
+      "<g class=\"orientation\" font-family=\"sans-serif\" font-size=\"11\" fill=\"#b35a00\" "
+      "stroke=\"none\">\n"
+      "<path d=\"M {0:.2f} {1:.2f} l -6 10 h 12 z\"/>\n"
+      "<text x=\"{2:.2f}\" y=\"{3:.2f}\">up (top of the artefact)</text>\n"
+      "<path d=\"M {0:.2f} {4:.2f} l -6 -10 h 12 z\"/>\n"
+      "<text x=\"{2:.2f}\" y=\"{5:.2f}\">front: the middle of the map faces you</text>\n"
+      "</g>\n",
+      cx, cy - ry + 1, cx + 10, cy - ry + 10, cy + ry - 1, cy + ry - 3);
+}
+
+std::string base_sentence(int base, bool fused) {
+  if (base == 0) return "no base pieces: every piece holds to the core by its magnets";
+  return fmt::format("{} base piece{} ({}), outlined in red", base, base == 1 ? "" : "s",
+                     fused ? "printed as part of the core"
+                           : base == 1 ? "printed separately: glue it to the core first"
+                                       : "printed separately: glue them to the core first");
+}
+
 }  // namespace
 
 std::string polarity_rule() {
@@ -67,7 +96,7 @@ std::string assembly_html(const Pattern& pattern, const AssemblySheet& sheet) {
   }
   std::string svg = pattern_svg(pattern, opt);
   const std::string dots = magnet_dots(svg, sheet);
-  svg.insert(svg.rfind("</svg>"), dots);
+  svg.insert(svg.rfind("</svg>"), dots + orientation_marks(svg));
   svg.erase(0, svg.find("<svg"));  // inline: no XML declaration
   std::string html = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
   html += fmt::format("<title>{} — assembly sheet</title>\n", xml_escape(sheet.title));
@@ -77,23 +106,38 @@ std::string assembly_html(const Pattern& pattern, const AssemblySheet& sheet) {
       ".rule{border:2px solid #1a4fd6;padding:0.6em;margin:1em 0}</style>\n</head>\n<body>\n";
   html += fmt::format("<h1>{} — assembly sheet</h1>\n", xml_escape(sheet.title));
   html += fmt::format(
-      "<p>{} pieces of a {} pattern (seed {}); {} base pieces ({}), outlined in red; {} magnet "
-      "pairs, "
-      "shown as blue dots. Each piece's number is engraved on its inner face.</p>\n",
-      count, xml_escape(pattern.kind), pattern.seed, base,
-      sheet.base_fused ? "fused to the core" : "printed separately: glue them to the core first",
+      "<p>{} pieces of a {} pattern (seed {}); {}; {} magnet pairs, shown as blue dots. Each "
+      "piece's number is engraved on its inner face.</p>\n",
+      count, xml_escape(pattern.kind), pattern.seed, base_sentence(base, sheet.base_fused),
       magnets);
   html += "<figure>\n" + svg + "</figure>\n";
   html += "<p class=\"rule\"><b>Polarity.</b> " + xml_escape(polarity_rule()) + "</p>\n";
-  html +=
-      "<table>\n<tr><th>Piece</th><th>Role</th><th>Magnets</th><th>Reprint</th><th>Note</th></"
-      "tr>\n";
+  if (!sheet.exploded_picture.empty())
+    html += fmt::format(
+        "<figure><img src=\"{}\" alt=\"the puzzle exploded, seen from the front\" "
+        "style=\"max-width:100%\"><figcaption>The puzzle exploded, seen from the front (the "
+        "middle of the map); viewer.html turns it, and lets you play it.</figcaption></figure>\n",
+        xml_escape(sheet.exploded_picture));
+  bool thumbnails = false;
+  for (const auto& t : sheet.thumbnails) thumbnails = thumbnails || !t.empty();
+  html += "<table>\n<tr>";
+  if (thumbnails) html += "<th>Picture</th>";
+  html += "<th>Piece</th><th>Role</th><th>Magnets</th><th>Reprint</th><th>Note</th></tr>\n";
   for (int i = 0; i < count; ++i) {
     const AssemblyPiece p =
         i < static_cast<int>(sheet.pieces.size()) ? sheet.pieces[i] : AssemblyPiece{};
     const std::string name = piece_name(i, count), number = name.substr(6);
-    html += fmt::format("<tr{}><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
-                        p.base ? " class=\"base\"" : "", number,
+    const std::string thumb = i < static_cast<int>(sheet.thumbnails.size())
+                                  ? sheet.thumbnails[static_cast<std::size_t>(i)]
+                                  : "";
+    const std::string picture =
+        !thumbnails    ? ""
+        : thumb.empty() ? "<td></td>"
+                        : fmt::format("<td><img src=\"{}\" alt=\"piece {}\" width=\"100\" "
+                                      "height=\"100\"></td>",
+                                      xml_escape(thumb), number);
+    html += fmt::format("<tr{}>{}<td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+                        p.base ? " class=\"base\"" : "", picture, number,
                         !p.printed ? "none (no material)"
                         : p.base   ? "base"
                                    : "magnets",

@@ -22,6 +22,9 @@ struct AssemblySheet {
   std::vector<AssemblyPiece> pieces;  //!< one per fragment, in pattern order
   bool base_fused = false;            //!< base pieces are part of the core print
   double map_width = 900;             //!< px
+  //! Pictures beside the sheet, relative to it (rendered from viewer.html's scene); empty = none.
+  std::string exploded_picture;          //!< the puzzle exploded, seen from the front
+  std::vector<std::string> thumbnails;  //!< one per piece, in pattern order; "" = none
 };
 
 //! The polarity rule printed on the sheet: every piece magnet one way, every

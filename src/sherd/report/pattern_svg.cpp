@@ -215,16 +215,57 @@ std::string pattern_svg(const Pattern& pattern, const SvgOptions& options) {
   const double font = std::clamp(0.3 * scale * std::sqrt(4 * kPi / std::max(count, 1)), 6.0, 16.0);
   svg += fmt::format("<g font-family=\"sans-serif\" text-anchor=\"middle\" font-size=\"{:.1f}\">\n",
                      font);
+  // Each label (number, and its note below) is a box around its site, moved apart from the
+  // others where two would overlap and kept inside the picture where a site lies at its edge.
+  struct Label {
+    double x, y, w, h;
+  };
+  std::vector<Label> labels;
   for (int i = 0; i < count; ++i) {
     const Point p = hammer_projection(pattern.fragments[i].site);
-    const double x = cx + scale * p.first, y = cy - scale * p.second;
-    svg += fmt::format("<text x=\"{:.2f}\" y=\"{:.2f}\" dy=\"0.35em\">{}</text>\n", x, y,
+    const bool noted = i < static_cast<int>(options.notes.size()) && !options.notes[i].empty();
+    const double chars = std::max(2.0, noted ? 0.7 * static_cast<double>(options.notes[i].size()) : 0);
+    labels.push_back({cx + scale * p.first, cy - scale * p.second + (noted ? font / 2 : 0),
+                      0.62 * font * chars + 2, noted ? 2.1 * font : 1.2 * font});
+  }
+  const double top = title_h + 2, right = options.width - 2, bottom = height - 2;
+  for (int round = 0; round < 60; ++round) {
+    bool moved = false;
+    for (std::size_t a = 0; a < labels.size(); ++a)
+      for (std::size_t b = a + 1; b < labels.size(); ++b) {
+        Label &la = labels[a], &lb = labels[b];
+        const double ox = (la.w + lb.w) / 2 - std::abs(la.x - lb.x);
+        const double oy = (la.h + lb.h) / 2 - std::abs(la.y - lb.y);
+        if (ox <= 0 || oy <= 0) continue;
+        moved = true;
+        // Apart along the axis that needs the smaller move, half each.
+        if (oy < ox) {
+          const double m = (oy / 2 + 0.5) * (la.y < lb.y ? -1 : 1);
+          la.y += m;
+          lb.y -= m;
+        } else {
+          const double m = (ox / 2 + 0.5) * (la.x < lb.x ? -1 : 1);
+          la.x += m;
+          lb.x -= m;
+        }
+      }
+    for (Label& l : labels) {
+      l.x = std::clamp(l.x, 2 + l.w / 2, right - l.w / 2);
+      l.y = std::clamp(l.y, top + l.h / 2, bottom - l.h / 2);
+    }
+    if (!moved) break;
+  }
+  for (int i = 0; i < count; ++i) {
+    const Label& l = labels[static_cast<std::size_t>(i)];
+    const bool noted = i < static_cast<int>(options.notes.size()) && !options.notes[i].empty();
+    const double y = l.y - (noted ? font / 2 : 0);
+    svg += fmt::format("<text x=\"{:.2f}\" y=\"{:.2f}\" dy=\"0.35em\">{}</text>\n", l.x, y,
                        piece_name(i, count).substr(6));
-    if (i < static_cast<int>(options.notes.size()) && !options.notes[i].empty())
+    if (noted)
       svg += fmt::format(
           "<text x=\"{:.2f}\" y=\"{:.2f}\" dy=\"0.35em\" font-size=\"{:.1f}\" "
           "fill=\"#555\">{}</text>\n",
-          x, y + font, 0.7 * font, xml_escape(options.notes[i]));
+          l.x, y + font, 0.7 * font, xml_escape(options.notes[i]));
   }
   svg += "</g>\n</svg>\n";
   return svg;
