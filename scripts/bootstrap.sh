@@ -11,6 +11,8 @@ root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 # libcgal-demo: CGAL's data set (real scans for tests/corpus/corpus.json, `make scan-corpus`).
 # clang-format: `make format-check` (CI) against the committed .clang-format.
 # prusa-slicer: slices the plates of `sherd print` (headless CLI); libzip-dev: writes their 3MF.
+# chromium: headless, for the pictures of the assembly sheet and the viewer's browser test
+# (driven by npm's puppeteer-core, which downloads no browser of its own).
 packages=(
   build-essential cmake pkg-config make clang-format
   libfmt-dev libcli11-dev nlohmann-json3-dev
@@ -21,6 +23,7 @@ packages=(
   python3 bc time librsvg2-bin
   libcgal-demo
   prusa-slicer libzip-dev
+  chromium
 )
 
 missing=()
