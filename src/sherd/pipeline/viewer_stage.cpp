@@ -62,7 +62,8 @@ ViewerScene scene_of(const Config& c, const Layout& out) {
     scene.parts.push_back(std::move(part));
   }
   std::vector<const json*> core, sections;
-  for (const json& cj : manifest.value("core", json::array()))
+  const json core_list = manifest.value("core", json::array());
+  for (const json& cj : core_list)
     (cj.at("name").get<std::string>().find("section") != std::string::npos ? sections : core)
         .push_back(&cj);
   const int section_count = static_cast<int>(sections.size());

@@ -51,11 +51,13 @@ std::string orientation_marks(const std::string& svg) {
       "<g class=\"orientation\" font-family=\"sans-serif\" font-size=\"11\" fill=\"#b35a00\" "
       "stroke=\"none\">\n"
       "<path d=\"M {0:.2f} {1:.2f} l -6 10 h 12 z\"/>\n"
-      "<text x=\"{2:.2f}\" y=\"{3:.2f}\">up (top of the artefact)</text>\n"
-      "<path d=\"M {0:.2f} {4:.2f} l -6 -10 h 12 z\"/>\n"
-      "<text x=\"{2:.2f}\" y=\"{5:.2f}\">front: the middle of the map faces you</text>\n"
+      "<text x=\"{2:.2f}\" y=\"{3:.2f}\">up</text>\n"
+      "<circle cx=\"{0:.2f}\" cy=\"{4:.2f}\" r=\"4\" fill=\"none\" stroke=\"#b35a00\" "
+      "stroke-width=\"1.5\"/>\n"
+      "<circle cx=\"{0:.2f}\" cy=\"{4:.2f}\" r=\"1.2\"/>\n"
+      "<text x=\"{0:.2f}\" y=\"{5:.2f}\" text-anchor=\"middle\">front</text>\n"
       "</g>\n",
-      cx, cy - ry + 1, cx + 10, cy - ry + 10, cy + ry - 1, cy + ry - 3);
+      cx, cy - ry + 1, cx + 9, cy - ry + 11, cy, cy + 16);
 }
 
 std::string base_sentence(int base, bool fused) {
@@ -110,7 +112,10 @@ std::string assembly_html(const Pattern& pattern, const AssemblySheet& sheet) {
       "piece's number is engraved on its inner face.</p>\n",
       count, xml_escape(pattern.kind), pattern.seed, base_sentence(base, sheet.base_fused),
       magnets);
-  html += "<figure>\n" + svg + "</figure>\n";
+  html += "<figure>\n";
+  html += svg;
+  html += "<figcaption>The map's top edge is the top of the artefact (up); its middle (front) "
+          "is the side the exploded picture and viewer.html show first.</figcaption>\n</figure>\n";
   html += "<p class=\"rule\"><b>Polarity.</b> " + xml_escape(polarity_rule()) + "</p>\n";
   if (!sheet.exploded_picture.empty())
     html += fmt::format(
