@@ -1,8 +1,9 @@
 // puzzle.glb and viewer.html: what a glTF reader and a browser get.
-#include <assimp/Importer.hpp>
 #include <assimp/scene.h>
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <assimp/Importer.hpp>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -11,6 +12,7 @@
 #include <string>
 
 #include "mesh_fixtures.h"
+#include "sherd/base/errors.h"
 #include "sherd/mesh/urn.h"
 #include "sherd/viewer/viewer_html.h"
 #include "sherd/viewer/write_glb.h"
@@ -30,7 +32,7 @@ ViewerScene small_scene() {
     p.base = i == 0;
     p.colour = "#a0c0e0";
     p.stl = "stl/" + p.name + ".stl";
-    p.mesh = cube({10.0 * i, 0, 100}, 5);
+    p.mesh = test::cube({10.0 * i, 0, 100}, 5);
     if (!p.base) p.magnets = {{{10.0 * i, 0, 98}, {0, 0, 1}}};
     s.parts.push_back(p);
   }
@@ -40,7 +42,7 @@ ViewerScene small_scene() {
     p.kind = "core_section";
     p.colour = "#cfc9bf";
     p.stl = "stl/" + p.name + ".stl";
-    p.mesh = cube({0, 0, 20.0 * i}, 8);
+    p.mesh = test::cube({0, 0, 20.0 * i}, 8);
     s.parts.push_back(p);
   }
   return s;
@@ -126,7 +128,9 @@ TEST(ViewerScene, SimplifyingForDisplayKeepsToTheBudget) {
     ViewerPart p;
     p.name = fmt::format("piece_{:02d}", i + 1);
     p.kind = "piece";
-    p.mesh = make_urn(UrnProfile{}, 20000);
+    p.mesh = make_urn(read_urn_profile(std::filesystem::path(SHERD_SOURCE_DIR) / "examples" /
+                                       "saltdean-urn" / "profile.json"),
+                      20000);
     scene.parts.push_back(p);
   }
   const std::size_t before = 2 * scene.parts[0].mesh.triangles.size();

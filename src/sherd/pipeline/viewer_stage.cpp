@@ -3,8 +3,8 @@
 
 #include "sherd/mesh/read_mesh.h"
 #include "sherd/pipeline/stage_util.h"
-#include "sherd/report/assembly_svg.h"
 #include "sherd/render/process.h"
+#include "sherd/report/assembly_svg.h"
 #include "sherd/report/pattern_svg.h"
 #include "sherd/viewer/viewer_html.h"
 #include "sherd/viewer/write_glb.h"
@@ -20,7 +20,7 @@ using namespace stage;
 void place_section(TriMesh& mesh, int k, int sections) {
   const double a0 = 2 * std::acos(-1.0) * k / sections, c = std::cos(a0), s = std::sin(a0);
   for (Vec3& v : mesh.vertices) {
-    const Vec3 u{v.x, v.z, -v.y};  // undo rotate([90, 0, 0])
+    const Vec3 u{v.x, v.z, -v.y};                     // undo rotate([90, 0, 0])
     v = {c * u.x - s * u.y, s * u.x + c * u.y, u.z};  // undo rotate([0, 0, -a0])
   }
 }
@@ -37,8 +37,8 @@ ViewerScene scene_of(const Config& c, const Layout& out) {
   auto mesh_of = [&](const std::string& stl) {
     const fs::path path = out.root / stl;
     if (!fs::exists(path))
-      throw InputError(fmt::format("{} is missing: run `sherd render` and `sherd verify` first",
-                                   path.string()));
+      throw InputError(
+          fmt::format("{} is missing: run `sherd render` and `sherd verify` first", path.string()));
     return read_mesh(path);
   };
   for (const json& pm : manifest.at("pieces")) {
@@ -97,13 +97,13 @@ void render_pictures(const Config& c, const Layout& out, const fs::path& root,
   const fs::path script = root / "scripts" / "viewer-pictures.mjs";
   const auto node = find_on_path("node");
   if (!node || !fs::exists(script)) {
-    say(flags, "viewer: no pictures for assembly.html: node or scripts/viewer-pictures.mjs is "
-               "missing (run scripts/bootstrap.sh)");
+    say(flags,
+        "viewer: no pictures for assembly.html: node or scripts/viewer-pictures.mjs is "
+        "missing (run scripts/bootstrap.sh)");
     return;
   }
   const auto t0 = std::chrono::steady_clock::now();
-  const CaptureResult r =
-      run_capture({node->string(), script.string(), out.root.string()}, 300);
+  const CaptureResult r = run_capture({node->string(), script.string(), out.root.string()}, 300);
   if (r.exit_code != 0) {
     std::string why = r.timed_out ? "timed out after 300 s" : r.output;
     while (!why.empty() && (why.back() == '\n' || why.back() == ' ')) why.pop_back();
@@ -128,8 +128,8 @@ bool run_viewer_stage(const Config& c, const RunFlags& flags) {
   ViewerScene scene = scene_of(c, out);
   std::size_t full = 0;
   for (const ViewerPart& p : scene.parts) full += p.full_triangles;
-  const std::size_t shown = simplify_for_display(
-      scene, c.at("viewer.max_triangles").get<std::size_t>());
+  const std::size_t shown =
+      simplify_for_display(scene, c.at("viewer.max_triangles").get<std::size_t>());
   const std::string glb = glb_bytes(scene);
   write_text_atomic(out.root / "puzzle.glb", glb);
   std::string line = fmt::format("viewer: puzzle.glb, {} parts, {} of {} triangles, {}",
@@ -137,14 +137,15 @@ bool run_viewer_stage(const Config& c, const RunFlags& flags) {
   const fs::path root = find_three_root();
   const std::optional<ThreeSources> three = root.empty() ? std::nullopt : read_three(root);
   if (!three) {
-    say(flags, line + "; viewer.html not written: node_modules/three is missing (run "
-                      "scripts/bootstrap.sh, or set SHERD_ROOT to the folder that holds it)");
+    say(flags, line +
+                   "; viewer.html not written: node_modules/three is missing (run "
+                   "scripts/bootstrap.sh, or set SHERD_ROOT to the folder that holds it)");
     return true;
   }
   const std::string html = viewer_html(scene, glb, *three);
   write_text_atomic(out.root / "viewer.html", html);
-  say(flags, fmt::format("{}; viewer.html, {} (three {})", line, megabytes(html.size()),
-                         three->version));
+  say(flags,
+      fmt::format("{}; viewer.html, {} (three {})", line, megabytes(html.size()), three->version));
   if (c.at("viewer.pictures").get<bool>()) render_pictures(c, out, root, flags);
   return true;
 }

@@ -52,20 +52,19 @@ std::string orientation_marks(const std::string& svg) {
       "stroke=\"none\">\n"
       "<path d=\"M {0:.2f} {1:.2f} l -6 10 h 12 z\"/>\n"
       "<text x=\"{2:.2f}\" y=\"{3:.2f}\">up</text>\n"
-      "<circle cx=\"{0:.2f}\" cy=\"{4:.2f}\" r=\"4\" fill=\"none\" stroke=\"#b35a00\" "
+      "<path d=\"M {6:.2f} {4:.2f} h 12 M {0:.2f} {7:.2f} v 12\" stroke=\"#b35a00\" "
       "stroke-width=\"1.5\"/>\n"
-      "<circle cx=\"{0:.2f}\" cy=\"{4:.2f}\" r=\"1.2\"/>\n"
       "<text x=\"{0:.2f}\" y=\"{5:.2f}\" text-anchor=\"middle\">front</text>\n"
       "</g>\n",
-      cx, cy - ry + 1, cx + 9, cy - ry + 11, cy, cy + 16);
+      cx, cy - ry + 1, cx + 9, cy - ry + 11, cy, cy + 16, cx - 6, cy - 6);
 }
 
 std::string base_sentence(int base, bool fused) {
   if (base == 0) return "no base pieces: every piece holds to the core by its magnets";
   return fmt::format("{} base piece{} ({}), outlined in red", base, base == 1 ? "" : "s",
-                     fused ? "printed as part of the core"
-                           : base == 1 ? "printed separately: glue it to the core first"
-                                       : "printed separately: glue them to the core first");
+                     fused       ? "printed as part of the core"
+                     : base == 1 ? "printed separately: glue it to the core first"
+                                 : "printed separately: glue them to the core first");
 }
 
 }  // namespace
@@ -114,8 +113,9 @@ std::string assembly_html(const Pattern& pattern, const AssemblySheet& sheet) {
       magnets);
   html += "<figure>\n";
   html += svg;
-  html += "<figcaption>The map's top edge is the top of the artefact (up); its middle (front) "
-          "is the side the exploded picture and viewer.html show first.</figcaption>\n</figure>\n";
+  html +=
+      "<figcaption>The map's top edge is the top of the artefact (up); its middle (front) "
+      "is the side the exploded picture and viewer.html show first.</figcaption>\n</figure>\n";
   html += "<p class=\"rule\"><b>Polarity.</b> " + xml_escape(polarity_rule()) + "</p>\n";
   if (!sheet.exploded_picture.empty())
     html += fmt::format(
@@ -135,12 +135,13 @@ std::string assembly_html(const Pattern& pattern, const AssemblySheet& sheet) {
     const std::string thumb = i < static_cast<int>(sheet.thumbnails.size())
                                   ? sheet.thumbnails[static_cast<std::size_t>(i)]
                                   : "";
-    const std::string picture =
-        !thumbnails    ? ""
-        : thumb.empty() ? "<td></td>"
-                        : fmt::format("<td><img src=\"{}\" alt=\"piece {}\" width=\"100\" "
-                                      "height=\"100\"></td>",
-                                      xml_escape(thumb), number);
+    const std::string picture = !thumbnails ? ""
+                                : thumb.empty()
+                                    ? "<td></td>"
+                                    : fmt::format(
+                                          "<td><img src=\"{}\" alt=\"piece {}\" width=\"100\" "
+                                          "height=\"100\"></td>",
+                                          xml_escape(thumb), number);
     html += fmt::format("<tr{}>{}<td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
                         p.base ? " class=\"base\"" : "", picture, number,
                         !p.printed ? "none (no material)"

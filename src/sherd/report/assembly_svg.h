@@ -23,7 +23,7 @@ struct AssemblySheet {
   bool base_fused = false;            //!< base pieces are part of the core print
   double map_width = 900;             //!< px
   //! Pictures beside the sheet, relative to it (rendered from viewer.html's scene); empty = none.
-  std::string exploded_picture;          //!< the puzzle exploded, seen from the front
+  std::string exploded_picture;         //!< the puzzle exploded, seen from the front
   std::vector<std::string> thumbnails;  //!< one per piece, in pattern order; "" = none
 };
 

@@ -224,7 +224,8 @@ std::string pattern_svg(const Pattern& pattern, const SvgOptions& options) {
   for (int i = 0; i < count; ++i) {
     const Point p = hammer_projection(pattern.fragments[i].site);
     const bool noted = i < static_cast<int>(options.notes.size()) && !options.notes[i].empty();
-    const double chars = std::max(2.0, noted ? 0.7 * static_cast<double>(options.notes[i].size()) : 0);
+    const double chars =
+        std::max(2.0, noted ? 0.7 * static_cast<double>(options.notes[i].size()) : 0);
     labels.push_back({cx + scale * p.first, cy - scale * p.second + (noted ? font / 2 : 0),
                       0.62 * font * chars + 2, noted ? 2.1 * font : 1.2 * font});
   }

@@ -16,9 +16,8 @@ std::size_t simplify_for_display(ViewerScene& scene, std::size_t max_triangles) 
     // A tenth of a millimetre is below what a screen shows of a 300 mm artefact.
     TriMesh m = simplify_within(p.mesh, 0.1);
     if (total > max_triangles) {
-      const auto share = static_cast<std::size_t>(static_cast<double>(max_triangles) *
-                                                  static_cast<double>(n) /
-                                                  static_cast<double>(total));
+      const auto share = static_cast<std::size_t>(
+          static_cast<double>(max_triangles) * static_cast<double>(n) / static_cast<double>(total));
       if (m.triangles.size() > share) m = simplify(m, std::max<std::size_t>(share, 64));
     }
     if (!m.triangles.empty() && m.triangles.size() <= n) p.mesh = std::move(m);

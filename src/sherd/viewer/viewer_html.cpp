@@ -94,8 +94,8 @@ std::string three_classic_script(const ThreeSources& three) {
     const std::string name = as == std::string::npos ? item : trim(item.substr(as + 4));
     exports += fmt::format("{}:{},", name, local);
   }
-  std::string out = "window.THREE=(function(){\n" + m.substr(0, ex) + "\nreturn {" + exports +
-                    "};\n})();\n";
+  std::string out =
+      "window.THREE=(function(){\n" + m.substr(0, ex) + "\nreturn {" + exports + "};\n})();\n";
   // OrbitControls: `import {...} from 'three';` and `export { OrbitControls };`.
   std::string oc = three.orbit_controls;
   const auto imp = oc.find("import {");
@@ -121,7 +121,9 @@ std::string base64(const std::string& bytes) {
   std::string out;
   out.reserve((bytes.size() + 2) / 3 * 4);
   std::size_t i = 0;
-  auto at = [&](std::size_t k) { return static_cast<unsigned>(static_cast<unsigned char>(bytes[k])); };
+  auto at = [&](std::size_t k) {
+    return static_cast<unsigned>(static_cast<unsigned char>(bytes[k]));
+  };
   for (; i + 2 < bytes.size(); i += 3) {
     const unsigned v = (at(i) << 16) | (at(i + 1) << 8) | at(i + 2);
     out += {abc[(v >> 18) & 63], abc[(v >> 12) & 63], abc[(v >> 6) & 63], abc[v & 63]};

@@ -1,11 +1,11 @@
 #include "sherd/viewer/write_glb.h"
 
-#include <assimp/Exporter.hpp>
 #include <assimp/material.h>
 #include <assimp/scene.h>
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <assimp/Exporter.hpp>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -39,8 +39,8 @@ aiMesh* to_ai_mesh(const ViewerPart& part, unsigned material) {
   m->mVertices = new aiVector3D[m->mNumVertices];
   for (unsigned i = 0; i < m->mNumVertices; ++i) {
     const Vec3& v = part.mesh.vertices[i];
-    m->mVertices[i] = aiVector3D(static_cast<ai_real>(v.x), static_cast<ai_real>(v.y),
-                                 static_cast<ai_real>(v.z));
+    m->mVertices[i] =
+        aiVector3D(static_cast<ai_real>(v.x), static_cast<ai_real>(v.y), static_cast<ai_real>(v.z));
   }
   m->mNumFaces = static_cast<unsigned>(part.mesh.triangles.size());
   m->mFaces = new aiFace[m->mNumFaces];
@@ -112,7 +112,8 @@ std::string join_glb(const Glb& g) {
   while (js.size() % 4) js += ' ';
   while (bin.size() % 4) bin += '\0';
   auto u32 = [](std::uint32_t v) { return std::string(reinterpret_cast<const char*>(&v), 4); };
-  const auto total = static_cast<std::uint32_t>(12 + 8 + js.size() + (bin.empty() ? 0 : 8 + bin.size()));
+  const auto total =
+      static_cast<std::uint32_t>(12 + 8 + js.size() + (bin.empty() ? 0 : 8 + bin.size()));
   std::string out = "glTF" + u32(2) + u32(total);
   out += u32(static_cast<std::uint32_t>(js.size())) + u32(0x4E4F534Au) + js;
   if (!bin.empty()) out += u32(static_cast<std::uint32_t>(bin.size())) + u32(0x004E4942u) + bin;
@@ -126,8 +127,8 @@ std::string glb_bytes(const ViewerScene& scene) {
   ai->mRootNode = new aiNode("puzzle");
   // Puzzle frame (z up, mm) to glTF's (y up, m): a turn of -90° about x, then / 1000.
   const ai_real k = static_cast<ai_real>(0.001);
-  ai->mRootNode->mTransformation = aiMatrix4x4(k, 0, 0, 0,  //
-                                               0, 0, k, 0,  //
+  ai->mRootNode->mTransformation = aiMatrix4x4(k, 0, 0, 0,   //
+                                               0, 0, k, 0,   //
                                                0, -k, 0, 0,  //
                                                0, 0, 0, 1);
   std::vector<const ViewerPart*> meshed;
@@ -175,8 +176,9 @@ std::string glb_bytes(const ViewerScene& scene) {
     if (name == "core") node["extras"] = {{"kind", "core"}};
     if (name == "puzzle")
       node["extras"] = {{"title", scene.title},
-                        {"units", "the meshes are in the puzzle frame: O at the origin, z up, "
-                                  "millimetres; this node turns them to glTF's y up, metres"},
+                        {"units",
+                         "the meshes are in the puzzle frame: O at the origin, z up, "
+                         "millimetres; this node turns them to glTF's y up, metres"},
                         {"base_fused", scene.base_fused},
                         {"polarity", scene.polarity}};
   }
