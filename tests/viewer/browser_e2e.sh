@@ -15,4 +15,5 @@ JSON
 "$sherd" build "$work/puzzle.json" 2> "$work/build.log" || { cat "$work/build.log"; exit 1; }
 grep "^viewer:" "$work/build.log"
 python3 "$root/tests/viewer/check_glb.py" "$work/out"
+node "$root/tests/viewer/validate_glb.mjs" "$work/out/puzzle.glb"
 node "$root/tests/viewer/browser_test.mjs" "$work/out/viewer.html" "$shots"
