@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # A small real puzzle (8 pieces, 2 of them base pieces), then its puzzle.glb read by an
-# independent GLB reader and its viewer.html played in headless chromium (browser_test.mjs).
+# independent GLB reader and the Khronos validator, and its viewer.html played in headless chromium (browser_test.mjs).
 #   browser_e2e.sh SHERD WORKDIR [SHOT_DIR]
 # Exit 77 (a ctest skip) when chromium cannot start here; browser_test.mjs says why.
 set -euo pipefail
