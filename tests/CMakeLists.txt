@@ -34,3 +34,7 @@ if(SHERD_NODE AND SHERD_PYTHON3)
   set_tests_properties(viewer.browser-play PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE SKIP_RETURN_CODE 77
                        LABELS viewer)
 endif()
+add_test(NAME viewer.error-before-verify
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_error.sh "manifest.json is missing: run `sherd verify` first"
+                 $<TARGET_FILE:sherd> viewer ${CMAKE_CURRENT_SOURCE_DIR}/cli/data/cube.json -o ${CMAKE_CURRENT_BINARY_DIR}/viewer-no-manifest)
+set_tests_properties(viewer.error-before-verify PROPERTIES LABELS viewer)

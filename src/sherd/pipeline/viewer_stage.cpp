@@ -137,6 +137,9 @@ bool run_viewer_stage(const Config& c, const RunFlags& flags) {
   const fs::path root = find_three_root();
   const std::optional<ThreeSources> three = root.empty() ? std::nullopt : read_three(root);
   if (!three) {
+    std::error_code ec;  // no page or pictures of an earlier puzzle beside this one's GLB
+    fs::remove(out.root / "viewer.html", ec);
+    if (fs::remove_all(out.root / "pictures", ec) > 0) write_assembly_sheet(c, out, read_plan(out));
     say(flags, line +
                    "; viewer.html not written: node_modules/three is missing (run "
                    "scripts/bootstrap.sh, or set SHERD_ROOT to the folder that holds it)");
