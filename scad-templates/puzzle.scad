@@ -65,17 +65,18 @@ module sherd_kerf_walls(outline, r_near, r_far, kerf, sides = 12) {
   }
 }
 
-// A prism around the radial line through unit vector axis, from radius r0 to
-// r1 mm from O, circumscribing a cylinder of radius h: the kerf's posts, the
-// pieces' magnet holes and (through shell_lib.scad) the core's, so a piece's
-// hole and the core's hole on the same axis share their corners.
-module sherd_hole(axis, r0, r1, h, sides) {
+// A prism around the line origin + t axis (axis a unit vector), from t = r0 to
+// r1, circumscribing a cylinder of radius h: the kerf's posts (radial lines,
+// origin O), the pieces' magnet holes and (through shell.scad) the core's, so
+// a piece's hole and the core's hole on the same axis share their corners.
+// Magnet holes run along the inner face's normal, so their origin is not O.
+module sherd_hole(axis, r0, r1, h, sides, origin = [0, 0, 0]) {
   u0 = cross(axis, abs(axis[0]) < 0.9 ? [1, 0, 0] : [0, 1, 0]);
   u = u0 / norm(u0);
   w = cross(axis, u);
   rho = h / cos(180 / sides);
   points = [for (ring = [0 : 1], j = [0 : sides - 1])
-              (ring == 0 ? r0 : r1) * axis + rho * (cos(360 * j / sides) * u + sin(360 * j / sides) * w)];
+              origin + (ring == 0 ? r0 : r1) * axis + rho * (cos(360 * j / sides) * u + sin(360 * j / sides) * w)];
   faces = concat([[for (j = [0 : sides - 1]) j]],
                  [[for (j = [sides - 1 : -1 : 0]) sides + j]],
                  [for (j = [0 : sides - 1]) [j, sides + j, sides + (j + 1) % sides, (j + 1) % sides]]);
@@ -95,11 +96,13 @@ module sherd_piece_body(shell_file, dirs, cap, n_outline, r_near, r_far, kerf = 
 
 // One piece: the shell inside the sector, minus the kerf, minus the magnet
 // holes and the engraved number.
-//   holes:       [[axis, r0, r1, radius], ...]: a blind hole along the unit
-//                vector axis from r0 to r1 mm from O, a prism of hole_sides
-//                sides circumscribing the circle of that radius (so the
-//                magnet always fits); sherd starts r0 in the air inside the
-//                inner face and ends r1 at the hole's bottom.
+//   holes:       [[axis, r0, r1, radius, origin], ...]: a blind hole along
+//                the line origin + t axis from t = r0 to r1 (axis: the inner
+//                face's normal, see sherd_hole), a prism of
+//                hole_sides sides circumscribing the circle of that radius
+//                (so the magnet always fits); sherd starts r0 in the air
+//                inside the inner face and ends r1 at the hole's bottom, the
+//                magnet's height plus clearance below the face.
 //   paper_holes: the paper's construction, [[axis, radius, offset, length], ...]:
 //                a cylinder from O along axis intersected with the piece,
 //                moved offset mm towards O, subtracted (the hole then ends
@@ -109,7 +112,7 @@ module sherd_piece(shell_file, dirs, cap, n_outline, r_near, r_far, kerf = 0, ho
                    engraving = [], hole_sides = 32) {
   difference() {
     sherd_piece_body(shell_file, dirs, cap, n_outline, r_near, r_far, kerf);
-    for (h = holes) sherd_hole(h[0], h[1], h[2], h[3], hole_sides);
+    for (h = holes) sherd_hole(h[0], h[1], h[2], h[3], hole_sides, is_undef(h[4]) ? [0, 0, 0] : h[4]);
     for (h = paper_holes)
       translate(-h[2] * h[0]) intersection() {
         sherd_piece_body(shell_file, dirs, cap, n_outline, r_near, r_far, kerf);

@@ -24,9 +24,10 @@ module sherd_below(frame, size) {
 // The core: the offset at t + clearance, clipped below the mouth plane (open
 // vessels: it fills the cavity up to the rim), minus the spindle hole along z
 // and, optionally, everything below z = bottom_z (a flat bottom).
-//   holes:  magnet holes [[axis, r0, r1, radius], ...]: a prism of hole_sides
-//           sides circumscribing the circle, along the unit vector axis from
-//           r0 to r1 mm from O (the same radial lines as the pieces' holes).
+//   holes:  magnet holes [[axis, r0, r1, radius, origin], ...]: a prism of
+//           hole_sides sides circumscribing the circle, along the line
+//           origin + t axis from t = r0 to r1 (the same lines as the pieces'
+//           holes, so the magnets face each other across the gap).
 //   fused:  base pieces fused to the core, [[sector_points, sector_faces], ...]:
 //           the artefact's solid (outer, a closed surface) within each sector,
 //           so the piece, the gap under it and the core are one solid.
@@ -47,7 +48,7 @@ module sherd_core(core, spindle_d, size, frame = undef, bottom_z = undef, holes 
     }
     if (spindle_d > 0) cylinder(d = spindle_d, h = 4 * size, center = true, $fn = 64);
     if (!is_undef(bottom_z)) translate([-size, -size, bottom_z - 2 * size]) cube(2 * size);
-    for (h = holes) sherd_hole(h[0], h[1], h[2], h[3], hole_sides);
+    for (h = holes) sherd_hole(h[0], h[1], h[2], h[3], hole_sides, is_undef(h[4]) ? [0, 0, 0] : h[4]);
     for (g = grooves) polyhedron(points = g[0], faces = g[1]);
   }
 }

@@ -84,7 +84,10 @@ TEST(ScadStringLiteral, OpenScadImportsAnAwkwardPath) {
 }
 
 TEST(ScadLiterals, HolesListAxisRadiiAndRadius) {
-  EXPECT_EQ(holes_scad({{{0, 0, 1}, 98.5, 104.3, 3.1}}), "[[[0, 0, 1], 98.5, 104.3, 3.1]]");
+  EXPECT_EQ(holes_scad({{{0, 0, 1}, 98.5, 104.3, 3.1}}),
+            "[[[0, 0, 1], 98.5, 104.3, 3.1, [0, 0, 0]]]");
+  EXPECT_EQ(holes_scad({{{1, 0, 0}, 98.5, 104.3, 3.1, {0, 2.5, -1}}}, "magnet_hole_r", 3.1),
+            "[[[1, 0, 0], 98.5, 104.3, magnet_hole_r, [0, 2.5, -1]]]");
   EXPECT_EQ(holes_scad({}), "[]");
 }
 

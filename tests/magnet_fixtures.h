@@ -54,6 +54,50 @@ inline TriMesh sphere(double r, int rings = 90) {
   return m;
 }
 
+//! Axis-aligned cube of half-size h about O, each face split into n x n quads; outward unless
+//! inward. Seen from O its faces are tilted up to ~55 degrees from the radial lines.
+inline void add_cube(TriMesh& m, double h, int n, bool inward) {
+  for (int axis = 0; axis < 3; ++axis)
+    for (int sign : {-1, 1}) {
+      const auto base = static_cast<std::uint32_t>(m.vertices.size());
+      const int i = (axis + 1) % 3, j = (axis + 2) % 3;
+      for (int a = 0; a <= n; ++a)
+        for (int b = 0; b <= n; ++b) {
+          double v[3];
+          v[axis] = sign * h, v[i] = -h + 2 * h * a / n, v[j] = -h + 2 * h * b / n;
+          m.vertices.push_back({v[0], v[1], v[2]});
+        }
+      auto at = [&](int a, int b) { return base + static_cast<std::uint32_t>(a * (n + 1) + b); };
+      // (i, j, axis) is right-handed: counter-clockwise in (i, j) faces +axis.
+      const bool flip = (sign < 0) != inward;
+      auto tri = [&](std::uint32_t x, std::uint32_t y, std::uint32_t z) {
+        if (flip)
+          m.triangles.push_back({x, z, y});
+        else
+          m.triangles.push_back({x, y, z});
+      };
+      for (int a = 0; a < n; ++a)
+        for (int b = 0; b < n; ++b) {
+          tri(at(a, b), at(a + 1, b), at(a + 1, b + 1));
+          tri(at(a, b), at(a + 1, b + 1), at(a, b + 1));
+        }
+    }
+}
+
+//! The shell between cubes of half-size h_in and h_out: flat faces, slanted to the radial lines.
+inline TriMesh cube_shell(double h_in, double h_out, int n = 4) {
+  TriMesh m;
+  add_cube(m, h_out, n, false);
+  add_cube(m, h_in, n, true);
+  return m;
+}
+
+inline TriMesh cube(double h, int n = 4) {
+  TriMesh m;
+  add_cube(m, h, n, false);
+  return m;
+}
+
 //! A ragged fragment around unit vector c: a zigzag polygon of mean angular radius rad.
 inline std::vector<Vec3> ragged_fragment(Vec3 c, double rad, int n = 40, double ragged = 0.15) {
   c = normalized(c);

@@ -99,6 +99,77 @@ TEST_F(SphereShell, CoreHoleSharesTheRadialLine) {
   EXPECT_TRUE(check_core_holes({core_hole(p.magnets[0], opt)}, opt).empty());
 }
 
+// On a face slanted to the radial lines (a cube's, seen from its centre), the holes run along the
+// face normal, so each magnet sits the same depth below the face all round; the core's hole is on
+// the same line, the same depth below the core's face.
+TEST(MagnetDepth, HolesFollowTheFaceNormalOnASlantedFace) {
+  const TriMesh shell_mesh = testing::cube_shell(100, 110), core_mesh = testing::cube(99.5);
+  const Bvh shell = build_bvh(shell_mesh), core = build_bvh(core_mesh);
+  MagnetOptions opt;
+  opt.area_per_magnet = 1000;
+  const auto outline = ragged_fragment({1, 0.45, 0.3}, 0.25, 24, 0.1);
+  const MagnetPlacement p = place_magnets(outline, shell, &core, opt, 0);
+  ASSERT_GE(p.magnets.size(), 2u) << (p.problems.empty() ? "" : p.problems.front());
+  const double want = opt.height + opt.depth_clearance;
+  for (const Magnet& m : p.magnets) {
+    EXPECT_GT(dot(hole_axis(m), {1, 0, 0}), 1 - 1e-9);  // the x face's normal
+    EXPECT_LT(dot(m.direction, {1, 0, 0}), 0.97);       // though the radial line is slanted
+    EXPECT_NEAR(m.hole_depth, want, 1e-6);
+    EXPECT_NEAR(m.core_hole_depth, want, 1e-6);
+    const HoleCylinder a = piece_hole(m, opt), b = core_hole(m, opt);
+    // Bottoms: the piece's 4.3 mm beyond the inner face x = 100, the core's 4.3 mm inside x = 99.5.
+    EXPECT_NEAR((a.origin + a.r1 * a.axis).x, 100 + want, 1e-6);
+    EXPECT_NEAR((b.origin + b.r0 * b.axis).x, 99.5 - want, 1e-6);
+    EXPECT_LT(norm(cross(a.axis, b.axis)), 1e-12);
+    EXPECT_LT(norm(cross(b.origin - a.origin, a.axis)), 1e-9);  // one line
+    for (const Vec3& q : hole_prism_points(a, opt.sides))       // the rim keeps its margin
+      EXPECT_GE(distance_to_walls(outline, q), opt.edge_margin - 1e-6);
+  }
+}
+
+// Beside a crease of the face (the inside corner of a box) a hole's disc fits one face or is
+// refused: every hole's axis is a face normal and its magnet keeps one depth below the face.
+TEST(MagnetDepth, NoHoleAcrossACreaseOfTheFace) {
+  const Bvh shell = build_bvh(testing::cube_shell(100, 110));
+  MagnetOptions opt;
+  opt.edge_margin = 0, opt.area_per_magnet = 50;  // holes wherever the face allows
+  const auto outline = ragged_fragment({1, 1, 0.2}, 0.12, 24, 0.0);  // around the x = y edge
+  const MagnetPlacement p = place_magnets(outline, shell, nullptr, opt, 0);
+  ASSERT_FALSE(p.magnets.empty());
+  const double rh = prism_radius((opt.diameter + opt.diameter_clearance) / 2, opt.sides);
+  for (const Magnet& m : p.magnets) {
+    EXPECT_GT(std::max(std::abs(hole_axis(m).x), std::abs(hole_axis(m).y)), 1 - 1e-9);
+    EXPECT_LE(m.face_unevenness, 0.5);
+    EXPECT_GE(m.hole_depth, opt.height + opt.depth_clearance - 1e-9);
+    EXPECT_LE(m.hole_depth, opt.height + opt.depth_clearance + 0.5);
+    // Measured on the cube, along the hole's axis: the face over the rim (16 lines, half of
+    // them between the lines the placement cast) stays within 0.5 mm of the face at the axis,
+    // and the bottom lies the magnet's height plus clearance below every point of it.
+    const HoleCylinder h = piece_hole(m, opt);
+    const Vec3 u =
+        normalized(cross(h.axis, std::abs(h.axis.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0}));
+    const Vec3 w = cross(h.axis, u);
+    const Vec3 face = m.piece_face_r * m.direction;
+    double lo = 1e9, hi = -1e9;
+    for (int k = 0; k < 16; ++k) {
+      const double a = 2 * std::numbers::pi * k / 16;
+      const Vec3 o = face + rh * (std::cos(a) * u + std::sin(a) * w);
+      const std::vector<double> t = line_hits(shell, o, h.axis);
+      double entry = 1e9;
+      for (std::size_t j = 0; j < t.size(); j += 2)
+        if (std::abs(t[j]) < std::abs(entry)) entry = t[j];
+      lo = std::min(lo, entry), hi = std::max(hi, entry);
+    }
+    EXPECT_LE(hi - lo, 0.6);
+    EXPECT_GE(m.hole_depth - hi, opt.height + opt.depth_clearance - 1e-6);
+  }
+  // Holes on both faces: the fragment straddles the crease.
+  std::size_t on_x = 0;
+  for (const Magnet& m : p.magnets) on_x += std::abs(hole_axis(m).x) > 0.5;
+  EXPECT_GT(on_x, 0u);
+  EXPECT_LT(on_x, p.magnets.size());
+}
+
 TEST_F(SphereShell, ThinWallIsReportedNotHoled) {
   const Bvh thin = build_bvh(sphere_shell(100, 104, 60));
   MagnetPlacement p =

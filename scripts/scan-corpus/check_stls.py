@@ -254,28 +254,134 @@ class Inside:
         return votes >= 2
 
 
-def scad_holes(path):
-    """[[axis], r0, r1, radius] entries of `holes = [...];` in a piece's .scad file."""
+def scad_holes(path, list_name="holes"):
+    """[axis, r0, r1, radius, origin] entries of `holes = [...]` in a .scad file (origin O when
+    the entry has only four; a radius named magnet_hole_r is read from params.scad beside it)."""
     try:
         with open(path) as f:
             txt = f.read()
     except OSError:
         return None
-    m = re.search(r"^holes\s*=\s*(\[.*?\]);", txt, re.S | re.M)
+    m = re.search(r"^\s*" + list_name + r"\s*=\s*\[", txt, re.M)
     if not m:
         return None
+    depth, start = 0, m.end() - 1
+    for end in range(start, len(txt)):  # the list's own closing bracket
+        depth += {"[": 1, "]": -1}.get(txt[end], 0)
+        if depth == 0:
+            break
+    body = txt[start:end + 1]
+    if "magnet_hole_r" in body:
+        try:
+            with open(os.path.join(os.path.dirname(path), "params.scad")) as f:
+                pm = re.search(r"^magnet_hole_r\s*=\s*([-0-9.e+]+)\s*;", f.read(), re.M)
+            body = body.replace("magnet_hole_r", pm.group(1))
+        except (OSError, AttributeError):
+            return None
     try:
-        return json.loads(m.group(1))
+        entries = json.loads(body)
     except ValueError:
         return None
+    return [e if len(e) >= 5 else list(e) + [[0.0, 0.0, 0.0]] for e in entries]
 
 
-def holes_in_stl(inside, holes, origin=(0.0, 0.0, 0.0)):
+def line_crossings(tris3, origin, u):
+    """Sorted t of every crossing of the whole line origin + t u with the triangles
+    (Moller-Trumbore, both signs of t), near-equal hits merged."""
+    out = []
+    for A, B, C in tris3:
+        e1 = sub(B, A)
+        e2 = sub(C, A)
+        pv = cross(u, e2)
+        det = dot(e1, pv)
+        if abs(det) < 1e-14:
+            continue
+        tv = sub(origin, A)
+        a = dot(tv, pv) / det
+        if a < 0 or a > 1:
+            continue
+        qv = cross(tv, e1)
+        b = dot(u, qv) / det
+        if b < 0 or a + b > 1:
+            continue
+        out.append(dot(e2, qv) / det)
+    out.sort()
+    merged = []
+    for t in out:
+        if not merged or t - merged[-1] > 1e-7:
+            merged.append(t)
+    return merged
+
+
+_prepared = {}
+
+
+def near_line(verts, tris, origin, u, radius):
+    """The triangles that may meet lines parallel to u within radius of the line through origin."""
+    key = id(tris)
+    if key not in _prepared:  # centroid, bounding radius and corners of every triangle, once per mesh
+        rows = []
+        for t in tris:
+            ps = [verts[x] for x in t]
+            c = tuple((ps[0][k] + ps[1][k] + ps[2][k]) / 3 for k in range(3))
+            reach = max(math.sqrt(dot(sub(p, c), sub(p, c))) for p in ps)
+            rows.append((c[0], c[1], c[2], reach, ps))
+        _prepared[key] = (tris, rows)
+    out = []
+    ox, oy, oz = origin
+    ux, uy, uz = u
+    for cx, cy, cz, reach, ps in _prepared[key][1]:
+        dx, dy, dz = cx - ox, cy - oy, cz - oz
+        along = dx * ux + dy * uy + dz * uz
+        ex, ey, ez = dx - along * ux, dy - along * uy, dz - along * uz
+        lim = radius + reach
+        if ex * ex + ey * ey + ez * ez <= lim * lim:
+            out.append(ps)
+    return out
+
+
+def unit(v):
+    n = math.sqrt(dot(v, v))
+    return (v[0] / n, v[1] / n, v[2] / n)
+
+
+def hole_depths(piece, shell, holes):
+    """Depth of each hole as printed, along its axis: from the shell's face (its first crossing
+    past r0, where the hole starts in the air) to the piece's material at the bottom."""
+    out = []
+    for axis, r0, r1, radius, origin in holes:
+        u = unit(axis)
+        face_t = [t for t in line_crossings(near_line(*shell, origin, u, 0.01), origin, u) if t > r0]
+        piece_t = line_crossings(near_line(*piece, origin, u, 0.01), origin, u)
+        if not face_t:
+            out.append(None)
+            continue
+        face = face_t[0]
+        bottom = [t for t in piece_t if t > face + 1e-6]
+        out.append(bottom[0] - face if bottom else None)
+    return out
+
+
+def core_hole_depths(core, surface, holes):
+    """Depth of each core hole: from the core's surface (its last crossing below the hole's top
+    r1) down to the rendered core's material (its last crossing below that face)."""
+    out = []
+    for axis, r0, r1, radius, origin in holes:
+        u = unit(axis)
+        face_t = [t for t in line_crossings(near_line(*surface, origin, u, 0.01), origin, u) if t < r1]
+        if not face_t:
+            out.append(None)
+            continue
+        face = face_t[-1]
+        bottom = [t for t in line_crossings(near_line(*core, origin, u, 0.01), origin, u) if t < face - 1e-6]
+        out.append(face - bottom[-1] if bottom else None)
+    return out
+
+
+def holes_in_stl(inside, holes):
     seen = 0
-    for axis, r0, r1, radius in holes:
-        u = axis
-        lu = math.sqrt(dot(u, u))
-        u = (u[0] / lu, u[1] / lu, u[2] / lu)
+    for axis, r0, r1, radius, origin in holes:
+        u = unit(axis)
         e1, e2 = perpendicular_basis(u)
         # halfway between the inner face (r0 lies inside it) and the bottom r1, nearer the bottom
         r = r1 - 0.35 * (r1 - r0)
@@ -306,6 +412,23 @@ def check(folder, min_across, quiet=False):
     names = sorted(set(by_name) | {os.path.basename(s)[:-4] for s in stls})
     rows, problems = [], []
     origin = (0.0, 0.0, 0.0)
+    cfg = {}
+    if os.path.exists(os.path.join(folder, "puzzle.json")):
+        with open(os.path.join(folder, "puzzle.json")) as f:
+            cfg = json.load(f)
+    mcfg = cfg.get("magnets", {})
+    # The magnet's height plus the hole's depth clearance: how deep below its face a hole must be.
+    want_depth = float(mcfg.get("height", 4)) + float(mcfg.get("depth_clearance", 0.3))
+    cache = {}
+
+    def mesh(rel):
+        if rel not in cache:
+            path = os.path.join(folder, rel)
+            cache[rel] = read_stl(path) if os.path.exists(path) else None
+        return cache[rel]
+
+    def shell():
+        return mesh(os.path.join("mesh", "shell.stl"))
     for name in names:
         info = by_name.get(name, {})
         mag = info.get("magnets", {})
@@ -331,7 +454,15 @@ def check(folder, min_across, quiet=False):
         row["scad_holes"] = None if holes is None else len(holes)
         row["seen"] = None
         if holes and tris and row["boundary_edges"] == 0:
-            row["seen"] = holes_in_stl(Inside(verts, tris), holes, origin)
+            row["seen"] = holes_in_stl(Inside(verts, tris), holes)
+        row["depth_mm"] = None
+        if holes and tris and shell():
+            ds = hole_depths((verts, tris), shell(), holes)
+            row["depth_mm"] = ds
+            bad = [d for d in ds if d is None or d < want_depth - 0.05 or d > want_depth + 0.5]
+            if bad:
+                row["reasons"].append("hole depths %s mm, need %.1f to %.1f" % (
+                    ", ".join("-" if d is None else "%.2f" % d for d in ds), want_depth, want_depth + 0.5))
         counts = [x for x in (row["found"], row["placed"], row["scad_holes"], row["seen"]) if x is not None]
         row["magnets"] = min(counts) if counts else 0
         if counts and len(set(counts)) > 1:
@@ -374,6 +505,15 @@ def check(folder, min_across, quiet=False):
             r.append("%d non-manifold edges" % row["nonmanifold_edges"])
         if row["degenerate"]:
             r.append("%d degenerate triangles" % row["degenerate"])
+        if name == "core" and mesh(os.path.join("mesh", "core_surface.stl")):
+            holes = scad_holes(os.path.join(folder, "scad", "core.scad")) or []
+            ds = core_hole_depths((verts, tris), mesh(os.path.join("mesh", "core_surface.stl")), holes)
+            row["depth_mm"] = ds
+            bad = [d for d in ds if d is None or d < want_depth - 0.05 or d > want_depth + 0.5]
+            if bad:
+                r.append("%d of %d hole depths outside %.1f to %.1f mm (%s)" % (
+                    len(bad), len(ds), want_depth, want_depth + 0.5,
+                    ", ".join("-" if d is None else "%.2f" % d for d in bad[:6])))
         row["reasons"], row["ok"] = list(r), not r
         if r:
             problems.append("%s: %s" % (name, "; ".join(r)))
@@ -419,6 +559,13 @@ def print_table(s):
         print("%-16s %7d %4d %4d %4d %4d %9.1f  %s" % (
             r["name"], r["triangles"], r["degenerate"], r["boundary_edges"], r["nonmanifold_edges"],
             r["components"], r["volume_mm3"] / 1000, ("ok" if r["ok"] else "FAIL") + "".join("; " + x for x in r["reasons"])))
+    for label, ds in (("pieces", [d for r in s["rows"] for d in (r.get("depth_mm") or [])]),
+                      ("core", [d for r in s["cores"] for d in (r.get("depth_mm") or [])])):
+        got = [d for d in ds if d is not None]
+        if ds:
+            print("hole depth below the face, %s: %s mm over %d holes%s" % (
+                label, "%.2f to %.2f" % (min(got), max(got)) if got else "-", len(ds),
+                "" if len(got) == len(ds) else " (%d not found)" % (len(ds) - len(got))))
     for n in s["notes"]:
         print("note: " + n)
     print("check_stls: %d of %d printed pieces pass; %d of %d core parts pass%s" % (

@@ -46,6 +46,7 @@ json magnets_json(const PieceMagnets& m) {
                        {"removed_mm3", h.removed_volume},
                        {"edge_distance_mm", h.edge_distance},
                        {"skin_mm", h.skin},
+                       {"depth_mm", h.depth},
                        {"core_offset_mm", h.core_offset}});
     j["holes"] = holes;
     j["ok"] = m.measured->ok();
@@ -85,6 +86,7 @@ bool run_verify(const Config& c, const RunFlags& flags) {
   opt.fused_base = c.at("base.fuse").get<bool>();
   opt.min_size_across = c.at("search.min_size_across").get<double>();
   opt.scad_of = [&](const std::string& name) { return out.scad(name); };
+  opt.core_surface = out.mesh_dir() / "core_surface.stl";
   const PuzzleCheck check = check_puzzle(
       plan, read_pattern_json(out.pattern_json()), read_mesh(out.shell()),
       [&](const std::string& name) { return out.stl(name); }, core_targets(out), opt);
@@ -146,6 +148,8 @@ bool run_verify(const Config& c, const RunFlags& flags) {
   manifest["core"] = core;
   manifest["core_magnet_holes"] = {{"count", check.core_holes},
                                    {"problems", check.core_hole_problems}};
+  if (!check.core_hole_depths.empty())
+    manifest["core_magnet_holes"]["depth_mm"] = check.core_hole_depths;
   for (const auto& problem : check.core_hole_problems) {
     say(flags, "verify: core hole: " + problem);
     manifest["ok"] = false;

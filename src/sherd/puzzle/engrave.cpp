@@ -137,9 +137,10 @@ std::optional<Engraving> engrave_number(int number, const std::vector<Vec3>& out
     first = std::clamp(static_cast<int>(std::floor(((1 - z_hi) * n - 1) / 2)) - 1, 0, n - 1);
     last = std::clamp(static_cast<int>(std::ceil(((1 - z_lo) * n - 1) / 2)) + 1, 0, n - 1);
   }
-  // The room at a spot grows with the distance t of the face from O (walls and
-  // hole axes are lines and planes through O), so the room at t = reach_max,
-  // the farthest any face point lies, bounds it without casting a ray. The
+  // The room from the walls at a spot grows with the distance t of the face
+  // from O (they are planes through O), so the walls' room at t = reach_max,
+  // the farthest any face point lies, bounds the room without casting a ray
+  // (the holes, along the face normals, only take room away). The
   // candidates are visited by that bound, and a ray is cast only while the
   // bound could still beat the best room found: the spots then come out in
   // the order of a full sort by room (ties: grid order), as if every ray had
@@ -148,11 +149,16 @@ std::optional<Engraving> engrave_number(int number, const std::vector<Vec3>& out
   if (reach_max <= 0)
     for (const Bvh::Tri& t : shell.tris)
       reach_max = std::max({reach_max, norm(t.a), norm(t.b), norm(t.c)});
+  auto wall_room_at = [&](const Vec3& p) {
+    return distance_to_walls(outline, p) - reach - opt.edge_margin - kerf / 2;
+  };
   auto room_at = [&](const Vec3& p) {
-    double room = distance_to_walls(outline, p) - reach - opt.edge_margin - kerf / 2;
-    for (const HoleCylinder& hc : holes)
-      room = std::min(room, norm(p - dot(p, hc.axis) * hc.axis) - prism_radius(hc.radius, 32) -
+    double room = wall_room_at(p);
+    for (const HoleCylinder& hc : holes) {
+      const Vec3 q = p - hc.origin;
+      room = std::min(room, norm(q - dot(q, hc.axis) * hc.axis) - prism_radius(hc.radius, 32) -
                                 reach - opt.hole_gap);
+    }
     return room;
   };
   struct Candidate {
@@ -165,7 +171,7 @@ std::optional<Engraving> engrave_number(int number, const std::vector<Vec3>& out
     const double z = 1 - (2 * i + 1.0) / n, r = std::sqrt(std::max(0.0, 1 - z * z));
     const Vec3 d{r * std::cos(golden * i), r * std::sin(golden * i), z};
     if (dot(d, c0) < cap - 1e-9 || !locator.contains(d)) continue;
-    const double bound = room_at(reach_max * d) + 1e-7;  // + rounding's worth
+    const double bound = wall_room_at(reach_max * d) + 1e-7;  // + rounding's worth
     if (bound > 0) candidates.push_back({bound, i, d});
   }
   std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {

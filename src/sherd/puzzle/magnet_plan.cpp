@@ -48,13 +48,15 @@ nlohmann::json placement_to_json(const MagnetPlacement& p) {
   nlohmann::json mags = nlohmann::json::array();
   for (const Magnet& m : p.magnets)
     mags.push_back({{"direction", {m.direction.x, m.direction.y, m.direction.z}},
+                    {"axis", {hole_axis(m).x, hole_axis(m).y, hole_axis(m).z}},
                     {"piece_face_r", m.piece_face_r},
                     {"core_face_r", m.core_face_r},
                     {"hole_depth", m.hole_depth},
                     {"hole_diameter", m.hole_diameter},
                     {"core_hole_depth", m.core_hole_depth},
                     {"edge_distance", m.edge_distance},
-                    {"skin", m.skin}});
+                    {"skin", m.skin},
+                    {"face_unevenness", m.face_unevenness}});
   return {{"planned", p.planned},
           {"inner_area", p.inner_area},
           {"magnets", mags},
@@ -73,6 +75,12 @@ MagnetPlacement placement_from_json(const nlohmann::json& j, const std::string& 
       if (d.size() != 3)
         throw InputError(fmt::format("{}: magnet direction needs 3 numbers", source));
       g.direction = {d[0], d[1], d[2]};
+      if (m.contains("axis")) {  // plans before the holes followed the face normal have none
+        const auto a = m.at("axis").get<std::vector<double>>();
+        if (a.size() != 3) throw InputError(fmt::format("{}: magnet axis needs 3 numbers", source));
+        g.axis = {a[0], a[1], a[2]};
+      }
+      g.face_unevenness = m.value("face_unevenness", 0.0);
       g.piece_face_r = m.at("piece_face_r").get<double>();
       g.core_face_r = m.at("core_face_r").get<double>();
       g.hole_depth = m.at("hole_depth").get<double>();

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -17,6 +18,8 @@ namespace sherd {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+//! mm: the most the inner face (or the core face) may vary over a hole's disc, along its axis.
+constexpr double kMaxFaceUnevenness = 0.5;
 
 void check_options(const MagnetOptions& o) {
   if (!(o.diameter > 0) || !(o.height > 0))
@@ -55,32 +58,63 @@ struct Candidate {
   bool near_edge = false;             // failed for being too near a fracture wall
 };
 
-//! Evaluates a hole on direction d: faces over the disc, skin, edges, core room.
-//! Whether the shell and the core hold no material within a hole's radius of O
-//! (+1 mm), so that evaluate casts its lines from O's plane on (see line_hits_beyond).
-struct ClearAtO {
-  bool shell = false, core = false;
-};
-
-ClearAtO clear_at_o(const Bvh& shell, const Bvh* core, const MagnetOptions& opt) {
-  const double r = prism_radius((opt.diameter + opt.diameter_clearance) / 2, opt.sides) + 1;
-  return {clear_around_origin(shell, r), core && clear_around_origin(*core, r)};
+//! The material intervals of the line through p along a, as offsets from p.
+std::vector<double> hits_along(const Bvh& bvh, const Vec3& p, const Vec3& a) {
+  return line_hits(bvh, p, a);
 }
 
+//! Offsets along a from P of the inner face on the lines through the disc
+//! points P + x u + y w (first the centre); NaN where a line finds no face near P.
+struct DiscSample {
+  std::vector<std::array<double, 2>> xy;
+  std::vector<std::pair<double, double>> walls;  // shell interval (entry, exit) per line
+  bool ok = true;
+};
+
+DiscSample sample_disc(const Bvh& shell, const Vec3& p, const Vec3& a, double rh) {
+  Vec3 u, w;
+  hole_frame(a, u, w);
+  DiscSample s;
+  s.xy.push_back({0, 0});
+  for (double r : {rh / 2, rh})
+    for (int k = 0; k < 8; ++k) {
+      const double t = 2 * std::numbers::pi * (k + (r < rh ? 0.5 : 0)) / 8;
+      s.xy.push_back({r * std::cos(t), r * std::sin(t)});
+    }
+  for (const auto& q : s.xy) {
+    const Vec3 o = p + q[0] * u + q[1] * w;
+    auto iv = interval_at_or_after(hits_along(shell, o, a), -2 * rh - 1);
+    if (!(iv.first <= iv.second) || std::abs(iv.first) > 2 * rh) {
+      s.ok = false;
+      return s;
+    }
+    s.walls.push_back(iv);
+  }
+  return s;
+}
+
+//! The axis of the plane that fits the face offsets of s best (least squares
+//! over the symmetric disc samples), from the sampling axis a.
+Vec3 fitted_normal(const DiscSample& s, const Vec3& a) {
+  Vec3 u, w;
+  hole_frame(a, u, w);
+  double sxx = 0, syy = 0, sxe = 0, sye = 0;
+  for (std::size_t k = 0; k < s.xy.size(); ++k) {
+    const double x = s.xy[k][0], y = s.xy[k][1], e = s.walls[k].first;
+    sxx += x * x, syy += y * y, sxe += x * e, sye += y * e;
+  }
+  return normalized(a - (sxe / sxx) * u - (sye / syy) * w);
+}
+
+//! Evaluates a hole at the face point on direction d: its axis, the faces over
+//! the disc, skin, edges, core room.
 Candidate evaluate(const Vec3& d, const std::vector<Vec3>& outline, const Bvh& shell,
-                   const Bvh* core, const MagnetOptions& opt, double kerf, const ClearAtO& clear) {
+                   const Bvh* core, const MagnetOptions& opt, double kerf) {
   Candidate c;
   Magnet& m = c.magnet;
   m.direction = d;
   m.hole_diameter = opt.diameter + opt.diameter_clearance;
   const double rh = prism_radius(m.hole_diameter / 2, opt.sides);
-  Vec3 u, w;
-  hole_frame(d, u, w);
-  std::vector<Vec3> offsets{{0, 0, 0}};
-  for (int k = 0; k < 8; ++k) {
-    const double a = 2 * std::numbers::pi * k / 8;
-    offsets.push_back(rh * (std::cos(a) * u + std::sin(a) * w));
-  }
   // Inner face: the first shell interval of the axis ray from O.
   std::vector<double> axis_hits = ray_hits(shell, {0, 0, 0}, d);
   if (axis_hits.size() < 2) {
@@ -89,9 +123,8 @@ Candidate evaluate(const Vec3& d, const std::vector<Vec3>& outline, const Bvh& s
   }
   m.piece_face_r = axis_hits[0];
   // The fracture walls are planes through O, so the distance to them grows in
-  // proportion along d. The edge check below uses the nearest face over the
-  // hole, never farther than the face on the axis: a hole that fails it there
-  // fails it anyway, so it fails now, before its lines are cast.
+  // proportion along d. A hole whose rim is too near them at the face point
+  // fails anyway, so it fails now, before its lines are cast.
   const double wall_per_mm = distance_to_walls(outline, d);
   if (m.piece_face_r * wall_per_mm - rh < opt.edge_margin + kerf / 2) {
     m.edge_distance = m.piece_face_r * wall_per_mm - rh;
@@ -100,29 +133,50 @@ Candidate evaluate(const Vec3& d, const std::vector<Vec3>& outline, const Bvh& s
     c.near_edge = true;
     return c;
   }
-  std::vector<std::pair<double, double>> walls;
-  c.face_min = kInf, c.face_max = -kInf;
-  for (const Vec3& o : offsets) {
-    auto iv =
-        interval_at_or_after(line_hits_beyond(shell, o, d, clear.shell), 0.5 * m.piece_face_r);
-    if (!(iv.first <= iv.second) || std::abs(iv.first - m.piece_face_r) > 2 * rh) {
+  // The hole axis: the normal of the plane that fits the inner face over the
+  // disc, found from the radial lines and refined twice, so that the magnet
+  // sits at one depth below the face all round (the paper's "consistent depth").
+  const Vec3 p = m.piece_face_r * d;
+  Vec3 a = d;
+  DiscSample disc;
+  for (int pass = 0; pass < 3; ++pass) {
+    disc = sample_disc(shell, p, a, rh);
+    if (!disc.ok) {
       c.failure = "the inner face is broken or too steep over the hole";
       return c;
     }
-    walls.push_back(iv);
-    c.face_min = std::min(c.face_min, iv.first);
-    c.face_max = std::max(c.face_max, iv.first);
+    if (pass < 2) {
+      a = fitted_normal(disc, a);
+      if (dot(a, d) < 0.25) {  // more than ~75 degrees off the radial line
+        c.failure = "the inner face is too steep over the hole";
+        return c;
+      }
+    }
   }
-  const double bottom = c.face_max + opt.height + opt.depth_clearance;
-  m.hole_depth = bottom - m.piece_face_r;
+  m.axis = a;
+  c.face_min = kInf, c.face_max = -kInf;
+  for (const auto& iv : disc.walls)
+    c.face_min = std::min(c.face_min, iv.first), c.face_max = std::max(c.face_max, iv.first);
+  m.face_unevenness = c.face_max - c.face_min;
+  if (m.face_unevenness > kMaxFaceUnevenness) {
+    c.failure = fmt::format("the inner face is too uneven over the hole ({:.2f} mm, need <= {})",
+                            m.face_unevenness, kMaxFaceUnevenness);
+    return c;
+  }
+  // The bottom: the magnet's height plus clearance below the deepest face
+  // point over the disc, which lies within kMaxFaceUnevenness of the face at P.
+  const double bottom = std::max(0.0, c.face_max) + opt.height + opt.depth_clearance;
+  m.hole_depth = bottom;
   m.skin = kInf;
-  for (const auto& iv : walls) m.skin = std::min(m.skin, iv.second - bottom);
+  for (const auto& iv : disc.walls) m.skin = std::min(m.skin, iv.second - bottom);
   if (m.skin < opt.skin) {
     c.failure =
         fmt::format("wall too thin: {:.2f} mm left beyond the hole, need {}", m.skin, opt.skin);
     return c;
   }
-  m.edge_distance = distance_to_walls(outline, c.face_min * d) - rh;
+  m.edge_distance = std::min(distance_to_walls(outline, p + c.face_min * a),
+                             distance_to_walls(outline, p + bottom * a)) -
+                    rh;
   if (m.edge_distance < opt.edge_margin + kerf / 2) {
     c.failure = fmt::format("{:.2f} mm from a fracture edge, need {}", m.edge_distance,
                             opt.edge_margin + kerf / 2);
@@ -130,13 +184,17 @@ Candidate evaluate(const Vec3& d, const std::vector<Vec3>& outline, const Bvh& s
     return c;
   }
   // Core face: the last core surface crossing before the piece face, per line.
-  double core_min = kInf, core_max = -kInf, core_floor = -kInf;
-  for (std::size_t i = 0; i < offsets.size(); ++i) {
-    double face = walls[i].first, top = -kInf, below = -kInf;
+  Vec3 u, w;
+  hole_frame(a, u, w);
+  double core_min = kInf, core_max = -kInf, core_floor = -kInf, core_axis = 0;
+  for (std::size_t i = 0; i < disc.xy.size(); ++i) {
+    const double face = disc.walls[i].first;
+    double top = -kInf, below = -kInf;
     if (core) {
-      std::vector<double> h = line_hits_beyond(*core, offsets[i], d, clear.core);
-      for (std::size_t j = 0; j < h.size(); ++j)
-        if (h[j] < face && j % 2 == 1) top = h[j], below = h[j - 1];
+      const Vec3 o = p + disc.xy[i][0] * u + disc.xy[i][1] * w;
+      std::vector<double> h = hits_along(*core, o, a);
+      for (std::size_t j = 1; j < h.size(); j += 2)
+        if (h[j] < face) top = h[j], below = h[j - 1];
       if (!(top > -kInf)) {
         c.failure = "no core surface under the piece face";
         return c;
@@ -144,42 +202,38 @@ Candidate evaluate(const Vec3& d, const std::vector<Vec3>& outline, const Bvh& s
     } else {
       top = face - opt.clearance;
     }
+    if (i == 0) core_axis = top;
     core_min = std::min(core_min, top), core_max = std::max(core_max, top);
     core_floor = std::max(core_floor, below);
   }
-  const double axis_core = core ? core_min : m.piece_face_r - opt.clearance;
-  m.core_face_r = axis_core;
-  {  // the axis line's own core face
-    if (core) {
-      std::vector<double> h = line_hits_beyond(*core, {0, 0, 0}, d, clear.core);
-      for (std::size_t j = 1; j < h.size(); j += 2)
-        if (h[j] < m.piece_face_r) m.core_face_r = h[j];
-    }
+  if (core_max - core_min > kMaxFaceUnevenness) {
+    c.failure = fmt::format("the core face is too uneven under the hole ({:.2f} mm, need <= {})",
+                            core_max - core_min, kMaxFaceUnevenness);
+    return c;
   }
+  m.core_face_r = m.piece_face_r + core_axis;
   const double core_bottom = core_min - opt.height - opt.depth_clearance;
-  m.core_hole_depth = m.core_face_r - core_bottom;
+  m.core_hole_depth = core_axis - core_bottom;
   if (core_bottom - core_floor < opt.skin) {
     c.failure = "core too thin under the hole";
     return c;
   }
   // Spindle and section cuts: the core hole (from its bottom out to the face) keeps skin from them.
   const HoleCylinder ch = core_hole(m, opt);
-  if (opt.spindle_diameter > 0) {
-    const double dxy = std::hypot(d.x, d.y);
-    if (ch.r0 * dxy - rh < opt.spindle_diameter / 2 + opt.skin) {
-      c.failure = "the core hole would open into the spindle hole";
-      return c;
-    }
+  if (opt.spindle_diameter > 0 &&
+      distance_to_z_axis(ch) - rh < opt.spindle_diameter / 2 + opt.skin) {
+    c.failure = "the core hole would open into the spindle hole";
+    return c;
   }
   if (opt.sections > 0) {
     const std::vector<Vec3> pts = hole_prism_points(ch, opt.sides);
     for (int k = 0; k < opt.sections; ++k) {
-      const double a = 2 * std::numbers::pi * k / opt.sections;
-      const Vec3 along{std::cos(a), std::sin(a), 0}, n{-std::sin(a), std::cos(a), 0};
+      const double an = 2 * std::numbers::pi * k / opt.sections;
+      const Vec3 along{std::cos(an), std::sin(an), 0}, n{-std::sin(an), std::cos(an), 0};
       double lo = kInf, hi = -kInf, reach = -kInf;
-      for (const Vec3& p : pts)
-        lo = std::min(lo, dot(p, n)), hi = std::max(hi, dot(p, n)),
-        reach = std::max(reach, dot(p, along));
+      for (const Vec3& q : pts)
+        lo = std::min(lo, dot(q, n)), hi = std::max(hi, dot(q, n)),
+        reach = std::max(reach, dot(q, along));
       if (reach > 0 && lo < opt.skin && hi > -opt.skin) {
         c.failure = fmt::format("the core hole would cross the section cut at {:.0f} deg",
                                 360.0 * k / opt.sections);
@@ -241,19 +295,51 @@ double distance_to_walls(const std::vector<Vec3>& outline, const Vec3& p) {
   return best;
 }
 
+Vec3 hole_axis(const Magnet& m) { return norm(m.axis) > 0.5 ? m.axis : m.direction; }
+
+double distance_to_z_axis(const HoleCylinder& h) {
+  // |origin_xy + t axis_xy|² is a parabola in t: its least value on [r0, r1].
+  const double ox = h.origin.x, oy = h.origin.y, ax = h.axis.x, ay = h.axis.y;
+  const double aa = ax * ax + ay * ay;
+  double t = aa > 0 ? -(ox * ax + oy * ay) / aa : h.r0;
+  t = std::clamp(t, std::min(h.r0, h.r1), std::max(h.r0, h.r1));
+  return std::hypot(ox + t * ax, oy + t * ay);
+}
+
+namespace {
+
+//! The line of m's holes: origin and axis such that t = piece_face_r is the face point.
+HoleCylinder hole_line(const Magnet& m) {
+  HoleCylinder h;
+  h.axis = hole_axis(m);
+  h.origin = m.piece_face_r * m.direction - m.piece_face_r * h.axis;
+  h.radius = m.hole_diameter / 2;
+  return h;
+}
+
+//! How far the face over the disc may come nearer O than the face point, mm.
+double face_slack(const Magnet& m, const MagnetOptions& opt) {
+  // A radial hole (an old plan) meets a steep face up to a radius nearer.
+  return norm(m.axis) > 0.5 ? kMaxFaceUnevenness : prism_radius(m.hole_diameter / 2, opt.sides);
+}
+
+}  // namespace
+
 HoleCylinder piece_hole(const Magnet& m, const MagnetOptions& opt) {
-  // Open past the nearest face point over the disc: a steep face is up to a radius closer.
-  const double rh = prism_radius(m.hole_diameter / 2, opt.sides);
-  return {m.direction, m.piece_face_r - rh - opt.overshoot, m.piece_face_r + m.hole_depth,
-          m.hole_diameter / 2};
+  HoleCylinder h = hole_line(m);
+  h.r0 = m.piece_face_r - face_slack(m, opt) - opt.overshoot;
+  h.r1 = m.piece_face_r + m.hole_depth;
+  return h;
 }
 
 HoleCylinder core_hole(const Magnet& m, const MagnetOptions& opt) {
-  const double rh = prism_radius(m.hole_diameter / 2, opt.sides);
+  HoleCylinder h = hole_line(m);
   // Stop short of the piece face so the core hole never reaches the piece.
-  const double top = std::min(m.core_face_r + rh + opt.overshoot, m.piece_face_r - 0.01);
-  return {m.direction, m.core_face_r - m.core_hole_depth, std::max(top, m.core_face_r),
-          m.hole_diameter / 2};
+  const double top =
+      std::min(m.core_face_r + face_slack(m, opt) + opt.overshoot, m.piece_face_r - 0.01);
+  h.r0 = m.core_face_r - m.core_hole_depth;
+  h.r1 = std::max(top, m.core_face_r);
+  return h;
 }
 
 std::vector<Vec3> hole_prism_points(const HoleCylinder& h, int sides) {
@@ -264,7 +350,8 @@ std::vector<Vec3> hole_prism_points(const HoleCylinder& h, int sides) {
   for (int ring = 0; ring < 2; ++ring)
     for (int j = 0; j < sides; ++j) {
       const double a = 2 * std::numbers::pi * j / sides;
-      pts.push_back((ring == 0 ? h.r0 : h.r1) * h.axis + rho * (std::cos(a) * u + std::sin(a) * w));
+      pts.push_back(h.origin + (ring == 0 ? h.r0 : h.r1) * h.axis +
+                    rho * (std::cos(a) * u + std::sin(a) * w));
     }
   return pts;
 }
@@ -283,7 +370,6 @@ MagnetPlacement place_magnets(const std::vector<Vec3>& outline, const Bvh& shell
   // Why the last candidate failed; a reason other than a near wall says more
   // (every piece has candidates near its walls), so it wins.
   std::string last_failure, last_edge_failure;
-  const ClearAtO clear = clear_at_o(shell, core, opt);
   double cap =
       1;  // cosine of the smallest cap about centre holding the outline: skip the rest cheaply
   for (const Vec3& v : outline) cap = std::min(cap, dot(v, centre));
@@ -295,7 +381,7 @@ MagnetPlacement place_magnets(const std::vector<Vec3>& outline, const Bvh& shell
     for (const Vec3& d : fibonacci_directions(step / r_est)) {
       if (dot(d, centre) < cap - 1e-9 || !locator.contains(d)) continue;
       ++tried;
-      Candidate c = evaluate(d, outline, shell, core, opt, kerf, clear);
+      Candidate c = evaluate(d, outline, shell, core, opt, kerf);
       if (c.magnet.piece_face_r > 0) faces.push_back(c.magnet.piece_face_r);
       if (c.failure.empty())
         good.push_back(std::move(c));
@@ -350,11 +436,10 @@ MagnetPlacement magnets_at(const std::vector<Vec3>& points, const std::vector<Ve
   check_options(opt);
   MagnetPlacement out;
   PolygonLocator locator(outline);
-  const ClearAtO clear = clear_at_o(shell, core, opt);
   for (std::size_t i = 0; i < points.size(); ++i) {
     const Vec3 d = normalized(points[i]);
     if (!locator.contains(d)) continue;
-    Candidate c = evaluate(d, outline, shell, core, opt, kerf, clear);
+    Candidate c = evaluate(d, outline, shell, core, opt, kerf);
     if (c.failure.empty()) {
       bool overlaps = false;
       for (const Magnet& m : out.magnets)

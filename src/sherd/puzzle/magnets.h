@@ -31,13 +31,18 @@ struct MagnetOptions {
 };
 
 //! One magnet pair: a piece hole and a core hole on the same radial line.
+//! The hole axis runs along the piece's inner face normal through the face point
+//! P = piece_face_r * direction, so that the magnet sits at the same depth below
+//! the face all round its rim; axial coordinates t on it are P + (t - piece_face_r) axis.
 struct Magnet {
-  Vec3 direction;           //!< unit vector from O along the hole axis
-  double piece_face_r = 0;  //!< where the axis meets the piece's inner face, mm from O
-  double core_face_r = 0;   //!< where the axis meets the core's outer face
-  double hole_depth = 0;    //!< piece hole depth from piece_face_r along the axis
+  Vec3 direction;           //!< unit vector from O to the face point P
+  Vec3 axis;                //!< unit hole axis through P, away from O; {0,0,0} = direction
+  double piece_face_r = 0;  //!< |P|: where the ray from O meets the piece's inner face, mm
+  double core_face_r = 0;   //!< axial coordinate where the hole axis meets the core's outer face
+  double hole_depth = 0;    //!< piece hole depth from P along the axis
   double hole_diameter = 0;
   double core_hole_depth = 0;  //!< core hole depth from core_face_r inwards
+  double face_unevenness = 0;  //!< mm: range of the inner face over the hole disc, along the axis
   double edge_distance = 0;    //!< least distance of the hole rim from a fracture wall, mm
   double skin = 0;             //!< least material beyond the piece hole's bottom, mm
 };
@@ -50,12 +55,20 @@ struct MagnetPlacement {
   double inner_area = 0;              //!< mm², the area the rule used
 };
 
-//! A hole as emitted: a prism around axis from axial coordinate r0 to r1
-//! (mm from O along axis), circumscribing a circle of the given radius.
+//! A hole as emitted: a prism around the line origin + t axis from t = r0 to
+//! r1, circumscribing a circle of the given radius. origin is O for the kerf's
+//! posts and the paper's radial holes.
 struct HoleCylinder {
   Vec3 axis;
   double r0 = 0, r1 = 0, radius = 0;
+  Vec3 origin{0, 0, 0};
 };
+
+//! The hole axis of m (its direction when none was set, as in old plans).
+Vec3 hole_axis(const Magnet& m);
+
+//! Least distance from the segment origin + t axis, t in [r0, r1], to the z axis.
+double distance_to_z_axis(const HoleCylinder& h);
 
 //! k for a piece whose inner face has `area` mm², by the documented rule.
 int magnets_for_area(double area, const MagnetOptions& opt);

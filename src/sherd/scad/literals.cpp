@@ -17,9 +17,10 @@ std::string holes_scad(const std::vector<HoleCylinder>& holes, const std::string
   for (std::size_t i = 0; i < holes.size(); ++i) {
     const HoleCylinder& h = holes[i];
     s += fmt::format(
-        "{}[[{}, {}, {}], {}, {}, {}]", i ? ",\n  " : "", number(h.axis.x), number(h.axis.y),
-        number(h.axis.z), number(h.r0), number(h.r1),
-        !radius_name.empty() && h.radius == named_radius ? radius_name : number(h.radius));
+        "{}[[{}, {}, {}], {}, {}, {}, [{}, {}, {}]]", i ? ",\n  " : "", number(h.axis.x),
+        number(h.axis.y), number(h.axis.z), number(h.r0), number(h.r1),
+        !radius_name.empty() && h.radius == named_radius ? radius_name : number(h.radius),
+        number(h.origin.x), number(h.origin.y), number(h.origin.z));
   }
   return s + "]";
 }

@@ -15,7 +15,7 @@ inline constexpr int kHoleDigits = 11;
 //! The name params.scad gives the magnet hole radius.
 inline constexpr const char* kMagnetHoleRadius = "magnet_hole_r";
 
-//! OpenSCAD literal of blind holes: [[axis, r0, r1, radius], ...]; a radius
+//! OpenSCAD literal of blind holes: [[axis, r0, r1, radius, origin], ...]; a radius
 //! equal to `named_radius` is written as `radius_name` when that is not empty.
 std::string holes_scad(const std::vector<HoleCylinder>& holes, const std::string& radius_name = "",
                        double named_radius = 0);

@@ -104,16 +104,20 @@ HoleVolumes measure_hole(const Bvh& before, const Bvh& after, const HoleCylinder
   // Every sample line starts within rho2 of O, in the plane through O across
   // the axis, and `after` holds less than `before`: with no material that near
   // O, each line is cast from its start only (lo > 0: the hole lies beyond O).
-  const double o_clearance = before_clearance ? *before_clearance : clearance_at_origin(before);
-  const bool clear = lo > 0 && o_clearance > rho2 + 1;
+  // A hole along a face normal (origin not O) casts whole lines.
+  const bool radial = norm(h.origin) < 1e-12;
+  const double o_clearance = !radial            ? -1
+                             : before_clearance ? *before_clearance
+                                                : clearance_at_origin(before);
+  const bool clear = radial && lo > 0 && o_clearance > rho2 + 1;
   // All the lines run within rho2 of the axis, from O's plane (clear) or from
   // 1e4 back (line_hits): cast them in the triangles near the axis only.
-  const Vec3 start = clear ? Vec3{0, 0, 0} : -1e4 * h.axis;
+  const Vec3 start = clear ? Vec3{0, 0, 0} : h.origin - 1e4 * h.axis;
   const double reach = rho2 * (1 + 1e-9) + 1e-9;
   const Bvh before_near = near_ray(before, start, h.axis, reach),
             after_near = near_ray(after, start, h.axis, reach);
   auto sample = [&](double x, double y) {
-    const Vec3 o = x * f.u + y * f.w;
+    const Vec3 o = h.origin + x * f.u + y * f.w;
     const std::vector<double> b = line_hits_beyond(before_near, o, h.axis, clear);
     return std::array<double, 2>{
         material(b, h.r0, h.r1),
@@ -152,8 +156,10 @@ MagnetCheck check_magnets(const std::string& name, const TriMesh& piece, const B
     m.designed_volume = v.designed, m.removed_volume = v.removed;
     const Frame f = frame_of(h.axis);
     const double rho = prism_radius(h.radius, n);
-    const bool clear = shell_clearance > rho + 1;  // the lines below start within rho + 0.5 of O
-    std::vector<double> axis = line_hits_beyond(shell, {0, 0, 0}, h.axis, clear);
+    // The lines below start within rho + 0.5 of the hole's origin: from O's
+    // plane when that is O and clear of the shell, else whole lines.
+    const bool clear = norm(h.origin) < 1e-12 && shell_clearance > rho + 1;
+    std::vector<double> axis = line_hits_beyond(shell, h.origin, h.axis, clear);
     double face = h.r0;
     for (double t : axis)
       if (t > h.r0) {
@@ -161,23 +167,34 @@ MagnetCheck check_magnets(const std::string& name, const TriMesh& piece, const B
         break;
       }
     m.nominal_volume = std::numbers::pi * h.radius * h.radius * (h.r1 - face);
-    m.edge_distance = distance_to_walls(outline, face * h.axis) - rho;
-    std::vector<double> ph = line_hits_beyond(piece_bvh, {0, 0, 0}, h.axis, clear);
+    m.edge_distance = std::min(distance_to_walls(outline, h.origin + face * h.axis),
+                               distance_to_walls(outline, h.origin + h.r1 * h.axis)) -
+                      rho;
+    std::vector<double> ph = line_hits_beyond(piece_bvh, h.origin, h.axis, clear);
     m.skin = -1;
     for (std::size_t i = 0; i + 1 < ph.size(); i += 2)
       if (ph[i + 1] > h.r1) {
         m.skin = ph[i + 1] - std::max(ph[i], h.r1);
         break;
       }
+    // The depth as printed: from the face (the shell, on the axis) to the
+    // piece's material at the bottom of the hole.
+    for (std::size_t i = 0; i + 1 < ph.size(); i += 2)
+      if (ph[i + 1] > face + 1e-6) {
+        m.depth = ph[i] - face;
+        break;
+      }
     for (int j = 0; j < 16; ++j) {
       const double a = 2 * std::numbers::pi * (j + 0.5) / 16;
-      const Vec3 o = (rho + 0.5) * (std::cos(a) * f.u + std::sin(a) * f.w);
+      const Vec3 o = h.origin + (rho + 0.5) * (std::cos(a) * f.u + std::sin(a) * f.w);
       if (material(line_hits_beyond(piece_bvh, o, h.axis, clear), h.r0, h.r1) <= 0)
         ++m.open_rim_lines;
     }
+    const Vec3 at_face = h.origin + face * h.axis;
     for (const HoleCylinder& c : core_holes)
-      if (dot(c.axis, h.axis) > 0) {
-        const double off = norm(cross(c.axis, h.axis)) * h.r1;
+      if (dot(c.axis, h.axis) > 0.9) {
+        const Vec3 q = at_face - c.origin;
+        const double off = norm(q - dot(q, c.axis) * c.axis);
         if (m.core_offset < 0 || off < m.core_offset) m.core_offset = off;
       }
     m.found = m.designed_volume > 0 && std::abs(m.removed_volume - m.designed_volume) <=
@@ -193,6 +210,16 @@ MagnetCheck check_magnets(const std::string& name, const TriMesh& piece, const B
     if (m.skin < opt.skin - 0.01)
       out.problems.push_back(
           fmt::format("{}: {:.2f} mm of skin beyond the bottom, need {}", label, m.skin, opt.skin));
+    const double want = opt.height + opt.depth_clearance;
+    if (m.depth < want - 0.05)
+      out.problems.push_back(fmt::format(
+          "{}: {:.2f} mm deep below the face, need {:.1f}: the magnet would stand proud", label,
+          m.depth, want));
+    else if (m.depth > want + kDepthTolerance)
+      out.problems.push_back(
+          fmt::format("{}: {:.2f} mm deep below the face, need {:.1f} to {:.1f}: the magnet "
+                      "would sit {:.1f} mm behind the face and hold weakly",
+                      label, m.depth, want, want + kDepthTolerance, m.depth - opt.height));
     if (m.open_rim_lines > 0)
       out.problems.push_back(
           fmt::format("{}: no material beside the hole on {} of 16 lines (breaks out)", label,
@@ -211,9 +238,10 @@ MagnetCheck check_magnets(const std::string& name, const TriMesh& piece, const B
   for (const Vec3& v : piece.vertices) {
     bool ok = false;
     for (const HoleCylinder& h : holes) {
-      const double t = dot(v, h.axis);
+      const Vec3 q = v - h.origin;
+      const double t = dot(q, h.axis);
       ok |= t >= h.r0 - check.surface_tolerance && t <= h.r1 + check.surface_tolerance &&
-            norm(v - t * h.axis) <= prism_radius(h.radius, n) + check.surface_tolerance;
+            norm(q - t * h.axis) <= prism_radius(h.radius, n) + check.surface_tolerance;
     }
     for (const auto& [c, r] : check.allowed) ok |= distance(v, c) <= r;
     if (!ok && distance_to_walls(outline, v) <= wall) ok = true;
@@ -228,6 +256,27 @@ MagnetCheck check_magnets(const std::string& name, const TriMesh& piece, const B
   return out;
 }
 
+std::vector<double> core_hole_depths(const std::vector<HoleCylinder>& core_holes,
+                                     const TriMesh& core_surface, const TriMesh& core) {
+  const Bvh before = build_bvh(core_surface), after = build_bvh(core);
+  std::vector<double> out;
+  for (const HoleCylinder& h : core_holes) {
+    // The core's face: the last exit of its surface below the hole's top; the
+    // bottom: the last exit of the printed core below that face.
+    auto last_exit_below = [&](const Bvh& b, double limit) {
+      const std::vector<double> t = line_hits(b, h.origin, h.axis);
+      double best = -kInf;
+      for (std::size_t j = 1; j < t.size(); j += 2)
+        if (t[j] < limit) best = t[j];
+      return best;
+    };
+    const double face = last_exit_below(before, h.r1);
+    const double bottom = last_exit_below(after, face + 1e-6);
+    out.push_back(face > -kInf && bottom > -kInf && face - bottom > 1e-6 ? face - bottom : -1);
+  }
+  return out;
+}
+
 std::vector<std::string> check_core_holes(const std::vector<HoleCylinder>& core_holes,
                                           const MagnetOptions& opt) {
   std::vector<std::string> problems;
@@ -235,9 +284,8 @@ std::vector<std::string> check_core_holes(const std::vector<HoleCylinder>& core_
     const HoleCylinder& h = core_holes[i];
     const std::vector<Vec3> pts = hole_prism_points(h, opt.sides);
     if (opt.spindle_diameter > 0) {
-      // The prism is convex and lies on one side of O's radial line; its nearest point to the
-      // z axis is a corner or lies on the near ring, whose distance is at least r0 |d_xy| - rho.
-      const double near = h.r0 * std::hypot(h.axis.x, h.axis.y) - prism_radius(h.radius, opt.sides);
+      // Every point of the prism lies within rho of its axis segment.
+      const double near = distance_to_z_axis(h) - prism_radius(h.radius, opt.sides);
       if (near < opt.spindle_diameter / 2)
         problems.push_back(
             fmt::format("core hole {}: opens into the spindle hole ({:.2f} mm from the axis, "

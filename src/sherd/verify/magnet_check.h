@@ -19,7 +19,8 @@ struct HoleMeasure {
   double nominal_volume = 0;  //!< mm³: pi r² (r1 - axis face), for the report
   double edge_distance = 0;   //!< mm from the rim to the nearest fracture wall
   double skin = 0;            //!< mm of piece material beyond the bottom, on the axis
-  int open_rim_lines = 0;     //!< lines just outside the rim with no piece material (a breakout)
+  double depth = -1;       //!< mm from the face (the shell, on the axis) to the bottom, as printed
+  int open_rim_lines = 0;  //!< lines just outside the rim with no piece material (a breakout)
   double core_offset =
       -1;  //!< mm between this hole's axis and the nearest core hole's, at the face; -1 = none
   bool found = false;  //!< removed within the volume tolerance of designed
@@ -94,6 +95,16 @@ MagnetCheck check_magnets(const std::string& name, const TriMesh& piece, const B
                           const MagnetCheckOptions& check = {});
 
 //! Problems of core holes: opening into the spindle hole or crossing a section cut.
+//! How much deeper than the magnet's height plus clearance a hole may be, mm:
+//! beyond it the magnet sits too far behind its face to hold across the gap.
+inline constexpr double kDepthTolerance = 0.5;
+
+//! Depth of every core hole as printed: along its axis, from the core's surface
+//! (before the holes) down to the material of the rendered core; -1 where the
+//! axis finds no hole.
+std::vector<double> core_hole_depths(const std::vector<HoleCylinder>& core_holes,
+                                     const TriMesh& core_surface, const TriMesh& core);
+
 std::vector<std::string> check_core_holes(const std::vector<HoleCylinder>& core_holes,
                                           const MagnetOptions& opt);
 

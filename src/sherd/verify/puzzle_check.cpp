@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "sherd/base/errors.h"
@@ -142,6 +143,27 @@ PuzzleCheck check_puzzle(const Plan& plan, const Pattern& pattern, const TriMesh
   }
   out.core_holes = all_core_holes.size();
   if (has_core) out.core_hole_problems = check_core_holes(all_core_holes, mopt);
+  const bool has_core_stl =
+      std::find(core_targets.begin(), core_targets.end(), "core") != core_targets.end();
+  if (has_core_stl && !all_core_holes.empty() && !opt.core_surface.empty() &&
+      std::filesystem::exists(opt.core_surface) && std::filesystem::exists(stl_of("core"))) {
+    try {
+      out.core_hole_depths =
+          core_hole_depths(all_core_holes, read_mesh(opt.core_surface), read_mesh(stl_of("core")));
+    } catch (const InputError&) {  // a broken core STL is already a core problem
+    }
+    const double want = mopt.height + mopt.depth_clearance;
+    for (std::size_t i = 0; i < out.core_hole_depths.size(); ++i) {
+      const double d = out.core_hole_depths[i];
+      if (d < 0)
+        out.core_hole_problems.push_back(
+            fmt::format("core hole {}: not found in core.stl along its axis", i + 1));
+      else if (d < want - 0.05 || d > want + kDepthTolerance)
+        out.core_hole_problems.push_back(
+            fmt::format("core hole {}: {:.2f} mm deep below the core's face, need {:.1f} to {:.1f}",
+                        i + 1, d, want, want + kDepthTolerance));
+    }
+  }
   return out;
 }
 

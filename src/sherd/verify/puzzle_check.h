@@ -54,6 +54,9 @@ struct PuzzleCheck {
   std::vector<CoreCheck> core;
   std::size_t core_holes = 0;  //!< magnet holes in the core
   std::vector<std::string> core_hole_problems;
+  //! Depth of each core hole in core.stl below the core's face (-1: not found);
+  //! empty when there is no core surface to measure from.
+  std::vector<double> core_hole_depths;
   bool ok() const;
 };
 
@@ -66,6 +69,9 @@ struct PuzzleCheckOptions {
   //! The .scad an STL is rendered from (same name); when set, an STL older
   //! than its .scad is out of date, a problem (a hand edit or a failed render).
   std::function<std::filesystem::path(const std::string&)> scad_of;
+  //! The core's surface before its holes (mesh/core_surface.stl): when set and
+  //! present, every core hole's depth in the core's STL is measured from it.
+  std::filesystem::path core_surface;
 };
 
 //! Checks the STLs of a puzzle: each piece (its file `stl_of(name)`) for shape,
