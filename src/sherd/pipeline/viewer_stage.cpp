@@ -149,7 +149,11 @@ bool run_viewer_stage(const Config& c, const RunFlags& flags) {
   write_text_atomic(out.root / "viewer.html", html);
   say(flags,
       fmt::format("{}; viewer.html, {} (three {})", line, megabytes(html.size()), three->version));
-  if (c.at("viewer.pictures").get<bool>()) render_pictures(c, out, root, flags);
+  if (c.at("viewer.pictures").get<bool>()) {
+    render_pictures(c, out, root, flags);
+  } else if (std::error_code ec; fs::remove_all(out.root / "pictures", ec) > 0) {
+    write_assembly_sheet(c, out, read_plan(out));  // none of an earlier run's pictures
+  }
   return true;
 }
 
