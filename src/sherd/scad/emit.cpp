@@ -86,9 +86,9 @@ std::string piece_scad(const PieceScad& p) {
   s += "];\n\n";
   std::string extra;
   if (!p.holes.empty()) {
-    s += "// Magnet holes: [axis, r0, r1, radius], from r0 (inside the inner face) to the bottom "
-         "at r1, mm from O;\n"
-         "// magnet_hole_r is in params.scad.\n";
+    s += "// Magnet holes: [axis, r0, r1, radius, origin]: along the line origin + t axis (the\n"
+         "// inner face's normal) from t = r0 (inside the inner face) to the bottom at r1, 4.3 mm\n"
+         "// below the face; magnet_hole_r is in params.scad.\n";
     s += "holes = " +
          holes_scad(p.holes, p.magnet_hole_radius ? kMagnetHoleRadius : "",
                     p.magnet_hole_radius.value_or(0)) +
