@@ -101,6 +101,20 @@ TEST_F(RenderJobs, CrashIsFailedWithTheEnginesMessage) {
   EXPECT_FALSE(all_ok(r));
 }
 
+// The engine ran out of disk (its own message, as the wasm engine gives it, says only
+// "Status: NoError"): the job fails saying so, naming the file and the fix.
+TEST_F(RenderJobs, DiskFullIsSaidInWords) {
+  std::vector<RenderJob> jobs{job("full", "full"), job("fine", "ok")};
+  auto r = render_jobs(engine_, jobs, opt_);
+  EXPECT_EQ(r[0].status, JobStatus::Failed);
+  EXPECT_EQ(r[0].message.rfind("disk full while writing full.stl; free space on ", 0), 0u)
+      << r[0].message;
+  EXPECT_NE(r[0].message.find("and run again"), std::string::npos) << r[0].message;
+  EXPECT_FALSE(fs::exists(jobs[0].output));
+  EXPECT_EQ(r[1].status, JobStatus::Rendered) << r[1].message;  // the others go on
+  EXPECT_TRUE(temp_files(dir_).empty());
+}
+
 TEST_F(RenderJobs, HangTimesOutAndIsKilled) {
   opt_.timeout_s = 1;
   opt_.jobs = 1;

@@ -39,6 +39,7 @@ stl() {
 
 case "$mode" in
   slow) sleep "${FAKE_SLOW_S:-30}"; stl > "$out" ;;
+  full) echo "Error: ENOSPC: no space left on device, write" >&2; echo "Status: NoError" >&2; exit 1 ;;
   crash) echo "ERROR: Parser error in file \"$in\", line 2: syntax error" >&2; exit 1 ;;
   segv) kill -SEGV $$ ;;
   hang) sleep 1000; exit 0 ;;

@@ -20,6 +20,7 @@ for await (const line of rl) {
   let stderr = note;
   if (mode === "segv") process.kill(process.pid, "SIGSEGV");
   if (mode === "hang") await new Promise(() => setInterval(() => {}, 1000));
+  if (mode === "full") { code = 1; stderr += "Error: ENOSPC: no space left on device, write\nStatus: NoError\n"; }
   if (mode === "crash") { code = 1; stderr += `ERROR: Parser error in file "${input}", line 2: syntax error\n`; }
   if (mode === "ok" || mode === "slow" || mode === "bye") fs.writeFileSync(out, stl);
   const reply = JSON.stringify({ id: job.id, code, stdout: "", stderr, seconds: 0 }) + "\n";

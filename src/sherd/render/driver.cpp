@@ -26,6 +26,18 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
+// Whether a failed job ran out of disk: the engine said so (ENOSPC; the wasm
+// engine's own message is then only "Status: NoError"), or the folder it
+// writes to has almost no room left (checked before its temporary file goes).
+bool disk_full(const fs::path& dir, const std::string& engine_output) {
+  if (engine_output.find("ENOSPC") != std::string::npos ||
+      engine_output.find("No space left on device") != std::string::npos)
+    return true;
+  std::error_code ec;
+  const fs::space_info room = fs::space(dir.empty() ? fs::path(".") : dir, ec);
+  return !ec && room.available < (1u << 20);
+}
+
 // --- one parallel slot: a native child per job, or a long-lived worker -------
 
 struct Slot {
@@ -235,6 +247,10 @@ void Batch::finish(Slot& slot, JobStatus status, int wait_status, std::string wh
       }
     }
   }
+  if (r.status == JobStatus::Failed && disk_full(j.output.parent_path(), slot.output))
+    why = fmt::format("disk full while writing {}; free space on {} and run again ({})",
+                      j.output.filename().string(), fs::absolute(j.output.parent_path()).string(),
+                      why);
   r.message = r.status == JobStatus::Rendered ? "" : why;
   remove_temp_files(temp);
   write_log(slot, r);
