@@ -147,6 +147,21 @@ TEST(ChunkRegion, TooWideOutlineIsUnbounded) {
   EXPECT_TRUE(chunk_region(hemi).empty());
 }
 
+// Two boxes that share no corner in double precision but touch along an edge once the STL's
+// floats round them: a chunk like that is refused (the piece then imports the whole shell).
+TEST(StlDefects, SaysWhatTheFloatsWouldBreak) {
+  EXPECT_EQ(stl_defects(box({0, 0, 0}, {10, 10, 10})), "");
+  TriMesh two = box({0, 0, 0}, {10, 10, 10});
+  const TriMesh other = box({10 + 1e-9, 10 + 1e-9, 0}, {20, 20, 10});
+  const auto base = static_cast<std::uint32_t>(two.vertices.size());
+  two.vertices.insert(two.vertices.end(), other.vertices.begin(), other.vertices.end());
+  for (auto t : other.triangles) two.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+  ASSERT_TRUE(analyze(two).closed());  // as doubles: two closed boxes apart
+  const std::string why = stl_defects(two);
+  EXPECT_NE(why.find("not a closed solid in single precision"), std::string::npos) << why;
+  EXPECT_NE(why.find("1 non-manifold"), std::string::npos) << why;
+}
+
 TEST(WriteChunks, FilesReadBackClosed) {
   VoronoiOptions vo;
   vo.cells = 6;

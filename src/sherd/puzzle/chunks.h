@@ -53,6 +53,10 @@ struct ChunkResult {
 //! Cuts one chunk per request from the closed shell and writes each as binary
 //! STL to dir/NAME.stl (atomically), opt.threads at a time. A request whose
 //! region is unbounded gets no file (result.file empty). Throws GeometryError.
+//! Empty when `mesh`, as an STL stores it (single-precision corners, welded), is closed and
+//! oriented; else what is wrong, in one line.
+std::string stl_defects(const TriMesh& mesh);
+
 std::vector<ChunkResult> write_chunks(const TriMesh& shell,
                                       const std::vector<ChunkRequest>& requests,
                                       const std::filesystem::path& dir,
