@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "sherd/base/errors.h"
+#include "sherd/batch/batch.h"
 #include "sherd/fracture/pattern.h"
 #include "sherd/pipeline/commands.h"
 #include "sherd/pipeline/config.h"
@@ -152,6 +153,28 @@ int main(int argc, char** argv) {
   reprint_cmd->add_option("piece", reprint_piece, "The piece: 3, 03 or piece_03")->required();
   reprint_cmd->add_option("--set", o.sets, "Override any key: --set print.bed=[300,300,300]");
 
+  sherd::BatchCommand batch;
+  auto* batch_cmd = app.add_subcommand(
+      "batch",
+      "Build every puzzle of a collection (a folder of scans and an optional collection.json) "
+      "here or as a Slurm job array (--slurm), skipping those up to date; index.html");
+  batch_cmd->add_option("collection", batch.collection, "The collection folder")->required();
+  batch_cmd->add_option("-o,--output", batch.output,
+                        "Where index.html, out/ and batch/ go (default: the collection folder)");
+  batch_cmd->add_option("-j,--jobs", batch.jobs, "render.jobs of every build (default: its own)");
+  batch_cmd->add_flag("--force", batch.force, "Build every puzzle, up to date or not");
+  batch_cmd->add_flag("--dry-run", batch.dry_run, "Only say which puzzles would run, and why");
+  batch_cmd->add_flag("--slurm", batch.slurm, "Submit to Slurm: one array task per puzzle");
+  batch_cmd->add_flag("--no-wait", batch.no_wait, "With --slurm: return once submitted");
+  batch_cmd->add_option("--sbatch", batch.sbatch_args,
+                        "With --slurm: an sbatch option, e.g. --sbatch=--cpus-per-task=4 "
+                        "(repeatable)");
+  batch_cmd->add_flag("--index-only", batch.index_only,
+                      "Only write index.html and index.json from what has run");
+  batch_cmd->add_option("--task", batch.task, "(Slurm's array task) build puzzle N")->group("");
+  batch_cmd->add_option("--after-array", batch.after_array, "(the index job) array ended")
+      ->group("");
+
   sherd::ConfigCommand config_cmd;
   auto* cfg =
       app.add_subcommand("config", "Print every configuration key with its default and meaning");
@@ -168,6 +191,7 @@ int main(int argc, char** argv) {
   try {
     if (urn_cmd->parsed()) return sherd::run_urn_command(urn);
     if (cfg->parsed()) return sherd::run_config_command(config_cmd);
+    if (batch_cmd->parsed()) return sherd::run_batch_command(batch);
     if (reprint_cmd->parsed()) {
       auto overrides = overrides_of(o);
       overrides.emplace_back("output", nlohmann::json(reprint_out).dump());

@@ -25,4 +25,13 @@ std::string file_checksum(const fs::path& path) {
   return fmt::format("{:016x}", h);
 }
 
+std::string text_checksum(std::string_view text) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (char ch : text) {
+    h ^= static_cast<unsigned char>(ch);
+    h *= 1099511628211ull;
+  }
+  return fmt::format("{:016x}", h);
+}
+
 }  // namespace sherd

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <string>
+#include <string_view>
 
 namespace sherd {
 
@@ -9,5 +10,8 @@ namespace sherd {
 //! manifest.json and print.json record it per STL, so a reprint can be checked
 //! byte for byte once the original is lost.
 std::string file_checksum(const std::filesystem::path& path);
+
+//! The same checksum of a text in memory (a resolved configuration, say).
+std::string text_checksum(std::string_view text);
 
 }  // namespace sherd
