@@ -11,6 +11,7 @@ root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 # libcgal-demo: CGAL's data set (real scans for tests/corpus/corpus.json, `make scan-corpus`).
 # clang-format: `make format-check` (CI) against the committed .clang-format.
 # prusa-slicer: slices the plates of `sherd print` (headless CLI); libzip-dev: writes their 3MF.
+# slurm-wlm, munge: `sherd batch --slurm` (its clients), and the one-node cluster its test starts.
 packages=(
   build-essential cmake pkg-config make clang-format
   libfmt-dev libcli11-dev nlohmann-json3-dev
@@ -21,6 +22,7 @@ packages=(
   python3 bc time librsvg2-bin
   libcgal-demo
   prusa-slicer libzip-dev
+  slurm-wlm munge
 )
 
 missing=()

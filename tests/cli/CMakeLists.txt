@@ -124,3 +124,13 @@ set_tests_properties(cli.error.print-before-build PROPERTIES LABELS print)
 sherd_cli_error(print-bad-bed "print.bed = \\[250,210\\] must be \\[x, y, z\\] in mm"
                 ${SHERD} print ${CLI}/data/cube.json --set "print.bed=[250,210]")
 set_tests_properties(cli.error.print-bad-bed PROPERTIES LABELS print)
+# sherd batch (issue 18): a collection here, Ctrl-C and the re-run that resumes it; and the
+# same collection through a real one-node Slurm cluster (skipped, saying why, where it cannot
+# start), whose index must match the local one. Alone: ctest -L batch.
+add_test(NAME batch.local-interrupt-resume
+         COMMAND bash ${CLI}/batch_local.sh ${SHERD} ${CMAKE_CURRENT_BINARY_DIR}/batch-local)
+add_test(NAME batch.slurm-one-node-matches-local
+         COMMAND bash ${CLI}/batch_slurm.sh ${SHERD} ${CMAKE_CURRENT_BINARY_DIR}/batch-slurm)
+set_tests_properties(batch.local-interrupt-resume batch.slurm-one-node-matches-local
+                     PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE LABELS batch)
+set_tests_properties(batch.slurm-one-node-matches-local PROPERTIES SKIP_RETURN_CODE 77)

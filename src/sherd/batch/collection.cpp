@@ -234,6 +234,7 @@ Collection read_collection(const fs::path& dir_in, const fs::path& output) {
 
 void write_batch_plan(const Collection& c) {
   json list = json::array();
+  fs::create_directories(c.layout.config("x").parent_path());
   for (const BatchPuzzle& p : c.puzzles) {
     write_text_atomic(c.layout.config(p.name), p.config.dump(2) + "\n");
     list.push_back({{"name", p.name},

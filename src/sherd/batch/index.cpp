@@ -259,6 +259,7 @@ td.pass {{ color: #1a6b1a; }} td.fail {{ color: #a01010; font-weight: bold; }}
 
 json write_index(const Collection& c) {
   json index = collection_index(c);
+  fs::create_directories(c.layout.root);
   write_text_atomic(c.layout.index_json(), index.dump(2) + "\n");
   write_text_atomic(c.layout.index_html(), index_html(index));
   return index;

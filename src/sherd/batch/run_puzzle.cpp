@@ -75,7 +75,7 @@ std::string failure_reason(int exit_code, const std::string& log, const fs::path
     if (it->rfind("sherd: ", 0) == 0) {
       std::string s = it->substr(7);
       if (s.rfind("error: ", 0) == 0) s = s.substr(7);
-      return one_line(s);
+      return s;  // already one line, cut by sherd itself where it names the whole message
     }
   if (exit_code == 1) {
     // Verify failed: the first piece (or core section) that failed, from the manifest.
