@@ -134,3 +134,6 @@ add_test(NAME batch.slurm-one-node-matches-local
 set_tests_properties(batch.local-interrupt-resume batch.slurm-one-node-matches-local
                      PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE LABELS batch)
 set_tests_properties(batch.slurm-one-node-matches-local PROPERTIES SKIP_RETURN_CODE 77)
+sherd_cli_error(batch-unknown-key "batch-typo/collection.json: unknown key \"variant\": use \"defaults\", \"variants\"" ${SHERD} batch ${CLI}/data/batch-typo)
+sherd_cli_error(batch-no-folder "nope-collection: no such folder; a collection is a folder of scans" ${SHERD} batch ${CLI}/data/nope-collection)
+set_tests_properties(cli.error.batch-unknown-key cli.error.batch-no-folder PROPERTIES LABELS batch)
