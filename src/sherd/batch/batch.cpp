@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <optional>
 
 #include "sherd/base/errors.h"
 #include "sherd/batch/collection.h"
@@ -36,7 +37,7 @@ BatchLayout layout_of(const BatchCommand& cmd) {
 // The puzzles one after another, each `sherd build` on every core (or -j).
 int run_here(const Collection& c, const std::vector<std::size_t>& todo, const BatchCommand& cmd) {
   StopSignals stop;
-  Progress progress(static_cast<int>(todo.size()), nullptr);
+  std::optional<Progress> progress(std::in_place, static_cast<int>(todo.size()), nullptr);
   PuzzleRunOptions opt;
   opt.sherd = self_executable();
   opt.jobs = cmd.jobs;
@@ -46,18 +47,22 @@ int run_here(const Collection& c, const std::vector<std::size_t>& todo, const Ba
   for (std::size_t i : todo) {
     const BatchPuzzle& p = c.puzzles[i];
     if (stop.stopped()) break;
-    progress.tick({p.name});
-    opt.on_line = [&](const std::string& line) {
-      progress.tick({fmt::format("{}: {}", p.name, line.substr(0, line.find(':')))});
+    progress->tick({p.name});
+    opt.on_line = [&](const std::string& line) {  // the build's stage, or its "[3/9]"
+      const std::string stage = line.rfind('[', 0) == 0
+                                    ? "render " + line.substr(0, line.find(']') + 1)
+                                    : line.substr(0, line.find(':'));
+      progress->tick({fmt::format("{}: {}", p.name, stage)});
     };
     const PuzzleRun run = run_puzzle(p, c.layout, opt);
     if (run.status == "interrupted") break;
     (run.status == "ok" ? ok : failed) += 1;
-    progress.finished(fmt::format("{} {} in {:.1f} s{}{}", p.name, run.status, run.seconds,
-                                  run.reason.empty() ? "" : ": ", run.reason));
+    progress->finished(fmt::format("{} {} in {:.1f} s{}{}", p.name, run.status, run.seconds,
+                                   run.reason.empty() ? "" : ": ", run.reason));
     write_index(c);  // the table grows as the batch goes
   }
   write_index(c);
+  progress.reset();  // the bar goes before the last line
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (stop.stopped())
     throw Interrupted(fmt::format(

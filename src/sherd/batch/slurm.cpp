@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cstdlib>
 #include <fstream>
+#include <optional>
 #include <set>
 
 #include "sherd/base/errors.h"
@@ -201,7 +202,7 @@ int submit_to_slurm(const Collection& c, const std::vector<std::size_t>& todo,
   }
 
   StopSignals stop;
-  Progress progress(static_cast<int>(todo.size()), nullptr);
+  std::optional<Progress> progress(std::in_place, static_cast<int>(todo.size()), nullptr);
   std::set<std::size_t> reported;
   int failed = 0, squeue_errors = 0;
   const std::string ids = array_job + "," + index_job;
@@ -219,11 +220,11 @@ int submit_to_slurm(const Collection& c, const std::vector<std::size_t>& todo,
       }
       reported.insert(i);
       failed += state != "ok";
-      progress.finished(fmt::format("{} {} in {:.1f} s on {}{}{}", p.name, state,
-                                    s.value("seconds", 0.0), s.value("host", "?"),
-                                    state == "ok" ? "" : ": ", s.value("reason", "")));
+      progress->finished(fmt::format("{} {} in {:.1f} s on {}{}{}", p.name, state,
+                                     s.value("seconds", 0.0), s.value("host", "?"),
+                                     state == "ok" ? "" : ": ", s.value("reason", "")));
     }
-    progress.tick(running);
+    progress->tick(running);
   };
   for (;;) {
     pollfd w{stop.fd(), POLLIN, 0};
@@ -234,6 +235,7 @@ int submit_to_slurm(const Collection& c, const std::vector<std::size_t>& todo,
         ::poll(nullptr, 0, 500);
       settle_unfinished(c, array_job);
       write_index(c);
+      progress.reset();
       throw Interrupted(fmt::format(
           "batch: interrupted: Slurm jobs {} and {} cancelled; finished puzzles kept, run the "
           "same command again to do the rest",
@@ -259,11 +261,13 @@ int submit_to_slurm(const Collection& c, const std::vector<std::size_t>& todo,
       const json s = read_or_null(L.status(c.puzzles[i].name));
       const bool ran = s.is_object() && s.value("started", 0.0) >= submitted - 1;
       ++failed;
-      progress.finished(fmt::format("{} {}", c.puzzles[i].name,
-                                    ran ? s.value("status", "failed") + ": " + s.value("reason", "")
-                                        : std::string("never started (see squeue/sacct)")));
+      progress->finished(
+          fmt::format("{} {}", c.puzzles[i].name,
+                      ran ? s.value("status", "failed") + ": " + s.value("reason", "")
+                          : std::string("never started (see squeue/sacct)")));
     }
-  json index = write_index(c);
+  write_index(c);
+  progress.reset();  // the bar goes before the last line
   std::fprintf(stderr, "batch: Slurm job array %s ended: %zu puzzles, %d failed; %s\n",
                array_job.c_str(), todo.size(), failed, L.index_html().c_str());
   return failed == 0 ? 0 : 1;
