@@ -4,7 +4,7 @@
 # scans (3 real ones and the urn, 4 pieces) and a point cloud that must fail, built once here
 # and once through Slurm as a job array (one CPU a task): the two indexes give the same
 # statuses and the same checksum for every STL; the index is written by the job that
-# depends on the array; --no-wait returns at once. Exit 77 (skipped) with the reason when
+# depends on the array; --no-wait returns at once; Ctrl-C cancels the array. Exit 77 (skipped) with the reason when
 # the cluster cannot start here.
 set -u
 sherd=$1 work=$2
@@ -63,4 +63,15 @@ grep -q "not waiting" "$work/nowait.log" || fail "--no-wait waited"
 job=$(python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['index'])" "$slurm/batch/slurm/jobs.json")
 for _ in $(seq 600); do [ -z "$(squeue -h -j "$job" 2>/dev/null)" ] && break; sleep 0.2; done
 grep -q "batch: index of 5 puzzles" "$slurm/batch/slurm/index_$job.out" || fail "the --no-wait index job did not run"
+# Ctrl-C while waiting cancels the array (scancel): exit 130, the puzzles it stopped say so.
+"$sherd" batch "$slurm" --slurm --force > "$work/cancel.log" 2>&1 &
+pid=$!
+for _ in $(seq 600); do grep -q "^\[1/5\]" "$work/cancel.log" && break; sleep 0.2; done
+grep -q "^\[1/5\]" "$work/cancel.log" || { kill $pid; fail "no puzzle finished through Slurm"; }
+kill -INT $pid
+wait $pid; code=$?
+[ "$code" -eq 130 ] || fail "Ctrl-C while waiting: expected exit 130, got $code"
+grep -q "^sherd: batch: interrupted: Slurm jobs .* cancelled" "$work/cancel.log" || fail "no 'cancelled' line"
+[ -z "$(squeue -h 2>/dev/null)" ] || fail "jobs left in the queue: $(squeue -h)"
+! grep -q '"status": "running"' "$slurm"/batch/status/*.json || fail "a puzzle still says running"
 echo "ok: the same statuses and STL checksums here ($t_here s) and through Slurm ($t_slurm s)"
