@@ -177,6 +177,7 @@ TEST_F(BatchCollection, IndexHasStatusesGatesChecksumsAndLinks) {
   const json& row = index["puzzles"][0];
   EXPECT_EQ(row["status"], "ok");
   EXPECT_EQ(row["gates"]["pieces"]["printed"], 2);
+  EXPECT_EQ(row["gates"]["pieces"]["asked"], 16);  // pattern.pieces' default
   EXPECT_EQ(row["gates"]["size_across"]["min_mm"], 40.0);
   EXPECT_FALSE(row["gates"]["size_across"]["pass"]);
   EXPECT_EQ(row["gates"]["magnets"]["holes"], 4);
@@ -193,6 +194,7 @@ TEST_F(BatchCollection, IndexHasStatusesGatesChecksumsAndLinks) {
   const std::string page((std::istreambuf_iterator<char>(html)), {});
   EXPECT_THAT(page, ::testing::HasSubstr("node&lt;1&gt;"));
   EXPECT_THAT(page, ::testing::HasSubstr("src=\"out/amphora/pattern.svg\""));
+  EXPECT_THAT(page, ::testing::HasSubstr("2 / 2 pass (16 asked)"));
 }
 
 TEST(BatchFailureReason, TheBuildsOwnErrorLineElseTheManifestsFirstProblem) {

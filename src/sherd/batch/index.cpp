@@ -10,6 +10,7 @@
 #include <limits>
 
 #include "sherd/base/xml.h"
+#include "sherd/pipeline/config.h"
 #include "sherd/scad/emit.h"
 
 namespace sherd {
@@ -138,6 +139,11 @@ json collection_index(const Collection& c) {
       const json manifest = read_or_null(manifest_file);
       if (manifest.is_object()) {
         row["gates"] = gates_of(manifest, read_or_null(out / "puzzle.json"));
+        // The count the variant asked for: the search may have built fewer (search.fewer_pieces).
+        json asked = default_config_json();
+        if (const json mine = read_or_null(L.config(p.name)); mine.is_object())
+          asked.merge_patch(mine);
+        row["gates"]["pieces"]["asked"] = asked["pattern"]["pieces"];
         row["checksums"] = {{"pieces", checksums_of(manifest, "pieces")},
                             {"core", checksums_of(manifest, "core")}};
       }
@@ -203,8 +209,12 @@ std::string index_html(const json& index) {
       const json& size = g["size_across"];
       const json& mag = g["magnets"];
       gates =
-          cell_gate(g["pieces"], fmt::format("{} / {} pass", g["pieces"].value("ok", 0),
-                                             g["pieces"].value("printed", 0))) +
+          cell_gate(g["pieces"],
+                    fmt::format("{} / {} pass{}", g["pieces"].value("ok", 0),
+                                g["pieces"].value("printed", 0),
+                                g["pieces"].value("asked", 0) != g["pieces"].value("planned", 0)
+                                    ? fmt::format(" ({} asked)", g["pieces"].value("asked", 0))
+                                    : "")) +
           cell_gate(size, size["min_mm"].is_number() ? fmt::format("≥ {:.1f} mm (need {:.1f})",
                                                                    size["min_mm"].get<double>(),
                                                                    size.value("required_mm", 0.0))
