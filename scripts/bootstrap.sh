@@ -13,6 +13,7 @@ root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 # prusa-slicer: slices the plates of `sherd print` (headless CLI); libzip-dev: writes their 3MF.
 # chromium: headless, for the pictures of the assembly sheet and the viewer's browser test
 # (driven by npm's puppeteer-core, which downloads no browser of its own).
+# slurm-wlm, munge: `sherd batch --slurm` (its clients), and the one-node cluster its test starts.
 packages=(
   build-essential cmake pkg-config make clang-format
   libfmt-dev libcli11-dev nlohmann-json3-dev
@@ -24,6 +25,7 @@ packages=(
   libcgal-demo
   prusa-slicer libzip-dev
   chromium
+  slurm-wlm munge
 )
 
 missing=()
