@@ -38,15 +38,18 @@ std::string engine() {
   return "";
 }
 
-//! Renders the piece of `shell` (written to dir/shell.stl) in `outline` with `holes`: its STL.
+//! Renders the piece of `shell` (written to dir/shell.stl, reaching `reach` mm from O) in
+//! `outline` through puzzle.scad's sherd_piece with the named arguments `args` (holes = ...):
+//! its STL, or nothing when the engine fails (its output in `log`).
 std::optional<TriMesh> render_piece(const std::string& cmd, const fs::path& dir,
                                     const TriMesh& shell, const std::vector<Vec3>& outline,
-                                    const std::vector<HoleCylinder>& holes, std::string& log) {
+                                    double reach, double kerf, const std::string& args,
+                                    std::string& log) {
   write_stl(shell, dir / "shell.stl");
   SectorOptions so;
   so.r_near = 50;
   SectorGeometry g = sector_geometry(outline, so);
-  g.r_far = far_radius_for(g, 200);
+  g.r_far = far_radius_for(g, reach);
   std::string s = "use <" + std::string(SHERD_SOURCE_DIR) + "/scad-templates/puzzle.scad>\n";
   s += "dirs = [";
   for (std::size_t i = 0; i < g.cap_directions.size(); ++i)
@@ -55,8 +58,8 @@ std::optional<TriMesh> render_piece(const std::string& cmd, const fs::path& dir,
   for (std::size_t i = 0; i < g.cap_triangles.size(); ++i)
     s += fmt::format("{}[{}, {}, {}]", i ? ", " : "", g.cap_triangles[i][0], g.cap_triangles[i][1],
                      g.cap_triangles[i][2]);
-  s += fmt::format("];\nsherd_piece(\"shell.stl\", dirs, cap, {}, {}, {}, 0, holes = {});\n",
-                   g.outline_size, g.r_near, g.r_far, holes_scad(holes));
+  s += fmt::format("];\nsherd_piece(\"shell.stl\", dirs, cap, {}, {}, {}, {}, {});\n",
+                   g.outline_size, g.r_near, g.r_far, kerf, args);
   { std::ofstream(dir / "piece.scad") << s; }
   const int rc = std::system(
       ("cd " + shell_quote(dir.string()) + " && " + cmd + " -o piece.stl piece.scad > log.txt 2>&1")
@@ -89,7 +92,8 @@ TEST(MagnetRender, HolesOnASlantedFaceKeepTheirDepth) {
   for (const Magnet& m : placement.magnets)
     holes.push_back(piece_hole(m, opt)), core_holes.push_back(core_hole(m, opt));
   std::string log;
-  const auto piece = render_piece(cmd, dir, shell, outline, holes, log);
+  const auto piece =
+      render_piece(cmd, dir, shell, outline, 200, 0, "holes = " + holes_scad(holes), log);
   ASSERT_TRUE(piece) << log;
   const MagnetCheck ok = check_magnets("piece_01", *piece, bvh, outline, 0, holes, core_holes, opt);
   EXPECT_TRUE(ok.ok()) << ok.problems.front();
@@ -102,7 +106,8 @@ TEST(MagnetRender, HolesOnASlantedFaceKeepTheirDepth) {
   const double rh = prism_radius(m.hole_diameter / 2, opt.sides);
   HoleCylinder radial{m.direction, m.piece_face_r - rh * slant - 1,
                       m.piece_face_r + rh * slant / m.direction.x + 4.3, m.hole_diameter / 2};
-  const auto old = render_piece(cmd, dir, shell, outline, {radial}, log);
+  const auto old =
+      render_piece(cmd, dir, shell, outline, 200, 0, "holes = " + holes_scad({radial}), log);
   ASSERT_TRUE(old) << log;
   const MagnetCheck weak = check_magnets("piece_01", *old, bvh, outline, 0, {radial},
                                          {HoleCylinder{radial.axis, 90, 99, radial.radius}}, opt);
@@ -123,7 +128,6 @@ TEST(MagnetRender, PieceWithHolesAndNumberPassesTheChecks) {
   fs::remove_all(dir);
   fs::create_directories(dir);
   const TriMesh shell = testing::sphere_shell(100, 110, 36);
-  write_stl(shell, dir / "shell.stl");
   const Bvh bvh = build_bvh(shell);
   const auto outline = testing::ragged_fragment({1, 0.2, 0.3}, 0.3, 24, 0.1);
   const double kerf = 0.4;
@@ -137,30 +141,13 @@ TEST(MagnetRender, PieceWithHolesAndNumberPassesTheChecks) {
   auto engraving = engrave_number(7, outline, bvh, holes, kerf, EngraveOptions{});
   ASSERT_TRUE(engraving.has_value());
 
-  SectorOptions so;
-  so.r_near = 50;
-  SectorGeometry g = sector_geometry(outline, so);
-  g.r_far = far_radius_for(g, 110);
-  std::string s = "use <" + std::string(SHERD_SOURCE_DIR) + "/scad-templates/puzzle.scad>\n";
-  s += "dirs = [";
-  for (std::size_t i = 0; i < g.cap_directions.size(); ++i)
-    s += (i ? ", " : "") + vec(g.cap_directions[i]);
-  s += "];\ncap = [";
-  for (std::size_t i = 0; i < g.cap_triangles.size(); ++i)
-    s += fmt::format("{}[{}, {}, {}]", i ? ", " : "", g.cap_triangles[i][0], g.cap_triangles[i][1],
-                     g.cap_triangles[i][2]);
-  s += "];\n";
-  s += fmt::format(
-      "sherd_piece(\"shell.stl\", dirs, cap, {}, {}, {}, {}, holes = {}, engraving = {});\n",
-      g.outline_size, g.r_near, g.r_far, kerf, holes_scad(holes), solids_scad(engraving->solids));
-  { std::ofstream(dir / "piece.scad") << s; }
-  const int rc = std::system(
-      ("cd " + shell_quote(dir.string()) + " && " + cmd + " -o piece.stl piece.scad > log.txt 2>&1")
-          .c_str());
-  std::ifstream log_in(dir / "log.txt");
-  const std::string log((std::istreambuf_iterator<char>(log_in)), std::istreambuf_iterator<char>());
-  ASSERT_EQ(rc, 0) << log;
-  const TriMesh piece = read_mesh(dir / "piece.stl");
+  std::string log;
+  const auto rendered = render_piece(
+      cmd, dir, shell, outline, 110, kerf,
+      fmt::format("holes = {}, engraving = {}", holes_scad(holes), solids_scad(engraving->solids)),
+      log);
+  ASSERT_TRUE(rendered) << log;
+  const TriMesh& piece = *rendered;
   ASSERT_FALSE(piece.triangles.empty()) << log;
 
   MagnetCheckOptions co;
@@ -202,33 +189,17 @@ TEST(MagnetRender, PaperConstructionCutsTheSameHoles) {
   fs::remove_all(dir);
   fs::create_directories(dir);
   const TriMesh shell = testing::sphere_shell(100, 110, 36);
-  write_stl(shell, dir / "shell.stl");
   const Bvh bvh = build_bvh(shell);
   const auto outline = testing::ragged_fragment({0.2, 1, 0.1}, 0.25, 24, 0.1);
   MagnetOptions opt;
   MagnetPlacement placement = place_magnets(outline, bvh, nullptr, opt, 0);
   ASSERT_EQ(placement.magnets.size(), 1u);
-  SectorOptions so;
-  so.r_near = 50;
-  SectorGeometry g = sector_geometry(outline, so);
-  g.r_far = far_radius_for(g, 110);
-  std::string s =
-      "use <" + std::string(SHERD_SOURCE_DIR) + "/scad-templates/puzzle.scad>\ndirs = [";
-  for (std::size_t i = 0; i < g.cap_directions.size(); ++i)
-    s += (i ? ", " : "") + vec(g.cap_directions[i]);
-  s += "];\ncap = [";
-  for (std::size_t i = 0; i < g.cap_triangles.size(); ++i)
-    s += fmt::format("{}[{}, {}, {}]", i ? ", " : "", g.cap_triangles[i][0], g.cap_triangles[i][1],
-                     g.cap_triangles[i][2]);
-  s += fmt::format("];\nsherd_piece(\"shell.stl\", dirs, cap, {}, {}, {}, 0, paper_holes = {});\n",
-                   g.outline_size, g.r_near, g.r_far,
-                   paper_holes_scad(paper_holes(placement.magnets, opt, bvh)));
-  { std::ofstream(dir / "piece.scad") << s; }
-  ASSERT_EQ(std::system(("cd " + shell_quote(dir.string()) + " && " + cmd +
-                         " -o piece.stl piece.scad > log.txt 2>&1")
-                            .c_str()),
-            0);
-  const Bvh after = build_bvh(read_mesh(dir / "piece.stl"));
+  std::string log;
+  const auto rendered = render_piece(
+      cmd, dir, shell, outline, 110, 0,
+      "paper_holes = " + paper_holes_scad(paper_holes(placement.magnets, opt, bvh)), log);
+  ASSERT_TRUE(rendered) << log;
+  const Bvh after = build_bvh(*rendered);
   const HoleVolumes v = measure_hole(bvh, after, piece_hole(placement.magnets[0], opt), opt.sides);
   // The paper's hole bottom follows the outer surface instead of a plane: nearly the same here.
   EXPECT_NEAR(v.removed, v.designed, 0.03 * v.designed);
