@@ -85,6 +85,11 @@ std::vector<ConfigKey> make_keys() {
       {"core.spindle_diameter", 20.0,
        "Through-hole along the up axis for the rotating base's spindle, mm; 0 = none.",
        number(0, 1000, false, " mm")},
+      {"core.star_shaped", true,
+       "Cut the core to what O sees along every ray (its radial kernel): a core limb, ear or "
+       "overhang that a piece would have to wrap around becomes shell, so every piece can be "
+       "pulled off the core (false: the core follows the inner face everywhere).",
+       flag()},
       {"core.sections", 4,
        "Printable core sections, split by vertical planes through the axis (paper: 4).",
        whole(1, 32)},

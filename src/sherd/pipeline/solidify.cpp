@@ -7,6 +7,7 @@
 #include <mutex>
 
 #include "sherd/base/errors.h"
+#include "sherd/mesh/measure.h"
 #include "sherd/mesh/raycast.h"
 #include "sherd/mesh/read_mesh.h"
 #include "sherd/mesh/topology.h"
@@ -19,8 +20,10 @@
 #include "sherd/render/engine.h"
 #include "sherd/scad/emit.h"
 #include "sherd/scad/shell_scad.h"
+#include "sherd/shell/offset.h"
 #include "sherd/shell/repair.h"
 #include "sherd/shell/shell.h"
+#include "sherd/shell/star_core.h"
 
 namespace sherd {
 
@@ -93,6 +96,32 @@ CoreLayout read_core_layout(const Layout& out) {
     l.mouth = m;
   }
   return l;
+}
+
+// A piece cut by a cone from O locks onto a core part that O does not see
+// directly (a limb, an ear, an overhang: the ray from O leaves the core and
+// enters it again): it would have to wrap around it. The core becomes its
+// radial kernel and the shell's inner face that kernel grown by the clearance,
+// so such parts are shell material. A core that O already sees whole stays.
+// Its note goes to result.notes, which solidify prints.
+void cut_core_to_what_o_sees(ShellSurfaces& s, const ShellOptions& opt, Solidified& result) {
+  const double volume = signed_volume(s.core);
+  std::optional<StarCore> star = star_shaped_core(s.core, 2 * s.voxel);
+  if (!star) {
+    result.notes.push_back(
+        "the core is kept as it is: O does not lie inside it, so it cannot be cut to what O sees");
+    return;
+  }
+  if (star->cut_volume <= 0.002 * volume) return;
+  LevelSetOffsets grown = level_set_offsets(star->core, s.voxel, {-opt.clearance}, opt.adaptivity);
+  if (grown.surfaces.empty() || grown.surfaces[0].triangles.empty()) return;
+  s.inner = largest_part(grown.surfaces[0]);
+  s.core = std::move(star->core);
+  result.notes.push_back(fmt::format(
+      "core cut to what O sees: {:.0f} cm³ ({:.0f} %) of it lay behind other parts seen from O "
+      "(limbs, overhangs) that pieces would lock onto; that space is now shell "
+      "(core.star_shaped = false keeps it)",
+      star->cut_volume / 1000, 100 * star->cut_volume / volume));
 }
 
 }  // namespace
@@ -178,6 +207,12 @@ Solidified solidify(const Config& c, const TriMesh& scan, const Layout& out,
         "surface is remeshed at the voxel size");
     say("prepare: note: " + result.notes.back());
   }
+  if (c.at("core.star_shaped").get<bool>()) {
+    const std::size_t first = result.notes.size();
+    cut_core_to_what_o_sees(s, opt, result);
+    for (std::size_t k = first; k < result.notes.size(); ++k)
+      say("prepare: note: " + result.notes[k]);
+  }
   write_stl(s.outer, out.mesh_dir() / "outer.stl");
   write_stl(s.inner, out.mesh_dir() / "inner.stl");
   say(fmt::format(
@@ -185,8 +220,9 @@ Solidified solidify(const Config& c, const TriMesh& scan, const Layout& out,
       s.voxel, s.inner.triangles.size(), s.core.triangles.size(),
       s.mouth ? ", mouth left open" : ""));
 
+  const std::size_t first_core_note = result.notes.size();
   result.core_targets = write_core_inputs(c, s, out, result.notes);
-  for (std::size_t k = scan_report.notes.size(); k < result.notes.size(); ++k)
+  for (std::size_t k = first_core_note; k < result.notes.size(); ++k)
     say("prepare: note: " + result.notes[k]);
   ShellScadPaths paths;
   write_text_atomic(out.scad("shell"), shell_scad(paths));

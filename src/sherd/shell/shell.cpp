@@ -91,18 +91,6 @@ TriMesh extend_through_mouth(const TriMesh& scan, const std::vector<std::uint32_
   return out;
 }
 
-TriMesh largest_part(const TriMesh& mesh) {
-  auto parts = split_components(mesh);
-  if (parts.size() <= 1) return mesh;
-  std::size_t best = 0;
-  double best_volume = -1;
-  for (std::size_t i = 0; i < parts.size(); ++i) {
-    double v = signed_volume(parts[i]);
-    if (v > best_volume) best_volume = v, best = i;
-  }
-  return parts[best];
-}
-
 // Solid angle at O of the fan over `loop` around `centre`, whatever its orientation.
 double fan_solid_angle(const TriMesh& mesh, const std::vector<std::uint32_t>& loop, Vec3 centre) {
   double total = 0;
@@ -125,6 +113,18 @@ TriMesh faces_towards_origin(const TriMesh& shell) {
 }
 
 }  // namespace
+
+TriMesh largest_part(const TriMesh& mesh) {
+  auto parts = split_components(mesh);
+  if (parts.size() <= 1) return mesh;
+  std::size_t best = 0;
+  double best_volume = -1;
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    double v = signed_volume(parts[i]);
+    if (v > best_volume) best_volume = v, best = i;
+  }
+  return parts[best];
+}
 
 std::optional<ShellSurfaces> cavity_core_surfaces(const TriMesh& shell, double clearance,
                                                   double voxel) {

@@ -46,6 +46,9 @@ struct ShellSurfaces {
 //! surface. No mouth. make_shell_surfaces falls back to it by itself.
 ShellSurfaces winding_shell_surfaces(const TriMesh& soup, const ShellOptions& opt);
 
+//! The part (of those connected through shared edges) with the largest volume.
+TriMesh largest_part(const TriMesh& mesh);
+
 //! Boundary loops (edges used by one triangle) of a welded mesh, each in the
 //! direction its triangle traverses it.
 std::vector<std::vector<std::uint32_t>> boundary_loops(const TriMesh& mesh);

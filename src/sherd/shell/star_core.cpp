@@ -1,0 +1,89 @@
+#include "sherd/shell/star_core.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <numbers>
+#include <thread>
+
+#include "sherd/mesh/measure.h"
+#include "sherd/mesh/raycast.h"
+
+namespace sherd {
+
+std::optional<StarCore> star_shaped_core(const TriMesh& core, double spacing) {
+  if (core.triangles.empty() || !(spacing > 0)) return std::nullopt;
+  const Bvh bvh = build_bvh(core);
+  const Vec3 o{0, 0, 0};
+  if (!is_inside(bvh, o)) return std::nullopt;
+  double far = 0;
+  for (const Vec3& v : core.vertices) far = std::max(far, norm(v));
+  // A cube edge spans a quarter turn: n cells give a spacing of about far * (pi / 2) / n.
+  const int n =
+      std::clamp(static_cast<int>(std::ceil(far * std::numbers::pi / 2 / spacing)), 8, 320);
+
+  // The cube's surface on the integer lattice {-n, -n + 2, ..., n}^3: points on
+  // an edge or a corner are shared by the faces that meet there.
+  StarCore out;
+  std::map<std::array<int, 3>, std::uint32_t> index;
+  std::vector<Vec3> dirs;
+  auto vertex = [&](std::array<int, 3> p) {
+    auto [it, added] = index.emplace(p, static_cast<std::uint32_t>(dirs.size()));
+    if (added) dirs.push_back(normalized(Vec3{double(p[0]), double(p[1]), double(p[2])}));
+    return it->second;
+  };
+  for (int axis = 0; axis < 3; ++axis)
+    for (int sign : {-1, 1}) {
+      const int u = (axis + 1) % 3, w = (axis + 2) % 3;
+      for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) {
+          auto corner = [&](int a, int b) {
+            std::array<int, 3> p{};
+            p[axis] = sign * n;
+            p[u] = -n + 2 * a;
+            p[w] = -n + 2 * b;
+            return vertex(p);
+          };
+          std::uint32_t c00 = corner(i, j), c10 = corner(i + 1, j), c11 = corner(i + 1, j + 1),
+                        c01 = corner(i, j + 1);
+          // (u, w, axis) is right-handed: counter-clockwise in (u, w) faces +axis.
+          if (sign > 0) {
+            out.core.triangles.push_back({c00, c10, c11});
+            out.core.triangles.push_back({c00, c11, c01});
+          } else {
+            out.core.triangles.push_back({c00, c11, c10});
+            out.core.triangles.push_back({c00, c01, c11});
+          }
+        }
+    }
+  out.directions = static_cast<int>(dirs.size());
+  out.core.vertices.resize(dirs.size());
+  const double nowhere = std::numeric_limits<double>::infinity();
+  bool lost = false;
+  auto cast = [&](std::size_t from, std::size_t to) {
+    for (std::size_t k = from; k < to; ++k) {
+      double t = first_hit(bvh, o, dirs[k]);
+      // A ray through a vertex or along an edge may slip between triangles: nudge it.
+      for (int tries = 0; t == nowhere && tries < 6; ++tries) {
+        Vec3 nudge{0, 0, 0};
+        (tries % 3 == 0 ? nudge.x : tries % 3 == 1 ? nudge.y : nudge.z) = tries < 3 ? 1e-7 : -1e-7;
+        t = first_hit(bvh, o, normalized(dirs[k] + nudge));
+      }
+      if (t == nowhere) lost = true;  // a gap in the core: the caller keeps it as it is
+      out.core.vertices[k] = dirs[k] * (t == nowhere ? 0.0 : t);
+    }
+  };
+  const std::size_t threads = std::max(1u, std::min(8u, std::thread::hardware_concurrency()));
+  std::vector<std::thread> pool;
+  for (std::size_t t = 0; t < threads; ++t)
+    pool.emplace_back(cast, dirs.size() * t / threads, dirs.size() * (t + 1) / threads);
+  for (auto& th : pool) th.join();
+  if (lost) return std::nullopt;
+  out.volume = signed_volume(out.core);
+  out.cut_volume = std::max(0.0, signed_volume(core) - out.volume);
+  return out;
+}
+
+}  // namespace sherd

@@ -1,0 +1,26 @@
+#pragma once
+
+#include <optional>
+
+#include "sherd/mesh/mesh.h"
+
+namespace sherd {
+
+//! The core cut to what O sees: its radial kernel from O (the origin).
+struct StarCore {
+  TriMesh core;           //!< closed, outward: along each direction, O to the first exit
+  double volume = 0;      //!< of `core`, mm³
+  double cut_volume = 0;  //!< the original core's volume beyond it (limbs, overhangs), mm³
+  int directions = 0;     //!< rays cast (vertices of the cube-map sphere)
+};
+
+//! The part of a closed `core` that O sees directly: along every direction d
+//! the segment from O to where the ray first leaves the core. A piece cut by a
+//! cone from O never wraps around such a core (a core limb, ear or overhang
+//! that a piece would lock onto is cut away; that space then belongs to the
+//! shell). Rays are cast from the vertices of a cube-map sphere whose spacing
+//! at the core's farthest point is about `spacing` mm (at most 320 per cube
+//! edge). Nothing when O does not lie inside the core.
+std::optional<StarCore> star_shaped_core(const TriMesh& core, double spacing);
+
+}  // namespace sherd
