@@ -4,7 +4,10 @@
 
 #include <filesystem>
 
+#include "shell_fixtures.h"
+#include "sherd/mesh/raycast.h"
 #include "sherd/mesh/read_mesh.h"
+#include "sherd/verify/puzzle_check.h"
 
 namespace sherd {
 namespace {
@@ -138,6 +141,35 @@ TEST(Verify, VolumesMustAddUpToTheShell) {
   VerifyReport bad = verify_pieces({{"p", stl, kOctant, true}}, v * 1.01, {});
   EXPECT_FALSE(bad.ok());
   EXPECT_NEAR(bad.relative_volume_error, 0.01 / 1.01, 1e-9);
+}
+
+}  // namespace
+}  // namespace sherd
+
+namespace sherd {
+namespace {
+
+// Points of a sphere of radius r around O with z above `z_above`.
+std::vector<Vec3> sphere_points(double r, double z_above) {
+  std::vector<Vec3> out;
+  for (const Vec3& d : testing::sphere_directions(3000))
+    if (r * d.z > z_above) out.push_back(d * r);
+  return out;
+}
+
+TEST(PullOff, ACapComesOffAndASleeveDoesNot) {
+  const Bvh core = build_bvh(testing::uv_sphere(50, 32, 64));
+  // A cap of a 10 mm shell over the top of the core slides off upwards.
+  std::vector<Vec3> cap = sphere_points(50.5, 30), outer = sphere_points(60.5, 36);
+  cap.insert(cap.end(), outer.begin(), outer.end());
+  EXPECT_LT(pull_off_share(cap, core), kPullOffTolerance);
+  // A band around the core's equator (|z| < 20) has nowhere to go.
+  std::vector<Vec3> band;
+  for (const Vec3& p : sphere_points(50.5, -50))
+    if (std::abs(p.z) < 20) band.push_back(p);
+  EXPECT_GT(pull_off_share(band, core), 0.3);
+  // More than a hemisphere (z > -20) locks too, however it is pulled within 60 degrees.
+  EXPECT_GT(pull_off_share(sphere_points(50.5, -20), core), kPullOffTolerance);
 }
 
 }  // namespace

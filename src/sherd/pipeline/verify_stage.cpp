@@ -94,6 +94,7 @@ bool run_verify(const Config& c, const RunFlags& flags) {
   opt.min_size_across = c.at("search.min_size_across").get<double>();
   opt.scad_of = [&](const std::string& name) { return out.scad(name); };
   opt.core_surface = out.mesh_dir() / "core_surface.stl";
+  opt.star_shaped_core = c.at("core.star_shaped").get<bool>();
   const PuzzleCheck check = check_puzzle(
       plan, read_pattern_json(out.pattern_json()), read_mesh(out.shell()),
       [&](const std::string& name) { return out.stl(name); }, core_targets(out), opt);
@@ -130,6 +131,7 @@ bool run_verify(const Config& c, const RunFlags& flags) {
     }
     pm["magnets"] = magnets_json(v.magnets);
     pm["print"] = v.print;
+    if (v.pull_off_share >= 0) pm["pull_off_share"] = v.pull_off_share;
     for (const auto& problem : v.problems) {
       pm["ok"] = false;
       manifest["ok"] = false;

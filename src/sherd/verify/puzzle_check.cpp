@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <numbers>
 
 #include "sherd/base/errors.h"
 #include "sherd/base/parallel.h"
@@ -43,6 +45,32 @@ std::optional<std::string> out_of_date(const std::filesystem::path& stl,
 
 }  // namespace
 
+double pull_off_share(const std::vector<Vec3>& points, const Bvh& core, double max_angle_deg) {
+  if (points.empty()) return 0;
+  Vec3 c{0, 0, 0};
+  for (const Vec3& p : points) c += p;
+  const Vec3 u = norm(c) > 0 ? normalized(c) : Vec3{0, 0, 1};
+  const Vec3 e1 =
+      normalized(std::abs(u.x) < 0.9 ? cross(u, Vec3{1, 0, 0}) : cross(u, Vec3{0, 1, 0}));
+  const Vec3 e2 = cross(u, e1);
+  const std::size_t step = std::max<std::size_t>(1, points.size() / 1500);
+  const std::size_t samples = (points.size() + step - 1) / step;
+  const double nowhere = std::numeric_limits<double>::infinity();
+  double least = 1;
+  // The centroid's direction first, then rings of 12 every 10 degrees.
+  const int rings = std::max(0, static_cast<int>(std::floor(max_angle_deg / 10 + 1e-9)));
+  for (int a = 0; a <= rings && least >= kPullOffTolerance; ++a)
+    for (int b = 0; b < (a ? 12 : 1) && least >= kPullOffTolerance; ++b) {
+      const double th = a * 10 * std::numbers::pi / 180, ph = b * 2 * std::numbers::pi / 12;
+      const Vec3 w = u * std::cos(th) + (e1 * std::cos(ph) + e2 * std::sin(ph)) * std::sin(th);
+      std::size_t hits = 0;
+      for (std::size_t k = 0; k < points.size(); k += step)
+        if (first_hit(core, points[k] + w * 0.05, w) < nowhere) ++hits;
+      least = std::min(least, static_cast<double>(hits) / static_cast<double>(samples));
+    }
+  return least;
+}
+
 bool PuzzleCheck::ok() const {
   if (!report.ok() || !core_hole_problems.empty()) return false;
   for (const PieceVerdict& p : pieces)
@@ -68,6 +96,14 @@ PuzzleCheck check_puzzle(const Plan& plan, const Pattern& pattern, const TriMesh
   const double shell_clearance = clearance_at_origin(shell_bvh);
   const PointSet shell_vertices(shell.vertices);
   const bool has_core = !core_targets.empty();
+  // The core the pieces must come off (before its holes): none for a given shell.
+  std::optional<Bvh> core_bvh;
+  if (has_core && !opt.core_surface.empty() && std::filesystem::exists(opt.core_surface)) {
+    try {
+      core_bvh = build_bvh(read_mesh(opt.core_surface));
+    } catch (const InputError&) {  // a broken core surface: the core's own checks say so
+    }
+  }
 
   // Each piece's STL is read once and checked on its own thread: its shape,
   // its magnet holes and the size measures.
@@ -106,6 +142,9 @@ PuzzleCheck check_puzzle(const Plan& plan, const Pattern& pattern, const TriMesh
         v.magnets.measured = std::move(mc);
       }
       checks[i] = check_piece_mesh(spec, *mesh, opt.verify);
+      const bool printed = !(p.base && opt.fused_base) && p.holds_material;
+      if (core_bvh && printed && !mesh->vertices.empty())
+        v.pull_off_share = pull_off_share(mesh->vertices, *core_bvh);
       v.metrics = measure_piece_stl(*mesh, pattern.fragments.at(static_cast<std::size_t>(p.index)));
     }
     specs[i] = std::move(spec);
@@ -123,6 +162,13 @@ PuzzleCheck check_puzzle(const Plan& plan, const Pattern& pattern, const TriMesh
     if (opt.scad_of)
       if (auto stale = out_of_date(stl_of(planned.name), opt.scad_of(planned.name)))
         v.problems.push_back(*stale);
+    if (v.print && v.pull_off_share >= kPullOffTolerance)
+      v.problems.push_back(fmt::format(
+          "cannot be pulled off the core: whichever way it is pulled (within 60 degrees of its "
+          "middle), {:.0f} % of it runs into the core, so it wraps around a part of the core; {}",
+          100 * v.pull_off_share,
+          opt.star_shaped_core ? "try another pattern.seed or fewer pattern.pieces"
+                               : "core.star_shaped = true cuts such core parts away"));
     PieceGates gates;
     gates.printed = v.print;
     gates.needs_magnets = has_core && opt.magnets_enabled && !planned.base;

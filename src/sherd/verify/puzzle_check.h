@@ -8,6 +8,7 @@
 
 #include "sherd/fracture/pattern.h"
 #include "sherd/mesh/mesh.h"
+#include "sherd/mesh/raycast.h"
 #include "sherd/mesh/topology.h"
 #include "sherd/puzzle/magnets.h"
 #include "sherd/puzzle/plan.h"
@@ -34,6 +35,9 @@ struct PieceVerdict {
   std::optional<PieceMetrics> metrics;  //!< size across and outer area measured on the STL
   PieceMagnets magnets;
   bool print = true;  //!< printed on its own (not fused to the core, not an empty sector)
+  //! The least share of the piece's points that run into the core when it is
+  //! pulled straight off (pull_off_share); negative when not measured (no core).
+  double pull_off_share = -1;
   std::vector<std::string>
       problems;  //!< the magnets' and the quality gates' (shape problems are in the report)
 };
@@ -72,7 +76,20 @@ struct PuzzleCheckOptions {
   //! The core's surface before its holes (mesh/core_surface.stl): when set and
   //! present, every core hole's depth in the core's STL is measured from it.
   std::filesystem::path core_surface;
+  //! core.star_shaped: the core was cut to what O sees (for the advice when a piece is locked).
+  bool star_shaped_core = true;
 };
+
+//! A piece comes off the core by a straight pull in some direction within
+//! `max_angle_deg` of the direction of its points' centroid from O: the least
+//! share, over 73 such directions, of (up to 1500 of) `points` whose ray in
+//! that direction meets `core`. 0 for a piece that slides off; large for one
+//! that wraps around a part of the core (a ring around a core limb).
+double pull_off_share(const std::vector<Vec3>& points, const Bvh& core, double max_angle_deg = 60);
+
+//! Largest pull_off_share of a piece that can be assembled: rays from points
+//! on its inner face graze the core across the clearance.
+inline constexpr double kPullOffTolerance = 0.01;
 
 //! Checks the STLs of a puzzle: each piece (its file `stl_of(name)`) for shape,
 //! sector, magnet holes and the quality gates, on its own thread; the volume
