@@ -61,9 +61,10 @@ TEST(StarCore, CutsWhatOCannotSee) {
   EXPECT_TRUE(t.consistently_oriented);
   EXPECT_EQ(t.components, 1u);
   EXPECT_GT(star->volume, 0);
-  EXPECT_NEAR(star->volume + star->cut_volume, signed_volume(core), 1e-6 * signed_volume(core));
+  // What the rays measure as hidden is what the cut removed (to the rays' spacing).
+  EXPECT_NEAR(star->volume + star->hidden_volume, signed_volume(core), 0.02 * signed_volume(core));
   // The cap hangs over the stem: most of it is hidden.
-  EXPECT_GT(star->cut_volume, 0.5 * signed_volume(core));
+  EXPECT_GT(star->hidden_volume, 0.5 * signed_volume(core));
 
   const Bvh original = build_bvh(core), cut = build_bvh(star->core);
   const Vec3 hidden{38, 0, 22}, seen{5, 0, 35}, stem{0, 8, -15};
@@ -86,7 +87,8 @@ TEST(StarCore, KeepsACoreThatOSeesWhole) {
   const TriMesh ball = testing::uv_sphere(50, 48, 96);
   auto star = star_shaped_core(ball, 1.0);
   ASSERT_TRUE(star.has_value());
-  EXPECT_LT(star->cut_volume, 0.002 * signed_volume(ball));
+  EXPECT_EQ(star->hidden_volume, 0);
+  EXPECT_NEAR(star->volume, signed_volume(ball), 0.01 * signed_volume(ball));
   // O outside the core: nothing to cut from.
   EXPECT_FALSE(star_shaped_core(testing::uv_sphere(10, 16, 32, Vec3{40, 0, 0}), 1.0).has_value());
 }

@@ -56,6 +56,11 @@ add_test(NAME e2e.solidify-scan-8-pieces-core-sections
          COMMAND bash ${CLI}/e2e_solidify.sh ${SHERD} ${CMAKE_CURRENT_BINARY_DIR}/e2e-solidify)
 set_tests_properties(e2e.solidify-scan-8-pieces-core-sections PROPERTIES TIMEOUT 1200 RUN_SERIAL TRUE)
 
+# A closed solid thin on average but with no cavity around O (a thin-limbed figurine) gets a core.
+add_test(NAME cli.thin-solid-gets-a-core
+         COMMAND bash ${CLI}/thin_solid.sh ${SHERD} ${CMAKE_CURRENT_BINARY_DIR}/thin-solid)
+set_tests_properties(cli.thin-solid-gets-a-core PROPERTIES PASS_REGULAR_EXPRESSION "thin-solid-ok" TIMEOUT 300)
+
 # pattern.seed "auto": search, record the choice, and the estimates agree with the STLs within 2 %.
 add_test(NAME e2e.search-auto-seed-estimates-match-stls
          COMMAND bash ${CLI}/e2e_search.sh ${SHERD} ${CMAKE_CURRENT_BINARY_DIR}/e2e-search)

@@ -160,11 +160,30 @@ void run_prepare(const Config& c, const RunFlags& flags) {
   if (mode == "given") require_closed(report, c.input().filename().string());
 
   Framed framed = put_in_frame(raw, frame_options(c));
+  // A hollow shell's core fills the cavity around O.
+  auto cavity_core = [&] {
+    ShellOptions so;
+    so.thickness = c.at("shell.thickness").get<double>();
+    if (c.at("shell.voxel").is_number()) so.voxel = c.at("shell.voxel").get<double>();
+    const double voxel = shell_voxel(framed.mesh, so);
+    return std::make_pair(
+        cavity_core_surfaces(framed.mesh, c.at("shell.clearance").get<double>(), voxel), voxel);
+  };
+  std::optional<std::pair<std::optional<ShellSurfaces>, double>> cavity;
   if (mode == "auto") {
     ShellChoice choice =
         choose_shell_mode(framed.mesh, report, c.at("shell.thickness").get<double>());
     mode = choice.mode;
     say(flags, "prepare: " + choice.reason);
+    if (mode == "given") {
+      // Thin on average but with no cavity around O (a figurine with thin limbs): a solid.
+      cavity = cavity_core();
+      if (!cavity->first) {
+        mode = "solidify";
+        say(flags,
+            "prepare: no cavity around O for a core: hollowing it as a closed solid instead");
+      }
+    }
   }
   const json& centre = c.at("mesh.centre");
   if (centre == "interior" || (centre == "auto" && mode == "solidify")) {
@@ -193,21 +212,19 @@ void run_prepare(const Config& c, const RunFlags& flags) {
   if (mode == "given") {
     // A hollow closed solid is already the shell; its core fills the cavity around O.
     write_stl(framed.mesh, out.shell());
-    ShellOptions so;
-    so.thickness = c.at("shell.thickness").get<double>();
-    if (c.at("shell.voxel").is_number()) so.voxel = c.at("shell.voxel").get<double>();
-    const double voxel = shell_voxel(framed.mesh, so),
-                 clearance = c.at("shell.clearance").get<double>();
-    if (auto cavity = cavity_core_surfaces(framed.mesh, clearance, voxel)) {
+    if (!cavity) cavity = cavity_core();
+    const double voxel = cavity->second, clearance = c.at("shell.clearance").get<double>();
+    if (cavity->first) {
+      const ShellSurfaces& core = *cavity->first;
       std::vector<std::string> notes;
-      std::vector<std::string> targets = write_core_inputs(c, *cavity, out, notes);
+      std::vector<std::string> targets = write_core_inputs(c, core, out, notes);
       for (const auto& n : notes) say(flags, "prepare: note: " + n);
       solid = {{"core_targets", targets}, {"voxel_mm", voxel}, {"cavity_core", true}};
       say(flags, fmt::format("prepare: core in the shell's cavity, {} mm clear of its wall ({} "
                              "triangles at {:.2f} mm "
                              "voxels{})",
-                             clearance, cavity->core.triangles.size(), voxel,
-                             cavity->mouth ? ", below the mouth" : ""));
+                             clearance, core.core.triangles.size(), voxel,
+                             core.mouth ? ", below the mouth" : ""));
     } else {
       say(flags,
           "prepare: warning: no cavity around O for a core, so the pieces get no magnets; "

@@ -112,7 +112,7 @@ void cut_core_to_what_o_sees(ShellSurfaces& s, const ShellOptions& opt, Solidifi
         "the core is kept as it is: O does not lie inside it, so it cannot be cut to what O sees");
     return;
   }
-  if (star->cut_volume <= 0.002 * volume) return;
+  if (star->hidden_volume <= 0.002 * volume) return;
   LevelSetOffsets grown = level_set_offsets(star->core, s.voxel, {-opt.clearance}, opt.adaptivity);
   if (grown.surfaces.empty() || grown.surfaces[0].triangles.empty()) return;
   s.inner = largest_part(grown.surfaces[0]);
@@ -121,7 +121,7 @@ void cut_core_to_what_o_sees(ShellSurfaces& s, const ShellOptions& opt, Solidifi
       "core cut to what O sees: {:.0f} cm³ ({:.0f} %) of it lay behind other parts seen from O "
       "(limbs, overhangs) that pieces would lock onto; that space is now shell "
       "(core.star_shaped = false keeps it)",
-      star->cut_volume / 1000, 100 * star->cut_volume / volume));
+      star->hidden_volume / 1000, 100 * star->hidden_volume / volume));
 }
 
 }  // namespace

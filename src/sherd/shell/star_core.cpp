@@ -59,6 +59,18 @@ std::optional<StarCore> star_shaped_core(const TriMesh& core, double spacing) {
         }
     }
   out.directions = static_cast<int>(dirs.size());
+  // The solid angle each ray stands for: a lattice cell (area 4) at cube point p covers
+  // 4 n / |p|^3 steradians; the sum is rescaled to 4 pi for the shared edge and corner points.
+  std::vector<double> solid_angle(dirs.size(), 0), hidden(dirs.size(), 0);
+  {
+    double total = 0;
+    for (const auto& [p, k] : index) {
+      const double r = std::sqrt(double(p[0]) * p[0] + double(p[1]) * p[1] + double(p[2]) * p[2]);
+      solid_angle[k] = 4.0 * n / (r * r * r);
+      total += solid_angle[k];
+    }
+    for (double& w : solid_angle) w *= 4 * std::numbers::pi / total;
+  }
   out.core.vertices.resize(dirs.size());
   const double nowhere = std::numeric_limits<double>::infinity();
   bool lost = false;
@@ -73,6 +85,15 @@ std::optional<StarCore> star_shaped_core(const TriMesh& core, double spacing) {
       }
       if (t == nowhere) lost = true;  // a gap in the core: the caller keeps it as it is
       out.core.vertices[k] = dirs[k] * (t == nowhere ? 0.0 : t);
+      // Beyond the first exit the ray enters and leaves the core again where O does not
+      // see it: that volume, (t_out^3 - t_in^3) / 3 per steradian, is what the cut removes.
+      std::vector<double> beyond;
+      for (double h : line_hits(bvh, o, dirs[k]))
+        if (h > t + 1e-9) beyond.push_back(h);
+      double v = 0;
+      for (std::size_t i = 0; i + 1 < beyond.size(); i += 2)
+        v += (std::pow(beyond[i + 1], 3) - std::pow(beyond[i], 3)) / 3;
+      hidden[k] = v * solid_angle[k];
     }
   };
   const std::size_t threads = std::max(1u, std::min(8u, std::thread::hardware_concurrency()));
@@ -82,7 +103,7 @@ std::optional<StarCore> star_shaped_core(const TriMesh& core, double spacing) {
   for (auto& th : pool) th.join();
   if (lost) return std::nullopt;
   out.volume = signed_volume(out.core);
-  out.cut_volume = std::max(0.0, signed_volume(core) - out.volume);
+  for (double v : hidden) out.hidden_volume += v;
   return out;
 }
 

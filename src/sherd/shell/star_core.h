@@ -8,10 +8,12 @@ namespace sherd {
 
 //! The core cut to what O sees: its radial kernel from O (the origin).
 struct StarCore {
-  TriMesh core;           //!< closed, outward: along each direction, O to the first exit
-  double volume = 0;      //!< of `core`, mm³
-  double cut_volume = 0;  //!< the original core's volume beyond it (limbs, overhangs), mm³
-  int directions = 0;     //!< rays cast (vertices of the cube-map sphere)
+  TriMesh core;       //!< closed, outward: along each direction, O to the first exit
+  double volume = 0;  //!< of `core`, mm³
+  //! The original core's volume that O does not see (beyond the first exit of
+  //! each ray: limbs, overhangs), mm³, measured along the rays; 0 when O sees it all.
+  double hidden_volume = 0;
+  int directions = 0;  //!< rays cast (vertices of the cube-map sphere)
 };
 
 //! The part of a closed `core` that O sees directly: along every direction d
