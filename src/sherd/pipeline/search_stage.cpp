@@ -44,8 +44,10 @@ SearchOptions search_options(const Config& c) {
 
 // The largest number of pieces below `pieces` for which a short search finds a
 // passing pattern, or 0: what to suggest when none at `pieces` passes.
+// *locked is set when a count's best candidates failed only because a piece
+// cannot be pulled off the core.
 int most_pieces_that_pass(const Config& c, const TriMesh& shell, const Bvh& bvh, SearchOptions opt,
-                          int pieces) {
+                          int pieces, bool* locked) {
   opt.candidates = std::min(opt.candidates, 60);
   opt.verify = 2;
   const int step = std::max(1, pieces / 8);
@@ -57,7 +59,10 @@ int most_pieces_that_pass(const Config& c, const TriMesh& shell, const Bvh& bvh,
       copy.values["pattern"]["rotation"] = "none";
       return make_pattern(copy);
     };
-    if (search_patterns(factory, shell, bvh, opt).chosen >= 0) return n;
+    SearchResult r = search_patterns(factory, shell, bvh, opt);
+    if (r.chosen >= 0) return n;
+    for (const auto& note : r.verify_notes)
+      if (note.find("cannot be pulled off") != std::string::npos) *locked = true;
   }
   return 0;
 }
@@ -128,7 +133,10 @@ Pattern run_search(const Config& c, const RunFlags& flags) {
     for (std::size_t k = 0; k < common.size() && k < 2; ++k)
       why += fmt::format("{}{} x {}", k ? "; " : "", common[k].first, common[k].second);
     const int pieces = c.at("pattern.pieces").get<int>();
-    const int fits = most_pieces_that_pass(c, shell, bvh, opt, pieces);
+    bool locked = false;
+    for (const auto& note : r.verify_notes)
+      if (note.find("cannot be pulled off") != std::string::npos) locked = true;
+    const int fits = most_pieces_that_pass(c, shell, bvh, opt, pieces, &locked);
     if (c.at("search.fewer_pieces").get<bool>() && fits >= std::min(pieces, 3)) {
       say(fmt::format(
           "search: warning: no pattern of {} pieces passes; {} pieces do, so the puzzle has {} "
@@ -142,6 +150,10 @@ Pattern run_search(const Config& c, const RunFlags& flags) {
     const std::string& commonest = common.empty() ? std::string() : common.front().second;
     std::string fix =
         fits > 0 ? fmt::format("{} pieces pass: use --pieces {}", fits, fits)
+        : locked
+            ? "no count of pieces passes: the best patterns of every count have a piece that wraps "
+              "around part of the core and could not be pulled off it (a figure with limbs or "
+              "deep folds; a sector puzzle needs a shape O sees nearly whole)"
         : commonest.find("separate parts") != std::string::npos ||
                 commonest.find("loose chip") != std::string::npos
             ? "no count of pieces passes: sectors from one centre O cut this shape's limbs into "

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <thread>
 
@@ -302,6 +303,32 @@ std::vector<Vec3> clip(const std::vector<Vec3>& poly, const Vec3& n) {
 
 }  // namespace
 
+double pull_off_share(const std::vector<Vec3>& points, const Bvh& core, double max_angle_deg) {
+  if (points.empty()) return 0;
+  Vec3 c{0, 0, 0};
+  for (const Vec3& p : points) c += p;
+  const Vec3 u = norm(c) > 0 ? normalized(c) : Vec3{0, 0, 1};
+  const Vec3 e1 =
+      normalized(std::abs(u.x) < 0.9 ? cross(u, Vec3{1, 0, 0}) : cross(u, Vec3{0, 1, 0}));
+  const Vec3 e2 = cross(u, e1);
+  const std::size_t step = std::max<std::size_t>(1, points.size() / 1500);
+  const std::size_t samples = (points.size() + step - 1) / step;
+  const double nowhere = std::numeric_limits<double>::infinity();
+  double least = 1;
+  // The centroid's direction first, then rings of 12 every 10 degrees.
+  const int rings = std::max(0, static_cast<int>(std::floor(max_angle_deg / 10 + 1e-9)));
+  for (int a = 0; a <= rings && least >= kPullOffTolerance; ++a)
+    for (int b = 0; b < (a ? 12 : 1) && least >= kPullOffTolerance; ++b) {
+      const double th = a * 10 * std::numbers::pi / 180, ph = b * 2 * std::numbers::pi / 12;
+      const Vec3 w = u * std::cos(th) + (e1 * std::cos(ph) + e2 * std::sin(ph)) * std::sin(th);
+      std::size_t hits = 0;
+      for (std::size_t k = 0; k < points.size(); k += step)
+        if (first_hit(core, points[k] + w * 0.05, w) < nowhere) ++hits;
+      least = std::min(least, static_cast<double>(hits) / static_cast<double>(samples));
+    }
+  return least;
+}
+
 PuzzleMetrics measure_metrics(const Pattern& pattern, const TriMesh& shell, const Bvh& bvh,
                               const ShellGrid& grid, const MetricOptions& opt, const Bvh* core,
                               int threads) {
@@ -348,6 +375,17 @@ PuzzleMetrics measure_metrics(const Pattern& pattern, const TriMesh& shell, cons
     p.centre = norm(moment[f]) > 0 ? normalized(moment[f]) : pattern.fragments[f].site;
     p.size_across = projected_width(pts[f], p.centre);
     p.empty = pts[f].empty();
+  }
+  if (opt.require_pull_off && core) {
+    std::atomic<std::size_t> next{0};
+    auto pull = [&] {
+      for (std::size_t f = next++; f < nf; f = next++)
+        if (!out.pieces[f].empty) out.pieces[f].pull_off_share = pull_off_share(pts[f], *core);
+    };
+    std::vector<std::thread> pool;
+    for (int t = 1; t < std::max(1, threads); ++t) pool.emplace_back(pull);
+    pull();
+    for (auto& th : pool) th.join();
   }
   if (opt.require_magnets) {
     std::atomic<std::size_t> next{0};
@@ -413,6 +451,9 @@ void judge(PuzzleMetrics& pm, const MetricOptions& opt) {
     if (p.size_across < opt.min_size_across)
       pm.reasons.push_back(
           fmt::format("{}: {:.1f} mm across, need {}", name, p.size_across, opt.min_size_across));
+    if (opt.require_pull_off && p.pull_off_share >= kPullOffTolerance)
+      pm.reasons.push_back(fmt::format("{}: cannot be pulled off the core ({:.0f} % runs into it)",
+                                       name, 100 * p.pull_off_share));
     if (opt.require_one_component && p.components > 1)
       pm.reasons.push_back(fmt::format("{}: {} separate parts", name, p.components));
     else if (opt.require_one_component && p.crumbs > 0)  // verify rejects a loose chip of any size
@@ -446,6 +487,7 @@ nlohmann::json to_json(const PieceMetrics& m) {
           {"centre", {m.centre.x, m.centre.y, m.centre.z}},
           {"components", m.components},
           {"crumbs", m.crumbs},
+          {"pull_off_share", m.pull_off_share},
           {"magnets_fit", m.magnets_fit},
           {"magnet_margin_mm", m.magnet_margin},
           {"inscribed_radius_mm", m.inscribed_radius},

@@ -47,6 +47,7 @@ struct MetricOptions {
   double min_size_across = 50.8;      //!< hard: every piece at least this across, mm
   bool require_one_component = true;  //!< hard: no piece in two or more parts
   bool require_magnets = true;        //!< hard: k_min magnets fit in every piece
+  bool require_pull_off = true;       //!< hard (exact check, with a core): every piece comes off it
   bool allow_empty = false;           //!< a sector with no material is not a rejection
   MagnetOptions magnets;              //!< k_min, sizes and margins of the fit test
   double kerf = 0;                    //!< mm, as sector.kerf
@@ -75,6 +76,7 @@ struct PieceMetrics {
   double magnet_margin =
       0;  //!< best room left beyond edge_margin for a hole, mm (negative: none fits)
   double inscribed_radius = 0, roundness = 0, spike_fraction = 0;
+  double pull_off_share = 0;  //!< exact check only: pull_off_share of its shell surface points
 };
 
 //! A whole candidate: its pieces, the puzzle figures, the verdict and the score.
@@ -135,6 +137,17 @@ class PatternLocator {
   std::vector<Tri> tris_;
   std::vector<std::vector<int>> buckets_;
 };
+
+//! A piece comes off the core by a straight pull in some direction within
+//! `max_angle_deg` of the direction of its points' centroid from O: the least
+//! share, over 73 such directions, of (up to 1500 of) `points` whose ray in
+//! that direction meets `core`. 0 for a piece that slides off; large for one
+//! that wraps around a part of the core (a ring around a core limb).
+double pull_off_share(const std::vector<Vec3>& points, const Bvh& core, double max_angle_deg = 60);
+
+//! Largest pull_off_share of a piece that can be assembled: rays from points
+//! on its inner face graze the core across the clearance.
+inline constexpr double kPullOffTolerance = 0.01;
 
 //! Fast estimate for `pattern` = base rotated by `rotation` (base is what
 //! `locator` was built on), everything from the grid: areas to about a cell

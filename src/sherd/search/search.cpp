@@ -332,6 +332,7 @@ nlohmann::json candidates_json(const SearchResult& r, const SearchOptions& o) {
       {"min_size_across_mm", m.min_size_across},
       {"require_one_component", m.require_one_component},
       {"require_magnets", m.require_magnets},
+      {"require_pull_off", m.require_pull_off},
       {"k_min", m.magnets.k_min},
       {"spike_width_mm", m.spike_width},
       {"grid", m.grid},

@@ -45,32 +45,6 @@ std::optional<std::string> out_of_date(const std::filesystem::path& stl,
 
 }  // namespace
 
-double pull_off_share(const std::vector<Vec3>& points, const Bvh& core, double max_angle_deg) {
-  if (points.empty()) return 0;
-  Vec3 c{0, 0, 0};
-  for (const Vec3& p : points) c += p;
-  const Vec3 u = norm(c) > 0 ? normalized(c) : Vec3{0, 0, 1};
-  const Vec3 e1 =
-      normalized(std::abs(u.x) < 0.9 ? cross(u, Vec3{1, 0, 0}) : cross(u, Vec3{0, 1, 0}));
-  const Vec3 e2 = cross(u, e1);
-  const std::size_t step = std::max<std::size_t>(1, points.size() / 1500);
-  const std::size_t samples = (points.size() + step - 1) / step;
-  const double nowhere = std::numeric_limits<double>::infinity();
-  double least = 1;
-  // The centroid's direction first, then rings of 12 every 10 degrees.
-  const int rings = std::max(0, static_cast<int>(std::floor(max_angle_deg / 10 + 1e-9)));
-  for (int a = 0; a <= rings && least >= kPullOffTolerance; ++a)
-    for (int b = 0; b < (a ? 12 : 1) && least >= kPullOffTolerance; ++b) {
-      const double th = a * 10 * std::numbers::pi / 180, ph = b * 2 * std::numbers::pi / 12;
-      const Vec3 w = u * std::cos(th) + (e1 * std::cos(ph) + e2 * std::sin(ph)) * std::sin(th);
-      std::size_t hits = 0;
-      for (std::size_t k = 0; k < points.size(); k += step)
-        if (first_hit(core, points[k] + w * 0.05, w) < nowhere) ++hits;
-      least = std::min(least, static_cast<double>(hits) / static_cast<double>(samples));
-    }
-  return least;
-}
-
 bool PuzzleCheck::ok() const {
   if (!report.ok() || !core_hole_problems.empty()) return false;
   for (const PieceVerdict& p : pieces)

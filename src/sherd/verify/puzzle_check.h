@@ -80,17 +80,6 @@ struct PuzzleCheckOptions {
   bool star_shaped_core = true;
 };
 
-//! A piece comes off the core by a straight pull in some direction within
-//! `max_angle_deg` of the direction of its points' centroid from O: the least
-//! share, over 73 such directions, of (up to 1500 of) `points` whose ray in
-//! that direction meets `core`. 0 for a piece that slides off; large for one
-//! that wraps around a part of the core (a ring around a core limb).
-double pull_off_share(const std::vector<Vec3>& points, const Bvh& core, double max_angle_deg = 60);
-
-//! Largest pull_off_share of a piece that can be assembled: rays from points
-//! on its inner face graze the core across the clearance.
-inline constexpr double kPullOffTolerance = 0.01;
-
 //! Checks the STLs of a puzzle: each piece (its file `stl_of(name)`) for shape,
 //! sector, magnet holes and the quality gates, on its own thread; the volume
 //! sum; the core and its sections (`core_targets`, files `stl_of(name)`); the
