@@ -191,6 +191,52 @@ TEST(OutputMakefile, RendersAtomicallyKeepsGoingAndIsIncremental) {
   EXPECT_FALSE(fs::exists(d / "stl" / "piece_01.stl"));
 }
 
+// The bundled engine in sherd's folder: the Makefile names no path of the machine
+// that wrote it, and finds the folder from the sherd on PATH (or SHERD_ROOT) when it runs.
+TEST(OutputMakefile, FindsTheBundledEngineFromTheSherdOnPath) {
+  TempDir dir("make-root");
+  const fs::path& d = dir.path;
+  const fs::path out = d / "out", root = d / "sherd tree";
+  for (const fs::path& f : {out / "scad", out / "mesh", root / "scripts", root / "build" / "bin"})
+    fs::create_directories(f);
+  for (const char* f : {"scad/piece_01.scad", "scad/puzzle.scad", "mesh/shell.stl"})
+    std::ofstream(out / f) << "// test\n";
+  std::ofstream(root / "scripts" / "openscad-wasm.mjs") << "// launcher\n";
+  std::ofstream(root / "build" / "bin" / "sherd") << "#!/bin/sh\n";
+  fs::permissions(root / "build" / "bin" / "sherd", fs::perms::owner_all);
+  MakefileSpec spec{{"piece_01"},
+                    std::string("node --flag ") + kSherdRootWord + "/scripts/openscad-wasm.mjs",
+                    {"mesh/shell.stl", "scad/puzzle.scad"},
+                    {},
+                    {},
+                    {},
+                    ""};
+  spec.engine_in_sherd_root = true;
+  const std::string text = output_makefile(spec);
+  EXPECT_EQ(text.find(d.string()), std::string::npos);
+  write_text_atomic(out / "Makefile", text);
+  const fs::path dry = d / "dry.txt";
+  const std::string make =
+      "make -s -n -C " + shell_quote(out.string()) + " > " + shell_quote(dry.string()) + " 2>&1";
+  const std::string path =
+      "PATH=" + shell_quote((root / "build" / "bin").string()) + ":/usr/bin:/bin ";
+  ASSERT_EQ(run(path + make), 0) << read_text(dry);
+  EXPECT_NE(
+      read_text(dry).find("node --flag \"" + root.string() + "\"/scripts/openscad-wasm.mjs -o"),
+      std::string::npos)
+      << read_text(dry);
+  // Given by hand, it wins; with neither, make says what to do.
+  ASSERT_EQ(run("SHERD_ROOT=/elsewhere PATH=/usr/bin:/bin " + make), 0) << read_text(dry);
+  EXPECT_NE(read_text(dry).find("\"/elsewhere\"/scripts/openscad-wasm.mjs"), std::string::npos);
+  EXPECT_NE(run("PATH=/usr/bin:/bin " + make), 0);
+  EXPECT_NE(read_text(dry).find("no sherd is on PATH: make SHERD_ROOT=DIR"), std::string::npos)
+      << read_text(dry);
+  ASSERT_EQ(run("PATH=/usr/bin:/bin make -s -n OPENSCAD=openscad -C " + shell_quote(out.string()) +
+                " > " + shell_quote(dry.string()) + " 2>&1"),
+            0)
+      << read_text(dry);
+}
+
 // -- A real render: an octant of a cube, on each engine present. -------------
 
 std::vector<std::array<Vec3, 3>> read_stl(const fs::path& path) {

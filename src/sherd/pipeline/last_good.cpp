@@ -1,0 +1,122 @@
+#include "sherd/pipeline/last_good.h"
+
+#include <fmt/format.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <vector>
+
+namespace sherd {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr const char* kKept = ".sherd-last-good";
+
+bool passed(const fs::path& manifest) {
+  std::ifstream in(manifest);
+  if (!in) return false;
+  const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+  return j.is_object() && j.value("ok", false);
+}
+
+// Every file under root (relative paths), but those the rollback leaves alone.
+std::vector<fs::path> files_under(const fs::path& root) {
+  std::vector<fs::path> files;
+  std::error_code ec;
+  for (auto it = fs::recursive_directory_iterator(root, ec); !ec && it != fs::end(it);
+       it.increment(ec)) {
+    const fs::path rel = it->path().lexically_relative(root);
+    if (it->is_directory() && *rel.begin() == kKept) {
+      it.disable_recursion_pending();
+      continue;
+    }
+    if (!it->is_directory() && !outside_rollback(rel)) files.push_back(rel);
+  }
+  return files;
+}
+
+}  // namespace
+
+bool outside_rollback(const fs::path& rel) {
+  const std::string first = rel.begin()->string();
+  if (first == kKept || first == std::string(kKept) + ".new" || rel == ".sherd.lock") return true;
+  return first == "logs" && rel.extension() == ".log";
+}
+
+LastGoodOutput::LastGoodOutput(const fs::path& out, Say say)
+    : out_(out), kept_(out / kKept), say_(std::move(say)) {
+  std::error_code ec;
+  if (fs::is_directory(kept_)) {
+    active_ = true;
+    if (restore())
+      say_(
+          fmt::format("build: an earlier build into {} stopped before it finished: its last "
+                      "good output is put back first",
+                      out_.string()));
+  }
+  fs::remove_all(out_ / (std::string(kKept) + ".new"), ec);
+  if (!passed(out_ / "manifest.json")) return;
+  // Links made under a temporary name and renamed: a build that dies while
+  // they are made leaves no half set that would be put back.
+  const fs::path making = out_ / (std::string(kKept) + ".new");
+  for (const fs::path& rel : files_under(out_)) {
+    fs::create_directories((making / rel).parent_path(), ec);
+    fs::create_hard_link(out_ / rel, making / rel, ec);
+    if (ec) {  // a file system without hard links: a copy, with its time (render's up-to-date test)
+      fs::copy_file(out_ / rel, making / rel, fs::copy_options::overwrite_existing, ec);
+      if (!ec) fs::last_write_time(making / rel, fs::last_write_time(out_ / rel), ec);
+      if (ec) {
+        say_(
+            fmt::format("build: note: the last good output cannot be kept ({}: {}); a failed "
+                        "build may leave it changed",
+                        rel.string(), ec.message()));
+        fs::remove_all(making, ec);
+        return;
+      }
+    }
+  }
+  fs::rename(making, kept_, ec);
+  active_ = !ec;
+}
+
+LastGoodOutput::~LastGoodOutput() {
+  try {
+    if (active_ && restore())
+      say_(
+          "build: the output folder is back to its last good build (this run's logs are in "
+          "logs/)");
+  } catch (...) {
+  }
+}
+
+void LastGoodOutput::commit() {
+  std::error_code ec;
+  fs::remove_all(kept_, ec);
+  active_ = false;
+}
+
+bool LastGoodOutput::restore() {
+  if (!active_) return false;
+  active_ = false;
+  std::error_code ec;
+  const std::vector<fs::path> kept = files_under(kept_);
+  const std::set<fs::path> keep(kept.begin(), kept.end());
+  // What this run made and the good output did not have goes; then the good files come back.
+  std::set<fs::path> dirs;
+  for (const fs::path& rel : files_under(out_)) {
+    if (!keep.count(rel)) fs::remove(out_ / rel, ec);
+    for (fs::path d = rel.parent_path(); !d.empty(); d = d.parent_path()) dirs.insert(d);
+  }
+  for (const fs::path& rel : kept) {
+    fs::create_directories((out_ / rel).parent_path(), ec);
+    fs::rename(kept_ / rel, out_ / rel, ec);
+  }
+  for (auto d = dirs.rbegin(); d != dirs.rend(); ++d)
+    if (!fs::exists(kept_ / *d) && fs::is_empty(out_ / *d, ec)) fs::remove(out_ / *d, ec);
+  fs::remove_all(kept_, ec);
+  return true;
+}
+
+}  // namespace sherd
