@@ -204,13 +204,17 @@ int main(int argc, char** argv) {
       out_dir = config.output();
       return sherd::run_reprint(config, reprint_piece, sherd::RunFlags{}) ? 0 : 1;
     }
-    // `sherd print OUT`: an output folder stands for its own resolved puzzle.json.
+    // `sherd verify OUT`: an output folder stands for its own resolved puzzle.json,
+    // and OUT/puzzle.json for that folder wherever it was moved (its "output" says
+    // where it was made).
     auto overrides = overrides_of(o);
-    if ((chosen->name == std::string("print") || chosen->name == std::string("viewer")) &&
-        std::filesystem::is_directory(o.config)) {
-      if (!o.output) overrides.emplace_back("output", nlohmann::json(o.config).dump());
+    if (std::filesystem::is_directory(o.config))
       o.config = (std::filesystem::path(o.config) / "puzzle.json").string();
-    }
+    if (const auto folder = std::filesystem::path(o.config).parent_path();
+        !o.output && std::filesystem::exists(folder / "mesh" / "report.json") &&
+        std::filesystem::path(o.config).filename() == "puzzle.json")
+      overrides.emplace_back("output",
+                             nlohmann::json(folder.empty() ? "." : folder.string()).dump());
     sherd::Config config = sherd::load_config(o.config, overrides);
     if (o.preview && !o.output)  // a preview never overwrites the full-resolution puzzle
       config.values["output"] = config.at("output").get<std::string>() + "-preview";

@@ -1,5 +1,10 @@
 // `sherd verify`: checks every STL and writes manifest.json.
+#include <array>
 #include <cmath>
+#include <cstdio>
+#include <map>
+#include <optional>
+#include <sstream>
 
 #include "sherd/base/checksum.h"
 #include "sherd/fracture/pattern_io.h"
@@ -55,6 +60,116 @@ json core_json(const CoreCheck& c) {
   return entry;
 }
 
+// The outline a piece's .scad gives now (its pN = [x, y, z]; points, in the
+// order of its `outline = [...]` line), as unit vectors; empty when the file
+// has no outline sherd can read.
+std::vector<Vec3> scad_outline(const fs::path& scad) {
+  std::ifstream in(scad);
+  std::map<std::string, Vec3> points;
+  std::vector<std::string> order;
+  for (std::string line; std::getline(in, line);) {
+    int k = 0;
+    Vec3 v;
+    char end = 0;
+    if (std::sscanf(line.c_str(), " p%d = [ %lf , %lf , %lf ] %c", &k, &v.x, &v.y, &v.z, &end) ==
+            5 &&
+        end == ';') {
+      points[fmt::format("p{}", k)] = v;
+    } else if (const auto at = line.find("outline = [");
+               at != std::string::npos && line.find_first_not_of(" ") == at) {
+      const auto close = line.find(']', at);
+      if (close == std::string::npos) return {};
+      std::stringstream names(line.substr(at + 11, close - at - 11));
+      for (std::string n; std::getline(names, n, ',');) {
+        n.erase(0, n.find_first_not_of(" "));
+        n.erase(n.find_last_not_of(" ") + 1);
+        order.push_back(n);
+      }
+    }
+  }
+  std::vector<Vec3> outline;
+  for (const auto& n : order) {
+    const auto it = points.find(n);
+    if (it == points.end() || norm(it->second) < 1e-9) return {};
+    outline.push_back(normalized(it->second));
+  }
+  return outline.size() >= 3 ? outline : std::vector<Vec3>{};
+}
+
+// What the .scad files say now, for the README's "Editing a piece by hand":
+// each piece is checked against the outline its .scad has (a point moved by
+// hand in every piece that shares it moves their common boundary), and a point
+// moved in some of the pieces that share it but not in the others (a gap or an
+// overlap between neighbours) is a problem of each of them. Returns the plan
+// with the edited outlines, and the problems by piece.
+Plan with_edited_outlines(const Layout& out, const Plan& plan,
+                          std::vector<std::vector<std::string>>& problems) {
+  constexpr double kSame = 1e-6;  // the .scad's 9 digits are far closer
+  Plan edited = plan;
+  const std::size_t n = plan.pieces.size();
+  problems.assign(n, {});
+  std::vector<bool> same_count(n, false);
+  for (std::size_t i = 0; i < n; ++i) {
+    const PlannedPiece& p = plan.pieces[i];
+    if (!p.holds_material || !fs::exists(out.scad(p.name))) continue;
+    std::vector<Vec3> now = scad_outline(out.scad(p.name));
+    if (now.empty()) continue;
+    same_count[i] = now.size() == p.outline.size();
+    bool moved = !same_count[i];
+    for (std::size_t j = 0; !moved && j < now.size(); ++j)
+      moved = norm(now[j] - p.outline[j]) > kSame;
+    if (moved) edited.pieces[i].outline = std::move(now);
+  }
+  // Where piece i has the plan's point P now (nullopt: moved, to where is not known).
+  auto where = [&](std::size_t i, std::size_t j) -> std::optional<Vec3> {
+    const Vec3& at = plan.pieces[i].outline[j];
+    if (same_count[i] || edited.pieces[i].outline.size() == plan.pieces[i].outline.size())
+      return edited.pieces[i].outline[j];
+    for (const Vec3& q : edited.pieces[i].outline)
+      if (norm(q - at) <= kSame) return q;
+    return std::nullopt;
+  };
+  // The pieces that share each point of the plan.
+  struct Corner {
+    std::size_t piece, index;
+  };
+  std::map<std::array<long long, 3>, std::vector<Corner>> shared;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!plan.pieces[i].holds_material) continue;
+    for (std::size_t j = 0; j < plan.pieces[i].outline.size(); ++j) {
+      const Vec3& v = plan.pieces[i].outline[j];
+      shared[{std::llround(v.x * 1e7), std::llround(v.y * 1e7), std::llround(v.z * 1e7)}].push_back(
+          {i, j});
+    }
+  }
+  for (const auto& [key, corners] : shared) {
+    if (corners.size() < 2) continue;
+    std::vector<std::optional<Vec3>> at;
+    for (const Corner& k : corners) at.push_back(where(k.piece, k.index));
+    bool agree = true;
+    for (std::size_t a = 1; a < at.size() && agree; ++a)
+      agree = at[a].has_value() == at[0].has_value() && (!at[a] || norm(*at[a] - *at[0]) <= kSame);
+    if (agree) continue;
+    std::vector<std::string> moved, kept;
+    for (std::size_t a = 0; a < corners.size(); ++a) {
+      const PlannedPiece& p = plan.pieces[corners[a].piece];
+      const bool was_moved = !at[a] || norm(*at[a] - p.outline[corners[a].index]) > kSame;
+      (was_moved ? moved : kept).push_back(fmt::format("{} (p{})", p.name, corners[a].index));
+    }
+    const std::string line = fmt::format(
+        "an outline point its neighbours share is not where they have it: moved by hand in {}{}; "
+        "move it the same in every piece that shares it (scad/piece_NN.scad), then make",
+        fmt::join(moved, ", "),
+        kept.empty() ? std::string(" to different places")
+                     : fmt::format(", not in {}", fmt::join(kept, ", ")));
+    for (const Corner& k : corners)
+      if (std::find(problems[k.piece].begin(), problems[k.piece].end(), line) ==
+          problems[k.piece].end())
+        problems[k.piece].push_back(line);
+  }
+  return edited;
+}
+
 }  // namespace
 
 // The sheet staff assemble from: map, base pieces, magnets per piece, polarity.
@@ -94,8 +209,10 @@ bool run_verify(const Config& c, const RunFlags& flags) {
   opt.min_size_across = c.at("search.min_size_across").get<double>();
   opt.scad_of = [&](const std::string& name) { return out.scad(name); };
   opt.core_surface = out.mesh_dir() / "core_surface.stl";
+  std::vector<std::vector<std::string>> outline_problems;
+  const Plan as_edited = with_edited_outlines(out, plan, outline_problems);
   const PuzzleCheck check = check_puzzle(
-      plan, read_pattern_json(out.pattern_json()), read_mesh(out.shell()),
+      as_edited, read_pattern_json(out.pattern_json()), read_mesh(out.shell()),
       [&](const std::string& name) { return out.stl(name); }, core_targets(out), opt);
   const VerifyReport& report = check.report;
 
@@ -130,7 +247,9 @@ bool run_verify(const Config& c, const RunFlags& flags) {
     }
     pm["magnets"] = magnets_json(v.magnets);
     pm["print"] = v.print;
-    for (const auto& problem : v.problems) {
+    std::vector<std::string> problems = outline_problems[i];
+    problems.insert(problems.end(), v.problems.begin(), v.problems.end());
+    for (const auto& problem : problems) {
       pm["ok"] = false;
       manifest["ok"] = false;
       pm["problems"].push_back(problem);
