@@ -137,3 +137,20 @@ set_tests_properties(batch.slurm-one-node-matches-local PROPERTIES SKIP_RETURN_C
 sherd_cli_error(batch-unknown-key "batch-typo/collection.json: unknown key \"variant\": use \"defaults\", \"variants\"" ${SHERD} batch ${CLI}/data/batch-typo)
 sherd_cli_error(batch-no-folder "nope-collection: no such folder; a collection is a folder of scans" ${SHERD} batch ${CLI}/data/nope-collection)
 set_tests_properties(cli.error.batch-unknown-key cli.error.batch-no-folder PROPERTIES LABELS batch)
+# Faults after a good build (issue 13), each on a copy of one good output folder
+# (cli.faults.good-build): failed, stopped and killed builds leave it intact; the
+# README's hand edit of a shared point passes verify; the folder moved elsewhere
+# renders byte-identical with its own Makefile; a reprint with another engine
+# version (issue 16.4); a real full file system (a tmpfs, skipped where it cannot be mounted).
+set(FAULT_GOOD ${CMAKE_CURRENT_BINARY_DIR}/faults-good)
+add_test(NAME cli.faults.good-build
+         COMMAND bash ${CLI}/fault_fixture.sh ${SHERD} ${PROJECT_SOURCE_DIR}/examples/saltdean-urn/puzzle.json ${FAULT_GOOD})
+set_tests_properties(cli.faults.good-build PROPERTIES FIXTURES_SETUP fault_good TIMEOUT 900)
+foreach(t failed_build hand_edit moved_make reprint_engine disk_full)
+  string(REPLACE "_" "-" name ${t})
+  add_test(NAME cli.faults.${name}
+           COMMAND bash ${CLI}/${t}.sh ${SHERD} ${FAULT_GOOD} ${CMAKE_CURRENT_BINARY_DIR}/faults-${name})
+  set_tests_properties(cli.faults.${name} PROPERTIES FIXTURES_REQUIRED fault_good TIMEOUT 900 LABELS faults)
+endforeach()
+set_tests_properties(cli.faults.good-build PROPERTIES LABELS faults)
+set_tests_properties(cli.faults.disk-full PROPERTIES SKIP_RETURN_CODE 77)

@@ -35,13 +35,13 @@ PY
 read -r -a edited < <(head -n 1 "$work.edit" | cut -d' ' -f1-$(( $(wc -w < "$work.edit") - 2 )))
 first=$(awk '{print $(NF-1)}' "$work.edit")
 echo "moved a point shared by ${edited[*]}"
-make -s -C "$work" -j2 > "$work.make.log" 2>&1 || { echo "make failed"; tail "$work.make.log"; exit 1; }
+PATH="$(dirname "$sherd"):$PATH" make -s -C "$work" -j2 > "$work.make.log" 2>&1 || { echo "make failed"; tail "$work.make.log"; exit 1; }
 for p in "${edited[@]}"; do grep -q "render $p" "$work.make.log" || { echo "make did not render $p"; cat "$work.make.log"; exit 1; }; done
 log=$("$sherd" verify "$work" 2>&1) || { echo "verify failed after the documented edit:"; printf '%s\n' "$log" | grep -v " ok$"; exit 1; }
 echo "ok: the edit in all ${#edited[@]} pieces passes: $(printf '%s\n' "$log" | grep -o 'PASS.*apart')"
 # Back in one piece only: the neighbours no longer meet there.
 cp -p "$good/scad/$first.scad" "$work/scad/$first.scad" && touch "$work/scad/$first.scad"
-make -s -C "$work" -j2 > "$work.make2.log" 2>&1 || { echo "make failed"; tail "$work.make2.log"; exit 1; }
+PATH="$(dirname "$sherd"):$PATH" make -s -C "$work" -j2 > "$work.make2.log" 2>&1 || { echo "make failed"; tail "$work.make2.log"; exit 1; }
 log=$("$sherd" verify "$work" 2>&1) && { echo "verify passed a point moved in some pieces only"; exit 1; }
 named=$(printf '%s\n' "$log" | grep "outline point its neighbours share" | awk '{print $2}' | sort | tr '\n' ' ')
 want=$(printf '%s\n' "${edited[@]}" | sort | tr '\n' ' ')
