@@ -110,6 +110,7 @@ TEST_F(RenderJobs, DiskFullIsSaidInWords) {
   EXPECT_EQ(r[0].message.rfind("disk full while writing full.stl; free space on ", 0), 0u)
       << r[0].message;
   EXPECT_NE(r[0].message.find("and run again"), std::string::npos) << r[0].message;
+  EXPECT_EQ(r[0].message.find("NoError"), std::string::npos) << r[0].message;
   EXPECT_FALSE(fs::exists(jobs[0].output));
   EXPECT_EQ(r[1].status, JobStatus::Rendered) << r[1].message;  // the others go on
   EXPECT_TRUE(temp_files(dir_).empty());

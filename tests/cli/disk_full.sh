@@ -20,7 +20,7 @@ log=$("$sherd" render "$out" -j 2 2>&1); code=$?
 [ "$code" -ne 0 ] || { echo "render passed on a full disk"; printf '%s\n' "$log" | tail -3; exit 1; }
 line=$(printf '%s\n' "$log" | grep -m1 "disk full while writing [a-z_0-9]*\.stl; free space on .* and run again") \
   || { echo "no disk-full message:"; printf '%s\n' "$log" | tail -5; exit 1; }
-! printf '%s\n' "$log" | grep -q "Status: NoError" || { echo "the engine's 'Status: NoError' reached the user"; exit 1; }
+! printf '%s\n' "$log" | grep -q "Status: *NoError" || { echo "the engine's 'Status: NoError' reached the user"; exit 1; }
 left=$(find "$out" -name '*.tmp*')
 [ -z "$left" ] || { echo "half-written files left: $left"; exit 1; }
 kept=0

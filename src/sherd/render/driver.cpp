@@ -248,9 +248,9 @@ void Batch::finish(Slot& slot, JobStatus status, int wait_status, std::string wh
     }
   }
   if (r.status == JobStatus::Failed && disk_full(j.output.parent_path(), slot.output))
-    why = fmt::format("disk full while writing {}; free space on {} and run again ({})",
-                      j.output.filename().string(), fs::absolute(j.output.parent_path()).string(),
-                      why);
+    // The engine's own words add nothing (the wasm engine's are "Status: NoError").
+    why = fmt::format("disk full while writing {}; free space on {} and run again",
+                      j.output.filename().string(), fs::absolute(j.output.parent_path()).string());
   r.message = r.status == JobStatus::Rendered ? "" : why;
   remove_temp_files(temp);
   write_log(slot, r);
