@@ -14,6 +14,7 @@
 #include "sherd/fracture/pattern.h"
 #include "sherd/pipeline/commands.h"
 #include "sherd/pipeline/config.h"
+#include "sherd/pipeline/last_good.h"
 #include "sherd/pipeline/pipeline.h"
 #include "sherd/pipeline/run_lock.h"
 
@@ -220,6 +221,8 @@ int main(int argc, char** argv) {
       config.values["output"] = config.at("output").get<std::string>() + "-preview";
     out_dir = config.output();
     const sherd::RunLock lock(out_dir);  // one run per output folder at a time
+    sherd::LastGoodOutput::put_back_after_dead_build(
+        out_dir, [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); });
     sherd::RunFlags flags;
     flags.force = o.force;
     flags.allow_empty = o.allow_empty;

@@ -42,5 +42,17 @@ sleep 0.5; kill -KILL $pid; wait $pid 2>/dev/null
 "$sherd" "${args[@]}" --openscad "$root/tests/fake-openscad/fake-engine.sh" > "$work.log4" 2>&1
 grep -q "stopped before it finished: its last good output is put back first" "$work.log4" || { echo "3: the next build did not put the files back"; head "$work.log4"; exit 1; }
 same "SIGKILL"
+# 4. Stopped while preparing (SIGTERM: a script's background job ignores SIGINT; sherd
+# stops at once before render): the next command into the folder, here verify, puts
+# the files back first.
+"$sherd" "${args[@]}" --openscad "$root/tests/fake-openscad/fake-engine.sh" > "$work.log5" 2>&1 &
+pid=$!
+for _ in $(seq 600); do grep -q "^prepare:" "$work.log5" 2>/dev/null && break; sleep 0.02; done
+kill -TERM $pid; wait $pid; code=$?
+[ "$code" -eq 143 ] || { echo "4: expected exit 143 after SIGTERM in prepare, got $code"; tail -3 "$work.log5"; exit 1; }
+! grep -q "^render:" "$work.log5" || { echo "4: the build went on to render"; exit 1; }
 log=$("$sherd" verify "$work" 2>&1) || { echo "verify fails on the restored output:"; printf '%s\n' "$log" | tail -3; exit 1; }
-echo "ok: failed verify, Ctrl-C and SIGKILL each left the good output byte-identical; $(printf '%s\n' "$log" | grep -o 'PASS.*apart')"
+printf '%s\n' "$log" | grep -q "stopped before it finished: its last good output is put back first" \
+  || { echo "4: verify did not put the good output back first"; printf '%s\n' "$log" | head -3; exit 1; }
+same "SIGTERM in prepare, then verify"
+echo "ok: failed verify, Ctrl-C in render, SIGTERM in prepare and SIGKILL each left the good output byte-identical; $(printf '%s\n' "$log" | grep -o 'PASS.*apart')"

@@ -45,18 +45,27 @@ bool outside_rollback(const fs::path& rel) {
   return first == "logs" && rel.extension() == ".log";
 }
 
+bool LastGoodOutput::put_back_after_dead_build(const fs::path& out, const Say& say) {
+  std::error_code ec;
+  fs::remove_all(out / (std::string(kKept) + ".new"), ec);
+  if (!fs::is_directory(out / kKept)) return false;
+  LastGoodOutput left(out, say, nullptr);
+  left.active_ = true;
+  if (!left.restore()) return false;
+  say(
+      fmt::format("sherd: an earlier build into {} stopped before it finished: its last good "
+                  "output is put back first",
+                  out.string()));
+  return true;
+}
+
+LastGoodOutput::LastGoodOutput(const fs::path& out, Say say, std::nullptr_t)
+    : out_(out), kept_(out / kKept), say_(std::move(say)) {}
+
 LastGoodOutput::LastGoodOutput(const fs::path& out, Say say)
     : out_(out), kept_(out / kKept), say_(std::move(say)) {
   std::error_code ec;
-  if (fs::is_directory(kept_)) {
-    active_ = true;
-    if (restore())
-      say_(
-          fmt::format("build: an earlier build into {} stopped before it finished: its last "
-                      "good output is put back first",
-                      out_.string()));
-  }
-  fs::remove_all(out_ / (std::string(kKept) + ".new"), ec);
+  put_back_after_dead_build(out_, say_);
   if (!passed(out_ / "manifest.json")) return;
   // Links made under a temporary name and renamed: a build that dies while
   // they are made leaves no half set that would be put back.

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstddef>
 #include <filesystem>
 #include <functional>
 #include <string>
@@ -25,12 +26,18 @@ class LastGoodOutput {
   LastGoodOutput(const LastGoodOutput&) = delete;
   LastGoodOutput& operator=(const LastGoodOutput&) = delete;
 
+  //! What a build that died left kept (OUT/.sherd-last-good/, and no run
+  //! holds the folder's lock: call with it held) is put back; true when there
+  //! was any. Every command that takes the lock does this first.
+  static bool put_back_after_dead_build(const std::filesystem::path& out, const Say& say);
+
   //! The new output passed: the kept files are let go.
   void commit();
   //! Puts the kept files back now; true when there were any.
   bool restore();
 
  private:
+  LastGoodOutput(const std::filesystem::path& out, Say say, std::nullptr_t);  // keeps nothing
   std::filesystem::path out_, kept_;
   Say say_;
   bool active_ = false;
