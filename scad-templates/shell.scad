@@ -53,10 +53,13 @@ module sherd_core(core, spindle_d, size, frame = undef, bottom_z = undef, holes 
   }
 }
 
-// The wedge between the vertical half-planes at angles a0 < a1 (degrees) through the z axis.
-module sherd_wedge(a0, a1, size) {
+// The wedge between the vertical half-planes at angles a0 < a1 (degrees) through the z axis,
+// from z0 to z1 (undef: beyond the model).
+module sherd_wedge(a0, a1, size, z0 = undef, z1 = undef) {
   n = max(2, ceil((a1 - a0) / 10));
-  translate([0, 0, -2 * size]) linear_extrude(height = 4 * size)
+  lo = is_undef(z0) ? -2 * size : z0;
+  hi = is_undef(z1) ? 2 * size : z1;
+  translate([0, 0, lo]) linear_extrude(height = hi - lo)
     polygon(concat([[0, 0]], [for (i = [0 : n]) 2 * size * [cos(a0 + (a1 - a0) * i / n), sin(a0 + (a1 - a0) * i / n)]]));
 }
 
@@ -71,17 +74,23 @@ module sherd_pin_holes(a, sites, d, len) {
 // Section k of K (the wedge from 360 k / K to 360 (k + 1) / K degrees) with
 // the pin holes of both cut faces, laid on its first cut face (z = 0) for
 // printing. sites[j] holds the pin sites of the face at 360 j / K degrees.
+// A tier of the wedge (a core too tall for the bed) lies between the horizontal
+// cuts z0 and z1 (undef: the core's end), with vertical pin holes at the [x, y]
+// of pins0 and pins1 reaching len / 2 into the tier below and above.
 module sherd_core_section(core, k, K, spindle_d, size, sites, pin_d, pin_len, frame = undef, bottom_z = undef,
-                          holes = [], fused = [], outer = undef, grooves = [], hole_sides = 32) {
+                          holes = [], fused = [], outer = undef, grooves = [], hole_sides = 32,
+                          z0 = undef, z1 = undef, pins0 = [], pins1 = []) {
   a0 = 360 * k / K;
   a1 = 360 * (k + 1) / K;
   rotate([90, 0, 0]) rotate([0, 0, -a0])
     difference() {
       intersection() {
         sherd_core(core, spindle_d, size, frame, bottom_z, holes, fused, outer, grooves, hole_sides);
-        sherd_wedge(a0, a1, size);
+        sherd_wedge(a0, a1, size, z0, z1);
       }
       sherd_pin_holes(a0, sites[k], pin_d, pin_len);
       sherd_pin_holes(a1, sites[(k + 1) % K], pin_d, pin_len);
+      for (p = pins0) translate([p[0], p[1], z0]) cylinder(d = pin_d, h = pin_len, center = true, $fn = 24);
+      for (p = pins1) translate([p[0], p[1], z1]) cylinder(d = pin_d, h = pin_len, center = true, $fn = 24);
     }
 }

@@ -88,6 +88,15 @@ std::vector<ConfigKey> make_keys() {
       {"core.sections", 4,
        "Printable core sections, split by vertical planes through the axis (paper: 4).",
        whole(1, 32)},
+      {"core.tiers", kAuto,
+       "Horizontal tiers of every core section, pinned like the vertical cuts: \"auto\" (the "
+       "fewest whose sections fit print.bed: 2 for the 300 mm urn on a 250 x 210 x 210 mm bed) "
+       "or a number (1: sections of the core's whole height, as the paper printed them).",
+       [] {
+         KeyRule r = whole(1, 64);
+         r.words = {"auto"};
+         return r;
+       }()},
       {"core.pin_diameter", 5.0, "Alignment-pin hole diameter on the section faces, mm.",
        number(0, 100, true, " mm")},
       {"core.pin_length", 16.0, "Alignment-pin hole length across a cut, mm.",
@@ -190,20 +199,24 @@ std::vector<ConfigKey> make_keys() {
        custom([](const json& v) { return v.is_string(); }, "must be a file name")},
       {"magnets.paper_construction", false,
        "Make holes as the paper did (cylinder from O ∩ piece, moved inwards).", flag()},
-      {"base.pieces", 0,
-       "Fixed base: a number K (the K lowest pieces; paper: 7 of 16) or a list of piece numbers.",
+      {"base.pieces", kAuto,
+       "Fixed base, pieces without magnets that the others build on: \"auto\" (the lowest 7 of "
+       "16 as in the paper, round(7 N / 16) of N), a number K (the K lowest pieces; 0 = none) or "
+       "a list of piece numbers.",
        custom(
            [](const json& v) {
-             return (v.is_number_integer() && v.get<int>() >= 0) ||
+             return v == kAuto || (v.is_number_integer() && v.get<int>() >= 0) ||
                     (v.is_array() && std::all_of(v.begin(), v.end(), [](const json& x) {
                        return x.is_number_integer();
                      }));
            },
-           "must be a count (e.g. 7) or a list of piece numbers (e.g. [1, 2, 5])")},
+           "must be \"auto\", a count (e.g. 7) or a list of piece numbers (e.g. [1, 2, 5])")},
       {"base.fuse", false,
        "Fuse the base pieces to the core (else they print separately, to glue).", flag()},
       {"finish.engrave", true, "Engrave each piece's number on its inner face.", flag()},
-      {"finish.guide_lines", false, "Shallow grooves on the core tracing every fragment outline.",
+      {"finish.guide_lines", true,
+       "Shallow grooves on the core tracing every fragment outline: the paper's assembly clues "
+       "(false: a plain core).",
        flag()},
       {"render.engine", "auto", "OpenSCAD engine: auto, manifold or cgal.",
        choice({"auto", "manifold", "cgal"})},

@@ -29,8 +29,10 @@ PlanOptions plan_options(const Config& c) {
   const nlohmann::json& base = c.at("base.pieces");
   if (base.is_array())
     o.base.numbers = base.get<std::vector<int>>();
-  else
+  else if (base.is_number())
     o.base.count = base.get<int>();
+  else
+    o.base.count = kBaseAuto;
   o.base.fuse_to_core = c.at("base.fuse").get<bool>();
   o.magnets = c.at("magnets.enabled").get<bool>();
   o.magnet = magnet_options(c);
@@ -48,6 +50,10 @@ CoreOptions core_options(const Config& c) {
   core.pin_length = c.at("core.pin_length").get<double>();
   if (c.at("core.flat_bottom").is_number())
     core.flat_bottom_z = c.at("core.flat_bottom").get<double>();
+  core.tiers = c.at("core.tiers").is_number() ? c.at("core.tiers").get<int>() : 0;  // 0: auto
+  const nlohmann::json& bed = c.at("print.bed");
+  core.bed = {bed[0].get<double>(), bed[1].get<double>(), bed[2].get<double>()};
+  core.bed_margin = c.at("print.margin").get<double>();
   return core;
 }
 

@@ -473,8 +473,9 @@ void run_scad(const Config& c, const RunFlags& flags) {
     mk.targets.push_back(p->name);
   }
   mk.shared_inputs = shared_inputs();
+  std::vector<std::string> core_notes;
   if (!core_targets(out).empty())
-    for (const auto& t : write_core_scad(c, out, plan)) {
+    for (const auto& t : write_core_scad(c, out, plan, &core_notes)) {
       mk.targets.push_back(t);
       if (c.at("base.fuse").get<bool>())
         mk.target_inputs.push_back({t, {"mesh/outer.stl"}});  // the fused solid
@@ -492,6 +493,7 @@ void run_scad(const Config& c, const RunFlags& flags) {
     say(flags, fmt::format("scad: warning: {}", e.what()));
   }
   write_text_atomic(out.makefile(), output_makefile(mk));
+  for (const auto& n : core_notes) say(flags, "scad: note: " + n);
   say(flags,
       fmt::format("scad: {} pieces in {} (render without sherd: make -C {} -j2)", mk.targets.size(),
                   out.scad_dir().string(), shell_quote(out.root.string())));

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <map>
 #include <mutex>
+#include <numbers>
 
 #include "sherd/base/errors.h"
 #include "sherd/mesh/raycast.h"
@@ -59,7 +60,18 @@ void write_core_layout(const Layout& out, const CoreLayout& l) {
     for (const auto& s : face) f.push_back({s.radius, s.z});
     sites.push_back(f);
   }
-  json j = {{"size", l.size}, {"sites", sites}};
+  json cuts = json::array();
+  for (const TierCut& cut : l.cuts) {
+    json per_wedge = json::array();
+    for (const auto& w : cut.sites) {
+      json pins = json::array();
+      for (const auto& xy : w) pins.push_back({xy[0], xy[1]});
+      per_wedge.push_back(pins);
+    }
+    cuts.push_back({{"z", cut.z}, {"sites", per_wedge}});
+  }
+  json j = {{"size", l.size}, {"sites", sites},  {"tiers", l.tiers},
+            {"z_min", l.z_min}, {"z_max", l.z_max}, {"tier_cuts", cuts}};
   if (l.mouth) {
     json pts = json::array();
     for (const auto& p : l.mouth->points) pts.push_back(vec_json(p));
@@ -84,6 +96,19 @@ CoreLayout read_core_layout(const Layout& out) {
     for (const auto& s : f) face.push_back({s.at(0).get<double>(), s.at(1).get<double>()});
     l.sites.push_back(face);
   }
+  l.tiers = j.value("tiers", 1);
+  l.z_min = j.value("z_min", 0.0);
+  l.z_max = j.value("z_max", 0.0);
+  for (const auto& cj : j.value("tier_cuts", json::array())) {
+    TierCut cut;
+    cut.z = cj.at("z").get<double>();
+    for (const auto& w : cj.at("sites")) {
+      std::vector<std::array<double, 2>> pins;
+      for (const auto& xy : w) pins.push_back({xy.at(0).get<double>(), xy.at(1).get<double>()});
+      cut.sites.push_back(pins);
+    }
+    l.cuts.push_back(cut);
+  }
   if (j.contains("mouth")) {
     MouthLoop m;
     for (const auto& p : j["mouth"].at("points")) m.points.push_back(json_vec(p));
@@ -95,9 +120,18 @@ CoreLayout read_core_layout(const Layout& out) {
   return l;
 }
 
+// core_section_1 ... core_section_{K T}: wedge k of tier t is number t K + k + 1.
+std::vector<std::string> section_names(const CoreOptions& core, int tiers) {
+  std::vector<std::string> names;
+  for (int n = 0; core.sections > 1 && n < core.sections * std::max(1, tiers); ++n)
+    names.push_back(fmt::format("core_section_{}", n + 1));
+  return names;
+}
+
 }  // namespace
 
-std::vector<std::string> write_core_scad(const Config& c, const Layout& out, const Plan& plan) {
+std::vector<std::string> write_core_scad(const Config& c, const Layout& out, const Plan& plan,
+                                         std::vector<std::string>* notes) {
   CoreOptions core = core_options(c);
   CoreLayout layout = read_core_layout(out);
   MagnetOptions mopt = magnet_options(c);
@@ -114,18 +148,30 @@ std::vector<std::string> write_core_scad(const Config& c, const Layout& out, con
   if (c.at("base.fuse").get<bool>())
     for (const auto& p : plan.pieces)
       if (p.base && p.holds_material) cuts.fused.push_back(sector_mesh(p.sector));
-  if (c.at("finish.guide_lines").get<bool>()) {
-    Bvh core_bvh = build_bvh(read_mesh(out.mesh_dir() / "core_surface.stl"));
-    cuts.grooves = guide_line_grooves(outlines, core_bvh, {});
+  const bool guide_lines = c.at("finish.guide_lines").get<bool>();
+  const bool tiered = core.sections > 1 && layout.tiers > 1;
+  TriMesh core_surface;
+  if (guide_lines || tiered) core_surface = read_mesh(out.mesh_dir() / "core_surface.stl");
+  if (guide_lines) cuts.grooves = guide_line_grooves(outlines, build_bvh(core_surface), {});
+  if (tiered) {
+    // The tier cuts keep clear of the core's magnet holes, now that they are planned.
+    std::vector<Keepout> holes;
+    for (const HoleCylinder& h : cuts.magnet_holes)
+      holes.push_back({h.origin + h.axis * h.r0, h.origin + h.axis * h.r1,
+                       h.radius / std::cos(std::numbers::pi / std::max(3, mopt.sides))});
+    std::vector<std::string> cut_notes;
+    layout.cuts = core_tier_cuts(core_surface, layout, core, holes, cut_notes);
+    if (notes) notes->insert(notes->end(), cut_notes.begin(), cut_notes.end());
+    write_core_layout(out, layout);
   }
   ShellScadPaths paths;
   std::vector<std::string> stems{"core"};
   write_text_atomic(out.scad("core"), core_scad(paths, layout, cuts, core));
-  if (core.sections > 1)
-    for (int k = 0; k < core.sections; ++k) {
-      stems.push_back(fmt::format("core_section_{}", k + 1));
-      write_text_atomic(out.scad(stems.back()), core_section_scad(k, paths, layout, cuts, core));
-    }
+  for (const std::string& name : section_names(core, layout.tiers)) stems.push_back(name);
+  for (int t = 0; core.sections > 1 && t < layout.tiers; ++t)
+    for (int k = 0; k < core.sections; ++k)
+      write_text_atomic(out.scad(stems[static_cast<std::size_t>(1 + t * core.sections + k)]),
+                        core_section_scad(k, paths, layout, cuts, core, t));
   return stems;
 }
 
@@ -141,10 +187,15 @@ std::vector<std::string> write_core_inputs(const Config& c, const ShellSurfaces&
           fmt::format("no room for alignment pins on core cut face {} (core.pin_length {} mm, "
                       "core.pin_diameter {} mm): those sections align on the spindle only",
                       j, core.pin_length, core.pin_diameter));
+  if (core.sections > 1 && layout.tiers > 1)
+    notes.push_back(fmt::format(
+        "the core is {:.0f} mm tall, more than fits print.bed [{}, {}, {}] lying flat: each of "
+        "its {} sections is cut across in {} tiers ({} printed sections; core.tiers)",
+        layout.z_max - layout.z_min, core.bed[0], core.bed[1], core.bed[2], core.sections,
+        layout.tiers, core.sections * layout.tiers));
   write_core_layout(out, layout);
   std::vector<std::string> targets{"core"};
-  for (int k = 0; core.sections > 1 && k < core.sections; ++k)
-    targets.push_back(fmt::format("core_section_{}", k + 1));
+  for (const std::string& name : section_names(core, layout.tiers)) targets.push_back(name);
   std::filesystem::create_directories(out.scad_dir());
   write_text_atomic(out.scad("shell_lib"), shell_library_scad());
   write_text_atomic(out.scad("puzzle"), puzzle_library_scad());  // shell_lib uses its sherd_hole

@@ -35,9 +35,12 @@ std::vector<std::string> write_core_inputs(const Config& config, const ShellSurf
                                            const Layout& out, std::vector<std::string>& notes);
 
 //! scad/core.scad and scad/core_section_K.scad, with the core's magnet holes,
-//! fused base pieces and guide-line grooves of the plan; the stems written.
+//! fused base pieces and guide-line grooves of the plan, and the tier cuts clear of
+//! its magnet holes (mesh/core_layout.json); the stems written. `notes` receives a
+//! tier cut that could not keep clear.
 struct Plan;
-std::vector<std::string> write_core_scad(const Config& config, const Layout& out, const Plan& plan);
+std::vector<std::string> write_core_scad(const Config& config, const Layout& out, const Plan& plan,
+                                         std::vector<std::string>* notes = nullptr);
 
 //! The engine the configuration asks for (render.engine, render.openscad).
 struct Engine;

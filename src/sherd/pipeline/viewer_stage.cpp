@@ -66,7 +66,6 @@ ViewerScene scene_of(const Config& c, const Layout& out) {
   for (const json& cj : core_list)
     (cj.at("name").get<std::string>().find("section") != std::string::npos ? sections : core)
         .push_back(&cj);
-  const int section_count = static_cast<int>(sections.size());
   for (const json* cj : sections.empty() ? core : sections) {
     ViewerPart part;
     part.name = cj->at("name").get<std::string>();
@@ -80,7 +79,9 @@ ViewerScene scene_of(const Config& c, const Layout& out) {
       if (digits.empty())
         throw InputError(fmt::format("{}: core part {} has no section number",
                                      out.manifest().string(), part.name));
-      place_section(part.mesh, std::stoi(digits) - 1, section_count);
+      // Section n is wedge (n - 1) mod K of its tier (core_section_scad); the tiers keep their z.
+      const int wedges = c.at("core.sections").get<int>();
+      place_section(part.mesh, (std::stoi(digits) - 1) % std::max(1, wedges), wedges);
     }
     scene.parts.push_back(std::move(part));
   }

@@ -3,12 +3,17 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <numeric>
 
 #include "sherd/base/errors.h"
 
 namespace sherd {
+
+int auto_base_count(int pieces) {
+  return static_cast<int>(std::lround(7.0 * pieces / 16.0));
+}
 
 std::vector<int> pick_base_pieces(const Pattern& pattern, const BaseOptions& opt) {
   const int n = static_cast<int>(pattern.fragments.size());
@@ -25,9 +30,10 @@ std::vector<int> pick_base_pieces(const Pattern& pattern, const BaseOptions& opt
     std::sort(out.begin(), out.end());
     return out;
   }
-  if (opt.count < 0 || opt.count > n)
+  const int count = opt.count == kBaseAuto ? auto_base_count(n) : opt.count;
+  if (count < 0 || count > n)
     throw ConfigError(
-        fmt::format("base.pieces is {}; it must be between 0 and the {} pieces", opt.count, n));
+        fmt::format("base.pieces is {}; it must be between 0 and the {} pieces", count, n));
   std::vector<int> order(static_cast<std::size_t>(n));
   std::iota(order.begin(), order.end(), 0);
   auto lowest_vertex = [&](int i) {
@@ -42,7 +48,7 @@ std::vector<int> pick_base_pieces(const Pattern& pattern, const BaseOptions& opt
     if (za != zb) return za < zb;
     return lowest_vertex(a) < lowest_vertex(b);
   });
-  out.assign(order.begin(), order.begin() + opt.count);
+  out.assign(order.begin(), order.begin() + count);
   std::sort(out.begin(), out.end());
   return out;
 }

@@ -76,7 +76,7 @@ std::string core_scad(const ShellScadPaths& paths, const CoreLayout& layout, con
 }
 
 std::string core_section_scad(int k, const ShellScadPaths& paths, const CoreLayout& layout,
-                              const CoreCuts& cuts, const CoreOptions& opt) {
+                              const CoreCuts& cuts, const CoreOptions& opt, int tier) {
   check_core_options(opt);
   if (k < 0 || k >= opt.sections)
     throw ConfigError(
@@ -84,13 +84,39 @@ std::string core_section_scad(int k, const ShellScadPaths& paths, const CoreLayo
   if (static_cast<int>(layout.sites.size()) != opt.sections)
     throw ConfigError(
         "core layout and core.sections disagree; call core_layout with the same options");
-  return header(paths,
-                fmt::format("Core section {} of {}, lying on its first cut face", k, opt.sections)
-                    .c_str()) +
-         "sherd_core_section(" + scad_string_literal(paths.core) + ", k = " + std::to_string(k) +
-         ", K = " + std::to_string(opt.sections) + ", " + core_arguments(paths, layout, cuts, opt) +
-         ",\n  sites = " + sites_list(layout) + ",\n  pin_d = " + scad_number(opt.pin_diameter) +
-         ", pin_len = " + scad_number(opt.pin_length) + ");\n";
+  const int tiers = std::max(1, layout.tiers);
+  if (tier < 0 || tier >= tiers)
+    throw ConfigError(fmt::format("core tier {} does not exist: the core has {}", tier, tiers));
+  if (tiers > 1 && static_cast<int>(layout.cuts.size()) != tiers - 1)
+    throw ConfigError("the core layout has no tier cuts yet; call core_tier_cuts first");
+  std::string what =
+      tiers > 1 ? fmt::format("Core section {} of {}: wedge {} of {}, tier {} of {} from the "
+                              "bottom, lying on its first cut face",
+                              tier * opt.sections + k + 1, tiers * opt.sections, k + 1,
+                              opt.sections, tier + 1, tiers)
+                : fmt::format("Core section {} of {}, lying on its first cut face", k + 1,
+                              opt.sections);
+  std::string tier_args;
+  auto pins = [&](const TierCut& cut) {
+    std::string list = "[";
+    const auto& sites = cut.sites.at(static_cast<std::size_t>(k));
+    for (std::size_t i = 0; i < sites.size(); ++i)
+      list += (i ? ", [" : "[") + scad_number(sites[i][0]) + ", " + scad_number(sites[i][1]) + "]";
+    return list + "]";
+  };
+  if (tier > 0) {
+    const TierCut& below = layout.cuts[static_cast<std::size_t>(tier - 1)];
+    tier_args += ",\n  z0 = " + scad_number(below.z) + ", pins0 = " + pins(below);
+  }
+  if (tier < tiers - 1) {
+    const TierCut& above = layout.cuts[static_cast<std::size_t>(tier)];
+    tier_args += ",\n  z1 = " + scad_number(above.z) + ", pins1 = " + pins(above);
+  }
+  return header(paths, what.c_str()) + "sherd_core_section(" + scad_string_literal(paths.core) +
+         ", k = " + std::to_string(k) + ", K = " + std::to_string(opt.sections) + ", " +
+         core_arguments(paths, layout, cuts, opt) + ",\n  sites = " + sites_list(layout) +
+         ",\n  pin_d = " + scad_number(opt.pin_diameter) +
+         ", pin_len = " + scad_number(opt.pin_length) + tier_args + ");\n";
 }
 
 }  // namespace sherd

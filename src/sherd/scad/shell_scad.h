@@ -37,9 +37,11 @@ std::string shell_scad(const ShellScadPaths& paths);
 std::string core_scad(const ShellScadPaths& paths, const CoreLayout& layout, const CoreCuts& cuts,
                       const CoreOptions& opt);
 
-//! scad/core_section_<k>.scad, k in [0, K): one wedge of the core with pin
-//! holes on both cut faces, laid on its first cut face (z = 0).
+//! scad/core_section_<n>.scad, n = tier K + k + 1 for wedge k in [0, K) and tier in
+//! [0, layout.tiers): one wedge of the core (between the tier cuts layout.cuts, from
+//! the bottom) with pin holes on all its cut faces, laid on its first vertical cut
+//! face (z = 0).
 std::string core_section_scad(int k, const ShellScadPaths& paths, const CoreLayout& layout,
-                              const CoreCuts& cuts, const CoreOptions& opt);
+                              const CoreCuts& cuts, const CoreOptions& opt, int tier = 0);
 
 }  // namespace sherd
