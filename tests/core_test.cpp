@@ -2,6 +2,9 @@
 // emitted .scad, checked by volume, watertightness and the spindle hole.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -16,6 +19,7 @@
 #include "sherd/mesh/topology.h"
 #include "sherd/scad/emit.h"
 #include "sherd/scad/shell_scad.h"
+#include "sherd/shell/core_layout.h"
 #include "sherd/shell/shell.h"
 
 namespace sherd {
@@ -135,6 +139,82 @@ TEST(Core, SectionsLieFlatAndAddUpToTheCore) {
   // Each pin hole is a cylinder of 24 sides, split between two sections.
   double hole = 0.5 * 24 * std::sin(2 * std::numbers::pi / 24) * 4 * co.pin_length;
   EXPECT_NEAR(sum + static_cast<double>(pins) * hole, core, 0.005 * core);
+}
+
+// A core too tall for the bed: each wedge is cut across into tiers that fit it,
+// the cut keeps clear of a magnet hole lying across its equal-tier height, every
+// tier is pinned to the next, and the printed tiers add up to the core.
+TEST(Core, TallCoreSplitsIntoTiersThatFitTheBed) {
+  REQUIRE_OPENSCAD();
+  ShellOptions opt;
+  opt.thickness = 6;
+  opt.voxel = 3;
+  ShellSurfaces s = make_shell_surfaces(testing::uv_sphere(40, 24, 48), opt);
+  ShellScadPaths paths;
+  CoreOptions co;
+  co.spindle_diameter = 6;
+  co.pin_diameter = 4;
+  co.pin_length = 10;
+  // The core is ~67 mm across: a quarter of it lying flat needs 2 tiers (each up to 1.25
+  // times half the core's height, its cut moved to keep clear of the hole).
+  co.bed = {40, 40, 48};
+  co.bed_margin = 0;
+  EXPECT_EQ(fitting_tiers(s.core, co, std::nullopt), 2);
+  co.tiers = 0;  // auto
+  CoreLayout layout = core_layout(s, co);
+  ASSERT_EQ(layout.tiers, 2);
+  EXPECT_EQ(core_layout(s, [&] {
+              CoreOptions wide = co;
+              wide.bed = {250, 210, 210};
+              return wide;
+            }())
+                .tiers,
+            1);
+  const double nominal = (layout.z_min + layout.z_max) / 2;
+  // A magnet hole of the core's face, lying across the middle height.
+  const Keepout hole{{28, 0, nominal - 0.5}, {33, 0, nominal + 1}, 1.5};
+  std::vector<std::string> notes;
+  layout.cuts = core_tier_cuts(s.core, layout, co, {hole}, notes);
+  EXPECT_TRUE(notes.empty()) << notes.front();
+  ASSERT_EQ(layout.cuts.size(), 1u);
+  const TierCut& cut = layout.cuts[0];
+  EXPECT_GE(std::min(std::abs(cut.z - hole.a.z), std::abs(cut.z - hole.b.z)),
+            hole.radius + co.pin_skin - 1e-9)
+      << "the tier cut at z = " << cut.z << " runs through the magnet hole";
+  EXPECT_LE(std::abs(cut.z - nominal), (layout.z_max - layout.z_min) / 2 * kTierCutShift + 1e-9);
+  ASSERT_EQ(cut.sites.size(), 4u);
+  std::size_t cut_pins = 0;
+  for (int k = 0; k < 4; ++k) {
+    EXPECT_FALSE(cut.sites[static_cast<std::size_t>(k)].empty()) << "wedge " << k << " unpinned";
+    for (const auto& xy : cut.sites[static_cast<std::size_t>(k)]) {
+      double a = std::atan2(xy[1], xy[0]);
+      if (a < 0) a += 2 * std::numbers::pi;
+      EXPECT_GT(a, k * std::numbers::pi / 2) << "a pin of wedge " << k << " outside it";
+      EXPECT_LT(a, (k + 1) * std::numbers::pi / 2) << "a pin of wedge " << k << " outside it";
+    }
+    cut_pins += cut.sites[static_cast<std::size_t>(k)].size();
+  }
+  Rendered r("tiers", s);
+  double core = signed_volume(r.render("core", core_scad(paths, layout, {}, co)));
+  double sum = 0;
+  for (int t = 0; t < 2; ++t)
+    for (int k = 0; k < co.sections; ++k) {
+      const std::string name = "core_section_" + std::to_string(t * co.sections + k + 1);
+      TriMesh sec = r.render(name, core_section_scad(k, paths, layout, {}, co, t));
+      expect_closed(sec, name.c_str());
+      Vec3 size = bounding_box(sec).size();
+      std::array<double, 3> dims{size.x, size.y, size.z};
+      std::sort(dims.begin(), dims.end());
+      EXPECT_TRUE(dims[0] <= 40 && dims[1] <= 40 && dims[2] <= 48)
+          << name << " (" << dims[0] << " x " << dims[1] << " x " << dims[2]
+          << " mm) does not fit the 40 x 40 x 48 mm bed";
+      sum += signed_volume(sec);
+    }
+  std::size_t face_pins = 0;
+  for (const auto& face : layout.sites) face_pins += face.size();
+  // Each pin hole is a cylinder of 24 sides, split between two sections.
+  double hole_volume = 0.5 * 24 * std::sin(2 * std::numbers::pi / 24) * 4 * co.pin_length;
+  EXPECT_NEAR(sum + static_cast<double>(face_pins + cut_pins) * hole_volume, core, 0.005 * core);
 }
 
 TEST(Core, OpenUrnShellIsOpenAndTheCoreFillsToTheRim) {

@@ -208,7 +208,7 @@ int fitting_tiers(const TriMesh& core, const CoreOptions& opt,
   std::sort(bed.begin(), bed.end());
   const int wedges = std::max(1, opt.sections);
   for (int tiers = 1; tiers <= kMaxCoreTiers; ++tiers) {
-    const double h = (z_hi - z_lo) / tiers;
+    const double h = (z_hi - z_lo) / tiers, shift = h * kTierCutShift;
     // Per wedge and tier: the box of the wedge's vertices in its own frame (u along its
     // first cut plane, v across it), the cut planes included.
     std::vector<std::array<double, 4>> box(static_cast<std::size_t>(wedges * tiers),
@@ -218,16 +218,19 @@ int fitting_tiers(const TriMesh& core, const CoreOptions& opt,
       double a = std::atan2(p.y, p.x);
       if (a < 0) a += 2 * std::numbers::pi;
       const int k = std::min(wedges - 1, static_cast<int>(a / (2 * std::numbers::pi / wedges)));
-      const int t = std::clamp(static_cast<int>((p.z - z_lo) / h), 0, tiers - 1);
       const double a0 = 2 * std::numbers::pi * k / wedges;
       const double u = p.x * std::cos(a0) + p.y * std::sin(a0),
                    v = -p.x * std::sin(a0) + p.y * std::cos(a0);
-      auto& b = box[static_cast<std::size_t>(t * wedges + k)];
-      b = {std::min(b[0], u), std::max(b[1], u), std::min(b[2], v), std::max(b[3], v)};
+      // Every tier the vertex may fall in once the cuts have moved by up to `shift`.
+      for (int t = 0; t < tiers; ++t) {
+        if (p.z < z_lo + t * h - shift || p.z > z_lo + (t + 1) * h + shift) continue;
+        auto& b = box[static_cast<std::size_t>(t * wedges + k)];
+        b = {std::min(b[0], u), std::max(b[1], u), std::min(b[2], v), std::max(b[3], v)};
+      }
     }
     bool fits = true;
     for (const auto& b : box) {
-      std::array<double, 3> size{b[1] - b[0], b[3] - b[2], h};
+      std::array<double, 3> size{b[1] - b[0], b[3] - b[2], h + (tiers > 1 ? 2 * shift : 0)};
       std::sort(size.begin(), size.end());
       for (int i = 0; i < 3; ++i) fits = fits && size[static_cast<std::size_t>(i)] <= bed[static_cast<std::size_t>(i)];
     }
@@ -253,6 +256,17 @@ std::vector<TierCut> core_tier_cuts(const TriMesh& core, const CoreLayout& layou
         if (std::abs(s.z - z) < opt.pin_diameter / 2 + opt.pin_skin) return false;
     return true;
   };
+  // The vertical faces' pins, as keepouts of the cut's pins too.
+  std::vector<Keepout> keep = keep_clear;
+  for (std::size_t j = 0; j < layout.sites.size(); ++j) {
+    const double a = 2 * std::numbers::pi * static_cast<double>(j) / opt.sections;
+    const Vec3 along{std::cos(a), std::sin(a), 0}, across{-std::sin(a), std::cos(a), 0};
+    for (const PinSite& s : layout.sites[j]) {
+      const Vec3 p = along * s.radius + Vec3{0, 0, s.z};
+      keep.push_back({p - across * (opt.pin_length / 2), p + across * (opt.pin_length / 2),
+                      opt.pin_diameter / 2});
+    }
+  }
   Bvh bvh = build_bvh(core);
   Box box = bounding_box(core);
   const double r_max = std::max({std::abs(box.min.x), std::abs(box.max.x), std::abs(box.min.y),
@@ -262,18 +276,18 @@ std::vector<TierCut> core_tier_cuts(const TriMesh& core, const CoreLayout& layou
     const double nominal = layout.z_min + h * i;
     double z = nominal;
     bool found = false;
-    for (double d = 0; d <= h / 4 && !found; d += 0.5)
+    for (double d = 0; d <= h * kTierCutShift && !found; d += 0.5)
       for (double sign : {-1.0, 1.0})
         if (!found && clear_at(nominal + sign * d)) z = nominal + sign * d, found = true;
     if (!found)
       notes.push_back(fmt::format(
           "the core's tier cut at z = {:.1f} mm crosses a magnet hole or an alignment pin: no "
-          "height within a quarter tier is clear of them (core.tiers, core.pin_diameter)",
+          "height within an eighth of a tier is clear of them (core.tiers, core.pin_diameter)",
           nominal));
     TierCut cut;
     cut.z = z;
     for (int k = 0; k < opt.sections; ++k)
-      cut.sites.push_back(cut_sites(bvh, z, k, r_max, opt, layout.mouth, keep_clear));
+      cut.sites.push_back(cut_sites(bvh, z, k, r_max, opt, layout.mouth, keep));
     cuts.push_back(std::move(cut));
   }
   return cuts;

@@ -27,6 +27,9 @@ struct CoreOptions {
 
 //! The most tiers core.tiers "auto" tries before giving up on a bed.
 inline constexpr int kMaxCoreTiers = 8;
+//! How far a tier cut may move from its equal-tier height to keep clear of magnet holes
+//! and pins, in tier heights.
+inline constexpr double kTierCutShift = 0.125;
 
 //! A pin site on a cut face: distance from the z axis and height.
 struct PinSite {
@@ -72,13 +75,14 @@ CoreLayout core_layout(const ShellSurfaces& surfaces, const CoreOptions& opt);
 
 //! The fewest tiers, 1 to kMaxCoreTiers, for which every section of `core` (below
 //! the mouth plane and opt.flat_bottom_z), a wedge of 360 / opt.sections degrees cut
-//! into equal tiers, fits the bed in some axis-aligned orientation of its own box;
+//! into equal tiers whose cuts may each move by kTierCutShift of a tier, fits the bed
+//! in some axis-aligned orientation of its own box;
 //! kMaxCoreTiers + 1 when none does (the core is too wide for the bed).
 int fitting_tiers(const TriMesh& core, const CoreOptions& opt,
                   const std::optional<MouthLoop>& mouth);
 
 //! The layout's tiers - 1 horizontal cuts: each as near its equal-tier height as it
-//! can be (within a quarter tier) while every keepout and every pin site of the
+//! can be (within kTierCutShift of a tier) while every keepout and every pin site of the
 //! vertical faces keeps opt.pin_skin clear of it, with up to opt.pins_per_face pin
 //! sites per wedge. `notes` receives a cut that had to cross something.
 std::vector<TierCut> core_tier_cuts(const TriMesh& core, const CoreLayout& layout,
