@@ -26,9 +26,11 @@ JSON
   "$sherd" build "$work/$1.json" 2> "$work/$1.log"
   echo $? > "$work/$1.rc"
 }
-run plain ''
-run fuse ', "base": { "pieces": 2, "fuse": true }'
-run guide ', "finish": { "guide_lines": true }'
+# The defaults have a base (7 of 16) and guide lines: each run sets both, so that
+# the cores differ by the one option under test.
+run plain ', "base": { "pieces": 0 }, "finish": { "guide_lines": false }'
+run fuse ', "base": { "pieces": 2, "fuse": true }, "finish": { "guide_lines": false }'
+run guide ', "base": { "pieces": 0 }, "finish": { "guide_lines": true }'
 python3 - "$work" <<'PY'
 import collections, json, os, struct, sys
 work = sys.argv[1]
