@@ -1,5 +1,9 @@
 # sherd: the two commands a user needs.
-#   make demo   build sherd, then a 16-piece Voronoi puzzle of the bundled urn in out/saltdean-urn
+#   make demo   build sherd, then the paper's Saltdean puzzle in out/saltdean-urn: the bundled urn's
+#               open outer wall solidified to a 10 mm shell, a core with a 20 mm spindle hole in
+#               4 pinned sections (2 tiers each, to fit a 250 x 210 x 210 mm bed), 16 Voronoi
+#               pieces (the lowest 7 a base), magnets, numbers, guide lines, assembly sheet
+#               (then `build/src/app/sherd print out/saltdean-urn` plans and slices its print)
 #   make test   build sherd and run the whole test suite
 #   make scan-corpus   sherd on the real scans of tests/corpus (table in build/scan-corpus/table.md)
 # Both install what is missing first (scripts/bootstrap.sh).
