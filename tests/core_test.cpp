@@ -163,11 +163,12 @@ TEST(Core, TallCoreSplitsIntoTiersThatFitTheBed) {
   co.tiers = 0;  // auto
   CoreLayout layout = core_layout(s, co);
   ASSERT_EQ(layout.tiers, 2);
-  EXPECT_EQ(core_layout(s, [&] {
-              CoreOptions wide = co;
-              wide.bed = {250, 210, 210};
-              return wide;
-            }())
+  EXPECT_EQ(core_layout(s,
+                        [&] {
+                          CoreOptions wide = co;
+                          wide.bed = {250, 210, 210};
+                          return wide;
+                        }())
                 .tiers,
             1);
   const double nominal = (layout.z_min + layout.z_max) / 2;

@@ -70,7 +70,7 @@ void write_core_layout(const Layout& out, const CoreLayout& l) {
     }
     cuts.push_back({{"z", cut.z}, {"sites", per_wedge}});
   }
-  json j = {{"size", l.size}, {"sites", sites},  {"tiers", l.tiers},
+  json j = {{"size", l.size},   {"sites", sites},   {"tiers", l.tiers},
             {"z_min", l.z_min}, {"z_max", l.z_max}, {"tier_cuts", cuts}};
   if (l.mouth) {
     json pts = json::array();

@@ -11,9 +11,7 @@
 
 namespace sherd {
 
-int auto_base_count(int pieces) {
-  return static_cast<int>(std::lround(7.0 * pieces / 16.0));
-}
+int auto_base_count(int pieces) { return static_cast<int>(std::lround(7.0 * pieces / 16.0)); }
 
 std::vector<int> pick_base_pieces(const Pattern& pattern, const BaseOptions& opt) {
   const int n = static_cast<int>(pattern.fragments.size());

@@ -17,9 +17,9 @@ struct BaseOptions {
 };
 
 //! Fragment indices (0-based, ascending) of the base: the given numbers, or the
-//! `count` fragments whose sites lie lowest (kBaseAuto: round(7 N / 16) of N) (smallest z; ties by the lowest
-//! outline vertex, then index). Throws ConfigError for a count above the number
-//! of fragments, or a number out of range or repeated.
+//! `count` fragments whose sites lie lowest (kBaseAuto: round(7 N / 16) of N) (smallest z; ties by
+//! the lowest outline vertex, then index). Throws ConfigError for a count above the number of
+//! fragments, or a number out of range or repeated.
 std::vector<int> pick_base_pieces(const Pattern& pattern, const BaseOptions& opt);
 
 //! The paper's base for N pieces: 7 of 16, scaled (round(7 N / 16)).

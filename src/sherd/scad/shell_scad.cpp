@@ -90,12 +90,13 @@ std::string core_section_scad(int k, const ShellScadPaths& paths, const CoreLayo
   if (tiers > 1 && static_cast<int>(layout.cuts.size()) != tiers - 1)
     throw ConfigError("the core layout has no tier cuts yet; call core_tier_cuts first");
   std::string what =
-      tiers > 1 ? fmt::format("Core section {} of {}: wedge {} of {}, tier {} of {} from the "
-                              "bottom, lying on its first cut face",
-                              tier * opt.sections + k + 1, tiers * opt.sections, k + 1,
-                              opt.sections, tier + 1, tiers)
-                : fmt::format("Core section {} of {}, lying on its first cut face", k + 1,
-                              opt.sections);
+      tiers > 1
+          ? fmt::format(
+                "Core section {} of {}: wedge {} of {}, tier {} of {} from the "
+                "bottom, lying on its first cut face",
+                tier * opt.sections + k + 1, tiers * opt.sections, k + 1, opt.sections, tier + 1,
+                tiers)
+          : fmt::format("Core section {} of {}, lying on its first cut face", k + 1, opt.sections);
   std::string tier_args;
   auto pins = [&](const TierCut& cut) {
     std::string list = "[";

@@ -5,8 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <tuple>
 #include <numbers>
+#include <tuple>
 
 #include "sherd/base/errors.h"
 #include "sherd/mesh/measure.h"
@@ -63,7 +63,6 @@ std::vector<PinSite> face_sites(const Bvh& bvh, const Box& box, double angle,
   return chosen;
 }
 
-
 // Whether p is kept by the core's clips: below the mouth plane and above the flat bottom.
 bool kept(const Vec3& p, const CoreOptions& opt, const std::optional<MouthLoop>& mouth) {
   if (mouth && dot(p - mouth->centre, mouth->normal) > 0) return false;
@@ -80,7 +79,8 @@ std::pair<double, double> kept_z_range(const TriMesh& core, const CoreOptions& o
   return {lo, hi};
 }
 
-// Least distance between the segments p0-p1 and q0-q1 (Ericson, Real-Time Collision Detection 5.1.9).
+// Least distance between the segments p0-p1 and q0-q1 (Ericson, Real-Time Collision
+// Detection 5.1.9).
 double segment_distance(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1) {
   const Vec3 d1 = p1 - p0, d2 = q1 - q0, r = p0 - q0;
   const double a = dot(d1, d1), e = dot(d2, d2), f = dot(d2, r);
@@ -195,7 +195,8 @@ CoreLayout core_layout(const ShellSurfaces& surfaces, const CoreOptions& opt) {
   layout.tiers = opt.tiers;
   if (layout.tiers == 0) {
     layout.tiers = fitting_tiers(surfaces.core, opt, surfaces.mouth);
-    if (layout.tiers > kMaxCoreTiers) layout.tiers = 1;  // too wide: tiers do not help (print says so)
+    if (layout.tiers > kMaxCoreTiers)
+      layout.tiers = 1;  // too wide: tiers do not help (print says so)
   }
   return layout;
 }
@@ -232,7 +233,8 @@ int fitting_tiers(const TriMesh& core, const CoreOptions& opt,
     for (const auto& b : box) {
       std::array<double, 3> size{b[1] - b[0], b[3] - b[2], h + (tiers > 1 ? 2 * shift : 0)};
       std::sort(size.begin(), size.end());
-      for (int i = 0; i < 3; ++i) fits = fits && size[static_cast<std::size_t>(i)] <= bed[static_cast<std::size_t>(i)];
+      for (int i = 0; i < 3; ++i)
+        fits = fits && size[static_cast<std::size_t>(i)] <= bed[static_cast<std::size_t>(i)];
     }
     if (fits) return tiers;
   }
