@@ -5,9 +5,10 @@ set -euo pipefail
 sherd=$1 work=$2 pieces=$3 triangles=$4 engine=$5 kind=${6:-voronoi}
 root=$(cd "$(dirname "$0")/../.." && pwd)
 rm -rf "$work"; mkdir -p "$work"
-# CGAL is slow on the core's level-set surface: a coarser one, in two sections.
+# CGAL is slow on the core's level-set surface: a coarser one, in two sections, without
+# the guide-line grooves (hundreds of small differences; on by default).
 extra=""
-[ "$engine" = cgal ] && extra=', "shell": { "voxel": 3 }, "core": { "sections": 2 }'
+[ "$engine" = cgal ] && extra=', "shell": { "voxel": 3 }, "core": { "sections": 2 }, "finish": { "guide_lines": false }'
 # The seed is searched (the default): a fixed one may cut a piece in two, which verify rejects.
 cat > "$work/puzzle.json" <<JSON
 { "name": "e2e", "input": "$root/examples/saltdean-urn/profile.json", "output": "$work/out",
