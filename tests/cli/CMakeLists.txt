@@ -110,7 +110,11 @@ add_test(NAME cli.faults.stale-stl-fails-verify
 set_tests_properties(cli.faults.stale-stl-fails-verify PROPERTIES LABELS faults)
 add_test(NAME cli.faults.sigint-during-render
          COMMAND bash ${CLI}/interrupt.sh ${SHERD} ${PROJECT_SOURCE_DIR}/examples/saltdean-urn/puzzle.json ${CMAKE_CURRENT_BINARY_DIR}/out-sigint)
+# Both build the demo configuration (the open urn solidified, its core in 8 sections): the
+# interrupted one twice. Under load (five builds at once on 2 cores) that took 13 and 24 min.
 set_tests_properties(cli.faults.sigint-during-render PROPERTIES LABELS faults)
+set_tests_properties(cli.faults.stale-stl-fails-verify cli.faults.sigint-during-render
+                     PROPERTIES TIMEOUT 2700 RUN_SERIAL TRUE)
 # The print plan (issue 16): plates sliced by PrusaSlicer, totals that add up,
 # every part on one plate, a moved output folder, piece 03 reprinted from it byte-identical,
 # a bed too small (tests/cli/e2e_print.sh).
