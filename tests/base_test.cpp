@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "sherd/base/errors.h"
 #include "sherd/fracture/voronoi.h"
 
@@ -26,6 +28,25 @@ TEST(BasePieces, PicksTheLowestSites) {
   EXPECT_EQ(pick_base_pieces(p, opt), (std::vector<int>{1, 3}));
   opt.count = 0;
   EXPECT_TRUE(pick_base_pieces(p, opt).empty());
+}
+
+// base.pieces "auto": the paper's lowest 7 of 16, round(7 N / 16) of other counts.
+TEST(BasePieces, AutoIsThePapersSevenOfSixteenScaled) {
+  std::vector<double> z16;
+  for (int i = 0; i < 16; ++i) z16.push_back(0.9 - 0.11 * ((i * 5) % 16));  // a shuffled order
+  BaseOptions opt;
+  opt.count = kBaseAuto;
+  const std::vector<int> base = pick_base_pieces(pattern_with_sites(z16), opt);
+  ASSERT_EQ(base.size(), 7u);
+  double highest_base = -1, lowest_other = 1;
+  for (int i = 0; i < 16; ++i)
+    (is_base_piece(base, i) ? highest_base : lowest_other) =
+        is_base_piece(base, i) ? std::max(highest_base, z16[static_cast<std::size_t>(i)])
+                               : std::min(lowest_other, z16[static_cast<std::size_t>(i)]);
+  EXPECT_LT(highest_base, lowest_other) << "the base is not the lowest 7";
+  EXPECT_EQ(pick_base_pieces(pattern_with_sites(std::vector<double>(8, 0)), opt).size(), 4u);
+  EXPECT_EQ(pick_base_pieces(pattern_with_sites(std::vector<double>(6, 0)), opt).size(), 3u);
+  EXPECT_EQ(pick_base_pieces(pattern_with_sites(std::vector<double>(32, 0)), opt).size(), 14u);
 }
 
 TEST(BasePieces, GivenNumbersAreOneBasedAndChecked) {
