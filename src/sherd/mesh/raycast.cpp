@@ -146,6 +146,27 @@ void walk_ray(const Bvh& bvh, const Vec3& origin, const Vec3& dir, const double&
   }
 }
 
+double box_distance2(const Bvh::Node& n, const Vec3& p) {
+  double s = 0;
+  for (int k = 0; k < 3; ++k) {
+    double d = std::max({n.lo[k] - p[k], 0.0, p[k] - n.hi[k]});
+    s += d * d;
+  }
+  return s;
+}
+
+// Parity of the crossings along one direction, with double hits on shared
+// edges counted once.
+bool odd_crossings(const Bvh& bvh, const Vec3& p, const Vec3& dir, double tol) {
+  auto hits = ray_hits(bvh, p, dir);
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < hits.size(); ++i)
+    if (i == 0 || hits[i] - hits[i - 1] > tol) ++n;
+  return n % 2 == 1;
+}
+
+}  // namespace
+
 // Closest point on triangle abc to p (Ericson, Real-Time Collision Detection 5.1.5).
 Vec3 closest_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
   Vec3 ab = b - a, ac = c - a, ap = p - a;
@@ -167,27 +188,6 @@ Vec3 closest_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3
   double denom = 1 / (va + vb + vc);
   return a + ab * (vb * denom) + ac * (vc * denom);
 }
-
-double box_distance2(const Bvh::Node& n, const Vec3& p) {
-  double s = 0;
-  for (int k = 0; k < 3; ++k) {
-    double d = std::max({n.lo[k] - p[k], 0.0, p[k] - n.hi[k]});
-    s += d * d;
-  }
-  return s;
-}
-
-// Parity of the crossings along one direction, with double hits on shared
-// edges counted once.
-bool odd_crossings(const Bvh& bvh, const Vec3& p, const Vec3& dir, double tol) {
-  auto hits = ray_hits(bvh, p, dir);
-  std::size_t n = 0;
-  for (std::size_t i = 0; i < hits.size(); ++i)
-    if (i == 0 || hits[i] - hits[i - 1] > tol) ++n;
-  return n % 2 == 1;
-}
-
-}  // namespace
 
 Box Bvh::bounds() const {
   Box b;

@@ -78,6 +78,9 @@ double enclosure(const Bvh& bvh, Vec3 p, int samples = 2000);
 //! Unsigned distance from p to the nearest point of any triangle.
 double distance_to_surface(const Bvh& bvh, Vec3 p);
 
+//! Nearest point of triangle abc to p.
+Vec3 closest_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c);
+
 //! Nearest point of the surface to p.
 Vec3 closest_point(const Bvh& bvh, Vec3 p);
 

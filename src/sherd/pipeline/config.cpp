@@ -82,6 +82,10 @@ std::vector<ConfigKey> make_keys() {
        number(0, 20, false, " mm")},
       {"shell.voxel", kAuto, "Level-set voxel size in mm (\"auto\": from t and the model size).",
        positive(" mm", {"auto"})},
+      {"shell.simplify_error", 0.05,
+       "The level-set surfaces (inner face, core) are simplified so that the level set stays "
+       "within about this much of them, mm; 0 = keep the voxel grid's triangles.",
+       number(0, 1, false, " mm")},
       {"core.spindle_diameter", 20.0,
        "Through-hole along the up axis for the rotating base's spindle, mm; 0 = none.",
        number(0, 1000, false, " mm")},

@@ -168,6 +168,7 @@ Solidified solidify(const Config& c, const TriMesh& scan, const Layout& out,
   opt.thickness = c.at("shell.thickness").get<double>();
   opt.clearance = c.at("shell.clearance").get<double>();
   if (c.at("shell.voxel").is_number()) opt.voxel = c.at("shell.voxel").get<double>();
+  opt.simplify_error = c.at("shell.simplify_error").get<double>();
   say(fmt::format("prepare: solidifying: shell {} mm, core clearance {} mm", opt.thickness,
                   opt.clearance));
   ShellSurfaces s = make_shell_surfaces(repaired, opt);

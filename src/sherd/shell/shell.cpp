@@ -12,6 +12,7 @@
 #include "sherd/mesh/raycast.h"
 #include "sherd/mesh/topology.h"
 #include "sherd/mesh/winding.h"
+#include "sherd/shell/decimate.h"
 #include "sherd/shell/lod.h"
 #include "sherd/shell/offset.h"
 
@@ -29,6 +30,10 @@ void check_options(const ShellOptions& opt) {
     throw ConfigError(
         fmt::format("shell.voxel is {} mm; use 0 (auto) or a value in (0, thickness/2 = {}]",
                     opt.voxel, opt.thickness / 2));
+  if (!(opt.simplify_error >= 0) || opt.simplify_error > opt.thickness / 10)
+    throw ConfigError(fmt::format(
+        "shell.simplify_error is {} mm; use 0 (off) or a value in (0, thickness/10 = {}]",
+        opt.simplify_error, opt.thickness / 10));
   if (!(opt.adaptivity >= 0 && opt.adaptivity <= 1))
     throw ConfigError(fmt::format("shell.adaptivity is {}; it must be in [0, 1]", opt.adaptivity));
 }
@@ -211,6 +216,13 @@ double shell_voxel(const TriMesh& scan_outer, const ShellOptions& opt) {
 
 namespace {
 
+// The level sets simplified within opt.simplify_error (the outer one too when it is a level set).
+void simplify_surfaces(ShellSurfaces& out, const ShellOptions& opt) {
+  out.inner = simplify_closed(out.inner, opt.simplify_error);
+  out.core = simplify_closed(out.core, opt.simplify_error);
+  if (out.by_winding_number) out.outer = simplify_closed(out.outer, opt.simplify_error);
+}
+
 // The winding-number surfaces: the outer one from `capped` (the scan, its
 // mouth closed by a fan), the offsets from the closed surface of `extended`
 // (the scan extended through its mouth; the same soup when it has none).
@@ -246,6 +258,7 @@ ShellSurfaces winding_surfaces(const TriMesh& capped, const TriMesh& extended,
     out.inner = largest_part(out.inner);
     out.core = largest_part(out.core);
   }
+  simplify_surfaces(out, opt);
   return out;
 }
 
@@ -321,6 +334,7 @@ ShellSurfaces make_shell_surfaces(const TriMesh& scan_outer, const ShellOptions&
     out.inner = largest_part(out.inner);
     out.core = largest_part(out.core);
   }
+  simplify_surfaces(out, opt);
   return out;
 }
 

@@ -16,6 +16,11 @@ struct ShellOptions {
       0;  //!< level-set voxel, mm; 0 = auto: min(t / 10, diagonal / 150), at least diagonal / 1500
   double adaptivity = 0;            //!< OpenVDB meshing adaptivity in [0, 1]; 0 = uniform quads
   bool keep_largest_cavity = true;  //!< drop isolated inner pockets (a thick handle stays solid)
+  //! The level-set surfaces (inner, core; the outer one when it is a level set too) are
+  //! simplified so that the level set stays within this many mm of them (simplify_closed): at
+  //! 1 mm voxels a level set has ~700 k triangles on an urn, far more than a 10 mm wall needs.
+  //! 0 = keep every voxel's triangles.
+  double simplify_error = 0.05;
 };
 
 //! The open mouth of a vessel: the scan's remaining boundary loop.

@@ -1,0 +1,281 @@
+// Edge collapses for closed level-set surfaces, within a distance bound.
+//
+// meshoptimizer's simplifier left folds and needle triangles on OpenVDB's
+// level sets (their vertices sit on the voxel lattice, many on one line), so
+// this one checks what it needs for itself, collapse by collapse:
+// - topology: the link condition (the two ends of an edge share exactly the
+//   two neighbours across it), so a closed manifold stays one;
+// - shape: no triangle turns by more than about 70 degrees, none faces away
+//   from the surface normals of its corners, none becomes a needle;
+// - distance: every vertex that collapses away, and every one removed before
+//   it, stays within the bound of the triangles that now cover it.
+// Vertices never move (half-edge collapses), so the result's vertices lie on
+// the level set, and the order is that of the quadric error (Garland-Heckbert).
+#include "sherd/shell/decimate.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <queue>
+#include <vector>
+
+#include "sherd/mesh/raycast.h"
+#include "sherd/mesh/topology.h"
+
+namespace sherd {
+namespace {
+
+// Symmetric 4x4 quadric of squared distances to planes: 10 coefficients.
+struct Quadric {
+  std::array<double, 10> a{};
+  void add_plane(const Vec3& n, double d, double w) {
+    const double p[4] = {n.x, n.y, n.z, d};
+    int k = 0;
+    for (int i = 0; i < 4; ++i)
+      for (int j = i; j < 4; ++j) a[k++] += w * p[i] * p[j];
+  }
+  Quadric& operator+=(const Quadric& o) {
+    for (int i = 0; i < 10; ++i) a[i] += o.a[i];
+    return *this;
+  }
+  double at(const Vec3& v) const {
+    const double x = v.x, y = v.y, z = v.z;
+    return a[0] * x * x + 2 * a[1] * x * y + 2 * a[2] * x * z + 2 * a[3] * x + a[4] * y * y +
+           2 * a[5] * y * z + 2 * a[6] * y + a[7] * z * z + 2 * a[8] * z + a[9];
+  }
+};
+
+// 4 sqrt(3) area / (sum of squared edges): 1 for an equilateral triangle, 0 for a needle.
+double quality(const Vec3& a, const Vec3& b, const Vec3& c) {
+  const double s = squared_norm(b - a) + squared_norm(c - b) + squared_norm(a - c);
+  return s > 0 ? 2 * std::sqrt(3.0) * norm(cross(b - a, c - a)) / s : 0;
+}
+
+constexpr double kMinQuality = 0.1;  // a needle: about 1 : 12 for a right triangle
+constexpr double kMinTurn = 0.35;    // cos of the largest turn of a triangle in one collapse
+constexpr double kMinFacing = 0.2;   // cos of the largest angle to a corner's surface normal
+constexpr double kMinCover = 0.9;    // the same for the surface points a triangle covers
+
+struct Candidate {
+  double cost;
+  std::uint32_t from, to;  // `from` collapses onto `to`
+  std::uint32_t stamp_from, stamp_to;
+  bool operator<(const Candidate& o) const { return cost > o.cost; }  // cheapest on top
+};
+
+class Collapser {
+ public:
+  Collapser(const TriMesh& m, double max_error)
+      : pos_(m.vertices),
+        tri_(m.triangles),
+        alive_(m.triangles.size(), 1),
+        around_(m.vertices.size()),
+        covered_(m.triangles.size()),
+        quadric_(m.vertices.size()),
+        normal_(m.vertices.size()),
+        sample_(m.vertices.size()),
+        sample_normal_(m.vertices.size()),
+        stamp_(m.vertices.size(), 0),
+        mark_(m.vertices.size(), 0),
+        max_error2_(max_error * max_error),
+        tie_(1e-6 * max_error * max_error) {
+    for (std::uint32_t t = 0; t < tri_.size(); ++t) {
+      const auto& f = tri_[t];
+      const Vec3 n = cross(pos_[f[1]] - pos_[f[0]], pos_[f[2]] - pos_[f[0]]);
+      const double area2 = norm(n);
+      const Vec3 u = area2 > 0 ? n / area2 : n;
+      for (std::uint32_t v : f) {
+        around_[v].push_back(t);
+        quadric_[v].add_plane(u, -dot(u, pos_[f[0]]), 0.5 * area2);
+        normal_[v] += n;
+      }
+      // The triangle's centroid is a sample of the surface to cover too.
+      covered_[t].push_back(static_cast<std::uint32_t>(sample_.size()));
+      sample_.push_back((pos_[f[0]] + pos_[f[1]] + pos_[f[2]]) / 3);
+      sample_normal_.push_back(u);
+    }
+    for (std::size_t v = 0; v < normal_.size(); ++v) {
+      normal_[v] = normalized(normal_[v]);
+      sample_[v] = pos_[v], sample_normal_[v] = normal_[v];
+    }
+  }
+
+  void run() {
+    for (std::uint32_t t = 0; t < tri_.size(); ++t)
+      for (int k = 0; k < 3; ++k) {
+        const std::uint32_t a = tri_[t][k], b = tri_[t][(k + 1) % 3];
+        if (a < b) push(a, b), push(b, a);
+      }
+    while (!queue_.empty()) {
+      const Candidate c = queue_.top();
+      queue_.pop();
+      if (stamp_[c.from] != c.stamp_from || stamp_[c.to] != c.stamp_to) continue;
+      if (try_collapse(c.from, c.to)) {
+        ++stamp_[c.from];
+        ++stamp_[c.to];
+        for (std::uint32_t w : ring(c.to)) push(c.to, w), push(w, c.to);
+      }
+    }
+  }
+
+  TriMesh result() const {
+    TriMesh out;
+    std::vector<std::uint32_t> index(pos_.size(), UINT32_MAX);
+    for (std::uint32_t t = 0; t < tri_.size(); ++t) {
+      if (!alive_[t]) continue;
+      std::array<std::uint32_t, 3> f{};
+      for (int k = 0; k < 3; ++k) {
+        std::uint32_t& i = index[tri_[t][k]];
+        if (i == UINT32_MAX) {
+          i = static_cast<std::uint32_t>(out.vertices.size());
+          out.vertices.push_back(pos_[tri_[t][k]]);
+        }
+        f[k] = i;
+      }
+      out.triangles.push_back(f);
+    }
+    return out;
+  }
+
+ private:
+  void push(std::uint32_t from, std::uint32_t to) {
+    Quadric q = quadric_[from];
+    q += quadric_[to];
+    const double cost = q.at(pos_[to]) + tie_ * squared_norm(pos_[to] - pos_[from]);
+    queue_.push({cost, from, to, stamp_[from], stamp_[to]});
+  }
+
+  // The vertices sharing a triangle with v.
+  std::vector<std::uint32_t> ring(std::uint32_t v) {
+    ++generation_;
+    std::vector<std::uint32_t> out;
+    for (std::uint32_t t : around_[v])
+      for (std::uint32_t w : tri_[t])
+        if (w != v && mark_[w] != generation_) mark_[w] = generation_, out.push_back(w);
+    return out;
+  }
+
+  static bool has(const std::array<std::uint32_t, 3>& f, std::uint32_t v) {
+    return f[0] == v || f[1] == v || f[2] == v;
+  }
+
+  bool try_collapse(std::uint32_t u, std::uint32_t v) {
+    // The edge still exists, with a triangle on each side.
+    int sides = 0;
+    for (std::uint32_t t : around_[u]) sides += has(tri_[t], v);
+    if (sides != 2) return false;
+    // Link condition: u and v share only the two vertices across the edge.
+    const std::vector<std::uint32_t> ring_u = ring(u);  // marks ring(u) with generation_
+    const std::uint32_t marked = generation_;
+    int shared = 0;
+    for (std::uint32_t t : around_[v])
+      for (std::uint32_t w : tri_[t])
+        if (w != u && w != v && mark_[w] == marked) mark_[w] = marked - 1, ++shared;
+    ++generation_;  // ring marks are stale from here on
+    // A tetrahedron (both ends of valence 3) would fold onto one double triangle.
+    if (shared != 2 || (ring_u.size() == 3 && around_[v].size() == 3)) return false;
+
+    // Shape of the triangles that move their corner u to v.
+    fan_.clear();
+    for (std::uint32_t t : around_[u]) {
+      const auto& f = tri_[t];
+      if (has(f, v)) continue;
+      std::array<Vec3, 3> p{pos_[f[0]], pos_[f[1]], pos_[f[2]]};
+      const Vec3 before = cross(p[1] - p[0], p[2] - p[0]);
+      const double q_before = quality(p[0], p[1], p[2]);
+      for (int k = 0; k < 3; ++k)
+        if (f[k] == u) p[k] = pos_[v];
+      const Vec3 after = cross(p[1] - p[0], p[2] - p[0]);
+      const double len = norm(after);
+      if (!(len > 0) || dot(before, after) < kMinTurn * norm(before) * len) return false;
+      if (quality(p[0], p[1], p[2]) < std::min(kMinQuality, q_before)) return false;
+      for (std::uint32_t w : f)
+        if (dot(after, normal_[w == u ? v : w]) < kMinFacing * len) return false;
+      fan_.push_back({t, p, after / len});
+    }
+    // Distance: u and every vertex the triangles around u covered stay within
+    // the bound of the new fan.
+    moved_.clear();
+    if (!place(u)) return false;
+    for (std::uint32_t t : around_[u])
+      for (std::uint32_t w : covered_[t])
+        if (!place(w)) return false;
+
+    // Commit.
+    for (std::uint32_t t : around_[u]) covered_[t].clear();
+    for (std::uint32_t t : around_[u]) {
+      auto& f = tri_[t];
+      if (has(f, v)) {
+        alive_[t] = 0;
+        for (std::uint32_t w : f)
+          if (w != u) std::erase(around_[w], t);
+      } else {
+        for (auto& w : f)
+          if (w == u) w = v;
+        around_[v].push_back(t);
+      }
+    }
+    around_[u].clear();
+    for (const auto& [w, slot] : moved_) covered_[fan_[slot].triangle].push_back(w);
+    quadric_[v] += quadric_[u];
+    return true;
+  }
+
+  // The nearest triangle of fan_ to sample w, when within the bound and
+  // facing about the same way as the surface there (a triangle across a
+  // crease covers neither side).
+  bool place(std::uint32_t w) {
+    double best = max_error2_;
+    std::size_t slot = fan_.size();
+    const Vec3& q = sample_[w];
+    for (std::size_t i = 0; i < fan_.size(); ++i) {
+      const auto& p = fan_[i].corners;
+      const double d = squared_norm(closest_on_triangle(q, p[0], p[1], p[2]) - q);
+      if (d <= best && dot(fan_[i].normal, sample_normal_[w]) >= kMinCover) best = d, slot = i;
+    }
+    if (slot == fan_.size()) return false;
+    moved_.push_back({w, slot});
+    return true;
+  }
+
+  std::vector<Vec3> pos_;
+  std::vector<std::array<std::uint32_t, 3>> tri_;
+  std::vector<char> alive_;
+  std::vector<std::vector<std::uint32_t>> around_;   // vertex -> its live triangles
+  std::vector<std::vector<std::uint32_t>> covered_;  // triangle -> removed vertices it covers
+  std::vector<Quadric> quadric_;
+  std::vector<Vec3> normal_;  // the input's unit vertex normals
+  // Points of the input surface to keep within the bound: its vertices
+  // (index = vertex) and its triangles' centroids, with their unit normals.
+  std::vector<Vec3> sample_, sample_normal_;
+  std::vector<std::uint32_t> stamp_;
+  std::vector<std::uint32_t> mark_;
+  std::uint32_t generation_ = 0;
+  double max_error2_, tie_;
+  std::priority_queue<Candidate> queue_;
+  struct FanTriangle {
+    std::uint32_t triangle;
+    std::array<Vec3, 3> corners;
+    Vec3 normal;
+  };
+  std::vector<FanTriangle> fan_;
+  std::vector<std::pair<std::uint32_t, std::size_t>> moved_;
+};
+
+}  // namespace
+
+TriMesh simplify_closed(const TriMesh& mesh, double max_error) {
+  if (!(max_error > 0) || mesh.triangles.size() < 8) return mesh;
+  const TopologyReport before = analyze(mesh);
+  if (!before.closed() || !before.consistently_oriented) return mesh;
+  Collapser c(mesh, max_error);
+  c.run();
+  TriMesh out = c.result();
+  const TopologyReport after = analyze(out);
+  if (!after.closed() || !after.consistently_oriented || after.components != before.components)
+    return mesh;  // not expected: the checks above keep it closed; stay safe
+  return out;
+}
+
+}  // namespace sherd
