@@ -1,4 +1,4 @@
-// sherd_shell_bench [triangles] [voxel] [thickness]: times make_shell_surfaces
+// sherd_shell_bench [triangles] [voxel] [thickness] [simplify_error]: times make_shell_surfaces
 // on the urn's outer wall revolved at about `triangles` triangles (default
 // 1.3 M). Prints figures; run it under /usr/bin/time -v for the peak memory.
 #include <fmt/format.h>
@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
     sherd::ShellOptions opt;
     if (argc > 2) opt.voxel = std::stod(argv[2]);
     if (argc > 3) opt.thickness = std::stod(argv[3]);
+    if (argc > 4) opt.simplify_error = std::stod(argv[4]);
     sherd::UrnProfile profile =
         sherd::read_urn_profile(SHERD_SOURCE_DIR "/examples/saltdean-urn/profile.json");
     // 2 * segments * rows triangles, rows = 13 * subdivide, segments ~ 1.5 * rows.
@@ -31,9 +32,9 @@ int main(int argc, char** argv) {
     double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     fmt::print(
-        "scan {} triangles, voxel {} mm, t {} mm: outer {} / inner {} / core {} triangles in "
-        "{:.2f} s\n",
-        scan.triangles.size(), s.voxel, opt.thickness, s.outer.triangles.size(),
+        "scan {} triangles, voxel {} mm, t {} mm, simplified within {} mm: outer {} / inner {} / "
+        "core {} triangles in {:.2f} s\n",
+        scan.triangles.size(), s.voxel, opt.thickness, opt.simplify_error, s.outer.triangles.size(),
         s.inner.triangles.size(), s.core.triangles.size(), seconds);
     return 0;
   } catch (const std::exception& e) {

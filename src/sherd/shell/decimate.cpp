@@ -10,14 +10,13 @@
 // - distance: every vertex that collapses away, and every one removed before
 //   it, stays within the bound of the triangles that now cover it.
 // Vertices never move (half-edge collapses), so the result's vertices lie on
-// the level set, and the order is that of the quadric error (Garland-Heckbert).
+// the level set, and collapses go in rising order of their quadric error (Garland-Heckbert).
 #include "sherd/shell/decimate.h"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
-#include <queue>
 #include <vector>
 
 #include "sherd/mesh/raycast.h"
@@ -57,13 +56,6 @@ constexpr double kMinTurn = 0.35;    // cos of the largest turn of a triangle in
 constexpr double kMinFacing = 0.2;   // cos of the largest angle to a corner's surface normal
 constexpr double kMinCover = 0.9;    // the same for the surface points a triangle covers
 
-struct Candidate {
-  double cost;
-  std::uint32_t from, to;  // `from` collapses onto `to`
-  std::uint32_t stamp_from, stamp_to;
-  bool operator<(const Candidate& o) const { return cost > o.cost; }  // cheapest on top
-};
-
 class Collapser {
  public:
   Collapser(const TriMesh& m, double max_error)
@@ -72,14 +64,13 @@ class Collapser {
         alive_(m.triangles.size(), 1),
         around_(m.vertices.size()),
         covered_(m.triangles.size()),
+        farthest_(m.triangles.size(), 0),
         quadric_(m.vertices.size()),
         normal_(m.vertices.size()),
         sample_(m.vertices.size()),
         sample_normal_(m.vertices.size()),
-        stamp_(m.vertices.size(), 0),
         mark_(m.vertices.size(), 0),
-        max_error2_(max_error * max_error),
-        tie_(1e-6 * max_error * max_error) {
+        max_error2_(max_error * max_error) {
     for (std::uint32_t t = 0; t < tri_.size(); ++t) {
       const auto& f = tri_[t];
       const Vec3 n = cross(pos_[f[1]] - pos_[f[0]], pos_[f[2]] - pos_[f[0]]);
@@ -101,22 +92,30 @@ class Collapser {
     }
   }
 
+  // Sweeps over the vertices at rising thresholds of the collapse's quadric
+  // error (the mean squared distance to the planes merged so far, relative to
+  // the bound): flat places first, as a priority queue would order them,
+  // without its heap (most of the time, with a queue).
   void run() {
-    for (std::uint32_t t = 0; t < tri_.size(); ++t)
-      for (int k = 0; k < 3; ++k) {
-        const std::uint32_t a = tri_[t][k], b = tri_[t][(k + 1) % 3];
-        if (a < b) push(a, b), push(b, a);
+    constexpr double kLevels[] = {1e-4, 1e-3, 1e-2, 0.05, 0.2, 0.5, 1, 4, 1e300};
+    std::vector<std::pair<double, std::uint32_t>> options;
+    for (double level : kLevels)
+      for (int sweep = 0; sweep < 4; ++sweep) {
+        std::size_t collapsed = 0;
+        for (std::uint32_t u = 0; u < pos_.size(); ++u) {
+          if (around_[u].empty()) continue;
+          options.clear();
+          for (std::uint32_t w : ring(u))
+            if (const double c = cost(u, w); c <= level * max_error2_) options.push_back({c, w});
+          std::sort(options.begin(), options.end());
+          for (std::size_t k = 0; k < std::min<std::size_t>(options.size(), 3); ++k)
+            if (try_collapse(u, options[k].second)) {
+              ++collapsed;
+              break;
+            }
+        }
+        if (collapsed * 200 < pos_.size()) break;  // this level is about done
       }
-    while (!queue_.empty()) {
-      const Candidate c = queue_.top();
-      queue_.pop();
-      if (stamp_[c.from] != c.stamp_from || stamp_[c.to] != c.stamp_to) continue;
-      if (try_collapse(c.from, c.to)) {
-        ++stamp_[c.from];
-        ++stamp_[c.to];
-        for (std::uint32_t w : ring(c.to)) push(c.to, w), push(w, c.to);
-      }
-    }
   }
 
   TriMesh result() const {
@@ -139,11 +138,12 @@ class Collapser {
   }
 
  private:
-  void push(std::uint32_t from, std::uint32_t to) {
+  // Mean squared distance of `to` from the planes that `from` and `to` stand for.
+  double cost(std::uint32_t from, std::uint32_t to) const {
     Quadric q = quadric_[from];
     q += quadric_[to];
-    const double cost = q.at(pos_[to]) + tie_ * squared_norm(pos_[to] - pos_[from]);
-    queue_.push({cost, from, to, stamp_[from], stamp_[to]});
+    const double weight = q.a[0] + q.a[4] + q.a[7];  // the planes' unit normals: their weights
+    return weight > 0 ? q.at(pos_[to]) / weight : 0;
   }
 
   // The vertices sharing a triangle with v.
@@ -196,11 +196,15 @@ class Collapser {
     }
     // Distance: u and every vertex the triangles around u covered stay within
     // the bound of the new fan.
+    // Each triangle keeps its farthest sample first: where a collapse fails,
+    // it fails there, so those go before the rest.
     moved_.clear();
     if (!place(u)) return false;
     for (std::uint32_t t : around_[u])
-      for (std::uint32_t w : covered_[t])
-        if (!place(w)) return false;
+      if (!covered_[t].empty() && !place(covered_[t][0])) return false;
+    for (std::uint32_t t : around_[u])
+      for (std::size_t i = 1; i < covered_[t].size(); ++i)
+        if (!place(covered_[t][i])) return false;
 
     // Commit.
     for (std::uint32_t t : around_[u]) covered_[t].clear();
@@ -217,7 +221,13 @@ class Collapser {
       }
     }
     around_[u].clear();
-    for (const auto& [w, slot] : moved_) covered_[fan_[slot].triangle].push_back(w);
+    for (const Placed& m : moved_) {
+      const std::uint32_t t = fan_[m.slot].triangle;
+      std::vector<std::uint32_t>& c = covered_[t];
+      c.push_back(m.sample);
+      if (c.size() == 1 || m.distance2 > farthest_[t])
+        std::swap(c.front(), c.back()), farthest_[t] = m.distance2;
+    }
     quadric_[v] += quadric_[u];
     return true;
   }
@@ -235,7 +245,7 @@ class Collapser {
       if (d <= best && dot(fan_[i].normal, sample_normal_[w]) >= kMinCover) best = d, slot = i;
     }
     if (slot == fan_.size()) return false;
-    moved_.push_back({w, slot});
+    moved_.push_back({w, slot, best});
     return true;
   }
 
@@ -243,24 +253,28 @@ class Collapser {
   std::vector<std::array<std::uint32_t, 3>> tri_;
   std::vector<char> alive_;
   std::vector<std::vector<std::uint32_t>> around_;   // vertex -> its live triangles
-  std::vector<std::vector<std::uint32_t>> covered_;  // triangle -> removed vertices it covers
+  std::vector<std::vector<std::uint32_t>> covered_;  // triangle -> samples it covers
+  std::vector<double> farthest_;  // triangle -> squared distance of covered_[t][0]
   std::vector<Quadric> quadric_;
   std::vector<Vec3> normal_;  // the input's unit vertex normals
   // Points of the input surface to keep within the bound: its vertices
   // (index = vertex) and its triangles' centroids, with their unit normals.
   std::vector<Vec3> sample_, sample_normal_;
-  std::vector<std::uint32_t> stamp_;
   std::vector<std::uint32_t> mark_;
   std::uint32_t generation_ = 0;
-  double max_error2_, tie_;
-  std::priority_queue<Candidate> queue_;
+  double max_error2_;
   struct FanTriangle {
     std::uint32_t triangle;
     std::array<Vec3, 3> corners;
     Vec3 normal;
   };
   std::vector<FanTriangle> fan_;
-  std::vector<std::pair<std::uint32_t, std::size_t>> moved_;
+  struct Placed {
+    std::uint32_t sample;
+    std::size_t slot;
+    double distance2;
+  };
+  std::vector<Placed> moved_;
 };
 
 }  // namespace

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <future>
 #include <numbers>
 #include <unordered_map>
 
@@ -217,10 +218,17 @@ double shell_voxel(const TriMesh& scan_outer, const ShellOptions& opt) {
 namespace {
 
 // The level sets simplified within opt.simplify_error (the outer one too when it is a level set).
+// Side by side: they are independent.
 void simplify_surfaces(ShellSurfaces& out, const ShellOptions& opt) {
+  auto simplify = [&](TriMesh* m) {
+    return std::async(std::launch::async,
+                      [m, e = opt.simplify_error] { *m = simplify_closed(*m, e); });
+  };
+  std::vector<std::future<void>> jobs;
+  jobs.push_back(simplify(&out.core));
+  if (out.by_winding_number) jobs.push_back(simplify(&out.outer));
   out.inner = simplify_closed(out.inner, opt.simplify_error);
-  out.core = simplify_closed(out.core, opt.simplify_error);
-  if (out.by_winding_number) out.outer = simplify_closed(out.outer, opt.simplify_error);
+  for (auto& j : jobs) j.get();
 }
 
 // The winding-number surfaces: the outer one from `capped` (the scan, its
