@@ -14,6 +14,7 @@ cat > "$work/puzzle.json" <<JSON
 JSON
 "$sherd" build "$work/puzzle.json" 2> "$work/build.log" || { cat "$work/build.log"; exit 1; }
 grep -q "mouth left open" "$work/build.log" || { echo "the mouth was not kept open"; exit 1; }
+grep -q "simplified within" "$work/build.log" || { echo "the level-set surfaces were not simplified"; exit 1; }
 python3 - "$work/out" <<'PY'
 import json, struct, sys, os
 out = sys.argv[1]

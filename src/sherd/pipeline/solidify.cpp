@@ -182,8 +182,9 @@ Solidified solidify(const Config& c, const TriMesh& scan, const Layout& out,
   write_stl(s.outer, out.mesh_dir() / "outer.stl");
   write_stl(s.inner, out.mesh_dir() / "inner.stl");
   say(fmt::format(
-      "prepare: offset surfaces at {:.2f} mm voxels: inner {} triangles, core {} triangles{}",
+      "prepare: offset surfaces at {:.2f} mm voxels: inner {} triangles, core {} triangles{}{}",
       s.voxel, s.inner.triangles.size(), s.core.triangles.size(),
+      opt.simplify_error > 0 ? fmt::format(" (simplified within {} mm)", opt.simplify_error) : "",
       s.mouth ? ", mouth left open" : ""));
 
   result.core_targets = write_core_inputs(c, s, out, result.notes);
