@@ -7,10 +7,12 @@
 //   two neighbours across it), so a closed manifold stays one;
 // - shape: no triangle turns by more than about 70 degrees, none faces away
 //   from the surface normals of its corners, none becomes a needle;
-// - distance: every vertex that collapses away, and every one removed before
-//   it, stays within the bound of the triangles that now cover it.
+// - distance: the input's vertices and its triangles' centroids stay within
+//   the bound of the triangles that cover them, and face about the same way
+//   (a triangle across a crease covers neither side).
 // Vertices never move (half-edge collapses), so the result's vertices lie on
-// the level set, and collapses go in rising order of their quadric error (Garland-Heckbert).
+// the level set; collapses go in rising order of their quadric error
+// (Garland-Heckbert), in sweeps at rising thresholds.
 #include "sherd/shell/decimate.h"
 
 #include <algorithm>
@@ -52,7 +54,7 @@ double quality(const Vec3& a, const Vec3& b, const Vec3& c) {
 }
 
 constexpr double kMinQuality = 0.1;  // a needle: about 1 : 12 for a right triangle
-constexpr double kMinTurn = 0.35;    // cos of the largest turn of a triangle in one collapse
+constexpr double kMinTurn = 0.35;    // cos of the largest turn of a triangle in one collapse (70°)
 constexpr double kMinFacing = 0.2;   // cos of the largest angle to a corner's surface normal
 constexpr double kMinCover = 0.9;    // the same for the surface points a triangle covers
 
