@@ -248,6 +248,7 @@ Solidified solidify(const Config& c, const TriMesh& scan, const Layout& out,
   opt.thickness = c.at("shell.thickness").get<double>();
   opt.clearance = c.at("shell.clearance").get<double>();
   if (c.at("shell.voxel").is_number()) opt.voxel = c.at("shell.voxel").get<double>();
+  opt.simplify_error = c.at("shell.simplify_error").get<double>();
   say(fmt::format("prepare: solidifying: shell {} mm, core clearance {} mm", opt.thickness,
                   opt.clearance));
   ShellSurfaces s = make_shell_surfaces(repaired, opt);
@@ -267,8 +268,9 @@ Solidified solidify(const Config& c, const TriMesh& scan, const Layout& out,
   write_stl(s.outer, out.mesh_dir() / "outer.stl");
   write_stl(s.inner, out.mesh_dir() / "inner.stl");
   say(fmt::format(
-      "prepare: offset surfaces at {:.2f} mm voxels: inner {} triangles, core {} triangles{}",
+      "prepare: offset surfaces at {:.2f} mm voxels: inner {} triangles, core {} triangles{}{}",
       s.voxel, s.inner.triangles.size(), s.core.triangles.size(),
+      opt.simplify_error > 0 ? fmt::format(" (simplified within {} mm)", opt.simplify_error) : "",
       s.mouth ? ", mouth left open" : ""));
 
   const std::size_t first_core_note = result.notes.size();
