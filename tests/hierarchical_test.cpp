@@ -161,6 +161,39 @@ TEST(Hierarchical, OutOfRangeParametersNameTheField) {
   EXPECT_THROW(hierarchical_pattern(opt, 1), ConfigError);
 }
 
+// Diameter (largest arc between any two vertices) over that of a cap of the
+// same area, over all vertex pairs: the definition of a sliver (> 2).
+double elongation_all_pairs(const std::vector<Vec3>& outline) {
+  double least = 1;
+  for (std::size_t i = 0; i < outline.size(); ++i)
+    for (std::size_t j = i + 1; j < outline.size(); ++j)
+      least = std::min(least, dot(outline[i], outline[j]));
+  const double area = spherical_polygon_area(outline);
+  return std::acos(least) / (2 * std::acos(1 - area / (2 * std::numbers::pi)));
+}
+
+// The paper's Algorithm 1 with the Fig. 10 preset cuts about one fragment in
+// five as a sliver; the split's shape test leaves none, within the sampling of
+// the test (128 vertices).
+TEST(Hierarchical, Fig10PresetCutsNoSlivers) {
+  HierarchicalOptions opt = preset(0.3, 0.1, 0.5, 0, 16);
+  int slivers = 0, paper_slivers = 0, fragments = 0;
+  for (std::uint64_t seed = 1; seed <= 30; ++seed) {
+    for (const auto& f : hierarchical_pattern(opt, seed).fragments) {
+      ++fragments;
+      const double e = elongation_all_pairs(f.outline);
+      slivers += e > 2;
+      EXPECT_LE(e, 2.05) << "seed " << seed;
+    }
+    HierarchicalOptions paper = opt;
+    paper.max_elongation = 0;
+    for (const auto& f : hierarchical_pattern(paper, seed).fragments)
+      paper_slivers += elongation_all_pairs(f.outline) > 2;
+  }
+  EXPECT_LE(slivers, fragments / 100);
+  EXPECT_GE(paper_slivers, fragments / 10);  // the test can tell
+}
+
 TEST(Hierarchical, ImpossibleSplitGivesClearError) {
   HierarchicalOptions opt;
   opt.r = 1.0001;

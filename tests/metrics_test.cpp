@@ -238,5 +238,55 @@ TEST(Metrics, JudgeNamesEveryRejection) {
   EXPECT_LE(m.score, 1);
 }
 
+// A ragged piece is judged by what a child holds: a curved strip whose hull is
+// wide (its size across passes) but which holds no disc of min_size_across, or
+// one much longer than round, is a sliver; a convex piece as wide is not.
+TEST(Metrics, JudgeRejectsRaggedSlivers) {
+  PuzzleMetrics m;
+  m.pieces.resize(3);
+  for (auto& p : m.pieces)
+    p.size_across = 90, p.components = 1, p.magnets_fit = 1, p.outer_area = 1000,
+    p.inscribed_radius = 40, p.elongation = 1.4, p.convex = false;
+  m.pieces[0].inscribed_radius = 15;  // a crescent 30 mm across its band
+  m.pieces[1].elongation = 2.6;       // a long strip
+  MetricOptions opt;
+  judge(m, opt);
+  EXPECT_FALSE(m.pass);
+  ASSERT_EQ(m.reasons.size(), 2u);
+  EXPECT_EQ(m.reasons[0], "piece_01: a sliver, 30.0 mm across its narrowest part, need 50.8");
+  EXPECT_EQ(m.reasons[1],
+            "piece_02: a sliver, 2.6 times as long as a round piece of its area, at most 2");
+  EXPECT_DOUBLE_EQ(m.min_width, 30);
+  EXPECT_DOUBLE_EQ(m.max_elongation, 2.6);
+  for (auto& p : m.pieces) p.convex = true;  // convex: the size across is the width
+  judge(m, opt);
+  EXPECT_TRUE(m.pass) << m.reasons.front();
+}
+
+TEST(Metrics, ElongationOfKnownFragments) {
+  // A cap-like regular 64-gon: its diameter is the cap's.
+  std::vector<Vec3> cap;
+  for (int i = 0; i < 64; ++i) {
+    double t = 2 * kPi * i / 64;
+    cap.push_back(normalized(Vec3{0.3 * std::cos(t), 0.3 * std::sin(t), 1}));
+  }
+  EXPECT_NEAR(fragment_elongation(cap), 1.0, 0.01);
+  // A thin band 10 degrees wide and 90 long along the equator (a 1 x 9 strip).
+  std::vector<Vec3> band;
+  const double h = std::sin(5 * kPi / 180);
+  for (int i = 0; i <= 30; ++i) {
+    double t = kPi / 2 * i / 30;
+    band.push_back(
+        Vec3{std::cos(t) * std::cos(5 * kPi / 180), std::sin(t) * std::cos(5 * kPi / 180), -h});
+  }
+  for (int i = 30; i >= 0; --i) {
+    double t = kPi / 2 * i / 30;
+    band.push_back(
+        Vec3{std::cos(t) * std::cos(5 * kPi / 180), std::sin(t) * std::cos(5 * kPi / 180), h});
+  }
+  EXPECT_GT(fragment_elongation(band), 2.4);
+  EXPECT_TRUE(is_convex_outline(cap));
+}
+
 }  // namespace
 }  // namespace sherd

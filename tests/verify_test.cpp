@@ -82,24 +82,24 @@ TEST(Verify, GatesNameLoosePartsNarrowPiecesAndMissingMagnets) {
   c.components = 1;
   PieceGates g;
   g.needs_magnets = true;
-  EXPECT_TRUE(gate_problems(c, 80, 2, g).empty());
+  EXPECT_TRUE(gate_problems(c, {80}, 2, g).empty());
   c.components = 2;
   c.part_volumes = {10000, 1600};
-  auto p = gate_problems(c, 80, 2, g);
+  auto p = gate_problems(c, {80}, 2, g);
   ASSERT_EQ(p.size(), 1u);
   EXPECT_NE(p[0].find("in 2 parts (10.0 cm³, 1.6 cm³)"), std::string::npos) << p[0];
   c.part_volumes = {10000, 0.2};  // a speck, not a chip
-  EXPECT_TRUE(gate_problems(c, 80, 2, g).empty());
-  p = gate_problems(c, 40, 0, g);
+  EXPECT_TRUE(gate_problems(c, {80}, 2, g).empty());
+  p = gate_problems(c, {40}, 0, g);
   ASSERT_EQ(p.size(), 2u);
   EXPECT_NE(p[0].find("40.0 mm across, less than search.min_size_across = 50.8 mm"),
             std::string::npos)
       << p[0];
   EXPECT_NE(p[1].find("0 magnet holes found, magnets.k_min is 1"), std::string::npos) << p[1];
   g.needs_magnets = false;  // a base piece, or a puzzle with no core
-  EXPECT_EQ(gate_problems(c, 80, 0, g).size(), 0u);
+  EXPECT_EQ(gate_problems(c, {80}, 0, g).size(), 0u);
   g.printed = false;  // fused to the core
-  EXPECT_TRUE(gate_problems(c, 10, 0, g).empty());
+  EXPECT_TRUE(gate_problems(c, {10}, 0, g).empty());
 }
 
 TEST(Verify, PieceInTwoPartsReportsBothVolumes) {
@@ -115,7 +115,7 @@ TEST(Verify, PieceInTwoPartsReportsBothVolumes) {
   EXPECT_EQ(c.components, 2u);
   ASSERT_EQ(c.part_volumes.size(), 2u);
   EXPECT_GT(c.part_volumes[0], c.part_volumes[1]);
-  EXPECT_FALSE(gate_problems(c, 100, 1, {}).empty());
+  EXPECT_FALSE(gate_problems(c, {100}, 1, {}).empty());
 }
 
 TEST(Verify, OpenPieceFailsAndMissingPieceIsReported) {

@@ -117,6 +117,11 @@ void validate(const HierarchicalOptions& opt) {
   if (!(opt.r > 1 && opt.r <= 1e6))
     throw ConfigError(fmt::format(
         "pattern.hierarchical.r = {} is out of range: use a ratio above 1 (paper: 4)", opt.r));
+  if (!(opt.max_elongation == 0 || (opt.max_elongation >= 1 && opt.max_elongation <= 1e6)))
+    throw ConfigError(fmt::format(
+        "pattern.hierarchical.max_elongation = {} is out of range: use 1 or more (2: no "
+        "slivers), or 0 for any shape (the paper's Algorithm 1)",
+        opt.max_elongation));
   if (opt.max_attempts_per_split < 1 || opt.max_attempts_per_split > 1000000)
     throw ConfigError(fmt::format(
         "pattern.hierarchical.max_attempts_per_split = {} is out of range: use 1 to 1000000",
@@ -131,8 +136,9 @@ HierarchicalOptions hierarchical_options_from_json(const nlohmann::json& pattern
   if (pattern.contains("hierarchical")) {
     const auto& h = pattern.at("hierarchical");
     if (!h.is_object()) throw ConfigError("pattern.hierarchical must be a JSON object");
-    check_keys(h, "pattern.hierarchical",
-               {"m", "n", "R", "A", "rho", "sigma", "r", "max_attempts_per_split"});
+    check_keys(
+        h, "pattern.hierarchical",
+        {"m", "n", "R", "A", "rho", "sigma", "r", "max_elongation", "max_attempts_per_split"});
     const char* where = "pattern.hierarchical";
     read(h, "m", where, opt.curve.m);
     read(h, "n", where, opt.curve.n);
@@ -141,6 +147,7 @@ HierarchicalOptions hierarchical_options_from_json(const nlohmann::json& pattern
     read(h, "rho", where, opt.curve.decay);
     read(h, "sigma", where, opt.curve.smoothing);
     read(h, "r", where, opt.r);
+    read(h, "max_elongation", where, opt.max_elongation);
     read(h, "max_attempts_per_split", where, opt.max_attempts_per_split);
   }
   validate(opt);
@@ -157,6 +164,7 @@ nlohmann::json to_json(const HierarchicalOptions& opt) {
             {"rho", opt.curve.decay},
             {"sigma", opt.curve.smoothing},
             {"r", opt.r},
+            {"max_elongation", opt.max_elongation},
             {"max_attempts_per_split", opt.max_attempts_per_split}}},
           {"rotation_degrees",
            {opt.rotation_degrees.x, opt.rotation_degrees.y, opt.rotation_degrees.z}}};
@@ -170,9 +178,10 @@ Pattern hierarchical_pattern(const HierarchicalOptions& opt, std::uint64_t seed,
     const FractalOptions& c = opt.curve;
     return ConfigError(fmt::format(
         "pattern.hierarchical: {} in {} attempts (pieces {}, r {}, m {}, n {}, R {}, A {}, rho {}, "
-        "sigma {}, seed {}): raise r or max_attempts_per_split, or lower A or pieces",
+        "sigma {}, max_elongation {}, seed {}): raise r, max_elongation or "
+        "max_attempts_per_split, or lower A or pieces",
         what, opt.max_attempts_per_split, opt.pieces, opt.r, c.m, c.n, c.jitter, c.amplitude,
-        c.decay, c.smoothing, seed));
+        c.decay, c.smoothing, opt.max_elongation, seed));
   };
   // Algorithm 1: P and its complement, from a first curve that is simple.
   std::vector<std::vector<Vec3>> outlines;
@@ -202,6 +211,11 @@ Pattern hierarchical_pattern(const HierarchicalOptions& opt, std::uint64_t seed,
       const double a_out = spherical_polygon_area(split->outside);
       if (!(a_in > 0 && a_out > 0) || std::abs(a_in + a_out - areas[f]) > 1e-9) continue;
       if (!(std::max(a_in / a_out, a_out / a_in) < opt.r)) continue;
+      // No slivers: a child holds every piece (128 samples keep the test cheap).
+      if (opt.max_elongation > 0 &&
+          (spherical_elongation(split->inside, 128) > opt.max_elongation ||
+           spherical_elongation(split->outside, 128) > opt.max_elongation))
+        continue;
       // The two sides of the first curve span near-antipodal points, and so
       // do the halves they split into (near-lunes); every later half must
       // fit an open hemisphere, as the paper requires.

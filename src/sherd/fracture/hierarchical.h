@@ -13,8 +13,12 @@ namespace sherd {
 //! Options of the hierarchical fractal fracture (paper section 4.2, Table 1,
 //! Algorithm 1).
 struct HierarchicalOptions {
-  int pieces = 16;       //!< N: number of fragments, 2 to 1000
-  double r = 4;          //!< r: largest area ratio of the halves of a split, above 1
+  int pieces = 16;  //!< N: number of fragments, 2 to 1000
+  double r = 4;     //!< r: largest area ratio of the halves of a split, above 1
+  //! Largest elongation (spherical_elongation) of a split's halves: a split
+  //! that cuts a sliver off is drawn again, as one beyond r is; 0: any (the
+  //! paper's Algorithm 1, which gives about 19 % slivers with the Fig. 10 preset).
+  double max_elongation = 2;
   FractalOptions curve;  //!< the fracture-line generator
   int max_attempts_per_split =
       2000;                 //!< fresh curves tried per split before giving up, 1 to 1000000

@@ -350,6 +350,18 @@ bool is_simple(const std::vector<Vec3>& outline, const SphericalTolerance& tol) 
   return chain_is_simple(outline, true, tol);
 }
 
+double spherical_elongation(const std::vector<Vec3>& outline, std::size_t max_samples) {
+  if (outline.size() < 3 || max_samples < 2) return 0;
+  const double area = spherical_polygon_area(outline);
+  const double cap = 2 * std::acos(std::clamp(1 - area / (2 * kPi), -1.0, 1.0));
+  const std::size_t stride = (outline.size() + max_samples - 1) / max_samples;
+  double least = 1;  // the least cosine: the largest arc
+  for (std::size_t i = 0; i < outline.size(); i += stride)
+    for (std::size_t j = i + stride; j < outline.size(); j += stride)
+      least = std::min(least, dot(outline[i], outline[j]));
+  return cap > 0 ? std::acos(std::clamp(least, -1.0, 1.0)) / cap : 0;
+}
+
 double signed_area(const std::vector<Vec3>& outline) {
   const double a = spherical_polygon_area(outline);
   return a <= 2 * kPi ? a : a - 4 * kPi;

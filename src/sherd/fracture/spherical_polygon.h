@@ -42,6 +42,12 @@ bool is_simple(const std::vector<Vec3>& outline, const SphericalTolerance& tol =
 //! otherwise that area minus 4 pi (negative: the outline runs clockwise).
 double signed_area(const std::vector<Vec3>& outline);
 
+//! How much longer than round the region inside a counter-clockwise outline
+//! is: its diameter (the largest arc between two vertices, of at most
+//! max_samples evenly spaced ones) over the diameter of a spherical cap of the
+//! same area. 1 for a cap; a region more than 2 is a sliver.
+double spherical_elongation(const std::vector<Vec3>& outline, std::size_t max_samples = 256);
+
 //! True if the outline runs counter-clockwise around a region of at most 2 pi.
 bool is_counter_clockwise(const std::vector<Vec3>& outline);
 

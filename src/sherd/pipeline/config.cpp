@@ -122,8 +122,13 @@ std::vector<ConfigKey> make_keys() {
       {"search.rotations_per_seed", 10,
        "Random rotations tried per seed (the unrotated pattern included).", whole(1, 1e9)},
       {"search.min_size_across", 50.8,
-       "Reject a candidate with a piece narrower than this, mm (paper: 50.8 for ages 6-8).",
+       "Reject a candidate with a piece narrower than this in its narrowest direction, mm "
+       "(paper: 50.8 for ages 6-8); a ragged piece must also hold a disc this wide.",
        number(0, 1e4, false, " mm")},
+      {"search.max_elongation", 2.0,
+       "Reject a candidate with a sliver: a ragged (hierarchical) fragment longer than this "
+       "times a round cap of its area, on the pattern's sphere.",
+       number(1, 1e4, false, "")},
       {"search.require_one_component", true,
        "Reject a candidate with a piece cut into two or more parts.", flag()},
       {"search.require_magnets", true,
@@ -152,6 +157,10 @@ std::vector<ConfigKey> make_keys() {
       {"pattern.hierarchical.sigma", 0.0, "Smoothing strength of the final curve, 0 to 1.",
        any_number()},
       {"pattern.hierarchical.r", 4.0, "Largest area ratio of the two halves of a split (paper: 4).",
+       any_number()},
+      {"pattern.hierarchical.max_elongation", 2.0,
+       "Largest elongation of the halves of a split (diameter over that of a round cap of "
+       "the same area): no slivers; 0: any shape, as the paper's Algorithm 1.",
        any_number()},
       {"pattern.hierarchical.max_attempts_per_split", 2000, "Attempts per split before giving up.",
        whole()},

@@ -92,6 +92,7 @@ bool run_verify(const Config& c, const RunFlags& flags) {
   opt.magnets_enabled = c.at("magnets.enabled").get<bool>();
   opt.fused_base = c.at("base.fuse").get<bool>();
   opt.min_size_across = c.at("search.min_size_across").get<double>();
+  opt.max_elongation = c.at("search.max_elongation").get<double>();
   opt.scad_of = [&](const std::string& name) { return out.scad(name); };
   opt.core_surface = out.mesh_dir() / "core_surface.stl";
   const PuzzleCheck check = check_puzzle(
@@ -118,6 +119,8 @@ bool run_verify(const Config& c, const RunFlags& flags) {
     if (v.metrics) {
       const PieceMetrics& m = *v.metrics;
       pm["size_across_mm"] = m.size_across;
+      pm["width_mm"] = m.width;
+      pm["elongation"] = m.elongation;
       pm["outer_area_mm2"] = m.outer_area;
       if (chosen.contains("pieces")) {
         const json& e = chosen["pieces"][static_cast<std::size_t>(planned.index)];

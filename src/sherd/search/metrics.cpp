@@ -13,6 +13,7 @@
 #include "sherd/fracture/spherical_polygon.h"
 #include "sherd/mesh/topology.h"
 #include "sherd/puzzle/cap_triangulation.h"
+#include "sherd/puzzle/magnets.h"
 
 namespace sherd {
 namespace {
@@ -205,13 +206,13 @@ int PatternLocator::locate(const Vec3& d, int* hint) const {
   return fragment;
 }
 
-double min_width(std::vector<std::pair<double, double>> p) {
+HullExtent hull_extent(std::vector<std::pair<double, double>> p) {
   // Near-duplicates (clip points a rounding error apart) would make hull edges
   // of random direction that mislead the calipers: snap to a 1e-6 grid first.
   for (auto& q : p) q = {std::round(q.first * 1e6) / 1e6, std::round(q.second * 1e6) / 1e6};
   std::sort(p.begin(), p.end());
   p.erase(std::unique(p.begin(), p.end()), p.end());
-  if (p.size() < 3) return 0;
+  if (p.size() < 2) return {};
   auto cr = [](const auto& o, const auto& a, const auto& b) {
     return (a.first - o.first) * (b.second - o.second) -
            (a.second - o.second) * (b.first - o.first);
@@ -227,7 +228,12 @@ double min_width(std::vector<std::pair<double, double>> p) {
     h[k++] = p[i];
   }
   h.resize(k - 1);
-  if (h.size() < 3) return 0;
+  HullExtent out;
+  for (std::size_t i = 0; i < h.size(); ++i)  // hulls hold hundreds of points: all pairs
+    for (std::size_t j = i + 1; j < h.size(); ++j)
+      out.length =
+          std::max(out.length, std::hypot(h[j].first - h[i].first, h[j].second - h[i].second));
+  if (h.size() < 3) return out;
   // Rotating calipers: the width is attained with one side on a hull edge.
   double best = 1e300;
   std::size_t far = 1, m = h.size();
@@ -238,7 +244,24 @@ double min_width(std::vector<std::pair<double, double>> p) {
     while (cr(a, b, h[(far + 1) % m]) > cr(a, b, h[far])) far = (far + 1) % m;
     best = std::min(best, cr(a, b, h[far]) / len);
   }
-  return best;
+  out.width = best;
+  return out;
+}
+
+double min_width(std::vector<std::pair<double, double>> p) {
+  return hull_extent(std::move(p)).width;
+}
+
+bool is_convex_outline(const std::vector<Vec3>& outline) {
+  const std::size_t n = outline.size();
+  if (n < 3) return false;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3 &a = outline[(i + n - 1) % n], &b = outline[i], &c = outline[(i + 1) % n];
+    // Counter-clockwise outlines turn left at every corner; a tolerance for the
+    // near-collinear corners of merged Voronoi vertices.
+    if (dot(cross(b - a, c - b), b) < -1e-12) return false;
+  }
+  return true;
 }
 
 Vec3 euler_degrees(const Mat3& q) {
@@ -257,14 +280,14 @@ Vec3 euler_degrees(const Mat3& q) {
 
 namespace {
 
-// Width of points (3D) projected on the plane perpendicular to unit c.
-double projected_width(const std::vector<Vec3>& pts, const Vec3& c) {
+// Width and length of points (3D) projected on the plane perpendicular to unit c.
+HullExtent projected_extent(const std::vector<Vec3>& pts, const Vec3& c) {
   Vec3 e1 = normalized(std::abs(c.x) < 0.9 ? cross(c, Vec3{1, 0, 0}) : cross(c, Vec3{0, 1, 0}));
   Vec3 e2 = cross(c, e1);
   std::vector<std::pair<double, double>> p;
   p.reserve(pts.size());
   for (const auto& v : pts) p.push_back({dot(v, e1), dot(v, e2)});
-  return min_width(std::move(p));
+  return hull_extent(std::move(p));
 }
 
 void add_polygon(const std::vector<Vec3>& poly, double fc, PieceMetrics& m, Vec3& moment,
@@ -346,7 +369,9 @@ PuzzleMetrics measure_metrics(const Pattern& pattern, const TriMesh& shell, cons
   for (std::size_t f = 0; f < nf; ++f) {
     PieceMetrics& p = out.pieces[f];
     p.centre = norm(moment[f]) > 0 ? normalized(moment[f]) : pattern.fragments[f].site;
-    p.size_across = projected_width(pts[f], p.centre);
+    const HullExtent e = projected_extent(pts[f], p.centre);
+    p.size_across = e.width;
+    p.length = e.length;
     p.empty = pts[f].empty();
   }
   if (opt.require_magnets) {
@@ -383,10 +408,31 @@ PieceMetrics measure_piece_stl(const TriMesh& piece, const Fragment& fragment,
                 opt.facing_cosine, m, moment, pts);
   pts = piece.vertices;
   m.centre = norm(moment) > 0 ? normalized(moment) : fragment.site;
-  m.size_across = projected_width(pts, m.centre);
+  const HullExtent e = projected_extent(pts, m.centre);
+  m.size_across = e.width;
+  m.length = e.length;
+  m.convex = is_convex_outline(fragment.outline);
+  m.elongation = fragment_elongation(fragment.outline);
+  if (!m.convex) {
+    // The widest disc that fits: the largest distance of a vertex from the
+    // fracture walls (a stride keeps it to about 4000 vertices).
+    const std::size_t stride = std::max<std::size_t>(1, pts.size() / 4000);
+    for (std::size_t i = 0; i < pts.size(); i += stride)
+      m.inscribed_radius =
+          std::max(m.inscribed_radius, distance_to_walls(fragment.outline, pts[i]));
+  }
   m.components = static_cast<int>(split_components(piece).size());
   m.empty = piece.triangles.empty();
+  finish_shape(m);
   return m;
+}
+
+void finish_shape(PieceMetrics& p) {
+  p.width = p.convex ? p.size_across : std::min(p.size_across, 2 * p.inscribed_radius);
+}
+
+double fragment_elongation(const std::vector<Vec3>& outline) {
+  return spherical_elongation(outline);
 }
 
 void judge(PuzzleMetrics& pm, const MetricOptions& opt) {
@@ -394,8 +440,8 @@ void judge(PuzzleMetrics& pm, const MetricOptions& opt) {
   const int n = static_cast<int>(pm.pieces.size());
   double sum = 0, sum2 = 0;
   int used = 0;
-  pm.min_size_across = pm.min_roundness = 1e300;
-  pm.max_spike_fraction = 0;
+  pm.min_size_across = pm.min_roundness = pm.min_width = 1e300;
+  pm.max_spike_fraction = pm.max_elongation = 0;
   for (int i = 0; i < n; ++i) {
     PieceMetrics& p = pm.pieces[i];
     std::string name = piece_name(i, n);
@@ -404,15 +450,25 @@ void judge(PuzzleMetrics& pm, const MetricOptions& opt) {
       continue;
     }
     p.roundness = p.size_across > 0 ? std::min(1.0, 2 * p.inscribed_radius / p.size_across) : 0;
+    finish_shape(p);
     ++used;
     sum += p.outer_area;
     sum2 += p.outer_area * p.outer_area;
     pm.min_size_across = std::min(pm.min_size_across, p.size_across);
+    pm.min_width = std::min(pm.min_width, p.width);
+    pm.max_elongation = std::max(pm.max_elongation, p.elongation);
     pm.min_roundness = std::min(pm.min_roundness, p.roundness);
     pm.max_spike_fraction = std::max(pm.max_spike_fraction, p.spike_fraction);
     if (p.size_across < opt.min_size_across)
       pm.reasons.push_back(
           fmt::format("{}: {:.1f} mm across, need {}", name, p.size_across, opt.min_size_across));
+    else if (p.width < opt.min_size_across)
+      pm.reasons.push_back(fmt::format("{}: a sliver, {:.1f} mm across its narrowest part, need {}",
+                                       name, p.width, opt.min_size_across));
+    if (!p.convex && p.elongation > opt.max_elongation)
+      pm.reasons.push_back(
+          fmt::format("{}: a sliver, {:.1f} times as long as a round piece of its area, at most {}",
+                      name, p.elongation, opt.max_elongation));
     if (opt.require_one_component && p.components > 1)
       pm.reasons.push_back(fmt::format("{}: {} separate parts", name, p.components));
     else if (opt.require_one_component && p.crumbs > 0)  // verify rejects a loose chip of any size
@@ -424,7 +480,7 @@ void judge(PuzzleMetrics& pm, const MetricOptions& opt) {
                       p.magnets_fit, opt.magnets.k_min, -std::min(0.0, p.magnet_margin)));
   }
   if (used == 0) {
-    pm.min_size_across = pm.min_roundness = 0;
+    pm.min_size_across = pm.min_roundness = pm.min_width = 0;
     pm.reasons.push_back("no piece holds material");
   }
   double mean = used ? sum / used : 0;
@@ -443,6 +499,10 @@ nlohmann::json to_json(const PieceMetrics& m) {
           {"outer_area_mm2", m.outer_area},
           {"inner_area_mm2", m.inner_area},
           {"size_across_mm", m.size_across},
+          {"width_mm", m.width},
+          {"length_mm", m.length},
+          {"elongation", m.elongation},
+          {"convex", m.convex},
           {"centre", {m.centre.x, m.centre.y, m.centre.z}},
           {"components", m.components},
           {"crumbs", m.crumbs},
@@ -461,6 +521,8 @@ nlohmann::json to_json(const PuzzleMetrics& m) {
           {"score", m.score},
           {"area_cv", m.area_cv},
           {"min_size_across_mm", m.min_size_across},
+          {"min_width_mm", m.min_width},
+          {"max_elongation", m.max_elongation},
           {"min_roundness", m.min_roundness},
           {"max_spike_fraction", m.max_spike_fraction},
           {"outer_area_mm2", m.outer_area},

@@ -31,6 +31,18 @@ namespace sherd {
 // - *Inscribed radius*: the largest distance, in mm on the piece's mean outer
 //   radius, from a point of the fragment to its outline; *roundness* =
 //   2 inscribed radius / size across (1 for a disc, small for a sliver).
+// - *Length*: the largest caliper width (diameter) of the same projected hull.
+// - *Elongation*: the fragment's diameter on the unit sphere (the largest arc
+//   between two of its points) over the diameter of a round cap of the same
+//   area: 1 for a cap, 1.25 for a small square, 1.6 for a 1 x 3 strip, 2.0 for
+//   1 x 5. A ragged (non-convex) piece more than max_elongation (2) times as
+//   long as a round cap of its area is a sliver (a convex one is judged by its
+//   size across alone, as before). Measured on the sphere, as the sector's shape: the
+//   projection of a piece that wraps round the artefact would shorten it.
+// - *Width*: across in its narrowest direction. For a convex fragment (every
+//   Voronoi cell) it is the size across; a ragged, non-convex one (the
+//   hierarchical fracture's) can be a curved strip whose hull spans its hollow,
+//   so its width is also at most the widest disc it holds, 2 inscribed radii.
 // - *Spike fraction*: the share of the piece's outer area farther than
 //   spike_width / 2 from every disc of diameter spike_width that fits in the
 //   fragment (a morphological opening on the search grid): the area in parts
@@ -44,7 +56,8 @@ namespace sherd {
 
 //! Thresholds, the search grid and the score's weights.
 struct MetricOptions {
-  double min_size_across = 50.8;      //!< hard: every piece at least this across, mm
+  double min_size_across = 50.8;      //!< hard: every piece at least this across and wide, mm
+  double max_elongation = 2;          //!< hard: no fragment longer than this times a round cap
   bool require_one_component = true;  //!< hard: no piece in two or more parts
   bool require_magnets = true;        //!< hard: k_min magnets fit in every piece
   bool allow_empty = false;           //!< a sector with no material is not a rejection
@@ -75,13 +88,18 @@ struct PieceMetrics {
   double magnet_margin =
       0;  //!< best room left beyond edge_margin for a hole, mm (negative: none fits)
   double inscribed_radius = 0, roundness = 0, spike_fraction = 0;
+  double length = 0;      //!< largest caliper width of the projected hull, mm
+  bool convex = true;     //!< the fragment's outline is convex (a Voronoi cell)
+  double width = 0;       //!< across in its narrowest direction, mm (see above)
+  double elongation = 0;  //!< fragment diameter / the diameter of a cap of its area
 };
 
 //! A whole candidate: its pieces, the puzzle figures, the verdict and the score.
 struct PuzzleMetrics {
   std::vector<PieceMetrics> pieces;
   double area_cv = 0, min_size_across = 0, min_roundness = 0, max_spike_fraction = 0;
-  double outer_area = 0;  //!< sum over pieces, mm²
+  double min_width = 0, max_elongation = 0;  //!< the slivers' gates: narrowest width, longest
+  double outer_area = 0;                     //!< sum over pieces, mm²
   bool pass = false;
   std::vector<std::string>
       reasons;  //!< why rejected, one line each ("piece_03: 41.2 mm across, need 50.8")
@@ -157,8 +175,10 @@ PuzzleMetrics measure_metrics(const Pattern& pattern, const TriMesh& shell, cons
                               const ShellGrid& grid, const MetricOptions& opt,
                               const Bvh* core = nullptr, int threads = 1);
 
-//! Area, centre, size across and components (split_components) of a rendered
-//! piece (kerf 0), by the definitions above, to compare with measure_metrics.
+//! Area, centre, size across, length, width, elongation and components
+//! (split_components) of a rendered piece (kerf 0), by the definitions above,
+//! to compare with measure_metrics; the inscribed radius (of a ragged piece
+//! only) from the STL's vertices' distance to the fragment's walls.
 PieceMetrics measure_piece_stl(const TriMesh& piece, const Fragment& fragment,
                                const MetricOptions& opt = {});
 
@@ -167,6 +187,22 @@ void judge(PuzzleMetrics& metrics, const MetricOptions& opt);
 
 //! Minimal caliper width of the convex hull of 2D points (x, y).
 double min_width(std::vector<std::pair<double, double>> points);
+
+//! The least and the largest caliper width of the convex hull of 2D points.
+struct HullExtent {
+  double width = 0, length = 0;
+};
+HullExtent hull_extent(std::vector<std::pair<double, double>> points);
+
+//! Whether a counter-clockwise spherical outline turns left at every corner.
+bool is_convex_outline(const std::vector<Vec3>& outline);
+
+//! Width of a piece from its size across, inscribed radius and convexity (the
+//! definitions above).
+void finish_shape(PieceMetrics& piece);
+
+//! Elongation of a fragment outline on the unit sphere (the definition above).
+double fragment_elongation(const std::vector<Vec3>& outline);
 
 //! Euler angles in degrees (x, then y, then z) with rotation_from_euler_degrees(angles) == q.
 Vec3 euler_degrees(const Mat3& q);

@@ -187,8 +187,12 @@ PuzzleMetrics grid_metrics(const Pattern& base, const std::vector<int>& labels, 
            e2 = cross(c, e1);
       std::vector<std::pair<double, double>> xy;
       for (const auto& v : pts) xy.push_back({dot(v, e1), dot(v, e2)});
-      p.size_across = min_width(std::move(xy));
+      const HullExtent e = hull_extent(std::move(xy));
+      p.size_across = e.width;
+      p.length = e.length;
     }
+    p.convex = is_convex_outline(outline);
+    p.elongation = fragment_elongation(outline);
   }
   return out;
 }

@@ -128,10 +128,14 @@ PuzzleCheck check_puzzle(const Plan& plan, const Pattern& pattern, const TriMesh
     gates.needs_magnets = has_core && opt.magnets_enabled && !planned.base;
     gates.k_min = mopt.k_min;
     gates.min_size_across = opt.min_size_across;
+    gates.max_elongation = opt.max_elongation;
     const int found =
         v.magnets.measured ? v.magnets.measured->found : static_cast<int>(v.magnets.placed);
-    for (const auto& problem : gate_problems(
-             out.report.pieces[i], v.metrics ? v.metrics->size_across : INFINITY, found, gates))
+    PieceShape shape;
+    if (v.metrics)  // a convex piece's size across says it all; a ragged one can be a sliver
+      shape = {v.metrics->size_across, v.metrics->width,
+               v.metrics->convex ? 0 : v.metrics->elongation};
+    for (const auto& problem : gate_problems(out.report.pieces[i], shape, found, gates))
       v.problems.push_back(problem);
   }
   // Core and sections: printable solids too, though in no sector.

@@ -66,6 +66,7 @@ struct PuzzleCheckOptions {
   bool magnets_enabled = true;    //!< magnets.enabled: pieces need them when there is a core
   bool fused_base = false;        //!< base.fuse: base pieces print as part of the core
   double min_size_across = 50.8;  //!< mm, the size gate
+  double max_elongation = 2;      //!< the sliver gate
   //! The .scad an STL is rendered from (same name); when set, an STL older
   //! than its .scad is out of date, a problem (a hand edit or a failed render).
   std::function<std::filesystem::path(const std::string&)> scad_of;

@@ -90,7 +90,7 @@ PieceCheck check_piece_mesh(const PieceSpec& spec, const TriMesh& mesh, const Ve
   return c;
 }
 
-std::vector<std::string> gate_problems(const PieceCheck& check, double size_across,
+std::vector<std::string> gate_problems(const PieceCheck& check, const PieceShape& shape,
                                        int magnets_found, const PieceGates& gates) {
   std::vector<std::string> problems;
   if (!gates.printed || !check.present || check.triangles == 0) return problems;
@@ -106,11 +106,21 @@ std::vector<std::string> gate_problems(const PieceCheck& check, double size_acro
         "in {} parts ({}): a loose part is lost; try another pattern.seed (or \"auto\")",
         parts_held, parts));
   }
-  if (size_across < gates.min_size_across)
+  if (shape.size_across < gates.min_size_across)
     problems.push_back(
         fmt::format("{:.1f} mm across, less than search.min_size_across = {} mm: fewer "
                     "pattern.pieces or another pattern.seed",
-                    size_across, gates.min_size_across));
+                    shape.size_across, gates.min_size_across));
+  else if (shape.width < gates.min_size_across)
+    problems.push_back(
+        fmt::format("a sliver, {:.1f} mm across its narrowest part, less than "
+                    "search.min_size_across = {} mm: another pattern.seed (or \"auto\")",
+                    shape.width, gates.min_size_across));
+  if (shape.elongation > gates.max_elongation)
+    problems.push_back(
+        fmt::format("a sliver, {:.1f} times as long as a round piece of its area, more than "
+                    "search.max_elongation = {}: another pattern.seed (or \"auto\")",
+                    shape.elongation, gates.max_elongation));
   if (gates.needs_magnets && magnets_found < gates.k_min)
     problems.push_back(
         fmt::format("{} magnet hole{} found, magnets.k_min is {}: its inner face has no room; "

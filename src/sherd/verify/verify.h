@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -45,6 +46,14 @@ struct PieceGates {
   bool needs_magnets = false;  //!< the puzzle has a core and magnets, and this is not a base piece
   int k_min = 1;               //!< magnets.k_min
   double min_size_across = 50.8;  //!< mm (paper: 50.8 for ages 6 to 8)
+  double max_elongation = 2;      //!< search.max_elongation: longer is a sliver
+};
+
+//! A piece's shape measured on its STL (measure_piece_stl); infinite / 0: not measured.
+struct PieceShape {
+  double size_across = INFINITY;  //!< mm, the projected hull's narrowest caliper
+  double width = INFINITY;  //!< mm, across its narrowest direction (ragged: the disc it holds)
+  double elongation = 0;    //!< its fragment's diameter / that of a cap of its area
 };
 
 //! Parts of a piece smaller than this (mm³) are specks, not loose chips: a
@@ -55,9 +64,10 @@ struct PieceGates {
 inline constexpr double kSpeckVolume = 50.0;
 
 //! What the gates find wrong with a piece, one line each: in several parts
-//! (with their volumes), narrower than min_size_across, fewer than k_min
-//! magnet holes found in the STL.
-std::vector<std::string> gate_problems(const PieceCheck& check, double size_across,
+//! (with their volumes), narrower than min_size_across, a sliver (narrower than
+//! it across its narrowest part, or longer than max_elongation), fewer than
+//! k_min magnet holes found in the STL.
+std::vector<std::string> gate_problems(const PieceCheck& check, const PieceShape& shape,
                                        int magnets_found, const PieceGates& gates);
 
 //! The whole puzzle's verdict.
