@@ -2,6 +2,7 @@
 #   make demo   build sherd, then a 16-piece Voronoi puzzle of the bundled urn in out/saltdean-urn
 #   make test   build sherd and run the whole test suite
 #   make scan-corpus   sherd on the real scans of tests/corpus (table in build/scan-corpus/table.md)
+#   make paper  the paper's Table 2 and figures beside what sherd measures: out/paper/index.html
 # Both install what is missing first (scripts/bootstrap.sh).
 
 BUILD ?= build
@@ -9,7 +10,7 @@ JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 CMAKE_FLAGS ?=
 SHERD := $(BUILD)/src/app/sherd
 
-.PHONY: all bootstrap build demo test bench paper-patterns scan-corpus format format-check clean
+.PHONY: all bootstrap build demo test bench paper paper-patterns scan-corpus format format-check clean
 
 all: build
 
@@ -33,6 +34,13 @@ bench: build
 
 paper-patterns: build
 	bash scripts/paper-patterns.sh
+
+# The paper reproduced beside sherd's measurements (about half an hour on 2 cores): Table 2
+# with OpenSCAD 2021 (CGAL) stopped at PAPER_LIMIT seconds a piece, Fig. 6, 8 and 10 as
+# pictures of the rendered pieces, the parts list, the departures: out/paper/index.html.
+PAPER_LIMIT ?= 120
+paper: build
+	python3 scripts/paper/make_paper.py --out out/paper --sherd $(SHERD) --limit $(PAPER_LIMIT)
 
 # sherd on every real scan of tests/corpus/corpus.json (SMALL=1: only the small ones):
 # build/scan-corpus/table.md and table.json.

@@ -137,3 +137,8 @@ set_tests_properties(batch.slurm-one-node-matches-local PROPERTIES SKIP_RETURN_C
 sherd_cli_error(batch-unknown-key "batch-typo/collection.json: unknown key \"variant\": use \"defaults\", \"variants\"" ${SHERD} batch ${CLI}/data/batch-typo)
 sherd_cli_error(batch-no-folder "nope-collection: no such folder; a collection is a folder of scans" ${SHERD} batch ${CLI}/data/nope-collection)
 set_tests_properties(cli.error.batch-unknown-key cli.error.batch-no-folder PROPERTIES LABELS batch)
+
+# `make paper`'s page from a small results.json (the measurements take minutes: `make paper`).
+add_test(NAME paper.page
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/scripts/paper_page_test.py
+                 ${PROJECT_SOURCE_DIR}/scripts/paper/make_paper.py ${CMAKE_CURRENT_BINARY_DIR}/paper-page)
