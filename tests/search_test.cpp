@@ -5,7 +5,9 @@
 #include <cmath>
 #include <numbers>
 
+#include "sherd/fracture/hierarchical.h"
 #include "sherd/fracture/sphere.h"
+#include "sherd/fracture/spherical_polygon.h"
 #include "sherd/fracture/voronoi.h"
 #include "sherd/mesh/raycast.h"
 #include "sherd/report/contact_sheet.h"
@@ -51,6 +53,48 @@ PatternFactory voronoi(int cells) {
     v.cells = cells;
     return voronoi_pattern(v, seed);
   };
+}
+
+// "seed": "auto" with the paper's Fig. 10 preset: a pattern passes, and no
+// passing candidate holds a sliver (a fragment longer than twice a round cap
+// of its area, over all pairs of its vertices).
+TEST(Search, HierarchicalAutoSeedPassesWithoutSlivers) {
+  TriMesh s = shell();
+  Bvh bvh = build_bvh(s);
+  SearchOptions o;
+  o.candidates = 40;
+  o.rotations_per_seed = 2;
+  o.metrics.grid = 32;
+  o.metrics.require_magnets = false;  // the shell has no core here
+  o.metrics.require_one_component =
+      false;                       // on this coarse grid, crumbs would add reasons of their own
+  o.metrics.min_size_across = 40;  // a sphere of 200 mm: 16 pieces of about 100 mm
+  PatternFactory fig10 = [](std::uint64_t seed) {
+    HierarchicalOptions h;  // m 6, n 6, R 0.3, A 0.1, rho 0.5, sigma 0, r 4: the defaults
+    return hierarchical_pattern(h, seed);
+  };
+  SearchResult r = search_patterns(fig10, s, bvh, o);
+  ASSERT_GE(r.chosen, 0);
+  EXPECT_TRUE(r.chosen_exact.pass);
+  int passing = 0;
+  for (const auto& c : r.candidates) {
+    if (!c.metrics.pass) continue;
+    ++passing;
+    for (const auto& f : fig10(c.seed).fragments) {
+      double least = 1;
+      for (std::size_t i = 0; i < f.outline.size(); ++i)
+        for (std::size_t j = i + 1; j < f.outline.size(); ++j)
+          least = std::min(least, dot(f.outline[i], f.outline[j]));
+      const double cap =
+          2 * std::acos(1 - spherical_polygon_area(f.outline) / (2 * std::numbers::pi));
+      EXPECT_LE(std::acos(least) / cap, 2.05) << "seed " << c.seed;
+    }
+    for (const auto& p : c.metrics.pieces) {
+      if (p.empty) continue;
+      EXPECT_GE(p.width, o.metrics.min_size_across) << "seed " << c.seed;
+    }
+  }
+  EXPECT_GT(passing, 0);
 }
 
 TEST(Search, SameResultOnAnyThreadCount) {
