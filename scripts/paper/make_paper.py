@@ -296,7 +296,7 @@ def write_page(res, out):
 body{font-family:sans-serif;max-width:1250px;margin:20px auto;padding:0 12px;color:#222}
 table{border-collapse:collapse;margin:8px 0} td,th{border:1px solid #bbb;padding:4px 8px;text-align:left;vertical-align:top}
 th{background:#eee} td.num{text-align:right}
-figure{display:inline-block;width:290px;margin:6px;vertical-align:top;border:1px solid #ddd;padding:4px}
+figure{display:inline-block;width:280px;margin:6px;vertical-align:top;border:1px solid #ddd;padding:4px}
 figure img{width:100%} figure img.map{width:100%;border-top:1px solid #eee}
 figcaption{font-size:12px} .pass{color:#080} .fail{color:#a00} .missing{height:180px;background:#f4f4f4}
 .note{font-size:13px;color:#444}
@@ -321,7 +321,9 @@ the whole scan intersected with its sector. Here: the procedural urn (<code>sher
 generator, examples/saltdean-urn/profile.json) at the paper's face count, 16 Voronoi pieces (seed 1);
 sherd builds it with the default engine, then Debian's OpenSCAD 2021.01 (CGAL, the paper's engine)
 renders the same <code>scad/piece_01.scad</code>, stopped after {lim:g} s. sherd's .scad
-imports only the chunk of the shell near the piece's sector.</p>
+imports only the chunk of the shell near the piece's sector, and cuts more than the paper's
+bare intersection: magnet holes along the face normal and the engraved number (so CGAL takes
+seconds even at 800 faces, where the paper's piece took 8 ms).</p>
 <table><tr><th>paper's mesh</th><th>faces</th><th>paper (CGAL, per piece)</th>
 <th>urn here: shell triangles</th><th>OpenSCAD 2021 CGAL, piece_01</th>
 <th>default engine, piece_01</th><th>default engine, mean of 16 pieces</th><th>whole sherd build</th></tr>""")
