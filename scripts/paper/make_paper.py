@@ -237,6 +237,7 @@ def demo_parts(args, res, log):
             "engraved": sum(1 for p in pieces if p.get("magnets", {}).get("engraved")),
             "height_mm": c.get("mesh", {}).get("height"),
             "shell": c.get("shell", {}),
+            "core_cfg": c.get("core", {}),
             "magnets": c.get("magnets", {}),
             "base_cfg": c.get("base", {}),
             "guide_lines": c.get("finish", {}).get("guide_lines"),
@@ -386,9 +387,9 @@ seconds even at 800 faces, where the paper's piece took 8 ms).</p>
             "Artefact": f"procedural urn, {p.get('height_mm')} mm tall (examples/saltdean-urn)",
             "Shell": f"{shell.get('thickness', 10)} mm, mode {shell.get('mode', 'auto')}",
             "Pieces": f"{p['pieces']} pieces, {p.get('pattern')}",
-            "Base": f"{p.get('base')} base pieces",
+            "Base": f"{p.get('base')} base pieces (base.pieces)",
             "Core": f"{'a core' if 'core' in core else 'no core'} in {len(sections)} sections, "
-                    f"spindle hole {shell.get('spindle_diameter', 20)} mm",
+                    f"spindle hole {(p.get('core_cfg') or {}).get('spindle_diameter', 20)} mm",
             "Magnets": f"{p.get('piece_magnets')} in pieces, {p.get('core_magnets')} in the core "
                        f"(Ø{mags.get('diameter', 6)} × {mags.get('height', 4)} mm)",
             "Assembly clues": f"numbers engraved on {p.get('engraved')} pieces; guide lines "

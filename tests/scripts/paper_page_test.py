@@ -42,7 +42,7 @@ expect = [
     os.path.relpath(pic, out),                                # the rendered pieces' picture
     "verify FAIL: piece_13: in 2 parts",                      # with its verdict
     "seed 3, 800 triangles",
-    "7 base pieces", "a core in 4 sections", "64 in pieces, 64 in the core",
+    "7 base pieces (base.pieces)", "a core in 4 sections", "64 in pieces, 64 in the core",
     "Where sherd departs from the paper and why", "Algorithm 1 and slivers",
     "Fig. 6: the parameters of Table 1</h2><p class=note>",   # sections without data say so
 ]
