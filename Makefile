@@ -6,6 +6,7 @@
 #               (then `build/src/app/sherd print out/saltdean-urn` plans and slices its print)
 #   make test   build sherd and run the whole test suite
 #   make scan-corpus   sherd on the real scans of tests/corpus (table in build/scan-corpus/table.md)
+#   make paper  the paper's Table 2 and figures beside what sherd measures: out/paper/index.html
 # Both install what is missing first (scripts/bootstrap.sh).
 
 BUILD ?= build
@@ -13,7 +14,7 @@ JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 CMAKE_FLAGS ?=
 SHERD := $(BUILD)/src/app/sherd
 
-.PHONY: all bootstrap build demo test bench paper-patterns scan-corpus format format-check clean
+.PHONY: all bootstrap build demo test bench paper paper-patterns scan-corpus format format-check clean
 
 all: build
 
@@ -37,6 +38,13 @@ bench: build
 
 paper-patterns: build
 	bash scripts/paper-patterns.sh
+
+# The paper reproduced beside sherd's measurements (about half an hour on 2 cores): Table 2
+# with OpenSCAD 2021 (CGAL) stopped at PAPER_LIMIT seconds a piece, Fig. 6, 8 and 10 as
+# pictures of the rendered pieces, the parts list, the departures: out/paper/index.html.
+PAPER_LIMIT ?= 120
+paper: build
+	python3 scripts/paper/make_paper.py --out out/paper --sherd $(SHERD) --limit $(PAPER_LIMIT)
 
 # sherd on every real scan of tests/corpus/corpus.json (SMALL=1: only the small ones):
 # build/scan-corpus/table.md and table.json.

@@ -163,3 +163,8 @@ foreach(t failed_build hand_edit moved_make reprint_engine disk_full)
 endforeach()
 set_tests_properties(cli.faults.good-build PROPERTIES LABELS faults)
 set_tests_properties(cli.faults.disk-full PROPERTIES SKIP_RETURN_CODE 77)
+
+# `make paper`'s page from a small results.json (the measurements take minutes: `make paper`).
+add_test(NAME paper.page
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/scripts/paper_page_test.py
+                 ${PROJECT_SOURCE_DIR}/scripts/paper/make_paper.py ${CMAKE_CURRENT_BINARY_DIR}/paper-page)
