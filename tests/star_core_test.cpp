@@ -52,6 +52,18 @@ TriMesh mushroom() {
   return revolve({{0, -20}, {10, -20}, {10, 20}, {40, 20}, {40, 40}, {0, 40}}, 96);
 }
 
+}  // namespace
+
+namespace testing {
+// A stack of two cylinders around O (radius 40, |z| < 15, and radius 20 up to z = 45): the
+// shoulder at z = 15 and the tall narrow top have faces far from square to the rays.
+inline TriMesh revolve_for_slope() {
+  return ::sherd::revolve({{0, -15}, {40, -15}, {40, 15}, {20, 15}, {20, 45}, {0, 45}}, 96);
+}
+}  // namespace testing
+
+namespace {
+
 TEST(StarCore, CutsWhatOCannotSee) {
   const TriMesh core = mushroom();
   auto star = star_shaped_core(core, 1.0);
@@ -91,6 +103,40 @@ TEST(StarCore, KeepsACoreThatOSeesWhole) {
   EXPECT_NEAR(star->volume, signed_volume(ball), 0.01 * signed_volume(ball));
   // O outside the core: nothing to cut from.
   EXPECT_FALSE(star_shaped_core(testing::uv_sphere(10, 16, 32, Vec3{40, 0, 0}), 1.0).has_value());
+}
+
+}  // namespace
+}  // namespace sherd
+
+namespace sherd {
+namespace {
+
+TEST(StarCore, SlopeLimitLowersSteepFlanks) {
+  const TriMesh core = testing::revolve_for_slope();
+  auto flat = star_shaped_core(core, 1.0);
+  auto limited = star_shaped_core(core, 1.0, 45);
+  ASSERT_TRUE(flat && limited);
+  EXPECT_EQ(flat->lowered_volume, 0);
+  EXPECT_GT(limited->lowered_volume, 0);
+  EXPECT_LT(limited->volume, flat->volume);
+  // Every face leans at most about 45 degrees from the ray through it (98 % of the area within
+  // 50: a cell of the ray grid tilts a little more than its edges).
+  double steep = 0, total = 0;
+  for (const auto& t : limited->core.triangles) {
+    const Vec3 &a = limited->core.vertices[t[0]], &b = limited->core.vertices[t[1]],
+               &c = limited->core.vertices[t[2]];
+    const Vec3 n = cross(b - a, c - a);
+    const double area = norm(n) / 2;
+    if (area <= 0) continue;
+    const double cosine = dot(normalized(n), normalized(a + b + c));
+    total += area;
+    if (cosine < std::cos(50 * std::numbers::pi / 180)) steep += area;
+  }
+  EXPECT_LT(steep, 0.02 * total);
+  // A ball's surface is everywhere square to the rays: nothing to lower.
+  auto ball = star_shaped_core(testing::uv_sphere(50, 48, 96), 1.0, 45);
+  ASSERT_TRUE(ball.has_value());
+  EXPECT_EQ(ball->lowered_volume, 0);
 }
 
 }  // namespace

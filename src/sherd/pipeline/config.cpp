@@ -94,6 +94,11 @@ std::vector<ConfigKey> make_keys() {
        "overhang that a piece would have to wrap around becomes shell, so every piece can be "
        "pulled off the core (false: the core follows the inner face everywhere).",
        flag()},
+      {"core.max_slope", 45.0,
+       "With core.star_shaped: the core is lowered where its surface leans more than this many "
+       "degrees from the ray from O (a steep flank a piece would hook behind when it is pulled "
+       "off); 90 = no limit.",
+       number(1, 90, false, " degrees")},
       {"core.sections", 4,
        "Printable core sections, split by vertical planes through the axis (paper: 4).",
        whole(1, 32)},

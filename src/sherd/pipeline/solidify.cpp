@@ -6,6 +6,7 @@
 #include <map>
 #include <mutex>
 #include <numbers>
+#include <thread>
 
 #include "sherd/base/errors.h"
 #include "sherd/mesh/measure.h"
@@ -21,6 +22,7 @@
 #include "sherd/render/engine.h"
 #include "sherd/scad/emit.h"
 #include "sherd/scad/shell_scad.h"
+#include "sherd/shell/decimate.h"
 #include "sherd/shell/offset.h"
 #include "sherd/shell/repair.h"
 #include "sherd/shell/shell.h"
@@ -129,24 +131,33 @@ CoreLayout read_core_layout(const Layout& out) {
 // radial kernel and the shell's inner face that kernel grown by the clearance,
 // so such parts are shell material. A core that O already sees whole stays.
 // Its note goes to result.notes, which solidify prints.
-void cut_core_to_what_o_sees(ShellSurfaces& s, const ShellOptions& opt, Solidified& result) {
+void cut_core_to_what_o_sees(ShellSurfaces& s, const ShellOptions& opt, double max_slope,
+                             Solidified& result) {
   const double volume = signed_volume(s.core);
-  std::optional<StarCore> star = star_shaped_core(s.core, 2 * s.voxel);
+  std::optional<StarCore> star = star_shaped_core(s.core, 2 * s.voxel, max_slope);
   if (!star) {
     result.notes.push_back(
         "the core is kept as it is: O does not lie inside it, so it cannot be cut to what O sees");
     return;
   }
-  if (star->hidden_volume <= 0.002 * volume) return;
+  const double cut = star->hidden_volume + star->lowered_volume;
+  if (cut <= 0.002 * volume) return;
   LevelSetOffsets grown = level_set_offsets(star->core, s.voxel, {-opt.clearance}, opt.adaptivity);
   if (grown.surfaces.empty() || grown.surfaces[0].triangles.empty()) return;
   s.inner = largest_part(grown.surfaces[0]);
   s.core = std::move(star->core);
+  if (opt.simplify_error > 0) {  // as make_shell_surfaces did with the surfaces these replace
+    std::thread inner([&] { s.inner = simplify_closed(s.inner, opt.simplify_error); });
+    s.core = simplify_closed(s.core, opt.simplify_error);
+    inner.join();
+  }
   result.notes.push_back(fmt::format(
       "core cut to what O sees: {:.0f} cm³ ({:.0f} %) of it lay behind other parts seen from O "
-      "(limbs, overhangs) that pieces would lock onto; that space is now shell "
-      "(core.star_shaped = false keeps it)",
-      star->hidden_volume / 1000, 100 * star->hidden_volume / volume));
+      "(limbs, overhangs) and {:.0f} cm³ ({:.0f} %) on flanks steeper than core.max_slope = {} "
+      "degrees, which pieces would lock onto; that space is now shell (core.star_shaped = false "
+      "keeps it)",
+      star->hidden_volume / 1000, 100 * star->hidden_volume / volume, star->lowered_volume / 1000,
+      100 * star->lowered_volume / volume, max_slope));
 }
 
 // core_section_1 ... core_section_{K T}: wedge k of tier t is number t K + k + 1.
@@ -261,7 +272,7 @@ Solidified solidify(const Config& c, const TriMesh& scan, const Layout& out,
   }
   if (c.at("core.star_shaped").get<bool>()) {
     const std::size_t first = result.notes.size();
-    cut_core_to_what_o_sees(s, opt, result);
+    cut_core_to_what_o_sees(s, opt, c.at("core.max_slope").get<double>(), result);
     for (std::size_t k = first; k < result.notes.size(); ++k)
       say("prepare: note: " + result.notes[k]);
   }

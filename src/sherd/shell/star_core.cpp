@@ -6,6 +6,7 @@
 #include <limits>
 #include <map>
 #include <numbers>
+#include <queue>
 #include <thread>
 
 #include "sherd/mesh/measure.h"
@@ -13,7 +14,8 @@
 
 namespace sherd {
 
-std::optional<StarCore> star_shaped_core(const TriMesh& core, double spacing) {
+std::optional<StarCore> star_shaped_core(const TriMesh& core, double spacing,
+                                         double max_slope_deg) {
   if (core.triangles.empty() || !(spacing > 0)) return std::nullopt;
   const Bvh bvh = build_bvh(core);
   const Vec3 o{0, 0, 0};
@@ -102,6 +104,37 @@ std::optional<StarCore> star_shaped_core(const TriMesh& core, double spacing) {
     pool.emplace_back(cast, dirs.size() * t / threads, dirs.size() * (t + 1) / threads);
   for (auto& th : pool) th.join();
   if (lost) return std::nullopt;
+  if (max_slope_deg > 0 && max_slope_deg < 90) {
+    // Lower the radial function r(d) until its surface leans at most max_slope_deg from
+    // the ray: log r may grow by tan(slope) per radian between neighbouring rays, the
+    // least r that allows (a shortest path in log r, by Dijkstra from every ray at once).
+    const double k = std::tan(max_slope_deg * std::numbers::pi / 180);
+    std::vector<std::vector<std::uint32_t>> next(dirs.size());
+    for (const auto& t : out.core.triangles)
+      for (int e = 0; e < 3; ++e) next[t[e]].push_back(t[(e + 1) % 3]);
+    std::vector<double> logr(dirs.size());
+    for (std::size_t i = 0; i < dirs.size(); ++i)
+      logr[i] = std::log(std::max(norm(out.core.vertices[i]), 1e-9));
+    const std::vector<double> before = logr;
+    using Item = std::pair<double, std::uint32_t>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
+    for (std::uint32_t i = 0; i < dirs.size(); ++i) queue.push({logr[i], i});
+    while (!queue.empty()) {
+      auto [l, i] = queue.top();
+      queue.pop();
+      if (l > logr[i]) continue;
+      for (std::uint32_t j : next[i]) {
+        const double a = std::acos(std::clamp(dot(dirs[i], dirs[j]), -1.0, 1.0));
+        if (l + k * a < logr[j]) queue.push({logr[j] = l + k * a, j});
+      }
+    }
+    for (std::size_t i = 0; i < dirs.size(); ++i)
+      if (logr[i] < before[i]) {
+        const double r0 = std::exp(before[i]), r1 = std::exp(logr[i]);
+        out.lowered_volume += (r0 * r0 * r0 - r1 * r1 * r1) / 3 * solid_angle[i];
+        out.core.vertices[i] = dirs[i] * r1;
+      }
+  }
   out.volume = signed_volume(out.core);
   for (double v : hidden) out.hidden_volume += v;
   return out;
