@@ -167,7 +167,10 @@ def main():
         out = os.path.join(work, "out", name)
         os.makedirs(case, exist_ok=True)
         subprocess.call(["rm", "-rf", out])
-        cfg = deep_merge({"name": name, "input": os.path.join(work, "scans", index[name]["file"]), "output": out},
+        # The defaults, with the pull-off check failing a piece that cannot be put on its core:
+        # the corpus counts puzzles that can be assembled.
+        cfg = deep_merge({"name": name, "input": os.path.join(work, "scans", index[name]["file"]), "output": out,
+                          "verify": {"pull_off": True}},
                          e.get("puzzle", {}))
         with open(os.path.join(case, "puzzle.json"), "w") as f:
             json.dump(cfg, f, indent=2)

@@ -211,6 +211,7 @@ bool run_verify(const Config& c, const RunFlags& flags) {
   opt.scad_of = [&](const std::string& name) { return out.scad(name); };
   opt.core_surface = out.mesh_dir() / "core_surface.stl";
   opt.star_shaped_core = c.at("core.star_shaped").get<bool>();
+  opt.require_pull_off = c.at("verify.pull_off").get<bool>();
   std::vector<std::vector<std::string>> outline_problems;
   const Plan as_edited = with_edited_outlines(out, plan, outline_problems);
   const PuzzleCheck check = check_puzzle(
@@ -252,6 +253,10 @@ bool run_verify(const Config& c, const RunFlags& flags) {
     pm["magnets"] = magnets_json(v.magnets);
     pm["print"] = v.print;
     if (v.pull_off_share >= 0) pm["pull_off_share"] = v.pull_off_share;
+    for (const auto& w : v.warnings) {
+      pm["warnings"].push_back(w);
+      say(flags, fmt::format("verify: warning: {}: {}", pm["name"].get<std::string>(), w));
+    }
     std::vector<std::string> problems = outline_problems[i];
     problems.insert(problems.end(), v.problems.begin(), v.problems.end());
     for (const auto& problem : problems) {

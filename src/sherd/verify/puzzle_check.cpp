@@ -137,12 +137,14 @@ PuzzleCheck check_puzzle(const Plan& plan, const Pattern& pattern, const TriMesh
       if (auto stale = out_of_date(stl_of(planned.name), opt.scad_of(planned.name)))
         v.problems.push_back(*stale);
     if (v.print && v.pull_off_share >= kPullOffTolerance)
-      v.problems.push_back(fmt::format(
-          "cannot be pulled off the core: whichever way it is pulled (within 60 degrees of its "
-          "middle), {:.0f} % of it runs into the core, so it wraps around a part of the core; {}",
-          100 * v.pull_off_share,
-          opt.star_shaped_core ? "try another pattern.seed or fewer pattern.pieces"
-                               : "core.star_shaped = true cuts such core parts away"));
+      (opt.require_pull_off ? v.problems : v.warnings)
+          .push_back(fmt::format(
+              "cannot be pulled off the core: whichever way it is pulled (within 60 degrees of its "
+              "middle), {:.0f} % of it runs into the core, so it wraps around a part of the core; "
+              "{}",
+              100 * v.pull_off_share,
+              opt.star_shaped_core ? "try another pattern.seed or fewer pattern.pieces"
+                                   : "core.star_shaped = true cuts such core parts away"));
     PieceGates gates;
     gates.printed = v.print;
     gates.needs_magnets = has_core && opt.magnets_enabled && !planned.base;

@@ -39,6 +39,8 @@ struct PieceVerdict {
   //! pulled straight off (pull_off_share); negative when not measured (no core).
   double pull_off_share = -1;
   std::vector<std::string>
+      warnings;  //!< reported, not failing (a locked piece without verify.pull_off)
+  std::vector<std::string>
       problems;  //!< the magnets' and the quality gates' (shape problems are in the report)
 };
 
@@ -79,6 +81,8 @@ struct PuzzleCheckOptions {
   std::filesystem::path core_surface;
   //! core.star_shaped: the core was cut to what O sees (for the advice when a piece is locked).
   bool star_shaped_core = true;
+  //! verify.pull_off: a piece that cannot be pulled off the core fails (else a warning).
+  bool require_pull_off = false;
 };
 
 //! Checks the STLs of a puzzle: each piece (its file `stl_of(name)`) for shape,
