@@ -60,7 +60,7 @@ rm "$out/stl/piece_02.stl"
 grep -q "1 rendered" "$work/rerun2.log" || { echo "re-run did not render exactly one:"; cat "$work/rerun2.log"; exit 1; }
 # The output folder's own Makefile works without sherd and renders only what changed.
 touch "$out/scad/piece_03.scad"
-make -C "$out" -j2 > "$work/make.log" 2>&1 || { cat "$work/make.log"; exit 1; }
+PATH="$(dirname "$sherd"):$PATH" make -C "$out" -j2 > "$work/make.log" 2>&1 || { cat "$work/make.log"; exit 1; }
 [ "$(grep -c '^render ' "$work/make.log")" = 1 ] && grep -q '^render piece_03$' "$work/make.log" \
   || { echo "make re-rendered more than piece_03:"; cat "$work/make.log"; exit 1; }
 "$sherd" verify "$work/puzzle.json" 2> "$work/verify.log" || { cat "$work/verify.log"; exit 1; }
@@ -73,7 +73,7 @@ if [ "$chunks" -gt 0 ]; then  # wide sectors (few pieces) import the whole shell
   if "$sherd" render "$work/puzzle.json" 2> "$work/stale.log"; then echo "render used stale chunks"; exit 1; fi
   grep -q "older than .*shell.stl: run \`sherd plan\`" "$work/stale.log" || { cat "$work/stale.log"; exit 1; }
 fi
-make -C "$out" -j2 > "$work/make2.log" 2>&1 || { cat "$work/make2.log"; exit 1; }
+PATH="$(dirname "$sherd"):$PATH" make -C "$out" -j2 > "$work/make2.log" 2>&1 || { cat "$work/make2.log"; exit 1; }
 [ "$(grep -c '^chunk ' "$work/make2.log")" = "$chunks" ] && [ "$(grep -c '^render piece_' "$work/make2.log")" = "$pieces" ] \
   || { echo "make did not rebuild every chunk ($chunks) and piece:"; cat "$work/make2.log"; exit 1; }
 "$sherd" verify "$work/puzzle.json" 2> "$work/verify2.log" || { cat "$work/verify2.log"; exit 1; }
