@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -75,7 +76,7 @@ std::optional<StarCore> star_shaped_core(const TriMesh& core, double spacing,
   }
   out.core.vertices.resize(dirs.size());
   const double nowhere = std::numeric_limits<double>::infinity();
-  bool lost = false;
+  std::atomic<bool> lost{false};  // written by every casting thread
   auto cast = [&](std::size_t from, std::size_t to) {
     for (std::size_t k = from; k < to; ++k) {
       double t = first_hit(bvh, o, dirs[k]);
