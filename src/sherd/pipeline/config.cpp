@@ -255,10 +255,10 @@ std::vector<ConfigKey> make_keys() {
        "Largest relative difference of the pieces' summed volume "
        "from the shell's volume (kerf 0).",
        number(0, 1, true)},
-      {"verify.pull_off", false,
+      {"verify.pull_off", true,
        "Fail a piece that cannot be pulled straight off the core (it wraps around part of it), "
        "and have the search reject such patterns; false: verify reports it as a warning only "
-       "(the closed urn's cavity core and the preview shell do not pass it yet).",
+       "(as it always does for a preview shell, mesh.preview_triangles, which is not printed).",
        flag()},
       {"verify.sector_tolerance", 0.01, "How far (mm) a piece's vertex may lie outside its sector.",
        positive(" mm")},

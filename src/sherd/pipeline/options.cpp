@@ -42,6 +42,11 @@ PlanOptions plan_options(const Config& c) {
   return o;
 }
 
+bool pull_off_required(const Config& c) {
+  return c.at("verify.pull_off").get<bool>() &&
+         c.at("mesh.preview_triangles").get<std::size_t>() == 0;
+}
+
 CoreOptions core_options(const Config& c) {
   CoreOptions core;
   core.spindle_diameter = c.at("core.spindle_diameter").get<double>();

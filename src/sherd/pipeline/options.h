@@ -23,4 +23,10 @@ CoreOptions core_options(const Config& config);
 //! print.*, with the magnet sizes the bill of materials counts.
 PrintOptions print_options(const Config& config);
 
+//! Whether verify fails, and the search rejects, a piece that cannot be pulled
+//! off the core (verify.pull_off). A preview shell (mesh.preview_triangles) is
+//! never printed and its coarse inner face may cross the full core, so there
+//! the check only warns.
+bool pull_off_required(const Config& config);
+
 }  // namespace sherd

@@ -33,7 +33,7 @@ SearchOptions search_options(const Config& c) {
   o.rotations_per_seed = c.at("search.rotations_per_seed").get<int>();
   o.rotate = o.rotations_per_seed > 1;
   o.metrics.min_size_across = c.at("search.min_size_across").get<double>();
-  o.metrics.require_pull_off = c.at("verify.pull_off").get<bool>();
+  o.metrics.require_pull_off = pull_off_required(c);
   o.metrics.max_elongation = c.at("search.max_elongation").get<double>();
   o.metrics.require_one_component = c.at("search.require_one_component").get<bool>();
   o.metrics.require_magnets =

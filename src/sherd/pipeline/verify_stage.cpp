@@ -211,7 +211,7 @@ bool run_verify(const Config& c, const RunFlags& flags) {
   opt.scad_of = [&](const std::string& name) { return out.scad(name); };
   opt.core_surface = out.mesh_dir() / "core_surface.stl";
   opt.star_shaped_core = c.at("core.star_shaped").get<bool>();
-  opt.require_pull_off = c.at("verify.pull_off").get<bool>();
+  opt.require_pull_off = pull_off_required(c);
   std::vector<std::vector<std::string>> outline_problems;
   const Plan as_edited = with_edited_outlines(out, plan, outline_problems);
   const PuzzleCheck check = check_puzzle(
