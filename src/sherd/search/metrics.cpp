@@ -331,24 +331,57 @@ double pull_off_share(const std::vector<Vec3>& points, const Bvh& core, double m
   Vec3 c{0, 0, 0};
   for (const Vec3& p : points) c += p;
   const Vec3 u = norm(c) > 0 ? normalized(c) : Vec3{0, 0, 1};
-  const Vec3 e1 =
-      normalized(std::abs(u.x) < 0.9 ? cross(u, Vec3{1, 0, 0}) : cross(u, Vec3{0, 1, 0}));
-  const Vec3 e2 = cross(u, e1);
   const std::size_t step = std::max<std::size_t>(1, points.size() / 1500);
   const std::size_t samples = (points.size() + step - 1) / step;
   const double nowhere = std::numeric_limits<double>::infinity();
+  const double max_angle = max_angle_deg * std::numbers::pi / 180;
+  // A point is held when its ray passes through the core for kPullOffChord or
+  // more; one that only touches it (a crease of the core within the clearance,
+  // where the ray meets the surface and leaves at once) slides past.
+  auto held = [&](const Vec3& from, const Vec3& w) {
+    if (first_hit(core, from, w) == nowhere) return false;
+    std::vector<double> t = ray_hits(core, from, w);
+    t.erase(std::unique(t.begin(), t.end(), [](double a, double b) { return b - a < 1e-7; }),
+            t.end());
+    for (std::size_t i = 0; i + 1 < t.size(); i += 2)
+      if (t[i + 1] - t[i] >= kPullOffChord) return true;
+    return false;
+  };
+  auto share = [&](const Vec3& w) {
+    std::size_t hits = 0;
+    for (std::size_t k = 0; k < points.size(); k += step)
+      if (held(points[k] + w * 0.05, w)) ++hits;
+    return static_cast<double>(hits) / static_cast<double>(samples);
+  };
+  // Direction at angle th from `axis`, turned by ph about it.
+  auto turned = [](const Vec3& axis, double th, double ph) {
+    const Vec3 e1 = normalized(std::abs(axis.x) < 0.9 ? cross(axis, Vec3{1, 0, 0})
+                                                      : cross(axis, Vec3{0, 1, 0}));
+    const Vec3 e2 = cross(axis, e1);
+    return normalized(axis * std::cos(th) + (e1 * std::cos(ph) + e2 * std::sin(ph)) * std::sin(th));
+  };
   double least = 1;
+  Vec3 best = u;
   // The centroid's direction first, then rings of 12 every 10 degrees.
   const int rings = std::max(0, static_cast<int>(std::floor(max_angle_deg / 10 + 1e-9)));
   for (int a = 0; a <= rings && least >= kPullOffTolerance; ++a)
     for (int b = 0; b < (a ? 12 : 1) && least >= kPullOffTolerance; ++b) {
-      const double th = a * 10 * std::numbers::pi / 180, ph = b * 2 * std::numbers::pi / 12;
-      const Vec3 w = u * std::cos(th) + (e1 * std::cos(ph) + e2 * std::sin(ph)) * std::sin(th);
-      std::size_t hits = 0;
-      for (std::size_t k = 0; k < points.size(); k += step)
-        if (first_hit(core, points[k] + w * 0.05, w) < nowhere) ++hits;
-      least = std::min(least, static_cast<double>(hits) / static_cast<double>(samples));
+      const Vec3 w = turned(u, a * 10 * std::numbers::pi / 180, b * 2 * std::numbers::pi / 12);
+      if (const double s = share(w); s < least) least = s, best = w;
     }
+  // A piece held over and under a bulge of the core (an urn's belly) comes off
+  // only in a narrow band of directions, which the 10-degree grid may step
+  // over: walk from the best one in ever smaller steps.
+  for (double h = 5 * std::numbers::pi / 180;
+       least >= kPullOffTolerance && h > 0.2 * std::numbers::pi / 180;) {
+    bool moved = false;
+    for (int b = 0; b < 8 && least >= kPullOffTolerance; ++b) {
+      const Vec3 w = turned(best, h, b * 2 * std::numbers::pi / 8);
+      if (std::acos(std::clamp(dot(w, u), -1.0, 1.0)) > max_angle + 1e-9) continue;
+      if (const double s = share(w); s < least) least = s, best = w, moved = true;
+    }
+    if (!moved) h /= 2;
+  }
   return least;
 }
 

@@ -158,14 +158,20 @@ class PatternLocator {
 
 //! A piece comes off the core by a straight pull in some direction within
 //! `max_angle_deg` of the direction of its points' centroid from O: the least
-//! share, over 73 such directions, of (up to 1500 of) `points` whose ray in
-//! that direction meets `core`. 0 for a piece that slides off; large for one
-//! that wraps around a part of the core (a ring around a core limb).
+//! share, over 73 such directions and a walk from the best of them in steps
+//! down to 0.2 degrees, of (up to 1500 of) `points` whose ray in that
+//! direction passes through `core` for kPullOffChord or more. 0 for a piece that slides off; large
+//! for one that wraps around a part of the core (a ring around a core limb).
 double pull_off_share(const std::vector<Vec3>& points, const Bvh& core, double max_angle_deg = 60);
 
 //! Largest pull_off_share of a piece that can be assembled: rays from points
 //! on its inner face graze the core across the clearance.
 inline constexpr double kPullOffTolerance = 0.01;
+
+//! Shortest stretch (mm) of a pull ray inside the core that holds a piece: the
+//! core's clearance. Shorter ones touch a crease of the core and slide past;
+//! the rays of pieces that wrap a core part run 4 to 25 mm through it.
+inline constexpr double kPullOffChord = 0.5;
 
 //! Fast estimate for `pattern` = base rotated by `rotation` (base is what
 //! `locator` was built on), everything from the grid: areas to about a cell
