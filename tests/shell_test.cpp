@@ -159,6 +159,27 @@ TEST(CavityCore, ClosedUrnGetsACoreInItsCavityClearOfTheWall) {
       << "through the mouth, to be clipped there";
 }
 
+// The urn's two-walled solid (3 mm walls) seen from O in its cavity: the faces
+// looking away from O are its outer wall and the rim, open at the mouth: the
+// open outer scan it was made from with a 3 mm rim (area within 2 %, every
+// vertex on the outer wall or the rim).
+TEST(OuterSide, OfATwoWalledUrnIsItsOuterWallOpenAtTheMouth) {
+  UrnProfile profile = read_urn_profile(SHERD_SOURCE_DIR "/examples/saltdean-urn/profile.json");
+  profile.wall_thickness = 3;
+  TriMesh urn = make_urn(profile, 20000, UrnSurface::Solid);
+  TriMesh outer = make_urn(profile, 20000, UrnSurface::Outer);
+  const Vec3 centre = bounding_box(urn).centre();
+  for (auto& v : urn.vertices) v -= centre;
+  for (auto& v : outer.vertices) v -= centre;
+  auto side = outer_side(urn);
+  ASSERT_TRUE(side);
+  EXPECT_EQ(boundary_loops(*side).size(), 1u) << "open at the mouth only";
+  EXPECT_NEAR(surface_area(*side), surface_area(outer), 0.02 * surface_area(outer));
+  Bvh wall = build_bvh(outer);
+  for (const Vec3& v : side->vertices) ASSERT_LT(distance_to_surface(wall, v), 3.5);
+  EXPECT_FALSE(outer_side(uv_sphere(50, 24, 48))) << "O in the material: no outer side";
+}
+
 TEST(CavityCore, SolidBallOrArchHasNone) {
   EXPECT_FALSE(cavity_core_surfaces(uv_sphere(50, 24, 48), 0.5, 1.0)) << "O in the material";
   TriMesh off_centre = uv_sphere(50, 24, 48, {0, 0, 80});

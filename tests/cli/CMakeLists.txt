@@ -61,6 +61,11 @@ add_test(NAME cli.thin-solid-gets-a-core
          COMMAND bash ${CLI}/thin_solid.sh ${SHERD} ${CMAKE_CURRENT_BINARY_DIR}/thin-solid)
 set_tests_properties(cli.thin-solid-gets-a-core PROPERTIES PASS_REGULAR_EXPRESSION "thin-solid-ok" TIMEOUT 300)
 
+# A closed thin-walled hollow shell (3 mm walls) is solidified from its outer side: a 10 mm shell and a core.
+add_test(NAME cli.thin-hollow-solidifies-its-outer-side
+         COMMAND bash ${CLI}/thin_hollow.sh ${SHERD} ${CMAKE_CURRENT_BINARY_DIR}/thin-hollow ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.thin-hollow-solidifies-its-outer-side PROPERTIES PASS_REGULAR_EXPRESSION "thin-hollow-ok" TIMEOUT 600)
+
 # pattern.seed "auto": search, record the choice, and the estimates agree with the STLs within 2 %.
 add_test(NAME e2e.search-auto-seed-estimates-match-stls
          COMMAND bash ${CLI}/e2e_search.sh ${SHERD} ${CMAKE_CURRENT_BINARY_DIR}/e2e-search)

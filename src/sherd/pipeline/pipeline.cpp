@@ -119,6 +119,25 @@ bool faces_mouth(const Layout& out) {
 
 namespace {
 
+// A closed shell whose wall is thinner than half the shell a puzzle needs,
+// around a cavity that holds O (a hollowed bust open at its base, a pot
+// scanned inside and out): kept, it has no room for magnets. Its outer side,
+// an open scan of the outer wall, is what the paper solidifies. Nothing for a
+// solid (O in the material), a thick-walled vessel or a relief.
+std::optional<TriMesh> thin_hollow_outer_side(const TriMesh& mesh, double thickness, double& wall) {
+  TriMesh closed = capped_copy(mesh);
+  const double volume = signed_volume(closed), area = surface_area(closed);
+  if (volume <= 0 || area <= 0 || 2 * volume / area >= 0.5 * thickness) return std::nullopt;
+  Bvh bvh = build_bvh(closed);
+  if (is_inside(bvh, Vec3{}) || enclosure(bvh, Vec3{}) < 0.6) return std::nullopt;
+  std::optional<TriMesh> side = outer_side(closed);
+  if (!side) return std::nullopt;
+  TriMesh solid = capped_copy(*side);
+  if (2 * signed_volume(solid) / surface_area(solid) < 1.5 * thickness) return std::nullopt;
+  wall = 2 * volume / area;
+  return side;
+}
+
 FrameOptions frame_options(const Config& c) {
   FrameOptions f;
   f.up = parse_axis(c.at("mesh.up").get<std::string>());
@@ -185,6 +204,21 @@ void run_prepare(const Config& c, const RunFlags& flags) {
         say(flags,
             "prepare: no cavity around O for a core: hollowing it as a closed solid instead");
       }
+    }
+  }
+  if (c.at("shell.mode").get<std::string>() == "auto") {
+    double wall = 0;
+    const double thickness = c.at("shell.thickness").get<double>();
+    if (auto side = thin_hollow_outer_side(framed.mesh, thickness, wall)) {
+      say(flags,
+          fmt::format("prepare: the mesh is a thin-walled hollow shell (mean wall {:.1f} mm, "
+                      "too thin for magnets) around O: its outer side, {} triangles open at "
+                      "its mouth, is solidified into a {} mm shell and a core "
+                      "(shell.mode=given keeps the thin wall)",
+                      wall, side->triangles.size(), thickness));
+      framed.mesh = std::move(*side);
+      mode = "solidify";
+      cavity.reset();
     }
   }
   const json& centre = c.at("mesh.centre");

@@ -175,6 +175,37 @@ std::optional<ShellSurfaces> cavity_core_surfaces(const TriMesh& shell, double c
   return out;
 }
 
+std::optional<TriMesh> outer_side(const TriMesh& shell) {
+  TriMesh away;
+  away.vertices = shell.vertices;
+  for (const auto& t : shell.triangles) {
+    const Vec3 &a = shell.vertices[t[0]], &b = shell.vertices[t[1]], &c = shell.vertices[t[2]];
+    if (dot(cross(b - a, c - a), a + b + c) > 0) away.triangles.push_back(t);
+  }
+  if (away.triangles.empty()) return std::nullopt;
+  std::vector<TriMesh> parts = split_components(away);
+  std::size_t best = 0;
+  double best_area = -1;
+  for (std::size_t i = 0; i < parts.size(); ++i)
+    if (double a = surface_area(parts[i]); a > best_area) best_area = a, best = i;
+  TriMesh side = std::move(parts[best]);
+  auto loops = boundary_loops(side);
+  if (loops.empty()) return std::nullopt;
+  auto length = [&](const std::vector<std::uint32_t>& loop) {
+    double l = 0;
+    for (std::size_t i = 0; i < loop.size(); ++i)
+      l += norm(side.vertices[loop[(i + 1) % loop.size()]] - side.vertices[loop[i]]);
+    return l;
+  };
+  std::sort(loops.begin(), loops.end(),
+            [&](const auto& a, const auto& b) { return length(a) > length(b); });
+  for (std::size_t i = 1; i < loops.size(); ++i) cap_loop(side, loops[i]);
+  TriMesh capped = side;
+  add_fan(capped, loops[0], describe_mouth(side, loops[0]).centre);
+  if (signed_volume(capped) <= 0 || !is_inside(build_bvh(capped), Vec3{})) return std::nullopt;
+  return side;
+}
+
 std::vector<std::vector<std::uint32_t>> boundary_loops(const TriMesh& mesh) {
   std::unordered_map<std::uint64_t, int> uses;
   auto key = [](std::uint32_t a, std::uint32_t b) {
