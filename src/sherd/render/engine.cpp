@@ -13,6 +13,7 @@
 
 #include "sherd/base/errors.h"
 #include "sherd/render/process.h"
+#include "sherd/verify/verify.h"  // kSpeckVolume
 
 namespace sherd {
 namespace {
@@ -182,6 +183,11 @@ Engine wasm(const Probe& p, bool manifold) {
   if (manifold) e.worker_flags = {"--backend=manifold"};
   if (std::atoi(p.version.c_str()) >= 2021)
     e.worker_flags.insert(e.worker_flags.end(), {"--export-format", "binstl"});
+  // The launcher drops the needles and specks that render would drop from the STLs, so the
+  // output folder's Makefile, which runs this command line, writes the same bytes as sherd.
+  const std::string clean = fmt::format("--clean-stl={}", kSpeckVolume);
+  e.argv_prefix.push_back(clean);
+  e.worker_flags.push_back(clean);
   return e;
 }
 
