@@ -56,6 +56,14 @@ add_test(NAME e2e.solidify-scan-8-pieces-core-sections
          COMMAND bash ${CLI}/e2e_solidify.sh ${SHERD} ${CMAKE_CURRENT_BINARY_DIR}/e2e-solidify)
 set_tests_properties(e2e.solidify-scan-8-pieces-core-sections PROPERTIES TIMEOUT 1200 RUN_SERIAL TRUE)
 
+# The same seed twice gives byte-identical STLs, and the output folder's Makefile (make -B, in
+# a copy without the files' times) renders every part byte-identical to sherd's: an open scan
+# solidified, with core sections, tiers, guide-line grooves, chunks and magnets.
+add_test(NAME e2e.reproducible-open-scan
+         COMMAND bash ${CLI}/reproducible.sh ${SHERD} ${CMAKE_CURRENT_BINARY_DIR}/e2e-reproducible)
+set_tests_properties(e2e.reproducible-open-scan PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE
+                     PASS_REGULAR_EXPRESSION "ok: two builds.*ok: make -B")
+
 # A closed solid thin on average but with no cavity around O (a thin-limbed figurine) gets a core.
 add_test(NAME cli.thin-solid-gets-a-core
          COMMAND bash ${CLI}/thin_solid.sh ${SHERD} ${CMAKE_CURRENT_BINARY_DIR}/thin-solid)

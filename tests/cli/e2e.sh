@@ -64,10 +64,12 @@ PATH="$(dirname "$sherd"):$PATH" make -C "$out" -j2 > "$work/make.log" 2>&1 || {
 [ "$(grep -c '^render ' "$work/make.log")" = 1 ] && grep -q '^render piece_03$' "$work/make.log" \
   || { echo "make re-rendered more than piece_03:"; cat "$work/make.log"; exit 1; }
 "$sherd" verify "$work/puzzle.json" 2> "$work/verify.log" || { cat "$work/verify.log"; exit 1; }
-# A shell newer than the chunks cut from it: sherd render says to cut them again;
-# make falls back to copies of the whole shell, and the pieces stay the same.
+# A shell newer than the chunks cut from it (here the same solid under another STL header):
+# sherd render says to cut them again; make falls back to copies of the whole shell, and the
+# pieces stay the same. (A shell only touched is still the one they were cut from:
+# tests/cli/reproducible.sh.)
 cp "$out/manifest.json" "$work/manifest-before.json"
-sleep 0.01; touch "$out/mesh/shell.stl"
+sleep 0.01; printf 'a shell of another run' | dd of="$out/mesh/shell.stl" bs=1 seek=0 conv=notrunc status=none
 chunks=$(find "$out/mesh/chunks" -name '*.stl' 2>/dev/null | wc -l)
 if [ "$chunks" -gt 0 ]; then  # wide sectors (few pieces) import the whole shell: no chunks
   if "$sherd" render "$work/puzzle.json" 2> "$work/stale.log"; then echo "render used stale chunks"; exit 1; fi

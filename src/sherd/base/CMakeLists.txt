@@ -1,5 +1,5 @@
 # sherd_base: the vocabulary every stage shares (vectors, errors, random numbers).
 sherd_stage(base
   SOURCES rng.cpp shell_quote.cpp checksum.cpp xml.cpp
-  TESTS rng_test.cpp
+  TESTS rng_test.cpp checksum_test.cpp
   DEPS fmt::fmt)

@@ -9,6 +9,7 @@
 #include <optional>
 #include <thread>
 
+#include "sherd/base/checksum.h"
 #include "sherd/base/errors.h"
 #include "sherd/base/shell_quote.h"
 #include "sherd/fracture/hierarchical.h"
@@ -212,7 +213,9 @@ void run_prepare(const Config& c, const RunFlags& flags) {
   fs::remove(out.mesh_dir() / "core_surface.stl",
              gone);  // a core of an earlier run must not outlive it
   if (mode == "given") {
-    // A hollow closed solid is already the shell; its core fills the cavity around O.
+    // A hollow closed solid is already the shell; its core fills the cavity around O. No
+    // scad/shell.scad of an earlier run may stay: the Makefile would render the shell from it.
+    fs::remove(out.scad("shell"), gone);
     write_stl(framed.mesh, out.shell());
     if (!cavity) cavity = cavity_core();
     const double voxel = cavity->second, clearance = c.at("shell.clearance").get<double>();
@@ -330,6 +333,20 @@ std::string chunk_stem(const std::string& piece) {
   return piece.rfind("piece_", 0) == 0 ? "chunk_" + piece.substr(6) : "chunk_" + piece;
 }
 
+// mesh/chunks/chunk_NN.cut-from: `cksum` of the shell chunk_NN.stl was cut from.
+fs::path chunk_record(const fs::path& chunk) {
+  return fs::path(chunk).replace_extension(".cut-from");
+}
+
+// Whether a chunk holds what the shell there needs: newer than it, or cut from these very bytes.
+bool chunk_is_current(const fs::path& chunk, const fs::path& shell) {
+  if (fs::last_write_time(chunk) >= fs::last_write_time(shell)) return true;
+  std::ifstream in(chunk_record(chunk));
+  std::string recorded;
+  std::getline(in, recorded);
+  return !recorded.empty() && recorded == posix_cksum(shell);
+}
+
 }  // namespace
 
 void run_plan(const Config& c, const RunFlags& flags) {
@@ -356,9 +373,14 @@ void run_plan(const Config& c, const RunFlags& flags) {
     for (const auto& p : plan.pieces)
       if (p.holds_material) requests.push_back({chunk_stem(p.name), p.outline});
     std::size_t triangles = 0, files = 0;
+    // Beside each chunk, the shell it was cut from as `cksum` prints it: the output folder's
+    // Makefile keeps a chunk that still matches the shell however the files' times went
+    // (make -B, a copy that did not keep them), and sherd render too.
+    const std::string cut_from = posix_cksum(out.shell()) + "\n";
     for (const auto& r : write_chunks(shell, requests, out.mesh_dir() / "chunks")) {
       triangles += r.triangles;
       files += !r.file.empty();
+      if (!r.file.empty()) write_text_atomic(chunk_record(r.file), cut_from);
       if (!r.failure.empty())
         say(flags, fmt::format("plan: note: {} imports the whole shell (slower, the same piece): "
                                "its chunk cut failed: {}",
@@ -523,7 +545,10 @@ void run_scad(const Config& c, const RunFlags& flags) {
       if (c.at("base.fuse").get<bool>())
         mk.target_inputs.push_back({t, {"mesh/outer.stl"}});  // the fused solid
     }
-  if (!mk.targets.empty() && fs::exists(out.scad("shell"))) {
+  // The shell is make's to render when it is scad/shell.scad's render as it stands (not when
+  // prepare simplified it to the preview shell afterwards).
+  if (!mk.targets.empty() && fs::exists(out.scad("shell")) &&
+      c.at("mesh.preview_triangles").get<std::size_t>() == 0) {
     mk.mesh_targets = {"shell"};
     mk.mesh_inputs = {"mesh/outer.stl", "mesh/inner.stl", "scad/shell_lib.scad",
                       "scad/puzzle.scad"};
@@ -559,7 +584,7 @@ bool run_render(const Config& c, const RunFlags& flags) {
     // What a piece costs grows with the mesh it imports: its chunk, else the shell.
     std::error_code ec;
     if (const fs::path chunk = chunk_file(out, p->name); fs::exists(chunk)) {
-      if (fs::last_write_time(chunk) < fs::last_write_time(out.shell()))
+      if (!chunk_is_current(chunk, out.shell()))
         throw InputError(fmt::format(
             "{} is older than {}: run `sherd plan` to cut the chunks from the new shell",
             chunk.string(), out.shell().string()));

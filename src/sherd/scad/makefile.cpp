@@ -106,15 +106,18 @@ std::string output_makefile(const MakefileSpec& spec) {
   }
   if (!spec.chunk_source.empty()) {
     check_make_word(spec.chunk_source, "chunk source");
+    const std::string& shell = spec.chunk_source;
     s += "# mesh/chunks/X.stl is the shell near piece X's sector, cut by `sherd plan` so that the\n"
-         "# piece imports less. When " +
-         spec.chunk_source +
-         " is newer, a chunk becomes a copy of the\n"
-         "# whole shell: the same piece, rendered more slowly, until `sherd plan` cuts it again.\n";
-    s += "mesh/chunks/%.stl: " + spec.chunk_source + "\n";
-    s += "\t@echo \"chunk $* (a copy of the whole shell)\"\n";
-    s += "\t@cp " + spec.chunk_source +
-         " mesh/chunks/$*.tmp.stl && mv -f mesh/chunks/$*.tmp.stl $@\n\n";
+         "# piece imports less; mesh/chunks/X.cut-from is what `cksum` printed for the shell it\n"
+         "# was cut from. A chunk whose shell is still that one stays (make -B, files copied\n"
+         "# without their times); else it becomes a copy of the whole shell: the same piece,\n"
+         "# rendered more slowly, until `sherd plan` cuts it again.\n";
+    s += "mesh/chunks/%.stl: " + shell + "\n";
+    s += "\t@if [ -f $@ ] && [ \"$$(cksum < " + shell +
+         ")\" = \"$$(cat mesh/chunks/$*.cut-from 2>/dev/null)\" ]; then touch $@; else \\\n";
+    s += "\t  echo \"chunk $* (a copy of the whole shell)\"; cp " + shell +
+         " mesh/chunks/$*.tmp.stl && cksum < " + shell +
+         " > mesh/chunks/$*.cut-from && mv -f mesh/chunks/$*.tmp.stl $@; fi\n\n";
   }
   s += "stl logs:\n\tmkdir -p $@\n\n";
   s += "clean:\n\trm -f $(TARGETS:%=stl/%.stl) $(TARGETS:%=stl/%.tmp.stl)\n";
