@@ -1,5 +1,6 @@
 #include "sherd/base/checksum.h"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -16,7 +17,7 @@ namespace fs = std::filesystem;
 
 // What the system's `cksum < FILE` prints, without its newline ("" when it cannot run).
 std::string system_cksum(const fs::path& file) {
-  std::FILE* p = ::popen(("cksum < '" + file.string() + "' 2>/dev/null").c_str(), "r");
+  std::FILE* p = ::popen(fmt::format("cksum < '{}' 2>/dev/null", file.string()).c_str(), "r");
   if (!p) return "";
   std::string out;
   char buf[256];
@@ -34,7 +35,7 @@ TEST(PosixCksum, MatchesTheCksumProgram) {
   fs::create_directories(dir);
   Rng rng(7);
   for (std::size_t size : {0, 1, 255, 256, 70000, 200003}) {
-    const fs::path file = dir / ("f" + std::to_string(size));
+    const fs::path file = dir / fmt::format("f{}", size);
     {
       std::ofstream out(file, std::ios::binary);
       for (std::size_t i = 0; i < size; ++i) out.put(static_cast<char>(rng.uniform() * 256));

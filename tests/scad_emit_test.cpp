@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "sherd/base/checksum.h"
 #include "sherd/base/errors.h"
 #include "sherd/puzzle/cap_triangulation.h"
 #include "sherd/scad/emit.h"
@@ -189,6 +190,37 @@ TEST(OutputMakefile, RendersAtomicallyKeepsGoingAndIsIncremental) {
   EXPECT_NE(run(make + " -q stl/piece_01.stl"), 0);
   EXPECT_EQ(run(make + " clean"), 0);
   EXPECT_FALSE(fs::exists(d / "stl" / "piece_01.stl"));
+}
+
+// A chunk stays while the shell is the one it was cut from (by its bytes: make -B and copies
+// that do not keep the files' times leave it), and becomes a copy of a changed shell.
+TEST(OutputMakefile, KeepsChunksCutFromTheShellAsItIs) {
+  TempDir dir("make-chunks");
+  const fs::path& d = dir.path;
+  for (const char* f : {"scad", "mesh/chunks"}) fs::create_directories(d / f);
+  std::ofstream(d / "scad" / "piece_01.scad") << "// test\n";
+  std::ofstream(d / "mesh" / "shell.stl") << "the shell\n";
+  std::ofstream(d / "mesh" / "chunks" / "chunk_01.stl") << "its chunk\n";
+  write_text_atomic(d / "mesh" / "chunks" / "chunk_01.cut-from",
+                    posix_cksum(d / "mesh" / "shell.stl") + "\n");
+  std::ofstream(d / "fake.sh") << "cat \"$3\" > \"$2\"\n";
+  MakefileSpec spec{
+      {"piece_01"}, "sh " + shell_quote((d / "fake.sh").string()), {"mesh/shell.stl"}, {},
+      {},           {{"piece_01", {"mesh/chunks/chunk_01.stl"}}},  "mesh/shell.stl"};
+  write_text_atomic(d / "Makefile", output_makefile(spec));
+  const std::string make = "make -s -B -C " + shell_quote(d.string()) + " > /dev/null 2>&1";
+  // Older than the shell, but cut from these very bytes.
+  fs::last_write_time(d / "mesh" / "chunks" / "chunk_01.stl",
+                      fs::last_write_time(d / "mesh" / "shell.stl") - std::chrono::hours(1));
+  ASSERT_EQ(run(make), 0);
+  EXPECT_EQ(read_text(d / "mesh" / "chunks" / "chunk_01.stl"), "its chunk\n");
+  EXPECT_TRUE(fs::exists(d / "stl" / "piece_01.stl"));
+  // Another shell: the chunk becomes a copy of it, and records it.
+  std::ofstream(d / "mesh" / "shell.stl") << "another shell\n";
+  ASSERT_EQ(run(make), 0);
+  EXPECT_EQ(read_text(d / "mesh" / "chunks" / "chunk_01.stl"), "another shell\n");
+  EXPECT_EQ(read_text(d / "mesh" / "chunks" / "chunk_01.cut-from"),
+            posix_cksum(d / "mesh" / "shell.stl") + "\n");
 }
 
 // The bundled engine in sherd's folder: the Makefile names no path of the machine
