@@ -59,11 +59,13 @@ DEPARTURES = [
      "OpenSCAD 2025's Manifold kernel (WebAssembly, pinned in package-lock.json), and each "
      "piece imports only the chunk of the shell near its sector: Table 2 above shows both "
      "engines on the very same .scad."),
-    ("The shell of the demo",
+    ("The artefact and its shell",
      "The bundled artefact is a procedural urn (examples/saltdean-urn/profile.json), not the "
-     "museum's scan, which is not public. Its two walls are modelled, so the demo keeps it as "
-     "the shell; an open scan of one wall is solidified to 10 mm by a level set (OpenVDB) "
-     "instead of Blender's Solidify."),
+     "museum's scan, which is not public. The demo takes its outer wall alone, open at the "
+     "mouth as a scan sees it (mesh.surface outer), and solidifies it to 10 mm with a level "
+     "set (OpenVDB) instead of Blender's Solidify. Table 2 and the figures use the urn with "
+     "both walls modelled (a closed hollow shell, kept as it is, its core in the cavity), so "
+     "that the face count is the shell's, as in the paper's table."),
     ("Choosing a pattern",
      "The paper generates many patterns and picks one by eye. With \"seed\": \"auto\" sherd "
      "measures 500 candidate seeds and rotations on the shell (size across at least 50.8 mm, "
