@@ -39,12 +39,15 @@ bench: build
 paper-patterns: build
 	bash scripts/paper-patterns.sh
 
-# The paper reproduced beside sherd's measurements (about half an hour on 2 cores): Table 2
-# with OpenSCAD 2021 (CGAL) stopped at PAPER_LIMIT seconds a piece, Fig. 6, 8 and 10 as
-# pictures of the rendered pieces, the parts list, the departures: out/paper/index.html.
+# The paper reproduced beside sherd's measurements: Table 2 with OpenSCAD 2021 (CGAL) stopped
+# at PAPER_LIMIT seconds a piece, Fig. 6, 8 and 10 as pictures of the rendered pieces, the
+# parts list, the departures: out/paper/index.html. On the shared 2-core machine (load 10-19)
+# Table 2 took 21 min and each of the 19 other builds 3-7 min: 2 h or more in all. Parts of it:
+# make paper PAPER_ARGS="--only table2,parts" (or --seeds 4 for fewer Fig. 10 seeds).
 PAPER_LIMIT ?= 120
+PAPER_ARGS ?=
 paper: build
-	python3 scripts/paper/make_paper.py --out out/paper --sherd $(SHERD) --limit $(PAPER_LIMIT)
+	python3 scripts/paper/make_paper.py --out out/paper --sherd $(SHERD) --limit $(PAPER_LIMIT) $(PAPER_ARGS)
 
 # sherd on every real scan of tests/corpus/corpus.json (SMALL=1: only the small ones):
 # build/scan-corpus/table.md and table.json.

@@ -137,8 +137,8 @@ def build_with_pictures(sherd, work, name, triangles, pattern, log):
     if os.path.exists(man):
         m = read_json(man)
         entry["ok"] = bool(m.get("ok"))
-        entry["problems"] = [f"{p['name']}: {p['problems'][0]}" for p in m["pieces"]
-                             if p.get("problems")][:3]
+        entry["problems"] = [f"{p['name']}: {p['problems'][0]}"
+                             for p in m["pieces"] + m.get("core", []) if p.get("problems")][:3]
         entry["pieces"] = len(m["pieces"])
         run([sherd, "viewer", out], log)
     entry["picture"] = os.path.join(out, "pictures", "exploded.png")
