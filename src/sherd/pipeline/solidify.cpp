@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <fstream>
+#include <future>
 #include <map>
 #include <mutex>
 #include <numbers>
@@ -130,27 +131,39 @@ CoreLayout read_core_layout(const Layout& out) {
 // enters it again): it would have to wrap around it. The core becomes its
 // radial kernel and the shell's inner face that kernel grown by the clearance,
 // so such parts are shell material. A core that O already sees whole stays.
-// Its note goes to result.notes, which solidify prints.
+// Its note goes to result.notes, which solidify prints. `s` comes unsimplified
+// (the surfaces the cut replaces need no simplification) and leaves simplified.
 void cut_core_to_what_o_sees(ShellSurfaces& s, const ShellOptions& opt, double max_slope,
                              Solidified& result) {
+  const double e = opt.simplify_error;
+  auto simplify = [e](TriMesh& m) {
+    if (e > 0) m = simplify_closed(m, e);
+  };
+  // A level-set outer surface (told by the winding number) stays whatever the cut does.
+  std::future<void> outer;
+  if (s.by_winding_number) outer = std::async(std::launch::async, [&] { simplify(s.outer); });
+  auto keep = [&] {  // inner and core as they are
+    std::future<void> inner = std::async(std::launch::async, [&] { simplify(s.inner); });
+    simplify(s.core);
+    inner.get();
+  };
   const double volume = signed_volume(s.core);
   std::optional<StarCore> star = star_shaped_core(s.core, 2 * s.voxel, max_slope);
   if (!star) {
     result.notes.push_back(
         "the core is kept as it is: O does not lie inside it, so it cannot be cut to what O sees");
+    keep();
     return;
   }
   const double cut = star->hidden_volume + star->lowered_volume;
-  if (cut <= 0.002 * volume) return;
+  if (cut <= 0.002 * volume) return keep();
+  // The inner face is the core as printed (simplified) grown by the clearance.
+  simplify(star->core);
   LevelSetOffsets grown = level_set_offsets(star->core, s.voxel, {-opt.clearance}, opt.adaptivity);
-  if (grown.surfaces.empty() || grown.surfaces[0].triangles.empty()) return;
+  if (grown.surfaces.empty() || grown.surfaces[0].triangles.empty()) return keep();
   s.inner = largest_part(grown.surfaces[0]);
   s.core = std::move(star->core);
-  if (opt.simplify_error > 0) {  // as make_shell_surfaces did with the surfaces these replace
-    std::thread inner([&] { s.inner = simplify_closed(s.inner, opt.simplify_error); });
-    s.core = simplify_closed(s.core, opt.simplify_error);
-    inner.join();
-  }
+  simplify(s.inner);
   result.notes.push_back(fmt::format(
       "core cut to what O sees: {:.0f} cm³ ({:.0f} %) of it lay behind other parts seen from O "
       "(limbs, overhangs) and {:.0f} cm³ ({:.0f} %) on flanks steeper than core.max_slope = {} "
@@ -262,7 +275,11 @@ Solidified solidify(const Config& c, const TriMesh& scan, const Layout& out,
   opt.simplify_error = c.at("shell.simplify_error").get<double>();
   say(fmt::format("prepare: solidifying: shell {} mm, core clearance {} mm", opt.thickness,
                   opt.clearance));
-  ShellSurfaces s = make_shell_surfaces(repaired, opt);
+  // The core cut replaces inner and core: it simplifies the surfaces it keeps.
+  const bool star_shaped = c.at("core.star_shaped").get<bool>();
+  ShellOptions unsimplified = opt;
+  if (star_shaped) unsimplified.simplify_error = 0;
+  ShellSurfaces s = make_shell_surfaces(repaired, unsimplified);
   result.voxel = s.voxel;
   if (s.by_winding_number) {
     result.notes.push_back(
@@ -270,7 +287,7 @@ Solidified solidify(const Config& c, const TriMesh& scan, const Layout& out,
         "surface is remeshed at the voxel size");
     say("prepare: note: " + result.notes.back());
   }
-  if (c.at("core.star_shaped").get<bool>()) {
+  if (star_shaped) {
     const std::size_t first = result.notes.size();
     cut_core_to_what_o_sees(s, opt, c.at("core.max_slope").get<double>(), result);
     for (std::size_t k = first; k < result.notes.size(); ++k)
