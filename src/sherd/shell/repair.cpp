@@ -22,15 +22,36 @@ std::uint64_t edge_key(std::uint32_t a, std::uint32_t b) {
   return (static_cast<std::uint64_t>(std::min(a, b)) << 32) | std::max(a, b);
 }
 
-// Triangles of each undirected edge.
-std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> edge_triangles(
-    const std::vector<Tri>& tris) {
-  std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> m;
-  m.reserve(tris.size() * 2);
-  for (std::uint32_t t = 0; t < tris.size(); ++t)
-    for (int k = 0; k < 3; ++k) m[edge_key(tris[t][k], tris[t][(k + 1) % 3])].push_back(t);
-  return m;
-}
+// The triangles around each undirected edge: the sides (3 t + k: side k of
+// triangle t, from corner k to k + 1) sorted by edge, then by side, so the
+// triangles of an edge are in ascending order. Side s's edge is the run
+// [run_begin[s], run_end[s]) of `sides`. Sorting, not hashing: a scan has millions.
+struct EdgeTriangles {
+  std::vector<std::uint32_t> sides, run_begin, run_end;
+  std::size_t overused = 0;  // edges of more than two triangles
+
+  explicit EdgeTriangles(const std::vector<Tri>& tris) {
+    std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(3 * tris.size());
+    for (std::uint32_t t = 0; t < tris.size(); ++t)
+      for (std::uint32_t k = 0; k < 3; ++k)
+        keyed[3 * t + k] = {edge_key(tris[t][k], tris[t][(k + 1) % 3]), 3 * t + k};
+    std::sort(keyed.begin(), keyed.end());
+    sides.resize(keyed.size());
+    run_begin.resize(keyed.size());
+    run_end.resize(keyed.size());
+    for (std::size_t i = 0; i < keyed.size();) {
+      std::size_t j = i;
+      while (j < keyed.size() && keyed[j].first == keyed[i].first) ++j;
+      overused += j - i > 2;
+      for (std::size_t r = i; r < j; ++r) {
+        sides[r] = keyed[r].second;
+        run_begin[keyed[r].second] = static_cast<std::uint32_t>(i);
+        run_end[keyed[r].second] = static_cast<std::uint32_t>(j);
+      }
+      i = j;
+    }
+  }
+};
 
 // Whether triangle t traverses a->b.
 bool traverses(const Tri& t, std::uint32_t a, std::uint32_t b) {
@@ -46,26 +67,32 @@ double area(const TriMesh& m, const Tri& t) {
          norm(cross(m.vertices[t[1]] - m.vertices[t[0]], m.vertices[t[2]] - m.vertices[t[0]]));
 }
 
+// Keeps the first of the triangles on the same three vertices.
 void drop_duplicates(TriMesh& m, ScanReport& r) {
-  std::unordered_set<std::string> seen;
-  std::vector<Tri> kept;
-  for (const Tri& t : m.triangles) {
-    if (area(m, t) == 0) ++r.zero_area_triangles;
-    Tri s = t;
+  std::vector<std::pair<Tri, std::uint32_t>> corners(m.triangles.size());
+  for (std::uint32_t t = 0; t < m.triangles.size(); ++t) {
+    if (area(m, m.triangles[t]) == 0) ++r.zero_area_triangles;
+    Tri s = m.triangles[t];
     std::sort(s.begin(), s.end());
-    if (seen.insert(std::string(reinterpret_cast<const char*>(s.data()), sizeof(s))).second)
-      kept.push_back(t);
-    else
-      ++r.duplicate_triangles;
+    corners[t] = {s, t};
   }
+  std::sort(corners.begin(), corners.end());
+  std::vector<char> duplicate(m.triangles.size(), 0);
+  for (std::size_t i = 1; i < corners.size(); ++i)
+    if (corners[i].first == corners[i - 1].first) duplicate[corners[i].second] = 1;
+  std::vector<Tri> kept;
+  kept.reserve(m.triangles.size());
+  for (std::uint32_t t = 0; t < m.triangles.size(); ++t)
+    if (duplicate[t])
+      ++r.duplicate_triangles;
+    else
+      kept.push_back(m.triangles[t]);
   m.triangles = std::move(kept);
 }
 
 // Keeps triangles in order while each of their edges has fewer than two kept uses.
 void drop_non_manifold(TriMesh& m, ScanReport& r) {
-  auto edges = edge_triangles(m.triangles);
-  for (const auto& [key, ts] : edges)
-    if (ts.size() > 2) ++r.non_manifold_edges;
+  r.non_manifold_edges += EdgeTriangles(m.triangles).overused;
   if (r.non_manifold_edges == 0) return;
   std::unordered_map<std::uint64_t, int> uses;
   std::vector<Tri> kept;
@@ -84,8 +111,9 @@ void drop_non_manifold(TriMesh& m, ScanReport& r) {
 
 // Breadth-first orientation; returns the component label of each triangle.
 std::vector<std::uint32_t> orient(TriMesh& m, ScanReport& r, std::size_t& count) {
-  auto edges = edge_triangles(m.triangles);
+  const EdgeTriangles edges(m.triangles);
   std::vector<std::uint32_t> label(m.triangles.size(), UINT32_MAX);
+  std::vector<char> flipped(m.triangles.size(), 0);
   count = 0;
   for (std::uint32_t seed = 0; seed < m.triangles.size(); ++seed) {
     if (label[seed] != UINT32_MAX) continue;
@@ -93,13 +121,16 @@ std::vector<std::uint32_t> orient(TriMesh& m, ScanReport& r, std::size_t& count)
     label[seed] = static_cast<std::uint32_t>(count);
     for (std::size_t q = 0; q < queue.size(); ++q) {
       Tri t = m.triangles[queue[q]];
-      for (int k = 0; k < 3; ++k) {
+      for (std::uint32_t k = 0; k < 3; ++k) {
         std::uint32_t a = t[k], b = t[(k + 1) % 3];
-        for (std::uint32_t n : edges[edge_key(a, b)]) {
+        // Side k of a triangle flipped here was its side 2 - k when `edges` was built.
+        const std::uint32_t side = 3 * queue[q] + (flipped[queue[q]] ? 2 - k : k);
+        for (std::uint32_t i = edges.run_begin[side]; i < edges.run_end[side]; ++i) {
+          const std::uint32_t n = edges.sides[i] / 3;
           if (n == queue[q]) continue;
           bool agrees = traverses(m.triangles[n], b, a);
           if (label[n] == UINT32_MAX) {
-            if (!agrees) flip(m.triangles[n]);
+            if (!agrees) flip(m.triangles[n]), flipped[n] = 1;
             label[n] = static_cast<std::uint32_t>(count);
             queue.push_back(n);
           } else if (!agrees && n > queue[q]) {
