@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "sherd/base/cancel.h"
 #include "sherd/base/errors.h"
 #include "sherd/batch/batch.h"
 #include "sherd/fracture/pattern.h"
@@ -221,6 +222,10 @@ int main(int argc, char** argv) {
       config.values["output"] = config.at("output").get<std::string>() + "-preview";
     out_dir = config.output();
     const sherd::RunLock lock(out_dir);  // one run per output folder at a time
+    // Ctrl-C or SIGTERM stops every stage (cancel.h); what a stop leaves half-written goes.
+    sherd::cancel::install();
+    sherd::cancel::on_backstop(sherd::cancel::Step::RemoveTemporaries,
+                               [out_dir] { sherd::remove_temporaries(out_dir); });
     sherd::LastGoodOutput::put_back_after_dead_build(
         out_dir, [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); });
     sherd::RunFlags flags;
@@ -228,6 +233,7 @@ int main(int argc, char** argv) {
     flags.allow_empty = o.allow_empty;
     return chosen->run(config, flags) ? 0 : 1;
   } catch (const sherd::Interrupted& e) {
+    if (!out_dir.empty()) sherd::remove_temporaries(out_dir);
     std::fprintf(stderr, "sherd: %s\n", sherd::error_line(e.what(), out_dir).c_str());
     return 130;
   } catch (const sherd::Error& e) {

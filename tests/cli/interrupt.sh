@@ -4,6 +4,7 @@
 # no half-written STL is left, and the same command then finishes the puzzle:
 # the paper's puzzle (CONFIG is the demo's), whose printed parts all fit the bed.
 set -u
+set -m  # job control: the build runs as from a terminal, where Ctrl-C reaches it (a script's &-jobs ignore SIGINT)
 sherd=$1 config=$2 out=$3
 rm -rf "$out"
 args=(build "$config" -o "$out" --seed 1 -n 16 -j 1 --set mesh.triangles=60000)

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "sherd/base/cancel.h"
 #include "sherd/base/errors.h"
 #include "sherd/fracture/sphere.h"
 
@@ -146,7 +147,11 @@ void write_pattern_json(const Pattern& pattern, const std::filesystem::path& pat
   std::filesystem::path tmp = path;
   tmp += ".tmp";
   {
-    std::ofstream file(tmp, std::ios::binary | std::ios::trunc);
+    std::ofstream file;
+    {
+      std::lock_guard created(cancel::file_mutex());  // none after a stopped run's cleanup
+      file.open(tmp, std::ios::binary | std::ios::trunc);
+    }
     if (!file)
       throw OutputError(fmt::format("{}: cannot write: {}", tmp.string(), std::strerror(errno)));
     file << out.str();
@@ -154,7 +159,10 @@ void write_pattern_json(const Pattern& pattern, const std::filesystem::path& pat
     if (!file) throw OutputError(fmt::format("{}: write failed (disk full?)", tmp.string()));
   }
   std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
+  {
+    std::lock_guard renamed(cancel::file_mutex());
+    std::filesystem::rename(tmp, path, ec);
+  }
   if (ec)
     throw OutputError(
         fmt::format("{}: cannot rename from {}: {}", path.string(), tmp.string(), ec.message()));

@@ -13,6 +13,7 @@
 #include <memory>
 #include <system_error>
 
+#include "sherd/base/cancel.h"
 #include "sherd/base/errors.h"
 
 namespace sherd {
@@ -145,7 +146,11 @@ void write_stl(const TriMesh& mesh, const std::filesystem::path& path) {
   auto tmp =
       dir / fmt::format(".{}.tmp{}", path.filename().string(), static_cast<unsigned>(::getpid()));
   {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    std::ofstream out;
+    {
+      std::lock_guard created(cancel::file_mutex());  // none after a stopped run's cleanup
+      out.open(tmp, std::ios::binary | std::ios::trunc);
+    }
     if (!out)
       throw OutputError(
           fmt::format("{}: cannot write (folder missing or not writable); check the output folder",
@@ -174,7 +179,10 @@ void write_stl(const TriMesh& mesh, const std::filesystem::path& path) {
     }
   }
   std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
+  {
+    std::lock_guard renamed(cancel::file_mutex());
+    std::filesystem::rename(tmp, path, ec);
+  }
   if (ec) {
     std::filesystem::remove(tmp, ec);
     throw OutputError(fmt::format("{}: cannot replace the file ({}); check permissions",

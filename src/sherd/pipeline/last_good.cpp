@@ -7,6 +7,8 @@
 #include <set>
 #include <vector>
 
+#include "sherd/base/cancel.h"
+
 namespace sherd {
 namespace {
 
@@ -38,6 +40,21 @@ std::vector<fs::path> files_under(const fs::path& root) {
 }
 
 }  // namespace
+
+void remove_temporaries(const fs::path& out) {
+  std::error_code ec;
+  std::vector<fs::path> temporaries;
+  for (auto it = fs::recursive_directory_iterator(out, ec); !ec && it != fs::end(it);
+       it.increment(ec)) {
+    if (it->is_directory() && it->path().filename() == kKept) {
+      it.disable_recursion_pending();
+      continue;
+    }
+    if (it->is_regular_file() && it->path().filename().string().find(".tmp") != std::string::npos)
+      temporaries.push_back(it->path());
+  }
+  for (const fs::path& p : temporaries) fs::remove(p, ec);
+}
 
 bool outside_rollback(const fs::path& rel) {
   const std::string first = rel.begin()->string();
@@ -88,9 +105,12 @@ LastGoodOutput::LastGoodOutput(const fs::path& out, Say say)
   }
   fs::rename(making, kept_, ec);
   active_ = !ec;
+  // A stop that no stage saw in time puts the good output back from the backstop.
+  if (active_) backstop_ = cancel::on_backstop(cancel::Step::PutBack, [this] { restore_held(); });
 }
 
 LastGoodOutput::~LastGoodOutput() {
+  if (backstop_ >= 0) cancel::remove_backstop(backstop_);
   try {
     if (active_ && restore())
       say_(
@@ -101,12 +121,18 @@ LastGoodOutput::~LastGoodOutput() {
 }
 
 void LastGoodOutput::commit() {
+  std::lock_guard held(cancel::file_mutex());
   std::error_code ec;
   fs::remove_all(kept_, ec);
   active_ = false;
 }
 
 bool LastGoodOutput::restore() {
+  std::lock_guard held(cancel::file_mutex());
+  return restore_held();
+}
+
+bool LastGoodOutput::restore_held() {
   if (!active_) return false;
   active_ = false;
   std::error_code ec;

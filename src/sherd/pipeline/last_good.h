@@ -38,10 +38,15 @@ class LastGoodOutput {
 
  private:
   LastGoodOutput(const std::filesystem::path& out, Say say, std::nullptr_t);  // keeps nothing
+  bool restore_held();  // with cancel::file_mutex() held
   std::filesystem::path out_, kept_;
   Say say_;
   bool active_ = false;
+  int backstop_ = -1;
 };
+
+//! Removes the half-written files (*.tmp*) a stopped run left in an output folder.
+void remove_temporaries(const std::filesystem::path& out);
 
 //! Files of an output folder that a build's rollback leaves as they are: the
 //! run lock, the kept files themselves, and the logs of the run.

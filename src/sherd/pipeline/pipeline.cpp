@@ -9,6 +9,7 @@
 #include <optional>
 #include <thread>
 
+#include "sherd/base/cancel.h"
 #include "sherd/base/errors.h"
 #include "sherd/base/shell_quote.h"
 #include "sherd/fracture/hierarchical.h"
@@ -135,7 +136,9 @@ void run_prepare(const Config& c, const RunFlags& flags) {
   auto t0 = std::chrono::steady_clock::now();
   Layout out(c.output());
   fs::create_directories(out.mesh_dir());
+  cancel::throw_if_cancelled("prepare");
   TriMesh raw = load_artefact(c, flags);
+  cancel::throw_if_cancelled("prepare");
   TopologyReport report = analyze(raw);
   if (report.components > 1) {
     // Parts with no area (collinear or zero-size triangles a scanner or an
@@ -161,6 +164,7 @@ void run_prepare(const Config& c, const RunFlags& flags) {
   std::string mode = c.at("shell.mode").get<std::string>();
   if (mode == "given") require_closed(report, c.input().filename().string());
 
+  cancel::throw_if_cancelled("prepare");
   Framed framed = put_in_frame(raw, frame_options(c));
   // A hollow shell's core fills the cavity around O.
   auto cavity_core = [&] {
@@ -206,6 +210,7 @@ void run_prepare(const Config& c, const RunFlags& flags) {
                              centre == "auto" ? ": the box centre lies outside the solid" : ""));
     }
   }
+  cancel::throw_if_cancelled("prepare");
   write_stl(framed.mesh, out.artefact());
   json solid = json::object();
   std::error_code gone;
@@ -245,7 +250,9 @@ void run_prepare(const Config& c, const RunFlags& flags) {
     // resolution.
     TriMesh full = read_mesh(out.shell());
     write_stl(full, out.mesh_dir() / "shell_full.stl");
+    cancel::throw_if_cancelled("prepare");
     TriMesh lod = simplify(full, target);
+    cancel::throw_if_cancelled("prepare");
     TopologyReport t = analyze(lod);
     require_closed(t, "the preview shell");
     write_stl(lod, out.shell());
@@ -303,6 +310,7 @@ Pattern make_pattern(const Config& c) {
 }
 
 void run_pattern(const Config& c, const RunFlags& flags) {
+  cancel::throw_if_cancelled("pattern");
   auto t0 = std::chrono::steady_clock::now();
   Layout out(c.output());
   fs::create_directories(out.root);
@@ -333,6 +341,7 @@ std::string chunk_stem(const std::string& piece) {
 }  // namespace
 
 void run_plan(const Config& c, const RunFlags& flags) {
+  cancel::throw_if_cancelled("plan");
   Layout out(c.output());
   if (!fs::exists(out.shell()))
     throw InputError(fmt::format("{} is missing: run `sherd prepare` first", out.shell().string()));
@@ -345,6 +354,7 @@ void run_plan(const Config& c, const RunFlags& flags) {
   TriMesh shell = read_mesh(out.shell());
   Plan plan = make_plan(plan_options(c), shell, read_pattern_json(out.pattern_json()),
                         core ? &*core : nullptr);
+  cancel::throw_if_cancelled("plan");
   write_json(out.plan(), plan_to_json(plan));
   // One closed chunk of the shell per piece (the shell near its sector), so
   // each render imports a fraction of the shell; see run_scad.
@@ -466,6 +476,7 @@ std::string portable_make_command(const Engine& engine, bool& in_sherd_root) {
 }  // namespace
 
 void run_scad(const Config& c, const RunFlags& flags) {
+  cancel::throw_if_cancelled("scad");
   Layout out(c.output());
   Plan plan = read_plan(out);
   fs::create_directories(out.scad_dir());
@@ -543,6 +554,7 @@ void run_scad(const Config& c, const RunFlags& flags) {
 }
 
 bool run_render(const Config& c, const RunFlags& flags) {
+  cancel::throw_if_cancelled("render");
   Engine engine = configured_engine(c);
   Layout out(c.output());
   Plan plan = read_plan(out);
@@ -699,6 +711,7 @@ bool build_stages(const Config& c, RunFlags& flags, WorkerPool& workers,
     run_scad(c, flags);
     bool rendered = run_render(c, flags);
     if (!searched || !rendered || attempt == 2) workers.stop();  // their memory, before verify
+    cancel::throw_if_cancelled("build");                         // no verify after a stop
     bool verified = run_verify(c, flags);
     if (verified || !searched || !rendered || attempt == 2) {
       workers.stop();

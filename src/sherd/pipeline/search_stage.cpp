@@ -7,6 +7,7 @@
 #include <fstream>
 #include <map>
 
+#include "sherd/base/cancel.h"
 #include "sherd/base/errors.h"
 #include "sherd/fracture/pattern.h"
 #include "sherd/mesh/raycast.h"
@@ -54,6 +55,7 @@ int most_pieces_that_pass(const Config& c, const TriMesh& shell, const Bvh& bvh,
   opt.verify = 2;
   const int step = std::max(1, pieces / 8);
   for (int n = pieces - 1; n >= 2; n -= step) {
+    cancel::throw_if_cancelled("search");
     PatternFactory factory = [&c, n](std::uint64_t seed) {
       Config copy = c;
       copy.values["pattern"]["seed"] = seed;

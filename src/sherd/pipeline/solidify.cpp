@@ -8,6 +8,7 @@
 #include <numbers>
 #include <thread>
 
+#include "sherd/base/cancel.h"
 #include "sherd/base/errors.h"
 #include "sherd/mesh/measure.h"
 #include "sherd/mesh/raycast.h"
@@ -252,6 +253,7 @@ Solidified solidify(const Config& c, const TriMesh& scan, const Layout& out,
   repair.max_hole_size = c.at("repair.max_hole_size").get<double>();
   ScanReport scan_report;
   TriMesh repaired = repair_scan(scan, repair, &scan_report);
+  cancel::throw_if_cancelled("prepare");
   result.notes = scan_report.notes;
   for (const auto& n : scan_report.notes) say("prepare: repair: " + n);
 
@@ -263,6 +265,7 @@ Solidified solidify(const Config& c, const TriMesh& scan, const Layout& out,
   say(fmt::format("prepare: solidifying: shell {} mm, core clearance {} mm", opt.thickness,
                   opt.clearance));
   ShellSurfaces s = make_shell_surfaces(repaired, opt);
+  cancel::throw_if_cancelled("prepare");
   result.voxel = s.voxel;
   if (s.by_winding_number) {
     result.notes.push_back(
@@ -276,6 +279,7 @@ Solidified solidify(const Config& c, const TriMesh& scan, const Layout& out,
     for (std::size_t k = first; k < result.notes.size(); ++k)
       say("prepare: note: " + result.notes[k]);
   }
+  cancel::throw_if_cancelled("prepare");
   write_stl(s.outer, out.mesh_dir() / "outer.stl");
   write_stl(s.inner, out.mesh_dir() / "inner.stl");
   say(fmt::format(

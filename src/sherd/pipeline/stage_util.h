@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "sherd/base/cancel.h"
 #include "sherd/base/errors.h"
 #include "sherd/pipeline/layout.h"
 #include "sherd/pipeline/options.h"
@@ -36,11 +37,13 @@ inline void say(const RunFlags& flags, const std::string& line) {
 //! has kept the finished outputs and removed the unfinished ones).
 inline void throw_if_interrupted(const std::vector<JobResult>& results, const char* stage) {
   for (const auto& r : results)
-    if (r.status == JobStatus::Cancelled)
+    if (r.status == JobStatus::Cancelled) {
+      cancel::acknowledge();
       throw Interrupted(
           fmt::format("{}: interrupted: {}; finished files kept, run the same command "
                       "again to do the rest",
                       stage, summary(results)));
+    }
 }
 
 inline double seconds_since(std::chrono::steady_clock::time_point t0) {

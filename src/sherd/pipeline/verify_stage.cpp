@@ -6,6 +6,7 @@
 #include <optional>
 #include <sstream>
 
+#include "sherd/base/cancel.h"
 #include "sherd/base/checksum.h"
 #include "sherd/fracture/pattern_io.h"
 #include "sherd/mesh/read_mesh.h"
@@ -197,6 +198,7 @@ void stage::write_assembly_sheet(const Config& c, const Layout& out, const Plan&
 }
 
 bool run_verify(const Config& c, const RunFlags& flags) {
+  cancel::throw_if_cancelled("verify");
   Layout out(c.output());
   Plan plan = read_plan(out);
   PuzzleCheckOptions opt;

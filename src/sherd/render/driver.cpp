@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "sherd/base/cancel.h"
 #include "sherd/base/errors.h"
 #include "sherd/render/job_files.h"
 #include "sherd/render/process.h"
@@ -239,7 +240,10 @@ void Batch::finish(Slot& slot, JobStatus status, int wait_status, std::string wh
       why = problem + " (exit code 0)";
     } else {
       std::error_code ec;
-      fs::rename(temp, j.output, ec);
+      {
+        std::lock_guard renamed(cancel::file_mutex());  // none after a stopped run's cleanup
+        fs::rename(temp, j.output, ec);
+      }
       if (ec) {
         r.status = JobStatus::Failed;
         why = fmt::format("cannot rename {} to {}: {}", temp.string(), j.output.string(),

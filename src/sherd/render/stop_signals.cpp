@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include "sherd/base/cancel.h"
 #include "sherd/base/errors.h"
 
 namespace sherd {
@@ -21,6 +22,10 @@ void on_stop_signal(int) {
 }  // namespace
 
 StopSignals::StopSignals() {
+  if (cancel::installed()) {  // the run's token owns the handlers
+    global_ = true;
+    return;
+  }
   if (::pipe2(fds_, O_CLOEXEC | O_NONBLOCK) != 0)
     throw EngineError("cannot create a pipe for signal handling");
   g_wake_fd = fds_[1];
@@ -35,6 +40,7 @@ StopSignals::StopSignals() {
 }
 
 StopSignals::~StopSignals() {
+  if (global_) return;
   ::sigaction(SIGINT, &old_int_, nullptr);
   ::sigaction(SIGTERM, &old_term_, nullptr);
   ::sigaction(SIGPIPE, &old_pipe_, nullptr);
@@ -44,6 +50,7 @@ StopSignals::~StopSignals() {
 }
 
 bool StopSignals::stopped() {
+  if (global_) return stopped_ = cancel::requested();
   char drain[16];
   if (::read(fds_[0], drain, sizeof drain) > 0) stopped_ = true;
   return stopped_;

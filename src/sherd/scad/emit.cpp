@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "sherd/base/cancel.h"
 #include "sherd/base/errors.h"
 #include "sherd/puzzle/cap_triangulation.h"
 #include "sherd/scad/escape.h"
@@ -160,7 +161,11 @@ void write_text_atomic(const std::filesystem::path& path, const std::string& tex
   const std::filesystem::path tmp =
       path.string() + fmt::format(".tmp{}", static_cast<long>(::getpid()));
   {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    std::ofstream out;
+    {
+      std::lock_guard created(cancel::file_mutex());  // none after a stopped run's cleanup
+      out.open(tmp, std::ios::binary | std::ios::trunc);
+    }
     if (!out)
       throw OutputError(fmt::format("cannot write {}: check that its folder exists and is writable",
                                     tmp.string()));
@@ -172,7 +177,10 @@ void write_text_atomic(const std::filesystem::path& path, const std::string& tex
     }
   }
   std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
+  {
+    std::lock_guard renamed(cancel::file_mutex());
+    std::filesystem::rename(tmp, path, ec);
+  }
   if (ec) {
     std::remove(tmp.c_str());
     throw OutputError(

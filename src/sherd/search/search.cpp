@@ -10,6 +10,7 @@
 #include <numeric>
 #include <thread>
 
+#include "sherd/base/cancel.h"
 #include "sherd/base/errors.h"
 #include "sherd/base/rng.h"
 #include "sherd/fracture/sphere.h"
@@ -238,7 +239,7 @@ SearchResult search_patterns(const PatternFactory& factory, const TriMesh& shell
   res.candidates.resize(o.candidates);
   std::atomic<int> next{0};
   auto work = [&] {
-    for (int s = next++; s < seeds; s = next++) {
+    for (int s = next++; s < seeds && !cancel::requested(); s = next++) {
       std::uint64_t seed = o.first_seed + static_cast<std::uint64_t>(s);
       std::string error;
       Pattern base;
@@ -268,6 +269,7 @@ SearchResult search_patterns(const PatternFactory& factory, const TriMesh& shell
   for (int t = 1; t < o.threads; ++t) pool.emplace_back(work);
   work();
   for (auto& t : pool) t.join();
+  cancel::throw_if_cancelled("search");
   res.evaluate_seconds = since(t1);
   auto t2 = std::chrono::steady_clock::now();
 
