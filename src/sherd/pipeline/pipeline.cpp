@@ -261,7 +261,9 @@ void run_prepare(const Config& c, const RunFlags& flags) {
                            100 * (t.volume / signed_volume(full) - 1)));
   }
   Box box = bounding_box(framed.mesh);
-  json rep = {{"input", c.input().string()},
+  // Paths as seen from the output folder, which may move (with or without its input).
+  const std::string input_from_out = fs::relative(c.input(), out.root).generic_string();
+  json rep = {{"input", input_from_out},
               {"mode", mode},
               {"solidify", solid},
               {"triangles", report.triangles},
@@ -276,8 +278,8 @@ void run_prepare(const Config& c, const RunFlags& flags) {
               {"size_mm", {box.size().x, box.size().y, box.size().z}}};
   write_json(out.mesh_report(), rep);
   json resolved = c.values;
-  resolved["input"] = c.input().string();
-  resolved["output"] = out.root.string();
+  resolved["input"] = input_from_out;  // read from OUT/puzzle.json, relative to OUT
+  resolved["output"] = ".";            // the folder that holds it (`sherd verify OUT` reads it so)
   write_json(out.config(), resolved);
   say(flags,
       fmt::format("prepare: {:.0f} x {:.0f} x {:.0f} mm, scale {:.4g}, written to {} ({:.1f} s)",
@@ -441,6 +443,21 @@ std::vector<const PlannedPiece*> cut_pieces(const Plan& plan) {
   return out;
 }
 
+// Removes DIR/PREFIX*EXT files whose stem is not in `keep`: the parts of an earlier plan.
+void remove_stale(const fs::path& dir, const std::string& ext, const std::vector<std::string>& keep,
+                  const std::string& prefix) {
+  std::error_code ec;
+  std::vector<fs::path> stale;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    const fs::path& p = e.path();
+    const std::string stem = p.stem().string();
+    if (e.is_regular_file() && p.extension() == ext && stem.rfind(prefix, 0) == 0 &&
+        std::find(keep.begin(), keep.end(), stem) == keep.end())
+      stale.push_back(p);
+  }
+  for (const fs::path& p : stale) fs::remove(p, ec);
+}
+
 fs::path chunk_file(const Layout& out, const std::string& piece) {
   return out.mesh_dir() / "chunks" / (chunk_stem(piece) + ".stl");
 }
@@ -454,7 +471,7 @@ std::vector<std::string> shared_inputs() {
 // sherd's folder wherever that is when make runs (makefile.h), so the folder
 // can move to another place or machine. A program given by its path
 // (render.openscad) keeps it.
-std::string portable_make_command(const Engine& engine, bool& in_sherd_root) {
+std::string portable_make_command(const Engine& engine, bool& in_sherd_root, fs::path& sherd_root) {
   std::vector<std::string> argv = engine.argv_prefix;
   in_sherd_root = false;
   if (argv.empty()) return "openscad";
@@ -467,6 +484,7 @@ std::string portable_make_command(const Engine& engine, bool& in_sherd_root) {
     for (std::string& word : argv)
       if (const fs::path w = word;
           w.filename() == "openscad-wasm.mjs" && w.parent_path().filename() == "scripts") {
+        sherd_root = w.parent_path().parent_path();
         word = std::string(kSherdRootWord) + "/scripts/openscad-wasm.mjs";
         in_sherd_root = true;
       }
@@ -534,23 +552,32 @@ void run_scad(const Config& c, const RunFlags& flags) {
       if (c.at("base.fuse").get<bool>())
         mk.target_inputs.push_back({t, {"mesh/outer.stl"}});  // the fused solid
     }
+  // A plan with fewer pieces (a search retry, another count) leaves no .scad of the old ones.
+  for (const char* kind : {"piece_", "core_section_"})
+    remove_stale(out.scad_dir(), ".scad", mk.targets, kind);
   if (!mk.targets.empty() && fs::exists(out.scad("shell"))) {
     mk.mesh_targets = {"shell"};
     mk.mesh_inputs = {"mesh/outer.stl", "mesh/inner.stl", "scad/shell_lib.scad",
                       "scad/puzzle.scad"};
     mk.shared_inputs.push_back("mesh/core_surface.stl");
   }
+  fs::path sherd_root;
   try {
-    mk.engine_command = portable_make_command(configured_engine(c), mk.engine_in_sherd_root);
+    mk.engine_command =
+        portable_make_command(configured_engine(c), mk.engine_in_sherd_root, sherd_root);
   } catch (const EngineError& e) {
     mk.engine_command = "openscad";  // the Makefile still works once one is installed
     say(flags, fmt::format("scad: warning: {}", e.what()));
   }
   write_text_atomic(out.makefile(), output_makefile(mk));
   for (const auto& n : core_notes) say(flags, "scad: note: " + n);
-  say(flags,
-      fmt::format("scad: {} pieces in {} (render without sherd: make -C {} -j2)", mk.targets.size(),
-                  out.scad_dir().string(), shell_quote(out.root.string())));
+  // The hint works as printed, pasted into a shell anywhere: the folder quoted, and where
+  // the bundled engine is when no sherd on PATH would tell the Makefile.
+  std::string make = fmt::format("make -C {} -j2", shell_quote(out.root.string()));
+  if (mk.engine_in_sherd_root && !sherd_root.empty())
+    make += " SHERD_ROOT=" + shell_quote(fs::absolute(sherd_root).lexically_normal().string());
+  say(flags, fmt::format("scad: {} pieces in {} (render without sherd: {})", mk.targets.size(),
+                         out.scad_dir().string(), make));
 }
 
 bool run_render(const Config& c, const RunFlags& flags) {
@@ -595,6 +622,12 @@ bool run_render(const Config& c, const RunFlags& flags) {
     jobs.push_back(std::move(j));
   }
   fs::create_directories(out.stl_dir());
+  // The folder holds the STLs of this plan's parts only (not those of an earlier plan).
+  {
+    std::vector<std::string> names;
+    for (const auto& j : jobs) names.push_back(j.name);
+    remove_stale(out.stl_dir(), ".stl", names, "");
+  }
   RenderOptions opt;
   opt.jobs = c.at("render.jobs").get<int>();
   opt.timeout_s = c.at("render.timeout").get<double>();
