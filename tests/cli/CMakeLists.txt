@@ -150,12 +150,14 @@ set_tests_properties(cli.error.batch-unknown-key cli.error.batch-no-folder PROPE
 # (cli.faults.good-build): failed, stopped and killed builds leave it intact; the
 # README's hand edit of a shared point passes verify; the folder moved elsewhere
 # renders byte-identical with its own Makefile; a reprint with another engine
-# version (issue 16.4); a real full file system (a tmpfs, skipped where it cannot be mounted).
+# version (issue 16.4); a real full file system (a tmpfs, skipped where it cannot be mounted);
+# a build with fewer pieces leaves none of the old; the printed make hint works as printed;
+# signals stop every stage.
 set(FAULT_GOOD ${CMAKE_CURRENT_BINARY_DIR}/faults-good)
 add_test(NAME cli.faults.good-build
          COMMAND bash ${CLI}/fault_fixture.sh ${SHERD} ${PROJECT_SOURCE_DIR}/examples/saltdean-urn/puzzle.json ${FAULT_GOOD})
 set_tests_properties(cli.faults.good-build PROPERTIES FIXTURES_SETUP fault_good TIMEOUT 900)
-foreach(t failed_build hand_edit moved_make reprint_engine disk_full)
+foreach(t failed_build hand_edit moved_make reprint_engine disk_full fewer_pieces make_hint stop_stages)
   string(REPLACE "_" "-" name ${t})
   add_test(NAME cli.faults.${name}
            COMMAND bash ${CLI}/${t}.sh ${SHERD} ${FAULT_GOOD} ${CMAKE_CURRENT_BINARY_DIR}/faults-${name})
@@ -163,6 +165,8 @@ foreach(t failed_build hand_edit moved_make reprint_engine disk_full)
 endforeach()
 set_tests_properties(cli.faults.good-build PROPERTIES LABELS faults)
 set_tests_properties(cli.faults.disk-full PROPERTIES SKIP_RETURN_CODE 77)
+# Real SIGINT and SIGTERM during prepare, search and plan of a 1 M-triangle urn (several builds of it).
+set_tests_properties(cli.faults.stop-stages PROPERTIES TIMEOUT 2700 RUN_SERIAL TRUE)
 
 # `make paper`'s page from a small results.json (the measurements take minutes: `make paper`).
 add_test(NAME paper.page

@@ -4,11 +4,12 @@
 # no half-written STL is left, and the same command then finishes the puzzle:
 # the paper's puzzle (CONFIG is the demo's), whose printed parts all fit the bed.
 set -u
-set -m  # job control: the build runs as from a terminal, where Ctrl-C reaches it (a script's &-jobs ignore SIGINT)
 sherd=$1 config=$2 out=$3
 rm -rf "$out"
 args=(build "$config" -o "$out" --seed 1 -n 16 -j 1 --set mesh.triangles=60000)
-"$sherd" "${args[@]}" > "$out.log" 2>&1 &
+# SIGINT as a terminal gives it (a script's &-job, as this build is, inherits it ignored).
+python3 -c 'import os, signal, sys; signal.signal(signal.SIGINT, signal.SIG_DFL); os.execvp(sys.argv[1], sys.argv[1:])' \
+  "$sherd" "${args[@]}" > "$out.log" 2>&1 &
 pid=$!
 # The pieces' render (after the scad stage; prepare renders the solidified shell first).
 rendering() { awk '/^scad:/ { s = 1 } s && /^render: .* job\(s\)/ { f = 1 } END { exit !f }' "$out.log" 2>/dev/null; }

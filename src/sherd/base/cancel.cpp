@@ -25,8 +25,8 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 // How long a stage has to reach a check after a signal, and to unwind once it has.
-constexpr auto kGrace = std::chrono::milliseconds(600);
-constexpr auto kUnwindGrace = std::chrono::seconds(10);
+constexpr auto kGrace = std::chrono::milliseconds(500);
+constexpr auto kUnwindGrace = std::chrono::milliseconds(1000);
 
 std::atomic<bool> g_installed{false}, g_acknowledged{false};
 std::atomic<int> g_signals{0};
@@ -75,11 +75,10 @@ void kill_children() {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   file_mutex().lock();  // never unlocked: nothing is created or renamed after the cleanup
   kill_children();
+  // Held until the end too: a cleanup's owner cannot go away while it runs.
+  registry().mutex.lock();
   std::vector<std::pair<Step, std::function<void()>>> steps;
-  {
-    std::lock_guard lock(registry().mutex);
-    for (const auto& [id, s] : registry().steps) steps.push_back(s);
-  }
+  for (const auto& [id, s] : registry().steps) steps.push_back(s);
   std::stable_sort(steps.begin(), steps.end(),
                    [](const auto& a, const auto& b) { return a.first < b.first; });
   for (const auto& [step, fn] : steps) {

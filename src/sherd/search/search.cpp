@@ -250,7 +250,8 @@ SearchResult search_patterns(const PatternFactory& factory, const TriMesh& shell
       } catch (const std::exception& e) {
         error = e.what();
       }
-      for (int k = 0; k < per_seed && s * per_seed + k < o.candidates; ++k) {
+      for (int k = 0; k < per_seed && s * per_seed + k < o.candidates && !cancel::requested();
+           ++k) {
         Candidate& c = res.candidates[s * per_seed + k];
         c.seed = seed;
         c.rotation_index = k;

@@ -7,6 +7,7 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "sherd/base/cancel.h"
 #include "sherd/base/errors.h"
 #include "sherd/mesh/measure.h"
 #include "sherd/mesh/raycast.h"
@@ -198,16 +199,19 @@ TriMesh repair_scan(const TriMesh& scan, const RepairOptions& opt, ScanReport* r
   r.triangles_in = scan.triangles.size();
   WeldStats ws;
   TriMesh m = weld(scan, &ws);
+  cancel::throw_if_cancelled("prepare");
   r.vertices_merged = ws.vertices_in - ws.vertices_out;
   r.degenerate_triangles = ws.degenerate_dropped;
   drop_duplicates(m, r);
   drop_non_manifold(m, r);
+  cancel::throw_if_cancelled("prepare");
   if (m.triangles.empty())
     throw GeometryError("the scan has no usable triangles left after removing degenerate ones");
   std::vector<Tri> before = m.triangles;
 
   std::size_t parts = 0;
   std::vector<std::uint32_t> label = orient(m, r, parts);
+  cancel::throw_if_cancelled("prepare");
   r.components_found = parts;
   std::vector<double> part_area(parts, 0);
   for (std::size_t t = 0; t < m.triangles.size(); ++t)

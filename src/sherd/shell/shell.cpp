@@ -8,6 +8,7 @@
 #include <numbers>
 #include <unordered_map>
 
+#include "sherd/base/cancel.h"
 #include "sherd/base/errors.h"
 #include "sherd/mesh/measure.h"
 #include "sherd/mesh/raycast.h"
@@ -310,7 +311,9 @@ ShellSurfaces make_shell_surfaces(const TriMesh& scan_outer, const ShellOptions&
         "the scan encloses no volume (a flat or inside-out surface that sherd's repair could not "
         "orient); check it in a mesh editor");
 
+  cancel::throw_if_cancelled("prepare");
   LevelSetOffsets sets = level_set_offsets(solid, out.voxel, {t, tc}, opt.adaptivity);
+  cancel::throw_if_cancelled("prepare");
   out.deepest = sets.deepest;
   out.inner = std::move(sets.surfaces[0]);
   out.core = std::move(sets.surfaces[1]);
@@ -342,6 +345,7 @@ ShellSurfaces make_shell_surfaces(const TriMesh& scan_outer, const ShellOptions&
     out.inner = largest_part(out.inner);
     out.core = largest_part(out.core);
   }
+  cancel::throw_if_cancelled("prepare");
   simplify_surfaces(out, opt);
   return out;
 }
