@@ -4,9 +4,12 @@
 
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
 #include <cstdio>
 #include <fstream>
+#include <mutex>
 #include <optional>
+#include <stop_token>
 #include <thread>
 
 #include "sherd/base/cancel.h"
@@ -705,7 +708,10 @@ bool run_build(const Config& c, const RunFlags& build_flags) {
                            [&](const std::string& line) { say(build_flags, line); });
   WorkerPool workers(c.at("render.jobs").get<int>());
   flags.workers = &workers;
-  std::jthread starter([&] {
+  // The starter lives as long as the build: the workers it starts die with it (process.cpp).
+  std::mutex starter_mutex;
+  std::condition_variable_any starter_wait;
+  std::jthread starter([&](std::stop_token stop) {
     try {
       workers.start(
           likely_worker_argv(engine_request(c)));  // before the probes, which start programs
@@ -716,6 +722,8 @@ bool run_build(const Config& c, const RunFlags& build_flags) {
         workers.start(engine);  // no-op when the guess was right
     } catch (const std::exception&) {
     }
+    std::unique_lock lock(starter_mutex);
+    starter_wait.wait(lock, stop, [] { return false; });
   });
   try {
     return build_stages(c, flags, workers, last_good);

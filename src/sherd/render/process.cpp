@@ -13,6 +13,9 @@
 #include <chrono>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "sherd/base/errors.h"
@@ -54,6 +57,26 @@ std::vector<char*> child_environment() {
   return env;
 }
 
+// The engines die with sherd, even when it is killed (SIGKILL): started
+// through util-linux's setpriv with a parent-death signal. (posix_spawn cannot
+// set one; the signal follows the thread that starts the child, so threads
+// that start long-lived children outlive them.) A program that is not there is
+// started directly, so its error stays "cannot start ...".
+std::vector<std::string> with_parent_death_signal(const std::vector<std::string>& argv) {
+  static const std::optional<std::filesystem::path> setpriv = [] {
+    if (::access("/usr/bin/setpriv", X_OK) == 0)
+      return std::optional(std::filesystem::path("/usr/bin/setpriv"));
+    return find_on_path("setpriv");
+  }();
+  if (!setpriv) return argv;
+  const bool there = argv[0].find('/') != std::string::npos ? ::access(argv[0].c_str(), X_OK) == 0
+                                                            : find_on_path(argv[0]).has_value();
+  if (!there) return argv;
+  std::vector<std::string> out = {setpriv->string(), "--pdeathsig", "KILL", "--"};
+  out.insert(out.end(), argv.begin(), argv.end());
+  return out;
+}
+
 }  // namespace
 
 Child spawn_child(const std::vector<std::string>& argv, const SpawnOptions& opt) {
@@ -86,14 +109,15 @@ Child spawn_child(const std::vector<std::string>& argv, const SpawnOptions& opt)
   posix_spawnattr_setflags(&attr,
                            POSIX_SPAWN_SETPGROUP | POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF);
 
+  const std::vector<std::string> run = with_parent_death_signal(argv);
   std::vector<char*> args;
-  for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  for (const auto& a : run) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
   std::vector<char*> env = child_environment();
   pid_t pid = -1;
-  int rc = argv[0].find('/') != std::string::npos
-               ? ::posix_spawn(&pid, argv[0].c_str(), &actions, &attr, args.data(), env.data())
-               : ::posix_spawnp(&pid, argv[0].c_str(), &actions, &attr, args.data(), env.data());
+  int rc = run[0].find('/') != std::string::npos
+               ? ::posix_spawn(&pid, run[0].c_str(), &actions, &attr, args.data(), env.data())
+               : ::posix_spawnp(&pid, run[0].c_str(), &actions, &attr, args.data(), env.data());
   posix_spawn_file_actions_destroy(&actions);
   posix_spawnattr_destroy(&attr);
 
