@@ -25,7 +25,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 // How long a stage has to reach a check after a signal, and to unwind once it has.
-constexpr auto kGrace = std::chrono::milliseconds(500);
+constexpr auto kGrace = std::chrono::milliseconds(300);
 constexpr auto kUnwindGrace = std::chrono::milliseconds(1000);
 
 std::atomic<bool> g_installed{false}, g_acknowledged{false};
