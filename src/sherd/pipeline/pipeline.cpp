@@ -4,11 +4,15 @@
 
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
 #include <cstdio>
 #include <fstream>
+#include <mutex>
 #include <optional>
+#include <stop_token>
 #include <thread>
 
+#include "sherd/base/cancel.h"
 #include "sherd/base/checksum.h"
 #include "sherd/base/errors.h"
 #include "sherd/base/shell_quote.h"
@@ -155,7 +159,9 @@ void run_prepare(const Config& c, const RunFlags& flags) {
   auto t0 = std::chrono::steady_clock::now();
   Layout out(c.output());
   fs::create_directories(out.mesh_dir());
+  cancel::throw_if_cancelled("prepare");
   TriMesh raw = load_artefact(c, flags);
+  cancel::throw_if_cancelled("prepare");
   TopologyReport report = analyze(raw);
   if (report.components > 1) {
     // Parts with no area (collinear or zero-size triangles a scanner or an
@@ -181,6 +187,7 @@ void run_prepare(const Config& c, const RunFlags& flags) {
   std::string mode = c.at("shell.mode").get<std::string>();
   if (mode == "given") require_closed(report, c.input().filename().string());
 
+  cancel::throw_if_cancelled("prepare");
   Framed framed = put_in_frame(raw, frame_options(c));
   // A hollow shell's core fills the cavity around O.
   auto cavity_core = [&] {
@@ -241,6 +248,7 @@ void run_prepare(const Config& c, const RunFlags& flags) {
                              centre == "auto" ? ": the box centre lies outside the solid" : ""));
     }
   }
+  cancel::throw_if_cancelled("prepare");
   write_stl(framed.mesh, out.artefact());
   json solid = json::object();
   std::error_code gone;
@@ -282,7 +290,9 @@ void run_prepare(const Config& c, const RunFlags& flags) {
     // resolution.
     TriMesh full = read_mesh(out.shell());
     write_stl(full, out.mesh_dir() / "shell_full.stl");
+    cancel::throw_if_cancelled("prepare");
     TriMesh lod = simplify(full, target);
+    cancel::throw_if_cancelled("prepare");
     TopologyReport t = analyze(lod);
     require_closed(t, "the preview shell");
     write_stl(lod, out.shell());
@@ -291,7 +301,9 @@ void run_prepare(const Config& c, const RunFlags& flags) {
                            100 * (t.volume / signed_volume(full) - 1)));
   }
   Box box = bounding_box(framed.mesh);
-  json rep = {{"input", c.input().string()},
+  // Paths as seen from the output folder, which may move (with or without its input).
+  const std::string input_from_out = fs::relative(c.input(), out.root).generic_string();
+  json rep = {{"input", input_from_out},
               {"mode", mode},
               {"solidify", solid},
               {"triangles", report.triangles},
@@ -306,8 +318,8 @@ void run_prepare(const Config& c, const RunFlags& flags) {
               {"size_mm", {box.size().x, box.size().y, box.size().z}}};
   write_json(out.mesh_report(), rep);
   json resolved = c.values;
-  resolved["input"] = c.input().string();
-  resolved["output"] = out.root.string();
+  resolved["input"] = input_from_out;  // read from OUT/puzzle.json, relative to OUT
+  resolved["output"] = ".";            // the folder that holds it (`sherd verify OUT` reads it so)
   write_json(out.config(), resolved);
   say(flags,
       fmt::format("prepare: {:.0f} x {:.0f} x {:.0f} mm, scale {:.4g}, written to {} ({:.1f} s)",
@@ -340,6 +352,7 @@ Pattern make_pattern(const Config& c) {
 }
 
 void run_pattern(const Config& c, const RunFlags& flags) {
+  cancel::throw_if_cancelled("pattern");
   auto t0 = std::chrono::steady_clock::now();
   Layout out(c.output());
   fs::create_directories(out.root);
@@ -384,6 +397,7 @@ bool chunk_is_current(const fs::path& chunk, const fs::path& shell) {
 }  // namespace
 
 void run_plan(const Config& c, const RunFlags& flags) {
+  cancel::throw_if_cancelled("plan");
   Layout out(c.output());
   if (!fs::exists(out.shell()))
     throw InputError(fmt::format("{} is missing: run `sherd prepare` first", out.shell().string()));
@@ -396,6 +410,7 @@ void run_plan(const Config& c, const RunFlags& flags) {
   TriMesh shell = read_mesh(out.shell());
   Plan plan = make_plan(plan_options(c), shell, read_pattern_json(out.pattern_json()),
                         core ? &*core : nullptr);
+  cancel::throw_if_cancelled("plan");
   write_json(out.plan(), plan_to_json(plan));
   // One closed chunk of the shell per piece (the shell near its sector), so
   // each render imports a fraction of the shell; see run_scad.
@@ -487,6 +502,21 @@ std::vector<const PlannedPiece*> cut_pieces(const Plan& plan) {
   return out;
 }
 
+// Removes DIR/PREFIX*EXT files whose stem is not in `keep`: the parts of an earlier plan.
+void remove_stale(const fs::path& dir, const std::string& ext, const std::vector<std::string>& keep,
+                  const std::string& prefix) {
+  std::error_code ec;
+  std::vector<fs::path> stale;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    const fs::path& p = e.path();
+    const std::string stem = p.stem().string();
+    if (e.is_regular_file() && p.extension() == ext && stem.rfind(prefix, 0) == 0 &&
+        std::find(keep.begin(), keep.end(), stem) == keep.end())
+      stale.push_back(p);
+  }
+  for (const fs::path& p : stale) fs::remove(p, ec);
+}
+
 fs::path chunk_file(const Layout& out, const std::string& piece) {
   return out.mesh_dir() / "chunks" / (chunk_stem(piece) + ".stl");
 }
@@ -500,7 +530,7 @@ std::vector<std::string> shared_inputs() {
 // sherd's folder wherever that is when make runs (makefile.h), so the folder
 // can move to another place or machine. A program given by its path
 // (render.openscad) keeps it.
-std::string portable_make_command(const Engine& engine, bool& in_sherd_root) {
+std::string portable_make_command(const Engine& engine, bool& in_sherd_root, fs::path& sherd_root) {
   std::vector<std::string> argv = engine.argv_prefix;
   in_sherd_root = false;
   if (argv.empty()) return "openscad";
@@ -513,6 +543,7 @@ std::string portable_make_command(const Engine& engine, bool& in_sherd_root) {
     for (std::string& word : argv)
       if (const fs::path w = word;
           w.filename() == "openscad-wasm.mjs" && w.parent_path().filename() == "scripts") {
+        sherd_root = w.parent_path().parent_path();
         word = std::string(kSherdRootWord) + "/scripts/openscad-wasm.mjs";
         in_sherd_root = true;
       }
@@ -522,6 +553,7 @@ std::string portable_make_command(const Engine& engine, bool& in_sherd_root) {
 }  // namespace
 
 void run_scad(const Config& c, const RunFlags& flags) {
+  cancel::throw_if_cancelled("scad");
   Layout out(c.output());
   Plan plan = read_plan(out);
   fs::create_directories(out.scad_dir());
@@ -579,6 +611,9 @@ void run_scad(const Config& c, const RunFlags& flags) {
       if (c.at("base.fuse").get<bool>())
         mk.target_inputs.push_back({t, {"mesh/outer.stl"}});  // the fused solid
     }
+  // A plan with fewer pieces (a search retry, another count) leaves no .scad of the old ones.
+  for (const char* kind : {"piece_", "core_section_"})
+    remove_stale(out.scad_dir(), ".scad", mk.targets, kind);
   // The shell is make's to render when it is scad/shell.scad's render as it stands (not when
   // prepare simplified it to the preview shell afterwards).
   if (!mk.targets.empty() && fs::exists(out.scad("shell")) &&
@@ -588,20 +623,27 @@ void run_scad(const Config& c, const RunFlags& flags) {
                       "scad/puzzle.scad"};
     mk.shared_inputs.push_back("mesh/core_surface.stl");
   }
+  fs::path sherd_root;
   try {
-    mk.engine_command = portable_make_command(configured_engine(c), mk.engine_in_sherd_root);
+    mk.engine_command =
+        portable_make_command(configured_engine(c), mk.engine_in_sherd_root, sherd_root);
   } catch (const EngineError& e) {
     mk.engine_command = "openscad";  // the Makefile still works once one is installed
     say(flags, fmt::format("scad: warning: {}", e.what()));
   }
   write_text_atomic(out.makefile(), output_makefile(mk));
   for (const auto& n : core_notes) say(flags, "scad: note: " + n);
-  say(flags,
-      fmt::format("scad: {} pieces in {} (render without sherd: make -C {} -j2)", mk.targets.size(),
-                  out.scad_dir().string(), shell_quote(out.root.string())));
+  // The hint works as printed, pasted into a shell anywhere: the folder quoted, and where
+  // the bundled engine is when no sherd on PATH would tell the Makefile.
+  std::string make = fmt::format("make -C {} -j2", shell_quote(out.root.string()));
+  if (mk.engine_in_sherd_root && !sherd_root.empty())
+    make += " SHERD_ROOT=" + shell_quote(fs::absolute(sherd_root).lexically_normal().string());
+  say(flags, fmt::format("scad: {} pieces in {} (render without sherd: {})", mk.targets.size(),
+                         out.scad_dir().string(), make));
 }
 
 bool run_render(const Config& c, const RunFlags& flags) {
+  cancel::throw_if_cancelled("render");
   Engine engine = configured_engine(c);
   Layout out(c.output());
   Plan plan = read_plan(out);
@@ -642,6 +684,12 @@ bool run_render(const Config& c, const RunFlags& flags) {
     jobs.push_back(std::move(j));
   }
   fs::create_directories(out.stl_dir());
+  // The folder holds the STLs of this plan's parts only (not those of an earlier plan).
+  {
+    std::vector<std::string> names;
+    for (const auto& j : jobs) names.push_back(j.name);
+    remove_stale(out.stl_dir(), ".stl", names, "");
+  }
   RenderOptions opt;
   opt.jobs = c.at("render.jobs").get<int>();
   opt.timeout_s = c.at("render.timeout").get<double>();
@@ -719,7 +767,10 @@ bool run_build(const Config& c, const RunFlags& build_flags) {
                            [&](const std::string& line) { say(build_flags, line); });
   WorkerPool workers(c.at("render.jobs").get<int>());
   flags.workers = &workers;
-  std::jthread starter([&] {
+  // The starter lives as long as the build: the workers it starts die with it (process.cpp).
+  std::mutex starter_mutex;
+  std::condition_variable_any starter_wait;
+  std::jthread starter([&](std::stop_token stop) {
     try {
       workers.start(
           likely_worker_argv(engine_request(c)));  // before the probes, which start programs
@@ -730,6 +781,8 @@ bool run_build(const Config& c, const RunFlags& build_flags) {
         workers.start(engine);  // no-op when the guess was right
     } catch (const std::exception&) {
     }
+    std::unique_lock lock(starter_mutex);
+    starter_wait.wait(lock, stop, [] { return false; });
   });
   try {
     return build_stages(c, flags, workers, last_good);
@@ -758,6 +811,7 @@ bool build_stages(const Config& c, RunFlags& flags, WorkerPool& workers,
     run_scad(c, flags);
     bool rendered = run_render(c, flags);
     if (!searched || !rendered || attempt == 2) workers.stop();  // their memory, before verify
+    cancel::throw_if_cancelled("build");                         // no verify after a stop
     bool verified = run_verify(c, flags);
     if (verified || !searched || !rendered || attempt == 2) {
       workers.stop();
