@@ -326,7 +326,8 @@ std::vector<Vec3> clip(const std::vector<Vec3>& poly, const Vec3& n) {
 
 }  // namespace
 
-double pull_off_share(const std::vector<Vec3>& points, const Bvh& core, double max_angle_deg) {
+double pull_off_share(const std::vector<Vec3>& points, const Bvh& core, double max_angle_deg,
+                      double enough) {
   if (points.empty()) return 0;
   Vec3 c{0, 0, 0};
   for (const Vec3& p : points) c += p;
@@ -364,8 +365,8 @@ double pull_off_share(const std::vector<Vec3>& points, const Bvh& core, double m
   Vec3 best = u;
   // The centroid's direction first, then rings of 12 every 10 degrees.
   const int rings = std::max(0, static_cast<int>(std::floor(max_angle_deg / 10 + 1e-9)));
-  for (int a = 0; a <= rings && least >= kPullOffTolerance; ++a)
-    for (int b = 0; b < (a ? 12 : 1) && least >= kPullOffTolerance; ++b) {
+  for (int a = 0; a <= rings && least >= enough; ++a)
+    for (int b = 0; b < (a ? 12 : 1) && least >= enough; ++b) {
       const Vec3 w = turned(u, a * 10 * std::numbers::pi / 180, b * 2 * std::numbers::pi / 12);
       if (const double s = share(w); s < least) least = s, best = w;
     }
@@ -373,9 +374,9 @@ double pull_off_share(const std::vector<Vec3>& points, const Bvh& core, double m
   // only in a narrow band of directions, which the 10-degree grid may step
   // over: walk from the best one in ever smaller steps.
   for (double h = 5 * std::numbers::pi / 180;
-       least >= kPullOffTolerance && h > 0.2 * std::numbers::pi / 180;) {
+       least >= enough && h > 0.2 * std::numbers::pi / 180;) {
     bool moved = false;
-    for (int b = 0; b < 8 && least >= kPullOffTolerance; ++b) {
+    for (int b = 0; b < 8 && least >= enough; ++b) {
       const Vec3 w = turned(best, h, b * 2 * std::numbers::pi / 8);
       if (std::acos(std::clamp(dot(w, u), -1.0, 1.0)) > max_angle + 1e-9) continue;
       if (const double s = share(w); s < least) least = s, best = w, moved = true;
@@ -438,7 +439,8 @@ PuzzleMetrics measure_metrics(const Pattern& pattern, const TriMesh& shell, cons
     std::atomic<std::size_t> next{0};
     auto pull = [&] {
       for (std::size_t f = next++; f < nf; f = next++)
-        if (!out.pieces[f].empty) out.pieces[f].pull_off_share = pull_off_share(pts[f], *core);
+        if (!out.pieces[f].empty)
+          out.pieces[f].pull_off_share = pull_off_share(pts[f], *core, 60, kPullOffSearchTolerance);
     };
     std::vector<std::thread> pool;
     for (int t = 1; t < std::max(1, threads); ++t) pool.emplace_back(pull);
@@ -540,7 +542,7 @@ void judge(PuzzleMetrics& pm, const MetricOptions& opt) {
       pm.reasons.push_back(
           fmt::format("{}: a sliver, {:.1f} times as long as a round piece of its area, at most {}",
                       name, p.elongation, opt.max_elongation));
-    if (opt.require_pull_off && p.pull_off_share >= kPullOffTolerance)
+    if (opt.require_pull_off && p.pull_off_share >= kPullOffSearchTolerance)
       pm.reasons.push_back(fmt::format("{}: cannot be pulled off the core ({:.0f} % runs into it)",
                                        name, 100 * p.pull_off_share));
     if (opt.require_one_component && p.components > 1)

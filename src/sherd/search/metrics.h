@@ -160,13 +160,20 @@ class PatternLocator {
 //! `max_angle_deg` of the direction of its points' centroid from O: the least
 //! share, over 73 such directions and a walk from the best of them in steps
 //! down to 0.2 degrees, of (up to 1500 of) `points` whose ray in that
-//! direction passes through `core` for kPullOffChord or more. 0 for a piece that slides off; large
+//! direction passes through `core` for kPullOffChord or more. The walk stops
+//! once a direction leaves fewer than `enough` of them held. 0 for a piece that slides off; large
 //! for one that wraps around a part of the core (a ring around a core limb).
-double pull_off_share(const std::vector<Vec3>& points, const Bvh& core, double max_angle_deg = 60);
+double pull_off_share(const std::vector<Vec3>& points, const Bvh& core, double max_angle_deg = 60,
+                      double enough = 0.01);
 
 //! Largest pull_off_share of a piece that can be assembled: rays from points
 //! on its inner face graze the core across the clearance.
 inline constexpr double kPullOffTolerance = 0.01;
+
+//! The search's stricter bound: its points are the shell's inside the sector,
+//! verify's the rendered piece's, so a pattern near the bound may pass one and
+//! not the other; half the tolerance keeps what the search picks passing verify.
+inline constexpr double kPullOffSearchTolerance = kPullOffTolerance / 2;
 
 //! Shortest stretch (mm) of a pull ray inside the core that holds a piece: the
 //! core's clearance. Shorter ones touch a crease of the core and slide past;
