@@ -163,6 +163,12 @@ std::vector<ConfigKey> make_keys() {
       {"search.spike_width", 15.0,
        "Parts of a piece narrower than this (mm) count as spikes in the score.",
        number(0, 1e4, false, " mm")},
+      {"pattern.adopt", true,
+       "A loose part of a piece (a slice of a leg or tail that its sector crosses away from the "
+       "root) goes to the neighbouring piece it touches, so every piece is one part; the parts "
+       "given are recorded in plan.json and the pieces' .scad files (false: keep them, and "
+       "verify fails such a piece).",
+       flag()},
       {"pattern.rotation", "none",
        "Rotation of the pattern: \"none\", \"random\" (drawn from the seed) or [rx, ry, rz] "
        "degrees.",

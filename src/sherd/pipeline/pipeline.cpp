@@ -463,6 +463,47 @@ std::string portable_make_command(const Engine& engine, bool& in_sherd_root) {
   return command_line(argv);
 }
 
+// The mesh a piece's .scad imports, relative to scad/.
+std::string imported_file(const Layout& out, const std::string& piece) {
+  return fs::exists(chunk_file(out, piece)) ? "../mesh/chunks/" + chunk_stem(piece) + ".stl"
+                                            : "../mesh/shell.stl";
+}
+
+// The box of a handover as a sector geometry (its outline triangulated as in find_handovers).
+SectorGeometry handover_box(const Handover& h) {
+  SectorOptions so;
+  so.r_near = h.r0;
+  so.r_far = h.r1;
+  so.max_cap_edge_deg = kHandoverCapEdgeDeg;
+  return sector_geometry(h.outline, so);
+}
+
+// The loose parts piece p gives and takes (Plan::handovers), into its .scad and its make rule.
+void add_handovers(const Layout& out, const Plan& plan, const PlannedPiece& p, PieceScad& s,
+                   MakefileSpec& mk) {
+  for (const Handover& h : plan.handovers) {
+    const PlannedPiece& from = plan.pieces.at(h.from);
+    const PlannedPiece& to = plan.pieces.at(h.to);
+    if (&from == &p) s.given.push_back({to.name, h.volume, handover_box(h)});
+    if (&to == &p) {
+      TakenPart t{from.name, h.volume, imported_file(out, from.name), from.sector, handover_box(h)};
+      s.taken.push_back(std::move(t));
+      if (fs::exists(chunk_file(out, from.name)))
+        mk.target_inputs.push_back({p.name, {"mesh/chunks/" + chunk_stem(from.name) + ".stl"}});
+    }
+  }
+}
+
+// Writes text unless the file holds it already, so an unchanged piece stays up to date.
+void write_if_changed(const fs::path& path, const std::string& text) {
+  if (fs::exists(path)) {
+    std::ifstream in(path, std::ios::binary);
+    std::string old((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (old == text) return;
+  }
+  write_text_atomic(path, text);
+}
+
 }  // namespace
 
 void run_scad(const Config& c, const RunFlags& flags) {
@@ -512,7 +553,8 @@ void run_scad(const Config& c, const RunFlags& flags) {
     s.hole_sides = mopt.sides;
     s.magnet_hole_radius = params.magnet_hole_radius;
     s.engraving = p->engraving;
-    write_text_atomic(out.scad(p->name), piece_scad(s));
+    add_handovers(out, plan, *p, s, mk);
+    write_if_changed(out.scad(p->name), piece_scad(s));
     mk.targets.push_back(p->name);
   }
   mk.shared_inputs = shared_inputs();
@@ -542,7 +584,10 @@ void run_scad(const Config& c, const RunFlags& flags) {
                   out.scad_dir().string(), shell_quote(out.root.string())));
 }
 
-bool run_render(const Config& c, const RunFlags& flags) {
+namespace {
+
+// Renders every piece and core target once (the pieces' loose parts as they are).
+bool render_targets(const Config& c, const RunFlags& flags) {
   Engine engine = configured_engine(c);
   Layout out(c.output());
   Plan plan = read_plan(out);
@@ -568,6 +613,12 @@ bool run_render(const Config& c, const RunFlags& flags) {
     } else {
       j.cost = static_cast<double>(fs::file_size(out.shell(), ec));
     }
+    for (const Handover& h :
+         plan.handovers)  // a piece that takes a loose part imports its donor's mesh
+      if (plan.pieces.at(h.to).name == p->name) {
+        const fs::path donor = chunk_file(out, plan.pieces.at(h.from).name);
+        j.inputs.push_back(fs::exists(donor) ? donor : out.shell());
+      }
     jobs.push_back(std::move(j));
   }
   for (const auto& t : core_targets(out)) {
@@ -644,6 +695,44 @@ bool run_render(const Config& c, const RunFlags& flags) {
   write_json(out.render_log(), log);
   say(flags, fmt::format("render: {} in {:.1f} s", summary(results), wall));
   return all_ok(results);
+}
+
+}  // namespace
+
+bool run_render(const Config& c, const RunFlags& flags) {
+  // A piece in several parts (a slice of a leg that its sector's cone crosses
+  // far from the root) gives its loose parts to the neighbours they touch
+  // (pattern.adopt): find them on the rendered STLs, record them in plan.json,
+  // write them into the .scad files and render the pieces that changed. A part
+  // handed over once is not handed on, so two rounds at most.
+  for (int round = 0;; ++round) {
+    if (!render_targets(c, flags)) return false;
+    Layout out(c.output());
+    Plan plan = read_plan(out);
+    if (!c.at("pattern.adopt").get<bool>() || round == 2) return true;
+    if (plan.kerf > 0) return true;  // a kerf would leave the part apart from its receiver
+    std::vector<std::vector<Vec3>> outlines;
+    std::vector<TriMesh> meshes;
+    for (const auto& p : plan.pieces) {
+      outlines.push_back(p.outline);
+      meshes.push_back(p.holds_material && fs::exists(out.stl(p.name)) ? read_mesh(out.stl(p.name))
+                                                                       : TriMesh{});
+    }
+    // A receiver's mesh holds material its own sector does not: it gives nothing on.
+    std::vector<bool> may_give(plan.pieces.size(), true);
+    for (const Handover& h : plan.handovers) may_give[h.to] = false;
+    std::vector<std::string> notes;
+    std::vector<Handover> found = find_handovers(outlines, meshes, kSpeckVolume, &notes, may_give);
+    for (const auto& n : notes) say(flags, "render: note: " + n);
+    if (found.empty()) return true;
+    for (const Handover& h : found)
+      say(flags, fmt::format("render: {} gives a loose part of {:.1f} cm³ to {}, the neighbour it "
+                             "touches (pattern.adopt)",
+                             plan.pieces[h.from].name, h.volume / 1000, plan.pieces[h.to].name));
+    plan.handovers.insert(plan.handovers.end(), found.begin(), found.end());
+    write_json(out.plan(), plan_to_json(plan));
+    run_scad(c, flags);
+  }
 }
 
 namespace {

@@ -36,6 +36,9 @@ SearchOptions search_options(const Config& c) {
   o.metrics.require_pull_off = c.at("verify.pull_off").get<bool>();
   o.metrics.max_elongation = c.at("search.max_elongation").get<double>();
   o.metrics.require_one_component = c.at("search.require_one_component").get<bool>();
+  // Loose parts that touch a neighbour go to it after the render (pattern.adopt; not with a kerf).
+  o.metrics.adopt_loose =
+      c.at("pattern.adopt").get<bool>() && c.at("sector.kerf").get<double>() <= 0;
   o.metrics.require_magnets =
       c.at("search.require_magnets").get<bool>() && c.at("magnets.enabled").get<bool>();
   o.metrics.spike_width = c.at("search.spike_width").get<double>();

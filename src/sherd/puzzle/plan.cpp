@@ -190,6 +190,17 @@ Plan make_plan(const PlanOptions& o, const TriMesh& shell, const Pattern& patter
 }
 
 json plan_to_json(const Plan& plan) {
+  json handovers = json::array();
+  for (const auto& h : plan.handovers) {
+    json outline = json::array();
+    for (const auto& v : h.outline) outline.push_back(vec_json(v));
+    handovers.push_back({{"from", plan.pieces.at(h.from).name},
+                         {"to", plan.pieces.at(h.to).name},
+                         {"outline", outline},
+                         {"r0", h.r0},
+                         {"r1", h.r1},
+                         {"volume", h.volume}});
+  }
   json pieces = json::array();
   for (const auto& p : plan.pieces) {
     json dirs = json::array(), tris = json::array(), outline = json::array();
@@ -217,7 +228,8 @@ json plan_to_json(const Plan& plan) {
           {"kerf", plan.kerf},
           {"artefact_radius", plan.artefact_radius},
           {"suggested_centre", vec_json(plan.suggested_centre)},
-          {"pieces", pieces}};
+          {"pieces", pieces},
+          {"handovers", handovers}};
 }
 
 Plan plan_from_json(const json& j, const std::string& source) {
@@ -251,6 +263,24 @@ Plan plan_from_json(const json& j, const std::string& source) {
       p.sector.r_near = plan.r_near;
       p.sector.r_far = plan.r_far;
       plan.pieces.push_back(std::move(p));
+    }
+    auto piece_index = [&](const std::string& name) {
+      for (std::size_t i = 0; i < plan.pieces.size(); ++i)
+        if (plan.pieces[i].name == name) return static_cast<int>(i);
+      throw InputError(
+          fmt::format("{}: handovers name {}, which is not a piece of the plan; run "
+                      "`sherd plan` again",
+                      source, name));
+    };
+    for (const auto& hj : j.value("handovers", json::array())) {
+      Handover h;
+      h.from = piece_index(hj.at("from").get<std::string>());
+      h.to = piece_index(hj.at("to").get<std::string>());
+      for (const auto& v : hj.at("outline")) h.outline.push_back(json_vec(v));
+      h.r0 = hj.at("r0").get<double>();
+      h.r1 = hj.at("r1").get<double>();
+      h.volume = hj.value("volume", 0.0);
+      plan.handovers.push_back(std::move(h));
     }
     return plan;
   } catch (const json::exception& e) {

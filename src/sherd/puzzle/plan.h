@@ -8,6 +8,7 @@
 #include "sherd/fracture/pattern.h"
 #include "sherd/mesh/mesh.h"
 #include "sherd/puzzle/base.h"
+#include "sherd/puzzle/handover.h"
 #include "sherd/puzzle/magnets.h"
 #include "sherd/puzzle/sector.h"
 
@@ -37,6 +38,8 @@ struct Plan {
   double artefact_radius = 0;  //!< largest distance from O to the shell
   Vec3 suggested_centre;       //!< interior point farthest from the surface, in the O frame
   std::vector<PlannedPiece> pieces;
+  //! Loose parts given to a neighbour (pattern.adopt), found on the rendered pieces.
+  std::vector<Handover> handovers;
 };
 
 //! A point or direction as a JSON array [x, y, z], and back (plan.json, core_layout.json).

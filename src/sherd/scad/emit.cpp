@@ -45,6 +45,20 @@ int digits_for(const SectorGeometry& g) {
   return 9;
 }
 
+// [dirs, cap, n_outline] of a sector geometry, on one line per list.
+std::string sector_lists(const SectorGeometry& g) {
+  const int digits = digits_for(g);
+  std::string s = "[";
+  for (std::size_t i = 0; i < g.cap_directions.size(); ++i)
+    s += (i ? ", " : "") + vec(g.cap_directions[i], digits);
+  s += "], [";
+  for (std::size_t i = 0; i < g.cap_triangles.size(); ++i) {
+    const auto& t = g.cap_triangles[i];
+    s += fmt::format("{}[{}, {}, {}]", i ? ", " : "", t[0], t[1], t[2]);
+  }
+  return s + fmt::format("], {}", g.outline_size);
+}
+
 }  // namespace
 
 std::string piece_scad(const PieceScad& p) {
@@ -118,9 +132,54 @@ std::string piece_scad(const PieceScad& p) {
     s += "chunk_file = " + scad_string_literal(p.chunk_path) + ";\n";
     solid = "chunk_file";
   }
-  s += "sherd_piece(" + solid +
-       ", concat(outline, steiner), cap, len(outline), r_near, r_far, kerf" + extra + ");\n";
-  return s;
+  const std::string call = "sherd_piece(" + solid +
+                           ", concat(outline, steiner), cap, len(outline), r_near, r_far, kerf" +
+                           extra + ");\n";
+  if (p.given.empty() && p.taken.empty()) return s + call;
+  if (!p.given.empty()) {
+    s +=
+        "\n// Loose parts of this sector's shell that touch no other part of this piece go to the\n"
+        "// neighbour they touch (pattern.adopt). Each is the material inside a box, a sector\n"
+        "// [dirs, cap, n_outline, r0, r1] like this one's: cut off here, added there.\n";
+    s += "given = [";
+    for (std::size_t i = 0; i < p.given.size(); ++i) {
+      const GivenPart& part = p.given[i];
+      s += fmt::format("{}\n  // {:.1f} cm³ to {}\n  [{}, {}, {}]", i ? "," : "",
+                       part.volume / 1000, part.to, sector_lists(part.box),
+                       scad_number(part.box.r_near), scad_number(part.box.r_far));
+    }
+    s += "\n];\n";
+  }
+  if (!p.taken.empty()) {
+    s += "\n// Loose parts of neighbouring sectors that touch this piece (pattern.adopt): the\n"
+         "// donor's material [file, dirs, cap, n_outline] (as in its .scad) inside its box\n"
+         "// [dirs, cap, n_outline, r0, r1] (its `given`).\n";
+    s += "taken = [";
+    for (std::size_t i = 0; i < p.taken.size(); ++i) {
+      const TakenPart& t = p.taken[i];
+      s += fmt::format("{}\n  // {:.1f} cm³ from {}\n  [{}, {}, {}, {}, {}]", i ? "," : "",
+                       t.volume / 1000, t.from, scad_string_literal(t.donor_file),
+                       sector_lists(t.donor), sector_lists(t.box), scad_number(t.box.r_near),
+                       scad_number(t.box.r_far));
+    }
+    s += "\n];\n";
+  }
+  s += "\n";
+  std::string body = call;
+  if (!p.given.empty())
+    body = "difference() {\n  " + call +
+           "  for (b = given) sherd_sector(b[0], b[1], b[2], b[3], b[4]);\n}\n";
+  if (!p.taken.empty()) {
+    std::string inner;
+    std::istringstream in(body);
+    for (std::string line; std::getline(in, line);) inner += "  " + line + "\n";
+    body = "union() {\n" + inner +
+           "  for (t = taken) intersection() {\n"
+           "    sherd_piece_body(t[0], t[1], t[2], t[3], r_near, r_far, kerf);\n"
+           "    sherd_sector(t[4], t[5], t[6], t[7], t[8]);\n"
+           "  }\n}\n";
+  }
+  return s + body;
 }
 
 std::string params_scad(const ParamsScad& p) {

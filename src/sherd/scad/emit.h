@@ -14,6 +14,23 @@
 
 namespace sherd {
 
+//! A loose part of a sector's material handed to a neighbour (Handover): the
+//! box (a sector from box.r_near to box.r_far over a small outline).
+struct GivenPart {
+  std::string to;      //!< receiving piece, e.g. "piece_07"
+  double volume = 0;   //!< mm³, for the comment
+  SectorGeometry box;  //!< outline first, then Steiner points
+};
+
+//! A loose part a piece receives: the donor sector's material inside the box.
+struct TakenPart {
+  std::string from;        //!< donor piece, e.g. "piece_04"
+  double volume = 0;       //!< mm³, for the comment
+  std::string donor_file;  //!< the mesh the donor imports, relative to scad/
+  SectorGeometry donor;    //!< the donor's sector (as in its piece_NN.scad)
+  SectorGeometry box;      //!< as the donor's GivenPart
+};
+
 //! Everything that goes into one scad/piece_NN.scad.
 struct PieceScad {
   std::string name;           //!< file stem, e.g. "piece_01"
@@ -39,6 +56,8 @@ struct PieceScad {
   std::string chunk_path;
   double chunk_margin =
       0;  //!< how far (mm) the chunk reaches beyond the sector's walls, for the comment
+  std::vector<GivenPart> given;  //!< loose parts cut off and given to neighbours
+  std::vector<TakenPart> taken;  //!< neighbours' loose parts added to this piece
 };
 
 //! The global parameters in scad/params.scad, shared by every piece.

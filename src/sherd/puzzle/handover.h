@@ -1,0 +1,46 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "sherd/base/vec3.h"
+#include "sherd/mesh/mesh.h"
+
+namespace sherd {
+
+// A loose part of a piece: material of its sector that no material of the
+// piece's main body touches (a slice of a leg or a tail that the sector's cone
+// crosses far from the leg's root). It goes to the neighbouring piece it
+// touches across a fracture wall (pattern.adopt), so no piece is in two parts.
+//
+// The part is described by a box: the sector from r0 to r1 over a small convex
+// outline (counter-clockwise seen from outside) around the part's directions.
+// The donor piece is its sector's material minus the box; the receiving piece
+// adds the donor sector's material inside the box. The two are the same solid,
+// so the pieces still partition the shell exactly.
+struct Handover {
+  int from = 0, to = 0;       //!< indices into the plan's pieces (donor, receiver)
+  std::vector<Vec3> outline;  //!< the box's outline, unit vectors, counter-clockwise
+  double r0 = 0, r1 = 0;      //!< the box's radii, mm from O
+  double volume = 0;          //!< the loose part's volume, mm³ (as rendered)
+};
+
+//! Longest cap edge of a handover box's triangulation, degrees (its SectorOptions).
+inline constexpr double kHandoverCapEdgeDeg = 15;
+
+//! The handovers that make each rendered piece one part. `outlines[i]` is
+//! piece i's fragment outline (counter-clockwise), `pieces[i]` its rendered
+//! mesh (O = origin; empty: not rendered). Parts under `min_volume` mm³ are
+//! left alone (render drops them). A loose part is given to the piece whose
+//! wall it shares over the largest area; parts that touch no neighbour's wall,
+//! or whose box would hold some of the main body, stay, with a line in `notes`.
+//! Pieces i with may_give[i] false (when given) keep their loose parts silently.
+std::vector<Handover> find_handovers(const std::vector<std::vector<Vec3>>& outlines,
+                                     const std::vector<TriMesh>& pieces, double min_volume,
+                                     std::vector<std::string>* notes = nullptr,
+                                     const std::vector<bool>& may_give = {});
+
+//! Whether unit-or-not direction d lies in the cone over a convex outline.
+bool in_convex_cone(const std::vector<Vec3>& outline, const Vec3& d);
+
+}  // namespace sherd

@@ -1,0 +1,92 @@
+#include "sherd/puzzle/handover.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "sherd/mesh/measure.h"
+
+namespace sherd {
+namespace {
+
+// Two fragments around +x and +y; their shared wall is the plane x = y. The
+// pieces are built in a frame turned 45 degrees about z, where that wall is
+// y' = 0 and fragment 0 lies on the side y' < 0.
+const double kS = std::sqrt(0.5);
+Vec3 world(const Vec3& p) { return {kS * (p.x - p.y), kS * (p.x + p.y), p.z}; }
+
+std::vector<std::vector<Vec3>> outlines() {
+  auto n = [](double x, double y, double z) { return normalized(Vec3{x, y, z}); };
+  return {{n(1, -1, -1), n(1, 1, -1), n(1, 1, 1), n(1, -1, 1)},
+          {n(1, 1, -1), n(-1, 1, -1), n(-1, 1, 1), n(1, 1, 1)}};
+}
+
+// An outward-oriented box [lo, hi] (in the turned frame), appended to m.
+void add_box(TriMesh& m, Vec3 lo, Vec3 hi) {
+  const auto base = static_cast<std::uint32_t>(m.vertices.size());
+  for (int k = 0; k < 8; ++k)
+    m.vertices.push_back(world({k & 1 ? hi.x : lo.x, k & 2 ? hi.y : lo.y, k & 4 ? hi.z : lo.z}));
+  const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
+                           {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  for (const auto& q : quads) {
+    m.triangles.push_back({base + q[0], base + q[1], base + q[2]});
+    m.triangles.push_back({base + q[0], base + q[2], base + q[3]});
+  }
+}
+
+bool in_box(const Handover& h, const Vec3& p) {
+  const double r = norm(p);
+  return r >= h.r0 && r <= h.r1 && in_convex_cone(h.outline, p);
+}
+
+TEST(Handover, ALoosePartOnTheWallGoesToTheNeighbourAndItsBoxHoldsNothingElse) {
+  std::vector<TriMesh> pieces(2);
+  add_box(pieces[0], {34, -44, -5}, {44, -34, 5});  // the main body, away from the wall
+  add_box(pieces[0], {80, -8, -5}, {90, 0, 5});     // a loose part lying on the wall
+  add_box(pieces[1], {80, 0, -5}, {90, 8, 5});      // the neighbour's material across it
+  ASSERT_GT(signed_volume(pieces[0]), 0);
+  std::vector<std::string> notes;
+  const auto h = find_handovers(outlines(), pieces, 50, &notes);
+  ASSERT_EQ(h.size(), 1u) << (notes.empty() ? "" : notes.front());
+  EXPECT_EQ(h[0].from, 0);
+  EXPECT_EQ(h[0].to, 1);
+  EXPECT_NEAR(h[0].volume, 800, 1e-6);
+  // The box holds the loose part and none of the main body.
+  for (std::size_t v = 0; v < 8; ++v) EXPECT_FALSE(in_box(h[0], pieces[0].vertices[v]));
+  for (std::size_t v = 8; v < 16; ++v) EXPECT_TRUE(in_box(h[0], pieces[0].vertices[v]));
+  EXPECT_TRUE(in_box(h[0], world({85, -4, 0})));
+  EXPECT_FALSE(in_box(h[0], world({39, -39, 0})));
+}
+
+TEST(Handover, APieceInOnePartOrAPartTouchingNoWallGivesNothing) {
+  std::vector<TriMesh> pieces(2);
+  add_box(pieces[0], {34, -44, -5}, {44, -34, 5});
+  add_box(pieces[1], {80, 0, -5}, {90, 8, 5});
+  EXPECT_TRUE(find_handovers(outlines(), pieces, 50).empty());
+  add_box(pieces[0], {80, -12, -5}, {90, -4, 5});  // loose, but clear of the wall
+  std::vector<std::string> notes;
+  EXPECT_TRUE(find_handovers(outlines(), pieces, 50, &notes).empty());
+  ASSERT_EQ(notes.size(), 1u);
+  EXPECT_NE(notes[0].find("touches no neighbouring piece"), std::string::npos);
+  // A donor that may not give keeps its part without a note.
+  add_box(pieces[0], {80, -2, -5}, {90, 0, 5});  // now touching the wall (a separate box)
+  notes.clear();
+  EXPECT_TRUE(find_handovers(outlines(), pieces, 50, &notes, {false, true}).empty());
+  EXPECT_TRUE(notes.empty());
+}
+
+TEST(Handover, APartThatNoBoxSeparatesFromTheMainBodyStays) {
+  std::vector<TriMesh> pieces(2);
+  // The loose part is a wide thin plate on the wall; a corner of the (larger) main body
+  // lies in its cone between its radii, without touching it.
+  add_box(pieces[0], {60, -35, -5}, {80, -25, 5});
+  add_box(pieces[0], {85, -40, -5}, {88, 0, 5});
+  add_box(pieces[1], {85, 0, -5}, {88, 8, 5});
+  std::vector<std::string> notes;
+  EXPECT_TRUE(find_handovers(outlines(), pieces, 50, &notes).empty());
+  ASSERT_EQ(notes.size(), 1u);
+  EXPECT_NE(notes[0].find("cannot be cut from its main body"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace sherd
