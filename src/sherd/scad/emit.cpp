@@ -151,8 +151,9 @@ std::string piece_scad(const PieceScad& p) {
     s += "\n];\n";
   }
   if (!p.taken.empty()) {
-    s += "\n// Loose parts of neighbouring sectors that touch this piece (pattern.adopt): the\n"
-         "// donor's material [file, dirs, cap, n_outline] (as in its .scad) inside its box\n"
+    s += "\n// Loose parts of neighbouring sectors that touch this piece (pattern.adopt): the "
+         "shell\n"
+         "// in the donor's sector [file, dirs, cap, n_outline] (as in its .scad) inside its box\n"
          "// [dirs, cap, n_outline, r0, r1] (its `given`).\n";
     s += "taken = [";
     for (std::size_t i = 0; i < p.taken.size(); ++i) {
@@ -174,8 +175,14 @@ std::string piece_scad(const PieceScad& p) {
     std::istringstream in(body);
     for (std::string line; std::getline(in, line);) inner += "  " + line + "\n";
     body = "union() {\n" + inner +
+           "  // The part reaches across the wall into this sector (where it is this piece's\n"
+           "  // already), so the two overlap rather than touch.\n"
            "  for (t = taken) intersection() {\n"
-           "    sherd_piece_body(t[0], t[1], t[2], t[3], r_near, r_far, kerf);\n"
+           "    import(t[0]);\n"
+           "    union() {\n"
+           "      sherd_sector(t[1], t[2], t[3], r_near, r_far);\n"
+           "      sherd_sector(concat(outline, steiner), cap, len(outline), r_near, r_far);\n"
+           "    }\n"
            "    sherd_sector(t[4], t[5], t[6], t[7], t[8]);\n"
            "  }\n}\n";
   }
