@@ -84,11 +84,26 @@ module sherd_hole(axis, r0, r1, h, sides, origin = [0, 0, 0]) {
 }
 
 // The shell inside the sector, minus the kerf.
-module sherd_piece_body(shell_file, dirs, cap, n_outline, r_near, r_far, kerf = 0) {
+//   taken: loose parts of neighbouring sectors this piece receives (pattern.adopt),
+//          [[dirs, cap, n_outline, box_dirs, box_cap, box_n_outline, r0, r1], ...]:
+//          the shell in the neighbour's sector (as in its .scad) inside the box, a
+//          sector from r0 to r1. The shell is imported once and cut by the union, so
+//          the part and this piece are one solid.
+module sherd_piece_body(shell_file, dirs, cap, n_outline, r_near, r_far, kerf = 0, taken = []) {
   difference() {
     intersection() {
       import(shell_file);
-      sherd_sector(dirs, cap, n_outline, r_near, r_far);
+      union() {
+        sherd_sector(dirs, cap, n_outline, r_near, r_far);
+        // Each part reaches across the wall into this sector, so the two overlap.
+        for (t = taken) intersection() {
+          sherd_sector(t[3], t[4], t[5], t[6], t[7]);
+          union() {
+            sherd_sector(t[0], t[1], t[2], r_near, r_far);
+            sherd_sector(dirs, cap, n_outline, r_near, r_far);
+          }
+        }
+      }
     }
     if (kerf > 0) sherd_kerf_walls([for (i = [0 : n_outline - 1]) dirs[i]], r_near, r_far, kerf);
   }
@@ -108,14 +123,15 @@ module sherd_piece_body(shell_file, dirs, cap, n_outline, r_near, r_far, kerf = 
 //                moved offset mm towards O, subtracted (the hole then ends
 //                offset mm before the outer face).
 //   engraving:   [[points, faces], ...] polyhedra cut into the inner face.
+//   taken:       as sherd_piece_body's.
 module sherd_piece(shell_file, dirs, cap, n_outline, r_near, r_far, kerf = 0, holes = [], paper_holes = [],
-                   engraving = [], hole_sides = 32) {
+                   engraving = [], hole_sides = 32, taken = []) {
   difference() {
-    sherd_piece_body(shell_file, dirs, cap, n_outline, r_near, r_far, kerf);
+    sherd_piece_body(shell_file, dirs, cap, n_outline, r_near, r_far, kerf, taken);
     for (h = holes) sherd_hole(h[0], h[1], h[2], h[3], hole_sides, is_undef(h[4]) ? [0, 0, 0] : h[4]);
     for (h = paper_holes)
       translate(-h[2] * h[0]) intersection() {
-        sherd_piece_body(shell_file, dirs, cap, n_outline, r_near, r_far, kerf);
+        sherd_piece_body(shell_file, dirs, cap, n_outline, r_near, r_far, kerf, taken);
         sherd_hole(h[0], 0, h[3], h[1], hole_sides);
       }
     for (e = engraving) polyhedron(points = e[0], faces = e[1]);

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "sherd/mesh/measure.h"
@@ -36,7 +37,9 @@ void add_box(TriMesh& m, Vec3 lo, Vec3 hi) {
 
 bool in_box(const Handover& h, const Vec3& p) {
   const double r = norm(p);
-  return r >= h.r0 && r <= h.r1 && in_convex_cone(h.outline, p);
+  return std::any_of(h.boxes.begin(), h.boxes.end(), [&](const HandoverBox& b) {
+    return r >= b.r0 && r <= b.r1 && in_convex_cone(b.outline, p);
+  });
 }
 
 TEST(Handover, ALoosePartOnTheWallGoesToTheNeighbourAndItsBoxHoldsNothingElse) {

@@ -386,13 +386,10 @@ void render_handover_and_check(const std::string& engine) {
     p.sector.r_far = 30;
     p.shell_path = "../mesh/shell.stl";
   }
-  SectorOptions bo;
-  bo.r_near = h[0].r0;
-  bo.r_far = h[0].r1;
-  bo.max_cap_edge_deg = kHandoverCapEdgeDeg;
-  const SectorGeometry box = sector_geometry(h[0].outline, bo);
+  std::vector<SectorGeometry> box;
+  for (const auto& b : h[0].boxes) box.push_back(box_geometry(b));
   pieces[0].given.push_back({"piece_02", h[0].volume, box});
-  pieces[1].taken.push_back({"piece_01", h[0].volume, "../mesh/shell.stl", pieces[0].sector, box});
+  pieces[1].taken.push_back({"piece_01", h[0].volume, pieces[0].sector, box});
   ParamsScad params{"../mesh/shell.stl", 0.5, 30, 0, "", std::nullopt, {}};
   write_text_atomic(d / "scad" / "puzzle.scad", puzzle_library_scad());
   write_text_atomic(d / "scad" / "params.scad", params_scad(params));

@@ -463,34 +463,15 @@ std::string portable_make_command(const Engine& engine, bool& in_sherd_root) {
   return command_line(argv);
 }
 
-// The mesh a piece's .scad imports, relative to scad/.
-std::string imported_file(const Layout& out, const std::string& piece) {
-  return fs::exists(chunk_file(out, piece)) ? "../mesh/chunks/" + chunk_stem(piece) + ".stl"
-                                            : "../mesh/shell.stl";
-}
-
-// The box of a handover as a sector geometry (its outline triangulated as in find_handovers).
-SectorGeometry handover_box(const Handover& h) {
-  SectorOptions so;
-  so.r_near = h.r0;
-  so.r_far = h.r1;
-  so.max_cap_edge_deg = kHandoverCapEdgeDeg;
-  return sector_geometry(h.outline, so);
-}
-
-// The loose parts piece p gives and takes (Plan::handovers), into its .scad and its make rule.
-void add_handovers(const Layout& out, const Plan& plan, const PlannedPiece& p, PieceScad& s,
-                   MakefileSpec& mk) {
+// The loose parts piece p gives and takes (Plan::handovers), into its .scad.
+void add_handovers(const Plan& plan, const PlannedPiece& p, PieceScad& s) {
   for (const Handover& h : plan.handovers) {
     const PlannedPiece& from = plan.pieces.at(h.from);
     const PlannedPiece& to = plan.pieces.at(h.to);
-    if (&from == &p) s.given.push_back({to.name, h.volume, handover_box(h)});
-    if (&to == &p) {
-      TakenPart t{from.name, h.volume, imported_file(out, from.name), from.sector, handover_box(h)};
-      s.taken.push_back(std::move(t));
-      if (fs::exists(chunk_file(out, from.name)))
-        mk.target_inputs.push_back({p.name, {"mesh/chunks/" + chunk_stem(from.name) + ".stl"}});
-    }
+    std::vector<SectorGeometry> boxes;
+    for (const auto& b : h.boxes) boxes.push_back(box_geometry(b));
+    if (&from == &p) s.given.push_back({to.name, h.volume, boxes});
+    if (&to == &p) s.taken.push_back({from.name, h.volume, from.sector, boxes});
   }
 }
 
@@ -553,7 +534,7 @@ void run_scad(const Config& c, const RunFlags& flags) {
     s.hole_sides = mopt.sides;
     s.magnet_hole_radius = params.magnet_hole_radius;
     s.engraving = p->engraving;
-    add_handovers(out, plan, *p, s, mk);
+    add_handovers(plan, *p, s);
     write_if_changed(out.scad(p->name), piece_scad(s));
     mk.targets.push_back(p->name);
   }
@@ -613,12 +594,9 @@ bool render_targets(const Config& c, const RunFlags& flags) {
     } else {
       j.cost = static_cast<double>(fs::file_size(out.shell(), ec));
     }
-    for (const Handover& h :
-         plan.handovers)  // a piece that takes a loose part imports its donor's mesh
-      if (plan.pieces.at(h.to).name == p->name) {
-        const fs::path donor = chunk_file(out, plan.pieces.at(h.from).name);
-        j.inputs.push_back(fs::exists(donor) ? donor : out.shell());
-      }
+    for (const Handover& h : plan.handovers)  // a piece that takes a loose part imports the shell
+      if (plan.pieces.at(h.to).name == p->name)
+        j.cost = static_cast<double>(fs::file_size(out.shell(), ec));
     jobs.push_back(std::move(j));
   }
   for (const auto& t : core_targets(out)) {

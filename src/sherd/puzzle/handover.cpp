@@ -77,6 +77,14 @@ std::vector<Vec3> samples(const TriMesh& m) {
 
 }  // namespace
 
+SectorGeometry box_geometry(const HandoverBox& box) {
+  SectorOptions so;
+  so.r_near = box.r0;
+  so.r_far = box.r1;
+  so.max_cap_edge_deg = kHandoverCapEdgeDeg;
+  return sector_geometry(box.outline, so);
+}
+
 bool in_convex_cone(const std::vector<Vec3>& outline, const Vec3& d) {
   for (std::size_t e = 0; e < outline.size(); ++e)
     if (dot(cross(outline[e], outline[(e + 1) % outline.size()]), d) < 0) return false;
@@ -149,7 +157,6 @@ std::vector<Handover> find_handovers(const std::vector<std::vector<Vec3>>& outli
       const Vec3 e1 =
           normalized(std::abs(c.x) < 0.9 ? cross(c, Vec3{1, 0, 0}) : cross(c, Vec3{0, 1, 0}));
       const Vec3 e2 = cross(c, e1);
-      std::vector<Point2> flat;
       bool wide = false;
       for (const Vec3& v : part.vertices) {
         const double h = dot(v, c) / std::max(norm(v), 1e-12);
@@ -157,53 +164,81 @@ std::vector<Handover> find_handovers(const std::vector<std::vector<Vec3>>& outli
           wide = true;
           break;
         }
-        flat.push_back({dot(v, e1) / dot(v, c), dot(v, e2) / dot(v, c)});
       }
       if (wide) {
         note(what + " spans too wide a cone from O: it stays");
         continue;
       }
-      const std::vector<Point2> hull = convex_hull(flat);
       std::vector<Vec3> others;
       for (std::size_t k = 0; k < parts.size(); ++k)
         if (k != l) {
           std::vector<Vec3> s = samples(parts[k]);
           others.insert(others.end(), s.begin(), s.end());
         }
-      bool placed = false;
-      for (double margin : {1.0, 0.3}) {
-        const double delta = margin / rmin / std::cos(M_PI / 8);
-        std::vector<Point2> grown;
-        for (const auto& p : hull)
-          for (int k = 0; k < 8; ++k)
-            grown.push_back({p.first + delta * std::cos(k * M_PI / 4),
-                             p.second + delta * std::sin(k * M_PI / 4)});
-        Handover h;
-        h.from = i;
-        h.to = to;
-        h.volume = volume[l];
-        for (const auto& p : convex_hull(grown))
-          h.outline.push_back(normalized(c + e1 * p.first + e2 * p.second));
-        if (h.outline.size() < 3) break;
-        h.r0 = std::max(rmin - margin, 1e-3);
-        // The box's caps are flat between their points: the far one must clear the part,
-        // and the near one reaches in to r0 times its least plane distance.
-        SectorOptions so;
-        so.r_near = h.r0;
-        so.max_cap_edge_deg = kHandoverCapEdgeDeg;
-        SectorGeometry g = sector_geometry(h.outline, so);
-        h.r1 = far_radius_for(g, rmax + margin);
-        const double reach = h.r0 * min_cap_plane_distance(g);
-        const bool clear = std::none_of(others.begin(), others.end(), [&](const Vec3& p) {
-          const double r = norm(p);
-          return r >= reach && r <= h.r1 && in_convex_cone(h.outline, p);
-        });
-        if (!clear) continue;
-        out.push_back(std::move(h));
-        placed = true;
-        break;
+      // One box around the whole part, else boxes around radial slices of it (a part that
+      // curls round some of the main body), each clear of the rest of the piece.
+      std::vector<std::pair<double, double>> span;  // per triangle: its vertices' radii
+      for (const auto& t : part.triangles) {
+        const double r0 = norm(part.vertices[t[0]]), r1 = norm(part.vertices[t[1]]),
+                     r2 = norm(part.vertices[t[2]]);
+        span.push_back({std::min({r0, r1, r2}), std::max({r0, r1, r2})});
       }
-      if (!placed) note(what + " cannot be cut from its main body by one box: it stays");
+      bool placed = false;
+      for (int slices : {1, 2, 4, 8}) {
+        for (double margin : {1.0, 0.3}) {
+          Handover h;
+          h.from = i;
+          h.to = to;
+          h.volume = volume[l];
+          bool clear = true;
+          for (int k = 0; k < slices && clear; ++k) {
+            const double a = rmin + (rmax - rmin) * k / slices,
+                         b = rmin + (rmax - rmin) * (k + 1) / slices;
+            std::vector<Point2> flat;
+            for (std::size_t t = 0; t < part.triangles.size(); ++t) {
+              if (span[t].second < a - margin || span[t].first > b + margin) continue;
+              for (auto v : part.triangles[t]) {
+                const Vec3& p = part.vertices[v];
+                flat.push_back({dot(p, e1) / dot(p, c), dot(p, e2) / dot(p, c)});
+              }
+            }
+            const std::vector<Point2> hull = convex_hull(flat);
+            const double delta = margin / a / std::cos(M_PI / 8);
+            std::vector<Point2> grown;
+            for (const auto& p : hull)
+              for (int q = 0; q < 8; ++q)
+                grown.push_back({p.first + delta * std::cos(q * M_PI / 4),
+                                 p.second + delta * std::sin(q * M_PI / 4)});
+            HandoverBox box;
+            for (const auto& p : convex_hull(grown))
+              box.outline.push_back(normalized(c + e1 * p.first + e2 * p.second));
+            if (box.outline.size() < 3) {
+              clear = false;
+              break;
+            }
+            box.r0 = std::max(a - margin, 1e-3);
+            // The box's caps are flat between their points: the far one must clear the
+            // part, and the near one reaches in to r0 times its least plane distance.
+            SectorOptions so;
+            so.r_near = box.r0;
+            so.max_cap_edge_deg = kHandoverCapEdgeDeg;
+            SectorGeometry g = sector_geometry(box.outline, so);
+            box.r1 = far_radius_for(g, b + margin);
+            const double reach = box.r0 * min_cap_plane_distance(g);
+            clear = std::none_of(others.begin(), others.end(), [&](const Vec3& p) {
+              const double r = norm(p);
+              return r >= reach && r <= box.r1 && in_convex_cone(box.outline, p);
+            });
+            h.boxes.push_back(std::move(box));
+          }
+          if (!clear) continue;
+          out.push_back(std::move(h));
+          placed = true;
+          break;
+        }
+        if (placed) break;
+      }
+      if (!placed) note(what + " cannot be cut from its main body by up to 8 boxes: it stays");
     }
   }
   return out;

@@ -5,6 +5,7 @@
 
 #include "sherd/base/vec3.h"
 #include "sherd/mesh/mesh.h"
+#include "sherd/puzzle/sector.h"
 
 namespace sherd {
 
@@ -14,15 +15,21 @@ namespace sherd {
 // touches across a fracture wall (pattern.adopt), so no piece is in two parts.
 //
 // The part is described by a box: the sector from r0 to r1 over a small convex
-// outline (counter-clockwise seen from outside) around the part's directions.
+// outline (counter-clockwise seen from outside) around the part's directions
+// (or a few boxes, one per radial slice of the part).
 // The donor piece is its sector's material minus the box; the receiving piece
 // adds the donor sector's material inside the box. The two are the same solid,
 // so the pieces still partition the shell exactly.
+struct HandoverBox {
+  std::vector<Vec3> outline;  //!< unit vectors, counter-clockwise seen from outside, convex
+  double r0 = 0, r1 = 0;      //!< radii, mm from O
+};
 struct Handover {
-  int from = 0, to = 0;       //!< indices into the plan's pieces (donor, receiver)
-  std::vector<Vec3> outline;  //!< the box's outline, unit vectors, counter-clockwise
-  double r0 = 0, r1 = 0;      //!< the box's radii, mm from O
-  double volume = 0;          //!< the loose part's volume, mm³ (as rendered)
+  int from = 0, to = 0;  //!< indices into the plan's pieces (donor, receiver)
+  //! One box, or several around radial slices of a part that curls round the main
+  //! body; the part handed over is the donor's material in their union.
+  std::vector<HandoverBox> boxes;
+  double volume = 0;  //!< the loose part's volume, mm³ (as rendered)
 };
 
 //! Longest cap edge of a handover box's triangulation, degrees (its SectorOptions).
@@ -39,6 +46,9 @@ std::vector<Handover> find_handovers(const std::vector<std::vector<Vec3>>& outli
                                      const std::vector<TriMesh>& pieces, double min_volume,
                                      std::vector<std::string>* notes = nullptr,
                                      const std::vector<bool>& may_give = {});
+
+//! A box as a sector geometry (its outline triangulated as find_handovers did).
+SectorGeometry box_geometry(const HandoverBox& box);
 
 //! Whether unit-or-not direction d lies in the cone over a convex outline.
 bool in_convex_cone(const std::vector<Vec3>& outline, const Vec3& d);

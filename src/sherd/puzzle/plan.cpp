@@ -192,13 +192,15 @@ Plan make_plan(const PlanOptions& o, const TriMesh& shell, const Pattern& patter
 json plan_to_json(const Plan& plan) {
   json handovers = json::array();
   for (const auto& h : plan.handovers) {
-    json outline = json::array();
-    for (const auto& v : h.outline) outline.push_back(vec_json(v));
+    json boxes = json::array();
+    for (const auto& b : h.boxes) {
+      json outline = json::array();
+      for (const auto& v : b.outline) outline.push_back(vec_json(v));
+      boxes.push_back({{"outline", outline}, {"r0", b.r0}, {"r1", b.r1}});
+    }
     handovers.push_back({{"from", plan.pieces.at(h.from).name},
                          {"to", plan.pieces.at(h.to).name},
-                         {"outline", outline},
-                         {"r0", h.r0},
-                         {"r1", h.r1},
+                         {"boxes", boxes},
                          {"volume", h.volume}});
   }
   json pieces = json::array();
@@ -276,9 +278,13 @@ Plan plan_from_json(const json& j, const std::string& source) {
       Handover h;
       h.from = piece_index(hj.at("from").get<std::string>());
       h.to = piece_index(hj.at("to").get<std::string>());
-      for (const auto& v : hj.at("outline")) h.outline.push_back(json_vec(v));
-      h.r0 = hj.at("r0").get<double>();
-      h.r1 = hj.at("r1").get<double>();
+      for (const auto& bj : hj.at("boxes")) {
+        HandoverBox b;
+        for (const auto& v : bj.at("outline")) b.outline.push_back(json_vec(v));
+        b.r0 = bj.at("r0").get<double>();
+        b.r1 = bj.at("r1").get<double>();
+        h.boxes.push_back(std::move(b));
+      }
       h.volume = hj.value("volume", 0.0);
       plan.handovers.push_back(std::move(h));
     }

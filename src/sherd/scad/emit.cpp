@@ -119,12 +119,28 @@ std::string piece_scad(const PieceScad& p) {
     s += "engraving = " + solids_scad(p.engraving) + ";\n";
     extra += ", engraving = engraving";
   }
+  if (!p.taken.empty()) {
+    s += "// Loose parts of neighbouring sectors that touch this piece (pattern.adopt): the shell\n"
+         "// in the donor's sector [dirs, cap, n_outline] (as in its .scad) inside its box\n"
+         "// [dirs, cap, n_outline, r0, r1] (its `given`). Such a piece imports the whole shell.\n";
+    s += "taken = [";
+    for (std::size_t i = 0; i < p.taken.size(); ++i) {
+      const TakenPart& t = p.taken[i];
+      s += fmt::format("{}\n  // {:.1f} cm³ from {}", i ? "," : "", t.volume / 1000, t.from);
+      for (std::size_t b = 0; b < t.boxes.size(); ++b)
+        s += fmt::format("{}\n  [{}, {}, {}, {}]", b ? "," : "", sector_lists(t.donor),
+                         sector_lists(t.boxes[b]), scad_number(t.boxes[b].r_near),
+                         scad_number(t.boxes[b].r_far));
+    }
+    s += "\n];\n";
+    extra += ", taken = taken";
+  }
   if (!extra.empty()) {
     s += "\n";
     if (p.hole_sides != 32) extra += fmt::format(", hole_sides = {}", p.hole_sides);
   }
   std::string solid = "shell_file";
-  if (!p.chunk_path.empty()) {
+  if (!p.chunk_path.empty() && p.taken.empty()) {
     s += fmt::format(
         "// The shell within {} mm of this sector's walls, cut by sherd so the import is small;\n"
         "// to move the outline further than that, write shell_file instead of chunk_file.\n",
@@ -135,58 +151,21 @@ std::string piece_scad(const PieceScad& p) {
   const std::string call = "sherd_piece(" + solid +
                            ", concat(outline, steiner), cap, len(outline), r_near, r_far, kerf" +
                            extra + ");\n";
-  if (p.given.empty() && p.taken.empty()) return s + call;
-  if (!p.given.empty()) {
-    s +=
-        "\n// Loose parts of this sector's shell that touch no other part of this piece go to the\n"
-        "// neighbour they touch (pattern.adopt). Each is the material inside a box, a sector\n"
-        "// [dirs, cap, n_outline, r0, r1] like this one's: cut off here, added there.\n";
-    s += "given = [";
-    for (std::size_t i = 0; i < p.given.size(); ++i) {
-      const GivenPart& part = p.given[i];
-      s += fmt::format("{}\n  // {:.1f} cm³ to {}\n  [{}, {}, {}]", i ? "," : "",
-                       part.volume / 1000, part.to, sector_lists(part.box),
-                       scad_number(part.box.r_near), scad_number(part.box.r_far));
-    }
-    s += "\n];\n";
+  if (p.given.empty()) return s + call;
+  s += "\n// Loose parts of this sector's shell that touch no other part of this piece go to the\n"
+       "// neighbour they touch (pattern.adopt). Each is the material inside a box, a sector\n"
+       "// [dirs, cap, n_outline, r0, r1] like this one's: cut off here, added there.\n";
+  s += "given = [";
+  for (std::size_t i = 0; i < p.given.size(); ++i) {
+    const GivenPart& part = p.given[i];
+    s += fmt::format("{}\n  // {:.1f} cm³ to {}", i ? "," : "", part.volume / 1000, part.to);
+    for (std::size_t b = 0; b < part.boxes.size(); ++b)
+      s += fmt::format("{}\n  [{}, {}, {}]", b ? "," : "", sector_lists(part.boxes[b]),
+                       scad_number(part.boxes[b].r_near), scad_number(part.boxes[b].r_far));
   }
-  if (!p.taken.empty()) {
-    s += "\n// Loose parts of neighbouring sectors that touch this piece (pattern.adopt): the "
-         "shell\n"
-         "// in the donor's sector [file, dirs, cap, n_outline] (as in its .scad) inside its box\n"
-         "// [dirs, cap, n_outline, r0, r1] (its `given`).\n";
-    s += "taken = [";
-    for (std::size_t i = 0; i < p.taken.size(); ++i) {
-      const TakenPart& t = p.taken[i];
-      s += fmt::format("{}\n  // {:.1f} cm³ from {}\n  [{}, {}, {}, {}, {}]", i ? "," : "",
-                       t.volume / 1000, t.from, scad_string_literal(t.donor_file),
-                       sector_lists(t.donor), sector_lists(t.box), scad_number(t.box.r_near),
-                       scad_number(t.box.r_far));
-    }
-    s += "\n];\n";
-  }
-  s += "\n";
-  std::string body = call;
-  if (!p.given.empty())
-    body = "difference() {\n  " + call +
-           "  for (b = given) sherd_sector(b[0], b[1], b[2], b[3], b[4]);\n}\n";
-  if (!p.taken.empty()) {
-    std::string inner;
-    std::istringstream in(body);
-    for (std::string line; std::getline(in, line);) inner += "  " + line + "\n";
-    body = "union() {\n" + inner +
-           "  // The part reaches across the wall into this sector (where it is this piece's\n"
-           "  // already), so the two overlap rather than touch.\n"
-           "  for (t = taken) intersection() {\n"
-           "    import(t[0]);\n"
-           "    union() {\n"
-           "      sherd_sector(t[1], t[2], t[3], r_near, r_far);\n"
-           "      sherd_sector(concat(outline, steiner), cap, len(outline), r_near, r_far);\n"
-           "    }\n"
-           "    sherd_sector(t[4], t[5], t[6], t[7], t[8]);\n"
-           "  }\n}\n";
-  }
-  return s + body;
+  s += "\n];\n\n";
+  return s + "difference() {\n  " + call +
+         "  for (b = given) sherd_sector(b[0], b[1], b[2], b[3], b[4]);\n}\n";
 }
 
 std::string params_scad(const ParamsScad& p) {

@@ -17,18 +17,17 @@ namespace sherd {
 //! A loose part of a sector's material handed to a neighbour (Handover): the
 //! box (a sector from box.r_near to box.r_far over a small outline).
 struct GivenPart {
-  std::string to;      //!< receiving piece, e.g. "piece_07"
-  double volume = 0;   //!< mm³, for the comment
-  SectorGeometry box;  //!< outline first, then Steiner points
+  std::string to;                     //!< receiving piece, e.g. "piece_07"
+  double volume = 0;                  //!< mm³, for the comment
+  std::vector<SectorGeometry> boxes;  //!< outline first, then Steiner points; their union
 };
 
 //! A loose part a piece receives: the donor sector's material inside the box.
 struct TakenPart {
-  std::string from;        //!< donor piece, e.g. "piece_04"
-  double volume = 0;       //!< mm³, for the comment
-  std::string donor_file;  //!< the mesh the donor imports, relative to scad/
-  SectorGeometry donor;    //!< the donor's sector (as in its piece_NN.scad)
-  SectorGeometry box;      //!< as the donor's GivenPart
+  std::string from;                   //!< donor piece, e.g. "piece_04"
+  double volume = 0;                  //!< mm³, for the comment
+  SectorGeometry donor;               //!< the donor's sector (as in its piece_NN.scad)
+  std::vector<SectorGeometry> boxes;  //!< as the donor's GivenPart
 };
 
 //! Everything that goes into one scad/piece_NN.scad.
