@@ -175,35 +175,60 @@ std::vector<Handover> find_handovers(const std::vector<std::vector<Vec3>>& outli
           std::vector<Vec3> s = samples(parts[k]);
           others.insert(others.end(), s.begin(), s.end());
         }
-      // One box around the whole part, else boxes around radial slices of it (a part that
-      // curls round some of the main body), each clear of the rest of the piece.
-      std::vector<std::pair<double, double>> span;  // per triangle: its vertices' radii
+      // One box around the whole part, else boxes around the cells of an n x n x n grid
+      // over its directions (gnomonic, around c) and radii, each clear of the rest of the
+      // piece: a part that curls round some of the main body, or runs close beside it.
+      std::vector<Point2> flat;
+      for (const Vec3& v : part.vertices)
+        flat.push_back({dot(v, e1) / dot(v, c), dot(v, e2) / dot(v, c)});
+      struct Bounds {
+        double lo[3], hi[3];
+      };
+      std::vector<Bounds> tri_bounds;  // per triangle: u, v and radius ranges of its corners
+      Bounds all{{1e300, 1e300, 1e300}, {-1e300, -1e300, -1e300}};
       for (const auto& t : part.triangles) {
-        const double r0 = norm(part.vertices[t[0]]), r1 = norm(part.vertices[t[1]]),
-                     r2 = norm(part.vertices[t[2]]);
-        span.push_back({std::min({r0, r1, r2}), std::max({r0, r1, r2})});
+        Bounds b{{1e300, 1e300, 1e300}, {-1e300, -1e300, -1e300}};
+        for (auto v : t) {
+          const double x[3] = {flat[v].first, flat[v].second, norm(part.vertices[v])};
+          for (int k = 0; k < 3; ++k) {
+            b.lo[k] = std::min(b.lo[k], x[k]);
+            b.hi[k] = std::max(b.hi[k], x[k]);
+            all.lo[k] = std::min(all.lo[k], x[k]);
+            all.hi[k] = std::max(all.hi[k], x[k]);
+          }
+        }
+        tri_bounds.push_back(b);
       }
       bool placed = false;
-      for (int slices : {1, 2, 4, 8}) {
+      for (int n : {1, 2, 3, 4}) {
         for (double margin : {1.0, 0.3}) {
           Handover h;
           h.from = i;
           h.to = to;
           h.volume = volume[l];
           bool clear = true;
-          for (int k = 0; k < slices && clear; ++k) {
-            const double a = rmin + (rmax - rmin) * k / slices,
-                         b = rmin + (rmax - rmin) * (k + 1) / slices;
-            std::vector<Point2> flat;
-            for (std::size_t t = 0; t < part.triangles.size(); ++t) {
-              if (span[t].second < a - margin || span[t].first > b + margin) continue;
-              for (auto v : part.triangles[t]) {
-                const Vec3& p = part.vertices[v];
-                flat.push_back({dot(p, e1) / dot(p, c), dot(p, e2) / dot(p, c)});
-              }
+          for (int cell = 0; cell < n * n * n && clear; ++cell) {
+            const int idx[3] = {cell % n, (cell / n) % n, cell / (n * n)};
+            double lo[3], hi[3];
+            for (int k = 0; k < 3; ++k) {
+              lo[k] = all.lo[k] + (all.hi[k] - all.lo[k]) * idx[k] / n;
+              hi[k] = all.lo[k] + (all.hi[k] - all.lo[k]) * (idx[k] + 1) / n;
             }
-            const std::vector<Point2> hull = convex_hull(flat);
-            const double delta = margin / a / std::cos(M_PI / 8);
+            // The triangles whose corners' ranges meet the cell (so the boxes cover the part).
+            std::vector<Point2> pts;
+            double rlo = 1e300, rhi = 0;
+            for (std::size_t t = 0; t < part.triangles.size(); ++t) {
+              const Bounds& b = tri_bounds[t];
+              bool meets = true;
+              for (int k = 0; k < 3; ++k) meets = meets && b.hi[k] >= lo[k] && b.lo[k] <= hi[k];
+              if (!meets) continue;
+              for (auto v : part.triangles[t]) pts.push_back(flat[v]);
+              rlo = std::min(rlo, b.lo[2]);
+              rhi = std::max(rhi, b.hi[2]);
+            }
+            if (pts.empty()) continue;
+            const std::vector<Point2> hull = convex_hull(pts);
+            const double delta = margin / rlo / std::cos(M_PI / 8);
             std::vector<Point2> grown;
             for (const auto& p : hull)
               for (int q = 0; q < 8; ++q)
@@ -216,14 +241,14 @@ std::vector<Handover> find_handovers(const std::vector<std::vector<Vec3>>& outli
               clear = false;
               break;
             }
-            box.r0 = std::max(a - margin, 1e-3);
+            box.r0 = std::max(rlo - margin, 1e-3);
             // The box's caps are flat between their points: the far one must clear the
             // part, and the near one reaches in to r0 times its least plane distance.
             SectorOptions so;
             so.r_near = box.r0;
             so.max_cap_edge_deg = kHandoverCapEdgeDeg;
             SectorGeometry g = sector_geometry(box.outline, so);
-            box.r1 = far_radius_for(g, b + margin);
+            box.r1 = far_radius_for(g, rhi + margin);
             const double reach = box.r0 * min_cap_plane_distance(g);
             clear = std::none_of(others.begin(), others.end(), [&](const Vec3& p) {
               const double r = norm(p);
@@ -238,7 +263,7 @@ std::vector<Handover> find_handovers(const std::vector<std::vector<Vec3>>& outli
         }
         if (placed) break;
       }
-      if (!placed) note(what + " cannot be cut from its main body by up to 8 boxes: it stays");
+      if (!placed) note(what + " cannot be cut from its main body by up to 64 boxes: it stays");
     }
   }
   return out;

@@ -16,7 +16,7 @@ namespace sherd {
 //
 // The part is described by a box: the sector from r0 to r1 over a small convex
 // outline (counter-clockwise seen from outside) around the part's directions
-// (or a few boxes, one per radial slice of the part).
+// (or a few boxes, one per cell of a grid over the part).
 // The donor piece is its sector's material minus the box; the receiving piece
 // adds the donor sector's material inside the box. The two are the same solid,
 // so the pieces still partition the shell exactly.
@@ -26,7 +26,7 @@ struct HandoverBox {
 };
 struct Handover {
   int from = 0, to = 0;  //!< indices into the plan's pieces (donor, receiver)
-  //! One box, or several around radial slices of a part that curls round the main
+  //! One box, or several around the cells of a grid over a part that curls round the main
   //! body; the part handed over is the donor's material in their union.
   std::vector<HandoverBox> boxes;
   double volume = 0;  //!< the loose part's volume, mm³ (as rendered)

@@ -50,9 +50,9 @@ namespace sherd {
 // - *Components*: parts of the piece connected through material, on the
 //   search grid (radial intervals of neighbouring grid rays that overlap);
 //   parts with less than min_component_share of the piece's volume are crumbs,
-//   counted separately. With adopt_loose, a part other than the largest that
-//   touches another piece's material on a neighbouring grid ray is not counted
-//   (render hands it to that neighbour).
+//   counted separately. With adopt_loose only the largest part counts: the
+//   shell is one solid, so every other part touches a neighbouring piece across
+//   a wall, and render hands it to that neighbour (pattern.adopt).
 // - *Area balance*: the coefficient of variation (standard deviation / mean)
 //   of the outer areas of the non-empty pieces.
 
@@ -61,8 +61,8 @@ struct MetricOptions {
   double min_size_across = 50.8;      //!< hard: every piece at least this across and wide, mm
   double max_elongation = 2;          //!< hard: no fragment longer than this times a round cap
   bool require_one_component = true;  //!< hard: no piece in two or more parts
-  //! A loose part that touches a neighbouring piece counts as that piece's (it is
-  //! handed over after the render, pattern.adopt), not as a second part.
+  //! Parts of a piece other than its largest are not counted: render hands them to
+  //! the neighbours they touch (pattern.adopt).
   bool adopt_loose = false;
   bool require_magnets = true;        //!< hard: k_min magnets fit in every piece
   bool require_pull_off = true;       //!< hard (exact check, with a core): every piece comes off it

@@ -137,32 +137,20 @@ PuzzleMetrics grid_metrics(const Pattern& base, const std::vector<int>& labels, 
       part[uf.find(i)] += v;
       volume[labels[c]] += v;
     }
-  // Loose parts that render will hand to the neighbour they touch (adopt_loose).
-  std::vector<char> touches;
+  // Loose parts: the shell is one solid, so every part of a piece but its largest
+  // touches a neighbouring piece across a wall (on the grid or not), and render hands
+  // it to that neighbour (adopt_loose).
   std::vector<int> main_part(nf, -1);
-  if (opt.adopt_loose) {
-    touches.assign(g.intervals.size(), 0);
-    for (int c = 0; c < cells; ++c) {
+  if (opt.adopt_loose)
+    for (int c = 0; c < cells; ++c)
       for (int i = g.first[c]; i < g.first[c + 1]; ++i) {
-        const int r = uf.find(i);
         int& m = main_part[labels[c]];
-        if (r == i && (m < 0 || part[i] > part[m])) m = i;
+        if (uf.find(i) == i && (m < 0 || part[i] > part[m])) m = i;
       }
-      for (int nb : g.neighbours[c]) {
-        if (labels[nb] == labels[c]) continue;
-        for (int i = g.first[c]; i < g.first[c + 1]; ++i)
-          for (int j = g.first[nb]; j < g.first[nb + 1]; ++j) {
-            const auto &a = g.intervals[i], &b = g.intervals[j];
-            double s = g.cell_angle * std::max(a.second, b.second);
-            if (a.first - s <= b.second && b.first - s <= a.second) touches[uf.find(i)] = 1;
-          }
-      }
-    }
-  }
   for (int c = 0; c < cells; ++c)
     for (int i = g.first[c]; i < g.first[c + 1]; ++i)
       if (uf.find(i) == i) {
-        if (opt.adopt_loose && i != main_part[labels[c]] && touches[i]) continue;
+        if (opt.adopt_loose && i != main_part[labels[c]]) continue;
         PieceMetrics& p = out.pieces[labels[c]];
         if (part[i] >= opt.min_component_share * volume[labels[c]])
           ++p.components;
