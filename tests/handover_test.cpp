@@ -78,17 +78,22 @@ TEST(Handover, APieceInOnePartOrAPartTouchingNoWallGivesNothing) {
   EXPECT_TRUE(notes.empty());
 }
 
-TEST(Handover, APartThatNoBoxSeparatesFromTheMainBodyStays) {
+TEST(Handover, APartBesideTheMainBodyIsCutFromItByNarrowerBoxes) {
   std::vector<TriMesh> pieces(2);
   // The loose part is a wide thin plate on the wall; a corner of the (larger) main body
-  // lies in its cone between its radii, without touching it.
+  // lies in its cone between its radii, 5 mm from it: one box cannot hold the plate
+  // without that corner, columns of boxes can.
   add_box(pieces[0], {60, -35, -5}, {80, -25, 5});
   add_box(pieces[0], {85, -40, -5}, {88, 0, 5});
   add_box(pieces[1], {85, 0, -5}, {88, 8, 5});
   std::vector<std::string> notes;
-  EXPECT_TRUE(find_handovers(outlines(), pieces, 50, &notes).empty());
-  ASSERT_EQ(notes.size(), 1u);
-  EXPECT_NE(notes[0].find("cannot be cut from its main body"), std::string::npos);
+  const auto h = find_handovers(outlines(), pieces, 50, &notes);
+  ASSERT_EQ(h.size(), 1u) << (notes.empty() ? "" : notes.front());
+  EXPECT_GT(h[0].boxes.size(), 1u);
+  for (std::size_t v = 0; v < 8; ++v) EXPECT_FALSE(in_box(h[0], pieces[0].vertices[v]));
+  for (std::size_t v = 8; v < 16; ++v) EXPECT_TRUE(in_box(h[0], pieces[0].vertices[v]));
+  EXPECT_FALSE(in_box(h[0], world({80, -35, 5})));
+  EXPECT_TRUE(in_box(h[0], world({86.5, -20, 0})));
 }
 
 }  // namespace

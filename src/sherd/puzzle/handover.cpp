@@ -16,29 +16,6 @@ namespace {
 
 using Point2 = std::pair<double, double>;
 
-double turn(const Point2& o, const Point2& a, const Point2& b) {
-  return (a.first - o.first) * (b.second - o.second) - (a.second - o.second) * (b.first - o.first);
-}
-
-// Counter-clockwise convex hull (Andrew's monotone chain), no collinear points.
-std::vector<Point2> convex_hull(std::vector<Point2> p) {
-  std::sort(p.begin(), p.end());
-  p.erase(std::unique(p.begin(), p.end()), p.end());
-  if (p.size() < 3) return p;
-  std::vector<Point2> h(2 * p.size());
-  std::size_t k = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    while (k >= 2 && turn(h[k - 2], h[k - 1], p[i]) <= 0) --k;
-    h[k++] = p[i];
-  }
-  for (std::size_t i = p.size() - 1, t = k + 1; i > 0; --i) {
-    while (k >= t && turn(h[k - 2], h[k - 1], p[i - 1]) <= 0) --k;
-    h[k++] = p[i - 1];
-  }
-  h.resize(k - 1);
-  return h;
-}
-
 double triangle_area(const TriMesh& m, const std::array<std::uint32_t, 3>& t) {
   return 0.5 *
          norm(cross(m.vertices[t[1]] - m.vertices[t[0]], m.vertices[t[2]] - m.vertices[t[0]]));
@@ -62,15 +39,23 @@ int across(const std::vector<std::vector<Vec3>>& outlines, int i, const Vec3& n_
   return -1;
 }
 
-// Sample points of a mesh for the box test: vertices, edge midpoints, centroids.
-std::vector<Vec3> samples(const TriMesh& m) {
-  std::vector<Vec3> out(m.vertices);
+// Points on the triangles that meet the box [lo, hi], at most `spacing` apart.
+std::vector<Vec3> dense_samples(const TriMesh& m, double spacing, const Vec3& lo, const Vec3& hi) {
+  std::vector<Vec3> out;
   for (const auto& t : m.triangles) {
     const Vec3 &a = m.vertices[t[0]], &b = m.vertices[t[1]], &c = m.vertices[t[2]];
-    out.push_back((a + b + c) / 3);
-    out.push_back((a + b) / 2);
-    out.push_back((b + c) / 2);
-    out.push_back((c + a) / 2);
+    bool meets = true;
+    for (int k = 0; k < 3; ++k)
+      meets =
+          meets && std::max({a[k], b[k], c[k]}) >= lo[k] && std::min({a[k], b[k], c[k]}) <= hi[k];
+    if (!meets) continue;
+    const double longest = std::max({distance(a, b), distance(b, c), distance(c, a)});
+    const int n = std::max(1, std::min(200, static_cast<int>(std::ceil(longest / spacing))));
+    for (int x = 0; x <= n; ++x)
+      for (int y = 0; x + y <= n; ++y) {
+        const double s = double(x) / n, w = double(y) / n;
+        out.push_back(a * (1 - s - w) + b * s + c * w);
+      }
   }
   return out;
 }
@@ -169,101 +154,112 @@ std::vector<Handover> find_handovers(const std::vector<std::vector<Vec3>>& outli
         note(what + " spans too wide a cone from O: it stays");
         continue;
       }
-      std::vector<Vec3> others;
+      // Dense samples of the part, and of the rest of the piece near it.
+      Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
+      for (const Vec3& v : part.vertices)
+        for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], v[k]), hi[k] = std::max(hi[k], v[k]);
+      std::vector<Vec3> mine = dense_samples(part, kSampleSpacing, lo, hi), others;
       for (std::size_t k = 0; k < parts.size(); ++k)
         if (k != l) {
-          std::vector<Vec3> s = samples(parts[k]);
+          std::vector<Vec3> s =
+              dense_samples(parts[k], kSampleSpacing, lo - Vec3{5, 5, 5}, hi + Vec3{5, 5, 5});
           others.insert(others.end(), s.begin(), s.end());
         }
-      // One box around the whole part, else boxes around the cells of an n x n x n grid
-      // over its directions (gnomonic, around c) and radii, each clear of the rest of the
-      // piece: a part that curls round some of the main body, or runs close beside it.
-      std::vector<Point2> flat;
-      for (const Vec3& v : part.vertices)
-        flat.push_back({dot(v, e1) / dot(v, c), dot(v, e2) / dot(v, c)});
-      struct Bounds {
-        double lo[3], hi[3];
+      // Boxes over columns of a quadtree on the part's directions (gnomonic, around c):
+      // each column's box runs from the part's least to its largest radius in it, and a
+      // column that would hold some of the rest of the piece is split in four.
+      auto gnomonic = [&](const Vec3& p) {
+        return Point2{dot(p, e1) / dot(p, c), dot(p, e2) / dot(p, c)};
       };
-      std::vector<Bounds> tri_bounds;  // per triangle: u, v and radius ranges of its corners
-      Bounds all{{1e300, 1e300, 1e300}, {-1e300, -1e300, -1e300}};
-      for (const auto& t : part.triangles) {
-        Bounds b{{1e300, 1e300, 1e300}, {-1e300, -1e300, -1e300}};
-        for (auto v : t) {
-          const double x[3] = {flat[v].first, flat[v].second, norm(part.vertices[v])};
-          for (int k = 0; k < 3; ++k) {
-            b.lo[k] = std::min(b.lo[k], x[k]);
-            b.hi[k] = std::max(b.hi[k], x[k]);
-            all.lo[k] = std::min(all.lo[k], x[k]);
-            all.hi[k] = std::max(all.hi[k], x[k]);
-          }
-        }
-        tri_bounds.push_back(b);
+      std::vector<Point2> mine_uv, others_uv;
+      Point2 uv_lo{1e300, 1e300}, uv_hi{-1e300, -1e300};
+      for (const Vec3& p : mine) {
+        mine_uv.push_back(gnomonic(p));
+        uv_lo = {std::min(uv_lo.first, mine_uv.back().first),
+                 std::min(uv_lo.second, mine_uv.back().second)};
+        uv_hi = {std::max(uv_hi.first, mine_uv.back().first),
+                 std::max(uv_hi.second, mine_uv.back().second)};
       }
-      bool placed = false;
-      for (int n : {1, 2, 3, 4}) {
-        for (double margin : {1.0, 0.3}) {
-          Handover h;
-          h.from = i;
-          h.to = to;
-          h.volume = volume[l];
-          bool clear = true;
-          for (int cell = 0; cell < n * n * n && clear; ++cell) {
-            const int idx[3] = {cell % n, (cell / n) % n, cell / (n * n)};
-            double lo[3], hi[3];
-            for (int k = 0; k < 3; ++k) {
-              lo[k] = all.lo[k] + (all.hi[k] - all.lo[k]) * idx[k] / n;
-              hi[k] = all.lo[k] + (all.hi[k] - all.lo[k]) * (idx[k] + 1) / n;
-            }
-            // The triangles whose corners' ranges meet the cell (so the boxes cover the part).
-            std::vector<Point2> pts;
-            double rlo = 1e300, rhi = 0;
-            for (std::size_t t = 0; t < part.triangles.size(); ++t) {
-              const Bounds& b = tri_bounds[t];
-              bool meets = true;
-              for (int k = 0; k < 3; ++k) meets = meets && b.hi[k] >= lo[k] && b.lo[k] <= hi[k];
-              if (!meets) continue;
-              for (auto v : part.triangles[t]) pts.push_back(flat[v]);
-              rlo = std::min(rlo, b.lo[2]);
-              rhi = std::max(rhi, b.hi[2]);
-            }
-            if (pts.empty()) continue;
-            const std::vector<Point2> hull = convex_hull(pts);
-            const double delta = margin / rlo / std::cos(M_PI / 8);
-            std::vector<Point2> grown;
-            for (const auto& p : hull)
-              for (int q = 0; q < 8; ++q)
-                grown.push_back({p.first + delta * std::cos(q * M_PI / 4),
-                                 p.second + delta * std::sin(q * M_PI / 4)});
-            HandoverBox box;
-            for (const auto& p : convex_hull(grown))
-              box.outline.push_back(normalized(c + e1 * p.first + e2 * p.second));
-            if (box.outline.size() < 3) {
-              clear = false;
-              break;
-            }
-            box.r0 = std::max(rlo - margin, 1e-3);
-            // The box's caps are flat between their points: the far one must clear the
-            // part, and the near one reaches in to r0 times its least plane distance.
-            SectorOptions so;
-            so.r_near = box.r0;
-            so.max_cap_edge_deg = kHandoverCapEdgeDeg;
-            SectorGeometry g = sector_geometry(box.outline, so);
-            box.r1 = far_radius_for(g, rhi + margin);
-            const double reach = box.r0 * min_cap_plane_distance(g);
-            clear = std::none_of(others.begin(), others.end(), [&](const Vec3& p) {
-              const double r = norm(p);
-              return r >= reach && r <= box.r1 && in_convex_cone(box.outline, p);
-            });
-            h.boxes.push_back(std::move(box));
-          }
-          if (!clear) continue;
-          out.push_back(std::move(h));
-          placed = true;
+      for (const Vec3& p : others)
+        others_uv.push_back(dot(p, c) > 0 ? gnomonic(p) : Point2{1e300, 1e300});
+      Handover h;
+      h.from = i;
+      h.to = to;
+      h.volume = volume[l];
+      bool placed = true;
+      struct Cell {
+        double u0, u1, v0, v1;
+        int depth;
+        std::vector<int> mine, others;
+      };
+      std::vector<Cell> todo;
+      {
+        Cell root{uv_lo.first, uv_hi.first, uv_lo.second, uv_hi.second, 0, {}, {}};
+        for (int k = 0; k < static_cast<int>(mine.size()); ++k) root.mine.push_back(k);
+        for (int k = 0; k < static_cast<int>(others.size()); ++k) root.others.push_back(k);
+        todo.push_back(std::move(root));
+      }
+      const double margin = kBoxMargin;
+      while (!todo.empty() && placed) {
+        Cell cell = std::move(todo.back());
+        todo.pop_back();
+        if (cell.mine.empty()) continue;
+        double rlo = 1e300, rhi = 0;
+        for (int k : cell.mine) {
+          const double r = norm(mine[k]);
+          rlo = std::min(rlo, r);
+          rhi = std::max(rhi, r);
+        }
+        const double d = margin / rlo;
+        const double u0 = cell.u0 - d, u1 = cell.u1 + d, v0 = cell.v0 - d, v1 = cell.v1 + d;
+        HandoverBox box;
+        for (const Point2& q : {Point2{u0, v0}, Point2{u1, v0}, Point2{u1, v1}, Point2{u0, v1}})
+          box.outline.push_back(normalized(c + e1 * q.first + e2 * q.second));
+        box.r0 = std::max(rlo - margin, 1e-3);
+        SectorOptions so;
+        so.r_near = box.r0;
+        so.max_cap_edge_deg = kHandoverCapEdgeDeg;
+        SectorGeometry g = sector_geometry(box.outline, so);
+        box.r1 = far_radius_for(g, rhi + margin);
+        const double reach = box.r0 * min_cap_plane_distance(g);
+        std::vector<int> near;  // others in the grown column
+        bool clear = true;
+        for (int k : cell.others) {
+          const Point2& q = others_uv[k];
+          if (q.first < u0 || q.first > u1 || q.second < v0 || q.second > v1) continue;
+          near.push_back(k);
+          const double r = norm(others[k]);
+          if (r >= reach && r <= box.r1) clear = false;
+        }
+        if (clear) {
+          h.boxes.push_back(std::move(box));
+          if (h.boxes.size() > kMaxBoxes) placed = false;
+          continue;
+        }
+        if (cell.depth >= 8) {
+          placed = false;
           break;
         }
-        if (placed) break;
+        const double um = (cell.u0 + cell.u1) / 2, vm = (cell.v0 + cell.v1) / 2;
+        for (int q = 0; q < 4; ++q) {
+          Cell sub{q & 1 ? um : cell.u0,
+                   q & 1 ? cell.u1 : um,
+                   q & 2 ? vm : cell.v0,
+                   q & 2 ? cell.v1 : vm,
+                   cell.depth + 1,
+                   {},
+                   {}};
+          for (int k : cell.mine) {
+            const Point2& p = mine_uv[k];
+            if (p.first >= sub.u0 && p.first <= sub.u1 && p.second >= sub.v0 && p.second <= sub.v1)
+              sub.mine.push_back(k);
+          }
+          sub.others = near;
+          todo.push_back(std::move(sub));
+        }
       }
-      if (!placed) note(what + " cannot be cut from its main body by up to 64 boxes: it stays");
+      if (placed) out.push_back(std::move(h));
+      if (!placed) note(what + " cannot be cut from the rest of its piece by boxes: it stays");
     }
   }
   return out;

@@ -16,7 +16,7 @@ namespace sherd {
 //
 // The part is described by a box: the sector from r0 to r1 over a small convex
 // outline (counter-clockwise seen from outside) around the part's directions
-// (or a few boxes, one per cell of a grid over the part).
+// (or boxes over the columns of a quadtree on its directions).
 // The donor piece is its sector's material minus the box; the receiving piece
 // adds the donor sector's material inside the box. The two are the same solid,
 // so the pieces still partition the shell exactly.
@@ -26,7 +26,7 @@ struct HandoverBox {
 };
 struct Handover {
   int from = 0, to = 0;  //!< indices into the plan's pieces (donor, receiver)
-  //! One box, or several around the cells of a grid over a part that curls round the main
+  //! One box, or several over the columns of a quadtree on a part that runs close to the main
   //! body; the part handed over is the donor's material in their union.
   std::vector<HandoverBox> boxes;
   double volume = 0;  //!< the loose part's volume, mm³ (as rendered)
@@ -34,6 +34,10 @@ struct Handover {
 
 //! Longest cap edge of a handover box's triangulation, degrees (its SectorOptions).
 inline constexpr double kHandoverCapEdgeDeg = 15;
+//! How far a box reaches beyond the part it holds, and the spacing of the samples
+//! that test it against the rest of the piece, mm; the most boxes for one part.
+inline constexpr double kBoxMargin = 0.4, kSampleSpacing = 0.4;
+inline constexpr std::size_t kMaxBoxes = 400;
 
 //! The handovers that make each rendered piece one part. `outlines[i]` is
 //! piece i's fragment outline (counter-clockwise), `pieces[i]` its rendered
