@@ -215,21 +215,30 @@ std::vector<Handover> find_handovers(const std::vector<std::vector<Vec3>>& outli
         HandoverBox box;
         for (const Point2& q : {Point2{u0, v0}, Point2{u1, v0}, Point2{u1, v1}, Point2{u0, v1}})
           box.outline.push_back(normalized(c + e1 * q.first + e2 * q.second));
-        box.r0 = std::max(rlo - margin, 1e-3);
-        SectorOptions so;
-        so.r_near = box.r0;
-        so.max_cap_edge_deg = kHandoverCapEdgeDeg;
-        SectorGeometry g = sector_geometry(box.outline, so);
-        box.r1 = far_radius_for(g, rhi + margin);
-        const double reach = box.r0 * min_cap_plane_distance(g);
-        std::vector<int> near;  // others in the grown column
+        // The rest of the piece in the grown column: none may lie between the part's radii;
+        // the box's caps go halfway to the nearest below and above (at most margin away).
+        std::vector<int> near;
+        double below = 0, above = 1e300;
         bool clear = true;
         for (int k : cell.others) {
           const Point2& q = others_uv[k];
           if (q.first < u0 || q.first > u1 || q.second < v0 || q.second > v1) continue;
           near.push_back(k);
           const double r = norm(others[k]);
-          if (r >= reach && r <= box.r1) clear = false;
+          if (r >= rlo && r <= rhi) clear = false;
+          if (r < rlo) below = std::max(below, r);
+          if (r > rhi) above = std::min(above, r);
+        }
+        if (clear) {
+          box.r0 = std::max({rlo - margin, (below + rlo) / 2, 1e-3});
+          SectorOptions so;
+          so.r_near = box.r0;
+          so.max_cap_edge_deg = kHandoverCapEdgeDeg;
+          SectorGeometry g = sector_geometry(box.outline, so);
+          box.r1 = far_radius_for(g, std::min(rhi + margin, (rhi + above) / 2));
+          // The caps are flat between their points: the near one reaches in to r0 times its
+          // least plane distance, the far one out to r1.
+          clear = box.r0 * min_cap_plane_distance(g) > below && box.r1 < above;
         }
         if (clear) {
           h.boxes.push_back(std::move(box));
