@@ -210,6 +210,16 @@ TEST(Metrics, NotchedFragmentCutsARingInTwo) {
   ASSERT_FALSE(m.pass);
   EXPECT_NE(std::find(m.reasons.begin(), m.reasons.end(), "piece_01: 2 separate parts"),
             m.reasons.end());
+  // When render hands loose parts to their neighbours (pattern.adopt), only the largest
+  // part of each piece counts: the parts are no rejection.
+  opt.adopt_loose = true;
+  PuzzleMetrics adopted = grid_metrics(c, labels, Mat3{}, grid, opt);
+  judge(adopted, opt);
+  EXPECT_EQ(adopted.pieces[0].components, 1);
+  EXPECT_EQ(adopted.pieces[1].components, 1);
+  EXPECT_EQ(std::count_if(adopted.reasons.begin(), adopted.reasons.end(),
+                          [](const std::string& r) { return r.find("part") != std::string::npos; }),
+            0);
 }
 
 TEST(Metrics, JudgeNamesEveryRejection) {
