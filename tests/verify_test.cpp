@@ -75,6 +75,10 @@ TEST(Verify, PieceStickingOutOfItsSectorFails) {
   PieceCheck c = check_piece({"piece_01", stl, kOctant, true}, {});
   EXPECT_FALSE(c.ok());
   EXPECT_NEAR(c.max_outside, 1.0, 1e-6);
+  // A piece that received a loose part of the octant below (pattern.adopt) may reach into it.
+  PieceSpec spec{"piece_01", stl, kOctant, true};
+  spec.also_in = {{{1, 0, 0}, {0, 0, -1}, {0, 1, 0}}};
+  EXPECT_TRUE(check_piece(spec, {}).ok());
 }
 
 TEST(Verify, GatesNameLoosePartsNarrowPiecesAndMissingMagnets) {

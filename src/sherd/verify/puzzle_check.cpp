@@ -89,6 +89,8 @@ PuzzleCheck check_puzzle(const Plan& plan, const Pattern& pattern, const TriMesh
   parallel_for(n, 0, [&](std::size_t i) {
     const PlannedPiece& p = plan.pieces[i];
     PieceSpec spec{p.name, stl_of(p.name), p.outline, p.holds_material};
+    for (const Handover& h : plan.handovers)
+      if (h.to == static_cast<int>(i)) spec.also_in.push_back(plan.pieces.at(h.from).outline);
     PieceVerdict& v = out.pieces[i];
     v.magnets.planned = p.magnets.planned;
     v.magnets.placed = p.magnets.magnets.size();

@@ -82,8 +82,14 @@ PieceCheck check_piece_mesh(const PieceSpec& spec, const TriMesh& mesh, const Ve
   if (t.volume <= 0)
     c.problems.push_back(fmt::format("volume {:.3g} mm³ is not positive", t.volume));
   PolygonLocator locator(spec.outline);
-  for (const auto& v : mesh.vertices)
-    c.max_outside = std::max(c.max_outside, distance_outside_sector(spec.outline, locator, v));
+  std::vector<PolygonLocator> also;
+  for (const auto& o : spec.also_in) also.emplace_back(o);
+  for (const auto& v : mesh.vertices) {
+    double d = distance_outside_sector(spec.outline, locator, v);
+    for (std::size_t k = 0; k < also.size() && d > opt.sector_tolerance; ++k)
+      d = std::min(d, distance_outside_sector(spec.also_in[k], also[k], v));
+    c.max_outside = std::max(c.max_outside, d);
+  }
   if (c.max_outside > opt.sector_tolerance)
     c.problems.push_back(fmt::format("a vertex lies {:.3f} mm outside its sector (tolerance {} mm)",
                                      c.max_outside, opt.sector_tolerance));

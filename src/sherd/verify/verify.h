@@ -21,6 +21,8 @@ struct PieceSpec {
   bool holds_material = true;  //!< the plan expects material in this sector
   double removed_volume =
       0;  //!< mm³ the piece lacks by design (magnet holes), added back in the volume sum
+  //! Other sectors it may reach into: those of the loose parts it received (pattern.adopt).
+  std::vector<std::vector<Vec3>> also_in = {};
 };
 
 //! What verify measured on one piece.
