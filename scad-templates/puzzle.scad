@@ -95,13 +95,14 @@ module sherd_piece_body(shell_file, dirs, cap, n_outline, r_near, r_far, kerf = 
       import(shell_file);
       union() {
         sherd_sector(dirs, cap, n_outline, r_near, r_far);
-        // Each part reaches 0.01 mm across the neighbour's walls, so it overlaps this
-        // sector instead of touching it (touching faces leave seams).
+        // Each part reaches 0.005 mm across the neighbour's walls (within
+        // verify.sector_tolerance), so it overlaps this sector instead of touching
+        // it (touching faces leave seams).
         for (t = taken) intersection() {
           sherd_sector(t[3], t[4], t[5], t[6], t[7]);
           union() {
             sherd_sector(t[0], t[1], t[2], r_near, r_far);
-            sherd_kerf_walls([for (i = [0 : t[2] - 1]) t[0][i]], r_near, r_far, 0.02);
+            sherd_kerf_walls([for (i = [0 : t[2] - 1]) t[0][i]], r_near, r_far, 0.01);
           }
         }
       }
