@@ -138,9 +138,20 @@ PuzzleMetrics grid_metrics(const Pattern& base, const std::vector<int>& labels, 
       part[uf.find(i)] += v;
       volume[labels[c]] += v;
     }
+  // Loose parts: the shell is one solid, so every part of a piece but its largest
+  // touches a neighbouring piece across a wall (on the grid or not), and render hands
+  // it to that neighbour (adopt_loose).
+  std::vector<int> main_part(nf, -1);
+  if (opt.adopt_loose)
+    for (int c = 0; c < cells; ++c)
+      for (int i = g.first[c]; i < g.first[c + 1]; ++i) {
+        int& m = main_part[labels[c]];
+        if (uf.find(i) == i && (m < 0 || part[i] > part[m])) m = i;
+      }
   for (int c = 0; c < cells; ++c)
     for (int i = g.first[c]; i < g.first[c + 1]; ++i)
       if (uf.find(i) == i) {
+        if (opt.adopt_loose && i != main_part[labels[c]]) continue;
         PieceMetrics& p = out.pieces[labels[c]];
         if (part[i] >= opt.min_component_share * volume[labels[c]])
           ++p.components;
@@ -338,6 +349,7 @@ nlohmann::json candidates_json(const SearchResult& r, const SearchOptions& o) {
       {"verify", o.verify},
       {"min_size_across_mm", m.min_size_across},
       {"require_one_component", m.require_one_component},
+      {"adopt_loose", m.adopt_loose},
       {"require_magnets", m.require_magnets},
       {"require_pull_off", m.require_pull_off},
       {"k_min", m.magnets.k_min},

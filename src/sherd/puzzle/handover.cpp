@@ -1,0 +1,277 @@
+#include "sherd/puzzle/handover.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <utility>
+
+#include "sherd/mesh/measure.h"
+#include "sherd/mesh/topology.h"
+#include "sherd/puzzle/sector.h"
+
+namespace sherd {
+namespace {
+
+using Point2 = std::pair<double, double>;
+
+double triangle_area(const TriMesh& m, const std::array<std::uint32_t, 3>& t) {
+  return 0.5 *
+         norm(cross(m.vertices[t[1]] - m.vertices[t[0]], m.vertices[t[2]] - m.vertices[t[0]]));
+}
+
+// The fragment across piece i's wall (a, b) at direction u, -1: none.
+int across(const std::vector<std::vector<Vec3>>& outlines, int i, const Vec3& n_wall,
+           const Vec3& u) {
+  for (int j = 0; j < static_cast<int>(outlines.size()); ++j) {
+    if (j == i) continue;
+    const auto& o = outlines[j];
+    for (std::size_t e = 0; e < o.size(); ++e) {
+      const Vec3 &c = o[e], &d = o[(e + 1) % o.size()];
+      const Vec3 x = cross(c, d);
+      if (norm(x) <= 0) continue;
+      const Vec3 n = normalized(x);
+      if (dot(n, n_wall) > -1 + 1e-6) continue;  // not the same great circle, run the other way
+      if (dot(cross(c, u), n) >= -1e-9 && dot(cross(u, d), n) >= -1e-9) return j;
+    }
+  }
+  return -1;
+}
+
+// Points on the triangles that meet the box [lo, hi], at most `spacing` apart.
+std::vector<Vec3> dense_samples(const TriMesh& m, double spacing, const Vec3& lo, const Vec3& hi) {
+  std::vector<Vec3> out;
+  for (const auto& t : m.triangles) {
+    const Vec3 &a = m.vertices[t[0]], &b = m.vertices[t[1]], &c = m.vertices[t[2]];
+    bool meets = true;
+    for (int k = 0; k < 3; ++k)
+      meets =
+          meets && std::max({a[k], b[k], c[k]}) >= lo[k] && std::min({a[k], b[k], c[k]}) <= hi[k];
+    if (!meets) continue;
+    const double longest = std::max({distance(a, b), distance(b, c), distance(c, a)});
+    const int n = std::max(1, std::min(200, static_cast<int>(std::ceil(longest / spacing))));
+    for (int x = 0; x <= n; ++x)
+      for (int y = 0; x + y <= n; ++y) {
+        const double s = double(x) / n, w = double(y) / n;
+        out.push_back(a * (1 - s - w) + b * s + c * w);
+      }
+  }
+  return out;
+}
+
+}  // namespace
+
+SectorGeometry box_geometry(const HandoverBox& box) {
+  SectorOptions so;
+  so.r_near = box.r0;
+  so.r_far = box.r1;
+  so.max_cap_edge_deg = kHandoverCapEdgeDeg;
+  return sector_geometry(box.outline, so);
+}
+
+bool in_convex_cone(const std::vector<Vec3>& outline, const Vec3& d) {
+  for (std::size_t e = 0; e < outline.size(); ++e)
+    if (dot(cross(outline[e], outline[(e + 1) % outline.size()]), d) < 0) return false;
+  return !outline.empty();
+}
+
+std::vector<Handover> find_handovers(const std::vector<std::vector<Vec3>>& outlines,
+                                     const std::vector<TriMesh>& pieces, double min_volume,
+                                     std::vector<std::string>* notes,
+                                     const std::vector<bool>& may_give) {
+  std::vector<Handover> out;
+  auto note = [&](std::string line) {
+    if (notes) notes->push_back(std::move(line));
+  };
+  const int count = static_cast<int>(std::min(outlines.size(), pieces.size()));
+  for (int i = 0; i < count; ++i) {
+    if (pieces[i].triangles.empty()) continue;
+    if (i < static_cast<int>(may_give.size()) && !may_give[i]) continue;
+    std::vector<TriMesh> parts;
+    for (TriMesh& part : split_components(pieces[i]))
+      if (std::abs(signed_volume(part)) >= min_volume) parts.push_back(std::move(part));
+    if (parts.size() < 2) continue;
+    std::vector<double> volume;
+    for (const auto& p : parts) volume.push_back(std::abs(signed_volume(p)));
+    const std::size_t main =
+        static_cast<std::size_t>(std::max_element(volume.begin(), volume.end()) - volume.begin());
+    const auto& outline = outlines[i];
+    for (std::size_t l = 0; l < parts.size(); ++l) {
+      if (l == main) continue;
+      const TriMesh& part = parts[l];
+      const std::string what =
+          fmt::format("a loose part of {:.1f} cm³ of piece {}", volume[l] / 1000, i + 1);
+      // The neighbour: the piece across the walls this part lies on, by area.
+      std::map<int, double> contact;
+      const double scale = std::max(1.0, std::sqrt(squared_norm(part.vertices.front())));
+      const double tol = 1e-4 * scale + 1e-3;
+      for (std::size_t e = 0; e < outline.size(); ++e) {
+        const Vec3 x = cross(outline[e], outline[(e + 1) % outline.size()]);
+        if (norm(x) <= 0) continue;
+        const Vec3 n = normalized(x);
+        for (const auto& t : part.triangles) {
+          const Vec3 &a = part.vertices[t[0]], &b = part.vertices[t[1]], &c = part.vertices[t[2]];
+          if (std::abs(dot(a, n)) > tol || std::abs(dot(b, n)) > tol || std::abs(dot(c, n)) > tol)
+            continue;
+          const int j = across(outlines, i, n, normalized(a + b + c));
+          if (j >= 0 && j < count && !pieces[j].triangles.empty())
+            contact[j] += triangle_area(part, t);
+        }
+      }
+      if (contact.empty()) {
+        note(what + " touches no neighbouring piece: it stays");
+        continue;
+      }
+      const int to =
+          std::max_element(contact.begin(), contact.end(), [](const auto& a, const auto& b) {
+            return a.second < b.second;
+          })->first;
+      // The box: a convex outline around the part's directions, its radii around its own.
+      Vec3 sum;
+      double rmin = 1e300, rmax = 0;
+      for (const Vec3& v : part.vertices) {
+        const double r = norm(v);
+        if (r <= 0) continue;
+        sum += v / r;
+        rmin = std::min(rmin, r);
+        rmax = std::max(rmax, r);
+      }
+      if (norm(sum) <= 0) continue;
+      const Vec3 c = normalized(sum);
+      const Vec3 e1 =
+          normalized(std::abs(c.x) < 0.9 ? cross(c, Vec3{1, 0, 0}) : cross(c, Vec3{0, 1, 0}));
+      const Vec3 e2 = cross(c, e1);
+      bool wide = false;
+      for (const Vec3& v : part.vertices) {
+        const double h = dot(v, c) / std::max(norm(v), 1e-12);
+        if (h < 0.3) {
+          wide = true;
+          break;
+        }
+      }
+      if (wide) {
+        note(what + " spans too wide a cone from O: it stays");
+        continue;
+      }
+      // Dense samples of the part, and of the rest of the piece near it.
+      Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
+      for (const Vec3& v : part.vertices)
+        for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], v[k]), hi[k] = std::max(hi[k], v[k]);
+      std::vector<Vec3> mine = dense_samples(part, kSampleSpacing, lo, hi), others;
+      for (std::size_t k = 0; k < parts.size(); ++k)
+        if (k != l) {
+          std::vector<Vec3> s =
+              dense_samples(parts[k], kSampleSpacing, lo - Vec3{5, 5, 5}, hi + Vec3{5, 5, 5});
+          others.insert(others.end(), s.begin(), s.end());
+        }
+      // Boxes over columns of a quadtree on the part's directions (gnomonic, around c):
+      // each column's box runs from the part's least to its largest radius in it, and a
+      // column that would hold some of the rest of the piece is split in four.
+      auto gnomonic = [&](const Vec3& p) {
+        return Point2{dot(p, e1) / dot(p, c), dot(p, e2) / dot(p, c)};
+      };
+      std::vector<Point2> mine_uv, others_uv;
+      Point2 uv_lo{1e300, 1e300}, uv_hi{-1e300, -1e300};
+      for (const Vec3& p : mine) {
+        mine_uv.push_back(gnomonic(p));
+        uv_lo = {std::min(uv_lo.first, mine_uv.back().first),
+                 std::min(uv_lo.second, mine_uv.back().second)};
+        uv_hi = {std::max(uv_hi.first, mine_uv.back().first),
+                 std::max(uv_hi.second, mine_uv.back().second)};
+      }
+      for (const Vec3& p : others)
+        others_uv.push_back(dot(p, c) > 0 ? gnomonic(p) : Point2{1e300, 1e300});
+      Handover h;
+      h.from = i;
+      h.to = to;
+      h.volume = volume[l];
+      bool placed = true;
+      struct Cell {
+        double u0, u1, v0, v1;
+        int depth;
+        std::vector<int> mine, others;
+      };
+      std::vector<Cell> todo;
+      {
+        Cell root{uv_lo.first, uv_hi.first, uv_lo.second, uv_hi.second, 0, {}, {}};
+        for (int k = 0; k < static_cast<int>(mine.size()); ++k) root.mine.push_back(k);
+        for (int k = 0; k < static_cast<int>(others.size()); ++k) root.others.push_back(k);
+        todo.push_back(std::move(root));
+      }
+      const double margin = kBoxMargin;
+      while (!todo.empty() && placed) {
+        Cell cell = std::move(todo.back());
+        todo.pop_back();
+        if (cell.mine.empty()) continue;
+        double rlo = 1e300, rhi = 0;
+        for (int k : cell.mine) {
+          const double r = norm(mine[k]);
+          rlo = std::min(rlo, r);
+          rhi = std::max(rhi, r);
+        }
+        const double d = margin / rlo;
+        const double u0 = cell.u0 - d, u1 = cell.u1 + d, v0 = cell.v0 - d, v1 = cell.v1 + d;
+        HandoverBox box;
+        for (const Point2& q : {Point2{u0, v0}, Point2{u1, v0}, Point2{u1, v1}, Point2{u0, v1}})
+          box.outline.push_back(normalized(c + e1 * q.first + e2 * q.second));
+        // The rest of the piece in the grown column: none may lie between the part's radii;
+        // the box's caps go halfway to the nearest below and above (at most margin away).
+        std::vector<int> near;
+        double below = 0, above = 1e300;
+        bool clear = true;
+        for (int k : cell.others) {
+          const Point2& q = others_uv[k];
+          if (q.first < u0 || q.first > u1 || q.second < v0 || q.second > v1) continue;
+          near.push_back(k);
+          const double r = norm(others[k]);
+          if (r >= rlo && r <= rhi) clear = false;
+          if (r < rlo) below = std::max(below, r);
+          if (r > rhi) above = std::min(above, r);
+        }
+        if (clear) {
+          box.r0 = std::max({rlo - margin, (below + rlo) / 2, 1e-3});
+          SectorOptions so;
+          so.r_near = box.r0;
+          so.max_cap_edge_deg = kHandoverCapEdgeDeg;
+          SectorGeometry g = sector_geometry(box.outline, so);
+          box.r1 = far_radius_for(g, std::min(rhi + margin, (rhi + above) / 2));
+          // The caps are flat between their points: the near one reaches in to r0 times its
+          // least plane distance, the far one out to r1.
+          clear = box.r0 * min_cap_plane_distance(g) > below && box.r1 < above;
+        }
+        if (clear) {
+          h.boxes.push_back(std::move(box));
+          if (h.boxes.size() > kMaxBoxes) placed = false;
+          continue;
+        }
+        if (cell.depth >= 8) {
+          placed = false;
+          break;
+        }
+        const double um = (cell.u0 + cell.u1) / 2, vm = (cell.v0 + cell.v1) / 2;
+        for (int q = 0; q < 4; ++q) {
+          Cell sub{q & 1 ? um : cell.u0,
+                   q & 1 ? cell.u1 : um,
+                   q & 2 ? vm : cell.v0,
+                   q & 2 ? cell.v1 : vm,
+                   cell.depth + 1,
+                   {},
+                   {}};
+          for (int k : cell.mine) {
+            const Point2& p = mine_uv[k];
+            if (p.first >= sub.u0 && p.first <= sub.u1 && p.second >= sub.v0 && p.second <= sub.v1)
+              sub.mine.push_back(k);
+          }
+          sub.others = near;
+          todo.push_back(std::move(sub));
+        }
+      }
+      if (placed) out.push_back(std::move(h));
+      if (!placed) note(what + " cannot be cut from the rest of its piece by boxes: it stays");
+    }
+  }
+  return out;
+}
+
+}  // namespace sherd

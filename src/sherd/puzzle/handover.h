@@ -1,0 +1,60 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "sherd/base/vec3.h"
+#include "sherd/mesh/mesh.h"
+#include "sherd/puzzle/sector.h"
+
+namespace sherd {
+
+// A loose part of a piece: material of its sector that no material of the
+// piece's main body touches (a slice of a leg or a tail that the sector's cone
+// crosses far from the leg's root). It goes to the neighbouring piece it
+// touches across a fracture wall (pattern.adopt), so no piece is in two parts.
+//
+// The part is described by a box: the sector from r0 to r1 over a small convex
+// outline (counter-clockwise seen from outside) around the part's directions
+// (or boxes over the columns of a quadtree on its directions).
+// The donor piece is its sector's material minus the box; the receiving piece
+// adds the donor sector's material inside the box. The two are the same solid,
+// so the pieces still partition the shell exactly.
+struct HandoverBox {
+  std::vector<Vec3> outline;  //!< unit vectors, counter-clockwise seen from outside, convex
+  double r0 = 0, r1 = 0;      //!< radii, mm from O
+};
+struct Handover {
+  int from = 0, to = 0;  //!< indices into the plan's pieces (donor, receiver)
+  //! One box, or several over the columns of a quadtree on a part that runs close to the main
+  //! body; the part handed over is the donor's material in their union.
+  std::vector<HandoverBox> boxes;
+  double volume = 0;  //!< the loose part's volume, mm³ (as rendered)
+};
+
+//! Longest cap edge of a handover box's triangulation, degrees (its SectorOptions).
+inline constexpr double kHandoverCapEdgeDeg = 15;
+//! How far a box reaches beyond the part it holds, and the spacing of the samples
+//! that test it against the rest of the piece, mm; the most boxes for one part.
+inline constexpr double kBoxMargin = 0.4, kSampleSpacing = 0.4;
+inline constexpr std::size_t kMaxBoxes = 400;
+
+//! The handovers that make each rendered piece one part. `outlines[i]` is
+//! piece i's fragment outline (counter-clockwise), `pieces[i]` its rendered
+//! mesh (O = origin; empty: not rendered). Parts under `min_volume` mm³ are
+//! left alone (render drops them). A loose part is given to the piece whose
+//! wall it shares over the largest area; parts that touch no neighbour's wall,
+//! or whose box would hold some of the main body, stay, with a line in `notes`.
+//! Pieces i with may_give[i] false (when given) keep their loose parts silently.
+std::vector<Handover> find_handovers(const std::vector<std::vector<Vec3>>& outlines,
+                                     const std::vector<TriMesh>& pieces, double min_volume,
+                                     std::vector<std::string>* notes = nullptr,
+                                     const std::vector<bool>& may_give = {});
+
+//! A box as a sector geometry (its outline triangulated as find_handovers did).
+SectorGeometry box_geometry(const HandoverBox& box);
+
+//! Whether unit-or-not direction d lies in the cone over a convex outline.
+bool in_convex_cone(const std::vector<Vec3>& outline, const Vec3& d);
+
+}  // namespace sherd
