@@ -10,7 +10,9 @@ root=$(cd "$(dirname "$0")/../.." && pwd)
 rm -rf "$work"; mkdir -p "$work"
 coll=$work/collection
 # Small and quick: 150 mm tall, 3 mm voxels, 2 core sections (the urn keeps its 300 mm).
-small='{"mesh": {"height": 150}, "shell": {"voxel": 3}, "core": {"sections": 2}}'
+# This tests the batch, not the puzzles: quarters of a bunny wrap around its core, which
+# verify.pull_off rightly refuses (its own tests are StarCore.*, PullOff.*), so it only warns.
+small='{"mesh": {"height": 150}, "shell": {"voxel": 3}, "core": {"sections": 2}, "verify": {"pull_off": false}}'
 fail() { echo "FAIL: $*"; for f in "$work"/run*.log; do echo "== $f"; tail -8 "$f"; done; exit 1; }
 python3 "$root/scripts/batch/make_collection.py" "$coll" --scans bunny,head --broken kitten-points \
   --urn 1500 --sherd "$sherd" --variants 4 --candidates 40 --defaults "$small" || fail "cannot make the collection"
