@@ -109,6 +109,16 @@ double fan_solid_angle(const TriMesh& mesh, const std::vector<std::uint32_t>& lo
 
 // The part of the shell whose faces look towards O (the origin), turned to
 // face away from it: the cavity's wall, oriented out of the cavity.
+// The connected part of largest area.
+TriMesh widest_part(const TriMesh& mesh) {
+  std::vector<TriMesh> parts = split_components(mesh);
+  std::size_t best = 0;
+  double best_area = -1;
+  for (std::size_t i = 0; i < parts.size(); ++i)
+    if (double a = surface_area(parts[i]); a > best_area) best_area = a, best = i;
+  return std::move(parts[best]);
+}
+
 TriMesh faces_towards_origin(const TriMesh& shell) {
   TriMesh facing;
   facing.vertices = shell.vertices;
@@ -137,12 +147,7 @@ std::optional<ShellSurfaces> cavity_core_surfaces(const TriMesh& shell, double c
                                                   double voxel) {
   TriMesh facing = faces_towards_origin(shell);
   if (facing.triangles.empty()) return std::nullopt;
-  std::vector<TriMesh> parts = split_components(facing);
-  std::size_t best = 0;
-  double best_area = -1;
-  for (std::size_t i = 0; i < parts.size(); ++i)
-    if (double a = surface_area(parts[i]); a > best_area) best_area = a, best = i;
-  TriMesh wall = std::move(parts[best]);
+  TriMesh wall = widest_part(facing);
   if (analyze(wall).non_manifold_edges > 0) return std::nullopt;
   // The longest open loop is the mouth; shorter ones are where the split by
   // facing frayed (at a rim or a crease): capped.
@@ -184,12 +189,7 @@ std::optional<TriMesh> outer_side(const TriMesh& shell) {
     if (dot(cross(b - a, c - a), a + b + c) > 0) away.triangles.push_back(t);
   }
   if (away.triangles.empty()) return std::nullopt;
-  std::vector<TriMesh> parts = split_components(away);
-  std::size_t best = 0;
-  double best_area = -1;
-  for (std::size_t i = 0; i < parts.size(); ++i)
-    if (double a = surface_area(parts[i]); a > best_area) best_area = a, best = i;
-  TriMesh side = std::move(parts[best]);
+  TriMesh side = widest_part(away);
   auto loops = boundary_loops(side);
   if (loops.empty()) return std::nullopt;
   auto length = [&](const std::vector<std::uint32_t>& loop) {
