@@ -46,9 +46,22 @@ std::vector<int> grid_distance(const ShellGrid& g, const std::vector<int>& label
 }
 
 // The fast magnet test of one fragment on its deepest grid rays.
+// The first (innermost) and last (outermost) of cell c's intervals that the
+// piece keeps (kept[i]), or -1 when it keeps none.
+int first_kept(const ShellGrid& g, const std::vector<char>& kept, int c) {
+  for (int i = g.first[c]; i < g.first[c + 1]; ++i)
+    if (kept[i]) return i;
+  return -1;
+}
+int last_kept(const ShellGrid& g, const std::vector<char>& kept, int c) {
+  for (int i = g.first[c + 1] - 1; i >= g.first[c]; --i)
+    if (kept[i]) return i;
+  return -1;
+}
+
 void fit_magnets(const std::vector<Vec3>& outline, const std::vector<int>& cells,
-                 const std::vector<Vec3>& query, const ShellGrid& g, const MetricOptions& opt,
-                 PieceMetrics& p) {
+                 const std::vector<Vec3>& query, const ShellGrid& g, const std::vector<char>& kept,
+                 const MetricOptions& opt, PieceMetrics& p) {
   const MagnetOptions& mo = opt.magnets;
   const double rh = (mo.diameter + mo.diameter_clearance) / 2,
                spacing = mo.diameter + mo.diameter_clearance + 2 * mo.skin;
@@ -57,8 +70,9 @@ void fit_magnets(const std::vector<Vec3>& outline, const std::vector<int>& cells
   p.magnet_margin = -1e9;
   int tested = 0;
   for (int c : cells) {
-    if (g.first[c] == g.first[c + 1] || tested >= 48) continue;
-    auto [t0, t1] = g.intervals[g.first[c]];
+    const int i = first_kept(g, kept, c);
+    if (i < 0 || tested >= 48) continue;
+    auto [t0, t1] = g.intervals[i];
     if (t1 - t0 - mo.height - mo.depth_clearance < mo.skin) continue;
     thick = true;
     ++tested;
@@ -148,6 +162,13 @@ PuzzleMetrics grid_metrics(const Pattern& base, const std::vector<int>& labels, 
         int& m = main_part[labels[c]];
         if (uf.find(i) == i && (m < 0 || part[i] > part[m])) m = i;
       }
+  // What each piece keeps: with adopt_loose its largest part only, so that its
+  // magnets and size are measured where render leaves them.
+  std::vector<char> kept(g.intervals.size(), 1);
+  if (opt.adopt_loose)
+    for (int c = 0; c < cells; ++c)
+      for (int i = g.first[c]; i < g.first[c + 1]; ++i)
+        kept[i] = uf.find(i) == main_part[labels[c]];
   for (int c = 0; c < cells; ++c)
     for (int i = g.first[c]; i < g.first[c + 1]; ++i)
       if (uf.find(i) == i) {
@@ -171,14 +192,15 @@ PuzzleMetrics grid_metrics(const Pattern& base, const std::vector<int>& labels, 
     for (std::size_t k = 0; k < std::min<std::size_t>(m.size(), 8); ++k)
       p.inscribed_radius =
           std::max(p.inscribed_radius, distance_to_walls(outline, query[m[k]] * r));
-    fit_magnets(outline, m, query, g, opt, p);
+    fit_magnets(outline, m, query, g, kept, opt, p);
     // Size across: the piece's rays inside the fragment and along its outline.
     std::vector<Vec3> pts;
     auto add_ray = [&](const Vec3& d, int c) {
-      if (g.first[c] == g.first[c + 1]) return;
       // Only the outermost point of each ray: the projection scales with the
       // distance from O, so nearer points of the ray project inside the hull.
-      pts.push_back(d * g.intervals[g.first[c + 1] - 1].second);
+      // A ray of another piece's cell (the outline's) counts only where it is this one's.
+      const int i = labels[c] == f ? last_kept(g, kept, c) : g.first[c + 1] - 1;
+      if (i >= g.first[c]) pts.push_back(d * g.intervals[i].second);
     };
     // Rays near the outline (two cells deep) and along it; deeper rays lie
     // inside the projected hull unless the surface bulges a lot.
