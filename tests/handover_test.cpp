@@ -61,6 +61,30 @@ TEST(Handover, ALoosePartOnTheWallGoesToTheNeighbourAndItsBoxHoldsNothingElse) {
   EXPECT_FALSE(in_box(h[0], world({39, -39, 0})));
 }
 
+// A magnet whose hole opens on the inner face at p (in the turned frame),
+// along the ray from O.
+Magnet magnet_at(const Vec3& p) {
+  Magnet m;
+  m.direction = normalized(world(p));
+  m.piece_face_r = norm(p);
+  m.hole_diameter = 6.2;
+  return m;
+}
+
+TEST(Handover, AMagnetWhoseHoleOpensInTheLoosePartGoesWithIt) {
+  std::vector<TriMesh> pieces(2);
+  add_box(pieces[0], {34, -44, -5}, {44, -34, 5});
+  add_box(pieces[0], {80, -8, -5}, {90, 0, 5});
+  add_box(pieces[1], {80, 0, -5}, {90, 8, 5});
+  const auto h = find_handovers(outlines(), pieces, 50);
+  ASSERT_EQ(h.size(), 1u);
+  EXPECT_TRUE(hands_over_magnet(h[0], magnet_at({80, -4, 0})));    // in the part
+  EXPECT_FALSE(hands_over_magnet(h[0], magnet_at({34, -39, 0})));  // in the main body
+  // Centre outside the part (1 mm below its floor), rim inside: cut in two by the box.
+  EXPECT_TRUE(hands_over_magnet(h[0], magnet_at({80, -4, -6})));
+  EXPECT_FALSE(hands_over_magnet(h[0], magnet_at({80, -4, -10})));  // rim clear of it too
+}
+
 TEST(Handover, APieceInOnePartOrAPartTouchingNoWallGivesNothing) {
   std::vector<TriMesh> pieces(2);
   add_box(pieces[0], {34, -44, -5}, {44, -34, 5});

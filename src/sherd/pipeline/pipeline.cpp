@@ -811,10 +811,19 @@ bool run_render(const Config& c, const RunFlags& flags) {
     std::vector<Handover> found = find_handovers(outlines, meshes, kSpeckVolume, &notes, may_give);
     for (const auto& n : notes) say(flags, "render: note: " + n);
     if (found.empty()) return true;
-    for (const Handover& h : found)
+    for (const Handover& h : found) {
       say(flags, fmt::format("render: {} gives a loose part of {:.1f} cm³ to {}, the neighbour it "
                              "touches (pattern.adopt)",
                              plan.pieces[h.from].name, h.volume / 1000, plan.pieces[h.to].name));
+      // A magnet of the donor in that part would leave with it: it goes, with its core hole.
+      std::vector<Magnet>& magnets = plan.pieces[h.from].magnets.magnets;
+      const std::size_t before = magnets.size();
+      std::erase_if(magnets, [&](const Magnet& m) { return hands_over_magnet(h, m); });
+      if (magnets.size() < before)
+        say(flags, fmt::format("render: note: {} of {}'s magnets lay in that part: left out, with "
+                               "the core's holes for them",
+                               before - magnets.size(), plan.pieces[h.from].name));
+    }
     plan.handovers.insert(plan.handovers.end(), found.begin(), found.end());
     write_json(out.plan(), plan_to_json(plan));
     run_scad(c, flags);

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <numbers>
 #include <utility>
 
 #include "sherd/mesh/measure.h"
@@ -74,6 +75,25 @@ bool in_convex_cone(const std::vector<Vec3>& outline, const Vec3& d) {
   for (std::size_t e = 0; e < outline.size(); ++e)
     if (dot(cross(outline[e], outline[(e + 1) % outline.size()]), d) < 0) return false;
   return !outline.empty();
+}
+
+bool hands_over_magnet(const Handover& h, const Magnet& m) {
+  const Vec3 axis = hole_axis(m);
+  const Vec3 centre = m.piece_face_r * m.direction;
+  const Vec3 u = normalized(std::abs(axis.x) < 0.9 ? cross(axis, Vec3{1, 0, 0})
+                                                   : cross(axis, Vec3{0, 1, 0})),
+             w = cross(axis, u);
+  std::vector<Vec3> disc{centre};
+  for (int k = 0; k < 8; ++k) {
+    const double a = 2 * std::numbers::pi * k / 8;
+    disc.push_back(centre + m.hole_diameter / 2 * (std::cos(a) * u + std::sin(a) * w));
+  }
+  for (const HandoverBox& b : h.boxes)
+    for (const Vec3& p : disc) {
+      const double r = norm(p);
+      if (r >= b.r0 && r <= b.r1 && in_convex_cone(b.outline, p)) return true;
+    }
+  return false;
 }
 
 std::vector<Handover> find_handovers(const std::vector<std::vector<Vec3>>& outlines,

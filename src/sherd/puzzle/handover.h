@@ -5,6 +5,7 @@
 
 #include "sherd/base/vec3.h"
 #include "sherd/mesh/mesh.h"
+#include "sherd/puzzle/magnets.h"
 #include "sherd/puzzle/sector.h"
 
 namespace sherd {
@@ -56,5 +57,10 @@ SectorGeometry box_geometry(const HandoverBox& box);
 
 //! Whether unit-or-not direction d lies in the cone over a convex outline.
 bool in_convex_cone(const std::vector<Vec3>& outline, const Vec3& d);
+
+//! Whether magnet m's hole opens into the part h hands over: its centre on the
+//! inner face, or a point of its rim there, lies in one of h's boxes. Such a
+//! magnet would leave with the part (or be cut in two by its box).
+bool hands_over_magnet(const Handover& h, const Magnet& m);
 
 }  // namespace sherd
