@@ -236,6 +236,26 @@ TEST_F(SphereShell, PointsInBasePiecesAreReported) {
   EXPECT_TRUE(placements[1].problems.empty());
 }
 
+TEST_F(SphereShell, APieceThatTookALoosePartMayLieOnItsDonorsWalls) {
+  // Fragments around +x (the piece's own) and +y (the donor's, pattern.adopt).
+  auto n = [](double x, double y, double z) { return normalized(Vec3{x, y, z}); };
+  const std::vector<Vec3> own{n(1, -1, -1), n(1, 1, -1), n(1, 1, 1), n(1, -1, 1)},
+      donor{n(1, 1, -1), n(-1, 1, -1), n(-1, 1, 1), n(1, 1, 1)};
+  // A triangle inside the shell's material on the donor's top wall (the plane z = y),
+  // far from every wall of the piece's own sector.
+  const double a = 105 / std::sqrt(2.0);
+  TriMesh piece;
+  piece.vertices = {{0, a, a}, {1, a - 0.5, a - 0.5}, {-1, a - 0.5, a - 0.5}};
+  piece.triangles = {{0, 1, 2}};
+  MagnetCheckOptions co;
+  const MagnetCheck alone = check_magnets("piece_02", piece, *shell_, own, 0, {}, {}, {}, co);
+  EXPECT_EQ(alone.unexplained_vertices, 3u);
+  co.also_in = {donor};
+  const MagnetCheck adopted = check_magnets("piece_02", piece, *shell_, own, 0, {}, {}, {}, co);
+  EXPECT_EQ(adopted.unexplained_vertices, 0u);
+  EXPECT_TRUE(adopted.ok());
+}
+
 TEST(MagnetPoints, ReadsThreeNumbersALineAndNamesBadLines) {
   const auto path = std::filesystem::temp_directory_path() / "sherd_magnet_points.txt";
   { std::ofstream(path) << "# directions\n1 0 0\n0, 1, 0  # comma separated\n\n"; }

@@ -245,6 +245,8 @@ MagnetCheck check_magnets(const std::string& name, const TriMesh& piece, const B
     }
     for (const auto& [c, r] : check.allowed) ok |= distance(v, c) <= r;
     if (!ok && distance_to_walls(outline, v) <= wall) ok = true;
+    for (const auto& other : check.also_in)
+      if (!ok && distance_to_walls(other, v) <= wall) ok = true;
     if (!ok && check.shell_vertices && check.shell_vertices->contains(v)) ok = true;  // distance 0
     if (!ok && distance_to_surface(shell, v) <= check.surface_tolerance) ok = true;
     if (!ok) ++out.unexplained_vertices;

@@ -67,6 +67,9 @@ struct MagnetCheckOptions {
   //! The shell's vertex positions, when the caller has them: a piece vertex
   //! that is one of them lies on the shell without a closest-point query.
   const PointSet* shell_vertices = nullptr;
+  //! Outlines of the sectors whose loose parts the piece took (pattern.adopt):
+  //! their fracture walls bound it too.
+  std::vector<std::vector<Vec3>> also_in;
 };
 
 //! Hole volumes measured by line integrals parallel to the hole's axis.

@@ -109,6 +109,7 @@ PuzzleCheck check_puzzle(const Plan& plan, const Pattern& pattern, const TriMesh
         MagnetCheckOptions mco;
         mco.shell_clearance_at_origin = shell_clearance;
         mco.shell_vertices = &shell_vertices;
+        mco.also_in = spec.also_in;
         if (!p.engraving.empty())
           mco.allowed.push_back({p.engraving_centre, p.engraving_radius + 0.01});
         MagnetCheck mc = check_magnets(p.name, *mesh, shell_bvh, p.outline, plan.kerf,
