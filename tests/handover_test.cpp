@@ -102,6 +102,26 @@ TEST(Handover, APieceInOnePartOrAPartTouchingNoWallGivesNothing) {
   EXPECT_TRUE(notes.empty());
 }
 
+TEST(Handover, APartThatMeetsOnlyTheNeighboursOwnLoosePartStays) {
+  // Across the wall from piece 1's loose part lies piece 0's loose part, not
+  // its main body: handing it over would leave piece 0 in two parts still.
+  std::vector<TriMesh> pieces(2);
+  add_box(pieces[0], {34, -44, -5}, {44, -34, 5});  // 0's main body
+  add_box(pieces[0], {80, -8, -5}, {90, 0, 5});     // 0's loose part, on the wall
+  add_box(pieces[1], {34, 34, -5}, {44, 50, 5});    // 1's main body, far from it
+  add_box(pieces[1], {80, 0, -5}, {90, 4, 5});      // 1's loose part, across from 0's
+  std::vector<std::string> notes;
+  EXPECT_TRUE(find_handovers(outlines(), pieces, 50, &notes).empty());
+  ASSERT_EQ(notes.size(), 2u);
+  for (const auto& n : notes) EXPECT_NE(n.find("main body"), std::string::npos) << n;
+  // With 1's body across the wall instead, 0's part goes to it.
+  pieces[1] = {};
+  add_box(pieces[1], {80, 0, -5}, {90, 20, 5});
+  const auto h = find_handovers(outlines(), pieces, 50);
+  ASSERT_EQ(h.size(), 1u);
+  EXPECT_EQ(h[0].to, 1);
+}
+
 TEST(Handover, APartBesideTheMainBodyIsCutFromItByNarrowerBoxes) {
   std::vector<TriMesh> pieces(2);
   // The loose part is a wide thin plate on the wall; a corner of the (larger) main body

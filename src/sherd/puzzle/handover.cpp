@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "sherd/mesh/measure.h"
+#include "sherd/mesh/raycast.h"
 #include "sherd/mesh/topology.h"
 #include "sherd/puzzle/sector.h"
 
@@ -105,6 +106,18 @@ std::vector<Handover> find_handovers(const std::vector<std::vector<Vec3>>& outli
     if (notes) notes->push_back(std::move(line));
   };
   const int count = static_cast<int>(std::min(outlines.size(), pieces.size()));
+  // Each neighbour's main body (its largest part, which it keeps), built when first needed:
+  // a loose part joins a neighbour only where it meets that body.
+  std::map<int, Bvh> bodies;
+  auto body = [&](int j) -> const Bvh& {
+    auto it = bodies.find(j);
+    if (it != bodies.end()) return it->second;
+    std::vector<TriMesh> parts = split_components(pieces[j]);
+    std::size_t largest = 0;
+    for (std::size_t k = 1; k < parts.size(); ++k)
+      if (std::abs(signed_volume(parts[k])) > std::abs(signed_volume(parts[largest]))) largest = k;
+    return bodies.emplace(j, build_bvh(parts.empty() ? TriMesh{} : parts[largest])).first->second;
+  };
   for (int i = 0; i < count; ++i) {
     if (pieces[i].triangles.empty()) continue;
     if (i < static_cast<int>(may_give.size()) && !may_give[i]) continue;
@@ -135,12 +148,13 @@ std::vector<Handover> find_handovers(const std::vector<std::vector<Vec3>>& outli
           if (std::abs(dot(a, n)) > tol || std::abs(dot(b, n)) > tol || std::abs(dot(c, n)) > tol)
             continue;
           const int j = across(outlines, i, n, normalized(a + b + c));
-          if (j >= 0 && j < count && !pieces[j].triangles.empty())
+          if (j >= 0 && j < count && !pieces[j].triangles.empty() &&
+              distance_to_surface(body(j), (a + b + c) / 3) <= tol)
             contact[j] += triangle_area(part, t);
         }
       }
       if (contact.empty()) {
-        note(what + " touches no neighbouring piece: it stays");
+        note(what + " touches no neighbouring piece's main body: it stays");
         continue;
       }
       const int to =
