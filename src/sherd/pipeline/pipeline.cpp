@@ -901,6 +901,9 @@ bool build_stages(const Config& c, RunFlags& flags, WorkerPool& workers,
         read_json(Layout(c.output()).root / "search" / "candidates.json", "search")["chosen"];
     flags.rejected_candidates.emplace_back(chosen.at("seed").get<std::uint64_t>(),
                                            chosen.at("rotation_index").get<int>());
+    // The count the search fell back to (search.fewer_pieces) holds for the retry.
+    flags.settled_pieces =
+        read_json(Layout(c.output()).config(), "build")["pattern"].value("pieces", 0);
     say(flags, fmt::format("build: seed {} rotation {} passed the search but not verify; trying "
                            "the next candidate",
                            flags.rejected_candidates.back().first,

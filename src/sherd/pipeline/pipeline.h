@@ -24,6 +24,9 @@ struct RunFlags {
   //! Search candidates (seed, rotation index) whose rendered pieces failed verify: not chosen
   //! again.
   std::vector<std::pair<std::uint64_t, int>> rejected_candidates;
+  //! The piece count an earlier attempt settled on (search.fewer_pieces), 0 = none: a retry
+  //! searches that count straight away.
+  int settled_pieces = 0;
 };
 
 //! The pattern the configuration asks for, with a fixed seed (not "auto").

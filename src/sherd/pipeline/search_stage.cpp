@@ -79,6 +79,13 @@ int most_pieces_that_pass(const Config& c, const TriMesh& shell, const Bvh& bvh,
 Pattern run_search(const Config& c, const RunFlags& flags) {
   auto say = [&](const std::string& line) { stage::say(flags, line); };
   Layout out(c.output());
+  if (flags.settled_pieces > 0 && flags.settled_pieces < c.at("pattern.pieces").get<int>()) {
+    say(fmt::format("search: {} pieces, as the last attempt found ({} do not pass)",
+                    flags.settled_pieces, c.at("pattern.pieces").get<int>()));
+    Config fewer = c;
+    fewer.values["pattern"]["pieces"] = flags.settled_pieces;
+    return run_search(fewer, flags);
+  }
   if (!fs::exists(out.shell()))
     throw InputError(fmt::format("{} is missing: run `sherd prepare` first", out.shell().string()));
   TriMesh shell = read_mesh(out.shell());
