@@ -875,22 +875,26 @@ bool run_build(const Config& c, const RunFlags& build_flags) {
 
 namespace {
 
-bool build_stages(const Config& c, RunFlags& flags, WorkerPool& workers,
+bool build_stages(const Config& config, RunFlags& flags, WorkerPool& workers,
                   LastGoodOutput& last_good) {
-  run_prepare(c, flags);
+  run_prepare(config, flags);
   // A searched pattern is measured on a grid; the rendered pieces are the
   // truth. When they fail verify (a chip the grid could not see), the next
-  // candidate is tried, twice at most.
+  // candidate is tried, twice at most; when all three handed loose parts to
+  // neighbours (pattern.adopt), two more whose pieces are one part as cut.
+  Config c = config;
   const bool searched = c.at("pattern.seed") == "auto";
+  int last_attempt = 2;
   for (int attempt = 0;; ++attempt) {
     run_pattern(c, flags);
     run_plan(c, flags);
     run_scad(c, flags);
     bool rendered = run_render(c, flags);
-    if (!searched || !rendered || attempt == 2) workers.stop();  // their memory, before verify
-    cancel::throw_if_cancelled("build");                         // no verify after a stop
+    const bool last = !searched || !rendered || attempt == last_attempt;
+    if (last) workers.stop();             // their memory, before verify
+    cancel::throw_if_cancelled("build");  // no verify after a stop
     bool verified = run_verify(c, flags);
-    if (verified || !searched || !rendered || attempt == 2) {
+    if (verified || last) {
       workers.stop();
       if (rendered && verified) last_good.commit();  // the viewer and print stages add to it
       if (rendered && verified && c.at("viewer.enabled").get<bool>()) run_viewer_stage(c, flags);
@@ -908,6 +912,22 @@ bool build_stages(const Config& c, RunFlags& flags, WorkerPool& workers,
                            "the next candidate",
                            flags.rejected_candidates.back().first,
                            flags.rejected_candidates.back().second));
+    if (attempt == 2 && c.at("pattern.adopt").get<bool>() &&
+        read_plan(Layout(c.output())).handovers.size() > 0) {
+      say(flags,
+          "build: 3 patterns whose loose parts went to their neighbours failed verify; searching "
+          "for one whose pieces are each one part as cut (pattern.adopt = false)");
+      c.values["pattern"]["adopt"] = false;
+      flags.settled_pieces = 0;
+      last_attempt = 4;
+      // The output's configuration records it, so that a re-run makes the same puzzle.
+      const fs::path resolved = Layout(c.output()).config();
+      if (fs::exists(resolved)) {
+        json j = read_json(resolved, "build");
+        j["pattern"]["adopt"] = false;
+        write_text_atomic(resolved, j.dump(2) + "\n");
+      }
+    }
   }
 }
 
