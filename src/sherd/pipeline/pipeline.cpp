@@ -143,6 +143,26 @@ std::optional<TriMesh> thin_hollow_outer_side(const TriMesh& mesh, double thickn
   return side;
 }
 
+// A solidified core around O starts t + clearance below the surface nearest O; the core is
+// then lowered wherever it leans more than core.max_slope from the rays (its radius may grow by
+// at most a factor e^(tan(slope) * angle) away from its nearest point), so a box centre close
+// to the surface leaves a core too thin for the magnets' holes (the armadillo's box centre,
+// 11 mm under its belly, left a core of 0.1 cm³). Empty when the core there has room: at
+// least a core magnet hole and its skin below the core's face nearest O.
+std::string core_too_thin_at_box_centre(const Config& c, double to_surface) {
+  if (!c.at("magnets.enabled").get<bool>()) return {};
+  const MagnetOptions m = magnet_options(c);
+  const double shell =
+      c.at("shell.thickness").get<double>() + c.at("shell.clearance").get<double>();
+  const double need = shell + m.height + m.depth_clearance + m.skin;
+  if (to_surface >= need) return {};
+  return fmt::format(
+      ": the box centre lies {:.1f} mm from the surface, so the core around it would be too thin "
+      "for magnets (it needs {:.1f} mm: shell.thickness + shell.clearance + a core magnet hole "
+      "and its skin; mesh.centre [x, y, z] sets O)",
+      to_surface, need);
+}
+
 FrameOptions frame_options(const Config& c) {
   FrameOptions f;
   f.up = parse_axis(c.at("mesh.up").get<std::string>());
@@ -230,6 +250,7 @@ void run_prepare(const Config& c, const RunFlags& flags) {
     }
   }
   const json& centre = c.at("mesh.centre");
+  std::string centre_note;  // why O is not the box centre, for mesh_report.json
   if (centre == "interior" || (centre == "auto" && mode == "solidify")) {
     // An open scan's interior is that of the solid it bounds with its mouth
     // closed. A solid's sectors meet at O, so O must lie in it: "auto" keeps
@@ -237,15 +258,19 @@ void run_prepare(const Config& c, const RunFlags& flags) {
     // between its legs).
     TriMesh solid = capped_copy(framed.mesh);
     Bvh bvh = build_bvh(solid);
-    if (centre == "interior" || !is_inside(bvh, Vec3{})) {
+    std::string why;
+    if (centre == "auto")
+      why = !is_inside(bvh, Vec3{}) ? ": the box centre lies outside the solid"
+                                    : core_too_thin_at_box_centre(c, distance_to_surface(bvh, {}));
+    if (centre == "interior" || !why.empty()) {
       Vec3 o = farthest_interior_point(solid, bvh);
       for (auto& v : framed.mesh.vertices) v -= o;
       framed.centre += o;
-      say(flags, fmt::format("prepare: centre O moved by [{:.1f}, {:.1f}, {:.1f}] mm to the "
-                             "interior point farthest "
-                             "from the surface ({:.1f} mm from it){}",
-                             o.x, o.y, o.z, distance_to_surface(bvh, o),
-                             centre == "auto" ? ": the box centre lies outside the solid" : ""));
+      centre_note = fmt::format(
+          "centre O moved by [{:.1f}, {:.1f}, {:.1f}] mm to the interior point farthest from the "
+          "surface ({:.1f} mm from it){}",
+          o.x, o.y, o.z, distance_to_surface(bvh, o), why);
+      say(flags, "prepare: " + centre_note);
     }
   }
   cancel::throw_if_cancelled("prepare");
@@ -314,6 +339,7 @@ void run_prepare(const Config& c, const RunFlags& flags) {
               {"consistently_oriented", report.consistently_oriented},
               {"scale", framed.scale},
               {"centre_in_scaled_input", {framed.centre.x, framed.centre.y, framed.centre.z}},
+              {"centre_note", centre_note},
               {"volume_mm3", signed_volume(framed.mesh)},
               {"size_mm", {box.size().x, box.size().y, box.size().z}}};
   write_json(out.mesh_report(), rep);
