@@ -185,3 +185,10 @@ set_tests_properties(cli.faults.stop-stages PROPERTIES TIMEOUT 2700 RUN_SERIAL T
 add_test(NAME paper.page
          COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/scripts/paper_page_test.py
                  ${PROJECT_SOURCE_DIR}/scripts/paper/make_paper.py ${CMAKE_CURRENT_BINARY_DIR}/paper-page)
+
+# A figure whose box centre lies inside it but 14 mm from its surface (a body with a thin neck):
+# the core there would have no room for magnets, so O moves inward and the default build passes
+# the independent checker.
+add_test(NAME e2e.thin-core-centre-moves-o
+         COMMAND bash ${CLI}/thin_core_centre.sh ${SHERD} ${CMAKE_CURRENT_BINARY_DIR}/thin-core-centre ${PROJECT_SOURCE_DIR})
+set_tests_properties(e2e.thin-core-centre-moves-o PROPERTIES PASS_REGULAR_EXPRESSION "thin-core-centre-ok" TIMEOUT 900 RUN_SERIAL TRUE)
