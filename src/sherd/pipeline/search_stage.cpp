@@ -3,8 +3,10 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <map>
 
 #include "sherd/base/cancel.h"
@@ -48,12 +50,26 @@ SearchOptions search_options(const Config& c) {
   return o;
 }
 
+// The commonest reason a piece of the candidates was rejected, without the piece's name.
+std::string commonest_reason(const SearchResult& r) {
+  std::map<std::string, int> reasons;
+  for (const auto& cand : r.candidates)
+    for (const auto& why : cand.metrics.reasons)
+      ++reasons[why.substr(why.find(':') == std::string::npos ? 0 : why.find(':') + 2)];
+  std::string best;
+  int most = 0;
+  for (const auto& [why, n] : reasons)
+    if (n > most) most = n, best = why;
+  return best;
+}
+
 // The largest number of pieces below `pieces` for which a short search finds a
 // passing pattern, or 0: what to suggest when none at `pieces` passes.
 // *locked is set when a count's best candidates failed only because a piece
-// cannot be pulled off the core.
+// cannot be pulled off the core; *fewest gets the smallest count tried and the
+// commonest reason its candidates failed.
 int most_pieces_that_pass(const Config& c, const TriMesh& shell, const Bvh& bvh, SearchOptions opt,
-                          int pieces, bool* locked) {
+                          int pieces, bool* locked, std::pair<int, std::string>* fewest) {
   opt.candidates = std::min(opt.candidates, 60);
   opt.verify = 2;
   const int step = std::max(1, pieces / 8);
@@ -68,10 +84,41 @@ int most_pieces_that_pass(const Config& c, const TriMesh& shell, const Bvh& bvh,
     };
     SearchResult r = search_patterns(factory, shell, bvh, opt);
     if (r.chosen >= 0) return n;
+    *fewest = {n, commonest_reason(r)};
     for (const auto& note : r.verify_notes)
       if (note.find("cannot be pulled off") != std::string::npos) *locked = true;
   }
   return 0;
+}
+
+// Why no count of pieces has room for magnets, and what would: the core O sees is
+// small (a thin figure), so every piece's inner face on it is; the best pattern's
+// shortfall says what magnet size or edge margin would give its pieces room (a
+// different magnet is a different part to buy, so it is named, never changed).
+std::string magnet_room_fix(const Config& c, const SearchResult& r, double core_reach,
+                            const std::pair<int, std::string>& fewest) {
+  const MagnetOptions m = magnet_options(c);
+  // The candidate nearest to having room: the least, over candidates, of its largest shortfall.
+  double short_by = 0;
+  for (const Candidate& cand : r.candidates) {
+    double worst = 0;
+    for (const PieceMetrics& p : cand.metrics.pieces)
+      if (!p.empty && p.magnets_fit < m.k_min)
+        worst = std::max(worst, p.magnet_margin > -(m.edge_margin + m.diameter)
+                                    ? -p.magnet_margin
+                                    : std::numeric_limits<double>::infinity());
+    if (worst > 0 && (short_by == 0 || worst < short_by)) short_by = worst;
+  }
+  std::string fix;
+  const double diameter = std::floor(m.diameter - 2 * short_by);
+  if (short_by > 0 && diameter >= 2)
+    fix = fmt::format("; Ø{:.0f} mm magnets (magnets.diameter) would fit the nearest pattern",
+                      diameter);
+  return fmt::format(
+      "no count of pieces passes: the core O sees reaches only {:.0f} mm from O (a thin figure; "
+      "shell.thickness {} mm), too small for magnets on the inner faces{}{}",
+      core_reach, c.at("shell.thickness").get<double>(), fix,
+      fewest.first > 0 ? fmt::format("; at {} pieces: {}", fewest.first, fewest.second) : "");
 }
 
 }  // namespace
@@ -84,8 +131,12 @@ Pattern run_search(const Config& c, const RunFlags& flags) {
   TriMesh shell = read_mesh(out.shell());
   Bvh bvh = build_bvh(shell);
   std::optional<Bvh> core;
-  if (fs::exists(out.mesh_dir() / "core_surface.stl"))
-    core = build_bvh(read_mesh(out.mesh_dir() / "core_surface.stl"));
+  double core_reach = 0;  // the core's farthest point from O, mm
+  if (fs::exists(out.mesh_dir() / "core_surface.stl")) {
+    TriMesh core_mesh = read_mesh(out.mesh_dir() / "core_surface.stl");
+    for (const Vec3& v : core_mesh.vertices) core_reach = std::max(core_reach, norm(v));
+    core = build_bvh(core_mesh);
+  }
   SearchOptions opt = search_options(c);
   opt.core = core ? &*core : nullptr;
   opt.rejected = flags.rejected_candidates;
@@ -143,7 +194,8 @@ Pattern run_search(const Config& c, const RunFlags& flags) {
     bool locked = false;
     for (const auto& note : r.verify_notes)
       if (note.find("cannot be pulled off") != std::string::npos) locked = true;
-    const int fits = most_pieces_that_pass(c, shell, bvh, opt, pieces, &locked);
+    std::pair<int, std::string> fewest{0, ""};
+    const int fits = most_pieces_that_pass(c, shell, bvh, opt, pieces, &locked, &fewest);
     if (c.at("search.fewer_pieces").get<bool>() && fits >= std::min(pieces, 3)) {
       say(fmt::format(
           "search: warning: no pattern of {} pieces passes; {} pieces do, so the puzzle has {} "
@@ -167,9 +219,7 @@ Pattern run_search(const Config& c, const RunFlags& flags) {
               "separate parts; "
               "try another mesh.centre [x, y, z], or search.require_one_component = false"
         : commonest.find("magnets") != std::string::npos
-            ? "no count of pieces passes: the inner faces are too small for magnets; try smaller "
-              "magnets "
-              "(magnets.diameter) or magnets.edge_margin"
+            ? magnet_room_fix(c, r, core_reach, fewest)
             : "no count of pieces passes: relax search.min_size_across";
     const Candidate& best = r.candidates[static_cast<std::size_t>(r.ranking.front())];
     // The fix first: a long line is cut at its end.
