@@ -56,8 +56,10 @@ std::vector<ConfigKey> make_keys() {
       {"mesh.height", 300.0, "Height the artefact is scaled to, in mm (paper: 300); at most 3000.",
        number(0, 3000, true, " mm")},
       {"mesh.centre", kAuto,
-       "Sphere centre O: \"auto\" (bounding-box centre), \"interior\" (the interior point farthest "
-       "from the surface) or [x, y, z] in mm in the scaled frame.",
+       "Sphere centre O: \"auto\" (bounding-box centre; for a solidified scan the interior point "
+       "farthest from the surface when the box centre lies outside the solid or so near its "
+       "surface that the core there has no room for magnets), \"interior\" (the interior point "
+       "farthest from the surface) or [x, y, z] in mm in the scaled frame.",
        custom([](const json& v) { return v == kAuto || v == "interior" || is_vector3(v); },
               "must be \"auto\", \"interior\" or [x, y, z]")},
       {"mesh.triangles", 60000, "Triangle count when the input is a procedural urn profile.",
