@@ -12,6 +12,7 @@
 #include "sherd/base/cancel.h"
 #include "sherd/base/errors.h"
 #include "sherd/fracture/pattern.h"
+#include "sherd/mesh/measure.h"
 #include "sherd/mesh/raycast.h"
 #include "sherd/mesh/read_mesh.h"
 #include "sherd/pipeline/layout.h"
@@ -92,10 +93,10 @@ int most_pieces_that_pass(const Config& c, const TriMesh& shell, const Bvh& bvh,
 }
 
 // Why no count of pieces has room for magnets, and what would: the core O sees is
-// small (a thin figure), so every piece's inner face on it is; the best pattern's
+// small or thin (a thin figure), so every piece's inner face on it is; the best pattern's
 // shortfall says what magnet size or edge margin would give its pieces room (a
 // different magnet is a different part to buy, so it is named, never changed).
-std::string magnet_room_fix(const Config& c, const SearchResult& r, double core_reach,
+std::string magnet_room_fix(const Config& c, const SearchResult& r, const Vec3& core_size,
                             const std::pair<int, std::string>& fewest) {
   const MagnetOptions m = magnet_options(c);
   // The candidate nearest to having room: the least, over candidates, of its largest shortfall.
@@ -115,9 +116,9 @@ std::string magnet_room_fix(const Config& c, const SearchResult& r, double core_
     fix = fmt::format("; Ø{:.0f} mm magnets (magnets.diameter) would fit the nearest pattern",
                       diameter);
   return fmt::format(
-      "no count of pieces passes: the core O sees reaches only {:.0f} mm from O (a thin figure; "
-      "shell.thickness {} mm), too small for magnets on the inner faces{}{}",
-      core_reach, c.at("shell.thickness").get<double>(), fix,
+      "no count of pieces passes: the core O sees is only {:.0f} x {:.0f} x {:.0f} mm (a thin "
+      "figure; shell.thickness {} mm), too small for magnets on the inner faces{}{}",
+      core_size.x, core_size.y, core_size.z, c.at("shell.thickness").get<double>(), fix,
       fewest.first > 0 ? fmt::format("; at {} pieces: {}", fewest.first, fewest.second) : "");
 }
 
@@ -131,10 +132,10 @@ Pattern run_search(const Config& c, const RunFlags& flags) {
   TriMesh shell = read_mesh(out.shell());
   Bvh bvh = build_bvh(shell);
   std::optional<Bvh> core;
-  double core_reach = 0;  // the core's farthest point from O, mm
+  Vec3 core_size{0, 0, 0};  // the core's bounding box, mm
   if (fs::exists(out.mesh_dir() / "core_surface.stl")) {
     TriMesh core_mesh = read_mesh(out.mesh_dir() / "core_surface.stl");
-    for (const Vec3& v : core_mesh.vertices) core_reach = std::max(core_reach, norm(v));
+    core_size = bounding_box(core_mesh).size();
     core = build_bvh(core_mesh);
   }
   SearchOptions opt = search_options(c);
@@ -219,7 +220,7 @@ Pattern run_search(const Config& c, const RunFlags& flags) {
               "separate parts; "
               "try another mesh.centre [x, y, z], or search.require_one_component = false"
         : commonest.find("magnets") != std::string::npos
-            ? magnet_room_fix(c, r, core_reach, fewest)
+            ? magnet_room_fix(c, r, core_size, fewest)
             : "no count of pieces passes: relax search.min_size_across";
     const Candidate& best = r.candidates[static_cast<std::size_t>(r.ranking.front())];
     // The fix first: a long line is cut at its end.
