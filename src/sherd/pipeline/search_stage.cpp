@@ -113,11 +113,10 @@ std::string magnet_room_fix(const Config& c, const SearchResult& r, const Vec3& 
   std::string fix;
   const double diameter = std::floor(m.diameter - 2 * short_by);
   if (short_by > 0 && diameter >= 2)
-    fix = fmt::format("; Ø{:.0f} mm magnets (magnets.diameter) would fit the nearest pattern",
-                      diameter);
+    fix = fmt::format("; Ø{:.0f} mm magnets (magnets.diameter) fit the nearest pattern", diameter);
   return fmt::format(
       "no count of pieces passes: the core O sees is only {:.0f} x {:.0f} x {:.0f} mm (a thin "
-      "figure; shell.thickness {} mm), too small for magnets on the inner faces{}{}",
+      "figure, shell.thickness {} mm): no room for magnets{}{}",
       core_size.x, core_size.y, core_size.z, c.at("shell.thickness").get<double>(), fix,
       fewest.first > 0 ? fmt::format("; at {} pieces: {}", fewest.first, fewest.second) : "");
 }
