@@ -250,7 +250,7 @@ void run_prepare(const Config& c, const RunFlags& flags) {
     }
   }
   const json& centre = c.at("mesh.centre");
-  std::string centre_note;  // why O is not the box centre, for mesh_report.json
+  std::string centre_note;  // why O is not the box centre, for mesh/report.json
   if (centre == "interior" || (centre == "auto" && mode == "solidify")) {
     // An open scan's interior is that of the solid it bounds with its mouth
     // closed. A solid's sectors meet at O, so O must lie in it: "auto" keeps
