@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <map>
@@ -48,16 +49,41 @@ SearchOptions search_options(const Config& c) {
   return o;
 }
 
+// Whether every candidate that passed the estimate and was checked exactly has a
+// piece that cannot be pulled off the core. Fewer pieces do not fix that: the
+// piece that wraps part of the core becomes part of a larger piece that wraps
+// it as well, so the search stops there.
+bool all_locked(const SearchResult& r) {
+  return !r.verify_notes.empty() &&
+         std::all_of(r.verify_notes.begin(), r.verify_notes.end(), [](const std::string& note) {
+           return note.find("cannot be pulled off") != std::string::npos;
+         });
+}
+
 // The largest number of pieces below `pieces` for which a short search finds a
-// passing pattern, or 0: what to suggest when none at `pieces` passes.
-// *locked is set when a count's best candidates failed only because a piece
-// cannot be pulled off the core.
-int most_pieces_that_pass(const Config& c, const TriMesh& shell, const Bvh& bvh, SearchOptions opt,
-                          int pieces, bool* locked) {
+// passing pattern, or 0: what to suggest when none at `pieces` passes (`first`:
+// the search at `pieces`).
+// *locked is set when a count's best candidates failed because a piece cannot
+// be pulled off the core; when all of them did, fewer pieces are not tried.
+int most_pieces_that_pass(const Config& c, const RunFlags& flags, const TriMesh& shell,
+                          const Bvh& bvh, SearchOptions opt, int pieces, const SearchResult& first,
+                          bool* locked) {
   opt.candidates = std::min(opt.candidates, 60);
   opt.verify = 2;
   const int step = std::max(1, pieces / 8);
-  for (int n = pieces - 1; n >= 2; n -= step) {
+  // The counts whose pieces are too small for min_size_across even at twice the size's
+  // scaling are skipped: a piece's size goes as 1 / sqrt(count), so at count m the best
+  // narrowest piece seen at count n would be about narrowest sqrt(n / m).
+  auto largest_fitting = [&](const SearchResult& r, int n) {
+    double narrowest = 0;
+    for (const auto& cand : r.candidates)
+      narrowest = std::max(narrowest, cand.metrics.min_size_across);
+    const double need = opt.metrics.min_size_across;
+    if (need <= 0 || narrowest >= need) return n;
+    return static_cast<int>(std::floor(2 * n * (narrowest / need) * (narrowest / need)));
+  };
+  int next = std::min(pieces - 1, largest_fitting(first, pieces));
+  for (int n = next; n >= 2; n = std::min(n - step, next)) {
     cancel::throw_if_cancelled("search");
     PatternFactory factory = [&c, n](std::uint64_t seed) {
       Config copy = c;
@@ -67,9 +93,18 @@ int most_pieces_that_pass(const Config& c, const TriMesh& shell, const Bvh& bvh,
       return make_pattern(copy);
     };
     SearchResult r = search_patterns(factory, shell, bvh, opt);
-    if (r.chosen >= 0) return n;
+    int estimated = 0, locks = 0;
+    for (const auto& cand : r.candidates) estimated += cand.metrics.pass;
     for (const auto& note : r.verify_notes)
-      if (note.find("cannot be pulled off") != std::string::npos) *locked = true;
+      if (note.find("cannot be pulled off") != std::string::npos) ++locks;
+    stage::say(flags, fmt::format("search: {} pieces: {} of {} candidates pass the estimate, {} of "
+                                  "{} checked exactly lock onto the core{}",
+                                  n, estimated, r.candidates.size(), locks, r.verify_notes.size(),
+                                  r.chosen >= 0 ? "; one passes" : ""));
+    if (r.chosen >= 0) return n;
+    if (locks > 0) *locked = true;
+    if (all_locked(r)) break;
+    next = largest_fitting(r, n);
   }
   return 0;
 }
@@ -143,7 +178,8 @@ Pattern run_search(const Config& c, const RunFlags& flags) {
     bool locked = false;
     for (const auto& note : r.verify_notes)
       if (note.find("cannot be pulled off") != std::string::npos) locked = true;
-    const int fits = most_pieces_that_pass(c, shell, bvh, opt, pieces, &locked);
+    const int fits =
+        all_locked(r) ? 0 : most_pieces_that_pass(c, flags, shell, bvh, opt, pieces, r, &locked);
     if (c.at("search.fewer_pieces").get<bool>() && fits >= std::min(pieces, 3)) {
       say(fmt::format(
           "search: warning: no pattern of {} pieces passes; {} pieces do, so the puzzle has {} "
