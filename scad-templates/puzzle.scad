@@ -89,7 +89,11 @@ module sherd_hole(axis, r0, r1, h, sides, origin = [0, 0, 0]) {
 //          the shell in the neighbour's sector (as in its .scad) inside the box, a
 //          sector from r0 to r1. The shell is imported once and cut by the union, so
 //          the part and this piece are one solid.
-module sherd_piece_body(shell_file, dirs, cap, n_outline, r_near, r_far, kerf = 0, taken = []) {
+//   taken_regions: loose parts too close to the rest of their piece for a box,
+//          [[dirs, cap, n_outline, file], ...]: the shell in the neighbour's sector
+//          inside the STL `file` (the part's own surface, grown a little).
+module sherd_piece_body(shell_file, dirs, cap, n_outline, r_near, r_far, kerf = 0, taken = [],
+                        taken_regions = []) {
   difference() {
     intersection() {
       import(shell_file);
@@ -100,6 +104,13 @@ module sherd_piece_body(shell_file, dirs, cap, n_outline, r_near, r_far, kerf = 
         // it (touching faces leave seams).
         for (t = taken) intersection() {
           sherd_sector(t[3], t[4], t[5], t[6], t[7]);
+          union() {
+            sherd_sector(t[0], t[1], t[2], r_near, r_far);
+            sherd_kerf_walls([for (i = [0 : t[2] - 1]) t[0][i]], r_near, r_far, 0.01);
+          }
+        }
+        for (t = taken_regions) intersection() {
+          import(t[3]);
           union() {
             sherd_sector(t[0], t[1], t[2], r_near, r_far);
             sherd_kerf_walls([for (i = [0 : t[2] - 1]) t[0][i]], r_near, r_far, 0.01);
@@ -127,13 +138,13 @@ module sherd_piece_body(shell_file, dirs, cap, n_outline, r_near, r_far, kerf = 
 //   engraving:   [[points, faces], ...] polyhedra cut into the inner face.
 //   taken:       as sherd_piece_body's.
 module sherd_piece(shell_file, dirs, cap, n_outline, r_near, r_far, kerf = 0, holes = [], paper_holes = [],
-                   engraving = [], hole_sides = 32, taken = []) {
+                   engraving = [], hole_sides = 32, taken = [], taken_regions = []) {
   difference() {
-    sherd_piece_body(shell_file, dirs, cap, n_outline, r_near, r_far, kerf, taken);
+    sherd_piece_body(shell_file, dirs, cap, n_outline, r_near, r_far, kerf, taken, taken_regions);
     for (h = holes) sherd_hole(h[0], h[1], h[2], h[3], hole_sides, is_undef(h[4]) ? [0, 0, 0] : h[4]);
     for (h = paper_holes)
       translate(-h[2] * h[0]) intersection() {
-        sherd_piece_body(shell_file, dirs, cap, n_outline, r_near, r_far, kerf, taken);
+        sherd_piece_body(shell_file, dirs, cap, n_outline, r_near, r_far, kerf, taken, taken_regions);
         sherd_hole(h[0], 0, h[3], h[1], hole_sides);
       }
     for (e = engraving) polyhedron(points = e[0], faces = e[1]);

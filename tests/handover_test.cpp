@@ -3,9 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "sherd/mesh/measure.h"
+#include "sherd/mesh/raycast.h"
 
 namespace sherd {
 namespace {
@@ -94,6 +96,88 @@ TEST(Handover, APartBesideTheMainBodyIsCutFromItByNarrowerBoxes) {
   for (std::size_t v = 8; v < 16; ++v) EXPECT_TRUE(in_box(h[0], pieces[0].vertices[v]));
   EXPECT_FALSE(in_box(h[0], world({80, -35, 5})));
   EXPECT_TRUE(in_box(h[0], world({86.5, -20, 0})));
+}
+
+// An outward-oriented prism over the counter-clockwise polygon `xy` (in the turned frame),
+// its caps triangulated by `caps` (counter-clockwise index triples), from z0 to z1,
+// appended to m as one closed part.
+void add_prism(TriMesh& m, const std::vector<std::pair<double, double>>& xy,
+               const std::vector<std::array<std::uint32_t, 3>>& caps, double z0, double z1) {
+  const auto base = static_cast<std::uint32_t>(m.vertices.size());
+  const auto n = static_cast<std::uint32_t>(xy.size());
+  for (double z : {z0, z1})
+    for (const auto& [x, y] : xy) m.vertices.push_back(world({x, y, z}));
+  for (const auto& t : caps) {
+    m.triangles.push_back({base + t[0], base + t[2], base + t[1]});              // bottom
+    m.triangles.push_back({base + n + t[0], base + n + t[1], base + n + t[2]});  // top
+  }
+  for (std::uint32_t i = 0; i < n; ++i) {
+    const std::uint32_t j = (i + 1) % n;
+    m.triangles.push_back({base + i, base + j, base + n + j});
+    m.triangles.push_back({base + i, base + n + j, base + n + i});
+  }
+}
+
+// A main body with a U-shaped loose part around it, `gap` mm away on three sides: on the
+// rays through the body the part lies both nearer O and farther than it, so no box can
+// hold the part without some of the body.
+std::vector<TriMesh> wrapped_body(double gap) {
+  std::vector<TriMesh> pieces(2);
+  add_box(pieces[0], {60, -55, -20}, {80, -25, 20});  // the main body
+  const double a = 60 - gap, b = 80 + gap, y = -25 + gap;
+  add_prism(
+      pieces[0],
+      {{a - 3, -40}, {a, -40}, {a, y}, {b, y}, {b, -40}, {b + 3, -40}, {b + 3, 0}, {a - 3, 0}},
+      {{0, 1, 2}, {0, 2, 7}, {7, 2, 3}, {7, 3, 6}, {3, 4, 5}, {3, 5, 6}}, -5, 5);
+  add_box(pieces[1], {a - 3, 0, -5}, {b + 3, 8, 5});  // the neighbour across the wall
+  return pieces;
+}
+
+TEST(Handover, APartWrappedCloseAroundTheBodyGoesInsideItsOwnGrownSurface) {
+  std::vector<TriMesh> pieces = wrapped_body(0.3);
+  ASSERT_GT(signed_volume(pieces[0]), 0);
+  std::vector<std::string> notes;
+  const auto h = find_handovers(outlines(), pieces, 50, &notes);
+  ASSERT_EQ(h.size(), 1u) << (notes.empty() ? "" : notes.front());
+  EXPECT_EQ(h[0].to, 1);
+  EXPECT_TRUE(h[0].boxes.empty());
+  ASSERT_FALSE(h[0].region_mesh.triangles.empty());
+  // The region holds every point of the part, with room (at least the growth times the least
+  // cosine of a vertex's lean that grown_part accepts), and none of the body.
+  const Bvh region = build_bvh(h[0].region_mesh);
+  const double part_volume = h[0].volume;
+  EXPECT_GT(signed_volume(h[0].region_mesh), part_volume);
+  EXPECT_LT(signed_volume(h[0].region_mesh), part_volume * 1.01);
+  for (std::size_t v = 8; v < pieces[0].vertices.size(); ++v) {
+    EXPECT_TRUE(is_inside(region, pieces[0].vertices[v])) << v;
+    EXPECT_GT(distance_to_surface(region, pieces[0].vertices[v]), 0.2 * kRegionGrowth) << v;
+  }
+  for (std::size_t v = 0; v < 8; ++v) EXPECT_FALSE(is_inside(region, pieces[0].vertices[v]));
+  // The body's faces 0.3 mm from the part's three sides.
+  for (const Vec3& p : {Vec3{60, -30, 0}, Vec3{80, -30, 0}, Vec3{70, -25, 0}, Vec3{70, -40, 0}})
+    EXPECT_FALSE(is_inside(region, world(p)));
+}
+
+TEST(Handover, APartTooCloseToTheBodyToCutStaysWithANote) {
+  std::vector<TriMesh> pieces = wrapped_body(0.05);
+  std::vector<std::string> notes;
+  EXPECT_TRUE(find_handovers(outlines(), pieces, 50, &notes).empty());
+  ASSERT_EQ(notes.size(), 1u);
+  EXPECT_NE(notes[0].find("too close to the rest of its piece"), std::string::npos);
+}
+
+TEST(Handover, AGrownPartIsThePartMovedOutAlongItsNormals) {
+  TriMesh box;
+  add_box(box, {10, -5, -5}, {20, 5, 5});
+  const auto grown = grown_part(box, 0.1);
+  ASSERT_TRUE(grown.has_value());
+  EXPECT_GT(signed_volume(*grown), signed_volume(box));
+  // Every face moves out by at least the growth times cos(the corner's lean), 0.1 / sqrt(3).
+  const Bvh g = build_bvh(*grown);
+  for (const Vec3& v : box.vertices) {
+    EXPECT_TRUE(is_inside(g, v));
+    EXPECT_NEAR(distance_to_surface(g, v), 0.1, 0.1 - 0.1 / std::sqrt(3.0) + 1e-9);
+  }
 }
 
 }  // namespace

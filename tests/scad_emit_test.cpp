@@ -420,8 +420,8 @@ void render_handover_and_check(const std::string& engine) {
   }
   std::vector<SectorGeometry> box;
   for (const auto& b : h[0].boxes) box.push_back(box_geometry(b));
-  pieces[0].given.push_back({"piece_02", h[0].volume, box});
-  pieces[1].taken.push_back({"piece_01", h[0].volume, pieces[0].sector, box});
+  pieces[0].given.push_back({"piece_02", h[0].volume, box, {}});
+  pieces[1].taken.push_back({"piece_01", h[0].volume, pieces[0].sector, box, {}});
   ParamsScad params{"../mesh/shell.stl", 0.5, 30, 0, "", std::nullopt, {}};
   write_text_atomic(d / "scad" / "puzzle.scad", puzzle_library_scad());
   write_text_atomic(d / "scad" / "params.scad", params_scad(params));

@@ -557,8 +557,9 @@ void add_handovers(const Plan& plan, const PlannedPiece& p, PieceScad& s) {
     const PlannedPiece& to = plan.pieces.at(h.to);
     std::vector<SectorGeometry> boxes;
     for (const auto& b : h.boxes) boxes.push_back(box_geometry(b));
-    if (&from == &p) s.given.push_back({to.name, h.volume, boxes});
-    if (&to == &p) s.taken.push_back({from.name, h.volume, from.sector, boxes});
+    const std::string region = h.region.empty() ? std::string() : "../" + h.region;
+    if (&from == &p) s.given.push_back({to.name, h.volume, boxes, region});
+    if (&to == &p) s.taken.push_back({from.name, h.volume, from.sector, boxes, region});
   }
 }
 
@@ -625,6 +626,12 @@ void run_scad(const Config& c, const RunFlags& flags) {
     add_handovers(plan, *p, s);
     write_if_changed(out.scad(p->name), piece_scad(s));
     mk.targets.push_back(p->name);
+    std::vector<std::string> regions;  // the loose parts' files it imports
+    for (const Handover& h : plan.handovers)
+      if (!h.region.empty() &&
+          (plan.pieces.at(h.from).name == p->name || plan.pieces.at(h.to).name == p->name))
+        regions.push_back(h.region);
+    if (!regions.empty()) mk.target_inputs.push_back({p->name, regions});
   }
   mk.shared_inputs = shared_inputs();
   std::vector<std::string> core_notes;
@@ -695,9 +702,14 @@ bool render_targets(const Config& c, const RunFlags& flags) {
     } else {
       j.cost = static_cast<double>(fs::file_size(out.shell(), ec));
     }
-    for (const Handover& h : plan.handovers)  // a piece that takes a loose part imports the shell
-      if (plan.pieces.at(h.to).name == p->name)
+    for (const Handover& h : plan.handovers) {
+      if (plan.pieces.at(h.to).name ==
+          p->name)  // a piece that takes a loose part imports the shell
         j.cost = static_cast<double>(fs::file_size(out.shell(), ec));
+      if (!h.region.empty() &&
+          (plan.pieces.at(h.to).name == p->name || plan.pieces.at(h.from).name == p->name))
+        j.inputs.push_back(out.root / h.region);
+    }
     jobs.push_back(std::move(j));
   }
   for (const auto& t : core_targets(out)) {
@@ -811,6 +823,15 @@ bool run_render(const Config& c, const RunFlags& flags) {
     std::vector<Handover> found = find_handovers(outlines, meshes, kSpeckVolume, &notes, may_give);
     for (const auto& n : notes) say(flags, "render: note: " + n);
     if (found.empty()) return true;
+    for (Handover& h : found)
+      if (!h.region_mesh.triangles.empty()) {
+        // The part's own surface, grown a little: a file the donor and the receiver import.
+        int k = 1;
+        for (const Handover& g : plan.handovers) k += g.from == h.from && !g.region.empty();
+        for (const Handover& g : found) k += &g < &h && g.from == h.from && !g.region.empty();
+        h.region = fmt::format("mesh/loose_{}_{}.stl", plan.pieces[h.from].name, k);
+        write_stl(h.region_mesh, out.root / h.region);
+      }
     for (const Handover& h : found)
       say(flags, fmt::format("render: {} gives a loose part of {:.1f} cm³ to {}, the neighbour it "
                              "touches (pattern.adopt)",

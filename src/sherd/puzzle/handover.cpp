@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "sherd/mesh/measure.h"
+#include "sherd/mesh/raycast.h"
 #include "sherd/mesh/topology.h"
 #include "sherd/puzzle/sector.h"
 
@@ -61,6 +62,37 @@ std::vector<Vec3> dense_samples(const TriMesh& m, double spacing, const Vec3& lo
 }
 
 }  // namespace
+
+std::optional<TriMesh> grown_part(const TriMesh& part, double by) {
+  std::vector<Vec3> normal(part.vertices.size());
+  std::vector<Vec3> face(part.triangles.size());
+  const double sign = signed_volume(part) >= 0 ? 1 : -1;
+  for (std::size_t f = 0; f < part.triangles.size(); ++f) {
+    const auto& t = part.triangles[f];
+    const Vec3 n = cross(part.vertices[t[1]] - part.vertices[t[0]],
+                         part.vertices[t[2]] - part.vertices[t[0]]) *
+                   sign;
+    face[f] = norm(n) > 0 ? normalized(n) : Vec3{};
+    for (int k = 0; k < 3; ++k) {  // weighted by the triangle's angle at the vertex
+      const Vec3 a = part.vertices[t[(k + 1) % 3]] - part.vertices[t[k]],
+                 b = part.vertices[t[(k + 2) % 3]] - part.vertices[t[k]];
+      if (norm(a) > 0 && norm(b) > 0)
+        normal[t[k]] += face[f] * std::acos(std::clamp(dot(a, b) / (norm(a) * norm(b)), -1.0, 1.0));
+    }
+  }
+  for (auto& n : normal) {
+    if (norm(n) <= 0) return std::nullopt;
+    n = normalized(n);
+  }
+  // A face moves out by `by` times the least cosine between its normal and its vertices'.
+  for (std::size_t f = 0; f < part.triangles.size(); ++f)
+    for (int k = 0; k < 3; ++k)
+      if (norm(face[f]) > 0 && dot(face[f], normal[part.triangles[f][k]]) < 0.2)
+        return std::nullopt;
+  TriMesh out = part;
+  for (std::size_t v = 0; v < out.vertices.size(); ++v) out.vertices[v] += normal[v] * by;
+  return out;
+}
 
 SectorGeometry box_geometry(const HandoverBox& box) {
   SectorOptions so;
@@ -267,8 +299,27 @@ std::vector<Handover> find_handovers(const std::vector<std::vector<Vec3>>& outli
           todo.push_back(std::move(sub));
         }
       }
+      if (!placed) {
+        // The part itself, grown a little, holds it when the rest of the piece lies clear.
+        h.boxes.clear();
+        const Bvh part_bvh = build_bvh(part);
+        const Vec3 reach{1, 1, 1};
+        bool clear = true;
+        for (std::size_t k = 0; k < parts.size() && clear; ++k)
+          if (k != l)
+            for (const Vec3& q : dense_samples(parts[k], kRegionSpacing, lo - reach, hi + reach))
+              if (distance_to_surface(part_bvh, q) < kRegionSpacing + 2 * kRegionGrowth) {
+                clear = false;
+                break;
+              }
+        if (std::optional<TriMesh> grown = clear ? grown_part(part, kRegionGrowth) : std::nullopt) {
+          h.region_mesh = std::move(*grown);
+          placed = true;
+        }
+      }
       if (placed) out.push_back(std::move(h));
-      if (!placed) note(what + " cannot be cut from the rest of its piece by boxes: it stays");
+      if (!placed)
+        note(what + " lies too close to the rest of its piece to be cut from it: it stays");
     }
   }
   return out;

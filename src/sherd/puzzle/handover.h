@@ -1,5 +1,6 @@
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,11 @@ struct Handover {
   //! body; the part handed over is the donor's material in their union.
   std::vector<HandoverBox> boxes;
   double volume = 0;  //!< the loose part's volume, mm³ (as rendered)
+  //! When no boxes can hold the part (it lies within a box margin of the rest of its piece,
+  //! beside it as seen from O): an STL of the part itself grown by kRegionGrowth, a path in
+  //! the output folder; the part handed over is the donor's material inside it. Empty: boxes.
+  std::string region;
+  TriMesh region_mesh;  //!< that grown part, for the caller to write to `region` (not in the plan)
 };
 
 //! Longest cap edge of a handover box's triangulation, degrees (its SectorOptions).
@@ -38,13 +44,21 @@ inline constexpr double kHandoverCapEdgeDeg = 15;
 //! that test it against the rest of the piece, mm; the most boxes for one part.
 inline constexpr double kBoxMargin = 0.4, kSampleSpacing = 0.4;
 inline constexpr std::size_t kMaxBoxes = 400;
+//! A region's growth beyond the part, mm, and the spacing of the samples of the rest of the
+//! piece that must lie farther than kRegionSpacing + 2 kRegionGrowth from the part.
+inline constexpr double kRegionGrowth = 0.01, kRegionSpacing = 0.1;
+
+//! `part` (closed, oriented) with every vertex moved `by` mm along its normal, or nothing when
+//! a vertex's normal leans too far from a face around it for the result to hold the part.
+std::optional<TriMesh> grown_part(const TriMesh& part, double by);
 
 //! The handovers that make each rendered piece one part. `outlines[i]` is
 //! piece i's fragment outline (counter-clockwise), `pieces[i]` its rendered
 //! mesh (O = origin; empty: not rendered). Parts under `min_volume` mm³ are
 //! left alone (render drops them). A loose part is given to the piece whose
 //! wall it shares over the largest area; parts that touch no neighbour's wall,
-//! or whose box would hold some of the main body, stay, with a line in `notes`.
+//! stay, with a line in `notes`. A part that boxes cannot cut from the rest of the piece
+//! goes in a region (Handover::region_mesh) when the rest lies clear of the grown part.
 //! Pieces i with may_give[i] false (when given) keep their loose parts silently.
 std::vector<Handover> find_handovers(const std::vector<std::vector<Vec3>>& outlines,
                                      const std::vector<TriMesh>& pieces, double min_volume,

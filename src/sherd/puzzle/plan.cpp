@@ -198,10 +198,12 @@ json plan_to_json(const Plan& plan) {
       for (const auto& v : b.outline) outline.push_back(vec_json(v));
       boxes.push_back({{"outline", outline}, {"r0", b.r0}, {"r1", b.r1}});
     }
-    handovers.push_back({{"from", plan.pieces.at(h.from).name},
-                         {"to", plan.pieces.at(h.to).name},
-                         {"boxes", boxes},
-                         {"volume", h.volume}});
+    json hj = {{"from", plan.pieces.at(h.from).name},
+               {"to", plan.pieces.at(h.to).name},
+               {"boxes", boxes},
+               {"volume", h.volume}};
+    if (!h.region.empty()) hj["region"] = h.region;
+    handovers.push_back(std::move(hj));
   }
   json pieces = json::array();
   for (const auto& p : plan.pieces) {
@@ -286,6 +288,7 @@ Plan plan_from_json(const json& j, const std::string& source) {
         h.boxes.push_back(std::move(b));
       }
       h.volume = hj.value("volume", 0.0);
+      h.region = hj.value("region", std::string());
       plan.handovers.push_back(std::move(h));
     }
     return plan;

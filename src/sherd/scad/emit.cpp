@@ -125,9 +125,12 @@ std::string piece_scad(const PieceScad& p) {
          "// in the donor's sector [dirs, cap, n_outline] (as in its .scad) inside its box\n"
          "// [dirs, cap, n_outline, r0, r1] (its `given`). Such a piece imports the whole shell.\n";
     s += "taken = [";
+    bool first = true;
     for (std::size_t i = 0; i < p.taken.size(); ++i) {
       const TakenPart& t = p.taken[i];
-      s += fmt::format("{}\n  // {:.1f} cm³ from {}", i ? "," : "", t.volume / 1000, t.from);
+      if (!t.region.empty()) continue;
+      s += fmt::format("{}\n  // {:.1f} cm³ from {}", first ? "" : ",", t.volume / 1000, t.from);
+      first = false;
       for (std::size_t b = 0; b < t.boxes.size(); ++b)
         s += fmt::format("{}\n  [{}, {}, {}, {}]", b ? "," : "", sector_lists(t.donor),
                          sector_lists(t.boxes[b]), scad_number(t.boxes[b].r_near),
@@ -135,6 +138,23 @@ std::string piece_scad(const PieceScad& p) {
     }
     s += "\n];\n";
     extra += ", taken = taken";
+    if (std::any_of(p.taken.begin(), p.taken.end(),
+                    [](const TakenPart& t) { return !t.region.empty(); })) {
+      s += "// Loose parts that lie too close to the rest of their piece for a box: the shell in\n"
+           "// the donor's sector [dirs, cap, n_outline] inside the part's own surface, grown\n"
+           "// 0.01 mm (a file the donor imports too).\n";
+      s += "taken_regions = [";
+      first = true;
+      for (const TakenPart& t : p.taken) {
+        if (t.region.empty()) continue;
+        s += fmt::format("{}\n  // {:.1f} cm³ from {}\n  [{}, {}]", first ? "" : ",",
+                         t.volume / 1000, t.from, sector_lists(t.donor),
+                         scad_string_literal(t.region));
+        first = false;
+      }
+      s += "\n];\n";
+      extra += ", taken_regions = taken_regions";
+    }
   }
   if (!extra.empty()) {
     s += "\n";
@@ -157,16 +177,26 @@ std::string piece_scad(const PieceScad& p) {
        "// neighbour they touch (pattern.adopt). Each is the material inside a box, a sector\n"
        "// [dirs, cap, n_outline, r0, r1] like this one's: cut off here, added there.\n";
   s += "given = [";
-  for (std::size_t i = 0; i < p.given.size(); ++i) {
-    const GivenPart& part = p.given[i];
-    s += fmt::format("{}\n  // {:.1f} cm³ to {}", i ? "," : "", part.volume / 1000, part.to);
+  bool first = true;
+  std::string regions;
+  for (const GivenPart& part : p.given) {
+    if (!part.region.empty()) {
+      regions += fmt::format("  import({}); // {:.1f} cm³ to {}\n",
+                             scad_string_literal(part.region), part.volume / 1000, part.to);
+      continue;
+    }
+    s += fmt::format("{}\n  // {:.1f} cm³ to {}", first ? "" : ",", part.volume / 1000, part.to);
+    first = false;
     for (std::size_t b = 0; b < part.boxes.size(); ++b)
       s += fmt::format("{}\n  [{}, {}, {}]", b ? "," : "", sector_lists(part.boxes[b]),
                        scad_number(part.boxes[b].r_near), scad_number(part.boxes[b].r_far));
   }
   s += "\n];\n\n";
+  if (!regions.empty())
+    s += "// Loose parts too close to the rest of this piece for a box: each part's own surface,\n"
+         "// grown 0.01 mm.\n";
   return s + "difference() {\n  " + call +
-         "  for (b = given) sherd_sector(b[0], b[1], b[2], b[3], b[4]);\n}\n";
+         "  for (b = given) sherd_sector(b[0], b[1], b[2], b[3], b[4]);\n" + regions + "}\n";
 }
 
 std::string params_scad(const ParamsScad& p) {

@@ -20,6 +20,7 @@ struct GivenPart {
   std::string to;                     //!< receiving piece, e.g. "piece_07"
   double volume = 0;                  //!< mm³, for the comment
   std::vector<SectorGeometry> boxes;  //!< outline first, then Steiner points; their union
+  std::string region;  //!< instead of boxes: an STL holding the part, as written into the .scad
 };
 
 //! A loose part a piece receives: the donor sector's material inside the box.
@@ -28,6 +29,7 @@ struct TakenPart {
   double volume = 0;                  //!< mm³, for the comment
   SectorGeometry donor;               //!< the donor's sector (as in its piece_NN.scad)
   std::vector<SectorGeometry> boxes;  //!< as the donor's GivenPart
+  std::string region;                 //!< as the donor's GivenPart
 };
 
 //! Everything that goes into one scad/piece_NN.scad.
