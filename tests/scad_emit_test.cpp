@@ -10,6 +10,7 @@
 
 #include "sherd/base/checksum.h"
 #include "sherd/base/errors.h"
+#include "sherd/mesh/measure.h"
 #include "sherd/mesh/read_mesh.h"
 #include "sherd/mesh/topology.h"
 #include "sherd/puzzle/cap_triangulation.h"
@@ -387,7 +388,7 @@ void add_box(TriMesh& m, Vec3 lo, Vec3 hi) {
 // Two octant pieces of a shell made of a block (in octant A) and a bar across
 // the wall x = 0 to octant B: A's half of the bar is loose, handed to B. The
 // rendered pieces are one part each and their volumes are the block and the bar.
-void render_handover_and_check(const std::string& engine) {
+void render_handover_and_check(const std::string& engine, bool region = false) {
   TempDir dir("handover");
   const fs::path d = dir.path;
   for (const char* sub : {"scad", "mesh", "stl"}) fs::create_directories(d / sub);
@@ -419,9 +420,20 @@ void render_handover_and_check(const std::string& engine) {
     p.shell_path = "../mesh/shell.stl";
   }
   std::vector<SectorGeometry> box;
-  for (const auto& b : h[0].boxes) box.push_back(box_geometry(b));
-  pieces[0].given.push_back({"piece_02", h[0].volume, box, {}});
-  pieces[1].taken.push_back({"piece_01", h[0].volume, pieces[0].sector, box, {}});
+  std::string file;
+  if (region) {
+    // The part's own surface, grown, instead of the boxes.
+    TriMesh part;
+    for (TriMesh& m : split_components(rendered[0]))
+      if (std::abs(signed_volume(m) - 144) < 1e-6) part = std::move(m);
+    ASSERT_FALSE(part.triangles.empty());
+    write_stl(grown_part(part, kRegionGrowth).value(), d / "mesh" / "loose.stl");
+    file = "../mesh/loose.stl";
+  } else {
+    for (const auto& b : h[0].boxes) box.push_back(box_geometry(b));
+  }
+  pieces[0].given.push_back({"piece_02", h[0].volume, box, file});
+  pieces[1].taken.push_back({"piece_01", h[0].volume, pieces[0].sector, box, file});
   ParamsScad params{"../mesh/shell.stl", 0.5, 30, 0, "", std::nullopt, {}};
   write_text_atomic(d / "scad" / "puzzle.scad", puzzle_library_scad());
   write_text_atomic(d / "scad" / "params.scad", params_scad(params));
@@ -475,6 +487,13 @@ TEST(ScadRender, AHandedOverPartLeavesItsDonorAndJoinsItsNeighbourWithManifoldWa
   const std::string engine = wasm_engine(missing);
   if (engine.empty()) GTEST_SKIP() << missing;
   render_handover_and_check(engine);
+}
+
+TEST(ScadRender, APartHandedOverInItsOwnGrownSurfaceLeavesItsDonorAndJoinsItsNeighbour) {
+  std::string missing;
+  const std::string engine = wasm_engine(missing);
+  if (engine.empty()) GTEST_SKIP() << missing;
+  render_handover_and_check(engine, true);
 }
 
 }  // namespace
