@@ -1,4 +1,5 @@
 // `sherd verify`: checks every STL and writes manifest.json.
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -291,6 +292,29 @@ bool run_verify(const Config& c, const RunFlags& flags) {
   for (const auto& problem : check.core_hole_problems) {
     say(flags, "verify: core hole: " + problem);
     manifest["ok"] = false;
+  }
+  // An STL in stl/ that is no part of this plan (one an earlier plan with more pieces left,
+  // or a copy) would be printed with the rest: a problem, whatever it holds.
+  {
+    std::vector<std::string> known = core_targets(out);
+    for (const auto& p : plan.pieces) known.push_back(p.name);
+    json unlisted = json::array();
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(out.stl_dir(), ec)) {
+      const fs::path& f = e.path();
+      if (!e.is_regular_file() || f.extension() != ".stl" ||
+          std::find(known.begin(), known.end(), f.stem().string()) != known.end())
+        continue;
+      unlisted.push_back((fs::path("stl") / f.filename()).string());
+    }
+    std::sort(unlisted.begin(), unlisted.end());
+    for (const auto& f : unlisted) {
+      say(flags, fmt::format("verify: {} is no part of this plan (left by an earlier one?): run "
+                             "`sherd render`, which removes it, or delete it",
+                             f.get<std::string>()));
+      manifest["ok"] = false;
+    }
+    if (!unlisted.empty()) manifest["unlisted_stls"] = unlisted;
   }
   write_assembly_sheet(c, out, plan);
   manifest["puzzle"] = c.name();
