@@ -194,9 +194,15 @@ Pattern run_search(const Config& c, const RunFlags& flags) {
     std::string fix =
         fits > 0 ? fmt::format("{} pieces pass: use --pieces {}", fits, fits)
         : locked
-            ? "no count of pieces passes: the best patterns of every count have a piece that wraps "
-              "around part of the core and could not be pulled off it (a figure with limbs or "
-              "deep folds; a sector puzzle needs a shape O sees nearly whole)"
+            ? fmt::format(
+                  "no count of pieces passes: the best patterns have a piece that wraps around "
+                  "part of the core and could not be pulled off it, which fewer pieces do not fix "
+                  "(a figure with limbs or deep folds); {}",
+                  c.at("core.star_shaped").get<bool>()
+                      ? fmt::format("try a core.max_slope below {:g} degrees (a smaller core that "
+                                    "pieces slide off)",
+                                    c.at("core.max_slope").get<double>())
+                      : std::string("try core.star_shaped = true (a core cut to what O sees)"))
         : commonest.find("separate parts") != std::string::npos ||
                 commonest.find("loose chip") != std::string::npos
             ? "no count of pieces passes: sectors from one centre O cut this shape's limbs into "
