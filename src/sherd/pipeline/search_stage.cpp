@@ -195,11 +195,10 @@ Pattern run_search(const Config& c, const RunFlags& flags) {
         fits > 0 ? fmt::format("{} pieces pass: use --pieces {}", fits, fits)
         : locked
             ? fmt::format(
-                  "no count of pieces passes: the best patterns have a piece that wraps around "
-                  "part of the core and could not be pulled off it, which fewer pieces do not fix "
-                  "(a figure with limbs or deep folds); {}",
+                  "no count of pieces passes: a piece wraps around part of the core and cannot be "
+                  "pulled off it, which fewer pieces do not fix; {}",
                   c.at("core.star_shaped").get<bool>()
-                      ? fmt::format("try a core.max_slope below {:g} degrees (a smaller core that "
+                      ? fmt::format("try core.max_slope below {:g} degrees (a smaller core that "
                                     "pieces slide off)",
                                     c.at("core.max_slope").get<double>())
                       : std::string("try core.star_shaped = true (a core cut to what O sees)"))
