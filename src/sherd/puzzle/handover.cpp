@@ -312,14 +312,18 @@ std::vector<Handover> find_handovers(const std::vector<std::vector<Vec3>>& outli
                 clear = false;
                 break;
               }
-        if (std::optional<TriMesh> grown = clear ? grown_part(part, kRegionGrowth) : std::nullopt) {
+        std::optional<TriMesh> grown = clear ? grown_part(part, kRegionGrowth) : std::nullopt;
+        if (grown) {
           h.region_mesh = std::move(*grown);
           placed = true;
+        } else {
+          note(what +
+               (clear ? " has edges too sharp to grow its surface, and no box cuts it from the "
+                        "rest of its piece: it stays"
+                      : " lies too close to the rest of its piece to be cut from it: it stays"));
         }
       }
       if (placed) out.push_back(std::move(h));
-      if (!placed)
-        note(what + " lies too close to the rest of its piece to be cut from it: it stays");
     }
   }
   return out;
