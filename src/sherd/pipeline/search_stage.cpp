@@ -64,17 +64,43 @@ std::string commonest_reason(const SearchResult& r) {
   return best;
 }
 
+// Whether every candidate that passed the estimate and was checked exactly has a
+// piece that cannot be pulled off the core. Fewer pieces do not fix that: the
+// piece that wraps part of the core becomes part of a larger piece that wraps
+// it as well, so the search stops there.
+bool all_locked(const SearchResult& r) {
+  return !r.verify_notes.empty() &&
+         std::all_of(r.verify_notes.begin(), r.verify_notes.end(), [](const std::string& note) {
+           return note.find("cannot be pulled off") != std::string::npos;
+         });
+}
+
 // The largest number of pieces below `pieces` for which a short search finds a
-// passing pattern, or 0: what to suggest when none at `pieces` passes.
-// *locked is set when a count's best candidates failed only because a piece
-// cannot be pulled off the core; *fewest gets the smallest count tried and the
-// commonest reason its candidates failed.
-int most_pieces_that_pass(const Config& c, const TriMesh& shell, const Bvh& bvh, SearchOptions opt,
-                          int pieces, bool* locked, std::pair<int, std::string>* fewest) {
+// passing pattern, or 0: what to suggest when none at `pieces` passes (`first`:
+// the search at `pieces`).
+// *locked is set when a count's best candidates failed because a piece cannot
+// be pulled off the core; when all of them did, fewer pieces are not tried.
+// *fewest gets the smallest count tried and the commonest reason its candidates
+// failed (unchanged when none was tried).
+int most_pieces_that_pass(const Config& c, const RunFlags& flags, const TriMesh& shell,
+                          const Bvh& bvh, SearchOptions opt, int pieces, const SearchResult& first,
+                          bool* locked, std::pair<int, std::string>* fewest) {
   opt.candidates = std::min(opt.candidates, 60);
   opt.verify = 2;
   const int step = std::max(1, pieces / 8);
-  for (int n = pieces - 1; n >= 2; n -= step) {
+  // The counts whose pieces are too small for min_size_across even at twice the size's
+  // scaling are skipped: a piece's size goes as 1 / sqrt(count), so at count m the best
+  // narrowest piece seen at count n would be about narrowest sqrt(n / m).
+  auto largest_fitting = [&](const SearchResult& r, int n) {
+    double narrowest = 0;
+    for (const auto& cand : r.candidates)
+      narrowest = std::max(narrowest, cand.metrics.min_size_across);
+    const double need = opt.metrics.min_size_across;
+    if (need <= 0 || narrowest >= need) return n;
+    return static_cast<int>(std::floor(2 * n * (narrowest / need) * (narrowest / need)));
+  };
+  int next = std::min(pieces - 1, largest_fitting(first, pieces));
+  for (int n = next; n >= 2; n = std::min(n - step, next)) {
     cancel::throw_if_cancelled("search");
     PatternFactory factory = [&c, n](std::uint64_t seed) {
       Config copy = c;
@@ -84,10 +110,19 @@ int most_pieces_that_pass(const Config& c, const TriMesh& shell, const Bvh& bvh,
       return make_pattern(copy);
     };
     SearchResult r = search_patterns(factory, shell, bvh, opt);
+    int estimated = 0, locks = 0;
+    for (const auto& cand : r.candidates) estimated += cand.metrics.pass;
+    for (const auto& note : r.verify_notes)
+      if (note.find("cannot be pulled off") != std::string::npos) ++locks;
+    stage::say(flags, fmt::format("search: {} pieces: {} of {} candidates pass the estimate, {} of "
+                                  "{} checked exactly lock onto the core{}",
+                                  n, estimated, r.candidates.size(), locks, r.verify_notes.size(),
+                                  r.chosen >= 0 ? "; one passes" : ""));
     if (r.chosen >= 0) return n;
     *fewest = {n, commonest_reason(r)};
-    for (const auto& note : r.verify_notes)
-      if (note.find("cannot be pulled off") != std::string::npos) *locked = true;
+    if (locks > 0) *locked = true;
+    if (all_locked(r)) break;
+    next = largest_fitting(r, n);
   }
   return 0;
 }
@@ -202,7 +237,9 @@ Pattern run_search(const Config& c, const RunFlags& flags) {
     for (const auto& note : r.verify_notes)
       if (note.find("cannot be pulled off") != std::string::npos) locked = true;
     std::pair<int, std::string> fewest{0, ""};
-    const int fits = most_pieces_that_pass(c, shell, bvh, opt, pieces, &locked, &fewest);
+    const int fits = all_locked(r) ? 0
+                                   : most_pieces_that_pass(c, flags, shell, bvh, opt, pieces, r,
+                                                           &locked, &fewest);
     if (c.at("search.fewer_pieces").get<bool>() && fits >= std::min(pieces, 3)) {
       say(fmt::format(
           "search: warning: no pattern of {} pieces passes; {} pieces do, so the puzzle has {} "
@@ -217,9 +254,14 @@ Pattern run_search(const Config& c, const RunFlags& flags) {
     std::string fix =
         fits > 0 ? fmt::format("{} pieces pass: use --pieces {}", fits, fits)
         : locked
-            ? "no count of pieces passes: the best patterns of every count have a piece that wraps "
-              "around part of the core and could not be pulled off it (a figure with limbs or "
-              "deep folds; a sector puzzle needs a shape O sees nearly whole)"
+            ? fmt::format(
+                  "no count of pieces passes: a piece wraps around part of the core and cannot be "
+                  "pulled off it, which fewer pieces do not fix; {}",
+                  c.at("core.star_shaped").get<bool>()
+                      ? fmt::format("try core.max_slope below {:g} degrees (a smaller core that "
+                                    "pieces slide off)",
+                                    c.at("core.max_slope").get<double>())
+                      : std::string("try core.star_shaped = true (a core cut to what O sees)"))
         : commonest.find("separate parts") != std::string::npos ||
                 commonest.find("loose chip") != std::string::npos
             ? "no count of pieces passes: sectors from one centre O cut this shape's limbs into "
