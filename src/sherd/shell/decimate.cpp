@@ -101,23 +101,38 @@ class Collapser {
   void run() {
     constexpr double kLevels[] = {1e-4, 1e-3, 1e-2, 0.05, 0.2, 0.5, 1, 4, 1e300};
     std::vector<std::pair<double, std::uint32_t>> options;
+    // What the last look at a vertex found, while nothing near it has changed since
+    // (dirty()): every option up to that level failed, and there were that many (at
+    // most 3 tried). Looking again would find the same, so it is skipped; a higher
+    // level tries only its new options (the old ones sort first and fail again).
+    constexpr double kUnseen = -1;
+    std::vector<double> failed_level(pos_.size(), kUnseen);
+    std::vector<std::uint8_t> failed_options(pos_.size(), 0);
+    dirty_ = &failed_level;
     for (double level : kLevels)
       for (int sweep = 0; sweep < 4; ++sweep) {
         std::size_t collapsed = 0;
         for (std::uint32_t u = 0; u < pos_.size(); ++u) {
-          if (around_[u].empty()) continue;
+          if (around_[u].empty() || failed_level[u] == level) continue;
           options.clear();
           for (std::uint32_t w : ring(u))
             if (const double c = cost(u, w); c <= level * max_error2_) options.push_back({c, w});
           std::sort(options.begin(), options.end());
-          for (std::size_t k = 0; k < std::min<std::size_t>(options.size(), 3); ++k)
-            if (try_collapse(u, options[k].second)) {
-              ++collapsed;
-              break;
-            }
+          const std::size_t tries = std::min<std::size_t>(options.size(), 3);
+          const std::size_t first = failed_level[u] == kUnseen ? 0 : failed_options[u];
+          bool done = false;
+          for (std::size_t k = first; k < tries && !done; ++k)
+            done = try_collapse(u, options[k].second);
+          if (done) {
+            ++collapsed;
+          } else {
+            failed_level[u] = level;
+            failed_options[u] = static_cast<std::uint8_t>(tries);
+          }
         }
         if (collapsed * 200 < pos_.size()) break;  // this level is about done
       }
+    dirty_ = nullptr;
   }
 
   TriMesh result() const {
@@ -149,13 +164,14 @@ class Collapser {
   }
 
   // The vertices sharing a triangle with v.
-  std::vector<std::uint32_t> ring(std::uint32_t v) {
+  // The vector is reused: it holds until the next call.
+  const std::vector<std::uint32_t>& ring(std::uint32_t v) {
     ++generation_;
-    std::vector<std::uint32_t> out;
+    ring_.clear();
     for (std::uint32_t t : around_[v])
       for (std::uint32_t w : tri_[t])
-        if (w != v && mark_[w] != generation_) mark_[w] = generation_, out.push_back(w);
-    return out;
+        if (w != v && mark_[w] != generation_) mark_[w] = generation_, ring_.push_back(w);
+    return ring_;
   }
 
   static bool has(const std::array<std::uint32_t, 3>& f, std::uint32_t v) {
@@ -168,7 +184,7 @@ class Collapser {
     for (std::uint32_t t : around_[u]) sides += has(tri_[t], v);
     if (sides != 2) return false;
     // Link condition: u and v share only the two vertices across the edge.
-    const std::vector<std::uint32_t> ring_u = ring(u);  // marks ring(u) with generation_
+    const std::size_t ring_u = ring(u).size();  // marks ring(u) with generation_
     const std::uint32_t marked = generation_;
     int shared = 0;
     for (std::uint32_t t : around_[v])
@@ -176,7 +192,7 @@ class Collapser {
         if (w != u && w != v && mark_[w] == marked) mark_[w] = marked - 1, ++shared;
     ++generation_;  // ring marks are stale from here on
     // A tetrahedron (both ends of valence 3) would fold onto one double triangle.
-    if (shared != 2 || (ring_u.size() == 3 && around_[v].size() == 3)) return false;
+    if (shared != 2 || (ring_u == 3 && around_[v].size() == 3)) return false;
 
     // Shape of the triangles that move their corner u to v.
     fan_.clear();
@@ -231,6 +247,17 @@ class Collapser {
         std::swap(c.front(), c.back()), farthest_[t] = m.distance2;
     }
     quadric_[v] += quadric_[u];
+    // What a collapse of a vertex reads changed within two rings of v: its
+    // triangles, the link of its neighbours, the quadric of v.
+    if (dirty_) {
+      const std::vector<std::uint32_t> near = ring(v);
+      (*dirty_)[v] = -1;
+      for (std::uint32_t w : near) {
+        (*dirty_)[w] = -1;
+        for (std::uint32_t t : around_[w])
+          for (std::uint32_t x : tri_[t]) (*dirty_)[x] = -1;
+      }
+    }
     return true;
   }
 
@@ -242,9 +269,10 @@ class Collapser {
     std::size_t slot = fan_.size();
     const Vec3& q = sample_[w];
     for (std::size_t i = 0; i < fan_.size(); ++i) {
+      if (dot(fan_[i].normal, sample_normal_[w]) < kMinCover) continue;
       const auto& p = fan_[i].corners;
       const double d = squared_norm(closest_on_triangle(q, p[0], p[1], p[2]) - q);
-      if (d <= best && dot(fan_[i].normal, sample_normal_[w]) >= kMinCover) best = d, slot = i;
+      if (d <= best) best = d, slot = i;
     }
     if (slot == fan_.size()) return false;
     moved_.push_back({w, slot, best});
@@ -263,6 +291,8 @@ class Collapser {
   // (index = vertex) and its triangles' centroids, with their unit normals.
   std::vector<Vec3> sample_, sample_normal_;
   std::vector<std::uint32_t> mark_;
+  std::vector<std::uint32_t> ring_;
+  std::vector<double>* dirty_ = nullptr;  // run()'s failed levels, reset near each collapse
   std::uint32_t generation_ = 0;
   double max_error2_;
   struct FanTriangle {
