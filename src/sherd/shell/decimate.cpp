@@ -19,6 +19,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "sherd/mesh/raycast.h"
@@ -102,24 +103,36 @@ class Collapser {
     constexpr double kLevels[] = {1e-4, 1e-3, 1e-2, 0.05, 0.2, 0.5, 1, 4, 1e300};
     std::vector<std::pair<double, std::uint32_t>> options;
     // What the last look at a vertex found, while nothing near it has changed since
-    // (dirty()): every option up to that level failed, and there were that many (at
-    // most 3 tried). Looking again would find the same, so it is skipped; a higher
-    // level tries only its new options (the old ones sort first and fail again).
+    // (a collapse nearby resets it): every option up to that level failed, there were
+    // that many (at most 3 tried), and the cheapest option above it costs this much.
+    // A look at a level with no new option, or after 3 failures (the old options sort
+    // first and fail again), would find the same and is skipped; otherwise only the
+    // new options are tried.
     constexpr double kUnseen = -1;
     std::vector<double> failed_level(pos_.size(), kUnseen);
     std::vector<std::uint8_t> failed_options(pos_.size(), 0);
+    std::vector<double> failed_next(pos_.size(), 0);
     dirty_ = &failed_level;
     for (double level : kLevels)
       for (int sweep = 0; sweep < 4; ++sweep) {
         std::size_t collapsed = 0;
+        const double bound = level * max_error2_;
         for (std::uint32_t u = 0; u < pos_.size(); ++u) {
-          if (around_[u].empty() || failed_level[u] == level) continue;
+          if (around_[u].empty()) continue;
+          const bool seen = failed_level[u] != kUnseen;
+          if (seen && (failed_options[u] == 3 || failed_next[u] > bound)) continue;
           options.clear();
-          for (std::uint32_t w : ring(u))
-            if (const double c = cost(u, w); c <= level * max_error2_) options.push_back({c, w});
+          double next = std::numeric_limits<double>::infinity();
+          for (std::uint32_t w : ring(u)) {
+            const double c = cost(u, w);
+            if (c <= bound)
+              options.push_back({c, w});
+            else
+              next = std::min(next, c);
+          }
           std::sort(options.begin(), options.end());
           const std::size_t tries = std::min<std::size_t>(options.size(), 3);
-          const std::size_t first = failed_level[u] == kUnseen ? 0 : failed_options[u];
+          const std::size_t first = seen ? failed_options[u] : 0;
           bool done = false;
           for (std::size_t k = first; k < tries && !done; ++k)
             done = try_collapse(u, options[k].second);
@@ -128,6 +141,7 @@ class Collapser {
           } else {
             failed_level[u] = level;
             failed_options[u] = static_cast<std::uint8_t>(tries);
+            failed_next[u] = next;
           }
         }
         if (collapsed * 200 < pos_.size()) break;  // this level is about done
