@@ -179,8 +179,8 @@ std::string core_section_scad(int k, const ShellScadPaths& paths, const CoreLayo
     z_hi = above.z;
   }
   what +=
-      " (the core's magnet holes, fused pieces and guide-line grooves: those that reach this "
-      "section)";
+      ", with those of the core's magnet holes, fused pieces and guide-line grooves that "
+      "reach it";
   return header(paths, what.c_str()) + "sherd_core_section(" + scad_string_literal(paths.core) +
          ", k = " + std::to_string(k) + ", K = " + std::to_string(opt.sections) + ", " +
          core_arguments(paths, layout, section_cuts(cuts, k, opt.sections, z_lo, z_hi), opt) +
