@@ -937,6 +937,12 @@ bool build_stages(const Config& config, RunFlags& flags, WorkerPool& workers,
     run_plan(c, flags);
     run_scad(c, flags);
     bool rendered = run_render(c, flags);
+    // After the third, a pattern whose loose parts went to neighbours gets two more tries
+    // without adoption.
+    const bool unadopt = searched && rendered && attempt == 2 && last_attempt == 2 &&
+                         c.at("pattern.adopt").get<bool>() &&
+                         !read_plan(Layout(c.output())).handovers.empty();
+    if (unadopt) last_attempt = 4;
     const bool last = !searched || !rendered || attempt == last_attempt;
     if (last) workers.stop();             // their memory, before verify
     cancel::throw_if_cancelled("build");  // no verify after a stop
@@ -959,14 +965,12 @@ bool build_stages(const Config& config, RunFlags& flags, WorkerPool& workers,
                            "the next candidate",
                            flags.rejected_candidates.back().first,
                            flags.rejected_candidates.back().second));
-    if (attempt == 2 && c.at("pattern.adopt").get<bool>() &&
-        read_plan(Layout(c.output())).handovers.size() > 0) {
+    if (unadopt) {
       say(flags,
           "build: 3 patterns whose loose parts went to their neighbours failed verify; searching "
           "for one whose pieces are each one part as cut (pattern.adopt = false)");
       c.values["pattern"]["adopt"] = false;
       flags.settled_pieces = 0;
-      last_attempt = 4;
       // The output's configuration records it, so that a re-run makes the same puzzle.
       const fs::path resolved = Layout(c.output()).config();
       if (fs::exists(resolved)) {
