@@ -200,6 +200,9 @@ TEST(Handover, APartWrappedCloseAroundTheBodyGoesInsideItsOwnGrownSurface) {
   // The body's faces 0.3 mm from the part's three sides.
   for (const Vec3& p : {Vec3{60, -30, 0}, Vec3{80, -30, 0}, Vec3{70, -25, 0}, Vec3{70, -40, 0}})
     EXPECT_FALSE(is_inside(region, world(p)));
+  // A magnet on the part's face nearest O goes with it; one on the body's stays.
+  EXPECT_TRUE(hands_over_magnet(h[0], magnet_at({56.7, -20, 0})));
+  EXPECT_FALSE(hands_over_magnet(h[0], magnet_at({60, -50, 0})));
 }
 
 TEST(Handover, APartTooCloseToTheBodyToCutStaysWithANote) {

@@ -125,6 +125,12 @@ bool hands_over_magnet(const Handover& h, const Magnet& m) {
       const double r = norm(p);
       if (r >= b.r0 && r <= b.r1 && in_convex_cone(b.outline, p)) return true;
     }
+  // A part in its own grown surface: the disc's points 0.5 mm into the material.
+  if (!h.region_mesh.triangles.empty()) {
+    const Bvh region = build_bvh(h.region_mesh);
+    for (const Vec3& p : disc)
+      if (is_inside(region, p + 0.5 * axis)) return true;
+  }
   return false;
 }
 

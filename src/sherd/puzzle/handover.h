@@ -73,7 +73,8 @@ SectorGeometry box_geometry(const HandoverBox& box);
 bool in_convex_cone(const std::vector<Vec3>& outline, const Vec3& d);
 
 //! Whether magnet m's hole opens into the part h hands over: its centre on the
-//! inner face, or a point of its rim there, lies in one of h's boxes. Such a
+//! inner face, or a point of its rim there, lies in one of h's boxes (or, for a
+//! part in its own surface, h.region_mesh, 0.5 mm into the material). Such a
 //! magnet would leave with the part (or be cut in two by its box).
 bool hands_over_magnet(const Handover& h, const Magnet& m);
 
