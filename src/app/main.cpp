@@ -48,7 +48,7 @@ void add_stage_options(CLI::App* cmd, StageOptions& o) {
   cmd->add_option("--up", o.up, "Up axis of the input: x, y or z (mesh.up)");
   cmd->add_option("--centre", o.centre, "auto, interior, or x,y,z (mesh.centre)");
   cmd->add_option("--kerf", o.kerf, "Gap between pieces in mm (sector.kerf)");
-  cmd->add_option("--engine", o.engine, "auto, manifold or cgal (render.engine)");
+  cmd->add_option("--engine", o.engine, "auto, manifold, wasm or cgal (render.engine)");
   cmd->add_option("--openscad", o.openscad, "Path of the openscad executable (render.openscad)");
   cmd->add_option("-j,--jobs", o.jobs, "Parallel render jobs, 0 = cores (render.jobs)");
   cmd->add_option("--timeout", o.timeout, "Time-out per render job in s (render.timeout)");

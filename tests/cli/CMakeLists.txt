@@ -28,6 +28,10 @@ sherd_cli_error(bad-set "--set pattern: expected KEY=VALUE" ${SHERD} build ${CLI
 sherd_cli_error(no-vdb-module "cannot load sherd's OpenVDB module .*/nonexistent/libsherd_vdb.so.*SHERD_VDB_MODULE"
                 env SHERD_VDB_MODULE=/nonexistent/libsherd_vdb.so ${SHERD} prepare ${CLI}/data/open.json --set shell.mode=solidify -o ${CMAKE_CURRENT_BINARY_DIR}/out-vdb)
 sherd_cli_error(no-engine "no OpenSCAD engine found: .*bootstrap" env PATH=/nonexistent ${SHERD} render ${CLI}/data/cube.json)
+# Which engine renders and why, in one line, for a copied binary, a checkout without
+# `npm ci`, an installed prefix and SHERD_ROOT; CGAL only with a warning and the fix.
+add_test(NAME cli.engine-choice-is-told
+         COMMAND bash ${CLI}/engine_choice.sh ${SHERD} $<TARGET_FILE:sherd_vdb> ${CMAKE_SOURCE_DIR})
 
 # End-to-end: a real 8-piece puzzle of a low-resolution urn with the default
 # engine, and a 4-piece one of a tiny urn with the CGAL engine, checked on the STLs.

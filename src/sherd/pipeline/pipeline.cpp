@@ -648,8 +648,9 @@ void run_scad(const Config& c, const RunFlags& flags) {
   }
   fs::path sherd_root;
   try {
-    mk.engine_command =
-        portable_make_command(configured_engine(c), mk.engine_in_sherd_root, sherd_root);
+    mk.engine_command = portable_make_command(
+        configured_engine(c, [&](const std::string& line) { say(flags, line); }),
+        mk.engine_in_sherd_root, sherd_root);
   } catch (const EngineError& e) {
     mk.engine_command = "openscad";  // the Makefile still works once one is installed
     say(flags, fmt::format("scad: warning: {}", e.what()));
@@ -670,10 +671,9 @@ namespace {
 // Renders every piece and core target once (the pieces' loose parts as they are).
 bool render_targets(const Config& c, const RunFlags& flags) {
   cancel::throw_if_cancelled("render");
-  Engine engine = configured_engine(c);
+  Engine engine = configured_engine(c, [&](const std::string& line) { say(flags, line); });
   Layout out(c.output());
   Plan plan = read_plan(out);
-  say(flags, fmt::format("render: engine {}", engine.name()));
   std::vector<RenderJob> jobs;
   for (const PlannedPiece* p : cut_pieces(plan)) {
     RenderJob j;
@@ -761,7 +761,11 @@ bool render_targets(const Config& c, const RunFlags& flags) {
     say(flags,
         fmt::format("render: dropped {} needle triangles and {} specks under {} mm³ from the STLs",
                     needles, specks, kSpeckVolume));
-  json log = {{"engine", engine.name()}, {"wall_seconds", wall}, {"jobs", json::array()}};
+  json log = {{"engine", engine.name()},
+              {"engine_source", engine.source},
+              {"wall_seconds", wall},
+              {"jobs", json::array()}};
+  if (!engine.fallback.empty()) log["engine_fallback"] = engine.fallback;
   // Keep the figures of pieces rendered by an earlier run when this one found them up to date.
   json previous =
       fs::exists(out.render_log()) ? read_json(out.render_log(), "render") : json::object();

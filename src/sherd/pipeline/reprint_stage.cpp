@@ -48,7 +48,8 @@ bool run_reprint(const Config& c, const std::string& piece_arg, const RunFlags& 
   // The engine that made the original, and the one at hand.
   const std::string recorded =
       entry->contains("render") ? (*entry)["render"].value("engine", "") : "";
-  const std::string now = configured_engine(c).name();
+  const std::string now =
+      configured_engine(c, [&](const std::string& line) { say(flags, line); }).name();
   if (!recorded.empty() && recorded != now)
     say(flags,
         fmt::format("reprint: {} was rendered by {}; this machine has {}: the STL may differ "

@@ -7,6 +7,7 @@
 #include <map>
 #include <mutex>
 #include <numbers>
+#include <set>
 #include <thread>
 
 #include "sherd/base/cancel.h"
@@ -39,7 +40,7 @@ EngineRequest engine_request(const Config& c) {
   return req;
 }
 
-Engine configured_engine(const Config& c) {
+Engine configured_engine(const Config& c, const std::function<void(const std::string&)>& say) {
   EngineRequest req = engine_request(c);
   // Finding an engine starts programs (openscad --help, node): once per run is enough.
   // Thread-safe: `sherd build` looks for it on a thread of its own while the
@@ -50,6 +51,8 @@ Engine configured_engine(const Config& c) {
   auto key = std::make_pair(req.engine, req.openscad_path);
   auto it = found.find(key);
   if (it == found.end()) it = found.emplace(key, find_engine(req)).first;
+  static std::set<std::pair<std::string, std::string>> told;
+  if (say && told.insert(key).second) say("engine: " + it->second.summary());
   return it->second;
 }
 
@@ -326,7 +329,7 @@ Solidified solidify(const Config& c, const TriMesh& scan, const Layout& out,
   ro.force = flags.force;
   ro.on_line = flags.report;
   ro.pool = flags.workers;
-  Engine engine = configured_engine(c);
+  Engine engine = configured_engine(c, say);
   auto results = render_jobs(engine, {job}, ro);
   stage::throw_if_interrupted(results, "prepare");
   if (!all_ok(results))

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -42,10 +43,13 @@ struct Plan;
 std::vector<std::string> write_core_scad(const Config& config, const Layout& out, const Plan& plan,
                                          std::vector<std::string>* notes = nullptr);
 
-//! The engine the configuration asks for (render.engine, render.openscad).
+//! The engine the configuration asks for (render.engine, render.openscad). The first
+//! call given `say` in a run tells it, in one line, which engine and why (or, when it
+//! falls back to a slower one, what is missing and the fix).
 struct Engine;
 struct EngineRequest;
-Engine configured_engine(const Config& config);
+Engine configured_engine(const Config& config,
+                         const std::function<void(const std::string&)>& say = {});
 //! What render.engine and render.openscad ask for.
 EngineRequest engine_request(const Config& config);
 
