@@ -12,6 +12,7 @@
 #include "sherd/batch/collection.h"
 #include "sherd/batch/index.h"
 #include "sherd/batch/run_puzzle.h"
+#include "temp_dir.h"
 
 namespace sherd {
 namespace {
@@ -31,15 +32,11 @@ const char* kTriangle =
 class BatchCollection : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("sherd-batch-test-" + std::to_string(::getpid()) + "-" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
+    dir_ = test::fresh_dir("batch");
     write(dir_ / "amphora.stl", kTriangle);
     write(dir_ / "bust.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
     write(dir_ / "notes.txt", "not a scan");
   }
-  void TearDown() override { fs::remove_all(dir_); }
   void spec(const json& j) { write(dir_ / "collection.json", j.dump()); }
   std::string error_of(const json& j) {
     spec(j);
@@ -200,8 +197,7 @@ TEST_F(BatchCollection, IndexHasStatusesGatesChecksumsAndLinks) {
 TEST(BatchFailureReason, TheBuildsOwnErrorLineElseTheManifestsFirstProblem) {
   EXPECT_EQ(failure_reason(2, "prepare: read x\nsherd: error: x.stl: holds points\n", ""),
             "x.stl: holds points");
-  const fs::path m =
-      fs::temp_directory_path() / ("sherd-batch-reason-" + std::to_string(::getpid()) + ".json");
+  const fs::path m = test::fresh_dir("batch-reason") / "manifest.json";
   std::ofstream(m) << json(
                           {{"pieces",
                             {{{"name", "piece_01"}, {"ok", true}},

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "sherd/base/rng.h"
+#include "temp_dir.h"
 
 namespace sherd {
 namespace {
@@ -31,8 +32,8 @@ std::string system_cksum(const fs::path& file) {
 // sherd must print the same for files of every length (the length goes into the CRC in as
 // many bytes as it needs).
 TEST(PosixCksum, MatchesTheCksumProgram) {
-  const fs::path dir = fs::temp_directory_path() / "sherd_cksum_test";
-  fs::create_directories(dir);
+  const test::TempDir tmp("cksum");
+  const fs::path dir = tmp.path();
   Rng rng(7);
   for (std::size_t size : {0, 1, 255, 256, 70000, 200003}) {
     const fs::path file = dir / fmt::format("f{}", size);
@@ -45,7 +46,6 @@ TEST(PosixCksum, MatchesTheCksumProgram) {
     EXPECT_EQ(posix_cksum(file), expected) << size << " bytes";
   }
   EXPECT_EQ(posix_cksum(dir / "missing"), "");
-  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include "sherd/mesh/read_mesh.h"
 #include "sherd/mesh/topology.h"
 #include "sherd/mesh/urn.h"
+#include "temp_dir.h"
 
 namespace sherd {
 namespace {
@@ -169,8 +170,8 @@ TEST(WriteChunks, FilesReadBackClosed) {
   std::vector<ChunkRequest> req;
   for (size_t i = 0; i < p.fragments.size(); ++i)
     req.push_back({"piece_" + std::to_string(i), p.fragments[i].outline});
-  auto dir = std::filesystem::temp_directory_path() / "sherd_chunks_test";
-  std::filesystem::remove_all(dir);
+  const test::TempDir tmp("chunks");
+  const auto dir = tmp / "chunks";
   auto results = write_chunks(urn(), req, dir);
   ASSERT_EQ(results.size(), req.size());
   for (const auto& r : results) {
@@ -180,7 +181,6 @@ TEST(WriteChunks, FilesReadBackClosed) {
     EXPECT_LE(m.triangles.size(), r.triangles);  // the reader drops zero-area cap triangles
     EXPECT_GT(m.triangles.size(), r.triangles * 9 / 10);
   }
-  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -21,6 +21,7 @@
 #include "sherd/scad/shell_scad.h"
 #include "sherd/shell/core_layout.h"
 #include "sherd/shell/shell.h"
+#include "temp_dir.h"
 
 namespace sherd {
 namespace {
@@ -32,8 +33,7 @@ const char* kOpenscad = "/usr/bin/openscad";
 class Rendered {
  public:
   Rendered(const std::string& name, const ShellSurfaces& s)
-      : dir_(fs::temp_directory_path() / ("sherd_core_test_" + name)) {
-    fs::remove_all(dir_);
+      : tmp_("core-" + name), dir_(tmp_.path()) {
     fs::create_directories(dir_ / "mesh");
     fs::create_directories(dir_ / "scad");
     write_stl(s.outer, dir_ / "mesh/outer.stl");
@@ -42,7 +42,6 @@ class Rendered {
     write("shell_lib", shell_library_scad());
     write("puzzle", puzzle_library_scad());
   }
-  ~Rendered() { fs::remove_all(dir_); }
   void write(const std::string& name, const std::string& text) {
     std::ofstream(dir_ / "scad" / (name + ".scad")) << text;
   }
@@ -59,6 +58,7 @@ class Rendered {
   }
 
  private:
+  test::TempDir tmp_;
   fs::path dir_;
 };
 

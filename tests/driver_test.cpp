@@ -18,6 +18,7 @@
 #include "render_fixtures.h"
 #include "sherd/render/job_files.h"
 #include "sherd/render/process.h"
+#include "temp_dir.h"
 
 namespace sherd {
 namespace {
@@ -46,9 +47,7 @@ std::vector<fs::path> temp_files(const fs::path& dir) {
 class RenderJobs : public ::testing::Test {
  protected:
   void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::path(::testing::TempDir()) / (std::string("sherd_driver_") + info->name());
-    fs::remove_all(dir_);
+    dir_ = tmp_.path();
     fs::create_directories(dir_ / "scad");
     engine_.kind = EngineKind::Cgal;
     engine_.argv_prefix = {(kFakes / "fake-engine.sh").string()};
@@ -64,6 +63,7 @@ class RenderJobs : public ::testing::Test {
     return {name, scad, dir_ / "stl" / (name + ".stl"), {}, 0};
   }
 
+  test::TempDir tmp_{"driver"};
   fs::path dir_;
   Engine engine_;
   RenderOptions opt_;
@@ -144,7 +144,8 @@ TEST_F(RenderJobs, HalfWrittenFileIsNeverLeftBehind) {
 }
 
 TEST(OutputProblem, RejectsTruncatedStl) {
-  fs::path p = fs::path(::testing::TempDir()) / "sherd_truncated.stl";
+  const test::TempDir tmp("truncated");
+  fs::path p = tmp / "truncated.stl";
   std::ofstream(p) << "solid x\n facet normal 0 0 1\n  outer loop\n   vertex 0 0 0\n";
   EXPECT_NE(output_problem(p).find("truncated"), std::string::npos);
   std::ofstream(p, std::ios::binary)

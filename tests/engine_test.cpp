@@ -9,10 +9,12 @@
 #include <iterator>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "render_fixtures.h"
 #include "sherd/base/errors.h"
 #include "sherd/render/process.h"
+#include "temp_dir.h"
 
 namespace sherd {
 namespace {
@@ -47,12 +49,7 @@ struct PathGuard : EnvGuard {
 
 using test::request;
 
-fs::path empty_dir(const std::string& name) {
-  fs::path d = fs::path(::testing::TempDir()) / ("sherd_engine_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path empty_dir(const std::string& name) { return test::fresh_dir("engine-" + name); }
 
 bool has(const std::vector<std::string>& v, const std::string& s) {
   return std::find(v.begin(), v.end(), s) != v.end();

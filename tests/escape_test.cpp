@@ -10,6 +10,7 @@
 
 #include "sherd/base/errors.h"
 #include "sherd/scad/literals.h"
+#include "temp_dir.h"
 
 namespace sherd {
 namespace {
@@ -61,7 +62,7 @@ void write_cube_stl(const fs::path& path) {
 TEST(ScadStringLiteral, OpenScadImportsAnAwkwardPath) {
   const char* openscad = "/usr/bin/openscad";
   if (!fs::exists(openscad)) GTEST_SKIP() << "no /usr/bin/openscad (Debian package openscad)";
-  const fs::path dir = fs::temp_directory_path() / ("sherd-escape-" + std::to_string(::getpid()));
+  const fs::path dir = test::fresh_dir("escape");
   // A space, a double quote, a backslash, a tab, a single quote and non-ASCII letters.
   const fs::path sub = dir / "m\xc3\xa9sh \"urn\" a\\b\tc 'd' \xce\xa9";
   fs::create_directories(sub);
@@ -80,7 +81,6 @@ TEST(ScadStringLiteral, OpenScadImportsAnAwkwardPath) {
   ASSERT_TRUE(fs::exists(out)) << log_text;
   EXPECT_GT(fs::file_size(out), 100u) << log_text;
   EXPECT_EQ(log_text.find("WARNING"), std::string::npos) << log_text;
-  fs::remove_all(dir);
 }
 
 TEST(ScadLiterals, HolesListAxisRadiiAndRadius) {

@@ -12,6 +12,7 @@
 #include "sherd/fracture/spherical_polygon.h"
 #include "sherd/mesh/raycast.h"
 #include "sherd/verify/magnet_check.h"
+#include "temp_dir.h"
 
 namespace sherd {
 namespace {
@@ -237,7 +238,8 @@ TEST_F(SphereShell, PointsInBasePiecesAreReported) {
 }
 
 TEST(MagnetPoints, ReadsThreeNumbersALineAndNamesBadLines) {
-  const auto path = std::filesystem::temp_directory_path() / "sherd_magnet_points.txt";
+  const test::TempDir tmp("magnet-points");
+  const auto path = tmp / "points.txt";
   { std::ofstream(path) << "# directions\n1 0 0\n0, 1, 0  # comma separated\n\n"; }
   auto pts = read_magnet_points(path.string());
   ASSERT_EQ(pts.size(), 2u);

@@ -11,6 +11,7 @@
 #include "sherd/mesh/read_mesh.h"
 #include "sherd/mesh/topology.h"
 #include "sherd/mesh/weld.h"
+#include "temp_dir.h"
 
 namespace sherd {
 namespace {
@@ -18,13 +19,7 @@ namespace {
 namespace fs = std::filesystem;
 const fs::path kData = SHERD_TEST_DATA;
 
-fs::path temp_dir() {
-  fs::path d =
-      fs::temp_directory_path() / ("sherd_mesh_io_" + std::to_string(::getpid()) + "_" +
-                                   ::testing::UnitTest::GetInstance()->current_test_info()->name());
-  fs::create_directories(d);
-  return d;
-}
+fs::path temp_dir() { return test::fresh_dir("mesh-io"); }
 
 void expect_unit_cube(const TriMesh& m) {
   TopologyReport r = analyze(m);
@@ -63,7 +58,6 @@ TEST(MeshIo, BinaryStlRoundTripWelds) {
   EXPECT_EQ(stats.vertices_out, 8u);
   // Nothing but the result is left in the folder (the temporary was renamed).
   EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);
-  fs::remove_all(dir);
 }
 
 // Writes the cube as glb with assimp's exporter, under a node that moves it
@@ -102,7 +96,6 @@ TEST(MeshIo, ReadsGlbWithNodeTransform) {
   TriMesh m = read_mesh(dir / "cube.glb");
   expect_unit_cube(m);
   EXPECT_NEAR(bounding_box(m).min.x, 10, 1e-6);
-  fs::remove_all(dir);
 }
 
 TEST(MeshIo, MissingFileNamesThePath) {

@@ -9,18 +9,14 @@
 #include "sherd/base/errors.h"
 #include "sherd/fracture/sphere.h"
 #include "sherd/fracture/voronoi.h"
+#include "temp_dir.h"
 
 namespace sherd {
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path scratch_dir() {
-  const fs::path dir =
-      fs::temp_directory_path() / ("sherd_pattern_io_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path scratch_dir() { return test::fresh_dir("pattern-io"); }
 
 Pattern sample_pattern() {
   VoronoiOptions opt;
@@ -71,7 +67,6 @@ TEST(PatternIo, FileRoundTripIsExactAndLeavesNoTempFile) {
     expect_same(p, read_pattern_json(file));
   }
   EXPECT_FALSE(fs::exists(dir / "pattern.json.tmp"));
-  fs::remove_all(dir);
 }
 
 TEST(PatternIo, JsonLayoutHasPieceNamesAndAreas) {
@@ -122,7 +117,6 @@ TEST(PatternIo, MissingOrCorruptFileIsAnInputError) {
   const std::string corrupt = input_error([&] { read_pattern_json(dir / "bad.json"); });
   EXPECT_NE(corrupt.find("bad.json: not valid JSON"), std::string::npos) << corrupt;
   EXPECT_EQ(corrupt.find('\n'), std::string::npos);
-  fs::remove_all(dir);
 }
 
 TEST(PatternIo, UnwritableDirectoryIsAnOutputError) {

@@ -22,6 +22,7 @@
 #include "sherd/print/slicer.h"
 #include "sherd/print/write_3mf.h"
 #include "sherd/render/process.h"
+#include "temp_dir.h"
 
 namespace sherd {
 namespace {
@@ -227,9 +228,7 @@ TEST(PrintSlicer, ParsesPrusaSlicerComments) {
 fs::path make_output(const std::string& name,
                      const std::vector<std::pair<std::string, TriMesh>>& parts,
                      const std::vector<std::pair<std::string, TriMesh>>& core = {}) {
-  fs::path out =
-      fs::temp_directory_path() / ("sherd_print_test_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(out);
+  fs::path out = test::fresh_dir("print-" + name);
   fs::create_directories(out / "stl");
   json m = {{"puzzle", name},
             {"pieces", json::array()},
@@ -267,7 +266,6 @@ TEST(PrintPlan, PartTooBigForTheBedIsRefusedByName) {
     EXPECT_THAT(e.what(), HasSubstr("piece_02 (stl/piece_02.stl, 300 × 260 × 240 mm) does not fit "
                                     "the bed 250 × 210 × 210 mm"));
   }
-  fs::remove_all(out);
 }
 
 TEST(PrintPlan, PlatesHoldEveryPartOnceAndThe3mfHasThem) {
@@ -293,7 +291,6 @@ TEST(PrintPlan, PlatesHoldEveryPartOnceAndThe3mfHasThem) {
   for (const json& p : j["parts"])
     EXPECT_LE(p["overhang_mm2"].get<double>(), p["overhang_as_modelled_mm2"].get<double>() + 1e-6);
   EXPECT_EQ(j["bill"]["magnets"]["count"].get<int>(), 9 * 2 + 18);
-  fs::remove_all(out);
 }
 
 TEST(PrintPlan, RejectedPlateIsNamedWithItsParts) {
@@ -311,7 +308,6 @@ TEST(PrintPlan, RejectedPlateIsNamedWithItsParts) {
   }
   json j = read_json_file(out / "print" / "print.json");  // the report is written all the same
   EXPECT_FALSE(j["ok"].get<bool>());
-  fs::remove_all(out);
 }
 
 // The real slicer on a small plate: a 20 mm cube and a wedge that needs supports as modelled.
@@ -334,7 +330,6 @@ TEST(PrintPlan, SlicesASmallPlateWithPrusaSlicer) {
   EXPECT_DOUBLE_EQ(s.seconds, p["seconds"].get<double>());
   EXPECT_FALSE(p["supports"].get<bool>());  // both lie flat: the wedge on its big face
   EXPECT_THAT(j["slicer"]["version"].get<std::string>(), HasSubstr("PrusaSlicer-2."));
-  fs::remove_all(out);
 }
 
 }  // namespace

@@ -16,6 +16,7 @@
 #include "sherd/puzzle/handover.h"
 #include "sherd/scad/emit.h"
 #include "sherd/scad/makefile.h"
+#include "temp_dir.h"
 
 namespace sherd {
 namespace {
@@ -44,15 +45,11 @@ void expect_golden(const std::string& name, const std::string& text) {
       << "SHERD_UPDATE_GOLDENS=1 and review the diff";
 }
 
-//! A temporary folder, removed at the end of the test.
+//! A fresh folder, removed at the end of the test when it passed (temp_dir.h).
 struct TempDir {
+  test::TempDir dir;
   fs::path path;
-  explicit TempDir(const std::string& tag)
-      : path(fs::temp_directory_path() / ("sherd-" + tag + "-" + std::to_string(::getpid()))) {
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() { fs::remove_all(path); }
+  explicit TempDir(const std::string& tag) : dir(tag), path(dir.path()) {}
 };
 
 int run(const std::string& cmd) { return std::system(cmd.c_str()); }

@@ -8,6 +8,7 @@
 #include "sherd/mesh/raycast.h"
 #include "sherd/mesh/read_mesh.h"
 #include "sherd/verify/puzzle_check.h"
+#include "temp_dir.h"
 
 namespace sherd {
 namespace {
@@ -26,14 +27,6 @@ TriMesh tetrahedron(Vec3 a, Vec3 b, Vec3 c, Vec3 d) {
   m.vertices = {a, b, c, d};
   m.triangles = {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {2, 0, 3}};
   return m;
-}
-
-fs::path temp_dir() {
-  fs::path d =
-      fs::temp_directory_path() /
-      ("sherd_verify_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
-  fs::create_directories(d);
-  return d;
 }
 
 TEST(Verify, PointsInsideAnOctantAreNotOutside) {
@@ -60,7 +53,8 @@ TEST(Verify, NonConvexOutlineContainment) {
 }
 
 TEST(Verify, GoodPieceInsideItsSectorPasses) {
-  fs::path stl = temp_dir() / "good.stl";
+  const test::TempDir tmp("verify");
+  fs::path stl = tmp / "good.stl";
   write_stl(tetrahedron({1, 0.1, 0.1}, {0.1, 1, 0.1}, {0.1, 0.1, 1}, {2, 2, 2}), stl);
   PieceCheck c = check_piece({"piece_01", stl, kOctant, true}, {});
   EXPECT_TRUE(c.ok()) << (c.problems.empty() ? "" : c.problems[0]);
@@ -70,7 +64,8 @@ TEST(Verify, GoodPieceInsideItsSectorPasses) {
 }
 
 TEST(Verify, PieceStickingOutOfItsSectorFails) {
-  fs::path stl = temp_dir() / "out.stl";
+  const test::TempDir tmp("verify");
+  fs::path stl = tmp / "out.stl";
   write_stl(tetrahedron({1, 0.1, 0.1}, {0.1, 1, 0.1}, {0.1, 0.1, 1}, {2, 2, -1}), stl);
   PieceCheck c = check_piece({"piece_01", stl, kOctant, true}, {});
   EXPECT_FALSE(c.ok());
@@ -110,7 +105,8 @@ TEST(Verify, GatesNameLoosePartsNarrowPiecesAndMissingMagnets) {
 }
 
 TEST(Verify, PieceInTwoPartsReportsBothVolumes) {
-  fs::path stl = temp_dir() / "two.stl";
+  const test::TempDir tmp("verify");
+  fs::path stl = tmp / "two.stl";
   TriMesh a = tetrahedron({10, 1, 1}, {1, 10, 1}, {1, 1, 10},
                           {20, 20, 20});  // mm: parts of 1.4 and 1.6 cm³
   TriMesh b = tetrahedron({50, 10, 10}, {10, 50, 10}, {10, 10, 50}, {52, 52, 52});
@@ -126,18 +122,20 @@ TEST(Verify, PieceInTwoPartsReportsBothVolumes) {
 }
 
 TEST(Verify, OpenPieceFailsAndMissingPieceIsReported) {
-  fs::path stl = temp_dir() / "open.stl";
+  const test::TempDir tmp("verify");
+  fs::path stl = tmp / "open.stl";
   TriMesh t = tetrahedron({1, 0.1, 0.1}, {0.1, 1, 0.1}, {0.1, 0.1, 1}, {2, 2, 2});
   t.triangles.pop_back();
   write_stl(t, stl);
   EXPECT_FALSE(check_piece({"piece_01", stl, kOctant, true}, {}).closed);
-  PieceCheck missing = check_piece({"piece_02", temp_dir() / "nope.stl", kOctant, true}, {});
+  PieceCheck missing = check_piece({"piece_02", tmp / "nope.stl", kOctant, true}, {});
   ASSERT_FALSE(missing.ok());
   EXPECT_NE(missing.problems[0].find("missing"), std::string::npos);
 }
 
 TEST(Verify, VolumesMustAddUpToTheShell) {
-  fs::path stl = temp_dir() / "vol.stl";
+  const test::TempDir tmp("verify");
+  fs::path stl = tmp / "vol.stl";
   TriMesh t = tetrahedron({1, 0.1, 0.1}, {0.1, 1, 0.1}, {0.1, 0.1, 1}, {2, 2, 2});
   write_stl(t, stl);
   double v = check_piece({"p", stl, kOctant, true}, {}).volume;

@@ -19,15 +19,15 @@ sherd_cli_error(corrupt-input "corrupt.stl" ${SHERD} prepare ${CLI}/data/corrupt
 sherd_cli_error(unknown-format "cube.xyz" ${SHERD} prepare ${CLI}/data/unknown_format.json -o ${CMAKE_CURRENT_BINARY_DIR}/out-fmt)
 sherd_cli_error(empty-mesh "empty.stl" ${SHERD} prepare ${CLI}/data/empty.json -o ${CMAKE_CURRENT_BINARY_DIR}/out-empty)
 sherd_cli_error(open-mesh "open_box.stl is not closed: [0-9]+ boundary edges" ${SHERD} prepare ${CLI}/data/open.json -o ${CMAKE_CURRENT_BINARY_DIR}/out-open)
-sherd_cli_error(too-few-pieces "pattern.pieces = 1 is out of range: use 2 to 1000" ${SHERD} pattern ${CLI}/data/cube.json -n 1)
-sherd_cli_error(too-many-pieces "pattern.pieces = 1001 is out of range" ${SHERD} pattern ${CLI}/data/cube.json -n 1001)
-sherd_cli_error(zero-height "mesh.height = 0 must be > 0" ${SHERD} prepare ${CLI}/data/cube.json --height 0)
-sherd_cli_error(negative-height "mesh.height = -3 must be > 0" ${SHERD} prepare ${CLI}/data/cube.json --height=-3)
+sherd_cli_error(too-few-pieces "pattern.pieces = 1 is out of range: use 2 to 1000" ${SHERD} pattern ${CLI}/data/cube.json -n 1 -o ${CMAKE_CURRENT_BINARY_DIR}/out-too-few-pieces)
+sherd_cli_error(too-many-pieces "pattern.pieces = 1001 is out of range" ${SHERD} pattern ${CLI}/data/cube.json -n 1001 -o ${CMAKE_CURRENT_BINARY_DIR}/out-too-many-pieces)
+sherd_cli_error(zero-height "mesh.height = 0 must be > 0" ${SHERD} prepare ${CLI}/data/cube.json --height 0 -o ${CMAKE_CURRENT_BINARY_DIR}/out-zero-height)
+sherd_cli_error(negative-height "mesh.height = -3 must be > 0" ${SHERD} prepare ${CLI}/data/cube.json --height=-3 -o ${CMAKE_CURRENT_BINARY_DIR}/out-negative-height)
 sherd_cli_error(unknown-key "unknown key \"pattern.piece\"; did you mean \"pattern.pieces\"" ${SHERD} build ${CLI}/data/typo.json)
-sherd_cli_error(bad-set "--set pattern: expected KEY=VALUE" ${SHERD} build ${CLI}/data/cube.json --set pattern)
+sherd_cli_error(bad-set "--set pattern: expected KEY=VALUE" ${SHERD} build ${CLI}/data/cube.json --set pattern -o ${CMAKE_CURRENT_BINARY_DIR}/out-bad-set)
 sherd_cli_error(no-vdb-module "cannot load sherd's OpenVDB module .*/nonexistent/libsherd_vdb.so.*SHERD_VDB_MODULE"
                 env SHERD_VDB_MODULE=/nonexistent/libsherd_vdb.so ${SHERD} prepare ${CLI}/data/open.json --set shell.mode=solidify -o ${CMAKE_CURRENT_BINARY_DIR}/out-vdb)
-sherd_cli_error(no-engine "no OpenSCAD engine found: .*bootstrap" env PATH=/nonexistent ${SHERD} render ${CLI}/data/cube.json)
+sherd_cli_error(no-engine "no OpenSCAD engine found: .*bootstrap" env PATH=/nonexistent ${SHERD} render ${CLI}/data/cube.json -o ${CMAKE_CURRENT_BINARY_DIR}/out-no-engine)
 # Which engine renders and why, in one line, for a copied binary, a checkout without
 # `npm ci`, an installed prefix and SHERD_ROOT; CGAL only with a warning and the fix.
 add_test(NAME cli.engine-choice-is-told
@@ -116,9 +116,9 @@ set_tests_properties(scan_corpus.checker PROPERTIES TIMEOUT 120 LABELS scan_corp
 
 # Faults (issue 13): values out of their sane range or of the wrong kind on the command line,
 # and two runs into one output folder.
-sherd_cli_error(huge-height "mesh.height = 1000000000 must be > 0 mm and at most 3000 mm" ${SHERD} prepare ${CLI}/data/cube.json --height 1e9)
-sherd_cli_error(negative-seed "pattern.seed = -1 must be a whole number >= 0" ${SHERD} pattern ${CLI}/data/cube.json --seed=-1)
-sherd_cli_error(huge-seed "pattern.seed = 1e\\+30 must be a whole number >= 0" ${SHERD} pattern ${CLI}/data/cube.json --seed 1e30)
+sherd_cli_error(huge-height "mesh.height = 1000000000 must be > 0 mm and at most 3000 mm" ${SHERD} prepare ${CLI}/data/cube.json --height 1e9 -o ${CMAKE_CURRENT_BINARY_DIR}/out-huge-height)
+sherd_cli_error(negative-seed "pattern.seed = -1 must be a whole number >= 0" ${SHERD} pattern ${CLI}/data/cube.json --seed=-1 -o ${CMAKE_CURRENT_BINARY_DIR}/out-negative-seed)
+sherd_cli_error(huge-seed "pattern.seed = 1e\\+30 must be a whole number >= 0" ${SHERD} pattern ${CLI}/data/cube.json --seed 1e30 -o ${CMAKE_CURRENT_BINARY_DIR}/out-huge-seed)
 add_test(NAME cli.faults.output-in-use COMMAND bash ${CLI}/run_lock.sh ${SHERD} ${CLI}/data/cube.json ${CMAKE_CURRENT_BINARY_DIR}/out-lock)
 set_tests_properties(cli.error.huge-height cli.error.negative-seed cli.error.huge-seed cli.faults.output-in-use
                      PROPERTIES LABELS faults)
@@ -148,7 +148,7 @@ sherd_cli_error(print-before-build "manifest.json is missing: run `sherd build` 
                 ${SHERD} print ${CLI}/data/cube.json -o ${CMAKE_CURRENT_BINARY_DIR}/out-print-none)
 set_tests_properties(cli.error.print-before-build PROPERTIES LABELS print)
 sherd_cli_error(print-bad-bed "print.bed = \\[250,210\\] must be \\[x, y, z\\] in mm"
-                ${SHERD} print ${CLI}/data/cube.json --set "print.bed=[250,210]")
+                ${SHERD} print ${CLI}/data/cube.json --set "print.bed=[250,210]" -o ${CMAKE_CURRENT_BINARY_DIR}/out-print-bad-bed)
 set_tests_properties(cli.error.print-bad-bed PROPERTIES LABELS print)
 # sherd batch (issue 18): a collection here, Ctrl-C and the re-run that resumes it; and the
 # same collection through a real one-node Slurm cluster (skipped, saying why, where it cannot

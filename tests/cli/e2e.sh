@@ -17,12 +17,17 @@ cat > "$work/puzzle.json" <<JSON
 JSON
 "$sherd" build "$work/puzzle.json" 2> "$work/build.log" || { cat "$work/build.log"; exit 1; }
 out=$work/out
-python3 - "$out" "$pieces" <<'PY'
+python3 - "$out" "$pieces" "$engine" <<'PY'
 import json, struct, sys, os
-out, pieces = sys.argv[1], int(sys.argv[2])
+out, pieces, engine = sys.argv[1], int(sys.argv[2]), sys.argv[3]
 m = json.load(open(os.path.join(out, "manifest.json")))
 assert m["ok"], m["problems"]
 assert len(m["pieces"]) == pieces, len(m["pieces"])
+# The engine that rendered, and why it was the one, are recorded.
+assert m["render"]["engine"] and m["render"]["engine_source"], m.get("render")
+assert all(p["render"]["engine"] == m["render"]["engine"] for p in m["pieces"]), m["render"]
+if engine == "cgal":
+    assert "(CGAL)" in m["render"]["engine"] and "render.engine = cgal" in m["render"]["engine_source"], m["render"]
 total = 0.0
 placed = 0
 for p in m["pieces"]:
