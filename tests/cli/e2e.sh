@@ -24,10 +24,10 @@ m = json.load(open(os.path.join(out, "manifest.json")))
 assert m["ok"], m["problems"]
 assert len(m["pieces"]) == pieces, len(m["pieces"])
 # The engine that rendered, and why it was the one, are recorded.
-assert m["render"]["engine"] and m["render"]["engine_source"], m.get("render")
+assert m["render"]["engine"] and m["render"]["engine_origin"], m.get("render")
 assert all(p["render"]["engine"] == m["render"]["engine"] for p in m["pieces"]), m["render"]
 if engine == "cgal":
-    assert "(CGAL)" in m["render"]["engine"] and "render.engine = cgal" in m["render"]["engine_source"], m["render"]
+    assert "(CGAL)" in m["render"]["engine"] and "render.engine = cgal" in m["render"]["engine_origin"], m["render"]
 total = 0.0
 placed = 0
 for p in m["pieces"]:

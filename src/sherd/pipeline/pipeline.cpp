@@ -763,6 +763,7 @@ bool render_targets(const Config& c, const RunFlags& flags) {
                     needles, specks, kSpeckVolume));
   json log = {{"engine", engine.name()},
               {"engine_source", engine.source},
+              {"engine_origin", engine.origin},
               {"wall_seconds", wall},
               {"jobs", json::array()}};
   if (!engine.fallback.empty()) log["engine_fallback"] = engine.fallback;

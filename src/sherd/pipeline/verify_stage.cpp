@@ -298,13 +298,12 @@ bool run_verify(const Config& c, const RunFlags& flags) {
       {"kind", plan.pattern_kind}, {"seed", plan.seed}, {"pieces", plan.pieces.size()}};
   manifest["sectors"] = {{"r_near", plan.r_near}, {"r_far", plan.r_far}, {"kerf", plan.kerf}};
   manifest["config"] = "puzzle.json";
-  // The engine of the last render, and why it was the one (logs/render.json has each piece's).
-  if (render_log.contains("engine")) {
+  // The engine of the last render and why it was the one, without paths (logs/render.json
+  // has them, and each piece's).
+  if (render_log.contains("engine"))
     manifest["render"] = {{"engine", render_log["engine"]},
-                          {"engine_source", render_log.value("engine_source", "")}};
-    if (render_log.contains("engine_fallback"))
-      manifest["render"]["engine_fallback"] = render_log["engine_fallback"];
-  }
+                          {"engine_origin", render_log.value("engine_origin", "")},
+                          {"fallback", render_log.contains("engine_fallback")}};
   write_json(out.manifest(), manifest);
 
   for (const auto& pm : manifest["pieces"])
