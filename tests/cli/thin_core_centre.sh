@@ -10,33 +10,11 @@
 set -euo pipefail
 sherd=$1 work=$2 root=$3
 rm -rf "$work"; mkdir -p "$work"
-python3 - "$work/figure.stl" <<'PY'
-import math, struct, sys
 # A surface of revolution about z, 300 mm tall: r(z) the largest of a body (a ball of radius
 # 80 at z = 80), a neck (radius 10) and a head (a ball of radius 35 at z = 265).
-def radius(z):
-    body = math.sqrt(max(0.0, 80 ** 2 - (z - 80) ** 2))
-    head = math.sqrt(max(0.0, 35 ** 2 - (z - 265) ** 2))
-    neck = 10.0 if 150 <= z <= 250 else 0.0
-    return max(body, head, neck)
-rings, segs = 150, 64
-zs = [300 * (1 - math.cos(math.pi * i / rings)) / 2 for i in range(rings + 1)]
-def pts(i, j):
-    if i in (0, rings): return (0.0, 0.0, zs[i])
-    t = 2 * math.pi * (j % segs) / segs
-    r = radius(zs[i])
-    return (r * math.cos(t), r * math.sin(t), zs[i])
-tris = []
-for i in range(rings):
-    for j in range(segs):
-        a, b, c, d = pts(i, j), pts(i + 1, j), pts(i + 1, j + 1), pts(i, j + 1)
-        if i > 0: tris.append((a, d, b))
-        if i < rings - 1: tris.append((b, d, c))
-with open(sys.argv[1], "wb") as f:
-    f.write(b"\0" * 80 + struct.pack("<I", len(tris)))
-    for t in tris:
-        f.write(struct.pack("<3f", 0, 0, 0) + b"".join(struct.pack("<3f", *v) for v in t) + b"\0\0")
-PY
+python3 "$root/tests/cli/revolved_stl.py" "$work/figure.stl" \
+  "max(sqrt(max(0, 80 ** 2 - (z - 80) ** 2)), sqrt(max(0, 35 ** 2 - (z - 265) ** 2)), 10 if 150 <= z <= 250 else 0)" \
+  150 64
 cat > "$work/puzzle.json" <<JSON
 { "name": "figure", "input": "$work/figure.stl", "output": "$work/out" }
 JSON

@@ -6,30 +6,9 @@
 set -euo pipefail
 sherd=$1 work=$2 root=$3
 rm -rf "$work"; mkdir -p "$work"
-python3 - "$work/rod.stl" <<'PY'
-import math, struct, sys
-# a surface of revolution about z: radius 25 mm, ends rounded (half balls), 300 mm tall
-def radius(z):
-    end = min(z, 300 - z)
-    return math.sqrt(max(0.0, 25 ** 2 - (25 - end) ** 2)) if end < 25 else 25.0
-rings, segs = 120, 48
-zs = [300 * (1 - math.cos(math.pi * i / rings)) / 2 for i in range(rings + 1)]
-def pts(i, j):
-    if i in (0, rings): return (0.0, 0.0, zs[i])
-    t = 2 * math.pi * (j % segs) / segs
-    r = radius(zs[i])
-    return (r * math.cos(t), r * math.sin(t), zs[i])
-tris = []
-for i in range(rings):
-    for j in range(segs):
-        a, b, c, d = pts(i, j), pts(i + 1, j), pts(i + 1, j + 1), pts(i, j + 1)
-        if i > 0: tris.append((a, d, b))
-        if i < rings - 1: tris.append((b, d, c))
-with open(sys.argv[1], "wb") as f:
-    f.write(b"\0" * 80 + struct.pack("<I", len(tris)))
-    for t in tris:
-        f.write(struct.pack("<3f", 0, 0, 0) + b"".join(struct.pack("<3f", *v) for v in t) + b"\0\0")
-PY
+# A surface of revolution about z: radius 25 mm, ends rounded (half balls), 300 mm tall.
+python3 "$root/tests/cli/revolved_stl.py" "$work/rod.stl" \
+  "sqrt(max(0, 25 ** 2 - (25 - min(z, 300 - z)) ** 2)) if min(z, 300 - z) < 25 else 25" 120 48
 cat > "$work/puzzle.json" <<JSON
 { "name": "rod", "input": "$work/rod.stl", "output": "$work/out" }
 JSON
