@@ -870,7 +870,12 @@ bool run_render(const Config& c, const RunFlags& flags) {
       // A magnet of the donor in that part would leave with it: it goes, with its core hole.
       std::vector<Magnet>& magnets = plan.pieces[h.from].magnets.magnets;
       const std::size_t before = magnets.size();
-      std::erase_if(magnets, [&](const Magnet& m) { return hands_over_magnet(h, m); });
+      const std::optional<Bvh> region = h.region_mesh.triangles.empty()
+                                            ? std::nullopt
+                                            : std::optional<Bvh>(build_bvh(h.region_mesh));
+      std::erase_if(magnets, [&](const Magnet& m) {
+        return hands_over_magnet(h, m, region ? &*region : nullptr);
+      });
       if (magnets.size() < before)
         say(flags, fmt::format("render: note: {} of {}'s magnets lay in that part: left out, with "
                                "the core's holes for them",

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <map>
 #include <numbers>
+#include <optional>
 #include <utility>
 
 #include "sherd/mesh/measure.h"
@@ -109,7 +110,7 @@ bool in_convex_cone(const std::vector<Vec3>& outline, const Vec3& d) {
   return !outline.empty();
 }
 
-bool hands_over_magnet(const Handover& h, const Magnet& m) {
+bool hands_over_magnet(const Handover& h, const Magnet& m, const Bvh* region) {
   const Vec3 axis = hole_axis(m);
   const Vec3 centre = m.piece_face_r * m.direction;
   const Vec3 u = normalized(std::abs(axis.x) < 0.9 ? cross(axis, Vec3{1, 0, 0})
@@ -127,9 +128,10 @@ bool hands_over_magnet(const Handover& h, const Magnet& m) {
     }
   // A part in its own grown surface: the disc's points 0.5 mm into the material.
   if (!h.region_mesh.triangles.empty()) {
-    const Bvh region = build_bvh(h.region_mesh);
+    std::optional<Bvh> built;
+    if (!region) region = &built.emplace(build_bvh(h.region_mesh));
     for (const Vec3& p : disc)
-      if (is_inside(region, p + 0.5 * axis)) return true;
+      if (is_inside(*region, p + 0.5 * axis)) return true;
   }
   return false;
 }

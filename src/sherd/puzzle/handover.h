@@ -6,6 +6,7 @@
 
 #include "sherd/base/vec3.h"
 #include "sherd/mesh/mesh.h"
+#include "sherd/mesh/raycast.h"
 #include "sherd/puzzle/magnets.h"
 #include "sherd/puzzle/sector.h"
 
@@ -76,6 +77,7 @@ bool in_convex_cone(const std::vector<Vec3>& outline, const Vec3& d);
 //! inner face, or a point of its rim there, lies in one of h's boxes (or, for a
 //! part in its own surface, h.region_mesh, 0.5 mm into the material). Such a
 //! magnet would leave with the part (or be cut in two by its box).
-bool hands_over_magnet(const Handover& h, const Magnet& m);
+//! `region`: h.region_mesh's BVH when the caller tests several magnets (built here if null).
+bool hands_over_magnet(const Handover& h, const Magnet& m, const Bvh* region = nullptr);
 
 }  // namespace sherd
