@@ -19,7 +19,7 @@ packages=(
   libfmt-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libassimp-dev libqhull-dev
-  libopenvdb-dev libboost-dev libtbb-dev libmeshoptimizer-dev libpolyclipping-dev
+  libopenvdb-dev libboost-dev libtbb-dev libmeshoptimizer-dev
   openscad nodejs npm
   python3 bc time librsvg2-bin
   libcgal-demo

@@ -5,9 +5,12 @@
 
 #include <assimp/Importer.hpp>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
 #include <string>
 
@@ -16,6 +19,7 @@
 #include "sherd/mesh/urn.h"
 #include "sherd/viewer/viewer_html.h"
 #include "sherd/viewer/write_glb.h"
+#include "temp_dir.h"
 
 namespace sherd {
 namespace {
@@ -180,6 +184,48 @@ TEST(ViewerHtml, PageEmbedsTheGlbAndThreeAndNeedsNoNetwork) {
   EXPECT_EQ(html.find("<script src"), std::string::npos);
   EXPECT_EQ(html.find("<link rel=\"stylesheet\""), std::string::npos);
   EXPECT_EQ(html.find("type=\"module\""), std::string::npos);
+}
+
+// Sets SHERD_ROOT for one test and puts it back afterwards.
+class SherdRootGuard {
+ public:
+  explicit SherdRootGuard(const std::string& value) {
+    if (const char* p = std::getenv("SHERD_ROOT")) old_ = p;
+    ::setenv("SHERD_ROOT", value.c_str(), 1);
+  }
+  ~SherdRootGuard() {
+    if (old_)
+      ::setenv("SHERD_ROOT", old_->c_str(), 1);
+    else
+      ::unsetenv("SHERD_ROOT");
+  }
+
+ private:
+  std::optional<std::string> old_;
+};
+
+TEST(ViewerHtml, ThreeIsFoundUnderSherdRoot) {
+  test::TempDir dir("three-root");
+  const auto build = dir.path() / "node_modules" / "three" / "build";
+  std::filesystem::create_directories(build);
+  std::ofstream(build / "three.module.min.js") << "export{};";
+  SherdRootGuard env(dir.path().string());
+  EXPECT_EQ(find_three_root(), std::filesystem::absolute(dir.path()).lexically_normal());
+}
+
+// A SHERD_ROOT without three is passed over, as the engine's search does: the tree above the
+// program (this test's build folder in the source tree) still has it.
+TEST(ViewerHtml, AWrongSherdRootFallsThroughToTheProgramsTree) {
+  const std::filesystem::path tree = std::filesystem::path(SHERD_SOURCE_DIR).lexically_normal();
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!read_three(tree))
+    GTEST_SKIP() << "node_modules/three is not installed (scripts/bootstrap.sh)";
+  if (exe.string().rfind(tree.string() + "/", 0) != 0)
+    GTEST_SKIP() << "this test program is not inside the source tree " << tree;
+  test::TempDir wrong("no-three");
+  SherdRootGuard env(wrong.path().string());
+  EXPECT_EQ(find_three_root(), tree);
 }
 
 }  // namespace

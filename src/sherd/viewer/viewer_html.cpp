@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "sherd/base/errors.h"
+#include "sherd/base/roots.h"
 #include "sherd/base/xml.h"
 
 namespace sherd {
@@ -58,19 +59,11 @@ std::optional<ThreeSources> read_three(const fs::path& root) {
 }
 
 fs::path find_three_root() {
-  auto has_three = [](const fs::path& d) {
+  const auto has_three = [](const fs::path& d) {
     return fs::is_regular_file(d / "node_modules" / "three" / "build" / "three.module.min.js");
   };
-  if (const char* env = std::getenv("SHERD_ROOT"); env && *env)
-    return has_three(env) ? fs::path(env) : fs::path();
-  std::error_code ec;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (ec) return {};
-  for (fs::path d = exe.parent_path(); !d.empty(); d = d.parent_path()) {
-    if (has_three(d)) return d;
-    if (has_three(d / "share" / "sherd")) return d / "share" / "sherd";
-    if (d == d.root_path()) break;
-  }
+  for (const SherdRoot& root : sherd_roots(has_three))  // a wrong SHERD_ROOT is passed over
+    if (has_three(root.dir)) return root.dir;
   return {};
 }
 

@@ -19,9 +19,9 @@ struct ThreeSources {
 //! node_modules/three under `root`; nullopt when it is not installed there.
 std::optional<ThreeSources> read_three(const std::filesystem::path& root);
 
-//! Where node_modules/three is: $SHERD_ROOT, else the nearest folder above the
-//! running program that holds node_modules/three (the source tree for a build
-//! in it), else share/sherd beside an installed bin/. Empty when none is.
+//! Where node_modules/three is: the first of sherd_roots() that holds it ($SHERD_ROOT,
+//! else the nearest folder above the running program, the source tree for a build in
+//! it, else share/sherd beside an installed bin/). Empty when none is.
 std::filesystem::path find_three_root();
 
 //! The two ES modules as one classic script that defines window.THREE (with
