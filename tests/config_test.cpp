@@ -1,10 +1,15 @@
 #include "sherd/pipeline/config.h"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <regex>
+#include <sstream>
 
 #include "sherd/base/errors.h"
+#include "sherd/pipeline/commands.h"
+#include "temp_dir.h"
 
 namespace sherd {
 namespace {
@@ -103,6 +108,24 @@ TEST(Config, MissingInputSaysWhatToAdd) {
 
 TEST(Config, MissingFileIsAnInputError) {
   EXPECT_THROW(load_config("/nonexistent/puzzle.json"), InputError);
+}
+
+// What a user sees of an error: one line of at most 300 characters with main()'s longest
+// prefix, even when the output folder's path is long; the whole message goes to the log.
+TEST(ErrorLine, ALongMessageIsCutToOneLineThatNamesTheWholeMessage) {
+  test::TempDir dir("error-line-with-a-long-output-folder-name");
+  const auto out = dir / "puzzles" / "a-museum-artefact-with-a-long-name";
+  std::string message = "search: none of 500 candidates passed;\n";
+  for (int i = 0; i < 40; ++i) message += fmt::format("candidate {} was too small; ", i);
+  const std::string line = error_line(message, out);
+  EXPECT_LE(("sherd: internal error: " + line).size(), 300u) << line;
+  EXPECT_EQ(line.find('\n'), std::string::npos) << line;
+  EXPECT_EQ(line.rfind("search: none of 500 candidates passed; candidate 0", 0), 0u) << line;
+  EXPECT_NE(line.find((out / "logs" / "error.log").string()), std::string::npos) << line;
+  std::stringstream whole;
+  whole << std::ifstream(out / "logs" / "error.log").rdbuf();
+  EXPECT_EQ(whole.str(), message + "\n");
+  EXPECT_EQ(error_line("short\nmessage", out), "short message");
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <assimp/Exporter.hpp>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -116,6 +117,37 @@ TEST(MeshIo, CorruptAndUnknownFilesAreInputErrors) {
     EXPECT_NE(msg.find(name), std::string::npos) << msg;
     EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
   }
+}
+
+// A binary PLY of points alone (with normals, as CGAL writes them), one point NaN: the
+// message names a point cloud, never the NaN.
+TEST(MeshIo, BinaryPlyPointCloudIsNamedAPointCloud) {
+  const fs::path path = temp_dir() / "points.ply";
+  {
+    std::ofstream out(path, std::ios::binary);
+    out << "ply\nformat binary_little_endian 1.0\nelement vertex 40\n";
+    for (const char* p : {"x", "y", "z", "nx", "ny", "nz"}) out << "property double " << p << "\n";
+    out << "end_header\n";
+    for (int i = 0; i < 40; ++i) {
+      const double v[6] = {i == 7 ? std::nan("") : std::cos(i), std::sin(i), 0.1 * i, 0, 0, 1};
+      out.write(reinterpret_cast<const char*>(v), sizeof v);
+    }
+  }
+  const std::string msg = message_of(path);
+  EXPECT_NE(msg.find("points.ply: holds points but no faces"), std::string::npos) << msg;
+  EXPECT_EQ(msg.find("NaN"), std::string::npos) << msg;
+}
+
+// A NaN vertex no triangle uses is harmless; one a triangle uses is named.
+TEST(MeshIo, OnlyNaNVerticesThatTrianglesUseAreErrors) {
+  const fs::path unused = temp_dir() / "unused_nan.obj", used = temp_dir() / "used_nan.obj";
+  std::ofstream(unused) << "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nv nan 0 0\n"
+                           "f 1 3 2\nf 1 2 4\nf 2 3 4\nf 1 4 3\n";
+  std::ofstream(used) << "v 0 0 0\nv 1 0 0\nv 0 1 0\nv nan 0 1\n"
+                         "f 1 3 2\nf 1 2 4\nf 2 3 4\nf 1 4 3\n";
+  EXPECT_EQ(read_mesh(unused).triangles.size(), 4u);
+  const std::string msg = message_of(used);
+  EXPECT_NE(msg.find("used_nan.obj: has triangles with NaN"), std::string::npos) << msg;
 }
 
 TEST(MeshIo, WriteToMissingFolderIsOutputError) {

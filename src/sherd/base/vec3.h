@@ -51,6 +51,16 @@ inline Vec3 normalized(const Vec3& a) {
 }
 inline double distance(const Vec3& a, const Vec3& b) { return norm(a - b); }
 
+//! Two unit vectors across a unit `axis`, (u, w, axis) right-handed: u = axis x X (axis x Y
+//! when axis is near X), w = axis x u. puzzle.scad's sherd_hole turns its prisms the same way.
+struct DiscFrame {
+  Vec3 u, w;
+};
+inline DiscFrame disc_frame(const Vec3& axis) {
+  const Vec3 u = normalized(cross(axis, std::abs(axis.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0}));
+  return {u, cross(axis, u)};
+}
+
 //! Row-major 3x3 matrix, used for rotations of patterns and frames.
 struct Mat3 {
   double m[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};

@@ -586,8 +586,7 @@ Vec3 interior_point(const std::vector<Vec3>& outline) {
   // so inside stays inside): the grid point farthest from the boundary, then a
   // finer grid around it.
   const Vec3 c = *centre;
-  const Vec3 u = normalized(cross(c, std::abs(c.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0}));
-  const Vec3 w = cross(c, u);
+  const auto [u, w] = disc_frame(c);
   std::vector<Point2> poly;
   poly.reserve(outline.size());
   double lo_x = 1e300, hi_x = -1e300, lo_y = 1e300, hi_y = -1e300;

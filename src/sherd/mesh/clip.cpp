@@ -359,8 +359,7 @@ TriMesh clip_closed(const TriMesh& mesh, HalfSpace keep, double clearance_mm, Cl
   if (cap_next.empty()) return out;
   // Cap loops, projected on the plane seen from outside the kept part (along -n).
   const Vec3 w = -n;
-  const Vec3 u = normalized(cross(w, std::abs(w.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0}));
-  const Vec3 v = cross(w, u);
+  const auto [u, v] = disc_frame(w);
   std::vector<std::vector<Node>> loops;
   std::unordered_map<std::uint32_t, bool> used;
   for (const auto& [first, _] : cap_next) {

@@ -88,6 +88,14 @@ void append_node(const aiScene* scene, const aiNode* node, TriMesh& out) {
   for (unsigned c = 0; c < node->mNumChildren; ++c) append_node(scene, node->mChildren[c], out);
 }
 
+InputError point_cloud_error(const std::filesystem::path& path) {
+  return InputError(
+      fmt::format("{}: holds points but no faces (a point cloud, not a surface); reconstruct a "
+                  "surface first (MeshLab: Filters > Remeshing > Screened Poisson) and export "
+                  "that mesh",
+                  path.string()));
+}
+
 TriMesh read_with_assimp(const std::filesystem::path& path) {
   Assimp::Importer importer;
   // No aiProcess_JoinIdenticalVertices: slow and it compares normals too,
@@ -100,16 +108,15 @@ TriMesh read_with_assimp(const std::filesystem::path& path) {
       if (c == '\n' || c == '\r') c = ' ';
     while (!why.empty() && (why.back() == '.' || why.back() == ' ')) why.pop_back();
     if (why.find("no valid faces") != std::string::npos)  // assimp's words for a point cloud
-      throw InputError(
-          fmt::format("{}: holds points but no faces (a point cloud, not a surface); reconstruct a "
-                      "surface first (MeshLab: Filters > Remeshing > Screened Poisson) and export "
-                      "that mesh",
-                      path.string()));
+      throw point_cloud_error(path);
     throw InputError(
         fmt::format("{}: cannot read the mesh ({}); {}", path.string(), why, formats_hint()));
   }
   TriMesh out;
   append_node(scene, scene->mRootNode, out);
+  // A file of points alone (some PLY point clouds load as a mesh of points, whose
+  // coordinates assimp may not even read right): say what it is, not what its points hold.
+  if (out.triangles.empty() && !out.vertices.empty()) throw point_cloud_error(path);
   return out;
 }
 
@@ -127,11 +134,14 @@ TriMesh read_mesh(const std::filesystem::path& path, WeldStats* stats) {
   TriMesh mesh;
   if (!read_binary_stl(path, mesh, stats)) {
     TriMesh raw = read_with_assimp(path);
-    for (const Vec3& v : raw.vertices)
-      if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z))
-        throw InputError(fmt::format(
-            "{}: has vertices with NaN or infinite coordinates; repair it in a mesh editor",
-            path.string()));
+    for (const auto& t : raw.triangles)  // unused vertices do not matter
+      for (std::uint32_t i : t) {
+        const Vec3& v = raw.vertices[i];
+        if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z))
+          throw InputError(fmt::format(
+              "{}: has triangles with NaN or infinite coordinates; repair it in a mesh editor",
+              path.string()));
+      }
     mesh = weld(raw, stats);
   }
   if (mesh.triangles.empty())

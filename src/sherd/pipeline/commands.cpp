@@ -31,7 +31,9 @@ int run_config_command(const ConfigCommand& cmd) {
 }
 
 std::string error_line(const std::string& message, const std::filesystem::path& out) {
-  constexpr std::size_t kLongest = 300;
+  // 300 characters in all with the longest prefix main() puts before it, "sherd: internal
+  // error: " (23), and the name of the log that holds the whole message.
+  constexpr std::size_t kLongest = 300 - 23, kLeast = 120;
   std::string line = message;
   for (char& ch : line)
     if (ch == '\n' || ch == '\r') ch = ' ';
@@ -44,10 +46,13 @@ std::string error_line(const std::string& message, const std::filesystem::path& 
     if (log << message << "\n")
       where = " (whole message: " + (out / "logs" / "error.log").string() + ")";
   }
-  std::size_t cut = kLongest - 40;
+  const std::string dots = " ...";
+  std::size_t cut = kLongest > dots.size() + where.size() + kLeast
+                        ? kLongest - dots.size() - where.size()
+                        : kLeast;  // a very long output path: the line runs over, the cause stays
   while (cut > 0 && (static_cast<unsigned char>(line[cut]) & 0xC0) == 0x80)
     --cut;  // not inside a UTF-8 character
-  return line.substr(0, cut) + " ..." + where;
+  return line.substr(0, cut) + dots + where;
 }
 
 }  // namespace sherd

@@ -22,7 +22,8 @@ struct ConfigCommand {
 //! Prints the table (or JSON); returns the process exit code.
 int run_config_command(const ConfigCommand& cmd);
 
-//! The error line a user sees: one line, at most about 300 characters. A
+//! The error line a user sees: one line, at most 300 characters with its "sherd: error: "
+//! prefix (unless the output path alone is nearly that long). A
 //! longer message is cut, and written whole to OUT/logs/error.log when the
 //! output folder `out` is known (non-empty), which the line then names.
 std::string error_line(const std::string& message, const std::filesystem::path& out);

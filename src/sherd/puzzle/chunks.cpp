@@ -30,8 +30,7 @@ std::vector<HalfSpace> chunk_region(const std::vector<Vec3>& outline, const Chun
   for (const auto& u : outline)
     if (dot(normalized(u), mean) < min_cos) return {};
   // Gnomonic projection: great circles become lines, so the plane hull is the spherical hull.
-  Vec3 e1 = normalized(cross(mean, std::abs(mean.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0}));
-  Vec3 e2 = cross(mean, e1);
+  const auto [e1, e2] = disc_frame(mean);
   struct P2 {
     double x, y;
     Vec3 u;

@@ -39,8 +39,9 @@ void check_options(const MagnetOptions& o) {
 
 //! Unit vectors u, w perpendicular to axis, chosen as puzzle.scad's sherd_hole does.
 void hole_frame(const Vec3& axis, Vec3& u, Vec3& w) {
-  u = normalized(cross(axis, std::abs(axis.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0}));
-  w = cross(axis, u);
+  const DiscFrame f = disc_frame(axis);
+  u = f.u;
+  w = f.w;
 }
 
 //! The material interval [in, out] of a line that contains axial coordinate x,

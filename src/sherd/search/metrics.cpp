@@ -283,8 +283,7 @@ namespace {
 
 // Width and length of points (3D) projected on the plane perpendicular to unit c.
 HullExtent projected_extent(const std::vector<Vec3>& pts, const Vec3& c) {
-  Vec3 e1 = normalized(std::abs(c.x) < 0.9 ? cross(c, Vec3{1, 0, 0}) : cross(c, Vec3{0, 1, 0}));
-  Vec3 e2 = cross(c, e1);
+  const auto [e1, e2] = disc_frame(c);
   std::vector<std::pair<double, double>> p;
   p.reserve(pts.size());
   for (const auto& v : pts) p.push_back({dot(v, e1), dot(v, e2)});
@@ -356,9 +355,7 @@ double pull_off_share(const std::vector<Vec3>& points, const Bvh& core, double m
   };
   // Direction at angle th from `axis`, turned by ph about it.
   auto turned = [](const Vec3& axis, double th, double ph) {
-    const Vec3 e1 = normalized(std::abs(axis.x) < 0.9 ? cross(axis, Vec3{1, 0, 0})
-                                                      : cross(axis, Vec3{0, 1, 0}));
-    const Vec3 e2 = cross(axis, e1);
+    const auto [e1, e2] = disc_frame(axis);
     return normalized(axis * std::cos(th) + (e1 * std::cos(ph) + e2 * std::sin(ph)) * std::sin(th));
   };
   double least = 1;

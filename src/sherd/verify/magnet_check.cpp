@@ -22,17 +22,6 @@ double material(const std::vector<double>& hits, double lo, double hi) {
   return len;
 }
 
-struct Frame {
-  Vec3 u, w;
-};
-
-Frame frame_of(const Vec3& axis) {
-  Frame f;
-  f.u = normalized(cross(axis, std::abs(axis.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0}));
-  f.w = cross(axis, f.u);
-  return f;
-}
-
 using Tri2 = std::array<std::array<double, 2>, 3>;
 
 //! Integral over the 2D triangle of f(x, y), which returns an array of N
@@ -92,7 +81,7 @@ std::size_t PointSet::Hash::operator()(const Vec3& p) const {
 
 HoleVolumes measure_hole(const Bvh& before, const Bvh& after, const HoleCylinder& h, int sides,
                          std::optional<double> before_clearance) {
-  const Frame f = frame_of(h.axis);
+  const DiscFrame f = disc_frame(h.axis);
   const double rho = prism_radius(h.radius, sides), rho2 = rho + 1;
   const double lo = h.r0 - 3, top = h.r1 + 3;
   HoleVolumes v;
@@ -154,7 +143,7 @@ MagnetCheck check_magnets(const std::string& name, const TriMesh& piece, const B
     HoleMeasure m;
     const HoleVolumes v = measure_hole(shell, piece_bvh, h, n, shell_clearance);
     m.designed_volume = v.designed, m.removed_volume = v.removed;
-    const Frame f = frame_of(h.axis);
+    const DiscFrame f = disc_frame(h.axis);
     const double rho = prism_radius(h.radius, n);
     // The lines below start within rho + 0.5 of the hole's origin: from O's
     // plane when that is O and clear of the shell, else whole lines.
