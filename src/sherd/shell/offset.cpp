@@ -78,32 +78,42 @@ void orient_outward(std::vector<TriMesh>& meshes) {
 }
 
 // Signed distance meshed at each isovalue, outward oriented.
-std::vector<TriMesh> level_sets(const TriMesh& mesh, double voxel, float band,
+std::vector<TriMesh> level_sets(const TriMesh& mesh, double voxel, float band, float exterior_band,
                                 const std::vector<double>& isovalues, double adaptivity,
                                 double& most_negative) {
   std::vector<TriMesh> out;
   std::string error;
-  if (!load_level_sets()(&mesh, voxel, band, isovalues.data(), isovalues.size(), adaptivity, &out,
-                         &most_negative, &error))
+  if (!load_level_sets()(&mesh, voxel, band, exterior_band, isovalues.data(), isovalues.size(),
+                         adaptivity, &out, &most_negative, &error))
     throw GeometryError("OpenVDB: " + error);
   orient_outward(out);
   return out;
+}
+
+// The band on one side (side 1: inside, depths > 0; -1: outside) in voxels.
+float band_to(const std::vector<double>& depths, double side, double voxel) {
+  double farthest = -1;
+  for (double d : depths) farthest = std::max(farthest, side * d);
+  return static_cast<float>(farthest < 0 ? 1.0 : farthest / voxel + 2.5);
 }
 
 }  // namespace
 
 LevelSetOffsets level_set_offsets(const TriMesh& closed, double voxel,
                                   const std::vector<double>& depths, double adaptivity) {
-  double deepest_wanted = 0;
-  for (double d : depths) deepest_wanted = std::max(deepest_wanted, d);
-  float band = static_cast<float>(deepest_wanted / voxel + 3.0);
+  // Each side's band reaches 2.5 voxels past the farthest level wanted on it:
+  // every voxel a level's meshing reads, and the neighbours OpenVDB's
+  // renormalisation reads for them, get the exact distance. A side with no
+  // level needs only the voxels next to the surface (1 voxel: cheaper by a
+  // fifth for a deep offset, and the same surfaces).
+  const float interior = band_to(depths, 1.0, voxel), exterior = band_to(depths, -1.0, voxel);
   std::vector<double> isovalues;
   for (double d : depths) isovalues.push_back(-d);
   LevelSetOffsets out;
   double lo = 0;
-  out.surfaces = level_sets(closed, voxel, band, isovalues, adaptivity, lo);
+  out.surfaces = level_sets(closed, voxel, interior, exterior, isovalues, adaptivity, lo);
   out.deepest = -lo;
-  out.deepest_capped = lo <= -0.999 * band * voxel;
+  out.deepest_capped = lo <= -0.999 * interior * voxel;
   return out;
 }
 
@@ -136,7 +146,7 @@ double deepest_interior_distance(const TriMesh& closed, double voxel) {
   Vec3 s = box.size();
   double half_extent = 0.5 * std::max({s.x, s.y, s.z});
   double lo = 0;
-  level_sets(closed, voxel, static_cast<float>(half_extent / voxel + 2.0), {}, 0, lo);
+  level_sets(closed, voxel, static_cast<float>(half_extent / voxel + 2.0), 3.0f, {}, 0, lo);
   return -lo;
 }
 

@@ -38,12 +38,13 @@ VdbMesh vdb_mesh(const TriMesh& mesh) {
   return m;
 }
 
-openvdb::FloatGrid::Ptr signed_distance(const TriMesh& mesh, double voxel, float interior_voxels) {
+openvdb::FloatGrid::Ptr signed_distance(const TriMesh& mesh, double voxel, float interior_voxels,
+                                        float exterior_voxels) {
   init_openvdb();
   auto xform = openvdb::math::Transform::createLinearTransform(voxel);
   VdbMesh m = vdb_mesh(mesh);
   return openvdb::tools::meshToSignedDistanceField<openvdb::FloatGrid>(
-      *xform, m.points, m.tris, m.quads, 3.0f, interior_voxels);
+      *xform, m.points, m.tris, m.quads, exterior_voxels, interior_voxels);
 }
 
 openvdb::FloatGrid::Ptr winding_distance(const TriMesh& mesh, double voxel, float band,
@@ -122,11 +123,12 @@ bool mesh_levels(MakeGrid make, const double* isovalues, std::size_t levels, dou
 }  // namespace sherd
 
 extern "C" __attribute__((visibility("default"))) bool sherd_vdb_level_sets(
-    const sherd::TriMesh* mesh, double voxel, float band, const double* isovalues,
-    std::size_t levels, double adaptivity, std::vector<sherd::TriMesh>* out, double* most_negative,
-    std::string* error) {
-  return sherd::mesh_levels([&] { return sherd::signed_distance(*mesh, voxel, band); }, isovalues,
-                            levels, adaptivity, out, most_negative, error);
+    const sherd::TriMesh* mesh, double voxel, float band, float exterior_band,
+    const double* isovalues, std::size_t levels, double adaptivity,
+    std::vector<sherd::TriMesh>* out, double* most_negative, std::string* error) {
+  return sherd::mesh_levels(
+      [&] { return sherd::signed_distance(*mesh, voxel, band, exterior_band); }, isovalues, levels,
+      adaptivity, out, most_negative, error);
 }
 
 extern "C" __attribute__((visibility("default"))) bool sherd_vdb_winding_level_sets(

@@ -14,9 +14,9 @@
 namespace sherd {
 
 //! Signed distance of `mesh` on a grid of `voxel` mm (interior band of `band`
-//! voxels), meshed at each isovalue into out[i] in OpenVDB's winding; the most
-//! negative distance seen goes to *most_negative. False, with *error, on failure.
-using VdbLevelSets = bool (*)(const TriMesh* mesh, double voxel, float band,
+//! voxels, exterior band of `exterior_band`), meshed at each isovalue into out[i] in OpenVDB's
+//! winding; the most negative distance seen goes to *most_negative. False, with *error, on failure.
+using VdbLevelSets = bool (*)(const TriMesh* mesh, double voxel, float band, float exterior_band,
                               const double* isovalues, std::size_t levels, double adaptivity,
                               std::vector<TriMesh>* out, double* most_negative, std::string* error);
 
