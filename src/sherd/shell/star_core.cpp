@@ -79,7 +79,12 @@ std::optional<StarCore> star_shaped_core(const TriMesh& core, double spacing,
   std::atomic<bool> lost{false};  // written by every casting thread
   auto cast = [&](std::size_t from, std::size_t to) {
     for (std::size_t k = from; k < to; ++k) {
-      double t = first_hit(bvh, o, dirs[k]);
+      // Every hit along the ray from O (inside the core: an exit, then entries and exits
+      // alternating), hits closer than 1e-7 merged (a ray through a shared edge).
+      std::vector<double> hits;
+      for (double h : ray_hits(bvh, o, dirs[k]))
+        if (hits.empty() || h - hits.back() > 1e-7) hits.push_back(h);
+      double t = hits.empty() ? nowhere : hits.front();
       // A ray through a vertex or along an edge may slip between triangles: nudge it.
       for (int tries = 0; t == nowhere && tries < 6; ++tries) {
         Vec3 nudge{0, 0, 0};
@@ -91,7 +96,7 @@ std::optional<StarCore> star_shaped_core(const TriMesh& core, double spacing,
       // Beyond the first exit the ray enters and leaves the core again where O does not
       // see it: that volume, (t_out^3 - t_in^3) / 3 per steradian, is what the cut removes.
       std::vector<double> beyond;
-      for (double h : line_hits(bvh, o, dirs[k]))
+      for (double h : hits)
         if (h > t + 1e-9) beyond.push_back(h);
       double v = 0;
       for (std::size_t i = 0; i + 1 < beyond.size(); i += 2)
