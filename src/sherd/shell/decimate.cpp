@@ -285,6 +285,9 @@ class Collapser {
     for (std::size_t i = 0; i < fan_.size(); ++i) {
       if (dot(fan_[i].normal, sample_normal_[w]) < kMinCover) continue;
       const auto& p = fan_[i].corners;
+      // No nearer than the triangle's plane (margin for rounding): skip the full test.
+      const double plane = dot(fan_[i].normal, q - p[0]);
+      if (plane * plane > best * (1 + 1e-9)) continue;
       const double d = squared_norm(closest_on_triangle(q, p[0], p[1], p[2]) - q);
       if (d <= best) best = d, slot = i;
     }
