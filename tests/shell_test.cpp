@@ -13,6 +13,7 @@
 #include "sherd/mesh/raycast.h"
 #include "sherd/mesh/topology.h"
 #include "sherd/mesh/urn.h"
+#include "sherd/shell/offset.h"
 
 namespace sherd {
 namespace {
@@ -57,6 +58,30 @@ TEST(Shell, SphereOffsetsAreClosedAtTheRightDepth) {
   EXPECT_GE(good, 0.95 * total);
   // The inner surface lies strictly inside the outer one.
   for (const Vec3& v : s.inner.vertices) ASSERT_TRUE(is_inside(outer, v));
+}
+
+// Levels on both sides of the surface at once, one of them 12 voxels deep: each
+// lies at its distance, on its side, closed (the bands reach every level asked for).
+TEST(LevelSetOffsets, LevelsInsideAndOutsideLieAtTheirDistance) {
+  const TriMesh ball_mesh = uv_sphere(20, 48, 96);
+  const Bvh bvh = build_bvh(ball_mesh);
+  const double voxel = 0.5;
+  const std::vector<double> depths{-1.5, 0.5, 6};
+  LevelSetOffsets sets = level_set_offsets(ball_mesh, voxel, depths, 0);
+  ASSERT_EQ(sets.surfaces.size(), depths.size());
+  for (std::size_t i = 0; i < depths.size(); ++i) {
+    const TriMesh& m = sets.surfaces[i];
+    SCOPED_TRACE(::testing::Message() << "depth " << depths[i]);
+    expect_closed(m, "level");
+    double worst = 0;
+    for (const Vec3& v : m.vertices) {
+      EXPECT_EQ(is_inside(bvh, v), depths[i] > 0);
+      worst = std::max(worst, std::abs(distance_to_surface(bvh, v) - std::abs(depths[i])));
+    }
+    EXPECT_LT(worst, 0.25 * voxel);
+    EXPECT_NEAR(signed_volume(m), ball(20 - depths[i]), 0.01 * ball(20 - depths[i]));
+  }
+  EXPECT_GE(sets.deepest, 6 + voxel);
 }
 
 TEST(Shell, FinThinnerThanTwiceTheWallStaysSolid) {
