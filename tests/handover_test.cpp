@@ -1,5 +1,6 @@
 #include "sherd/puzzle/handover.h"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -177,8 +178,12 @@ std::vector<TriMesh> wrapped_body(double gap) {
   return pieces;
 }
 
-TEST(Handover, APartWrappedCloseAroundTheBodyGoesInsideItsOwnGrownSurface) {
-  std::vector<TriMesh> pieces = wrapped_body(0.3);
+// A part wrapped `gap` mm around the body goes to the neighbour inside its own surface grown
+// by kRegionGrowth, or a third of the gap when that is narrower (a leg pressed against the
+// body): the region holds every point of the part with room and none of the body.
+void expect_wrapped_part_in_its_region(double gap) {
+  SCOPED_TRACE(fmt::format("gap {} mm", gap));
+  std::vector<TriMesh> pieces = wrapped_body(gap);
   ASSERT_GT(signed_volume(pieces[0]), 0);
   std::vector<std::string> notes;
   const auto h = find_handovers(outlines(), pieces, 50, &notes);
@@ -186,31 +191,48 @@ TEST(Handover, APartWrappedCloseAroundTheBodyGoesInsideItsOwnGrownSurface) {
   EXPECT_EQ(h[0].to, 1);
   EXPECT_TRUE(h[0].boxes.empty());
   ASSERT_FALSE(h[0].region_mesh.triangles.empty());
-  // The region holds every point of the part, with room (at least the growth times the least
-  // cosine of a vertex's lean that grown_part accepts), and none of the body.
+  // The growth times the least cosine of a vertex's lean that grown_part accepts.
+  const double growth = std::min(kRegionGrowth, gap / 3);
   const Bvh region = build_bvh(h[0].region_mesh);
   const double part_volume = h[0].volume;
   EXPECT_GT(signed_volume(h[0].region_mesh), part_volume);
   EXPECT_LT(signed_volume(h[0].region_mesh), part_volume * 1.01);
   for (std::size_t v = 8; v < pieces[0].vertices.size(); ++v) {
     EXPECT_TRUE(is_inside(region, pieces[0].vertices[v])) << v;
-    EXPECT_GT(distance_to_surface(region, pieces[0].vertices[v]), 0.2 * kRegionGrowth) << v;
+    EXPECT_GT(distance_to_surface(region, pieces[0].vertices[v]), 0.2 * growth) << v;
   }
-  for (std::size_t v = 0; v < 8; ++v) EXPECT_FALSE(is_inside(region, pieces[0].vertices[v]));
-  // The body's faces 0.3 mm from the part's three sides.
-  for (const Vec3& p : {Vec3{60, -30, 0}, Vec3{80, -30, 0}, Vec3{70, -25, 0}, Vec3{70, -40, 0}})
+  // Every point of the body's faces lies outside the region, clear of it.
+  for (std::size_t v = 0; v < 8; ++v) {
+    EXPECT_FALSE(is_inside(region, pieces[0].vertices[v]));
+    EXPECT_GT(distance_to_surface(region, pieces[0].vertices[v]), gap / 3) << v;
+  }
+  for (const Vec3& p : {Vec3{60, -30, 0}, Vec3{80, -30, 0}, Vec3{70, -25, 0}, Vec3{70, -40, 0},
+                        Vec3{60, -30, 4.9}, Vec3{80, -25, 0}}) {
     EXPECT_FALSE(is_inside(region, world(p)));
+    EXPECT_GT(distance_to_surface(region, world(p)), gap / 3);
+  }
   // A magnet on the part's face nearest O goes with it; one on the body's stays.
-  EXPECT_TRUE(hands_over_magnet(h[0], magnet_at({56.7, -20, 0})));
+  EXPECT_TRUE(hands_over_magnet(h[0], magnet_at({60 - gap - 3, -20, 0})));
   EXPECT_FALSE(hands_over_magnet(h[0], magnet_at({60, -50, 0})));
 }
 
+TEST(Handover, APartWrappedCloseAroundTheBodyGoesInsideItsOwnGrownSurface) {
+  expect_wrapped_part_in_its_region(0.3);
+}
+
+TEST(Handover, APartPressedAgainstTheBodyGoesInsideItsSurfaceGrownLessThanTheGap) {
+  // A leg or an ear within a twentieth of a millimetre of the body (printed, still two parts).
+  for (double gap : {0.05, 0.02, 0.008}) expect_wrapped_part_in_its_region(gap);
+}
+
 TEST(Handover, APartTooCloseToTheBodyToCutStaysWithANote) {
-  std::vector<TriMesh> pieces = wrapped_body(0.05);
-  std::vector<std::string> notes;
-  EXPECT_TRUE(find_handovers(outlines(), pieces, 50, &notes).empty());
-  ASSERT_EQ(notes.size(), 1u);
-  EXPECT_NE(notes[0].find("too close to the rest of its piece"), std::string::npos);
+  for (double gap : {3 * kMinRegionGrowth * 0.8, 0.0}) {
+    std::vector<TriMesh> pieces = wrapped_body(gap);
+    std::vector<std::string> notes;
+    EXPECT_TRUE(find_handovers(outlines(), pieces, 50, &notes).empty()) << gap;
+    ASSERT_EQ(notes.size(), 1u) << gap;
+    EXPECT_NE(notes[0].find("too close to the rest of its piece"), std::string::npos);
+  }
 }
 
 TEST(Handover, AGrownPartIsThePartMovedOutAlongItsNormals) {

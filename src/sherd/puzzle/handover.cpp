@@ -63,7 +63,86 @@ std::vector<Vec3> dense_samples(const TriMesh& m, double spacing, const Vec3& lo
   return out;
 }
 
+// Distance between segments pq and rs (Ericson, Real-Time Collision Detection 5.1.9).
+double segment_distance(const Vec3& p, const Vec3& q, const Vec3& r, const Vec3& s) {
+  const Vec3 d1 = q - p, d2 = s - r, w = p - r;
+  const double a = dot(d1, d1), e = dot(d2, d2), f = dot(d2, w);
+  double t1 = 0, t2 = 0;
+  if (a <= 1e-30 && e <= 1e-30) return distance(p, r);
+  if (a <= 1e-30) {
+    t2 = std::clamp(f / e, 0.0, 1.0);
+  } else {
+    const double c = dot(d1, w);
+    if (e <= 1e-30) {
+      t1 = std::clamp(-c / a, 0.0, 1.0);
+    } else {
+      const double b = dot(d1, d2), den = a * e - b * b;
+      t1 = den > 0 ? std::clamp((b * f - c * e) / den, 0.0, 1.0) : 0.0;
+      t2 = (b * t1 + f) / e;
+      if (t2 < 0) {
+        t2 = 0;
+        t1 = std::clamp(-c / a, 0.0, 1.0);
+      } else if (t2 > 1) {
+        t2 = 1;
+        t1 = std::clamp((b - c) / a, 0.0, 1.0);
+      }
+    }
+  }
+  return distance(p + d1 * t1, r + d2 * t2);
+}
+
+// Distance between two triangles that do not cross each other (the faces of two separate
+// parts of a solid): the least of their corners' distances to the other and their edges'.
+double triangle_distance(const std::array<Vec3, 3>& x, const std::array<Vec3, 3>& y) {
+  double d = 1e300;
+  for (int k = 0; k < 3; ++k) {
+    d = std::min(d, distance(x[k], closest_on_triangle(x[k], y[0], y[1], y[2])));
+    d = std::min(d, distance(y[k], closest_on_triangle(y[k], x[0], x[1], x[2])));
+    for (int m = 0; m < 3; ++m)
+      d = std::min(d, segment_distance(x[k], x[(k + 1) % 3], y[m], y[(m + 1) % 3]));
+  }
+  return d;
+}
+
+// Distance between boxes [alo, ahi] and [blo, bhi] (0 when they meet).
+double box_distance(const Vec3& alo, const Vec3& ahi, const Vec3& blo, const Vec3& bhi) {
+  double s = 0;
+  for (int k = 0; k < 3; ++k) {
+    const double g = std::max({0.0, blo[k] - ahi[k], alo[k] - bhi[k]});
+    s += g * g;
+  }
+  return std::sqrt(s);
+}
+
 }  // namespace
+
+double surface_gap(const Bvh& to, const TriMesh& other, const Vec3& lo, const Vec3& hi,
+                   double cap) {
+  double best = cap;
+  if (to.empty()) return best;
+  std::vector<std::uint32_t> stack;
+  for (const auto& t : other.triangles) {
+    const std::array<Vec3, 3> x{other.vertices[t[0]], other.vertices[t[1]], other.vertices[t[2]]};
+    Vec3 tlo = x[0], thi = x[0];
+    for (int k = 0; k < 3; ++k)
+      for (const Vec3& v : x) tlo[k] = std::min(tlo[k], v[k]), thi[k] = std::max(thi[k], v[k]);
+    if (box_distance(tlo, thi, lo, hi) > 0) continue;
+    stack.assign(1, 0);
+    while (!stack.empty()) {
+      const Bvh::Node& n = to.nodes[stack.back()];
+      stack.pop_back();
+      if (box_distance(tlo, thi, n.lo, n.hi) >= best) continue;
+      if (n.count == 0) {
+        stack.push_back(n.first);
+        stack.push_back(n.first + 1);
+        continue;
+      }
+      for (std::uint32_t i = n.first; i < n.first + n.count; ++i)
+        best = std::min(best, triangle_distance(x, {to.tris[i].a, to.tris[i].b, to.tris[i].c}));
+    }
+  }
+  return best;
+}
 
 std::optional<TriMesh> grown_part(const TriMesh& part, double by) {
   std::vector<Vec3> normal(part.vertices.size());
@@ -341,19 +420,18 @@ std::vector<Handover> find_handovers(const std::vector<std::vector<Vec3>>& outli
         }
       }
       if (!placed) {
-        // The part itself, grown a little, holds it when the rest of the piece lies clear.
+        // The part itself, grown a little, holds it when the rest of the piece lies clear:
+        // by kRegionGrowth, or a third of the gap when that is narrower.
         h.boxes.clear();
         const Bvh part_bvh = build_bvh(part);
         const Vec3 reach{1, 1, 1};
-        bool clear = true;
-        for (std::size_t k = 0; k < parts.size() && clear; ++k)
+        double gap = 3 * kRegionGrowth;
+        for (std::size_t k = 0; k < parts.size(); ++k)
           if (k != l)
-            for (const Vec3& q : dense_samples(parts[k], kRegionSpacing, lo - reach, hi + reach))
-              if (distance_to_surface(part_bvh, q) < kRegionSpacing + 2 * kRegionGrowth) {
-                clear = false;
-                break;
-              }
-        std::optional<TriMesh> grown = clear ? grown_part(part, kRegionGrowth) : std::nullopt;
+            gap = std::min(gap, surface_gap(part_bvh, parts[k], lo - reach, hi + reach, gap));
+        const bool clear = gap >= 3 * kMinRegionGrowth;
+        std::optional<TriMesh> grown =
+            clear ? grown_part(part, std::min(kRegionGrowth, gap / 3)) : std::nullopt;
         if (grown) {
           h.region_mesh = std::move(*grown);
           placed = true;

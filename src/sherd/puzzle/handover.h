@@ -46,9 +46,16 @@ inline constexpr double kHandoverCapEdgeDeg = 15;
 //! that test it against the rest of the piece, mm; the most boxes for one part.
 inline constexpr double kBoxMargin = 0.4, kSampleSpacing = 0.4;
 inline constexpr std::size_t kMaxBoxes = 400;
-//! A region's growth beyond the part, mm, and the spacing of the samples of the rest of the
-//! piece that must lie farther than kRegionSpacing + 2 kRegionGrowth from the part.
-inline constexpr double kRegionGrowth = 0.01, kRegionSpacing = 0.1;
+//! A region's growth beyond the part, mm: kRegionGrowth, or a third of the gap between the
+//! part and the rest of its piece when that is narrower (a leg pressed against the body), but
+//! not under kMinRegionGrowth (some hundred float steps of an STL at 500 mm): a part closer
+//! than three times that to the rest stays.
+inline constexpr double kRegionGrowth = 0.01, kMinRegionGrowth = 0.002;
+
+//! The least distance from the triangles of `other` that meet the box [lo, hi] to the
+//! surface in `to` (two separate parts of a solid: no triangle of one crosses the other's),
+//! or `cap` when that is less.
+double surface_gap(const Bvh& to, const TriMesh& other, const Vec3& lo, const Vec3& hi, double cap);
 
 //! `part` (closed, oriented) with every vertex moved `by` mm along its normal, or nothing when
 //! a vertex's normal leans too far from a face around it for the result to hold the part.
