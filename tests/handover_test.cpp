@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <numbers>
 
 #include "sherd/mesh/measure.h"
 #include "sherd/mesh/raycast.h"
@@ -191,15 +192,15 @@ void expect_wrapped_part_in_its_region(double gap) {
   EXPECT_EQ(h[0].to, 1);
   EXPECT_TRUE(h[0].boxes.empty());
   ASSERT_FALSE(h[0].region_mesh.triangles.empty());
-  // The growth times the least cosine of a vertex's lean that grown_part accepts.
-  const double growth = std::min(kRegionGrowth, gap / 3);
+  // Every face of the part moves out by the growth (half of it when a sharp edge needed less).
+  const double growth = std::min(kRegionGrowth, gap / 3) / 2;
   const Bvh region = build_bvh(h[0].region_mesh);
   const double part_volume = h[0].volume;
   EXPECT_GT(signed_volume(h[0].region_mesh), part_volume);
   EXPECT_LT(signed_volume(h[0].region_mesh), part_volume * 1.01);
   for (std::size_t v = 8; v < pieces[0].vertices.size(); ++v) {
     EXPECT_TRUE(is_inside(region, pieces[0].vertices[v])) << v;
-    EXPECT_GT(distance_to_surface(region, pieces[0].vertices[v]), 0.2 * growth) << v;
+    EXPECT_GT(distance_to_surface(region, pieces[0].vertices[v]), growth) << v;
   }
   // Every point of the body's faces lies outside the region, clear of it.
   for (std::size_t v = 0; v < 8; ++v) {
@@ -231,22 +232,46 @@ TEST(Handover, APartTooCloseToTheBodyToCutStaysWithANote) {
     std::vector<std::string> notes;
     EXPECT_TRUE(find_handovers(outlines(), pieces, 50, &notes).empty()) << gap;
     ASSERT_EQ(notes.size(), 1u) << gap;
-    EXPECT_NE(notes[0].find("too close to the rest of its piece"), std::string::npos);
+    EXPECT_NE(notes[0].find("too close to cut it"), std::string::npos) << notes[0];
   }
 }
 
-TEST(Handover, AGrownPartIsThePartMovedOutAlongItsNormals) {
+TEST(Handover, AGrownPartHasEveryFaceMovedOutByTheGrowth) {
   TriMesh box;
   add_box(box, {10, -5, -5}, {20, 5, 5});
   const auto grown = grown_part(box, 0.1);
   ASSERT_TRUE(grown.has_value());
   EXPECT_GT(signed_volume(*grown), signed_volume(box));
-  // Every face moves out by at least the growth times cos(the corner's lean), 0.1 / sqrt(3).
+  // A box's faces move out by 0.1 exactly: it is the box 0.2 larger each way.
   const Bvh g = build_bvh(*grown);
   for (const Vec3& v : box.vertices) {
     EXPECT_TRUE(is_inside(g, v));
-    EXPECT_NEAR(distance_to_surface(g, v), 0.1, 0.1 - 0.1 / std::sqrt(3.0) + 1e-9);
+    EXPECT_NEAR(distance_to_surface(g, v), 0.1, 1e-9);
   }
+  EXPECT_NEAR(signed_volume(*grown), 10.2 * 10.2 * 10.2, 1e-6);
+}
+
+TEST(Handover, AGrownKnifeEdgeMovesItsTipFartherAndStillHoldsThePart) {
+  // A wedge 20 mm deep whose faces meet at 5 degrees (a fracture wall grazing the surface):
+  // every face moves out by the growth, so the tip moves 1 / sin(2.5 degrees) times it.
+  const double half = 2.5 * std::numbers::pi / 180, h = 20 * std::tan(half);
+  TriMesh wedge;
+  add_prism(wedge, {{0, 0}, {20, -h}, {20, h}}, {{0, 1, 2}}, -5, 5);
+  ASSERT_GT(signed_volume(wedge), 0);
+  const auto grown = grown_part(wedge, 0.01);
+  ASSERT_TRUE(grown.has_value());
+  const Bvh g = build_bvh(*grown);
+  for (const Vec3& v : wedge.vertices) {
+    EXPECT_TRUE(is_inside(g, v));
+    EXPECT_GE(distance_to_surface(g, v), 0.01 - 1e-9);
+  }
+  EXPECT_NEAR(distance(grown->vertices[0], wedge.vertices[0]),
+              0.01 * std::sqrt(1 + 1 / std::pow(std::sin(half), 2)), 1e-6);
+  // A knife edge sharper than kMaxLean allows is not grown.
+  const double thin = 0.5 / kMaxLean;
+  TriMesh needle;
+  add_prism(needle, {{0, 0}, {20, -20 * thin}, {20, 20 * thin}}, {{0, 1, 2}}, -5, 5);
+  EXPECT_FALSE(grown_part(needle, 0.01).has_value());
 }
 
 }  // namespace

@@ -145,33 +145,47 @@ double surface_gap(const Bvh& to, const TriMesh& other, const Vec3& lo, const Ve
 }
 
 std::optional<TriMesh> grown_part(const TriMesh& part, double by) {
-  std::vector<Vec3> normal(part.vertices.size());
-  std::vector<Vec3> face(part.triangles.size());
   const double sign = signed_volume(part) >= 0 ? 1 : -1;
-  for (std::size_t f = 0; f < part.triangles.size(); ++f) {
-    const auto& t = part.triangles[f];
+  std::vector<std::vector<Vec3>> around(part.vertices.size());  // unit normals of its faces
+  for (const auto& t : part.triangles) {
     const Vec3 n = cross(part.vertices[t[1]] - part.vertices[t[0]],
                          part.vertices[t[2]] - part.vertices[t[0]]) *
                    sign;
-    face[f] = norm(n) > 0 ? normalized(n) : Vec3{};
-    for (int k = 0; k < 3; ++k) {  // weighted by the triangle's angle at the vertex
-      const Vec3 a = part.vertices[t[(k + 1) % 3]] - part.vertices[t[k]],
-                 b = part.vertices[t[(k + 2) % 3]] - part.vertices[t[k]];
-      if (norm(a) > 0 && norm(b) > 0)
-        normal[t[k]] += face[f] * std::acos(std::clamp(dot(a, b) / (norm(a) * norm(b)), -1.0, 1.0));
-    }
+    if (norm(n) <= 0) continue;
+    for (int k = 0; k < 3; ++k) around[t[k]].push_back(normalized(n));
   }
-  for (auto& n : normal) {
-    if (norm(n) <= 0) return std::nullopt;
-    n = normalized(n);
-  }
-  // A face moves out by `by` times the least cosine between its normal and its vertices'.
-  for (std::size_t f = 0; f < part.triangles.size(); ++f)
-    for (int k = 0; k < 3; ++k)
-      if (norm(face[f]) > 0 && dot(face[f], normal[part.triangles[f][k]]) < 0.2)
-        return std::nullopt;
   TriMesh out = part;
-  for (std::size_t v = 0; v < out.vertices.size(); ++v) out.vertices[v] += normal[v] * by;
+  for (std::size_t v = 0; v < out.vertices.size(); ++v) {
+    // The shortest move d with n.d >= 1 for the normal n of every face around the vertex: the
+    // least one over the active sets of one, two or three faces (the nearest point of that
+    // polyhedron to 0). Every face then moves out by `by` at least, a knife edge's tip (a
+    // fracture wall grazing the surface) by 1 / sin(half its angle) times that.
+    const std::vector<Vec3>& n = around[v];
+    if (n.empty()) return std::nullopt;
+    auto feasible = [&](const Vec3& d) {
+      return std::all_of(n.begin(), n.end(), [&](const Vec3& m) { return dot(m, d) >= 1 - 1e-9; });
+    };
+    double best = kMaxLean * kMaxLean;
+    std::optional<Vec3> move;
+    auto consider = [&](const Vec3& d) {
+      if (squared_norm(d) <= best && feasible(d)) best = squared_norm(d), move = d;
+    };
+    for (std::size_t i = 0; i < n.size(); ++i) {
+      consider(n[i]);
+      for (std::size_t j = i + 1; j < n.size(); ++j) {
+        const double c = dot(n[i], n[j]);
+        if (c > -1 + 1e-12) consider((n[i] + n[j]) / (1 + c));
+        for (std::size_t k = j + 1; k < n.size(); ++k) {
+          // d = (b x c + c x a + a x b) / det solves a.d = b.d = c.d = 1.
+          const double det = dot(n[i], cross(n[j], n[k]));
+          if (std::abs(det) > 1e-9)
+            consider((cross(n[j], n[k]) + cross(n[k], n[i]) + cross(n[i], n[j])) / det);
+        }
+      }
+    }
+    if (!move) return std::nullopt;
+    out.vertices[v] += *move * by;
+  }
   return out;
 }
 
@@ -421,25 +435,41 @@ std::vector<Handover> find_handovers(const std::vector<std::vector<Vec3>>& outli
       }
       if (!placed) {
         // The part itself, grown a little, holds it when the rest of the piece lies clear:
-        // by kRegionGrowth, or a third of the gap when that is narrower.
+        // by kRegionGrowth, or a third of the gap when that is narrower; less again when a
+        // sharp edge's tip, which moves farther, comes within that growth of the rest.
         h.boxes.clear();
         const Bvh part_bvh = build_bvh(part);
         const Vec3 reach{1, 1, 1};
-        double gap = 3 * kRegionGrowth;
-        for (std::size_t k = 0; k < parts.size(); ++k)
-          if (k != l)
-            gap = std::min(gap, surface_gap(part_bvh, parts[k], lo - reach, hi + reach, gap));
+        auto gap_to = [&](const Bvh& region, double cap) {
+          for (std::size_t k = 0; k < parts.size(); ++k)
+            if (k != l)
+              cap = std::min(cap, surface_gap(region, parts[k], lo - reach, hi + reach, cap));
+          return cap;
+        };
+        const double gap = gap_to(part_bvh, 3 * kRegionGrowth);
         const bool clear = gap >= 3 * kMinRegionGrowth;
-        std::optional<TriMesh> grown =
-            clear ? grown_part(part, std::min(kRegionGrowth, gap / 3)) : std::nullopt;
+        std::optional<TriMesh> grown;
+        for (double by = std::min(kRegionGrowth, gap / 3); clear && by >= kMinRegionGrowth;
+             by /= 2) {
+          grown = grown_part(part, by);
+          if (!grown) break;
+          const Bvh region = build_bvh(*grown);
+          if (gap_to(region, by) >= by &&
+              std::all_of(part.vertices.begin(), part.vertices.end(),
+                          [&](const Vec3& v) { return is_inside(region, v); }))
+            break;
+          grown.reset();
+        }
         if (grown) {
           h.region_mesh = std::move(*grown);
           placed = true;
         } else {
-          note(what +
-               (clear ? " has edges too sharp to grow its surface, and no box cuts it from the "
-                        "rest of its piece: it stays"
-                      : " lies too close to the rest of its piece to be cut from it: it stays"));
+          note(what + (clear
+                           ? " has edges too sharp to grow its surface clear of the rest of its "
+                             "piece, and no box cuts it from that: it stays"
+                           : fmt::format(" lies {:.3f} mm from the rest of its piece, too close to "
+                                         "cut it from that: it stays",
+                                         gap)));
         }
       }
       if (placed) out.push_back(std::move(h));

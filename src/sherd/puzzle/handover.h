@@ -57,8 +57,13 @@ inline constexpr double kRegionGrowth = 0.01, kMinRegionGrowth = 0.002;
 //! or `cap` when that is less.
 double surface_gap(const Bvh& to, const TriMesh& other, const Vec3& lo, const Vec3& hi, double cap);
 
-//! `part` (closed, oriented) with every vertex moved `by` mm along its normal, or nothing when
-//! a vertex's normal leans too far from a face around it for the result to hold the part.
+//! The most a grown vertex moves, in growths: a knife edge of the part down to about 2.3
+//! degrees (where a fracture wall grazes the surface) moves its tip that much farther.
+inline constexpr double kMaxLean = 50;
+
+//! `part` (closed, oriented) with every vertex moved out so that every face moves `by` mm at
+//! least (a vertex on a sharp edge farther, at most kMaxLean times `by`), or nothing when a
+//! vertex would have to move farther or has no face.
 std::optional<TriMesh> grown_part(const TriMesh& part, double by);
 
 //! The handovers that make each rendered piece one part. `outlines[i]` is

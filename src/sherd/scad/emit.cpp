@@ -142,7 +142,8 @@ std::string piece_scad(const PieceScad& p) {
                     [](const TakenPart& t) { return !t.region.empty(); })) {
       s += "// Loose parts that lie too close to the rest of their piece for a box: the shell in\n"
            "// the donor's sector [dirs, cap, n_outline] inside the part's own surface, grown\n"
-           "// 0.01 mm (a file the donor imports too).\n";
+           "// 0.01 mm, or a third of its gap to the rest when less (a file the donor imports "
+           "too).\n";
       s += "taken_regions = [";
       first = true;
       for (const TakenPart& t : p.taken) {
@@ -194,7 +195,7 @@ std::string piece_scad(const PieceScad& p) {
   s += "\n];\n\n";
   if (!regions.empty())
     s += "// Loose parts too close to the rest of this piece for a box: each part's own surface,\n"
-         "// grown 0.01 mm.\n";
+         "// grown 0.01 mm, or a third of its gap to the rest when less.\n";
   return s + "difference() {\n  " + call +
          "  for (b = given) sherd_sector(b[0], b[1], b[2], b[3], b[4]);\n" + regions + "}\n";
 }
