@@ -464,12 +464,12 @@ std::vector<Handover> find_handovers(const std::vector<std::vector<Vec3>>& outli
           h.region_mesh = std::move(*grown);
           placed = true;
         } else {
-          note(what + (clear
-                           ? " has edges too sharp to grow its surface clear of the rest of its "
-                             "piece, and no box cuts it from that: it stays"
-                           : fmt::format(" lies {:.3f} mm from the rest of its piece, too close to "
-                                         "cut it from that: it stays",
-                                         gap)));
+          note(what + (clear ? " has edges too sharp to grow its surface clear of the rest of its "
+                               "piece, and no box cuts it from that: it stays"
+                             : fmt::format(" lies {} the rest of its piece, too close to cut it "
+                                           "from that: it stays",
+                                           gap < 5e-4 ? std::string("within 0.001 mm of (touching)")
+                                                      : fmt::format("{:.3f} mm from", gap))));
         }
       }
       if (placed) out.push_back(std::move(h));
