@@ -1,10 +1,12 @@
 #include "sherd/puzzle/handover.h"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <numbers>
 
 #include "sherd/mesh/measure.h"
 #include "sherd/mesh/raycast.h"
@@ -177,8 +179,12 @@ std::vector<TriMesh> wrapped_body(double gap) {
   return pieces;
 }
 
-TEST(Handover, APartWrappedCloseAroundTheBodyGoesInsideItsOwnGrownSurface) {
-  std::vector<TriMesh> pieces = wrapped_body(0.3);
+// A part wrapped `gap` mm around the body goes to the neighbour inside its own surface grown
+// by kRegionGrowth, or a third of the gap when that is narrower (a leg pressed against the
+// body): the region holds every point of the part with room and none of the body.
+void expect_wrapped_part_in_its_region(double gap) {
+  SCOPED_TRACE(fmt::format("gap {} mm", gap));
+  std::vector<TriMesh> pieces = wrapped_body(gap);
   ASSERT_GT(signed_volume(pieces[0]), 0);
   std::vector<std::string> notes;
   const auto h = find_handovers(outlines(), pieces, 50, &notes);
@@ -186,45 +192,86 @@ TEST(Handover, APartWrappedCloseAroundTheBodyGoesInsideItsOwnGrownSurface) {
   EXPECT_EQ(h[0].to, 1);
   EXPECT_TRUE(h[0].boxes.empty());
   ASSERT_FALSE(h[0].region_mesh.triangles.empty());
-  // The region holds every point of the part, with room (at least the growth times the least
-  // cosine of a vertex's lean that grown_part accepts), and none of the body.
+  // Every face of the part moves out by the growth (half of it when a sharp edge needed less).
+  const double growth = std::min(kRegionGrowth, gap / 3) / 2;
   const Bvh region = build_bvh(h[0].region_mesh);
   const double part_volume = h[0].volume;
   EXPECT_GT(signed_volume(h[0].region_mesh), part_volume);
   EXPECT_LT(signed_volume(h[0].region_mesh), part_volume * 1.01);
   for (std::size_t v = 8; v < pieces[0].vertices.size(); ++v) {
     EXPECT_TRUE(is_inside(region, pieces[0].vertices[v])) << v;
-    EXPECT_GT(distance_to_surface(region, pieces[0].vertices[v]), 0.2 * kRegionGrowth) << v;
+    EXPECT_GT(distance_to_surface(region, pieces[0].vertices[v]), growth) << v;
   }
-  for (std::size_t v = 0; v < 8; ++v) EXPECT_FALSE(is_inside(region, pieces[0].vertices[v]));
-  // The body's faces 0.3 mm from the part's three sides.
-  for (const Vec3& p : {Vec3{60, -30, 0}, Vec3{80, -30, 0}, Vec3{70, -25, 0}, Vec3{70, -40, 0}})
+  // Every point of the body's faces lies outside the region, clear of it.
+  for (std::size_t v = 0; v < 8; ++v) {
+    EXPECT_FALSE(is_inside(region, pieces[0].vertices[v]));
+    EXPECT_GT(distance_to_surface(region, pieces[0].vertices[v]), gap / 3) << v;
+  }
+  for (const Vec3& p : {Vec3{60, -30, 0}, Vec3{80, -30, 0}, Vec3{70, -25, 0}, Vec3{70, -40, 0},
+                        Vec3{60, -30, 4.9}, Vec3{80, -25, 0}}) {
     EXPECT_FALSE(is_inside(region, world(p)));
+    EXPECT_GT(distance_to_surface(region, world(p)), gap / 3);
+  }
   // A magnet on the part's face nearest O goes with it; one on the body's stays.
-  EXPECT_TRUE(hands_over_magnet(h[0], magnet_at({56.7, -20, 0})));
+  EXPECT_TRUE(hands_over_magnet(h[0], magnet_at({60 - gap - 3, -20, 0})));
   EXPECT_FALSE(hands_over_magnet(h[0], magnet_at({60, -50, 0})));
 }
 
-TEST(Handover, APartTooCloseToTheBodyToCutStaysWithANote) {
-  std::vector<TriMesh> pieces = wrapped_body(0.05);
-  std::vector<std::string> notes;
-  EXPECT_TRUE(find_handovers(outlines(), pieces, 50, &notes).empty());
-  ASSERT_EQ(notes.size(), 1u);
-  EXPECT_NE(notes[0].find("too close to the rest of its piece"), std::string::npos);
+TEST(Handover, APartWrappedCloseAroundTheBodyGoesInsideItsOwnGrownSurface) {
+  expect_wrapped_part_in_its_region(0.3);
 }
 
-TEST(Handover, AGrownPartIsThePartMovedOutAlongItsNormals) {
+TEST(Handover, APartPressedAgainstTheBodyGoesInsideItsSurfaceGrownLessThanTheGap) {
+  // A leg or an ear within a twentieth of a millimetre of the body (printed, still two parts).
+  for (double gap : {0.05, 0.02, 0.008}) expect_wrapped_part_in_its_region(gap);
+}
+
+TEST(Handover, APartTooCloseToTheBodyToCutStaysWithANote) {
+  for (double gap : {3 * kMinRegionGrowth * 0.8, 0.0}) {
+    std::vector<TriMesh> pieces = wrapped_body(gap);
+    std::vector<std::string> notes;
+    EXPECT_TRUE(find_handovers(outlines(), pieces, 50, &notes).empty()) << gap;
+    ASSERT_EQ(notes.size(), 1u) << gap;
+    EXPECT_NE(notes[0].find("too close to cut it"), std::string::npos) << notes[0];
+  }
+}
+
+TEST(Handover, AGrownPartHasEveryFaceMovedOutByTheGrowth) {
   TriMesh box;
   add_box(box, {10, -5, -5}, {20, 5, 5});
   const auto grown = grown_part(box, 0.1);
   ASSERT_TRUE(grown.has_value());
   EXPECT_GT(signed_volume(*grown), signed_volume(box));
-  // Every face moves out by at least the growth times cos(the corner's lean), 0.1 / sqrt(3).
+  // A box's faces move out by 0.1 exactly: it is the box 0.2 larger each way.
   const Bvh g = build_bvh(*grown);
   for (const Vec3& v : box.vertices) {
     EXPECT_TRUE(is_inside(g, v));
-    EXPECT_NEAR(distance_to_surface(g, v), 0.1, 0.1 - 0.1 / std::sqrt(3.0) + 1e-9);
+    EXPECT_NEAR(distance_to_surface(g, v), 0.1, 1e-9);
   }
+  EXPECT_NEAR(signed_volume(*grown), 10.2 * 10.2 * 10.2, 1e-6);
+}
+
+TEST(Handover, AGrownKnifeEdgeMovesItsTipFartherAndStillHoldsThePart) {
+  // A wedge 20 mm deep whose faces meet at 5 degrees (a fracture wall grazing the surface):
+  // every face moves out by the growth, so the tip moves 1 / sin(2.5 degrees) times it.
+  const double half = 2.5 * std::numbers::pi / 180, h = 20 * std::tan(half);
+  TriMesh wedge;
+  add_prism(wedge, {{0, 0}, {20, -h}, {20, h}}, {{0, 1, 2}}, -5, 5);
+  ASSERT_GT(signed_volume(wedge), 0);
+  const auto grown = grown_part(wedge, 0.01);
+  ASSERT_TRUE(grown.has_value());
+  const Bvh g = build_bvh(*grown);
+  for (const Vec3& v : wedge.vertices) {
+    EXPECT_TRUE(is_inside(g, v));
+    EXPECT_GE(distance_to_surface(g, v), 0.01 - 1e-9);
+  }
+  EXPECT_NEAR(distance(grown->vertices[0], wedge.vertices[0]),
+              0.01 * std::sqrt(1 + 1 / std::pow(std::sin(half), 2)), 1e-6);
+  // A knife edge sharper than kMaxLean allows is not grown.
+  const double thin = 0.5 / kMaxLean;
+  TriMesh needle;
+  add_prism(needle, {{0, 0}, {20, -20 * thin}, {20, 20 * thin}}, {{0, 1, 2}}, -5, 5);
+  EXPECT_FALSE(grown_part(needle, 0.01).has_value());
 }
 
 }  // namespace

@@ -46,12 +46,24 @@ inline constexpr double kHandoverCapEdgeDeg = 15;
 //! that test it against the rest of the piece, mm; the most boxes for one part.
 inline constexpr double kBoxMargin = 0.4, kSampleSpacing = 0.4;
 inline constexpr std::size_t kMaxBoxes = 400;
-//! A region's growth beyond the part, mm, and the spacing of the samples of the rest of the
-//! piece that must lie farther than kRegionSpacing + 2 kRegionGrowth from the part.
-inline constexpr double kRegionGrowth = 0.01, kRegionSpacing = 0.1;
+//! A region's growth beyond the part, mm: kRegionGrowth, or a third of the gap between the
+//! part and the rest of its piece when that is narrower (a leg pressed against the body), but
+//! not under kMinRegionGrowth (some hundred float steps of an STL at 500 mm): a part closer
+//! than three times that to the rest stays.
+inline constexpr double kRegionGrowth = 0.01, kMinRegionGrowth = 0.002;
 
-//! `part` (closed, oriented) with every vertex moved `by` mm along its normal, or nothing when
-//! a vertex's normal leans too far from a face around it for the result to hold the part.
+//! The least distance from the triangles of `other` that meet the box [lo, hi] to the
+//! surface in `to` (two separate parts of a solid: no triangle of one crosses the other's),
+//! or `cap` when that is less.
+double surface_gap(const Bvh& to, const TriMesh& other, const Vec3& lo, const Vec3& hi, double cap);
+
+//! The most a grown vertex moves, in growths: a knife edge of the part down to about 2.3
+//! degrees (where a fracture wall grazes the surface) moves its tip that much farther.
+inline constexpr double kMaxLean = 50;
+
+//! `part` (closed, oriented) with every vertex moved out so that every face moves `by` mm at
+//! least (a vertex on a sharp edge farther, at most kMaxLean times `by`), or nothing when a
+//! vertex would have to move farther or has no face.
 std::optional<TriMesh> grown_part(const TriMesh& part, double by);
 
 //! The handovers that make each rendered piece one part. `outlines[i]` is
