@@ -237,6 +237,36 @@ TEST(Shell, OverlappingPartsAreSolidifiedByTheirWindingNumber) {
   EXPECT_LT(signed_volume(s.inner), signed_volume(s.outer));
 }
 
+// An open scan the repair left with non-manifold edges (here a fin on one edge of the wall
+// and a small hole beside it): solidified by its winding number, the mouth kept open and the
+// hole capped, with the same inner volume as the clean scan's.
+TEST(Shell, AnOpenScanWithNonManifoldEdgesKeepsItsMouthByItsWindingNumber) {
+  UrnProfile profile = read_urn_profile(SHERD_SOURCE_DIR "/examples/saltdean-urn/profile.json");
+  const TriMesh clean = urn_outer_surface(profile, 96, 3);
+  TriMesh scan = clean;
+  const auto t = scan.triangles[scan.triangles.size() / 2];
+  const Vec3 out =
+      scan.vertices[t[0]] + Vec3{scan.vertices[t[0]].x, scan.vertices[t[0]].y, 0} * 0.05;
+  scan.vertices.push_back(out);
+  scan.triangles.push_back({t[0], t[1], static_cast<std::uint32_t>(scan.vertices.size() - 1)});
+  scan.triangles.erase(scan.triangles.begin() + static_cast<long>(scan.triangles.size() / 3));
+  ASSERT_GT(analyze(scan).non_manifold_edges, 0u);
+  ASSERT_EQ(boundary_loops(scan).size(), 2u);  // the mouth and the hole
+  ShellOptions opt;
+  opt.voxel = 2;
+  const ShellSurfaces s = make_shell_surfaces(scan, opt);
+  const ShellSurfaces c = make_shell_surfaces(clean, opt);
+  EXPECT_TRUE(s.by_winding_number);
+  ASSERT_TRUE(s.mouth);
+  EXPECT_NEAR(s.mouth->normal.z, 1, 1e-9);
+  EXPECT_NEAR(s.mouth->centre.z, profile.height(), 1e-9);
+  expect_closed(s.inner, "inner");
+  expect_closed(s.core, "core");
+  EXPECT_GT(bounding_box(s.inner).max.z, profile.height() + s.voxel) << "the mouth must stay open";
+  EXPECT_NEAR(signed_volume(s.inner), signed_volume(c.inner), 0.03 * signed_volume(c.inner));
+  EXPECT_NEAR(signed_volume(s.core), signed_volume(c.core), 0.03 * signed_volume(c.core));
+}
+
 TEST(Shell, SeveralOpenLoopsAreRefused) {
   TriMesh scan = uv_sphere(20, 16, 32);
   scan.triangles.erase(scan.triangles.begin() + 100);

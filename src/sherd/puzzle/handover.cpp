@@ -206,9 +206,7 @@ bool in_convex_cone(const std::vector<Vec3>& outline, const Vec3& d) {
 bool hands_over_magnet(const Handover& h, const Magnet& m, const Bvh* region) {
   const Vec3 axis = hole_axis(m);
   const Vec3 centre = m.piece_face_r * m.direction;
-  const Vec3 u = normalized(std::abs(axis.x) < 0.9 ? cross(axis, Vec3{1, 0, 0})
-                                                   : cross(axis, Vec3{0, 1, 0})),
-             w = cross(axis, u);
+  const auto [u, w] = disc_frame(axis);
   std::vector<Vec3> disc{centre};
   for (int k = 0; k < 8; ++k) {
     const double a = 2 * std::numbers::pi * k / 8;
@@ -305,9 +303,7 @@ std::vector<Handover> find_handovers(const std::vector<std::vector<Vec3>>& outli
       }
       if (norm(sum) <= 0) continue;
       const Vec3 c = normalized(sum);
-      const Vec3 e1 =
-          normalized(std::abs(c.x) < 0.9 ? cross(c, Vec3{1, 0, 0}) : cross(c, Vec3{0, 1, 0}));
-      const Vec3 e2 = cross(c, e1);
+      const auto [e1, e2] = disc_frame(c);
       bool wide = false;
       for (const Vec3& v : part.vertices) {
         const double h = dot(v, c) / std::max(norm(v), 1e-12);

@@ -182,21 +182,6 @@ std::vector<std::vector<std::uint32_t>> simple_loops(const std::vector<std::uint
 // part of the object's size (the urn's 0.23 of its height, a head scan's
 // neck about 0.25). Holes that ran together around a body wander out of any
 // plane; a scanner's blind spot on a figurine's side is narrower (0.09).
-bool mouth_like(const TriMesh& m, const std::vector<std::uint32_t>& loop, double extent) {
-  Vec3 c, n;
-  for (std::uint32_t v : loop) c += m.vertices[v];
-  c = c / static_cast<double>(loop.size());
-  for (std::size_t i = 0; i < loop.size(); ++i)
-    n += cross(m.vertices[loop[i]] - c, m.vertices[loop[(i + 1) % loop.size()]] - c);
-  if (norm(n) == 0) return false;
-  n = normalized(n);
-  double off = 0, radius = 0;
-  for (std::uint32_t v : loop) {
-    off = std::max(off, std::abs(dot(m.vertices[v] - c, n)));
-    radius = std::max(radius, norm(m.vertices[v] - c));
-  }
-  return off <= 0.3 * radius && radius >= 0.12 * extent;
-}
 
 double loop_length(const TriMesh& m, const std::vector<std::uint32_t>& loop) {
   double len = 0;
@@ -222,6 +207,22 @@ TriMesh compact(const TriMesh& m) {
 }
 
 }  // namespace
+
+bool mouth_like(const TriMesh& m, const std::vector<std::uint32_t>& loop, double extent) {
+  Vec3 c, n;
+  for (std::uint32_t v : loop) c += m.vertices[v];
+  c = c / static_cast<double>(loop.size());
+  for (std::size_t i = 0; i < loop.size(); ++i)
+    n += cross(m.vertices[loop[i]] - c, m.vertices[loop[(i + 1) % loop.size()]] - c);
+  if (norm(n) == 0) return false;
+  n = normalized(n);
+  double off = 0, radius = 0;
+  for (std::uint32_t v : loop) {
+    off = std::max(off, std::abs(dot(m.vertices[v] - c, n)));
+    radius = std::max(radius, norm(m.vertices[v] - c));
+  }
+  return off <= 0.3 * radius && radius >= 0.12 * extent;
+}
 
 TriMesh repair_scan(const TriMesh& scan, const RepairOptions& opt, ScanReport* report) {
   ScanReport local;

@@ -52,6 +52,10 @@ struct ScanReport {
 //! usable is left.
 TriMesh repair_scan(const TriMesh& scan, const RepairOptions& opt, ScanReport* report = nullptr);
 
+//! Whether an open loop looks like a scan's mouth, not a hole: close to a plane (within 0.3 of
+//! its radius) and wide (a radius of at least 0.12 of `extent`, the scan's largest size).
+bool mouth_like(const TriMesh& m, const std::vector<std::uint32_t>& loop, double extent);
+
 //! Pairs of triangles sharing no vertex that intersect, among up to `samples`
 //! triangles spread over the mesh (0 = all); `tested` receives the count tested.
 std::size_t count_self_intersections(const TriMesh& mesh, std::size_t samples,

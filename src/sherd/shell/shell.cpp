@@ -17,6 +17,7 @@
 #include "sherd/shell/decimate.h"
 #include "sherd/shell/lod.h"
 #include "sherd/shell/offset.h"
+#include "sherd/shell/repair.h"
 
 namespace sherd {
 namespace {
@@ -312,15 +313,32 @@ ShellSurfaces make_shell_surfaces(const TriMesh& scan_outer, const ShellOptions&
   check_options(opt);
   TopologyReport topo = analyze(scan_outer);
   auto loops = boundary_loops(scan_outer);
-  // A closed soup that is no clean manifold (non-manifold edges the repair
-  // left): inside and outside by its winding number instead.
-  if (topo.non_manifold_edges > 0 && loops.empty()) return winding_shell_surfaces(scan_outer, opt);
-  if (topo.non_manifold_edges > 0)
-    throw GeometryError(fmt::format(
-        "the scan still has {} non-manifold edges (three or more triangles on one edge) "
-        "after sherd's repair; clean it in a mesh editor (MeshLab: Filters > Cleaning and "
-        "Repairing) and run again",
-        topo.non_manifold_edges));
+  // A soup that is no clean manifold (non-manifold edges the repair left): inside and
+  // outside by its winding number instead, which needs no manifold. The longest loop stays
+  // open as the mouth when it looks like one; every other loop (what the repair could not
+  // fill cleanly) is capped.
+  if (topo.non_manifold_edges > 0) {
+    auto length = [&](const std::vector<std::uint32_t>& loop) {
+      double len = 0;
+      for (std::size_t i = 0; i < loop.size(); ++i)
+        len += distance(scan_outer.vertices[loop[i]],
+                        scan_outer.vertices[loop[(i + 1) % loop.size()]]);
+      return len;
+    };
+    std::sort(loops.begin(), loops.end(),
+              [&](const auto& a, const auto& b) { return length(a) > length(b); });
+    const Vec3 size = bounding_box(scan_outer).size();
+    const bool has_mouth =
+        !loops.empty() && mouth_like(scan_outer, loops[0], std::max({size.x, size.y, size.z}));
+    TriMesh soup = scan_outer;
+    for (std::size_t i = has_mouth ? 1 : 0; i < loops.size(); ++i) cap_loop(soup, loops[i]);
+    if (!has_mouth) return winding_shell_surfaces(soup, opt);
+    const MouthLoop mouth = describe_mouth(soup, loops[0]);
+    TriMesh capped = soup;
+    add_fan(capped, loops[0], mouth.centre);
+    const double reach = opt.thickness + opt.clearance + 4 * shell_voxel(soup, opt);
+    return winding_surfaces(capped, extend_through_mouth(soup, loops[0], mouth, reach), opt, mouth);
+  }
   if (loops.size() > 1)
     throw GeometryError(fmt::format(
         "the scan has {} open boundary loops; only one (the mouth) may stay open: fill the others "
