@@ -64,37 +64,54 @@ std::string commonest_reason(const SearchResult& r) {
   return best;
 }
 
-// Whether every candidate that passed the estimate and was checked exactly has a
-// piece that cannot be pulled off the core. Fewer pieces do not fix that: the
-// piece that wraps part of the core becomes part of a larger piece that wraps
-// it as well, so the search stops there.
-bool all_locked(const SearchResult& r) {
-  return !r.verify_notes.empty() &&
-         std::all_of(r.verify_notes.begin(), r.verify_notes.end(), [](const std::string& note) {
-           return note.find("cannot be pulled off") != std::string::npos;
-         });
+// What the search for fewer pieces saw: the counts it tried, best first by count.
+struct Descent {
+  struct Count {
+    int pieces = 0;
+    double narrowest = 0;  //!< the widest narrowest piece of its candidates (the estimate), mm
+    int estimated = 0;     //!< candidates that passed the estimate
+    int locks = 0, magnets = 0;  //!< of those checked exactly: a piece locks, lacks magnet room
+  };
+  std::vector<Count> counts;
+  std::pair<int, std::string> fewest{0, ""};  //!< the smallest count tried, its commonest reason
+  int locks = 0, magnets = 0, checked = 0;    //!< over every exact check of the descent
+};
+
+bool locks_onto_core(const std::string& note) {
+  return note.find("cannot be pulled off") != std::string::npos;
+}
+bool lacks_magnet_room(const std::string& note) {
+  return note.find("magnets (") != std::string::npos;
 }
 
 // The largest number of pieces below `pieces` for which a short search finds a
 // passing pattern, or 0: what to suggest when none at `pieces` passes (`first`:
-// the search at `pieces`).
-// *locked is set when a count's best candidates failed because a piece cannot
-// be pulled off the core; when all of them did, fewer pieces are not tried.
-// *fewest gets the smallest count tried and the commonest reason its candidates
-// failed (unchanged when none was tried).
+// the search at `pieces`). *seen gets what each count tried gave.
+// A count of 3 or more (what search.fewer_pieces takes) some of whose candidates
+// pass the estimate but none the exact check (a piece locks onto the core, or
+// its magnets find no room on it) is searched again with every candidate before
+// fewer pieces are tried: a few of 60 say little about the count (camel, 9
+// pieces cut as is: 1 of 60 passes the estimate and locks; of 500, 2 do and the
+// first passes). Fewer pieces are tried after a lock too: the lock is the
+// pattern's, not the shape's (camel: 7 and 6 pieces pass).
 int most_pieces_that_pass(const Config& c, const RunFlags& flags, const TriMesh& shell,
                           const Bvh& bvh, SearchOptions opt, int pieces, const SearchResult& first,
-                          bool* locked, std::pair<int, std::string>* fewest) {
+                          Descent* seen) {
+  const int all_candidates = opt.candidates;
   opt.candidates = std::min(opt.candidates, 60);
   opt.verify = 2;
   const int step = std::max(1, pieces / 8);
   // The counts whose pieces are too small for min_size_across even at twice the size's
   // scaling are skipped: a piece's size goes as 1 / sqrt(count), so at count m the best
   // narrowest piece seen at count n would be about narrowest sqrt(n / m).
-  auto largest_fitting = [&](const SearchResult& r, int n) {
+  auto widest = [](const SearchResult& r) {
     double narrowest = 0;
     for (const auto& cand : r.candidates)
       narrowest = std::max(narrowest, cand.metrics.min_size_across);
+    return narrowest;
+  };
+  auto largest_fitting = [&](const SearchResult& r, int n) {
+    const double narrowest = widest(r);
     const double need = opt.metrics.min_size_across;
     if (need <= 0 || narrowest >= need) return n;
     return static_cast<int>(std::floor(2 * n * (narrowest / need) * (narrowest / need)));
@@ -110,18 +127,38 @@ int most_pieces_that_pass(const Config& c, const RunFlags& flags, const TriMesh&
       return make_pattern(copy);
     };
     SearchResult r = search_patterns(factory, shell, bvh, opt);
-    int estimated = 0, locks = 0;
-    for (const auto& cand : r.candidates) estimated += cand.metrics.pass;
-    for (const auto& note : r.verify_notes)
-      if (note.find("cannot be pulled off") != std::string::npos) ++locks;
+    auto count = [&](const SearchResult& res) {
+      Descent::Count k{n, widest(res), 0, 0, 0};
+      for (const auto& cand : res.candidates) k.estimated += cand.metrics.pass;
+      for (const auto& note : res.verify_notes) {
+        k.locks += locks_onto_core(note);
+        k.magnets += lacks_magnet_room(note);
+      }
+      return k;
+    };
+    Descent::Count k = count(r);
     stage::say(flags, fmt::format("search: {} pieces: {} of {} candidates pass the estimate, {} of "
                                   "{} checked exactly lock onto the core{}",
-                                  n, estimated, r.candidates.size(), locks, r.verify_notes.size(),
-                                  r.chosen >= 0 ? "; one passes" : ""));
+                                  n, k.estimated, r.candidates.size(), k.locks,
+                                  r.verify_notes.size(), r.chosen >= 0 ? "; one passes" : ""));
+    if (r.chosen < 0 && k.estimated > 0 && n >= 3 && opt.candidates < all_candidates) {
+      SearchOptions every = opt;
+      every.candidates = all_candidates;
+      every.verify = 5;
+      r = search_patterns(factory, shell, bvh, every);
+      k = count(r);
+      stage::say(flags,
+                 fmt::format("search: {} pieces, all {} candidates: {} pass the estimate, {} of {} "
+                             "checked exactly lock onto the core{}",
+                             n, r.candidates.size(), k.estimated, k.locks, r.verify_notes.size(),
+                             r.chosen >= 0 ? "; one passes" : ""));
+    }
+    seen->counts.push_back(k);
+    seen->locks += k.locks;
+    seen->magnets += k.magnets;
+    seen->checked += static_cast<int>(r.verify_notes.size());
     if (r.chosen >= 0) return n;
-    *fewest = {n, commonest_reason(r)};
-    if (locks > 0) *locked = true;
-    if (all_locked(r)) break;
+    seen->fewest = {n, commonest_reason(r)};
     next = largest_fitting(r, n);
   }
   return 0;
@@ -233,13 +270,13 @@ Pattern run_search(const Config& c, const RunFlags& flags) {
     for (std::size_t k = 0; k < common.size() && k < 2; ++k)
       why += fmt::format("{}{} x {}", k ? "; " : "", common[k].first, common[k].second);
     const int pieces = c.at("pattern.pieces").get<int>();
-    bool locked = false;
-    for (const auto& note : r.verify_notes)
-      if (note.find("cannot be pulled off") != std::string::npos) locked = true;
-    std::pair<int, std::string> fewest{0, ""};
-    const int fits = all_locked(r) ? 0
-                                   : most_pieces_that_pass(c, flags, shell, bvh, opt, pieces, r,
-                                                           &locked, &fewest);
+    Descent seen;
+    const int fits = most_pieces_that_pass(c, flags, shell, bvh, opt, pieces, r, &seen);
+    for (const auto& note : r.verify_notes) {
+      seen.locks += locks_onto_core(note);
+      seen.magnets += lacks_magnet_room(note);
+      ++seen.checked;
+    }
     if (c.at("search.fewer_pieces").get<bool>() && fits >= std::min(pieces, 3)) {
       say(fmt::format(
           "search: warning: no pattern of {} pieces passes; {} pieces do, so the puzzle has {} "
@@ -251,12 +288,33 @@ Pattern run_search(const Config& c, const RunFlags& flags) {
       return run_search(fewer, flags);
     }
     const std::string& commonest = common.empty() ? std::string() : common.front().second;
+    // Too small: at 4 pieces or more (the fewest tried) every piece is narrower than
+    // min_size_across, so only 2 or 3 could be, and those have no room on the core O sees
+    // or lock onto it. Sizes scale with mesh.height (and the core faster: the shell keeps
+    // its thickness), but not in proportion (O and the core change), so the height at
+    // which the best narrowest piece of that count would be 30 % wider than the rule is
+    // named (man at 300 mm: 43 mm at 4 pieces; 400 mm (10 %) fails, 450 mm gives 5 pieces).
+    const double need = opt.metrics.min_size_across;
+    const Descent::Count* four = nullptr;
+    for (const auto& k : seen.counts)
+      if (k.pieces >= 4 && (!four || k.pieces < four->pieces)) four = &k;
+    const bool too_small =
+        need > 0 && four && four->estimated == 0 && four->narrowest > 0 && four->narrowest < need;
+    const double height = c.at("mesh.height").get<double>();
+    const double taller =
+        too_small ? 10 * std::ceil(height * 1.3 * need / four->narrowest / 10) : height;
     std::string fix =
         fits > 0 ? fmt::format("{} pieces pass: use --pieces {}", fits, fits)
-        : locked
+        : too_small && taller <= 3000
+            ? fmt::format(
+                  "no count of pieces passes: at {:g} mm tall the shape is too small: at {} pieces "
+                  "the widest narrowest piece is {:.0f} mm (need {:g}) and no fewer pass; try "
+                  "--height {:g}",
+                  height, four->pieces, four->narrowest, need, taller)
+        : seen.locks > 0 && seen.locks >= seen.magnets
             ? fmt::format(
                   "no count of pieces passes: a piece wraps around part of the core and cannot be "
-                  "pulled off it, which fewer pieces do not fix; {}",
+                  "pulled off it; {}",
                   c.at("core.star_shaped").get<bool>()
                       ? fmt::format("try core.max_slope below {:g} degrees (a smaller core that "
                                     "pieces slide off)",
@@ -267,8 +325,8 @@ Pattern run_search(const Config& c, const RunFlags& flags) {
             ? "no count of pieces passes: sectors from one centre O cut this shape's limbs into "
               "separate parts; "
               "try another mesh.centre [x, y, z], or search.require_one_component = false"
-        : commonest.find("magnets") != std::string::npos
-            ? magnet_room_fix(c, r, core_size, fewest)
+        : commonest.find("magnets") != std::string::npos || seen.magnets > 0
+            ? magnet_room_fix(c, r, core_size, seen.fewest)
             : "no count of pieces passes: relax search.min_size_across";
     const Candidate& best = r.candidates[static_cast<std::size_t>(r.ranking.front())];
     // The fix first: a long line is cut at its end.
