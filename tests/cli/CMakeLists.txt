@@ -197,8 +197,8 @@ add_test(NAME e2e.thin-core-centre-moves-o
          COMMAND bash ${CLI}/thin_core_centre.sh ${SHERD} ${CMAKE_CURRENT_BINARY_DIR}/thin-core-centre ${PROJECT_SOURCE_DIR})
 set_tests_properties(e2e.thin-core-centre-moves-o PROPERTIES PASS_REGULAR_EXPRESSION "thin-core-centre-ok" TIMEOUT 900 RUN_SERIAL TRUE)
 
-# A rod 50 mm across: no count of pieces has room for magnets; one line says so and names the
-# core's size.
-add_test(NAME cli.thin-rod-names-the-thin-core
+# A rod 50 mm across: too small at 300 mm for pieces 50.8 mm across with magnets; one line says
+# so and names a larger mesh.height, at which the search then finds a pattern.
+add_test(NAME cli.thin-rod-names-a-larger-height
          COMMAND bash ${CLI}/thin_rod.sh ${SHERD} ${CMAKE_CURRENT_BINARY_DIR}/thin-rod ${PROJECT_SOURCE_DIR})
-set_tests_properties(cli.thin-rod-names-the-thin-core PROPERTIES PASS_REGULAR_EXPRESSION "thin-rod-ok" TIMEOUT 600)
+set_tests_properties(cli.thin-rod-names-a-larger-height PROPERTIES PASS_REGULAR_EXPRESSION "thin-rod-ok" TIMEOUT 600)

@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
-# A rod 50 mm across and 300 mm tall: a 10 mm shell leaves a core too thin for a magnet on
-# any piece's inner face, at every count of pieces. `sherd build` with the defaults fails with
-# one line that says so (the size of the core O sees: a thin figure).
+# A rod 50 mm across and 300 mm tall: at 4 pieces or more every pattern has a piece narrower
+# than 50.8 mm, and fewer pieces find no room for magnets on the thin core (or lock onto it).
+# `sherd build` with the defaults fails with one line that names the real cause (too small at
+# this height, not a piece locked onto the core) and a larger mesh.height; at that height the
+# search finds a pattern that passes its gates (the fix works).
 #   thin_rod.sh SHERD WORKDIR SHERD_ROOT
 set -euo pipefail
 sherd=$1 work=$2 root=$3
@@ -20,6 +22,16 @@ cat "$work/stderr.txt"
 # At most 300 characters besides the path of the whole message in logs/.
 line=$(grep 'sherd: error:' "$work/stderr.txt" | sed 's/ (whole message: [^)]*)$//')
 [ "${#line}" -le 300 ] || { echo "the error line has ${#line} characters, more than 300"; exit 1; }
-grep -E -q "no count of pieces passes: the core O sees is only [0-9]+ x [0-9]+ x [0-9]+ mm \(a thin figure, shell.thickness 10 mm\): no room for magnets" "$work/stderr.txt" ||
-  { echo "the error does not name the thin core"; exit 1; }
+re='no count of pieces passes: at 300 mm tall the shape is too small: at ([0-9]+) pieces the widest narrowest piece is ([0-9]+) mm \(need 50.8\) and no fewer pass; try --height ([0-9]+)'
+[[ "$line" =~ $re ]] || { echo "the error does not say the rod is too small at 300 mm"; exit 1; }
+pieces=${BASH_REMATCH[1]} narrowest=${BASH_REMATCH[2]} height=${BASH_REMATCH[3]}
+[ "$pieces" -ge 4 ] && [ "$narrowest" -lt 51 ] || { echo "at $pieces pieces $narrowest mm is no reason"; exit 1; }
+[ "$height" -gt 300 ] && [ "$height" -le 3000 ] || { echo "--height $height is no fix"; exit 1; }
+! grep -q "cannot be pulled off" <<< "$line" || { echo "the error names a lock"; exit 1; }
+# The fix works: at that height the search finds a pattern that passes (exit 0).
+SHERD_ROOT="$root" "$sherd" prepare "$work/puzzle.json" -o "$work/taller" --height "$height" > "$work/taller.log" 2>&1 ||
+  { echo "prepare at --height $height failed"; tail -3 "$work/taller.log"; exit 1; }
+SHERD_ROOT="$root" "$sherd" search "$work/puzzle.json" -o "$work/taller" --height "$height" >> "$work/taller.log" 2>&1 ||
+  { echo "the search at --height $height found nothing"; tail -3 "$work/taller.log"; exit 1; }
+grep -q "search: chosen seed" "$work/taller.log" || { echo "no pattern chosen at --height $height"; exit 1; }
 echo thin-rod-ok
