@@ -120,6 +120,41 @@ TEST(Search, SameResultOnAnyThreadCount) {
   EXPECT_EQ(one.candidates[5].rotation_index, 1);
 }
 
+// give_up_below: a sample whose widest narrowest piece is below the bound ends the search
+// after the sample (whole seeds); a bound the sample clears changes nothing.
+TEST(Search, GivesUpAfterAHopelessSample) {
+  TriMesh s = shell();
+  Bvh bvh = build_bvh(s);
+  SearchOptions o;
+  o.candidates = 14;
+  o.rotations_per_seed = 4;
+  o.metrics.grid = 24;
+  o.verify = 0;
+  SearchResult all = search_patterns(voronoi(10), s, bvh, o);
+  ASSERT_EQ(all.candidates.size(), 14u);
+  EXPECT_FALSE(all.gave_up);
+  double widest_sampled = 0;
+  for (int i = 0; i < 8; ++i)
+    widest_sampled = std::max(widest_sampled, all.candidates[i].metrics.min_size_across);
+  ASSERT_GT(widest_sampled, 0);
+  o.sample_candidates = 6;  // two seeds of four rotations: 8 candidates
+  o.give_up_below = widest_sampled * 1.01;
+  SearchResult short_one = search_patterns(voronoi(10), s, bvh, o);
+  EXPECT_TRUE(short_one.gave_up);
+  ASSERT_EQ(short_one.candidates.size(), 8u);
+  for (std::size_t i = 0; i < 8; ++i)
+    EXPECT_EQ(short_one.candidates[i].metrics.score, all.candidates[i].metrics.score);
+  o.give_up_below = widest_sampled * 0.99;
+  SearchResult cleared = search_patterns(voronoi(10), s, bvh, o);
+  EXPECT_FALSE(cleared.gave_up);
+  ASSERT_EQ(cleared.candidates.size(), 14u);
+  EXPECT_EQ(cleared.ranking, all.ranking);
+  for (std::size_t i = 0; i < 14; ++i) {
+    EXPECT_EQ(cleared.candidates[i].seed, all.candidates[i].seed);
+    EXPECT_EQ(cleared.candidates[i].metrics.score, all.candidates[i].metrics.score);
+  }
+}
+
 TEST(Search, ChoosesAPassingCandidateAndWritesEveryOne) {
   TriMesh s = shell();
   Bvh bvh = build_bvh(s);

@@ -99,6 +99,7 @@ int most_pieces_that_pass(const Config& c, const RunFlags& flags, const TriMesh&
                           Descent* seen) {
   const int all_candidates = opt.candidates;
   opt.candidates = std::min(opt.candidates, 60);
+  opt.give_up_below = 0;
   opt.verify = 2;
   const int step = std::max(1, pieces / 8);
   // The counts whose pieces are too small for min_size_across even at twice the size's
@@ -222,6 +223,10 @@ Pattern run_search(const Config& c, const RunFlags& flags) {
   opt.metrics.require_magnets =
       opt.metrics.require_magnets && core;     // no core, no magnets (see plan)
   opt.metrics.allow_empty = faces_mouth(out);  // a sector over an open mouth has nothing to cut
+  // A count whose first 60 candidates have no piece half as wide as the size rule is
+  // hopeless: the other candidates are not tried (the widest narrowest piece of 500 was at
+  // most 1.24 times that of their first 60 over 30 searches of real scans; man: 18 mm).
+  opt.give_up_below = opt.metrics.min_size_across / 2;
   // Each candidate: the configured pattern with another seed, unrotated (the search rotates).
   PatternFactory factory = [&c](std::uint64_t seed) {
     Config copy = c;
@@ -232,6 +237,12 @@ Pattern run_search(const Config& c, const RunFlags& flags) {
   say(fmt::format("search: {} candidates of {} pieces on {} triangles", opt.candidates,
                   c.at("pattern.pieces").get<int>(), shell.triangles.size()));
   SearchResult r = search_patterns(factory, shell, bvh, opt);
+  if (r.gave_up)
+    say(
+        fmt::format("search: the first {} candidates have no piece wider than {:g} mm, half of "
+                    "search.min_size_across: the other {} are not tried",
+                    r.candidates.size(), opt.give_up_below,
+                    opt.candidates - static_cast<int>(r.candidates.size())));
 
   fs::path dir = out.root / "search";
   fs::create_directories(dir);

@@ -271,8 +271,9 @@ SearchResult search_patterns(const PatternFactory& factory, const TriMesh& shell
   auto t1 = std::chrono::steady_clock::now();
   res.candidates.resize(o.candidates);
   std::atomic<int> next{0};
+  int last_seed = seeds;  // the seeds evaluated in this phase: [next, last_seed)
   auto work = [&] {
-    for (int s = next++; s < seeds && !cancel::requested(); s = next++) {
+    for (int s = next++; s < last_seed && !cancel::requested(); s = next++) {
       std::uint64_t seed = o.first_seed + static_cast<std::uint64_t>(s);
       std::string error;
       Pattern base;
@@ -299,11 +300,35 @@ SearchResult search_patterns(const PatternFactory& factory, const TriMesh& shell
       }
     }
   };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < o.threads; ++t) pool.emplace_back(work);
-  work();
-  for (auto& t : pool) t.join();
-  cancel::throw_if_cancelled("search");
+  auto run = [&] {
+    std::vector<std::thread> pool;
+    for (int t = 1; t < o.threads; ++t) pool.emplace_back(work);
+    work();
+    for (auto& t : pool) t.join();
+    cancel::throw_if_cancelled("search");
+  };
+  // A sample first when asked: a shape whose best sampled narrowest piece is far below
+  // the size rule gives none of the other candidates either. The candidates are the same
+  // as in one pass (each depends on its seed and rotation only).
+  const int sample_seeds = (o.sample_candidates + per_seed - 1) / per_seed;
+  if (o.give_up_below > 0 && sample_seeds < seeds) {
+    last_seed = sample_seeds;
+    run();
+    const int sampled = std::min(o.candidates, sample_seeds * per_seed);
+    double widest = 0;
+    for (int i = 0; i < sampled; ++i)
+      widest = std::max(widest, res.candidates[i].metrics.min_size_across);
+    if (widest < o.give_up_below) {
+      res.candidates.resize(sampled);
+      res.gave_up = true;
+    } else {
+      next = sample_seeds;
+    }
+  }
+  if (!res.gave_up) {
+    last_seed = seeds;
+    run();
+  }
   res.evaluate_seconds = since(t1);
   auto t2 = std::chrono::steady_clock::now();
 

@@ -28,6 +28,10 @@ struct SearchOptions {
   const Bvh* core = nullptr;  //!< core mesh for the exact magnet check; null: clearance rule
   //! Candidates (seed, rotation index) not to choose: their rendered pieces failed verify.
   std::vector<std::pair<std::uint64_t, int>> rejected;
+  //! > 0: when the first sample_candidates (whole seeds) have no candidate whose narrowest
+  //! piece is wider than this (mm), the rest are not evaluated (SearchResult::gave_up).
+  double give_up_below = 0;
+  int sample_candidates = 60;
 };
 
 //! One evaluated candidate.
@@ -49,8 +53,9 @@ struct SearchResult {
   PuzzleMetrics chosen_exact;  //!< its exact metrics (measure_metrics)
   Pattern chosen_pattern;      //!< its pattern, rotated
   std::vector<std::string>
-      verify_notes;    //!< candidates that passed the estimate but not the exact check
-  double seconds = 0;  //!< wall time of the whole search
+      verify_notes;      //!< candidates that passed the estimate but not the exact check
+  bool gave_up = false;  //!< only the sample was evaluated (SearchOptions::give_up_below)
+  double seconds = 0;    //!< wall time of the whole search
   double grid_seconds = 0, evaluate_seconds = 0, verify_seconds = 0;  //!< its parts
 };
 
