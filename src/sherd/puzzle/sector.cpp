@@ -161,9 +161,7 @@ std::vector<std::vector<Vec3>> kerf_posts(const std::vector<Vec3>& outline, doub
     const Vec3& axis = p[i];
     if (orient(p[(i + m - 1) % m], axis, p[(i + 1) % m]) >= 0)
       continue;  // convex: the slabs cover it
-    const Vec3 u = normalized(std::abs(axis.x) < 0.9 ? cross(axis, Vec3{1, 0, 0})
-                                                     : cross(axis, Vec3{0, 1, 0}));
-    const Vec3 w = cross(axis, u);
+    const auto [u, w] = disc_frame(axis);
     std::vector<Vec3> post;
     for (int ring = 0; ring < 2; ++ring)
       for (int j = 0; j < sides; ++j) {

@@ -217,8 +217,7 @@ PuzzleMetrics grid_metrics(const Pattern& base, const std::vector<int>& labels, 
     p.size_across = 0;
     if (pts.size() >= 3) {
       Vec3 c = p.centre;
-      Vec3 e1 = normalized(std::abs(c.x) < 0.9 ? cross(c, Vec3{1, 0, 0}) : cross(c, Vec3{0, 1, 0})),
-           e2 = cross(c, e1);
+      const auto [e1, e2] = disc_frame(c);
       std::vector<std::pair<double, double>> xy;
       for (const auto& v : pts) xy.push_back({dot(v, e1), dot(v, e2)});
       const HullExtent e = hull_extent(std::move(xy));
