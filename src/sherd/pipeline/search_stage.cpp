@@ -342,7 +342,13 @@ Pattern run_search(const Config& c, const RunFlags& flags) {
             ? magnet_room_fix(c, r, core_size, seen.fewest)
             : "no count of pieces passes: relax search.min_size_across";
     const Candidate& best = r.candidates[static_cast<std::size_t>(r.ranking.front())];
-    // The fix first: a long line is cut at its end.
+    // The cause and the fix first: a long line is cut at its end.
+    const std::string none = "no count of pieces passes: ";
+    if (fix.rfind(none, 0) == 0)
+      throw ConfigError(fmt::format(
+          "search: {} (none of {} candidates of {} pieces passed; at best the narrowest piece "
+          "is {:.0f} mm across; {})",
+          fix, r.candidates.size(), pieces, best.metrics.min_size_across, why));
     throw ConfigError(fmt::format(
         "search: none of {} candidates of {} pieces passed; {} (at best the narrowest piece "
         "is {:.0f} mm across; {})",
