@@ -214,5 +214,16 @@ TEST(Raycast, EmptyMesh) {
   EXPECT_FALSE(is_inside(bvh, {}));
 }
 
+// Segments skew, parallel and overlapping, crossing, and shrunk to points.
+TEST(SegmentDistance, MatchesTheGeometryOfEachCase) {
+  EXPECT_NEAR(segment_distance({0, 0, 0}, {1, 0, 0}, {0.5, -1, 2}, {0.5, 1, 2}), 2, 1e-12);
+  EXPECT_NEAR(segment_distance({0, 0, 0}, {2, 0, 0}, {1, 3, 0}, {3, 3, 0}), 3, 1e-12);
+  EXPECT_NEAR(segment_distance({0, 0, 0}, {1, 0, 0}, {3, 0, 4}, {5, 0, 4}), std::hypot(2, 4),
+              1e-12);
+  EXPECT_NEAR(segment_distance({-1, 0, 0}, {1, 0, 0}, {0, -1, 0}, {0, 1, 0}), 0, 1e-12);
+  EXPECT_NEAR(segment_distance({0, 0, 0}, {0, 0, 0}, {3, -1, 4}, {3, 1, 4}), 5, 1e-12);
+  EXPECT_NEAR(segment_distance({1, 2, 2}, {1, 2, 2}, {0, 0, 0}, {0, 0, 0}), 3, 1e-12);
+}
+
 }  // namespace
 }  // namespace sherd

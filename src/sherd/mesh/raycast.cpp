@@ -419,4 +419,31 @@ Vec3 farthest_interior_point(const TriMesh& mesh, const Bvh& bvh) {
   return best.p;
 }
 
+double segment_distance(const Vec3& p, const Vec3& q, const Vec3& r, const Vec3& s) {
+  const Vec3 d1 = q - p, d2 = s - r, w = p - r;
+  const double a = dot(d1, d1), e = dot(d2, d2), f = dot(d2, w);
+  double t1 = 0, t2 = 0;
+  if (a <= 1e-30 && e <= 1e-30) return distance(p, r);
+  if (a <= 1e-30) {
+    t2 = std::clamp(f / e, 0.0, 1.0);
+  } else {
+    const double c = dot(d1, w);
+    if (e <= 1e-30) {
+      t1 = std::clamp(-c / a, 0.0, 1.0);
+    } else {
+      const double b = dot(d1, d2), den = a * e - b * b;
+      t1 = den > 0 ? std::clamp((b * f - c * e) / den, 0.0, 1.0) : 0.0;
+      t2 = (b * t1 + f) / e;
+      if (t2 < 0) {
+        t2 = 0;
+        t1 = std::clamp(-c / a, 0.0, 1.0);
+      } else if (t2 > 1) {
+        t2 = 1;
+        t1 = std::clamp((b - c) / a, 0.0, 1.0);
+      }
+    }
+  }
+  return distance(p + d1 * t1, r + d2 * t2);
+}
+
 }  // namespace sherd

@@ -81,6 +81,10 @@ double distance_to_surface(const Bvh& bvh, Vec3 p);
 //! Nearest point of triangle abc to p.
 Vec3 closest_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c);
 
+//! Least distance between the segments pq and rs (Ericson, Real-Time Collision Detection
+//! 5.1.9); a segment may be a point.
+double segment_distance(const Vec3& p, const Vec3& q, const Vec3& r, const Vec3& s);
+
 //! Nearest point of the surface to p.
 Vec3 closest_point(const Bvh& bvh, Vec3 p);
 

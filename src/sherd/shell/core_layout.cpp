@@ -79,32 +79,6 @@ std::pair<double, double> kept_z_range(const TriMesh& core, const CoreOptions& o
   return {lo, hi};
 }
 
-// Least distance between the segments p0-p1 and q0-q1 (Ericson, Real-Time Collision
-// Detection 5.1.9).
-double segment_distance(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1) {
-  const Vec3 d1 = p1 - p0, d2 = q1 - q0, r = p0 - q0;
-  const double a = dot(d1, d1), e = dot(d2, d2), f = dot(d2, r);
-  double s = 0, t = 0;
-  if (a <= 1e-12 && e <= 1e-12) return norm(r);
-  if (a <= 1e-12) {
-    t = std::clamp(f / e, 0.0, 1.0);
-  } else {
-    const double c = dot(d1, r);
-    if (e <= 1e-12) {
-      s = std::clamp(-c / a, 0.0, 1.0);
-    } else {
-      const double b = dot(d1, d2), den = a * e - b * b;
-      s = den > 1e-12 ? std::clamp((b * f - c * e) / den, 0.0, 1.0) : 0.0;
-      t = (b * s + f) / e;
-      if (t < 0)
-        t = 0, s = std::clamp(-c / a, 0.0, 1.0);
-      else if (t > 1)
-        t = 1, s = std::clamp((b - c) / a, 0.0, 1.0);
-    }
-  }
-  return norm((p0 + d1 * s) - (q0 + d2 * t));
-}
-
 // Of the candidates (point, clearance), the deepest, then each next the farthest from
 // those chosen, while it stays min_gap away; at most `count`.
 std::vector<Vec3> spread_sites(const std::vector<std::pair<Vec3, double>>& candidates, int count,
