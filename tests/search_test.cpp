@@ -97,13 +97,19 @@ TEST(Search, HierarchicalAutoSeedPassesWithoutSlivers) {
   EXPECT_GT(passing, 0);
 }
 
-TEST(Search, SameResultOnAnyThreadCount) {
-  TriMesh s = shell();
-  Bvh bvh = build_bvh(s);
+// 14 candidates, 4 rotations a seed, on a coarse grid: the searches that compare runs.
+SearchOptions fourteen_candidates() {
   SearchOptions o;
   o.candidates = 14;
   o.rotations_per_seed = 4;
   o.metrics.grid = 24;
+  return o;
+}
+
+TEST(Search, SameResultOnAnyThreadCount) {
+  TriMesh s = shell();
+  Bvh bvh = build_bvh(s);
+  SearchOptions o = fourteen_candidates();
   o.threads = 1;
   SearchResult one = search_patterns(voronoi(10), s, bvh, o);
   o.threads = 3;
@@ -125,10 +131,7 @@ TEST(Search, SameResultOnAnyThreadCount) {
 TEST(Search, GivesUpAfterAHopelessSample) {
   TriMesh s = shell();
   Bvh bvh = build_bvh(s);
-  SearchOptions o;
-  o.candidates = 14;
-  o.rotations_per_seed = 4;
-  o.metrics.grid = 24;
+  SearchOptions o = fourteen_candidates();
   o.verify = 0;
   SearchResult all = search_patterns(voronoi(10), s, bvh, o);
   ASSERT_EQ(all.candidates.size(), 14u);
