@@ -267,6 +267,38 @@ TEST(Shell, AnOpenScanWithNonManifoldEdgesKeepsItsMouthByItsWindingNumber) {
   EXPECT_NEAR(signed_volume(s.core), signed_volume(c.core), 0.03 * signed_volume(c.core));
 }
 
+// A closed scan that came consistently oriented but that the repair has left with
+// non-manifold edges and one half turned the wrong way (as a repair does when it cuts
+// non-manifold fans apart and re-orients the rest): its winding number encloses
+// nothing, so the scan as it came is solidified instead.
+TEST(Shell, AScanBrokenByItsRepairIsSolidifiedAsItCame) {
+  const TriMesh as_scanned = uv_sphere(40, 32, 64);
+  TriMesh repaired = as_scanned;
+  for (auto& t : repaired.triangles) {
+    const Vec3 c =
+        (repaired.vertices[t[0]] + repaired.vertices[t[1]] + repaired.vertices[t[2]]) / 3.0;
+    if (c.z > 0) std::swap(t[1], t[2]);
+  }
+  const auto fin = repaired.triangles[repaired.triangles.size() / 4];
+  repaired.vertices.push_back(repaired.vertices[fin[0]] * 1.1);
+  repaired.triangles.push_back(
+      {fin[0], fin[1], static_cast<std::uint32_t>(repaired.vertices.size() - 1)});
+  ASSERT_GT(analyze(repaired).non_manifold_edges, 0u);
+  ShellOptions opt;
+  opt.thickness = 5;
+  opt.voxel = 1;
+  EXPECT_THROW(make_shell_surfaces(repaired, opt), GeometryError)
+      << "the repaired mesh alone encloses nothing";
+  const ShellSurfaces s = make_shell_surfaces(repaired, opt, &as_scanned);
+  EXPECT_TRUE(s.by_winding_number);
+  expect_closed(s.outer, "outer");
+  expect_closed(s.inner, "inner");
+  expect_closed(s.core, "core");
+  EXPECT_NEAR(signed_volume(s.outer), ball(40), 0.03 * ball(40));
+  EXPECT_NEAR(signed_volume(s.inner), ball(35), 0.04 * ball(35));
+  EXPECT_NEAR(signed_volume(s.core), ball(34.5), 0.04 * ball(34.5));
+}
+
 TEST(Shell, SeveralOpenLoopsAreRefused) {
   TriMesh scan = uv_sphere(20, 16, 32);
   scan.triangles.erase(scan.triangles.begin() + 100);

@@ -284,7 +284,7 @@ Solidified solidify(const Config& c, const TriMesh& scan, const Layout& out,
   const bool star_shaped = c.at("core.star_shaped").get<bool>();
   ShellOptions unsimplified = opt;
   if (star_shaped) unsimplified.simplify_error = 0;
-  ShellSurfaces s = make_shell_surfaces(repaired, unsimplified);
+  ShellSurfaces s = make_shell_surfaces(repaired, unsimplified, &scan);
   cancel::throw_if_cancelled("prepare");
   result.voxel = s.voxel;
   if (s.by_winding_number) {

@@ -309,7 +309,32 @@ ShellSurfaces winding_shell_surfaces(const TriMesh& soup, const ShellOptions& op
   return winding_surfaces(soup, soup, opt, std::nullopt);
 }
 
-ShellSurfaces make_shell_surfaces(const TriMesh& scan_outer, const ShellOptions& opt) {
+namespace {
+
+// The winding-number surfaces of `repaired`, or of `as_scanned` when that gives a
+// deeper solid; the first error when neither encloses a solid.
+ShellSurfaces deeper_winding_surfaces(const TriMesh& repaired, const TriMesh* as_scanned,
+                                      const ShellOptions& opt) {
+  std::optional<ShellSurfaces> best;
+  std::optional<GeometryError> first_error;
+  for (const TriMesh* soup : {&repaired, as_scanned}) {
+    if (!soup) continue;
+    try {
+      ShellSurfaces s = winding_shell_surfaces(*soup, opt);
+      if (!best || s.deepest > best->deepest) best = std::move(s);
+    } catch (const GeometryError& e) {
+      if (!first_error) first_error = e;
+    }
+    cancel::throw_if_cancelled("prepare");
+  }
+  if (!best) throw *first_error;
+  return std::move(*best);
+}
+
+}  // namespace
+
+ShellSurfaces make_shell_surfaces(const TriMesh& scan_outer, const ShellOptions& opt,
+                                  const TriMesh* as_scanned) {
   check_options(opt);
   TopologyReport topo = analyze(scan_outer);
   auto loops = boundary_loops(scan_outer);
@@ -332,7 +357,7 @@ ShellSurfaces make_shell_surfaces(const TriMesh& scan_outer, const ShellOptions&
         !loops.empty() && mouth_like(scan_outer, loops[0], std::max({size.x, size.y, size.z}));
     TriMesh soup = scan_outer;
     for (std::size_t i = has_mouth ? 1 : 0; i < loops.size(); ++i) cap_loop(soup, loops[i]);
-    if (!has_mouth) return winding_shell_surfaces(soup, opt);
+    if (!has_mouth) return deeper_winding_surfaces(soup, as_scanned, opt);
     const MouthLoop mouth = describe_mouth(soup, loops[0]);
     TriMesh capped = soup;
     add_fan(capped, loops[0], mouth.centre);

@@ -72,7 +72,14 @@ double shell_voxel(const TriMesh& scan_outer, const ShellOptions& opt);
 //! the mouth open with a rim of width t, and thin parts (thinner than 2t) stay
 //! solid. Throws ConfigError for bad options, GeometryError for a scan with
 //! several open loops or a thickness too large (naming the largest that works).
-ShellSurfaces make_shell_surfaces(const TriMesh& scan_outer, const ShellOptions& opt);
+//! `as_scanned`, when given, is the scan before its repair (every part, its own
+//! orientation): where the repaired mesh's inside is told by its winding number (a
+//! closed scan with non-manifold edges the repair could not clean), the winding number
+//! of the scan as it came is tried too and the deeper solid kept, since a repair that
+//! cuts non-manifold fans apart and re-orients what is left can turn a scan that was
+//! consistently oriented into one whose winding number encloses nothing.
+ShellSurfaces make_shell_surfaces(const TriMesh& scan_outer, const ShellOptions& opt,
+                                  const TriMesh* as_scanned = nullptr);
 
 //! The core of a mesh that is already a hollow shell (a vessel modelled with
 //! its wall, O at the origin inside its cavity): the wall's faces that look
