@@ -123,6 +123,19 @@ TEST(Topology, FinMakesNonManifoldEdge) {
   EXPECT_TRUE(found);
 }
 
+// Two cubes that share one edge: no boundary edge, but four faces on that edge. The
+// summary says so, rather than calling the mesh open.
+TEST(Topology, CubesSharingAnEdgeAreClosedButNotManifold) {
+  const TriMesh m = weld(append(cube(), cube({1, 1, 0})));
+  const TopologyReport r = analyze(m);
+  EXPECT_EQ(r.boundary_edges, 0u);
+  EXPECT_EQ(r.non_manifold_edges, 1u);
+  EXPECT_FALSE(r.closed());
+  EXPECT_NE(r.summary().find("closed but not manifold (1 non-manifold edges)"), std::string::npos)
+      << r.summary();
+  EXPECT_EQ(r.summary().find("open"), std::string::npos) << r.summary();
+}
+
 TEST(Topology, UnweldedCubeIsOpen) {
   TriMesh soup;
   TriMesh c = cube();

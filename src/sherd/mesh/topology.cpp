@@ -90,6 +90,8 @@ std::string TopologyReport::summary() const {
                               components, components == 1 ? "" : "s");
   if (closed())
     s += "closed";
+  else if (boundary_edges == 0)
+    s += fmt::format("closed but not manifold ({} non-manifold edges)", non_manifold_edges);
   else
     s += fmt::format("open ({} boundary edges, {} non-manifold edges)", boundary_edges,
                      non_manifold_edges);

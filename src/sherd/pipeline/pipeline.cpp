@@ -95,6 +95,10 @@ struct ShellChoice {
 // A, so 2V/A is its wall; a ball of radius R gives 2R/3.
 ShellChoice choose_shell_mode(const TriMesh& framed, const TopologyReport& report,
                               double thickness) {
+  if (!report.closed() && report.boundary_edges == 0)
+    return {"solidify",
+            "the scan has no open edges but is not manifold: repairing and solidifying it into a "
+            "shell and a core"};
   if (!report.closed())
     return {"solidify", "the scan is open: solidifying it into a shell and a core"};
   double area = surface_area(framed), volume = signed_volume(framed);
