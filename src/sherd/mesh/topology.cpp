@@ -85,7 +85,7 @@ std::vector<std::uint32_t> label_components(const TriMesh& mesh, const std::vect
 
 }  // namespace
 
-std::string TopologyReport::summary() const {
+std::string TopologyReport::summary(std::string_view volume_unit) const {
   std::string s = fmt::format("{} triangles, {} vertices, {} component{}, ", triangles, vertices,
                               components, components == 1 ? "" : "s");
   if (closed())
@@ -97,7 +97,7 @@ std::string TopologyReport::summary() const {
                      non_manifold_edges);
   s += consistently_oriented ? ", oriented"
                              : fmt::format(", {} misoriented edges", misoriented_edges);
-  s += fmt::format(", volume {:.6g} mm³", volume);
+  s += fmt::format(", volume {:.6g} {}", volume, volume_unit);
   return s;
 }
 

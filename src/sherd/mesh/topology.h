@@ -3,6 +3,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -27,7 +28,9 @@ struct TopologyReport {
   bool closed() const { return boundary_edges == 0 && non_manifold_edges == 0; }
   //! One line such as "1200 triangles, 602 vertices, 1 component, closed, oriented, volume 1.00e+06
   //! mm³".
-  std::string summary() const;
+  //! One line: counts, closed or open, oriented, volume in `volume_unit` (the file's own
+  //! units before the mesh is scaled).
+  std::string summary(std::string_view volume_unit = "mm³") const;
 };
 
 //! Analyses edges of the mesh (vertices must already be welded).

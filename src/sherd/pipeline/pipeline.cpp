@@ -207,7 +207,7 @@ void run_prepare(const Config& c, const RunFlags& flags) {
       report = analyze(raw);
     }
   }
-  say(flags, fmt::format("prepare: {}", report.summary()));
+  say(flags, fmt::format("prepare: {}", report.summary("cubic units of the file, before scaling")));
   std::string mode = c.at("shell.mode").get<std::string>();
   if (mode == "given") require_closed(report, c.input().filename().string());
 
