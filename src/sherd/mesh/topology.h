@@ -27,9 +27,7 @@ struct TopologyReport {
   //! No boundary and no non-manifold edge.
   bool closed() const { return boundary_edges == 0 && non_manifold_edges == 0; }
   //! One line such as "1200 triangles, 602 vertices, 1 component, closed, oriented, volume 1.00e+06
-  //! mm³".
-  //! One line: counts, closed or open, oriented, volume in `volume_unit` (the file's own
-  //! units before the mesh is scaled).
+  //! mm³", the volume in `volume_unit` (name the file's own units before the mesh is scaled).
   std::string summary(std::string_view volume_unit = "mm³") const;
 };
 
