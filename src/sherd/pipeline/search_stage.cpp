@@ -64,6 +64,13 @@ std::string commonest_reason(const SearchResult& r) {
   return best;
 }
 
+// Where a search's time went (for the log: a user sees progress, a developer the budget).
+std::string cost(const SearchResult& r) {
+  return fmt::format("{} estimated in {:.1f} s, {} checked exactly in {:.1f} s, grid {:.1f} s",
+                     r.candidates.size(), r.evaluate_seconds, r.checked, r.verify_seconds,
+                     r.grid_seconds);
+}
+
 // What the search for fewer pieces saw: the counts it tried, best first by count.
 struct Descent {
   struct Count {
@@ -75,6 +82,9 @@ struct Descent {
   std::vector<Count> counts;
   std::pair<int, std::string> fewest{0, ""};  //!< the smallest count tried, its commonest reason
   int locks = 0, magnets = 0, checked = 0;    //!< over every exact check of the descent
+  int estimated = 0;                          //!< candidates estimated over the descent
+  double seconds = 0;                         //!< wall time of the descent's searches
+  std::vector<int> tried;                     //!< the counts searched, in order (twice: again)
 };
 
 bool locks_onto_core(const std::string& note) {
@@ -140,26 +150,34 @@ int most_pieces_that_pass(const Config& c, const RunFlags& flags, const TriMesh&
       return k;
     };
     Descent::Count k = count(r);
+    auto tally = [&](const SearchResult& res) {
+      seen->tried.push_back(n);
+      seen->estimated += static_cast<int>(res.candidates.size());
+      seen->checked += res.checked;
+      seen->seconds += res.seconds;
+    };
+    tally(r);
     stage::say(flags, fmt::format("search: {} pieces: {} of {} candidates pass the estimate, {} of "
-                                  "{} checked exactly lock onto the core{}",
+                                  "{} checked exactly lock onto the core{} ({})",
                                   n, k.estimated, r.candidates.size(), k.locks,
-                                  r.verify_notes.size(), r.chosen >= 0 ? "; one passes" : ""));
+                                  r.verify_notes.size(), r.chosen >= 0 ? "; one passes" : "",
+                                  cost(r)));
     if (r.chosen < 0 && k.estimated > 0 && n >= 3 && opt.candidates < all_candidates) {
       SearchOptions every = opt;
       every.candidates = all_candidates;
       every.verify = 5;
       r = search_patterns(factory, shell, bvh, every);
       k = count(r);
+      tally(r);
       stage::say(flags,
                  fmt::format("search: {} pieces, all {} candidates: {} pass the estimate, {} of {} "
-                             "checked exactly lock onto the core{}",
+                             "checked exactly lock onto the core{} ({})",
                              n, r.candidates.size(), k.estimated, k.locks, r.verify_notes.size(),
-                             r.chosen >= 0 ? "; one passes" : ""));
+                             r.chosen >= 0 ? "; one passes" : "", cost(r)));
     }
     seen->counts.push_back(k);
     seen->locks += k.locks;
     seen->magnets += k.magnets;
-    seen->checked += static_cast<int>(r.verify_notes.size());
     if (r.chosen >= 0) return n;
     seen->fewest = {n, commonest_reason(r)};
     next = largest_fitting(r, n);
@@ -261,8 +279,8 @@ Pattern run_search(const Config& c, const RunFlags& flags) {
     for (const auto& why : cand.metrics.reasons)
       ++reasons[why.substr(why.find(':') == std::string::npos ? 0 : why.find(':') + 2)];
   }
-  say(fmt::format("search: {} candidates in {:.1f} s: {} pass", r.candidates.size(), r.seconds,
-                  passing));
+  say(fmt::format("search: {} candidates in {:.1f} s: {} pass ({})", r.candidates.size(),
+                  r.seconds, passing, cost(r)));
   for (int k = 0; k < std::min<int>(5, static_cast<int>(r.ranking.size())); ++k) {
     const Candidate& cand =
         r.candidates[static_cast<std::size_t>(r.ranking[static_cast<std::size_t>(k)])];
@@ -285,6 +303,10 @@ Pattern run_search(const Config& c, const RunFlags& flags) {
     const int pieces = c.at("pattern.pieces").get<int>();
     Descent seen;
     const int fits = most_pieces_that_pass(c, flags, shell, bvh, opt, pieces, r, &seen);
+    say(fmt::format("search: fewer pieces: {} searches (counts {}), {} candidates estimated, {} "
+                    "checked exactly, {:.1f} s",
+                    seen.tried.size(), fmt::join(seen.tried, ", "), seen.estimated, seen.checked,
+                    seen.seconds));
     for (const auto& note : r.verify_notes) {
       seen.locks += locks_onto_core(note);
       seen.magnets += lacks_magnet_room(note);

@@ -349,6 +349,7 @@ SearchResult search_patterns(const PatternFactory& factory, const TriMesh& shell
       continue;
     if (tried++ >= o.verify) break;
     Pattern p = rotated(factory(c.seed), c.rotation);
+    ++res.checked;
     PuzzleMetrics exact = measure_metrics(p, shell, bvh, grid, o.metrics, o.core, o.threads);
     if (exact.pass) {
       res.chosen = idx;

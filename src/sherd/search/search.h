@@ -55,6 +55,7 @@ struct SearchResult {
   std::vector<std::string>
       verify_notes;      //!< candidates that passed the estimate but not the exact check
   bool gave_up = false;  //!< only the sample was evaluated (SearchOptions::give_up_below)
+  int checked = 0;       //!< candidates measured exactly (measure_metrics)
   double seconds = 0;    //!< wall time of the whole search
   double grid_seconds = 0, evaluate_seconds = 0, verify_seconds = 0;  //!< its parts
 };
