@@ -97,20 +97,23 @@ bool lacks_magnet_room(const std::string& note) {
 // The largest number of pieces below `pieces` for which a short search finds a
 // passing pattern, or 0: what to suggest when none at `pieces` passes (`first`:
 // the search at `pieces`). *seen gets what each count tried gave.
-// A count of 3 or more (what search.fewer_pieces takes) some of whose candidates
-// pass the estimate but none the exact check (a piece locks onto the core, or
-// its magnets find no room on it) is searched again with every candidate before
-// fewer pieces are tried: a few of 60 say little about the count (camel, 9
-// pieces cut as is: 1 of 60 passes the estimate and locks; of 500, 2 do and the
-// first passes). Fewer pieces are tried after a lock too: the lock is the
-// pattern's, not the shape's (camel: 7 and 6 pieces pass).
+// A count of 3 or more (what search.fewer_pieces takes) whose first 60 candidates'
+// passers of the estimate all fail the exact check (a piece locks onto the core, or
+// its magnets find no room on it) grows to every candidate before fewer pieces are
+// tried: a few of 60 say little about the count (camel, 9 pieces cut as is: 1 of 60
+// passes the estimate and locks; of 500, 2 do and the first passes). A count whose
+// sample has passers left after its best 2 fail is not grown: camel without a
+// star-shaped core grew 9, 7, 5 and 3 pieces (3 to 60 of 60 passers each) and all 20
+// more checks locked, 150 of its 194 s. Fewer pieces are tried after a lock too: the
+// lock is the pattern's, not the shape's (camel: 7 and 6 pieces pass).
 int most_pieces_that_pass(const Config& c, const RunFlags& flags, const TriMesh& shell,
                           const Bvh& bvh, SearchOptions opt, int pieces, const SearchResult& first,
                           Descent* seen) {
   const int all_candidates = opt.candidates;
-  opt.candidates = std::min(opt.candidates, 60);
+  opt.sample_candidates = std::min(opt.candidates, 60);
   opt.give_up_below = 0;
   opt.verify = 2;
+  opt.grow_verify = 5;
   const int step = std::max(1, pieces / 8);
   // The counts whose pieces are too small for min_size_across even at twice the size's
   // scaling are skipped: a piece's size goes as 1 / sqrt(count), so at count m the best
@@ -139,42 +142,29 @@ int most_pieces_that_pass(const Config& c, const RunFlags& flags, const TriMesh&
       copy.values["pattern"]["rotation"] = "none";
       return make_pattern(copy);
     };
+    // Counts of 3 or more (what search.fewer_pieces takes) grow to every candidate when the
+    // sample's passers all fail the exact check (SearchOptions::grow).
+    opt.grow = n >= 3;
+    opt.candidates = opt.grow ? all_candidates : opt.sample_candidates;
     SearchResult r = search_patterns(factory, shell, bvh, opt);
-    auto count = [&](const SearchResult& res) {
-      Descent::Count k{n, widest(res), 0, 0, 0};
-      for (const auto& cand : res.candidates) k.estimated += cand.metrics.pass;
-      for (const auto& note : res.verify_notes) {
-        k.locks += locks_onto_core(note);
-        k.magnets += lacks_magnet_room(note);
-      }
-      return k;
-    };
-    Descent::Count k = count(r);
-    auto tally = [&](const SearchResult& res) {
-      seen->tried.push_back(n);
-      seen->estimated += static_cast<int>(res.candidates.size());
-      seen->checked += res.checked;
-      seen->seconds += res.seconds;
-    };
-    tally(r);
-    stage::say(flags, fmt::format("search: {} pieces: {} of {} candidates pass the estimate, {} of "
-                                  "{} checked exactly lock onto the core{} ({})",
-                                  n, k.estimated, r.candidates.size(), k.locks,
-                                  r.verify_notes.size(), r.chosen >= 0 ? "; one passes" : "",
-                                  cost(r)));
-    if (r.chosen < 0 && k.estimated > 0 && n >= 3 && opt.candidates < all_candidates) {
-      SearchOptions every = opt;
-      every.candidates = all_candidates;
-      every.verify = 5;
-      r = search_patterns(factory, shell, bvh, every);
-      k = count(r);
-      tally(r);
-      stage::say(flags,
-                 fmt::format("search: {} pieces, all {} candidates: {} pass the estimate, {} of {} "
-                             "checked exactly lock onto the core{} ({})",
-                             n, r.candidates.size(), k.estimated, k.locks, r.verify_notes.size(),
-                             r.chosen >= 0 ? "; one passes" : "", cost(r)));
+    Descent::Count k{n, widest(r), 0, 0, 0};
+    for (const auto& cand : r.candidates) k.estimated += cand.metrics.pass;
+    for (const auto& note : r.verify_notes) {
+      k.locks += locks_onto_core(note);
+      k.magnets += lacks_magnet_room(note);
     }
+    seen->tried.push_back(n);
+    seen->estimated += static_cast<int>(r.candidates.size());
+    seen->checked += r.checked;
+    seen->seconds += r.seconds;
+    const std::string grown = r.grown ? fmt::format(" (the first {} had {}, each checked)",
+                                                    opt.sample_candidates, r.sample_passed)
+                                      : std::string();
+    stage::say(flags,
+               fmt::format("search: {} pieces: {} of {} candidates pass the estimate{}, {} "
+                           "of {} checked exactly lock onto the core{} ({})",
+                           n, k.estimated, r.candidates.size(), grown, k.locks,
+                           r.verify_notes.size(), r.chosen >= 0 ? "; one passes" : "", cost(r)));
     seen->counts.push_back(k);
     seen->locks += k.locks;
     seen->magnets += k.magnets;
@@ -279,8 +269,8 @@ Pattern run_search(const Config& c, const RunFlags& flags) {
     for (const auto& why : cand.metrics.reasons)
       ++reasons[why.substr(why.find(':') == std::string::npos ? 0 : why.find(':') + 2)];
   }
-  say(fmt::format("search: {} candidates in {:.1f} s: {} pass ({})", r.candidates.size(),
-                  r.seconds, passing, cost(r)));
+  say(fmt::format("search: {} candidates in {:.1f} s: {} pass ({})", r.candidates.size(), r.seconds,
+                  passing, cost(r)));
   for (int k = 0; k < std::min<int>(5, static_cast<int>(r.ranking.size())); ++k) {
     const Candidate& cand =
         r.candidates[static_cast<std::size_t>(r.ranking[static_cast<std::size_t>(k)])];
@@ -303,7 +293,8 @@ Pattern run_search(const Config& c, const RunFlags& flags) {
     const int pieces = c.at("pattern.pieces").get<int>();
     Descent seen;
     const int fits = most_pieces_that_pass(c, flags, shell, bvh, opt, pieces, r, &seen);
-    say(fmt::format("search: fewer pieces: {} searches (counts {}), {} candidates estimated, {} "
+    say(
+        fmt::format("search: fewer pieces: {} searches (counts {}), {} candidates estimated, {} "
                     "checked exactly, {:.1f} s",
                     seen.tried.size(), fmt::join(seen.tried, ", "), seen.estimated, seen.checked,
                     seen.seconds));

@@ -347,18 +347,22 @@ double pull_off_share(const std::vector<Vec3>& points, const Bvh& core, double m
       if (t[i + 1] - t[i] >= kPullOffChord) return true;
     return false;
   };
+  double least = 1;
+  // The share held in direction w; once it cannot beat `least`, counting stops (at a
+  // share no less than least), which changes no result and spares most rays of a piece
+  // that locks (every direction holds it).
   auto share = [&](const Vec3& w) {
     std::size_t hits = 0;
+    const double n = static_cast<double>(samples);
     for (std::size_t k = 0; k < points.size(); k += step)
-      if (held(points[k] + w * 0.05, w)) ++hits;
-    return static_cast<double>(hits) / static_cast<double>(samples);
+      if (held(points[k] + w * 0.05, w) && static_cast<double>(++hits) / n >= least) break;
+    return static_cast<double>(hits) / n;
   };
   // Direction at angle th from `axis`, turned by ph about it.
   auto turned = [](const Vec3& axis, double th, double ph) {
     const auto [e1, e2] = disc_frame(axis);
     return normalized(axis * std::cos(th) + (e1 * std::cos(ph) + e2 * std::sin(ph)) * std::sin(th));
   };
-  double least = 1;
   Vec3 best = u;
   // The centroid's direction first, then rings of 12 every 10 degrees.
   const int rings = std::max(0, static_cast<int>(std::floor(max_angle_deg / 10 + 1e-9)));

@@ -306,62 +306,91 @@ SearchResult search_patterns(const PatternFactory& factory, const TriMesh& shell
     for (auto& t : pool) t.join();
     cancel::throw_if_cancelled("search");
   };
+  // Ranks the candidates evaluated so far (pass first, then score; stable: ties keep seed,
+  // rotation order) and measures the best exactly, up to `limit` not checked before, until
+  // one passes.
+  std::vector<char> checked(static_cast<std::size_t>(o.candidates), 0);
+  auto rank_and_check = [&](int limit) {
+    auto t = std::chrono::steady_clock::now();
+    res.ranking.resize(res.candidates.size());
+    std::iota(res.ranking.begin(), res.ranking.end(), 0);
+    std::stable_sort(res.ranking.begin(), res.ranking.end(), [&](int a, int b) {
+      const Candidate &x = res.candidates[a], &y = res.candidates[b];
+      if (x.metrics.pass != y.metrics.pass) return x.metrics.pass;
+      return x.metrics.score > y.metrics.score;
+    });
+    for (std::size_t r = 0; r < res.ranking.size(); ++r)
+      res.candidates[res.ranking[r]].rank = static_cast<int>(r) + 1;
+    int tried = 0;
+    for (int idx : res.ranking) {
+      const Candidate& c = res.candidates[idx];
+      if (!c.metrics.pass) break;
+      if (checked[idx] || std::find(o.rejected.begin(), o.rejected.end(),
+                                    std::make_pair(c.seed, c.rotation_index)) != o.rejected.end())
+        continue;
+      if (tried++ >= limit) break;
+      checked[idx] = 1;
+      Pattern p = rotated(factory(c.seed), c.rotation);
+      ++res.checked;
+      PuzzleMetrics exact = measure_metrics(p, shell, bvh, grid, o.metrics, o.core, o.threads);
+      if (exact.pass) {
+        res.chosen = idx;
+        res.chosen_exact = std::move(exact);
+        res.chosen_pattern = std::move(p);
+        break;
+      }
+      res.verify_notes.push_back(
+          fmt::format("seed {} rotation {}: passed the estimate, not the exact check: {}", c.seed,
+                      c.rotation_index, fmt::join(exact.reasons, "; ")));
+    }
+    res.verify_seconds += since(t);
+  };
   // A sample first when asked: a shape whose best sampled narrowest piece is far below
   // the size rule gives none of the other candidates either. The candidates are the same
   // as in one pass (each depends on its seed and rotation only).
   const int sample_seeds = (o.sample_candidates + per_seed - 1) / per_seed;
-  if (o.give_up_below > 0 && sample_seeds < seeds) {
+  bool decided = false;  // ranked and checked
+  if ((o.give_up_below > 0 || o.grow) && sample_seeds < seeds) {
     last_seed = sample_seeds;
     run();
     const int sampled = std::min(o.candidates, sample_seeds * per_seed);
     double widest = 0;
-    for (int i = 0; i < sampled; ++i)
+    for (int i = 0; i < sampled; ++i) {
       widest = std::max(widest, res.candidates[i].metrics.min_size_across);
-    if (widest < o.give_up_below) {
+      res.sample_passed += res.candidates[i].metrics.pass;
+    }
+    if (o.give_up_below > 0 && widest < o.give_up_below) {
       res.candidates.resize(sampled);
       res.gave_up = true;
+    } else if (o.grow) {
+      res.candidates.resize(sampled);
+      rank_and_check(o.verify);
+      int unchecked = 0;  // sampled passers neither checked nor rejected
+      for (int i = 0; i < sampled; ++i) {
+        const Candidate& c = res.candidates[i];
+        unchecked += c.metrics.pass && !checked[i] &&
+                     std::find(o.rejected.begin(), o.rejected.end(),
+                               std::make_pair(c.seed, c.rotation_index)) == o.rejected.end();
+      }
+      decided = true;
+      if (res.chosen < 0 && res.sample_passed > 0 && unchecked == 0) {
+        res.grown = true;
+        res.candidates.resize(o.candidates);
+        next = sample_seeds;
+        last_seed = seeds;
+        run();
+        rank_and_check(o.grow_verify);
+      }
     } else {
       next = sample_seeds;
     }
   }
-  if (!res.gave_up) {
+  if (!res.gave_up && !decided) {
     last_seed = seeds;
     run();
   }
-  res.evaluate_seconds = since(t1);
-  auto t2 = std::chrono::steady_clock::now();
-
-  res.ranking.resize(res.candidates.size());
-  std::iota(res.ranking.begin(), res.ranking.end(), 0);
-  std::stable_sort(res.ranking.begin(), res.ranking.end(), [&](int a, int b) {
-    const Candidate &x = res.candidates[a], &y = res.candidates[b];
-    if (x.metrics.pass != y.metrics.pass) return x.metrics.pass;
-    return x.metrics.score > y.metrics.score;  // stable: ties keep seed, rotation order
-  });
-  for (std::size_t r = 0; r < res.ranking.size(); ++r)
-    res.candidates[res.ranking[r]].rank = static_cast<int>(r) + 1;
-  int tried = 0;
-  for (int idx : res.ranking) {
-    const Candidate& c = res.candidates[idx];
-    if (!c.metrics.pass) break;
-    if (std::find(o.rejected.begin(), o.rejected.end(), std::make_pair(c.seed, c.rotation_index)) !=
-        o.rejected.end())
-      continue;
-    if (tried++ >= o.verify) break;
-    Pattern p = rotated(factory(c.seed), c.rotation);
-    ++res.checked;
-    PuzzleMetrics exact = measure_metrics(p, shell, bvh, grid, o.metrics, o.core, o.threads);
-    if (exact.pass) {
-      res.chosen = idx;
-      res.chosen_exact = std::move(exact);
-      res.chosen_pattern = std::move(p);
-      break;
-    }
-    res.verify_notes.push_back(
-        fmt::format("seed {} rotation {}: passed the estimate, not the exact check: {}", c.seed,
-                    c.rotation_index, fmt::join(exact.reasons, "; ")));
-  }
-  res.verify_seconds = since(t2);
+  if (!decided) rank_and_check(o.verify);
+  res.evaluate_seconds = since(t1) - res.verify_seconds;
   res.seconds = since(t0);
   return res;
 }

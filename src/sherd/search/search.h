@@ -32,6 +32,14 @@ struct SearchOptions {
   //! piece is wider than this (mm), the rest are not evaluated (SearchResult::gave_up).
   double give_up_below = 0;
   int sample_candidates = 60;
+  //! true: the first sample_candidates (whole seeds) are evaluated and up to `verify` of their
+  //! best checked exactly; the rest are evaluated, and up to grow_verify more (never one checked
+  //! already) checked, only when none passed and every sampled candidate that passed the
+  //! estimate was checked (or rejected). A few passers of a sample say little about the count;
+  //! passers left unchecked after the best failed say the same of the others (camel without a
+  //! star-shaped core: every check of 70 more candidates at 9, 7, 5 and 3 pieces locked).
+  bool grow = false;
+  int grow_verify = 5;
 };
 
 //! One evaluated candidate.
@@ -55,8 +63,11 @@ struct SearchResult {
   std::vector<std::string>
       verify_notes;      //!< candidates that passed the estimate but not the exact check
   bool gave_up = false;  //!< only the sample was evaluated (SearchOptions::give_up_below)
-  int checked = 0;       //!< candidates measured exactly (measure_metrics)
-  double seconds = 0;    //!< wall time of the whole search
+  bool grown = false;    //!< SearchOptions::grow: the sample did not decide, all were evaluated
+  int sample_passed =
+      0;  //!< with a sample (grow or give_up_below): its candidates that passed the estimate
+  int checked = 0;     //!< candidates measured exactly (measure_metrics)
+  double seconds = 0;  //!< wall time of the whole search
   double grid_seconds = 0, evaluate_seconds = 0, verify_seconds = 0;  //!< its parts
 };
 
