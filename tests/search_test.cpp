@@ -3,7 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
+#include <mutex>
 #include <numbers>
+#include <set>
+#include <string>
 
 #include "sherd/fracture/hierarchical.h"
 #include "sherd/fracture/sphere.h"
@@ -156,6 +160,75 @@ TEST(Search, GivesUpAfterAHopelessSample) {
     EXPECT_EQ(cleared.candidates[i].seed, all.candidates[i].seed);
     EXPECT_EQ(cleared.candidates[i].metrics.score, all.candidates[i].metrics.score);
   }
+}
+
+// Eight pieces for the estimate; a seed in `bad` gives 200 pieces (too small) to every later
+// call, the exact check's: candidates that pass the estimate and fail the exact check.
+PatternFactory failing_exact_checks(std::set<std::uint64_t> bad) {
+  auto seen = std::make_shared<std::set<std::uint64_t>>();
+  auto lock = std::make_shared<std::mutex>();
+  return [bad, seen, lock](std::uint64_t seed) {
+    bool again = false;
+    {
+      std::lock_guard<std::mutex> hold(*lock);
+      again = !seen->insert(seed).second;
+    }
+    VoronoiOptions v;
+    v.cells = again && bad.count(seed) ? 200 : 8;
+    return voronoi_pattern(v, seed);
+  };
+}
+
+// grow: a sample whose passers of the estimate were not all checked is not grown (its best
+// failed the exact check, so the rest say the same); one whose passers were all checked and
+// failed grows to every candidate, checks only new ones, and chooses among the rest.
+TEST(Search, GrowsOnlyWhenEverySampledPasserFailedTheExactCheck) {
+  TriMesh s = shell();
+  Bvh bvh = build_bvh(s);
+  SearchOptions o = fourteen_candidates();
+  o.metrics.min_size_across = 40;
+  o.metrics.require_magnets = false;  // the shell has no core here
+  o.metrics.require_one_component = false;
+  o.sample_candidates = 6;  // two seeds of four rotations: 8 candidates
+  o.grow = true;
+  o.grow_verify = 2;
+  int sample_passers = 0, passers = 0;
+  {
+    SearchOptions plain = o;
+    plain.grow = false;
+    plain.verify = 0;
+    SearchResult all = search_patterns(failing_exact_checks({}), s, bvh, plain);
+    for (int i = 0; i < 14; ++i) {
+      passers += all.candidates[i].metrics.pass;
+      sample_passers += i < 8 && all.candidates[i].metrics.pass;
+    }
+  }
+  ASSERT_GE(sample_passers, 2);
+  ASSERT_GE(passers - sample_passers, 1);
+  // Every exact check fails; one of the sample's passers is checked: not grown.
+  o.verify = 1;
+  SearchResult kept = search_patterns(failing_exact_checks({1, 2, 3, 4}), s, bvh, o);
+  EXPECT_FALSE(kept.grown);
+  EXPECT_EQ(kept.chosen, -1);
+  EXPECT_EQ(kept.candidates.size(), 8u);
+  EXPECT_EQ(kept.checked, 1);
+  EXPECT_EQ(kept.sample_passed, sample_passers);
+  // Every one of them is checked and fails: grown, and no candidate is checked twice.
+  o.verify = sample_passers;
+  SearchResult grown = search_patterns(failing_exact_checks({1, 2, 3, 4}), s, bvh, o);
+  EXPECT_TRUE(grown.grown);
+  EXPECT_EQ(grown.chosen, -1);
+  EXPECT_EQ(grown.candidates.size(), 14u);
+  EXPECT_EQ(grown.checked, sample_passers + std::min(o.grow_verify, passers - sample_passers));
+  std::set<std::string> notes(grown.verify_notes.begin(), grown.verify_notes.end());
+  EXPECT_EQ(notes.size(), grown.verify_notes.size());
+  for (std::size_t i = 0; i < 8; ++i)
+    EXPECT_EQ(grown.candidates[i].metrics.score, kept.candidates[i].metrics.score);
+  // Only the sample's seeds fail the exact check: a grown candidate is chosen.
+  SearchResult found = search_patterns(failing_exact_checks({1, 2}), s, bvh, o);
+  EXPECT_TRUE(found.grown);
+  ASSERT_GE(found.chosen, 8);
+  EXPECT_TRUE(found.chosen_exact.pass);
 }
 
 TEST(Search, ChoosesAPassingCandidateAndWritesEveryOne) {
