@@ -231,6 +231,40 @@ TEST(Search, GrowsOnlyWhenEverySampledPasserFailedTheExactCheck) {
   EXPECT_TRUE(found.chosen_exact.pass);
 }
 
+// known: the candidates of an earlier search are copied, not evaluated (their seeds' patterns
+// are not made again), and the result is that of a search without them.
+TEST(Search, ReusesKnownCandidates) {
+  TriMesh s = shell();
+  Bvh bvh = build_bvh(s);
+  SearchOptions o = fourteen_candidates();
+  o.verify = 0;
+  SearchResult fresh = search_patterns(voronoi(10), s, bvh, o);
+  std::vector<Candidate> first(fresh.candidates.begin(), fresh.candidates.begin() + 8);
+  o.known = &first;
+  auto made = std::make_shared<std::set<std::uint64_t>>();
+  auto lock = std::make_shared<std::mutex>();
+  PatternFactory counting = [made, lock](std::uint64_t seed) {
+    {
+      std::lock_guard<std::mutex> hold(*lock);
+      made->insert(seed);
+    }
+    return voronoi(10)(seed);
+  };
+  SearchResult again = search_patterns(counting, s, bvh, o);
+  EXPECT_EQ(*made, (std::set<std::uint64_t>{3, 4}));
+  EXPECT_EQ(again.ranking, fresh.ranking);
+  ASSERT_EQ(again.candidates.size(), 14u);
+  for (std::size_t i = 0; i < 14; ++i) {
+    EXPECT_EQ(again.candidates[i].seed, fresh.candidates[i].seed);
+    EXPECT_EQ(again.candidates[i].metrics.score, fresh.candidates[i].metrics.score);
+  }
+  // Candidates of other seeds (another first_seed) are not taken for these.
+  o.first_seed = 2;
+  made->clear();
+  search_patterns(counting, s, bvh, o);
+  EXPECT_EQ(made->size(), 4u);
+}
+
 TEST(Search, ChoosesAPassingCandidateAndWritesEveryOne) {
   TriMesh s = shell();
   Bvh bvh = build_bvh(s);

@@ -84,7 +84,9 @@ struct Descent {
   int locks = 0, magnets = 0, checked = 0;    //!< over every exact check of the descent
   int estimated = 0;                          //!< candidates estimated over the descent
   double seconds = 0;                         //!< wall time of the descent's searches
-  std::vector<int> tried;                     //!< the counts searched, in order (twice: again)
+  std::vector<int> tried;                     //!< the counts searched, in order
+  std::vector<Candidate>
+      found;  //!< the candidates of the count that passed (the search there reuses them)
 };
 
 bool locks_onto_core(const std::string& note) {
@@ -168,7 +170,10 @@ int most_pieces_that_pass(const Config& c, const RunFlags& flags, const TriMesh&
     seen->counts.push_back(k);
     seen->locks += k.locks;
     seen->magnets += k.magnets;
-    if (r.chosen >= 0) return n;
+    if (r.chosen >= 0) {
+      seen->found = std::move(r.candidates);
+      return n;
+    }
     seen->fewest = {n, commonest_reason(r)};
     next = largest_fitting(r, n);
   }
@@ -204,9 +209,8 @@ std::string magnet_room_fix(const Config& c, const SearchResult& r, const Vec3& 
       fewest.first > 0 ? fmt::format("; at {} pieces: {}", fewest.first, fewest.second) : "");
 }
 
-}  // namespace
-
-Pattern run_search(const Config& c, const RunFlags& flags) {
+// The search at c's count of pieces; `known`: candidates the descent evaluated at that count.
+Pattern search_count(const Config& c, const RunFlags& flags, const std::vector<Candidate>* known) {
   auto say = [&](const std::string& line) { stage::say(flags, line); };
   Layout out(c.output());
   if (flags.settled_pieces > 0 && flags.settled_pieces < c.at("pattern.pieces").get<int>()) {
@@ -214,7 +218,7 @@ Pattern run_search(const Config& c, const RunFlags& flags) {
                     flags.settled_pieces, c.at("pattern.pieces").get<int>()));
     Config fewer = c;
     fewer.values["pattern"]["pieces"] = flags.settled_pieces;
-    return run_search(fewer, flags);
+    return search_count(fewer, flags, nullptr);
   }
   if (!fs::exists(out.shell()))
     throw InputError(fmt::format("{} is missing: run `sherd prepare` first", out.shell().string()));
@@ -230,6 +234,7 @@ Pattern run_search(const Config& c, const RunFlags& flags) {
   SearchOptions opt = search_options(c);
   opt.core = core ? &*core : nullptr;
   opt.rejected = flags.rejected_candidates;
+  opt.known = known;
   opt.metrics.require_magnets =
       opt.metrics.require_magnets && core;     // no core, no magnets (see plan)
   opt.metrics.allow_empty = faces_mouth(out);  // a sector over an open mouth has nothing to cut
@@ -311,7 +316,7 @@ Pattern run_search(const Config& c, const RunFlags& flags) {
       Config fewer = c;
       fewer.values["pattern"]["pieces"] = fits;
       fewer.values["search"]["fewer_pieces"] = false;
-      return run_search(fewer, flags);
+      return search_count(fewer, flags, &seen.found);
     }
     const std::string& commonest = common.empty() ? std::string() : common.front().second;
     // Too small: at 4 pieces or more (the fewest tried) every piece is narrower than
@@ -384,6 +389,12 @@ Pattern run_search(const Config& c, const RunFlags& flags) {
     write_text_atomic(out.config(), resolved.dump(2) + "\n");
   }
   return r.chosen_pattern;
+}
+
+}  // namespace
+
+Pattern run_search(const Config& c, const RunFlags& flags) {
+  return search_count(c, flags, nullptr);
 }
 
 }  // namespace sherd

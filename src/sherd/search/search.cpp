@@ -269,11 +269,28 @@ SearchResult search_patterns(const PatternFactory& factory, const TriMesh& shell
   res.grid_seconds = since(t0);
   auto t1 = std::chrono::steady_clock::now();
   res.candidates.resize(o.candidates);
+  // Whether every candidate of seed index s is in o.known, as this search would make it.
+  auto known = [&](int s) {
+    if (!o.known) return false;
+    for (int k = 0; k < per_seed && s * per_seed + k < o.candidates; ++k) {
+      const auto i = static_cast<std::size_t>(s * per_seed + k);
+      if (i >= o.known->size() ||
+          (*o.known)[i].seed != o.first_seed + static_cast<std::uint64_t>(s) ||
+          (*o.known)[i].rotation_index != k)
+        return false;
+    }
+    return true;
+  };
   std::atomic<int> next{0};
   int last_seed = seeds;  // the seeds evaluated in this phase: [next, last_seed)
   auto work = [&] {
     for (int s = next++; s < last_seed && !cancel::requested(); s = next++) {
       std::uint64_t seed = o.first_seed + static_cast<std::uint64_t>(s);
+      if (known(s)) {
+        for (int k = 0; k < per_seed && s * per_seed + k < o.candidates; ++k)
+          res.candidates[s * per_seed + k] = (*o.known)[s * per_seed + k];
+        continue;
+      }
       std::string error;
       Pattern base;
       std::unique_ptr<PatternLocator> loc;

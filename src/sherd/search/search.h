@@ -16,6 +16,8 @@ namespace sherd {
 //! Makes the unrotated pattern of a seed (e.g. make_pattern with rotation "none"); may throw.
 using PatternFactory = std::function<Pattern(std::uint64_t seed)>;
 
+struct Candidate;
+
 //! Which candidates to try and how to judge them.
 struct SearchOptions {
   int candidates = 500;          //!< seeds x rotations evaluated
@@ -40,6 +42,10 @@ struct SearchOptions {
   //! star-shaped core: every check of 70 more candidates at 9, 7, 5 and 3 pieces locked).
   bool grow = false;
   int grow_verify = 5;
+  //! Candidates of an earlier search with the same factory and metrics, in evaluation order
+  //! (SearchResult::candidates): those with this search's seed and rotation are copied, not
+  //! evaluated again.
+  const std::vector<Candidate>* known = nullptr;
 };
 
 //! One evaluated candidate.
