@@ -64,6 +64,17 @@ std::string commonest_reason(const SearchResult& r) {
   return best;
 }
 
+// How much wider the widest narrowest piece of 500 candidates may be than that of their
+// first 60: at most 1.24 times over 30 searches of real scans, with a margin.
+constexpr double kBestOf500 = 1.3;
+
+// Where a search's time went (for the log: a user sees progress, a developer the budget).
+std::string cost(const SearchResult& r) {
+  return fmt::format("{} estimated in {:.1f} s, {} checked exactly in {:.1f} s, grid {:.1f} s",
+                     r.candidates.size(), r.evaluate_seconds, r.checked, r.verify_seconds,
+                     r.grid_seconds);
+}
+
 // What the search for fewer pieces saw: the counts it tried, best first by count.
 struct Descent {
   struct Count {
@@ -75,6 +86,11 @@ struct Descent {
   std::vector<Count> counts;
   std::pair<int, std::string> fewest{0, ""};  //!< the smallest count tried, its commonest reason
   int locks = 0, magnets = 0, checked = 0;    //!< over every exact check of the descent
+  int estimated = 0;                          //!< candidates estimated over the descent
+  double seconds = 0;                         //!< wall time of the descent's searches
+  std::vector<int> tried;                     //!< the counts searched, in order
+  std::vector<Candidate>
+      found;  //!< the candidates of the count that passed (the search there reuses them)
 };
 
 bool locks_onto_core(const std::string& note) {
@@ -87,20 +103,23 @@ bool lacks_magnet_room(const std::string& note) {
 // The largest number of pieces below `pieces` for which a short search finds a
 // passing pattern, or 0: what to suggest when none at `pieces` passes (`first`:
 // the search at `pieces`). *seen gets what each count tried gave.
-// A count of 3 or more (what search.fewer_pieces takes) some of whose candidates
-// pass the estimate but none the exact check (a piece locks onto the core, or
-// its magnets find no room on it) is searched again with every candidate before
-// fewer pieces are tried: a few of 60 say little about the count (camel, 9
-// pieces cut as is: 1 of 60 passes the estimate and locks; of 500, 2 do and the
-// first passes). Fewer pieces are tried after a lock too: the lock is the
-// pattern's, not the shape's (camel: 7 and 6 pieces pass).
+// A count of 3 or more (what search.fewer_pieces takes) whose first 60 candidates'
+// passers of the estimate all fail the exact check (a piece locks onto the core, or
+// its magnets find no room on it) grows to every candidate before fewer pieces are
+// tried: a few of 60 say little about the count (camel, 9 pieces cut as is: 1 of 60
+// passes the estimate and locks; of 500, 2 do and the first passes). A count whose
+// sample has passers left after its best 2 fail is not grown: camel without a
+// star-shaped core grew 9, 7, 5 and 3 pieces (3 to 60 of 60 passers each) and all 20
+// more checks locked, 150 of its 194 s. Fewer pieces are tried after a lock too: the
+// lock is the pattern's, not the shape's (camel: 7 and 6 pieces pass).
 int most_pieces_that_pass(const Config& c, const RunFlags& flags, const TriMesh& shell,
                           const Bvh& bvh, SearchOptions opt, int pieces, const SearchResult& first,
                           Descent* seen) {
   const int all_candidates = opt.candidates;
-  opt.candidates = std::min(opt.candidates, 60);
+  opt.sample_candidates = std::min(opt.candidates, 60);
   opt.give_up_below = 0;
   opt.verify = 2;
+  opt.grow_verify = 5;
   const int step = std::max(1, pieces / 8);
   // The counts whose pieces are too small for min_size_across even at twice the size's
   // scaling are skipped: a piece's size goes as 1 / sqrt(count), so at count m the best
@@ -112,9 +131,9 @@ int most_pieces_that_pass(const Config& c, const RunFlags& flags, const TriMesh&
     return narrowest;
   };
   // A search that gave up after its sample saw fewer candidates: its best is scaled as the
-  // best of 500 may be (1.24 times the first 60's, measured), so no count is skipped for it.
+  // best of 500 may be (kBestOf500), so no count is skipped for it.
   auto largest_fitting = [&](const SearchResult& r, int n) {
-    const double narrowest = widest(r) * (r.gave_up ? 1.25 : 1.0);
+    const double narrowest = widest(r) * (r.gave_up ? kBestOf500 : 1.0);
     const double need = opt.metrics.min_size_across;
     if (need <= 0 || narrowest >= need) return n;
     return static_cast<int>(std::floor(2 * n * (narrowest / need) * (narrowest / need)));
@@ -129,38 +148,36 @@ int most_pieces_that_pass(const Config& c, const RunFlags& flags, const TriMesh&
       copy.values["pattern"]["rotation"] = "none";
       return make_pattern(copy);
     };
+    // Counts of 3 or more (what search.fewer_pieces takes) grow to every candidate when the
+    // sample's passers all fail the exact check (SearchOptions::grow).
+    opt.grow = n >= 3;
+    opt.candidates = opt.grow ? all_candidates : opt.sample_candidates;
     SearchResult r = search_patterns(factory, shell, bvh, opt);
-    auto count = [&](const SearchResult& res) {
-      Descent::Count k{n, widest(res), 0, 0, 0};
-      for (const auto& cand : res.candidates) k.estimated += cand.metrics.pass;
-      for (const auto& note : res.verify_notes) {
-        k.locks += locks_onto_core(note);
-        k.magnets += lacks_magnet_room(note);
-      }
-      return k;
-    };
-    Descent::Count k = count(r);
-    stage::say(flags, fmt::format("search: {} pieces: {} of {} candidates pass the estimate, {} of "
-                                  "{} checked exactly lock onto the core{}",
-                                  n, k.estimated, r.candidates.size(), k.locks,
-                                  r.verify_notes.size(), r.chosen >= 0 ? "; one passes" : ""));
-    if (r.chosen < 0 && k.estimated > 0 && n >= 3 && opt.candidates < all_candidates) {
-      SearchOptions every = opt;
-      every.candidates = all_candidates;
-      every.verify = 5;
-      r = search_patterns(factory, shell, bvh, every);
-      k = count(r);
-      stage::say(flags,
-                 fmt::format("search: {} pieces, all {} candidates: {} pass the estimate, {} of {} "
-                             "checked exactly lock onto the core{}",
-                             n, r.candidates.size(), k.estimated, k.locks, r.verify_notes.size(),
-                             r.chosen >= 0 ? "; one passes" : ""));
+    Descent::Count k{n, widest(r), 0, 0, 0};
+    for (const auto& cand : r.candidates) k.estimated += cand.metrics.pass;
+    for (const auto& note : r.verify_notes) {
+      k.locks += locks_onto_core(note);
+      k.magnets += lacks_magnet_room(note);
     }
+    seen->tried.push_back(n);
+    seen->estimated += static_cast<int>(r.candidates.size());
+    seen->checked += r.checked;
+    seen->seconds += r.seconds;
+    const std::string grown = r.grown ? fmt::format(" (the first {} had {}, each checked)",
+                                                    opt.sample_candidates, r.sample_passed)
+                                      : std::string();
+    stage::say(flags,
+               fmt::format("search: {} pieces: {} of {} candidates pass the estimate{}, {} "
+                           "of {} checked exactly lock onto the core{} ({})",
+                           n, k.estimated, r.candidates.size(), grown, k.locks,
+                           r.verify_notes.size(), r.chosen >= 0 ? "; one passes" : "", cost(r)));
     seen->counts.push_back(k);
     seen->locks += k.locks;
     seen->magnets += k.magnets;
-    seen->checked += static_cast<int>(r.verify_notes.size());
-    if (r.chosen >= 0) return n;
+    if (r.chosen >= 0) {
+      seen->found = std::move(r.candidates);
+      return n;
+    }
     seen->fewest = {n, commonest_reason(r)};
     next = largest_fitting(r, n);
   }
@@ -196,9 +213,8 @@ std::string magnet_room_fix(const Config& c, const SearchResult& r, const Vec3& 
       fewest.first > 0 ? fmt::format("; at {} pieces: {}", fewest.first, fewest.second) : "");
 }
 
-}  // namespace
-
-Pattern run_search(const Config& c, const RunFlags& flags) {
+// The search at c's count of pieces; `known`: candidates the descent evaluated at that count.
+Pattern search_count(const Config& c, const RunFlags& flags, const std::vector<Candidate>* known) {
   auto say = [&](const std::string& line) { stage::say(flags, line); };
   Layout out(c.output());
   if (flags.settled_pieces > 0 && flags.settled_pieces < c.at("pattern.pieces").get<int>()) {
@@ -206,7 +222,7 @@ Pattern run_search(const Config& c, const RunFlags& flags) {
                     flags.settled_pieces, c.at("pattern.pieces").get<int>()));
     Config fewer = c;
     fewer.values["pattern"]["pieces"] = flags.settled_pieces;
-    return run_search(fewer, flags);
+    return search_count(fewer, flags, nullptr);
   }
   if (!fs::exists(out.shell()))
     throw InputError(fmt::format("{} is missing: run `sherd prepare` first", out.shell().string()));
@@ -222,13 +238,16 @@ Pattern run_search(const Config& c, const RunFlags& flags) {
   SearchOptions opt = search_options(c);
   opt.core = core ? &*core : nullptr;
   opt.rejected = flags.rejected_candidates;
+  opt.known = known;
   opt.metrics.require_magnets =
       opt.metrics.require_magnets && core;     // no core, no magnets (see plan)
   opt.metrics.allow_empty = faces_mouth(out);  // a sector over an open mouth has nothing to cut
-  // A count whose first 60 candidates have no piece half as wide as the size rule is
-  // hopeless: the other candidates are not tried (the widest narrowest piece of 500 was at
-  // most 1.24 times that of their first 60 over 30 searches of real scans; man: 18 mm).
-  opt.give_up_below = opt.metrics.min_size_across / 2;
+  // A count whose first 60 candidates' widest narrowest piece, times 1.3, is narrower than
+  // the size rule is hopeless: the other candidates are not tried (the widest narrowest piece
+  // of 500 was at most 1.24 times that of their first 60 over 30 searches of real scans, and
+  // 1.00 to 1.16 at 16 pieces on camel, homer, elk, diplodocus and bear; man: 18 mm). No
+  // candidate of 500 would pass, and the fewer-pieces descent starts where one could.
+  opt.give_up_below = opt.metrics.min_size_across / kBestOf500;
   // Each candidate: the configured pattern with another seed, unrotated (the search rotates).
   PatternFactory factory = [&c](std::uint64_t seed) {
     Config copy = c;
@@ -241,9 +260,9 @@ Pattern run_search(const Config& c, const RunFlags& flags) {
   SearchResult r = search_patterns(factory, shell, bvh, opt);
   if (r.gave_up)
     say(
-        fmt::format("search: the first {} candidates have no piece wider than {:g} mm, half of "
-                    "search.min_size_across: the other {} are not tried",
-                    r.candidates.size(), opt.give_up_below,
+        fmt::format("search: the first {} candidates have no piece wider than {:.1f} mm, "
+                    "search.min_size_across / {:g}: the other {} are not tried",
+                    r.candidates.size(), opt.give_up_below, kBestOf500,
                     opt.candidates - static_cast<int>(r.candidates.size())));
 
   fs::path dir = out.root / "search";
@@ -261,8 +280,8 @@ Pattern run_search(const Config& c, const RunFlags& flags) {
     for (const auto& why : cand.metrics.reasons)
       ++reasons[why.substr(why.find(':') == std::string::npos ? 0 : why.find(':') + 2)];
   }
-  say(fmt::format("search: {} candidates in {:.1f} s: {} pass", r.candidates.size(), r.seconds,
-                  passing));
+  say(fmt::format("search: {} candidates in {:.1f} s: {} pass ({})", r.candidates.size(), r.seconds,
+                  passing, cost(r)));
   for (int k = 0; k < std::min<int>(5, static_cast<int>(r.ranking.size())); ++k) {
     const Candidate& cand =
         r.candidates[static_cast<std::size_t>(r.ranking[static_cast<std::size_t>(k)])];
@@ -285,6 +304,11 @@ Pattern run_search(const Config& c, const RunFlags& flags) {
     const int pieces = c.at("pattern.pieces").get<int>();
     Descent seen;
     const int fits = most_pieces_that_pass(c, flags, shell, bvh, opt, pieces, r, &seen);
+    say(
+        fmt::format("search: fewer pieces: {} searches (counts {}), {} candidates estimated, {} "
+                    "checked exactly, {:.1f} s",
+                    seen.tried.size(), fmt::join(seen.tried, ", "), seen.estimated, seen.checked,
+                    seen.seconds));
     for (const auto& note : r.verify_notes) {
       seen.locks += locks_onto_core(note);
       seen.magnets += lacks_magnet_room(note);
@@ -298,7 +322,7 @@ Pattern run_search(const Config& c, const RunFlags& flags) {
       Config fewer = c;
       fewer.values["pattern"]["pieces"] = fits;
       fewer.values["search"]["fewer_pieces"] = false;
-      return run_search(fewer, flags);
+      return search_count(fewer, flags, &seen.found);
     }
     const std::string& commonest = common.empty() ? std::string() : common.front().second;
     // Too small: at 4 pieces or more (the fewest tried) every piece is narrower than
@@ -371,6 +395,12 @@ Pattern run_search(const Config& c, const RunFlags& flags) {
     write_text_atomic(out.config(), resolved.dump(2) + "\n");
   }
   return r.chosen_pattern;
+}
+
+}  // namespace
+
+Pattern run_search(const Config& c, const RunFlags& flags) {
+  return search_count(c, flags, nullptr);
 }
 
 }  // namespace sherd
