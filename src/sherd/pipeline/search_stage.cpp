@@ -23,6 +23,7 @@
 #include "sherd/report/contact_sheet.h"
 #include "sherd/scad/emit.h"
 #include "sherd/search/search.h"
+#include "sherd/search/size_bound.h"
 
 namespace sherd {
 namespace {
@@ -196,6 +197,42 @@ std::string magnet_room_fix(const Config& c, const SearchResult& r, const Vec3& 
       fewest.first > 0 ? fmt::format("; at {} pieces: {}", fewest.first, fewest.second) : "");
 }
 
+// The fast verdict on a shape too small for the size rule at this height (a slim figure):
+// when the first sample of the asked count has no piece half as wide as the rule, a sample of
+// the fewest pieces the search falls back to (3) says whether any count can meet it, before
+// the other counts are searched. Throws with the height at which they would; returns when
+// the fewest pieces are wide enough (the search goes on).
+void check_size_rule(const Config& c, const RunFlags& flags, const TriMesh& shell, const Bvh& bvh,
+                     const SearchOptions& opt, const SearchResult& first) {
+  const int pieces = c.at("pattern.pieces").get<int>();
+  const int fewest = 3;
+  const double need = opt.metrics.min_size_across;
+  if (!first.gave_up || pieces <= fewest || need <= 0) return;
+  PatternFactory factory = [&c, fewest](std::uint64_t seed) {
+    Config copy = c;
+    copy.values["pattern"]["seed"] = seed;
+    copy.values["pattern"]["pieces"] = fewest;
+    copy.values["pattern"]["rotation"] = "none";
+    return make_pattern(copy);
+  };
+  const SizeBound b = size_bound(factory, shell, bvh, opt, fewest, opt.sample_candidates);
+  stage::say(flags, fmt::format("search: {} pieces: the widest narrowest piece of {} candidates is "
+                                "{:.1f} mm ({:.1f} s)",
+                                fewest, b.sampled, b.widest, b.seconds));
+  if (!b.too_small) return;
+  double widest_first = 0;
+  for (const Candidate& cand : first.candidates)
+    widest_first = std::max(widest_first, cand.metrics.min_size_across);
+  const double height = c.at("mesh.height").get<double>();
+  const double taller = height_that_fits(height, b.widest, need, kHeightMargin);
+  if (taller > 3000) return;  // no height the config takes: the search says what else fails
+  throw ConfigError(fmt::format(
+      "search: no count of pieces passes: at {:g} mm tall the shape is too small: at {} pieces "
+      "(the fewest the search uses) the widest narrowest piece is {:.0f} mm (need {:g}) and more "
+      "pieces are narrower; try --height {:g} (at {} pieces: {:.0f} mm; {} candidates of each)",
+      height, fewest, b.widest, need, taller, pieces, widest_first, b.sampled));
+}
+
 }  // namespace
 
 Pattern run_search(const Config& c, const RunFlags& flags) {
@@ -275,6 +312,7 @@ Pattern run_search(const Config& c, const RunFlags& flags) {
   for (const auto& note : r.verify_notes) say("search: " + note);
   say(fmt::format("search: {}", (dir / "contact_sheet.svg").string()));
   if (r.chosen < 0) {
+    check_size_rule(c, flags, shell, bvh, opt, r);
     // The two commonest reasons, and what would work: the most pieces that pass.
     std::vector<std::pair<int, std::string>> common;
     for (const auto& [why, n] : reasons) common.emplace_back(n, why);
