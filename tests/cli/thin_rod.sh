@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# A rod 50 mm across and 300 mm tall: at 4 pieces or more every pattern has a piece narrower
-# than 50.8 mm, and fewer pieces find no room for magnets on the thin core (or lock onto it).
+# A rod 50 mm across and 300 mm tall: even at 3 pieces (the fewest the search falls back to)
+# every pattern has a piece narrower than 50.8 mm, which a sample of them says at once.
 # `sherd build` with the defaults fails with one line that names the real cause (too small at
 # this height, not a piece locked onto the core) and a larger mesh.height; at that height the
 # search finds a pattern that passes its gates (the fix works).
@@ -22,10 +22,10 @@ cat "$work/stderr.txt"
 # At most 300 characters besides the path of the whole message in logs/.
 line=$(grep 'sherd: error:' "$work/stderr.txt" | sed 's/ (whole message: [^)]*)$//')
 [ "${#line}" -le 300 ] || { echo "the error line has ${#line} characters, more than 300"; exit 1; }
-re='no count of pieces passes: at 300 mm tall the shape is too small: at ([0-9]+) pieces the widest narrowest piece is ([0-9]+) mm \(need 50.8\) and no fewer pass; try --height ([0-9]+)'
+re='no count of pieces passes: at 300 mm tall the shape is too small: at ([0-9]+) pieces \(the fewest the search uses\) the widest narrowest piece is ([0-9.]+) mm \(need 50.8\) and more pieces are narrower; try --height ([0-9]+)'
 [[ "$line" =~ $re ]] || { echo "the error does not say the rod is too small at 300 mm"; exit 1; }
 pieces=${BASH_REMATCH[1]} narrowest=${BASH_REMATCH[2]} height=${BASH_REMATCH[3]}
-[ "$pieces" -ge 4 ] && [ "$narrowest" -lt 51 ] || { echo "at $pieces pieces $narrowest mm is no reason"; exit 1; }
+[ "$pieces" = 3 ] && python3 -c "import sys; sys.exit(not $narrowest < 50.8)" || { echo "at $pieces pieces $narrowest mm is no reason"; exit 1; }
 [ "$height" -gt 300 ] && [ "$height" -le 3000 ] || { echo "--height $height is no fix"; exit 1; }
 ! grep -q "cannot be pulled off" <<< "$line" || { echo "the error names a lock"; exit 1; }
 # The fix works: at that height the search finds a pattern that passes (exit 0).

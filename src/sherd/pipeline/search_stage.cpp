@@ -198,16 +198,16 @@ std::string magnet_room_fix(const Config& c, const SearchResult& r, const Vec3& 
 }
 
 // The fast verdict on a shape too small for the size rule at this height (a slim figure):
-// when the first sample of the asked count has no piece half as wide as the rule, a sample of
-// the fewest pieces the search falls back to (3) says whether any count can meet it, before
-// the other counts are searched. Throws with the height at which they would; returns when
-// the fewest pieces are wide enough (the search goes on).
+// when no pattern of the asked count passes, a sample of the fewest pieces the search falls
+// back to (3) says whether any count can meet the rule, before the other counts are searched.
+// Throws with the height at which they would; returns when the fewest pieces are wide enough
+// (the search for fewer pieces goes on).
 void check_size_rule(const Config& c, const RunFlags& flags, const TriMesh& shell, const Bvh& bvh,
                      const SearchOptions& opt, const SearchResult& first) {
   const int pieces = c.at("pattern.pieces").get<int>();
   const int fewest = 3;
   const double need = opt.metrics.min_size_across;
-  if (!first.gave_up || pieces <= fewest || need <= 0) return;
+  if (pieces <= fewest || need <= 0) return;
   PatternFactory factory = [&c, fewest](std::uint64_t seed) {
     Config copy = c;
     copy.values["pattern"]["seed"] = seed;
@@ -228,7 +228,7 @@ void check_size_rule(const Config& c, const RunFlags& flags, const TriMesh& shel
   if (taller > 3000) return;  // no height the config takes: the search says what else fails
   throw ConfigError(fmt::format(
       "search: no count of pieces passes: at {:g} mm tall the shape is too small: at {} pieces "
-      "(the fewest the search uses) the widest narrowest piece is {:.0f} mm (need {:g}) and more "
+      "(the fewest the search uses) the widest narrowest piece is {:.1f} mm (need {:g}) and more "
       "pieces are narrower; try --height {:g} (at {} pieces: {:.0f} mm; {} candidates of each)",
       height, fewest, b.widest, need, taller, pieces, widest_first, b.sampled));
 }
