@@ -226,11 +226,17 @@ void check_size_rule(const Config& c, const RunFlags& flags, const TriMesh& shel
   const double height = c.at("mesh.height").get<double>();
   const double taller = height_that_fits(height, b.widest, need, kHeightMargin);
   if (taller > 3000) return;  // no height the config takes: the search says what else fails
+  // O moved to the interior point farthest from the surface (the box centre was too near it):
+  // taller, the box centre would be deep enough for that rule but not for magnets on the thin
+  // core around it (a leg's), and the sizes measured here were seen from the interior point.
+  const json report = stage::read_json(Layout(c.output()).mesh_report(), "prepare");
+  const bool moved = c.at("mesh.centre") == "auto" && !report.value("centre_note", "").empty();
   throw ConfigError(fmt::format(
       "search: no count of pieces passes: at {:g} mm tall the shape is too small: at {} pieces "
       "(the fewest the search uses) the widest narrowest piece is {:.1f} mm (need {:g}) and more "
-      "pieces are narrower; try --height {:g} (at {} pieces: {:.0f} mm; {} candidates of each)",
-      height, fewest, b.widest, need, taller, pieces, widest_first, b.sampled));
+      "pieces are narrower; try --height {:g}{} (at {} pieces: {:.0f} mm; {} candidates of each)",
+      height, fewest, b.widest, need, taller, moved ? " --centre interior" : "", pieces,
+      widest_first, b.sampled));
 }
 
 }  // namespace
