@@ -203,8 +203,9 @@ add_test(NAME cli.thin-rod-names-a-larger-height
          COMMAND bash ${CLI}/thin_rod.sh ${SHERD} ${CMAKE_CURRENT_BINARY_DIR}/thin-rod ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.thin-rod-names-a-larger-height PROPERTIES PASS_REGULAR_EXPRESSION "thin-rod-ok" TIMEOUT 600)
 
-# A slim figure (a statuette 60 mm across): too small at 300 mm even at 3 pieces; a sample of 3
-# pieces says so in one line at once and names a mesh.height at which the search finds a pattern.
+# Slim figures (statuettes 60 mm across): too small at 300 mm even at 3 pieces; a sample of 3
+# pieces says so in one line at once and names a fix (a mesh.height, and --centre interior when O
+# moved) with which the search finds a pattern.
 add_test(NAME cli.slim-figure-names-a-height-that-works
          COMMAND bash ${CLI}/slim_figure.sh ${SHERD} ${CMAKE_CURRENT_BINARY_DIR}/slim-figure ${PROJECT_SOURCE_DIR})
-set_tests_properties(cli.slim-figure-names-a-height-that-works PROPERTIES PASS_REGULAR_EXPRESSION "slim-figure-ok" TIMEOUT 600)
+set_tests_properties(cli.slim-figure-names-a-height-that-works PROPERTIES PASS_REGULAR_EXPRESSION "slim-figure-ok" TIMEOUT 900)

@@ -168,6 +168,25 @@ int most_pieces_that_pass(const Config& c, const RunFlags& flags, const TriMesh&
   return 0;
 }
 
+// "; try --centre interior ..." when O is the box centre (mesh.centre "auto" kept it: deep enough
+// for a core hole) but the closed artefact's interior point farthest from its surface is much
+// deeper: the core around it is thicker (homer thinned to 76 x 44 mm at 510 mm tall: 34 mm wide
+// around the box centre, no magnet room at any count; 45 mm around the interior point, 5 pieces
+// pass). Else "".
+std::string deeper_centre(const Config& c) {
+  const Layout out(c.output());
+  if (c.at("mesh.centre") != "auto" || !fs::exists(out.artefact())) return "";
+  const json report = stage::read_json(out.mesh_report(), "prepare");
+  if (!report.value("centre_note", "").empty() || report.value("boundary_edges", 1) != 0) return "";
+  const TriMesh artefact = read_mesh(out.artefact());
+  const Bvh bvh = build_bvh(artefact);
+  const double here = distance_to_surface(bvh, Vec3{});
+  const double deepest = distance_to_surface(bvh, farthest_interior_point(artefact, bvh));
+  if (deepest < 1.2 * here) return "";
+  return fmt::format("; try --centre interior (O {:.0f} mm deep, not {:.0f}: a thicker core)",
+                     deepest, here);
+}
+
 // Why no count of pieces has room for magnets, and what would: the core O sees is
 // small or thin (a thin figure), so every piece's inner face on it is; the best pattern's
 // shortfall says what magnet size or edge margin would give its pieces room (a
@@ -186,10 +205,10 @@ std::string magnet_room_fix(const Config& c, const SearchResult& r, const Vec3& 
                                     : std::numeric_limits<double>::infinity());
     if (worst > 0 && (short_by == 0 || worst < short_by)) short_by = worst;
   }
-  std::string fix;
+  std::string fix = deeper_centre(c);
   const double diameter = std::floor(m.diameter - 2 * short_by);
   if (short_by > 0 && diameter >= 2)
-    fix = fmt::format("; Ø{:.0f} mm magnets (magnets.diameter) fit the nearest pattern", diameter);
+    fix += fmt::format("; Ø{:.0f} mm magnets (magnets.diameter) fit the nearest pattern", diameter);
   return fmt::format(
       "no count of pieces passes: the core O sees is only {:.0f} x {:.0f} x {:.0f} mm (a thin "
       "figure, shell.thickness {} mm): no room for magnets{}{}",
