@@ -27,7 +27,7 @@ JSON
   local line
   line=$(grep 'sherd: error:' "$dir/stderr.txt" | sed 's/ (whole message: [^)]*)$//')
   [ "${#line}" -le 300 ] || { echo "$name: the error line has ${#line} characters, more than 300"; exit 1; }
-  local re='search: no count of pieces passes: at 300 mm tall the shape is too small: at 3 pieces \(the fewest the search uses\) the widest narrowest piece is ([0-9.]+) mm \(need 50.8\) and more pieces are narrower; try (--height ([0-9]+)( --centre interior)?) \('
+  local re='search: no count of pieces passes: at 300 mm tall the shape is too small: even at 3 pieces the widest narrowest piece is ([0-9.]+) mm \(need 50.8\); try (--height ([0-9]+)( --centre interior)?) \('
   [[ "$line" =~ $re ]] || { echo "$name: the error does not say the figure is too small at 300 mm"; exit 1; }
   local narrowest=${BASH_REMATCH[1]} fix=${BASH_REMATCH[2]} height=${BASH_REMATCH[3]}
   python3 -c "import sys; sys.exit(not 0 < $narrowest < 50.8)" || { echo "$name: $narrowest mm is no reason"; exit 1; }

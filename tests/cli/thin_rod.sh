@@ -22,7 +22,7 @@ cat "$work/stderr.txt"
 # At most 300 characters besides the path of the whole message in logs/.
 line=$(grep 'sherd: error:' "$work/stderr.txt" | sed 's/ (whole message: [^)]*)$//')
 [ "${#line}" -le 300 ] || { echo "the error line has ${#line} characters, more than 300"; exit 1; }
-re='no count of pieces passes: at 300 mm tall the shape is too small: at ([0-9]+) pieces \(the fewest the search uses\) the widest narrowest piece is ([0-9.]+) mm \(need 50.8\) and more pieces are narrower; try --height ([0-9]+)'
+re='no count of pieces passes: at 300 mm tall the shape is too small: even at ([0-9]+) pieces the widest narrowest piece is ([0-9.]+) mm \(need 50.8\); try --height ([0-9]+) \('
 [[ "$line" =~ $re ]] || { echo "the error does not say the rod is too small at 300 mm"; exit 1; }
 pieces=${BASH_REMATCH[1]} narrowest=${BASH_REMATCH[2]} height=${BASH_REMATCH[3]}
 [ "$pieces" = 3 ] && python3 -c "import sys; sys.exit(not $narrowest < 50.8)" || { echo "at $pieces pieces $narrowest mm is no reason"; exit 1; }

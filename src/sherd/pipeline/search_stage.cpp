@@ -251,10 +251,11 @@ void check_size_rule(const Config& c, const RunFlags& flags, const TriMesh& shel
   const json report = stage::read_json(Layout(c.output()).mesh_report(), "prepare");
   const bool moved = c.at("mesh.centre") == "auto" && !report.value("centre_note", "").empty();
   throw ConfigError(fmt::format(
-      "search: no count of pieces passes: at {:g} mm tall the shape is too small: at {} pieces "
-      "(the fewest the search uses) the widest narrowest piece is {:.1f} mm (need {:g}) and more "
-      "pieces are narrower; try --height {:g}{} (at {} pieces: {:.0f} mm; {} candidates of each)",
-      height, fewest, b.widest, need, taller, moved ? " --centre interior" : "", pieces,
+      "search: no count of pieces passes: at {:g} mm tall the shape is too small: even at {} "
+      "pieces the widest narrowest piece is {:.1f} mm (need {:g}); try --height {:g}{} ({} is "
+      "the fewest the search uses, more are narrower; at {} pieces: {:.0f} mm; {} candidates of "
+      "each)",
+      height, fewest, b.widest, need, taller, moved ? " --centre interior" : "", fewest, pieces,
       widest_first, b.sampled));
 }
 
