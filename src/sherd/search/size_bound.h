@@ -34,7 +34,9 @@ double size_rule_that_fits(double widest, double margin);
 
 //! Margin of the named height over the sample's widest: the other gates (one part,
 //! magnets, pulled off the core) cost some candidates, and the build searches 60 candidates
-//! per count after the first (measured on slim figures: see size_bound.cpp).
+//! per count after the first. Measured (full builds, verify and the independent checker):
+//! at 1.3, man, homer thinned to 76 x 44 mm, two statuettes and a rod all pass with 4 to 7
+//! pieces; at 1.2 a statuette fails (only 2 pieces pass) and homer gets 3.
 inline constexpr double kHeightMargin = 1.3;
 
 //! Samples `sample` candidates of `pieces` pieces (factory: a pattern of that many for a
