@@ -23,6 +23,7 @@
 #include "sherd/report/contact_sheet.h"
 #include "sherd/scad/emit.h"
 #include "sherd/search/search.h"
+#include "sherd/search/size_bound.h"
 
 namespace sherd {
 namespace {
@@ -184,6 +185,25 @@ int most_pieces_that_pass(const Config& c, const RunFlags& flags, const TriMesh&
   return 0;
 }
 
+// "; try --centre interior ..." when O is the box centre (mesh.centre "auto" kept it: deep enough
+// for a core hole) but the closed artefact's interior point farthest from its surface is much
+// deeper: the core around it is thicker (homer thinned to 76 x 44 mm at 510 mm tall: 34 mm wide
+// around the box centre, no magnet room at any count; 45 mm around the interior point, 5 pieces
+// pass). Else "".
+std::string deeper_centre(const Config& c) {
+  const Layout out(c.output());
+  if (c.at("mesh.centre") != "auto" || !fs::exists(out.artefact())) return "";
+  const json report = stage::read_json(out.mesh_report(), "prepare");
+  if (!report.value("centre_note", "").empty() || report.value("boundary_edges", 1) != 0) return "";
+  const TriMesh artefact = read_mesh(out.artefact());
+  const Bvh bvh = build_bvh(artefact);
+  const double here = distance_to_surface(bvh, Vec3{});
+  const double deepest = distance_to_surface(bvh, farthest_interior_point(artefact, bvh));
+  if (deepest < 1.2 * here) return "";
+  return fmt::format("; try --centre interior (O {:.0f} mm deep, not {:.0f}: a thicker core)",
+                     deepest, here);
+}
+
 // Why no count of pieces has room for magnets, and what would: the core O sees is
 // small or thin (a thin figure), so every piece's inner face on it is; the best pattern's
 // shortfall says what magnet size or edge margin would give its pieces room (a
@@ -202,15 +222,58 @@ std::string magnet_room_fix(const Config& c, const SearchResult& r, const Vec3& 
                                     : std::numeric_limits<double>::infinity());
     if (worst > 0 && (short_by == 0 || worst < short_by)) short_by = worst;
   }
-  std::string fix;
+  std::string fix = deeper_centre(c);
   const double diameter = std::floor(m.diameter - 2 * short_by);
   if (short_by > 0 && diameter >= 2)
-    fix = fmt::format("; Ø{:.0f} mm magnets (magnets.diameter) fit the nearest pattern", diameter);
+    fix += fmt::format("; Ø{:.0f} mm magnets (magnets.diameter) fit the nearest pattern", diameter);
   return fmt::format(
       "no count of pieces passes: the core O sees is only {:.0f} x {:.0f} x {:.0f} mm (a thin "
       "figure, shell.thickness {} mm): no room for magnets{}{}",
       core_size.x, core_size.y, core_size.z, c.at("shell.thickness").get<double>(), fix,
       fewest.first > 0 ? fmt::format("; at {} pieces: {}", fewest.first, fewest.second) : "");
+}
+
+// The fast verdict on a shape too small for the size rule at this height (a slim figure):
+// when no pattern of the asked count passes, a sample of the fewest pieces the search falls
+// back to (3) says whether any count can meet the rule, before the other counts are searched.
+// Throws with the height at which they would; returns when the fewest pieces are wide enough
+// (the search for fewer pieces goes on).
+void check_size_rule(const Config& c, const RunFlags& flags, const TriMesh& shell, const Bvh& bvh,
+                     const SearchOptions& opt, const SearchResult& first) {
+  const int pieces = c.at("pattern.pieces").get<int>();
+  const int fewest = 3;
+  const double need = opt.metrics.min_size_across;
+  if (pieces <= fewest || need <= 0) return;
+  PatternFactory factory = [&c, fewest](std::uint64_t seed) {
+    Config copy = c;
+    copy.values["pattern"]["seed"] = seed;
+    copy.values["pattern"]["pieces"] = fewest;
+    copy.values["pattern"]["rotation"] = "none";
+    return make_pattern(copy);
+  };
+  const SizeBound b = size_bound(factory, shell, bvh, opt, fewest, opt.sample_candidates);
+  stage::say(flags, fmt::format("search: {} pieces: the widest narrowest piece of {} candidates is "
+                                "{:.1f} mm ({:.1f} s)",
+                                fewest, b.sampled, b.widest, b.seconds));
+  if (!b.too_small) return;
+  double widest_first = 0;
+  for (const Candidate& cand : first.candidates)
+    widest_first = std::max(widest_first, cand.metrics.min_size_across);
+  const double height = c.at("mesh.height").get<double>();
+  const double taller = height_that_fits(height, b.widest, need, kHeightMargin);
+  if (taller > 3000) return;  // no height the config takes: the search says what else fails
+  // O moved to the interior point farthest from the surface (the box centre was too near it):
+  // taller, the box centre would be deep enough for that rule but not for magnets on the thin
+  // core around it (a leg's), and the sizes measured here were seen from the interior point.
+  const json report = stage::read_json(Layout(c.output()).mesh_report(), "prepare");
+  const bool moved = c.at("mesh.centre") == "auto" && !report.value("centre_note", "").empty();
+  throw ConfigError(fmt::format(
+      "search: no count of pieces passes: at {:g} mm tall the shape is too small: even at {} "
+      "pieces the widest narrowest piece is {:.1f} mm (need {:g}); try --height {:g}{} ({} is "
+      "the fewest the search uses, more are narrower; at {} pieces: {:.0f} mm; {} candidates of "
+      "each)",
+      height, fewest, b.widest, need, taller, moved ? " --centre interior" : "", fewest, pieces,
+      widest_first, b.sampled));
 }
 
 // The search at c's count of pieces; `known`: candidates the descent evaluated at that count.
@@ -294,6 +357,7 @@ Pattern search_count(const Config& c, const RunFlags& flags, const std::vector<C
   for (const auto& note : r.verify_notes) say("search: " + note);
   say(fmt::format("search: {}", (dir / "contact_sheet.svg").string()));
   if (r.chosen < 0) {
+    check_size_rule(c, flags, shell, bvh, opt, r);
     // The two commonest reasons, and what would work: the most pieces that pass.
     std::vector<std::pair<int, std::string>> common;
     for (const auto& [why, n] : reasons) common.emplace_back(n, why);
