@@ -175,7 +175,9 @@ int most_pieces_that_pass(const Config& c, const RunFlags& flags, const TriMesh&
 // pass). Else "".
 std::string deeper_centre(const Config& c) {
   const Layout out(c.output());
-  if (c.at("mesh.centre") != "auto" || !fs::exists(out.artefact())) return "";
+  if (c.at("mesh.centre") != "auto" || !fs::exists(out.artefact()) ||
+      !fs::exists(out.mesh_report()))
+    return "";
   const json report = stage::read_json(out.mesh_report(), "prepare");
   if (!report.value("centre_note", "").empty() || report.value("boundary_edges", 1) != 0) return "";
   const TriMesh artefact = read_mesh(out.artefact());
@@ -248,8 +250,10 @@ void check_size_rule(const Config& c, const RunFlags& flags, const TriMesh& shel
   // O moved to the interior point farthest from the surface (the box centre was too near it):
   // taller, the box centre would be deep enough for that rule but not for magnets on the thin
   // core around it (a leg's), and the sizes measured here were seen from the interior point.
-  const json report = stage::read_json(Layout(c.output()).mesh_report(), "prepare");
-  const bool moved = c.at("mesh.centre") == "auto" && !report.value("centre_note", "").empty();
+  const Layout out(c.output());
+  const bool moved =
+      c.at("mesh.centre") == "auto" && fs::exists(out.mesh_report()) &&
+      !stage::read_json(out.mesh_report(), "prepare").value("centre_note", "").empty();
   throw ConfigError(fmt::format(
       "search: no count of pieces passes: at {:g} mm tall the shape is too small: even at {} "
       "pieces the widest narrowest piece is {:.1f} mm (need {:g}); try --height {:g}{} ({} is "
