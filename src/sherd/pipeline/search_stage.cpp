@@ -64,10 +64,6 @@ std::string commonest_reason(const SearchResult& r) {
   return best;
 }
 
-// How much wider the widest narrowest piece of 500 candidates may be than that of their
-// first 60: at most 1.24 times over 30 searches of real scans, with a margin.
-constexpr double kBestOf500 = 1.3;
-
 // Where a search's time went (for the log: a user sees progress, a developer the budget).
 std::string cost(const SearchResult& r) {
   return fmt::format("{} estimated in {:.1f} s, {} checked exactly in {:.1f} s, grid {:.1f} s",
@@ -131,9 +127,9 @@ int most_pieces_that_pass(const Config& c, const RunFlags& flags, const TriMesh&
     return narrowest;
   };
   // A search that gave up after its sample saw fewer candidates: its best is scaled as the
-  // best of 500 may be (kBestOf500), so no count is skipped for it.
+  // best of 500 may be (1.24 times the first 60's, measured), so no count is skipped for it.
   auto largest_fitting = [&](const SearchResult& r, int n) {
-    const double narrowest = widest(r) * (r.gave_up ? kBestOf500 : 1.0);
+    const double narrowest = widest(r) * (r.gave_up ? 1.25 : 1.0);
     const double need = opt.metrics.min_size_across;
     if (need <= 0 || narrowest >= need) return n;
     return static_cast<int>(std::floor(2 * n * (narrowest / need) * (narrowest / need)));
@@ -242,12 +238,10 @@ Pattern search_count(const Config& c, const RunFlags& flags, const std::vector<C
   opt.metrics.require_magnets =
       opt.metrics.require_magnets && core;     // no core, no magnets (see plan)
   opt.metrics.allow_empty = faces_mouth(out);  // a sector over an open mouth has nothing to cut
-  // A count whose first 60 candidates' widest narrowest piece, times 1.3, is narrower than
-  // the size rule is hopeless: the other candidates are not tried (the widest narrowest piece
-  // of 500 was at most 1.24 times that of their first 60 over 30 searches of real scans, and
-  // 1.00 to 1.16 at 16 pieces on camel, homer, elk, diplodocus and bear; man: 18 mm). No
-  // candidate of 500 would pass, and the fewer-pieces descent starts where one could.
-  opt.give_up_below = opt.metrics.min_size_across / kBestOf500;
+  // A count whose first 60 candidates have no piece half as wide as the size rule is
+  // hopeless: the other candidates are not tried (the widest narrowest piece of 500 was at
+  // most 1.24 times that of their first 60 over 30 searches of real scans; man: 18 mm).
+  opt.give_up_below = opt.metrics.min_size_across / 2;
   // Each candidate: the configured pattern with another seed, unrotated (the search rotates).
   PatternFactory factory = [&c](std::uint64_t seed) {
     Config copy = c;
@@ -260,9 +254,9 @@ Pattern search_count(const Config& c, const RunFlags& flags, const std::vector<C
   SearchResult r = search_patterns(factory, shell, bvh, opt);
   if (r.gave_up)
     say(
-        fmt::format("search: the first {} candidates have no piece wider than {:.1f} mm, "
-                    "search.min_size_across / {:g}: the other {} are not tried",
-                    r.candidates.size(), opt.give_up_below, kBestOf500,
+        fmt::format("search: the first {} candidates have no piece wider than {:g} mm, half of "
+                    "search.min_size_across: the other {} are not tried",
+                    r.candidates.size(), opt.give_up_below,
                     opt.candidates - static_cast<int>(r.candidates.size())));
 
   fs::path dir = out.root / "search";
