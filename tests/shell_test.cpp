@@ -133,6 +133,55 @@ TEST(Shell, OpenUrnKeepsItsMouthOpen) {
   EXPECT_GE(good, 0.95 * total);
 }
 
+// The paper's open urn with its core cut to what O sees: the inner face is the cut core
+// grown by the clearance (the first look at 2 voxels changes none of that), so the core
+// lies inside it everywhere, about the clearance away.
+TEST(StarShell, TheCoreKeepsItsClearanceFromTheInnerFaceAllOver) {
+  UrnProfile profile = read_urn_profile(SHERD_SOURCE_DIR "/examples/saltdean-urn/profile.json");
+  TriMesh scan = urn_outer_surface(profile, 128, 3);
+  const double mid = profile.height() / 2;  // O half way up, as the frame puts it
+  for (Vec3& v : scan.vertices) v.z -= mid;
+  ShellOptions opt;  // the defaults: 1 mm voxels on the urn
+  std::vector<std::string> notes;
+  ShellSurfaces s = star_shell_surfaces(scan, opt, 45, notes);
+  ASSERT_EQ(notes.size(), 1u);
+  EXPECT_EQ(notes[0].rfind("core cut to what O sees", 0), 0u) << notes[0];
+  EXPECT_DOUBLE_EQ(s.voxel, shell_voxel(scan, opt));
+  expect_closed(s.inner, "inner");
+  expect_closed(s.core, "core");
+  // Below the mouth plane (the core is cut there), from the core's vertices and
+  // triangle centres to the inner face, and back.
+  const double rim = profile.height() - mid;
+  auto gaps = [&](const TriMesh& from, const TriMesh& to, bool inside) {
+    const Bvh bvh = build_bvh(to);
+    std::vector<double> d;
+    auto sample = [&](const Vec3& p) {
+      if (p.z > rim - opt.thickness) return;
+      if (inside) {
+        EXPECT_TRUE(is_inside(bvh, p)) << "a core point outside the inner face";
+      }
+      d.push_back(distance_to_surface(bvh, p));
+    };
+    for (const Vec3& v : from.vertices) sample(v);
+    for (const auto& t : from.triangles)
+      sample((from.vertices[t[0]] + from.vertices[t[1]] + from.vertices[t[2]]) / 3.0);
+    std::sort(d.begin(), d.end());
+    return d;
+  };
+  auto at = [](const std::vector<double>& d, double q) {
+    return d[static_cast<std::size_t>(q * static_cast<double>(d.size() - 1))];
+  };
+  const std::vector<double> out = gaps(s.core, s.inner, true), back = gaps(s.inner, s.core, false);
+  ASSERT_GT(out.size(), 1000u);
+  ASSERT_GT(back.size(), 1000u);
+  for (const auto* d : {&out, &back}) {
+    EXPECT_NEAR(at(*d, 0.5), opt.clearance, 0.05) << "the median gap";
+    EXPECT_GT(at(*d, 0.01), 0.6 * opt.clearance) << "the gap at the 1 % narrowest";
+    EXPECT_LT(at(*d, 0.99), 1.3 * opt.clearance) << "the gap at the 1 % widest";
+  }
+  EXPECT_GT(out.front(), 0.1 * opt.clearance) << "the narrowest gap (a sharp edge of the core)";
+}
+
 TEST(Shell, TooThickSaysTheLargestThatWorks) {
   TriMesh scan = uv_sphere(20, 32, 64);
   ShellOptions opt;

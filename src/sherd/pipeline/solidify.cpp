@@ -3,7 +3,6 @@
 #include <fmt/format.h>
 
 #include <fstream>
-#include <future>
 #include <map>
 #include <mutex>
 #include <numbers>
@@ -25,11 +24,9 @@
 #include "sherd/render/engine.h"
 #include "sherd/scad/emit.h"
 #include "sherd/scad/shell_scad.h"
-#include "sherd/shell/decimate.h"
 #include "sherd/shell/offset.h"
 #include "sherd/shell/repair.h"
 #include "sherd/shell/shell.h"
-#include "sherd/shell/star_core.h"
 
 namespace sherd {
 
@@ -128,53 +125,6 @@ CoreLayout read_core_layout(const Layout& out) {
     l.mouth = m;
   }
   return l;
-}
-
-// A piece cut by a cone from O locks onto a core part that O does not see
-// directly (a limb, an ear, an overhang: the ray from O leaves the core and
-// enters it again): it would have to wrap around it. The core becomes its
-// radial kernel and the shell's inner face that kernel grown by the clearance,
-// so such parts are shell material. A core that O already sees whole stays.
-// Its note goes to result.notes, which solidify prints. `s` comes unsimplified
-// (the surfaces the cut replaces need no simplification) and leaves simplified.
-void cut_core_to_what_o_sees(ShellSurfaces& s, const ShellOptions& opt, double max_slope,
-                             Solidified& result) {
-  const double e = opt.simplify_error;
-  auto simplify = [e](TriMesh& m) {
-    if (e > 0) m = simplify_closed(m, e);
-  };
-  // A level-set outer surface (told by the winding number) stays whatever the cut does.
-  std::future<void> outer;
-  if (s.by_winding_number) outer = std::async(std::launch::async, [&] { simplify(s.outer); });
-  auto keep = [&] {  // inner and core as they are
-    std::future<void> inner = std::async(std::launch::async, [&] { simplify(s.inner); });
-    simplify(s.core);
-    inner.get();
-  };
-  const double volume = signed_volume(s.core);
-  std::optional<StarCore> star = star_shaped_core(s.core, 2 * s.voxel, max_slope);
-  if (!star) {
-    result.notes.push_back(
-        "the core is kept as it is: O does not lie inside it, so it cannot be cut to what O sees");
-    keep();
-    return;
-  }
-  const double cut = star->hidden_volume + star->lowered_volume;
-  if (cut <= 0.002 * volume) return keep();
-  // The inner face is the core as printed (simplified) grown by the clearance.
-  simplify(star->core);
-  LevelSetOffsets grown = level_set_offsets(star->core, s.voxel, {-opt.clearance}, opt.adaptivity);
-  if (grown.surfaces.empty() || grown.surfaces[0].triangles.empty()) return keep();
-  s.inner = largest_part(grown.surfaces[0]);
-  s.core = std::move(star->core);
-  simplify(s.inner);
-  result.notes.push_back(fmt::format(
-      "core cut to what O sees: {:.0f} cm³ ({:.0f} %) of it lay behind other parts seen from O "
-      "(limbs, overhangs) and {:.0f} cm³ ({:.0f} %) on flanks steeper than core.max_slope = {} "
-      "degrees, which pieces would lock onto; that space is now shell (core.star_shaped = false "
-      "keeps it)",
-      star->hidden_volume / 1000, 100 * star->hidden_volume / volume, star->lowered_volume / 1000,
-      100 * star->lowered_volume / volume, max_slope));
 }
 
 // core_section_1 ... core_section_{K T}: wedge k of tier t is number t K + k + 1.
@@ -280,26 +230,24 @@ Solidified solidify(const Config& c, const TriMesh& scan, const Layout& out,
   opt.simplify_error = c.at("shell.simplify_error").get<double>();
   say(fmt::format("prepare: solidifying: shell {} mm, core clearance {} mm", opt.thickness,
                   opt.clearance));
-  // The core cut replaces inner and core: it simplifies the surfaces it keeps.
   const bool star_shaped = c.at("core.star_shaped").get<bool>();
-  ShellOptions unsimplified = opt;
-  if (star_shaped) unsimplified.simplify_error = 0;
-  ShellSurfaces s = make_shell_surfaces(repaired, unsimplified);
+  std::vector<std::string> cut_notes;
+  ShellSurfaces s =
+      star_shaped
+          ? star_shell_surfaces(repaired, opt, c.at("core.max_slope").get<double>(), cut_notes)
+          : make_shell_surfaces(repaired, opt);
   cancel::throw_if_cancelled("prepare");
-  result.voxel = s.voxel;
-  if (s.by_winding_number) {
-    result.notes.push_back(
+  if (s.by_winding_number)
+    cut_notes.insert(
+        cut_notes.begin(),
         "its inside told by its winding number (a flood fill leaked through the scan): the outer "
         "surface is remeshed at the voxel size");
-    say("prepare: note: " + result.notes.back());
-  }
-  if (star_shaped) {
-    const std::size_t first = result.notes.size();
-    cut_core_to_what_o_sees(s, opt, c.at("core.max_slope").get<double>(), result);
-    for (std::size_t k = first; k < result.notes.size(); ++k)
-      say("prepare: note: " + result.notes[k]);
+  for (const std::string& note : cut_notes) {
+    result.notes.push_back(note);
+    say("prepare: note: " + note);
   }
   cancel::throw_if_cancelled("prepare");
+  result.voxel = s.voxel;
   write_stl(s.outer, out.mesh_dir() / "outer.stl");
   write_stl(s.inner, out.mesh_dir() / "inner.stl");
   say(fmt::format(

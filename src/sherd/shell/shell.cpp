@@ -37,6 +37,10 @@ void check_options(const ShellOptions& opt) {
     throw ConfigError(fmt::format(
         "shell.simplify_error is {} mm; use 0 (off) or a value in (0, thickness/10 = {}]",
         opt.simplify_error, opt.thickness / 10));
+  if (!(opt.offset_voxel >= 0) || opt.offset_voxel > opt.thickness / 2)
+    throw ConfigError(
+        fmt::format("the offsets' voxel is {} mm; it must be in (0, thickness/2 = {}]",
+                    opt.offset_voxel, opt.thickness / 2));
   if (!(opt.adaptivity >= 0 && opt.adaptivity <= 1))
     throw ConfigError(fmt::format("shell.adaptivity is {}; it must be in [0, 1]", opt.adaptivity));
 }
@@ -346,7 +350,7 @@ ShellSurfaces make_shell_surfaces(const TriMesh& scan_outer, const ShellOptions&
         loops.size()));
 
   ShellSurfaces out;
-  out.voxel = shell_voxel(scan_outer, opt);
+  out.voxel = opt.offset_voxel > 0 ? opt.offset_voxel : shell_voxel(scan_outer, opt);
   const double t = opt.thickness, tc = opt.thickness + opt.clearance;
   out.outer = scan_outer;
   TriMesh solid = scan_outer;

@@ -2,6 +2,7 @@
 
 #include <cstddef>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "sherd/mesh/mesh.h"
@@ -21,6 +22,10 @@ struct ShellOptions {
   //! 1 mm voxels a level set has ~700 k triangles on an urn, far more than a 10 mm wall needs.
   //! 0 = keep every voxel's triangles.
   double simplify_error = 0.05;
+  //! Voxel of the offsets (inner, core) of a clean scan, mm; 0 = `voxel`. A coarser one for a
+  //! first look (the star core's rays need no finer core than their spacing); the outer wall
+  //! keeps the scan's triangles either way, and a surface told by its winding number uses `voxel`.
+  double offset_voxel = 0;
 };
 
 //! The open mouth of a vessel: the scan's remaining boundary loop.
@@ -73,6 +78,15 @@ double shell_voxel(const TriMesh& scan_outer, const ShellOptions& opt);
 //! solid. Throws ConfigError for bad options, GeometryError for a scan with
 //! several open loops or a thickness too large (naming the largest that works).
 ShellSurfaces make_shell_surfaces(const TriMesh& scan_outer, const ShellOptions& opt);
+
+//! make_shell_surfaces with the core cut to what O sees (the origin; star_shaped_core with rays
+//! 2 voxels apart and `max_slope_deg`): a core part O does not see directly (a limb, an ear,
+//! an overhang a piece would wrap around) or a flank steeper than max_slope_deg becomes shell,
+//! and the inner face is the cut core grown by the clearance, so the clearance holds all over.
+//! A core that O sees whole (less than 0.2 % cut) or that does not hold O is kept as
+//! make_shell_surfaces gives it. The cut's note, or why the core was kept, goes to `notes`.
+ShellSurfaces star_shell_surfaces(const TriMesh& scan_outer, const ShellOptions& opt,
+                                  double max_slope_deg, std::vector<std::string>& notes);
 
 //! The core of a mesh that is already a hollow shell (a vessel modelled with
 //! its wall, O at the origin inside its cavity): the wall's faces that look
