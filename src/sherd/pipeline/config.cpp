@@ -82,7 +82,10 @@ std::vector<ConfigKey> make_keys() {
       {"shell.thickness", 10.0, "Wall thickness t of the shell, mm (paper: 10).", positive(" mm")},
       {"shell.clearance", 0.5, "Gap between the shell's inner face and the core, mm.",
        number(0, 20, false, " mm")},
-      {"shell.voxel", kAuto, "Level-set voxel size in mm (\"auto\": from t and the model size).",
+      {"shell.voxel", kAuto,
+       "Level-set voxel size in mm (\"auto\": min(t / 10, diagonal / 150), at least diagonal / "
+       "1500); with core.star_shaped the core is first found at twice this size and the "
+       "inner face grown from it at this size.",
        positive(" mm", {"auto"})},
       {"shell.simplify_error", 0.05,
        "The level-set surfaces (inner face, core) are simplified so that the level set stays "
