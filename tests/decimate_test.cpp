@@ -46,12 +46,9 @@ std::vector<Vec3> samples(const TriMesh& m) {
   return out;
 }
 
-TEST(SimplifyClosed, LevelSetStaysClosedOrientedAndWithinTheBound) {
-  const TriMesh level = urn_level_set();
+// Closed, oriented, manifold, as many parts, far fewer triangles and within the bound.
+void expect_simplified_within(const TriMesh& level, const TriMesh& s, double bound) {
   const TopologyReport before = analyze(level);
-  ASSERT_TRUE(before.closed() && before.consistently_oriented) << before.summary();
-  const double bound = 0.05;
-  const TriMesh s = simplify_closed(level, bound);
   const TopologyReport r = analyze(s);
   EXPECT_TRUE(r.closed()) << r.summary();
   EXPECT_TRUE(r.consistently_oriented) << r.summary();
@@ -68,6 +65,24 @@ TEST(SimplifyClosed, LevelSetStaysClosedOrientedAndWithinTheBound) {
   EXPECT_LE(farthest(kept, s), bound * 1.001);
   EXPECT_LE(farthest(samples(level), s), 2.5 * bound);
   EXPECT_LE(farthest(samples(s), level), 2.5 * bound);
+}
+
+TEST(SimplifyClosed, LevelSetStaysClosedOrientedAndWithinTheBound) {
+  const TriMesh level = urn_level_set();
+  const TopologyReport before = analyze(level);
+  ASSERT_TRUE(before.closed() && before.consistently_oriented) << before.summary();
+  expect_simplified_within(level, simplify_closed(level, 0.05), 0.05);
+}
+
+// A large surface goes in two halves side by side: the same guarantees, where they meet too.
+TEST(SimplifyClosed, InTwoHalvesTheSameHolds) {
+  const TriMesh level = urn_level_set();
+  const TriMesh whole = simplify_closed(level, 0.05), halves = simplify_closed(level, 0.05, 0);
+  expect_simplified_within(level, halves, 0.05);
+  // The edges where the halves meet stay: a few more triangles than at once, not many.
+  EXPECT_GT(halves.triangles.size(), whole.triangles.size());
+  EXPECT_LT(static_cast<double>(halves.triangles.size()),
+            1.5 * static_cast<double>(whole.triangles.size()));
 }
 
 struct Faults {

@@ -19,9 +19,12 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <future>
 #include <limits>
+#include <optional>
 #include <vector>
 
+#include "sherd/mesh/measure.h"
 #include "sherd/mesh/raycast.h"
 #include "sherd/mesh/topology.h"
 
@@ -61,8 +64,10 @@ constexpr double kMinCover = 0.9;    // the same for the surface points a triang
 
 class Collapser {
  public:
-  Collapser(const TriMesh& m, double max_error)
-      : pos_(m.vertices),
+  // `frozen` (empty, or one flag a vertex): vertices that neither go nor take a collapse.
+  Collapser(const TriMesh& m, double max_error, std::vector<char> frozen = {})
+      : frozen_(std::move(frozen)),
+        pos_(m.vertices),
         tri_(m.triangles),
         alive_(m.triangles.size(), 1),
         around_(m.vertices.size()),
@@ -118,12 +123,13 @@ class Collapser {
         std::size_t collapsed = 0;
         const double bound = level * max_error2_;
         for (std::uint32_t u = 0; u < pos_.size(); ++u) {
-          if (around_[u].empty()) continue;
+          if (around_[u].empty() || is_frozen(u)) continue;
           const bool seen = failed_level[u] != kUnseen;
           if (seen && (failed_options[u] == 3 || failed_next[u] > bound)) continue;
           options.clear();
           double next = std::numeric_limits<double>::infinity();
           for (std::uint32_t w : ring(u)) {
+            if (is_frozen(w)) continue;
             const double c = cost(u, w);
             if (c <= bound)
               options.push_back({c, w});
@@ -147,6 +153,14 @@ class Collapser {
         if (collapsed * 200 < pos_.size()) break;  // this level is about done
       }
     dirty_ = nullptr;
+  }
+
+  // The live triangles, in the input's vertex indices.
+  std::vector<std::array<std::uint32_t, 3>> live_triangles() const {
+    std::vector<std::array<std::uint32_t, 3>> out;
+    for (std::uint32_t t = 0; t < tri_.size(); ++t)
+      if (alive_[t]) out.push_back(tri_[t]);
+    return out;
   }
 
   TriMesh result() const {
@@ -296,6 +310,9 @@ class Collapser {
     return true;
   }
 
+  bool is_frozen(std::uint32_t v) const { return !frozen_.empty() && frozen_[v]; }
+
+  std::vector<char> frozen_;
   std::vector<Vec3> pos_;
   std::vector<std::array<std::uint32_t, 3>> tri_;
   std::vector<char> alive_;
@@ -326,19 +343,92 @@ class Collapser {
   std::vector<Placed> moved_;
 };
 
+// The two halves of a large surface (below and above the median of its triangles' centres
+// along its longest axis) simplified side by side, each alone: the vertices they share stay,
+// and so do the edges between them (a strip a triangle wide is left as it was). A collapse
+// in a half moves no shared vertex, so the halves still meet edge to edge, and every
+// triangle of the input lies in one half, which keeps it within the bound.
+TriMesh simplify_in_halves(const TriMesh& mesh, double max_error) {
+  const Vec3 size = bounding_box(mesh).size();
+  const int axis = size.x >= size.y && size.x >= size.z ? 0 : size.y >= size.z ? 1 : 2;
+  auto centre = [&](const std::array<std::uint32_t, 3>& t) {
+    const Vec3 c = mesh.vertices[t[0]] + mesh.vertices[t[1]] + mesh.vertices[t[2]];
+    return axis == 0 ? c.x : axis == 1 ? c.y : c.z;
+  };
+  std::vector<double> centres;
+  centres.reserve(mesh.triangles.size());
+  for (const auto& t : mesh.triangles) centres.push_back(centre(t));
+  std::vector<double> sorted = centres;
+  std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2),
+                   sorted.end());
+  const double median = sorted[sorted.size() / 2];
+  std::vector<std::uint8_t> side_of(mesh.vertices.size(), 0);  // bit k: used by half k
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
+    for (std::uint32_t v : mesh.triangles[t])
+      side_of[v] |= static_cast<std::uint8_t>(centres[t] < median ? 1 : 2);
+  std::array<std::vector<std::array<std::uint32_t, 3>>, 2> halves;
+  auto simplify_half = [&](int k) {
+    TriMesh sub;
+    std::vector<std::uint32_t> local(mesh.vertices.size(), UINT32_MAX), global;
+    std::vector<char> frozen;
+    for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+      if ((centres[t] < median) != (k == 0)) continue;
+      std::array<std::uint32_t, 3> f{};
+      for (int i = 0; i < 3; ++i) {
+        const std::uint32_t v = mesh.triangles[t][i];
+        if (local[v] == UINT32_MAX) {
+          local[v] = static_cast<std::uint32_t>(global.size());
+          global.push_back(v);
+          sub.vertices.push_back(mesh.vertices[v]);
+          frozen.push_back(side_of[v] == 3);
+        }
+        f[i] = local[v];
+      }
+      sub.triangles.push_back(f);
+    }
+    Collapser c(sub, max_error, std::move(frozen));
+    c.run();
+    for (auto f : c.live_triangles()) {
+      for (auto& v : f) v = global[v];
+      halves[static_cast<std::size_t>(k)].push_back(f);
+    }
+  };
+  std::future<void> other = std::async(std::launch::async, simplify_half, 1);
+  simplify_half(0);
+  other.get();
+  TriMesh out;
+  std::vector<std::uint32_t> index(mesh.vertices.size(), UINT32_MAX);
+  for (const auto& half : halves)
+    for (auto f : half) {
+      for (auto& v : f) {
+        if (index[v] == UINT32_MAX) {
+          index[v] = static_cast<std::uint32_t>(out.vertices.size());
+          out.vertices.push_back(mesh.vertices[v]);
+        }
+        v = index[v];
+      }
+      out.triangles.push_back(f);
+    }
+  return out;
+}
+
 }  // namespace
 
-TriMesh simplify_closed(const TriMesh& mesh, double max_error) {
+TriMesh simplify_closed(const TriMesh& mesh, double max_error, std::size_t halves_above) {
   if (!(max_error > 0) || mesh.triangles.size() < 8) return mesh;
   const TopologyReport before = analyze(mesh);
   if (!before.closed() || !before.consistently_oriented) return mesh;
+  auto checked = [&](TriMesh out) -> std::optional<TriMesh> {
+    const TopologyReport after = analyze(out);
+    if (!after.closed() || !after.consistently_oriented || after.components != before.components)
+      return std::nullopt;  // not expected: the checks keep it closed; stay safe
+    return out;
+  };
+  if (mesh.triangles.size() > halves_above)
+    if (auto out = checked(simplify_in_halves(mesh, max_error))) return *out;
   Collapser c(mesh, max_error);
   c.run();
-  TriMesh out = c.result();
-  const TopologyReport after = analyze(out);
-  if (!after.closed() || !after.consistently_oriented || after.components != before.components)
-    return mesh;  // not expected: the checks above keep it closed; stay safe
-  return out;
+  return checked(c.result()).value_or(mesh);
 }
 
 }  // namespace sherd
