@@ -222,6 +222,24 @@ TEST(Metrics, NotchedFragmentCutsARingInTwo) {
             0);
 }
 
+// A piece with no room for a hole at all says why, not "0.0 mm short of the edge margin".
+TEST(Metrics, NoRoomForAMagnetSaysWhy) {
+  PuzzleMetrics m;
+  m.pieces.resize(2);
+  for (auto& p : m.pieces)
+    p.size_across = 80, p.components = 1, p.magnets_fit = 1, p.outer_area = 1000,
+    p.inscribed_radius = 30;
+  m.pieces[0].magnets_fit = 0;
+  m.pieces[0].magnet_problem = "no room for a magnet among 12 candidates (last: the wall is thin)";
+  m.pieces[1].magnets_fit = 0;
+  judge(m, MetricOptions{});
+  ASSERT_EQ(m.reasons.size(), 2u);
+  EXPECT_EQ(m.reasons[0],
+            "piece_01: room for 0 of 1 magnets (no room for a magnet among 12 candidates (last: "
+            "the wall is thin))");
+  EXPECT_EQ(m.reasons[1], "piece_02: room for 0 of 1 magnets");
+}
+
 TEST(Metrics, JudgeNamesEveryRejection) {
   PuzzleMetrics m;
   m.pieces.resize(4);

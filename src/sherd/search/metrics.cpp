@@ -460,7 +460,10 @@ PuzzleMetrics measure_metrics(const Pattern& pattern, const TriMesh& shell, cons
         double best = -1e300;
         for (const auto& m : mp.magnets)
           best = std::max(best, m.edge_distance - opt.magnets.edge_margin - opt.kerf / 2);
-        if (!mp.magnets.empty()) p.magnet_margin = best;
+        if (!mp.magnets.empty())
+          p.magnet_margin = best;
+        else if (!mp.problems.empty())
+          p.magnet_problem = mp.problems.front();
       }
     };
     std::vector<std::thread> pool;
@@ -551,10 +554,15 @@ void judge(PuzzleMetrics& pm, const MetricOptions& opt) {
     else if (opt.require_one_component && p.crumbs > 0)  // verify rejects a loose chip of any size
       pm.reasons.push_back(
           fmt::format("{}: {} loose chip{}", name, p.crumbs, p.crumbs > 1 ? "s" : ""));
+    // The shortfall when a hole came near, else why none fits at all (a thin wall, no core
+    // under it), never "0.0 mm short".
     if (opt.require_magnets && p.magnets_fit < opt.magnets.k_min)
       pm.reasons.push_back(
-          fmt::format("{}: room for {} of {} magnets ({:.1f} mm short of the edge margin)", name,
-                      p.magnets_fit, opt.magnets.k_min, -std::min(0.0, p.magnet_margin)));
+          fmt::format("{}: room for {} of {} magnets{}", name, p.magnets_fit, opt.magnets.k_min,
+                      p.magnet_margin < 0
+                          ? fmt::format(" ({:.1f} mm short of the edge margin)", -p.magnet_margin)
+                      : !p.magnet_problem.empty() ? fmt::format(" ({})", p.magnet_problem)
+                                                  : std::string()));
   }
   if (used == 0) {
     pm.min_size_across = pm.min_roundness = pm.min_width = 0;

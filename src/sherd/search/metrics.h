@@ -93,6 +93,7 @@ struct PieceMetrics {
   int magnets_fit = 0;  //!< magnets the fit test found room for (up to k_min)
   double magnet_margin =
       0;  //!< best room left beyond edge_margin for a hole, mm (negative: none fits)
+  std::string magnet_problem;  //!< why no hole fits at all (the placement's first problem)
   double inscribed_radius = 0, roundness = 0, spike_fraction = 0;
   double length = 0;          //!< largest caliper width of the projected hull, mm
   bool convex = true;         //!< the fragment's outline is convex (a Voronoi cell)
