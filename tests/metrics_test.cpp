@@ -222,13 +222,19 @@ TEST(Metrics, NotchedFragmentCutsARingInTwo) {
             0);
 }
 
-// A piece with no room for a hole at all says why, not "0.0 mm short of the edge margin".
-TEST(Metrics, NoRoomForAMagnetSaysWhy) {
+// `n` pieces that pass every gate: 80 mm across, one part, one magnet.
+PuzzleMetrics passing_pieces(int n) {
   PuzzleMetrics m;
-  m.pieces.resize(2);
+  m.pieces.resize(static_cast<std::size_t>(n));
   for (auto& p : m.pieces)
     p.size_across = 80, p.components = 1, p.magnets_fit = 1, p.outer_area = 1000,
     p.inscribed_radius = 30;
+  return m;
+}
+
+// A piece with no room for a hole at all says why, not "0.0 mm short of the edge margin".
+TEST(Metrics, NoRoomForAMagnetSaysWhy) {
+  PuzzleMetrics m = passing_pieces(2);
   m.pieces[0].magnets_fit = 0;
   m.pieces[0].magnet_problem = "no room for a magnet among 12 candidates (last: the wall is thin)";
   m.pieces[1].magnets_fit = 0;
@@ -241,11 +247,7 @@ TEST(Metrics, NoRoomForAMagnetSaysWhy) {
 }
 
 TEST(Metrics, JudgeNamesEveryRejection) {
-  PuzzleMetrics m;
-  m.pieces.resize(4);
-  for (auto& p : m.pieces)
-    p.size_across = 80, p.components = 1, p.magnets_fit = 1, p.outer_area = 1000,
-    p.inscribed_radius = 30;
+  PuzzleMetrics m = passing_pieces(4);
   m.pieces[1].size_across = 40;
   m.pieces[2].empty = true;
   m.pieces[3].magnets_fit = 0;

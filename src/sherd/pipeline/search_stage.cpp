@@ -97,6 +97,18 @@ bool lacks_magnet_room(const std::string& note) {
   return note.find("magnets (") != std::string::npos;
 }
 
+// Each candidate: the configured pattern of `pieces` pieces with another seed, unrotated (the
+// search rotates).
+PatternFactory candidate_factory(const Config& c, int pieces) {
+  return [&c, pieces](std::uint64_t seed) {
+    Config copy = c;
+    copy.values["pattern"]["seed"] = seed;
+    copy.values["pattern"]["pieces"] = pieces;
+    copy.values["pattern"]["rotation"] = "none";
+    return make_pattern(copy);
+  };
+}
+
 // The largest number of pieces below `pieces` for which a short search finds a
 // passing pattern, or 0: what to suggest when none at `pieces` passes (`first`:
 // the search at `pieces`). *seen gets what each count tried gave.
@@ -138,13 +150,7 @@ int most_pieces_that_pass(const Config& c, const RunFlags& flags, const TriMesh&
   int next = std::min(pieces - 1, largest_fitting(first, pieces));
   for (int n = next; n >= 2; n = std::min(n - step, next)) {
     cancel::throw_if_cancelled("search");
-    PatternFactory factory = [&c, n](std::uint64_t seed) {
-      Config copy = c;
-      copy.values["pattern"]["seed"] = seed;
-      copy.values["pattern"]["pieces"] = n;
-      copy.values["pattern"]["rotation"] = "none";
-      return make_pattern(copy);
-    };
+    PatternFactory factory = candidate_factory(c, n);
     // Counts of 3 or more (what search.fewer_pieces takes) grow to every candidate when the
     // sample's passers all fail the exact check (SearchOptions::grow).
     opt.grow = n >= 3;
@@ -242,13 +248,7 @@ void check_size_rule(const Config& c, const RunFlags& flags, const TriMesh& shel
   const int fewest = 3;
   const double need = opt.metrics.min_size_across;
   if (pieces <= fewest || need <= 0) return;
-  PatternFactory factory = [&c, fewest](std::uint64_t seed) {
-    Config copy = c;
-    copy.values["pattern"]["seed"] = seed;
-    copy.values["pattern"]["pieces"] = fewest;
-    copy.values["pattern"]["rotation"] = "none";
-    return make_pattern(copy);
-  };
+  PatternFactory factory = candidate_factory(c, fewest);
   const SizeBound b = size_bound(factory, shell, bvh, opt, fewest, opt.sample_candidates);
   stage::say(flags, fmt::format("search: {} pieces: the widest narrowest piece of {} candidates is "
                                 "{:.1f} mm ({:.1f} s)",
@@ -309,13 +309,7 @@ Pattern search_count(const Config& c, const RunFlags& flags, const std::vector<C
   // hopeless: the other candidates are not tried (the widest narrowest piece of 500 was at
   // most 1.24 times that of their first 60 over 30 searches of real scans; man: 18 mm).
   opt.give_up_below = opt.metrics.min_size_across / 2;
-  // Each candidate: the configured pattern with another seed, unrotated (the search rotates).
-  PatternFactory factory = [&c](std::uint64_t seed) {
-    Config copy = c;
-    copy.values["pattern"]["seed"] = seed;
-    copy.values["pattern"]["rotation"] = "none";
-    return make_pattern(copy);
-  };
+  PatternFactory factory = candidate_factory(c, c.at("pattern.pieces").get<int>());
   say(fmt::format("search: {} candidates of {} pieces on {} triangles", opt.candidates,
                   c.at("pattern.pieces").get<int>(), shell.triangles.size()));
   SearchResult r = search_patterns(factory, shell, bvh, opt);
