@@ -27,6 +27,7 @@ import os from "node:os";
 import path from "node:path";
 import readline from "node:readline";
 import { fileURLToPath, pathToFileURL } from "node:url";
+import { cleanStl } from "./clean-stl.mjs";
 import { rewire, withImportedMemory, withImportedTable } from "./wasm-invokes.mjs";
 
 const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "..");
@@ -233,104 +234,6 @@ function dependencies(scad) {
   return [...seen];
 }
 
-// --- --clean-stl=V: no needles, no specks ------------------------------------
-
-// Engines leave needles (triangles with two corners at one point, which slicers
-// and mesh checkers count as non-manifold edges) and specks (parts, joined by
-// edges, under V mm³: slivers where a cut grazes a surface). sherd's render
-// drops both from every STL it gets (pipeline.cpp); this drops the same ones
-// here, keeping the header and every other record byte for byte, so that an
-// STL rendered by the output folder's Makefile, which runs this command, is
-// byte-identical to the one sherd rendered. Returns the STL and what went.
-function cleanStl(data, speckVolume) {
-  const n = data.length >= 84 ? data.readUInt32LE(80) : -1;
-  if (n < 0 || data.length !== 84 + 50 * n) return { data, needles: 0, specks: 0 };
-  // Positions welded bitwise, -0 as +0 (sherd's weld.cpp).
-  const ids = new Map();
-  const pos = [];
-  const corner = new Uint32Array(3 * n);
-  const view = new DataView(data.buffer, data.byteOffset, data.length);
-  for (let t = 0; t < n; t++)
-    for (let k = 0; k < 3; k++) {
-      const at = 84 + 50 * t + 12 + 12 * k;
-      const x = view.getFloat32(at, true) + 0, y = view.getFloat32(at + 4, true) + 0, z = view.getFloat32(at + 8, true) + 0;
-      const key = `${x},${y},${z}`;
-      let id = ids.get(key);
-      if (id === undefined) {
-        id = pos.length / 3;
-        ids.set(key, id);
-        pos.push(x, y, z);
-      }
-      corner[3 * t + k] = id;
-    }
-  const keep = new Uint8Array(n).fill(1);
-  let needles = 0;
-  for (let t = 0; t < n; t++) {
-    const a = corner[3 * t], b = corner[3 * t + 1], c = corner[3 * t + 2];
-    if (a === b || b === c || a === c) {
-      keep[t] = 0;
-      needles++;
-    }
-  }
-  // Parts: triangles that share an edge (topology.cpp), numbered by their first triangle.
-  const parent = new Int32Array(n).map((_, i) => i);
-  const find = (a) => {
-    while (parent[a] !== a) a = parent[a] = parent[parent[a]];
-    return a;
-  };
-  const firstUse = new Map();
-  for (let t = 0; t < n; t++) {
-    if (!keep[t]) continue;
-    for (let k = 0; k < 3; k++) {
-      const u = corner[3 * t + k], v = corner[3 * t + (k + 1) % 3];
-      const key = u < v ? u * 4294967296 + v : v * 4294967296 + u;
-      const other = firstUse.get(key);
-      if (other === undefined) firstUse.set(key, t);
-      else {
-        const ra = find(t), rb = find(other);
-        if (ra !== rb) parent[Math.max(ra, rb)] = Math.min(ra, rb);
-      }
-    }
-  }
-  // Each part's volume as measure.cpp sums it: tetrahedra against its first corner.
-  const volume = new Map();
-  const ref = new Map();
-  for (let t = 0; t < n; t++) {
-    if (!keep[t]) continue;
-    const r = find(t);
-    if (!ref.has(r)) ref.set(r, corner[3 * t]);
-    const o = 3 * ref.get(r);
-    const p = [0, 1, 2].map((k) => 3 * corner[3 * t + k]);
-    const ax = pos[p[0]] - pos[o], ay = pos[p[0] + 1] - pos[o + 1], az = pos[p[0] + 2] - pos[o + 2];
-    const bx = pos[p[1]] - pos[o], by = pos[p[1] + 1] - pos[o + 1], bz = pos[p[1] + 2] - pos[o + 2];
-    const cx = pos[p[2]] - pos[o], cy = pos[p[2] + 1] - pos[o + 1], cz = pos[p[2] + 2] - pos[o + 2];
-    const v = ax * (by * cz - bz * cy) + ay * (bz * cx - bx * cz) + az * (bx * cy - by * cx);
-    volume.set(r, (volume.get(r) || 0) + v);
-  }
-  let specks = 0;
-  const speck = new Set();
-  for (const [r, v] of volume)
-    if (Math.abs(v / 6) < speckVolume) speck.add(r);
-  if (speck.size < volume.size) {  // a mesh of specks only is kept as it is
-    specks = speck.size;
-    for (let t = 0; t < n; t++) if (keep[t] && speck.has(find(t))) keep[t] = 0;
-  } else {
-    speck.clear();
-  }
-  if (needles === 0 && specks === 0) return { data, needles, specks };
-  let kept = 0;
-  for (let t = 0; t < n; t++) kept += keep[t];
-  const out = Buffer.alloc(84 + 50 * kept);
-  data.copy(out, 0, 0, 80);
-  out.writeUInt32LE(kept, 80);
-  for (let t = 0, at = 84; t < n; t++)
-    if (keep[t]) {
-      data.copy(out, at, 84 + 50 * t, 84 + 50 * t + 50);
-      at += 50;
-    }
-  return { data: out, needles, specks };
-}
-
 // --- one job ----------------------------------------------------------------
 
 function parseArgs(args) {
@@ -462,8 +365,8 @@ async function runJob(engine, args, cwd) {
       }
       if (code === 0 && speckVolume !== null && /\.stl$/i.test(o)) {
         const c = cleanStl(Buffer.from(data.buffer, data.byteOffset, data.length), speckVolume);
-        if (c.needles + c.specks > 0)
-          log(`openscad-wasm: dropped ${c.needles} needle triangles and ${c.specks} specks under ${speckVolume} mm³ (--clean-stl)`);
+        if (c.needles + c.specks + c.flat > 0)
+          log(`openscad-wasm: dropped ${c.needles} needle triangles and ${c.specks} specks under ${speckVolume} mm³ and mended ${c.flat} flat triangles (--clean-stl)`);
         data = c.data;
       }
       if (code === 0) writeAtomic(o, data, `${o}.part`);

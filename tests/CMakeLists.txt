@@ -22,6 +22,7 @@ find_program(SHERD_NODE node)
 if(SHERD_NODE)
   add_test(NAME scripts.wasm-invokes COMMAND ${SHERD_NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/scripts/wasm_invokes_test.mjs)
   set_tests_properties(scripts.wasm-invokes PROPERTIES TIMEOUT 300)
+  add_test(NAME scripts.clean-stl COMMAND ${SHERD_NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/scripts/clean_stl_test.mjs)
 endif()
 
 # puzzle.glb and viewer.html of a real small puzzle: the GLB read independently, the page played

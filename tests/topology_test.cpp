@@ -136,6 +136,65 @@ TEST(Topology, CubesSharingAnEdgeAreClosedButNotManifold) {
   EXPECT_EQ(r.summary().find("open"), std::string::npos) << r.summary();
 }
 
+// A tetrahedron whose edge 0-1 has a T-junction at its midpoint 4, closed by a flat triangle
+// (0, 1, 4): the sliver an engine's boolean leaves where a cut grazes a vertex.
+TriMesh tetrahedron_with_a_flat_triangle() {
+  TriMesh m = tetrahedron();
+  m.vertices.push_back({0.5, 0, 0});
+  m.triangles[1] = {0, 4, 3};  // (0, 1, 3) in two at the midpoint
+  m.triangles.push_back({4, 1, 3});
+  m.triangles.push_back({0, 1, 4});
+  return m;
+}
+
+TEST(Topology, AFlatTriangleIsCountedAndMendedBySplittingItsNeighbour) {
+  TriMesh m = tetrahedron_with_a_flat_triangle();
+  const TopologyReport before = analyze(m);
+  ASSERT_TRUE(before.closed());
+  EXPECT_EQ(before.flat_triangles, 1u);
+  EXPECT_NE(before.summary().find("1 zero-area triangle"), std::string::npos) << before.summary();
+
+  EXPECT_EQ(mend_flat_triangles(m), 1u);
+  const TopologyReport after = analyze(m);
+  EXPECT_EQ(after.flat_triangles, 0u);
+  EXPECT_TRUE(after.closed());
+  EXPECT_TRUE(after.consistently_oriented);
+  EXPECT_EQ(after.components, 1u);
+  EXPECT_EQ(after.triangles, 6u);  // the flat one gone, the face across it in two
+  EXPECT_NEAR(after.volume, 1.0 / 6, 1e-12);
+  for (const auto& t : m.triangles) EXPECT_FALSE(is_flat(m, t));
+  EXPECT_EQ(mend_flat_triangles(m), 0u);  // nothing left to mend
+}
+
+TEST(Topology, ASplitHalfThatIsAFaceTheOtherWayRoundGoesWithIt) {
+  // The tetrahedron's face (0, 1, 3) poked at 4, on the line from 0 through 1 beyond 1: a fold
+  // around 4 whose flat face (1, 4, 0) has 1 in the middle (the chinese dragon's core had one).
+  TriMesh m = tetrahedron();
+  m.vertices.push_back({2, 0, 0});
+  m.triangles[1] = {1, 4, 0};
+  m.triangles.push_back({1, 3, 4});
+  m.triangles.push_back({3, 0, 4});
+  ASSERT_TRUE(analyze(m).closed());
+  ASSERT_EQ(analyze(m).flat_triangles, 1u);
+  EXPECT_EQ(mend_flat_triangles(m), 1u);
+  const TopologyReport after = analyze(m);
+  EXPECT_TRUE(after.closed());
+  EXPECT_TRUE(after.consistently_oriented);
+  EXPECT_EQ(after.flat_triangles, 0u);
+  EXPECT_EQ(after.triangles, 4u);  // the tetrahedron again
+  EXPECT_NEAR(after.volume, 1.0 / 6, 1e-12);
+  for (const auto& t : m.triangles)
+    for (auto v : t) EXPECT_NE(v, 4u);
+}
+
+TEST(Topology, AFlatTriangleOnAnOpenEdgeIsKept) {
+  TriMesh m = tetrahedron_with_a_flat_triangle();
+  m.triangles.erase(m.triangles.begin());  // (0, 2, 1): the face across the flat one's long edge
+  EXPECT_EQ(mend_flat_triangles(m), 0u);
+  EXPECT_EQ(analyze(m).flat_triangles, 1u);
+  EXPECT_EQ(m.triangles.size(), 5u);
+}
+
 TEST(Topology, UnweldedCubeIsOpen) {
   TriMesh soup;
   TriMesh c = cube();

@@ -7,6 +7,7 @@
 
 #include "sherd/base/errors.h"
 #include "sherd/mesh/measure.h"
+#include "sherd/mesh/weld.h"
 
 namespace sherd {
 namespace {
@@ -97,6 +98,8 @@ std::string TopologyReport::summary(std::string_view volume_unit) const {
                      non_manifold_edges);
   s += consistently_oriented ? ", oriented"
                              : fmt::format(", {} misoriented edges", misoriented_edges);
+  if (flat_triangles > 0)
+    s += fmt::format(", {} zero-area triangle{}", flat_triangles, flat_triangles == 1 ? "" : "s");
   s += fmt::format(", volume {:.6g} {}", volume, volume_unit);
   return s;
 }
@@ -106,6 +109,7 @@ TopologyReport analyze(const TriMesh& mesh) {
   r.triangles = mesh.triangles.size();
   r.vertices = mesh.vertices.size();
   r.volume = signed_volume(mesh);
+  for (const auto& t : mesh.triangles) r.flat_triangles += is_flat(mesh, t) ? 1 : 0;
   auto h = sorted_half_edges(mesh);
   auto note_bad = [&](std::uint64_t key) {
     if (r.sample_bad_edges.size() < 5)

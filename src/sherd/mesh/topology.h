@@ -20,6 +20,7 @@ struct TopologyReport {
   std::size_t non_manifold_edges = 0;  //!< edges used by three or more triangles
   std::size_t misoriented_edges = 0;   //!< edges two triangles traverse in the same direction
   std::size_t components = 0;          //!< parts connected through shared edges
+  std::size_t flat_triangles = 0;      //!< distinct corners on one line (is_flat): zero area
   bool consistently_oriented = true;   //!< every interior edge used once in each direction
   double volume = 0;                   //!< signed, mm³; positive when oriented outward
   std::vector<std::pair<std::uint32_t, std::uint32_t>> sample_bad_edges;  //!< a few, for messages

@@ -26,6 +26,7 @@
 #include "sherd/mesh/read_mesh.h"
 #include "sherd/mesh/topology.h"
 #include "sherd/mesh/urn.h"
+#include "sherd/mesh/weld.h"
 #include "sherd/pipeline/last_good.h"
 #include "sherd/pipeline/layout.h"
 #include "sherd/pipeline/options.h"
@@ -778,13 +779,17 @@ bool render_targets(const Config& c, const RunFlags& flags) {
   // Specks (parts under kSpeckVolume: slivers a boolean leaves where a cut
   // grazes the surface, rice-grain bits of a claw) are dropped too: a slicer
   // would print them as loose dots, and no child can hold them.
-  std::size_t needles = 0, specks = 0;
+  // Flat triangles (three distinct corners on one line, where a cut grazes a vertex) are
+  // mended: the triangle across the long edge is split at the middle corner.
+  std::size_t needles = 0, specks = 0, flat = 0;
   for (const auto& r : results) {
     if (r.status != JobStatus::Rendered) continue;
     WeldStats stats;
     TriMesh mesh = read_mesh(out.stl(r.name), &stats);
-    bool changed = stats.degenerate_dropped > 0;
+    const std::size_t mended = mend_flat_triangles(mesh);
+    bool changed = stats.degenerate_dropped + mended > 0;
     needles += stats.degenerate_dropped;
+    flat += mended;
     if (analyze(mesh).components > 1) {
       TriMesh kept;
       for (TriMesh& part : split_components(mesh)) {
@@ -799,10 +804,10 @@ bool render_targets(const Config& c, const RunFlags& flags) {
     }
     if (changed) write_stl(mesh, out.stl(r.name));
   }
-  if (needles + specks > 0)
-    say(flags,
-        fmt::format("render: dropped {} needle triangles and {} specks under {} mm³ from the STLs",
-                    needles, specks, kSpeckVolume));
+  if (needles + specks + flat > 0)
+    say(flags, fmt::format("render: dropped {} needle triangles and {} specks under {} mm³ and "
+                           "mended {} flat triangles in the STLs",
+                           needles, specks, kSpeckVolume, flat));
   json log = {{"engine", engine.name()},
               {"engine_source", engine.source},
               {"engine_origin", engine.origin},

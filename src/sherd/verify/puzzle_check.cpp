@@ -27,7 +27,8 @@ CoreCheck check_core_stl(const std::string& name, const std::filesystem::path& s
   c.present = true;
   c.topology = analyze(read_mesh(stl));
   const TopologyReport& r = c.topology;
-  if (!(r.closed() && r.consistently_oriented && r.volume > 0)) c.problems = {r.summary()};
+  if (!(r.closed() && r.consistently_oriented && r.volume > 0 && r.flat_triangles == 0))
+    c.problems = {r.summary()};
   return c;
 }
 

@@ -81,6 +81,10 @@ PieceCheck check_piece_mesh(const PieceSpec& spec, const TriMesh& mesh, const Ve
     c.problems.push_back(fmt::format("inconsistently oriented ({} edges)", t.misoriented_edges));
   if (t.volume <= 0)
     c.problems.push_back(fmt::format("volume {:.3g} mm³ is not positive", t.volume));
+  if (t.flat_triangles > 0)
+    c.problems.push_back(fmt::format(
+        "{} zero-area triangle{} (corners on one line: slicers count their edges as non-manifold)",
+        t.flat_triangles, t.flat_triangles == 1 ? "" : "s"));
   PolygonLocator locator(spec.outline);
   std::vector<PolygonLocator> also;
   for (const auto& o : spec.also_in) also.emplace_back(o);
