@@ -98,7 +98,8 @@ TEST(Repair, InconsistentAndInvertedOrientationIsFixed) {
 }
 
 TEST(Repair, SeveralComponentsKeepTheLargestOrAll) {
-  TriMesh s = merged(uv_sphere(10, 12, 24, {100, 0, 0}), uv_sphere(20, 16, 32));
+  // The small one is 4 % of the area: a speck, not a part of the artefact.
+  TriMesh s = merged(uv_sphere(4, 12, 24, {100, 0, 0}), uv_sphere(20, 16, 32));
   ScanReport r;
   TriMesh out = repair_scan(s, {}, &r);
   EXPECT_EQ(r.components_found, 2u);
@@ -112,6 +113,28 @@ TEST(Repair, SeveralComponentsKeepTheLargestOrAll) {
   out = repair_scan(s, all, &r);
   EXPECT_EQ(r.components_kept, 2u);
   EXPECT_EQ(analyze(out).components, 2u);
+}
+
+TEST(Repair, ClosedPartsOfSomeSizeAreKeptToBeJoined) {
+  // A body and a limb modelled through it: two closed parts, the limb 36 % of the area.
+  const TriMesh s = merged(uv_sphere(20, 16, 32), uv_sphere(15, 16, 32, {25, 0, 0}));
+  ScanReport r;
+  TriMesh out = repair_scan(s, {}, &r);
+  EXPECT_TRUE(r.join_parts);
+  EXPECT_EQ(r.components_kept, 2u);
+  EXPECT_EQ(analyze(out).components, 2u);
+  ASSERT_FALSE(r.notes.empty());
+  EXPECT_NE(r.notes.front().find("one solid by their winding number"), std::string::npos)
+      << r.notes.front();
+  // Asked for the largest alone, or with a part that is an open surface, the largest is kept.
+  RepairOptions largest;
+  largest.min_largest_share = 0;
+  EXPECT_EQ(analyze(repair_scan(s, largest, &r)).components, 1u);
+  EXPECT_FALSE(r.join_parts);
+  TriMesh patch = uv_sphere(15, 16, 32, {25, 0, 0});
+  patch.triangles.resize(patch.triangles.size() / 2);  // a cap: open
+  EXPECT_EQ(analyze(repair_scan(merged(uv_sphere(20, 16, 32), patch), {}, &r)).components, 1u);
+  EXPECT_FALSE(r.join_parts);
 }
 
 TEST(Repair, SmallHolesAreFilledAndTheMouthStaysOpen) {

@@ -348,6 +348,51 @@ TEST(Shell, AScanBrokenByItsRepairIsSolidifiedAsItCame) {
   EXPECT_NEAR(signed_volume(s.core), ball(34.5), 0.04 * ball(34.5));
 }
 
+// Two closed parts as one mesh (merged vertex lists).
+TriMesh two_parts(const TriMesh& a, const TriMesh& b) {
+  TriMesh m = a;
+  const auto base = static_cast<std::uint32_t>(m.vertices.size());
+  m.vertices.insert(m.vertices.end(), b.vertices.begin(), b.vertices.end());
+  for (auto t : b.triangles) m.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+  return m;
+}
+
+TEST(Shell, ClosedPartsThroughEachOtherAreOneSolidByTheirWindingNumber) {
+  // Two balls of 30 mm, 30 mm apart: each passes through the other (a limb through a body).
+  const TriMesh scan =
+      two_parts(uv_sphere(30, 32, 64, {-15, 0, 0}), uv_sphere(30, 32, 64, {15, 0, 0}));
+  ShellOptions opt;
+  opt.thickness = 5;
+  opt.voxel = 1;
+  opt.by_winding_number = true;
+  const ShellSurfaces s = make_shell_surfaces(scan, opt);
+  EXPECT_TRUE(s.by_winding_number);
+  expect_closed(s.outer, "outer");
+  expect_closed(s.core, "core");
+  EXPECT_EQ(analyze(s.outer).components, 1u);
+  const double r = 30, d = 30;
+  const double lens = std::numbers::pi * (4 * r + d) * (2 * r - d) * (2 * r - d) / 12;
+  const double both = 2 * ball(r) - lens;  // the union's volume
+  EXPECT_NEAR(signed_volume(s.outer), both, 0.03 * both);
+  EXPECT_GT(signed_volume(s.core), 0.5 * ball(r));  // one core through both, not one ball's
+}
+
+TEST(Shell, SeparateSolidsOfSomeSizeAreNotDroppedSilently) {
+  // Two balls that meet at a point (a statuette's halves meeting on its axis).
+  const TriMesh scan =
+      two_parts(uv_sphere(30, 32, 64, {0, 0, -30}), uv_sphere(25, 32, 64, {0, 0, 25}));
+  ShellOptions opt;
+  opt.thickness = 5;
+  opt.voxel = 1;
+  opt.by_winding_number = true;
+  try {
+    make_shell_surfaces(scan, opt);
+    FAIL() << "a second solid of 37 % of the volume was dropped";
+  } catch (const GeometryError& e) {
+    EXPECT_NE(std::string(e.what()).find("2 separate solids"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Shell, SeveralOpenLoopsAreRefused) {
   TriMesh scan = uv_sphere(20, 16, 32);
   scan.triangles.erase(scan.triangles.begin() + 100);

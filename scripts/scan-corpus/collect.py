@@ -123,7 +123,23 @@ def points(verts, tris, _):
     return verts, []
 
 
-TRANSFORMS = {"flip": flip, "holes": holes, "points": points}
+def copies(verts, tris, arg):
+    """The mesh and copies of it, each scaled by arg "scale" about the box centre and moved by
+    arg "offset" times the box size: a figure of several closed parts, through each other (a
+    limb modelled through a body) or apart."""
+    lo, hi = meshkit.bbox(verts)
+    size = [hi[i] - lo[i] for i in range(3)]
+    mid = [(lo[i] + hi[i]) / 2 for i in range(3)]
+    out_v, out_t = list(verts), list(tris)
+    for c in arg["copies"]:
+        s, off = c.get("scale", 1.0), c["offset"]
+        base = len(out_v)
+        out_v += [tuple(mid[i] + s * (v[i] - mid[i]) + off[i] * size[i] for i in range(3)) for v in verts]
+        out_t += [(a + base, b + base, d + base) for a, b, d in tris]
+    return out_v, out_t
+
+
+TRANSFORMS = {"flip": flip, "holes": holes, "points": points, "copies": copies}
 
 
 # ---------------------------------------------------------------- main

@@ -126,6 +126,11 @@ std::vector<ConfigKey> make_keys() {
               "must be \"none\" or a height in mm")},
       {"repair.keep_all_components", false, "Keep every part of a scan (false: only the largest).",
        flag()},
+      {"repair.min_largest_share", 0.95,
+       "A scan of several closed parts whose largest has less than this share of the area (limbs "
+       "modelled through a body) is all its parts, joined into one solid by their winding number; "
+       "0 keeps the largest part alone.",
+       number(0, 1, false)},
       {"repair.max_hole_size", 0.2,
        "The longest open loop of a scan stays open (the mouth) if its boundary is longer than this "
        "times the model's diagonal; every other hole is filled.",
@@ -267,7 +272,7 @@ std::vector<ConfigKey> make_keys() {
       {"verify.volume_tolerance", 0.001,
        "Largest relative difference of the pieces' summed volume "
        "from the shell's volume (kerf 0).",
-       number(0, 1, true)},
+       number(0, 1, false)},
       {"verify.pull_off", true,
        "Fail a piece that cannot be pulled straight off the core (it wraps around part of it), "
        "and have the search reject such patterns; false: verify reports it as a warning only "

@@ -217,6 +217,7 @@ Solidified solidify(const Config& c, const TriMesh& scan, const Layout& out,
   RepairOptions repair;
   repair.keep_all_components = c.at("repair.keep_all_components").get<bool>();
   repair.max_hole_size = c.at("repair.max_hole_size").get<double>();
+  repair.min_largest_share = c.at("repair.min_largest_share").get<double>();
   ScanReport scan_report;
   TriMesh repaired = repair_scan(scan, repair, &scan_report);
   cancel::throw_if_cancelled("prepare");
@@ -228,20 +229,27 @@ Solidified solidify(const Config& c, const TriMesh& scan, const Layout& out,
   opt.clearance = c.at("shell.clearance").get<double>();
   if (c.at("shell.voxel").is_number()) opt.voxel = c.at("shell.voxel").get<double>();
   opt.simplify_error = c.at("shell.simplify_error").get<double>();
+  opt.by_winding_number = scan_report.join_parts;
   say(fmt::format("prepare: solidifying: shell {} mm, core clearance {} mm", opt.thickness,
                   opt.clearance));
   const bool star_shaped = c.at("core.star_shaped").get<bool>();
+  // The scan as it came is a second witness of its inside where the repair may have broken it;
+  // parts kept to be joined are the scan's own, oriented: no second level set for them.
+  const TriMesh* as_scanned = scan_report.join_parts ? nullptr : &scan;
   std::vector<std::string> cut_notes;
   ShellSurfaces s = star_shaped
                         ? star_shell_surfaces(repaired, opt, c.at("core.max_slope").get<double>(),
-                                              cut_notes, &scan)
-                        : make_shell_surfaces(repaired, opt, &scan);
+                                              cut_notes, as_scanned)
+                        : make_shell_surfaces(repaired, opt, as_scanned);
   cancel::throw_if_cancelled("prepare");
   if (s.by_winding_number)
     cut_notes.insert(
         cut_notes.begin(),
-        "its inside told by its winding number (a flood fill leaked through the scan): the outer "
-        "surface is remeshed at the voxel size");
+        scan_report.join_parts
+            ? "its inside told by the winding number of all its parts (their union): the outer "
+              "surface is remeshed at the voxel size"
+            : "its inside told by its winding number (a flood fill leaked through the scan): the "
+              "outer surface is remeshed at the voxel size");
   for (const std::string& note : cut_notes) {
     result.notes.push_back(note);
     say("prepare: note: " + note);

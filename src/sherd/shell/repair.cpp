@@ -206,6 +206,22 @@ TriMesh compact(const TriMesh& m) {
   return out;
 }
 
+// Whether every part but `largest` (labels per triangle) is a closed surface: no edge of
+// theirs is used by one triangle only.
+bool every_other_part_closed(const TriMesh& m, const std::vector<std::uint32_t>& label,
+                             std::size_t largest) {
+  std::unordered_map<std::uint64_t, int> uses;
+  for (std::size_t t = 0; t < m.triangles.size(); ++t) {
+    if (label[t] == largest) continue;
+    const auto& c = m.triangles[t];
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t u = std::min(c[k], c[(k + 1) % 3]), v = std::max(c[k], c[(k + 1) % 3]);
+      ++uses[(std::uint64_t{u} << 32) | v];
+    }
+  }
+  return std::all_of(uses.begin(), uses.end(), [](const auto& e) { return e.second >= 2; });
+}
+
 }  // namespace
 
 bool mouth_like(const TriMesh& m, const std::vector<std::uint32_t>& loop, double extent) {
@@ -249,20 +265,28 @@ TriMesh repair_scan(const TriMesh& scan, const RepairOptions& opt, ScanReport* r
   for (std::size_t t = 0; t < m.triangles.size(); ++t)
     part_area[label[t]] += area(m, m.triangles[t]);
   std::size_t largest = std::max_element(part_area.begin(), part_area.end()) - part_area.begin();
-  if (!opt.keep_all_components && parts > 1) {
+  const double total_area = std::accumulate(part_area.begin(), part_area.end(), 0.0);
+  if (!opt.keep_all_components && parts > 1 &&
+      part_area[largest] < opt.min_largest_share * total_area &&
+      every_other_part_closed(m, label, largest)) {
+    r.join_parts = true;
+    r.notes.push_back(fmt::format(
+        "kept all {} parts, closed surfaces (the largest is {:.1f} % of the area): one solid by "
+        "their winding number (repair.min_largest_share = 0 keeps the largest alone)",
+        parts, 100 * part_area[largest] / total_area));
+  } else if (!opt.keep_all_components && parts > 1) {
     std::vector<Tri> kept, kept_before;
     for (std::size_t t = 0; t < m.triangles.size(); ++t)
       if (label[t] == largest) kept.push_back(m.triangles[t]), kept_before.push_back(before[t]);
     m.triangles = std::move(kept);
     before = std::move(kept_before);
-    double total = std::accumulate(part_area.begin(), part_area.end(), 0.0);
     r.notes.push_back(fmt::format(
         "kept the largest of {} parts ({:.1f} % of the area); repair.keep_all_components keeps all",
-        parts, 100 * part_area[largest] / total));
+        parts, 100 * part_area[largest] / total_area));
   } else if (parts > 1) {
     r.notes.push_back(fmt::format("kept all {} parts (repair.keep_all_components)", parts));
   }
-  r.components_kept = opt.keep_all_components ? parts : 1;
+  r.components_kept = opt.keep_all_components || r.join_parts ? parts : 1;
 
   const Vec3 size = bounding_box(m).size();
   const double diagonal = norm(size), extent = std::max({size.x, size.y, size.z});

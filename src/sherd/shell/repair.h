@@ -12,6 +12,10 @@ namespace sherd {
 struct RepairOptions {
   bool keep_all_components =
       false;  //!< false: keep only the largest part (by area); true: keep all
+  //! Below this share of the area the largest part is not kept alone when every other part is
+  //! closed: a figure modelled as closed parts (limbs through a body) is all of them, one solid
+  //! by their winding number (ScanReport::join_parts). 0: always the largest alone.
+  double min_largest_share = 0.95;
   double max_hole_size =
       0.2;  //!< the longest loop stays open (the mouth) if longer than this times the box diagonal
             //!< and close to a plane; all others are filled
@@ -35,6 +39,7 @@ struct ScanReport {
       0;  //!< edges that no orientation could make agree (non-orientable)
   std::size_t components_found = 0;
   std::size_t components_kept = 0;
+  bool join_parts = false;         //!< closed parts kept to be joined by their winding number
   std::size_t boundary_loops = 0;  //!< open loops found (after the repairs above)
   std::size_t holes_filled = 0;
   std::size_t loops_left_open = 0;  //!< large loops kept open: the mouth

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <future>
 #include <numbers>
+#include <numeric>
 #include <unordered_map>
 
 #include "sherd/base/cancel.h"
@@ -21,6 +22,10 @@
 
 namespace sherd {
 namespace {
+
+// A solid beside the largest with more than this share of the volume is part of the artefact:
+// not dropped silently (a speck of a scan's noise is far less).
+constexpr double kSeparateShare = 0.05;
 
 void check_options(const ShellOptions& opt) {
   if (!(opt.thickness > 0))
@@ -282,11 +287,28 @@ ShellSurfaces winding_surfaces(const TriMesh& capped, const TriMesh& extended,
   // The winding number tells the closed surface; the offsets are measured
   // from it, not from the soup's triangles inside the solid.
   auto closed_surface = [&](const TriMesh& soup) {
-    TriMesh s = largest_part(winding_level_set_offsets(soup, out.voxel, {0}, 0).surfaces[0]);
-    if (s.triangles.empty())
+    std::vector<TriMesh> parts =
+        split_components(winding_level_set_offsets(soup, out.voxel, {0}, 0).surfaces[0]);
+    if (parts.empty())
       throw GeometryError(
           "the scan encloses nothing, even by its winding number: it is not a closed surface");
-    return s;
+    std::vector<double> volume;
+    for (const TriMesh& p : parts) volume.push_back(signed_volume(p));
+    std::vector<std::size_t> order(parts.size());
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    std::sort(order.begin(), order.end(),
+              [&](std::size_t a, std::size_t b) { return volume[a] > volume[b]; });
+    double total = 0;
+    for (double v : volume) total += std::max(0.0, v);
+    // A second solid of some size is part of the artefact (a figure on a plinth it does not
+    // touch, two halves that meet at a point): one puzzle cannot hold both.
+    if (parts.size() > 1 && volume[order[1]] > kSeparateShare * total)
+      throw GeometryError(fmt::format(
+          "the scan is {} separate solids (the largest {:.0f} % of the volume, the next {:.0f} "
+          "%), and a puzzle is one: join them in a mesh editor (they touch at a point or not at "
+          "all), or delete all but one (repair.min_largest_share = 0 keeps the largest part)",
+          parts.size(), 100 * volume[order[0]] / total, 100 * volume[order[1]] / total));
+    return std::move(parts[order[0]]);
   };
   out.outer = closed_surface(capped);
   const TriMesh solid = mouth ? closed_surface(extended) : out.outer;
@@ -346,7 +368,7 @@ ShellSurfaces make_shell_surfaces(const TriMesh& scan_outer, const ShellOptions&
   // outside by its winding number instead, which needs no manifold. The longest loop stays
   // open as the mouth when it looks like one; every other loop (what the repair could not
   // fill cleanly) is capped.
-  if (topo.non_manifold_edges > 0) {
+  if (topo.non_manifold_edges > 0 || opt.by_winding_number) {
     auto length = [&](const std::vector<std::uint32_t>& loop) {
       double len = 0;
       for (std::size_t i = 0; i < loop.size(); ++i)

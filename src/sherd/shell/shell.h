@@ -26,6 +26,9 @@ struct ShellOptions {
   //! first look (the star core's rays need no finer core than their spacing); the outer wall
   //! keeps the scan's triangles either way, and a surface told by its winding number uses `voxel`.
   double offset_voxel = 0;
+  //! Tell inside from outside by the winding number even for a clean manifold: a scan of several
+  //! closed parts (limbs through a body) is their union, which a flood fill gets wrong.
+  bool by_winding_number = false;
 };
 
 //! The open mouth of a vessel: the scan's remaining boundary loop.
