@@ -24,6 +24,7 @@
 #include "sherd/mesh/measure.h"
 #include "sherd/mesh/raycast.h"
 #include "sherd/mesh/read_mesh.h"
+#include "sherd/mesh/read_points.h"
 #include "sherd/mesh/topology.h"
 #include "sherd/mesh/urn.h"
 #include "sherd/pipeline/last_good.h"
@@ -43,6 +44,7 @@
 #include "sherd/scad/makefile.h"
 #include "sherd/search/metrics.h"
 #include "sherd/shell/lod.h"
+#include "sherd/shell/points_surface.h"
 #include "sherd/shell/shell.h"
 #include "sherd/verify/magnet_check.h"
 #include "sherd/verify/verify.h"
@@ -54,7 +56,71 @@ using nlohmann::json;
 using namespace stage;
 namespace fs = std::filesystem;
 
-// The artefact as a closed solid in millimetres, from a mesh file or an urn profile.
+FrameOptions frame_options(const Config& c);
+
+// A closed surface from a file of points alone (a point cloud), in the file's units: balls
+// around the points at the shell's voxel, once scaled to mesh.height (shell/points_surface.h).
+// Fails in one line when the points cannot give one.
+TriMesh surface_of_points(const Config& c, const fs::path& in, const std::vector<Vec3>& points,
+                          const RunFlags& flags) {
+  const FrameOptions frame = frame_options(c);
+  const Mat3 r = up_rotation(frame.up);
+  double lo = 1e300, hi = -1e300;
+  Vec3 blo{1e300, 1e300, 1e300}, bhi{-1e300, -1e300, -1e300};
+  for (const Vec3& p : points) {
+    const double z = (r * p).z;
+    lo = std::min(lo, z), hi = std::max(hi, z);
+    for (int k = 0; k < 3; ++k) blo[k] = std::min(blo[k], p[k]), bhi[k] = std::max(bhi[k], p[k]);
+  }
+  const std::string fix =
+      "reconstruct a surface first (MeshLab: Filters > Remeshing > Screened Poisson) and export "
+      "that mesh";
+  if (points.size() < 2 || !(hi > lo))
+    throw InputError(
+        fmt::format("{}: holds {} points and no faces, with no height along the up "
+                    "axis; {}",
+                    in.string(), points.size(), fix));
+  const double scale = frame.height / (hi - lo);  // mm per file unit
+  ShellOptions so;
+  so.thickness = c.at("shell.thickness").get<double>();
+  if (c.at("shell.voxel").is_number()) so.voxel = c.at("shell.voxel").get<double>();
+  TriMesh box;  // shell_voxel() reads the size of a mesh
+  box.vertices = {blo * scale, bhi * scale};
+  box.triangles = {{0, 1, 1}};
+  const double voxel = shell_voxel(box, so);
+  PointsSurfaceOptions po;
+  po.voxel = voxel / scale;
+  po.max_radius = std::max(so.thickness, 0.04 * frame.height) / scale;
+  PointsSurface s = surface_from_points(points, po);
+  const double spacing = s.spacing * scale, radius = s.radius * scale;
+  switch (s.failure) {
+    case PointsFailure::TooFew:
+      throw InputError(fmt::format(
+          "{}: holds {} points and no faces: too few to reconstruct a surface from (at least "
+          "{}); {}",
+          in.string(), s.points, po.min_points, fix));
+    case PointsFailure::TooSparse:
+      throw InputError(fmt::format(
+          "{}: holds points but no faces, too sparse to close into a surface ({} points, "
+          "{:.2g} mm apart at mesh.height {:g} mm: balls of {:.1f} mm still leave gaps); {}",
+          in.string(), s.points, spacing, frame.height, radius, fix));
+    case PointsFailure::ManyParts:
+      throw InputError(fmt::format(
+          "{}: holds points but no faces, and they close into several separate parts (the "
+          "largest holds {:.0f} % of the volume); keep the points of one object, or {}",
+          in.string(), 100 * s.kept_share, fix));
+    case PointsFailure::None:
+      break;
+  }
+  say(flags, fmt::format("prepare: points only ({} points, spacing {:.2g} mm): reconstructed a "
+                         "closed surface ({} triangles, radius {:.1f} mm, gaps up to {:.1f} mm "
+                         "closed)",
+                         s.points, spacing, s.mesh.triangles.size(), radius, 2 * radius));
+  return std::move(s.mesh);
+}
+
+// The artefact as a closed solid in millimetres, from a mesh file, a point cloud or an urn
+// profile.
 TriMesh load_artefact(const Config& c, const RunFlags& flags) {
   fs::path in = c.input();
   if (!fs::exists(in))
@@ -68,7 +134,14 @@ TriMesh load_artefact(const Config& c, const RunFlags& flags) {
     return make_urn(read_urn_profile(in), t, surface);
   }
   WeldStats stats;
-  TriMesh mesh = read_mesh(in, &stats);
+  TriMesh mesh;
+  try {
+    mesh = read_mesh(in, &stats);
+  } catch (const InputError&) {
+    std::vector<Vec3> points = read_points(in);
+    if (points.empty()) throw;
+    return surface_of_points(c, in, points, flags);
+  }
   say(flags,
       fmt::format("prepare: read {} ({} vertices welded to {}, {} degenerate triangles dropped)",
                   in.string(), stats.vertices_in, stats.vertices_out, stats.degenerate_dropped));

@@ -141,6 +141,15 @@ LevelSetOffsets winding_level_set_offsets(const TriMesh& soup, double voxel,
   return out;
 }
 
+TriMesh ball_union_surface(const std::vector<Vec3>& points, double voxel, double radius) {
+  std::vector<TriMesh> out(1);
+  std::string error;
+  if (!vdb_function<VdbBallUnion>(kVdbBallUnionSymbol)(&points, voxel, radius, &out[0], &error))
+    throw GeometryError("OpenVDB: " + error);
+  orient_outward(out);
+  return std::move(out[0]);
+}
+
 double deepest_interior_distance(const TriMesh& closed, double voxel) {
   Box box = bounding_box(closed);
   Vec3 s = box.size();

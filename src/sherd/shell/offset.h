@@ -27,6 +27,11 @@ LevelSetOffsets level_set_offsets(const TriMesh& closed, double voxel,
 LevelSetOffsets winding_level_set_offsets(const TriMesh& soup, double voxel,
                                           const std::vector<double>& depths, double adaptivity);
 
+//! The surface of the union of balls of `radius` around `points` on a grid of `voxel`
+//! (OpenVDB particlesToSdf + volumeToMesh), outward oriented: the outer surface and, as
+//! parts of negative volume, the walls of the cavities the balls enclose.
+TriMesh ball_union_surface(const std::vector<Vec3>& points, double voxel, double radius);
+
 //! Largest interior distance of a closed mesh (full interior fill), mm.
 double deepest_interior_distance(const TriMesh& closed, double voxel);
 

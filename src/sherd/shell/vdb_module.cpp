@@ -4,6 +4,7 @@
 
 #include <openvdb/openvdb.h>
 #include <openvdb/tools/MeshToVolume.h>
+#include <openvdb/tools/ParticlesToLevelSet.h>
 #include <openvdb/tools/SignedFloodFill.h>
 #include <openvdb/tools/VolumeToMesh.h>
 #include <tbb/blocked_range.h>
@@ -88,6 +89,16 @@ TriMesh mesh_level(const openvdb::FloatGrid& grid, double isovalue, double adapt
   return out;
 }
 
+// The particle list ParticlesToLevelSet reads.
+struct Particles {
+  using PosType = openvdb::Vec3R;
+  const std::vector<Vec3>& points;
+  std::size_t size() const { return points.size(); }
+  void getPos(std::size_t n, openvdb::Vec3R& xyz) const {
+    xyz = openvdb::Vec3R(points[n].x, points[n].y, points[n].z);
+  }
+};
+
 double most_negative(const openvdb::FloatGrid& grid) {
   float lo = grid.background();
   for (auto it = grid.cbeginValueAll(); it; ++it) lo = std::min(lo, *it);
@@ -138,4 +149,21 @@ extern "C" __attribute__((visibility("default"))) bool sherd_vdb_winding_level_s
     std::string* error) {
   return sherd::mesh_levels([&] { return sherd::winding_distance(*mesh, voxel, band, *inside); },
                             isovalues, levels, adaptivity, out, most_negative, error);
+}
+
+extern "C" __attribute__((visibility("default"))) bool sherd_vdb_ball_union(
+    const std::vector<sherd::Vec3>* points, double voxel, double radius, sherd::TriMesh* out,
+    std::string* error) {
+  try {
+    sherd::init_openvdb();
+    auto grid = openvdb::createLevelSet<openvdb::FloatGrid>(voxel, 3.0);
+    openvdb::tools::particlesToSdf(sherd::Particles{*points}, *grid, radius);
+    *out = sherd::mesh_level(*grid, 0.0, 0.0);
+    return true;
+  } catch (const std::exception& e) {
+    *error = e.what();
+  } catch (...) {
+    *error = "unknown error in OpenVDB";
+  }
+  return false;
 }

@@ -36,4 +36,11 @@ using VdbWindingLevelSets = bool (*)(const TriMesh* mesh, double voxel, float ba
                                      std::string* error);
 inline constexpr const char* kVdbWindingLevelSetsSymbol = "sherd_vdb_winding_level_sets";
 
+//! The union of balls of `radius` mm around `points`, as a level set on a grid of `voxel` mm,
+//! meshed at its zero level into *out in OpenVDB's winding (the outer surface and the walls of
+//! any cavity the balls enclose). False, with *error, on failure.
+using VdbBallUnion = bool (*)(const std::vector<Vec3>* points, double voxel, double radius,
+                              TriMesh* out, std::string* error);
+inline constexpr const char* kVdbBallUnionSymbol = "sherd_vdb_ball_union";
+
 }  // namespace sherd
