@@ -43,6 +43,7 @@
 #include "sherd/scad/emit.h"
 #include "sherd/scad/makefile.h"
 #include "sherd/search/metrics.h"
+#include "sherd/shell/decimate.h"
 #include "sherd/shell/lod.h"
 #include "sherd/shell/points_surface.h"
 #include "sherd/shell/shell.h"
@@ -112,10 +113,15 @@ TriMesh surface_of_points(const Config& c, const fs::path& in, const std::vector
     case PointsFailure::None:
       break;
   }
+  // A level set has two triangles a voxel face; the scan needs no more than the other
+  // level sets keep (shell.simplify_error).
+  const std::size_t level_set_triangles = s.mesh.triangles.size();
+  s.mesh = simplify_closed(s.mesh, c.at("shell.simplify_error").get<double>() / scale);
   say(flags, fmt::format("prepare: points only ({} points, spacing {:.2g} mm): reconstructed a "
-                         "closed surface ({} triangles, radius {:.1f} mm, gaps up to {:.1f} mm "
-                         "closed)",
-                         s.points, spacing, s.mesh.triangles.size(), radius, 2 * radius));
+                         "closed surface ({} triangles of {}, radius {:.1f} mm, gaps up to {:.1f} "
+                         "mm closed)",
+                         s.points, spacing, s.mesh.triangles.size(), level_set_triangles, radius,
+                         2 * radius));
   return std::move(s.mesh);
 }
 
