@@ -2,14 +2,17 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <assimp/Exporter.hpp>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 
 #include "sherd/base/errors.h"
 #include "sherd/mesh/measure.h"
 #include "sherd/mesh/read_mesh.h"
+#include "sherd/mesh/read_points.h"
 #include "sherd/mesh/topology.h"
 #include "sherd/mesh/weld.h"
 #include "temp_dir.h"
@@ -136,6 +139,78 @@ TEST(MeshIo, BinaryPlyPointCloudIsNamedAPointCloud) {
   const std::string msg = message_of(path);
   EXPECT_NE(msg.find("points.ply: holds points but no faces"), std::string::npos) << msg;
   EXPECT_EQ(msg.find("NaN"), std::string::npos) << msg;
+}
+
+// The same file read as points: every finite point, at its coordinates, the normals ignored.
+TEST(ReadPoints, BinaryPlyOfDoublesWithNormals) {
+  const fs::path path = temp_dir() / "points.ply";
+  for (const char* format : {"binary_little_endian", "binary_big_endian"}) {
+    {
+      std::ofstream out(path, std::ios::binary);
+      out << "ply\nformat " << format << " 1.0\ncomment made by a test\nelement vertex 40\n";
+      for (const char* p : {"nx", "x", "y", "z", "ny", "nz"})
+        out << "property double " << p << "\n";
+      out << "property uchar red\nend_header\n";
+      const bool swap = std::string(format) == "binary_big_endian";
+      for (int i = 0; i < 40; ++i) {
+        const double v[6] = {0, i == 7 ? std::nan("") : std::cos(i), std::sin(i), 0.1 * i, 0, 1};
+        for (double d : v) {
+          char b[8];
+          std::memcpy(b, &d, 8);
+          if (swap) std::reverse(b, b + 8);
+          out.write(b, 8);
+        }
+        out.put(static_cast<char>(200));
+      }
+    }
+    const std::vector<Vec3> points = read_points(path);
+    ASSERT_EQ(points.size(), 39u) << format;
+    EXPECT_DOUBLE_EQ(points[7].x, std::cos(8));  // point 7 had a NaN
+    EXPECT_DOUBLE_EQ(points[7].y, std::sin(8));
+    EXPECT_DOUBLE_EQ(points[7].z, 0.8);
+  }
+}
+
+TEST(ReadPoints, AsciiFormatsOfPointsAlone) {
+  const fs::path dir = temp_dir();
+  std::ofstream(dir / "a.off") << "OFF\n# points\n3 0 0\n1 2 3\n4 5 6\n7 8 9\n";
+  std::ofstream(dir / "a.ply") << "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+                                  "property float y\nproperty float z\nend_header\n1 2 3\n4 5 "
+                                  "6\n7 8 9\n";
+  std::ofstream(dir / "a.obj") << "# scan\nv 1 2 3\nvn 0 0 1\nv 4 5 6\nv 7 8 9\n";
+  std::ofstream(dir / "a.xyz") << "1 2 3 0 0 1\n4 5 6 0 0 1\n7 8 9 0 0 1\n";
+  for (const char* name : {"a.off", "a.ply", "a.obj", "a.xyz"}) {
+    const std::vector<Vec3> points = read_points(dir / name);
+    ASSERT_EQ(points.size(), 3u) << name;
+    EXPECT_EQ(points[1], (Vec3{4, 5, 6})) << name;
+  }
+}
+
+TEST(ReadPoints, MeshesAreNotPointClouds) {
+  EXPECT_TRUE(read_points(kData / "cube.off").empty());
+  const fs::path dir = temp_dir();
+  std::ofstream(dir / "m.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+  std::ofstream(dir / "m.ply") << "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+                                  "property float y\nproperty float z\nelement face 1\nproperty "
+                                  "list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 "
+                                  "0\n3 0 1 2\n";
+  EXPECT_TRUE(read_points(dir / "m.obj").empty());
+  EXPECT_TRUE(read_points(dir / "m.ply").empty());
+}
+
+TEST(ReadPoints, ATruncatedBinaryPlyNamesTheFile) {
+  const fs::path path = temp_dir() / "short.ply";
+  std::ofstream(path, std::ios::binary) << "ply\nformat binary_little_endian 1.0\nelement vertex "
+                                           "10\nproperty float x\nproperty float y\nproperty "
+                                           "float z\nend_header\n0123456789";
+  try {
+    read_points(path);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("short.ply: cannot read the points"), std::string::npos) << msg;
+    EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+  }
 }
 
 // A NaN vertex no triangle uses is harmless; one a triangle uses is named.
