@@ -73,6 +73,13 @@ add_test(NAME cli.thin-solid-gets-a-core
          COMMAND bash ${CLI}/thin_solid.sh ${SHERD} ${CMAKE_CURRENT_BINARY_DIR}/thin-solid)
 set_tests_properties(cli.thin-solid-gets-a-core PROPERTIES PASS_REGULAR_EXPRESSION "thin-solid-ok" TIMEOUT 300)
 
+# A points-only scan is reconstructed into a closed solid and hollowed; a sparse one fails in one line.
+add_test(NAME cli.point-cloud-is-reconstructed
+         COMMAND bash ${CLI}/point_cloud.sh ${SHERD} ${CMAKE_CURRENT_BINARY_DIR}/point-cloud)
+set_tests_properties(cli.point-cloud-is-reconstructed PROPERTIES PASS_REGULAR_EXPRESSION "point-cloud-ok" TIMEOUT 300)
+sherd_cli_error(too-few-points "few.xyz: holds 3 points and no faces: too few to reconstruct a surface from \\(at least 1000\\); reconstruct a surface first \\(MeshLab"
+                ${SHERD} prepare ${CLI}/data/few_points.json -o ${CMAKE_CURRENT_BINARY_DIR}/out-few-points)
+
 # A closed thin-walled hollow shell (3 mm walls) is solidified from its outer side: a 10 mm shell and a core.
 add_test(NAME cli.thin-hollow-solidifies-its-outer-side
          COMMAND bash ${CLI}/thin_hollow.sh ${SHERD} ${CMAKE_CURRENT_BINARY_DIR}/thin-hollow ${PROJECT_SOURCE_DIR})

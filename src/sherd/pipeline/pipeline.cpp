@@ -74,8 +74,7 @@ TriMesh surface_of_points(const Config& c, const fs::path& in, const std::vector
     for (int k = 0; k < 3; ++k) blo[k] = std::min(blo[k], p[k]), bhi[k] = std::max(bhi[k], p[k]);
   }
   const std::string fix =
-      "reconstruct a surface first (MeshLab: Filters > Remeshing > Screened Poisson) and export "
-      "that mesh";
+      "reconstruct a surface first (MeshLab: Filters > Remeshing > Screened Poisson)";
   if (points.size() < 2 || !(hi > lo))
     throw InputError(
         fmt::format("{}: holds {} points and no faces, with no height along the up "
@@ -96,32 +95,31 @@ TriMesh surface_of_points(const Config& c, const fs::path& in, const std::vector
   const double spacing = s.spacing * scale, radius = s.radius * scale;
   switch (s.failure) {
     case PointsFailure::TooFew:
-      throw InputError(fmt::format(
-          "{}: holds {} points and no faces: too few to reconstruct a surface from (at least "
-          "{}); {}",
-          in.string(), s.points, po.min_points, fix));
+      throw InputError(
+          fmt::format("{}: holds {} points and no faces: too few to reconstruct a "
+                      "surface from (at least {}); {}",
+                      in.string(), s.points, po.min_points, fix));
     case PointsFailure::TooSparse:
-      throw InputError(fmt::format(
-          "{}: holds points but no faces, too sparse to close into a surface ({} points, "
-          "{:.2g} mm apart at mesh.height {:g} mm: balls of {:.1f} mm still leave gaps); {}",
-          in.string(), s.points, spacing, frame.height, radius, fix));
+      throw InputError(
+          fmt::format("{}: holds points but no faces, too sparse to close into a "
+                      "surface ({} points {:.2g} mm apart at mesh.height {:g} mm); {}",
+                      in.string(), s.points, spacing, frame.height, fix));
     case PointsFailure::ManyParts:
-      throw InputError(fmt::format(
-          "{}: holds points but no faces, and they close into several separate parts (the "
-          "largest holds {:.0f} % of the volume); keep the points of one object, or {}",
-          in.string(), 100 * s.kept_share, fix));
+      throw InputError(
+          fmt::format("{}: holds points but no faces that close into several parts "
+                      "(the largest {:.0f} % of the volume); keep one object's "
+                      "points, or {}",
+                      in.string(), 100 * s.kept_share, fix));
     case PointsFailure::None:
       break;
   }
   // A level set has two triangles a voxel face; the scan needs no more than the other
   // level sets keep (shell.simplify_error).
-  const std::size_t level_set_triangles = s.mesh.triangles.size();
   s.mesh = simplify_closed(s.mesh, c.at("shell.simplify_error").get<double>() / scale);
   say(flags, fmt::format("prepare: points only ({} points, spacing {:.2g} mm): reconstructed a "
-                         "closed surface ({} triangles of {}, radius {:.1f} mm, gaps up to {:.1f} "
-                         "mm closed)",
-                         s.points, spacing, s.mesh.triangles.size(), level_set_triangles, radius,
-                         2 * radius));
+                         "closed surface ({} triangles, radius {:.1f} mm, gaps up to {:.1f} mm "
+                         "closed)",
+                         s.points, spacing, s.mesh.triangles.size(), radius, 2 * radius));
   return std::move(s.mesh);
 }
 

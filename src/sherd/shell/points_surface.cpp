@@ -125,15 +125,16 @@ PointsSurface surface_from_points(const std::vector<Vec3>& points,
   const double max_radius = opt.max_radius > 0 ? opt.max_radius : size / 4;
   // particlesToSdf skips balls narrower than 1.5 voxels.
   double radius = std::max(opt.radius_factor * out.spacing, 2.0 * opt.voxel);
-  for (;; radius *= opt.radius_growth) {
-    out.radius = radius = std::min(radius, max_radius);
-    const double cell = radius / 4;
-    const std::vector<Vec3> balls =
-        cell > out.spacing ? thinned(points, b, cell) : std::vector<Vec3>();
-    const TriMesh boundary = ball_union_surface(balls.empty() ? points : balls, opt.voxel, radius);
-    // The outer surface is the part of largest volume; the balls closed a shell around the
-    // solid when they enclose a cavity of a real share of it (not a pocket between balls).
-    std::vector<TriMesh> parts = split_components(boundary);
+  // The share of the outer part in what the balls enclose, or 0 when they enclose no cavity of
+  // a real share of it (not a pocket between balls): a gap is left open.
+  struct Union {
+    TriMesh outer;
+    double share = 0;
+  };
+  auto ball_union = [&](double r, double voxel) {
+    const double cell = std::max(r / 4, voxel);
+    const std::vector<Vec3> balls = cell > out.spacing ? thinned(points, b, cell) : points;
+    std::vector<TriMesh> parts = split_components(ball_union_surface(balls, voxel, r));
     double outer_volume = 0, cavity_volume = 0, enclosed = 0;
     std::size_t outer = 0;
     for (std::size_t i = 0; i < parts.size(); ++i) {
@@ -142,14 +143,31 @@ PointsSurface surface_from_points(const std::vector<Vec3>& points,
       cavity_volume = std::min(cavity_volume, v);
       if (v > 0) enclosed += v;
     }
+    Union u;
     if (outer_volume > 0 && -cavity_volume >= 0.05 * outer_volume) {
-      out.kept_share = outer_volume / enclosed;
+      u.share = outer_volume / enclosed;
+      u.outer = std::move(parts[outer]);
+    }
+    return u;
+  };
+  for (;; radius *= opt.radius_growth) {
+    out.radius = radius = std::min(radius, max_radius);
+    // Whether balls of this radius close the surface is told on a grid of a quarter of it
+    // (fast); the surface is then made at the voxel asked for.
+    const double coarse = std::max(opt.voxel, radius / 4);
+    if (coarse > opt.voxel && ball_union(radius, coarse).share == 0) {
+      if (radius >= max_radius) break;
+      continue;
+    }
+    Union u = ball_union(radius, opt.voxel);
+    if (u.share > 0) {
+      out.kept_share = u.share;
       if (out.kept_share < 0.5) {
         out.failure = PointsFailure::ManyParts;
         return out;
       }
       // The closed solid grown by `radius`, eroded back by it.
-      LevelSetOffsets eroded = level_set_offsets(parts[outer], opt.voxel, {radius}, 0);
+      LevelSetOffsets eroded = level_set_offsets(u.outer, opt.voxel, {radius}, 0);
       out.mesh = largest_part(eroded.surfaces[0]);
       if (out.mesh.triangles.empty()) out.failure = PointsFailure::TooSparse;
       return out;
