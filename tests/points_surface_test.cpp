@@ -114,6 +114,9 @@ TEST(PointsSurface, ShadowIsClosedByGrowingTheBalls) {
   expect_one_closed_part(s.mesh);
   EXPECT_GT(s.radius, 4.5);
   EXPECT_NEAR(signed_volume(s.mesh) / (4.0 / 3.0 * kPi * 30 * 30 * 30), 1.0, 0.03);
+  // Balls of at most 4 mm leave the hole open: dense points around a gap, not sparse ones.
+  opt.max_radius = 4;
+  EXPECT_EQ(surface_from_points(points, opt).failure, PointsFailure::OpenGap);
 }
 
 TEST(PointsSurface, TooFewPointsFail) {

@@ -5,10 +5,10 @@ procedural urn, with a collection.json: each scan's corpus fields (mesh.up), the
 given, and one variant per piece count.
 
     python3 scripts/batch/make_collection.py DIR --scans bunny,head [--urn 2000 --sherd PATH]
-        [--variants 4,6,9] [--candidates 60] [--broken kitten-points] [--defaults JSON]
+        [--variants 4,6,9] [--candidates 60] [--broken kitten-520-points] [--defaults JSON]
 
 --urn N: also urn.stl, the bundled urn at N triangles (made with `sherd urn`).
---broken NAME: a corpus scan expected to fail (e.g. kitten-points, a point cloud), kept as
+--broken NAME: a corpus scan expected to fail (e.g. kitten-520-points, too few points for a surface), kept as
 it is: the batch must record its one-line reason and go on.
 """
 import argparse

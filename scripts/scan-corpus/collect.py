@@ -123,7 +123,12 @@ def points(verts, tris, _):
     return verts, []
 
 
-TRANSFORMS = {"flip": flip, "holes": holes, "points": points}
+def thin(verts, tris, args):
+    """Every args["every"]-th vertex, no faces: a point set too sparse (or too small) to mesh."""
+    return verts[::args.get("every", 10)], []
+
+
+TRANSFORMS = {"flip": flip, "holes": holes, "points": points, "thin": thin}
 
 
 # ---------------------------------------------------------------- main

@@ -14,7 +14,7 @@ coll=$work/collection
 # verify.pull_off rightly refuses (its own tests are StarCore.*, PullOff.*), so it only warns.
 small='{"mesh": {"height": 150}, "shell": {"voxel": 3}, "core": {"sections": 2}, "verify": {"pull_off": false}}'
 fail() { echo "FAIL: $*"; for f in "$work"/run*.log; do echo "== $f"; tail -8 "$f"; done; exit 1; }
-python3 "$root/scripts/batch/make_collection.py" "$coll" --scans bunny,head --broken kitten-points \
+python3 "$root/scripts/batch/make_collection.py" "$coll" --scans bunny,head --broken kitten-520-points \
   --urn 1500 --sherd "$sherd" --variants 4 --candidates 40 --defaults "$small" || fail "cannot make the collection"
 status_of() { python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['status'])" "$coll/batch/status/$1.json" 2>/dev/null; }
 
@@ -36,16 +36,16 @@ grep -q "^sherd: batch: interrupted after 1 of 4 puzzles" "$work/run1.log" || fa
 stamp() { stat -c %Y.%N "$coll/batch/status/bunny-4.json" "$coll/batch/logs/bunny-4.log" "$coll"/out/bunny-4/stl/*.stl | md5sum; }
 before=$(stamp)
 
-# 2. The re-run resumes: bunny-4 up to date, the others built; kitten-points fails alone.
+# 2. The re-run resumes: bunny-4 up to date, the others built; kitten-520-points fails alone.
 "$sherd" batch "$coll" > "$work/run2.log" 2>&1; code=$?
-[ "$code" -eq 1 ] || fail "the re-run: expected exit 1 (kitten-points fails), got $code"
+[ "$code" -eq 1 ] || fail "the re-run: expected exit 1 (kitten-520-points fails), got $code"
 grep -q "batch: 4 puzzles in .*: 1 up to date, 3 to run" "$work/run2.log" || fail "the re-run did not skip bunny-4"
 [ "$(stamp)" = "$before" ] || fail "bunny-4 was redone"
 python3 - "$coll/index.json" <<'PY' || fail "index.json"
 import json, sys
 idx = json.load(open(sys.argv[1]))
 rows = {r["name"]: r for r in idx["puzzles"]}
-assert sorted(rows) == ["bunny-4", "head-4", "kitten-points-4", "urn-4"], sorted(rows)
+assert sorted(rows) == ["bunny-4", "head-4", "kitten-520-points-4", "urn-4"], sorted(rows)
 for n in ("bunny-4", "head-4", "urn-4"):
     r = rows[n]
     assert r["status"] == "ok", (n, r["status"], r.get("reason"))
@@ -53,12 +53,12 @@ for n in ("bunny-4", "head-4", "urn-4"):
     assert g["verify"] and g["pieces"]["pass"] and g["size_across"]["pass"] and g["magnets"]["pass"], (n, g)
     assert len(r["checksums"]["pieces"]) == g["pieces"]["printed"] > 0, (n, r["checksums"])
     assert r["links"]["thumbnail"].endswith("pattern.svg") and "assembly" in r["links"], r["links"]
-bad = rows["kitten-points-4"]
+bad = rows["kitten-520-points-4"]
 assert bad["status"] == "failed" and "point" in bad["reason"] and "\n" not in bad["reason"], bad
 assert idx["summary"]["statuses"] == {"ok": 3, "failed": 1}, idx["summary"]
 print("index ok:", idx["summary"]["statuses"])
 PY
-grep -q "kitten-points-4" "$coll/index.html" || fail "index.html lacks kitten-points-4"
+grep -q "kitten-520-points-4" "$coll/index.html" || fail "index.html lacks kitten-520-points-4"
 
 # 3. A change to one scan's entry re-runs that scan's puzzles only (and the failed one).
 python3 - "$coll/collection.json" <<'PY'

@@ -31,18 +31,18 @@ here=$work/here slurm=$work/slurm
 # verify.pull_off rightly refuses (its own tests are StarCore.*, PullOff.*), so it only warns.
 small='{"mesh": {"height": 150}, "shell": {"voxel": 3}, "core": {"sections": 2}, "verify": {"pull_off": false}}'
 python3 "$root/scripts/batch/make_collection.py" "$here" --scans bunny,head,lion-head \
-  --broken kitten-points --urn 1500 --sherd "$sherd" --variants 4 --candidates 40 --defaults "$small" || fail "cannot make the collection"
+  --broken kitten-520-points --urn 1500 --sherd "$sherd" --variants 4 --candidates 40 --defaults "$small" || fail "cannot make the collection"
 cp -a "$here" "$slurm"
 
 t0=$(date +%s.%N)
 "$sherd" batch "$here" > "$work/here.log" 2>&1; code=$?
 t_here=$(echo "$(date +%s.%N) - $t0" | bc)
-[ "$code" -eq 1 ] || fail "the local batch: expected exit 1 (kitten-points fails), got $code"
+[ "$code" -eq 1 ] || fail "the local batch: expected exit 1 (kitten-520-points fails), got $code"
 
 t0=$(date +%s.%N)
 "$sherd" batch "$slurm" --slurm --sbatch=--cpus-per-task=1 > "$work/slurm.log" 2>&1; code=$?
 t_slurm=$(echo "$(date +%s.%N) - $t0" | bc)
-[ "$code" -eq 1 ] || fail "the Slurm batch: expected exit 1 (kitten-points fails), got $code"
+[ "$code" -eq 1 ] || fail "the Slurm batch: expected exit 1 (kitten-520-points fails), got $code"
 grep -q "submitted to Slurm as job array" "$work/slurm.log" || fail "no job array submitted"
 python3 "$root/scripts/batch/compare_index.py" "$here/index.json" "$slurm/index.json" || fail "the indexes differ"
 python3 - "$slurm/index.json" <<'PY' || fail "the Slurm index"
@@ -52,7 +52,7 @@ idx = json.load(open(sys.argv[1]))
 # there are STLs to compare (a change to the geometry may fail one of these small scans).
 ok = [r for r in idx["puzzles"] if r["status"] == "ok"]
 assert len(ok) >= 3, [(r["name"], r["status"], r.get("reason")) for r in idx["puzzles"]]
-assert idx["puzzles"][2]["status"] == "failed", idx["puzzles"][2]  # kitten-points: a point cloud
+assert idx["puzzles"][2]["status"] == "failed", idx["puzzles"][2]  # kitten-520-points: a point cloud
 for r in idx["puzzles"]:
     assert r["slurm"]["job"] and r["slurm"]["task"] != "", r  # every puzzle ran as an array task
     assert r["jobs"] == 1, r  # render.jobs from the task's CPUs

@@ -104,6 +104,12 @@ TriMesh surface_of_points(const Config& c, const fs::path& in, const std::vector
           fmt::format("{}: holds points but no faces, too sparse to close into a "
                       "surface ({} points {:.2g} mm apart at mesh.height {:g} mm); {}",
                       in.string(), s.points, spacing, frame.height, fix));
+    case PointsFailure::OpenGap:
+      throw InputError(
+          fmt::format("{}: holds points but no faces, around a hole wider than {:.0f} "
+                      "mm (a part the scanner did not see?) that balls of {:.0f} mm "
+                      "do not close; {}",
+                      in.string(), 2 * radius, radius, fix));
     case PointsFailure::ManyParts:
       throw InputError(
           fmt::format("{}: holds points but no faces that close into several parts "

@@ -125,6 +125,7 @@ PointsSurface surface_from_points(const std::vector<Vec3>& points,
   const double max_radius = opt.max_radius > 0 ? opt.max_radius : size / 4;
   // particlesToSdf skips balls narrower than 1.5 voxels.
   double radius = std::max(opt.radius_factor * out.spacing, 2.0 * opt.voxel);
+  const bool dense = radius * opt.radius_growth < max_radius;
   // The share of the outer part in what the balls enclose, or 0 when they enclose no cavity of
   // a real share of it (not a pocket between balls): a gap is left open.
   struct Union {
@@ -174,7 +175,7 @@ PointsSurface surface_from_points(const std::vector<Vec3>& points,
     }
     if (radius >= max_radius) break;
   }
-  out.failure = PointsFailure::TooSparse;
+  out.failure = dense ? PointsFailure::OpenGap : PointsFailure::TooSparse;
   return out;
 }
 

@@ -22,7 +22,9 @@ struct PointsSurfaceOptions {
 };
 
 //! Why no surface came out.
-enum class PointsFailure { None, TooFew, TooSparse, ManyParts };
+//! TooSparse: the first balls were already the largest; OpenGap: dense points around a hole
+//! (a part the scanner did not see) wider than the largest balls close.
+enum class PointsFailure { None, TooFew, TooSparse, OpenGap, ManyParts };
 
 //! A closed surface through the points, or why there is none.
 struct PointsSurface {
