@@ -75,11 +75,19 @@ TriMesh surface_of_points(const Config& c, const fs::path& in, const std::vector
   }
   const std::string fix =
       "reconstruct a surface first (MeshLab: Filters > Remeshing > Screened Poisson)";
-  if (points.size() < 2 || !(hi > lo))
+  PointsSurfaceOptions po;
+  const std::string count =
+      points.size() == 1 ? "1 point" : fmt::format("{} points", points.size());
+  if (points.size() < po.min_points)
     throw InputError(
-        fmt::format("{}: holds {} points and no faces, with no height along the up "
-                    "axis; {}",
-                    in.string(), points.size(), fix));
+        fmt::format("{}: holds {} and no faces: too few to reconstruct a surface "
+                    "from (at least {}); {}",
+                    in.string(), count, po.min_points, fix));
+  if (!(hi > lo))
+    throw InputError(
+        fmt::format("{}: holds {} and no faces, with no height along the up axis "
+                    "(mesh.up); {}",
+                    in.string(), count, fix));
   const double scale = frame.height / (hi - lo);  // mm per file unit
   ShellOptions so;
   so.thickness = c.at("shell.thickness").get<double>();
@@ -88,7 +96,6 @@ TriMesh surface_of_points(const Config& c, const fs::path& in, const std::vector
   box.vertices = {blo * scale, bhi * scale};
   box.triangles = {{0, 1, 1}};
   const double voxel = shell_voxel(box, so);
-  PointsSurfaceOptions po;
   po.voxel = voxel / scale;
   po.max_radius = std::max(so.thickness, 0.04 * frame.height) / scale;
   PointsSurface s = surface_from_points(points, po);
