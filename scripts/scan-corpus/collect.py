@@ -139,7 +139,12 @@ def copies(verts, tris, arg):
     return out_v, out_t
 
 
-TRANSFORMS = {"flip": flip, "holes": holes, "points": points, "copies": copies}
+def thin(verts, tris, args):
+    """Every args["every"]-th vertex, no faces: a point set too sparse (or too small) to mesh."""
+    return verts[::args.get("every", 10)], []
+
+
+TRANSFORMS = {"flip": flip, "holes": holes, "points": points, "copies": copies, "thin": thin}
 
 
 # ---------------------------------------------------------------- main
