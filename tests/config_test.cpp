@@ -29,7 +29,8 @@ std::string error_of(const json& user,
 TEST(Config, DefaultsFillEveryKey) {
   Config c = resolve_config(json{{"input", "urn.stl"}}, "/data", "puzzle.json");
   EXPECT_EQ(c.at("pattern.pieces"), 16);
-  EXPECT_EQ(c.at("mesh.height"), 300.0);
+  EXPECT_EQ(c.at("mesh.height"), "auto");
+  EXPECT_EQ(c.at("mesh.max_height"), 600.0);
   EXPECT_EQ(c.name(), "urn");
   EXPECT_EQ(c.input(), std::filesystem::path("/data/urn.stl"));
   EXPECT_EQ(c.at("output"), "out/urn");

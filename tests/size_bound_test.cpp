@@ -111,5 +111,61 @@ TEST(SizeBound, TheNamedHeightIsTheSmallestThatFits) {
   EXPECT_EQ(size_rule_that_fits(0, 1.3), 0);
 }
 
+// A capsule's core is a capsule (its offset by the shell and clearance), so a rod scaled to the
+// named height has a core at least as wide as asked, and 10 mm lower it would not: the core
+// grows faster than the height (the inset stays).
+TEST(SizeBound, TheHeightForACoreGivesARodsCoreTheWidthAsked) {
+  const double inset = 10.5, need = core_width_for_magnets(6, 4);
+  EXPECT_EQ(need, 45);
+  for (double across : {40.0, 52.0, 60.0}) {
+    const double core = across - 2 * inset;  // at 300 mm
+    const double h = height_for_core(300, core, need, inset);
+    EXPECT_EQ(std::fmod(h, 10), 0);
+    auto core_at = [&](double height) { return across * height / 300 - 2 * inset; };
+    EXPECT_GE(core_at(h), need - 1e-9) << across;
+    EXPECT_LT(core_at(h - 10), need) << across;
+    EXPECT_LT(h, 300 * need / core - 10) << across;  // faster than in proportion
+  }
+  EXPECT_EQ(height_for_core(300, 50, need, inset), 300);  // wide enough already
+  EXPECT_EQ(height_for_core(300, 0, need, inset), 0);     // no core
+  EXPECT_GT(core_width_for_magnets(10, 4), need);         // a larger magnet needs more
+}
+
+// The build grows a fixed height never, an "auto" one up to its cap (or to the cap when the
+// remedy is at most the margin above it), and moves O alone first when that gives room.
+TEST(SizeBound, TheNextShapeGrowsOnlyWhatTheConfigLeavesToTheBuild) {
+  const Shape at300{300, false};
+  const Remedy taller{460, true, false};
+  EXPECT_FALSE(next_shape(at300, taller, false, 600, true));  // a fixed height stays
+  const auto grown = next_shape(at300, taller, true, 600, true);
+  ASSERT_TRUE(grown);
+  EXPECT_EQ(grown->height, 460);
+  EXPECT_TRUE(grown->interior);
+  const auto kept = next_shape(at300, taller, true, 600, false);  // mesh.centre [x, y, z]
+  ASSERT_TRUE(kept);
+  EXPECT_FALSE(kept->interior);
+  // Above the cap: the cap when within the margin, else the verdict stands.
+  const auto capped = next_shape(at300, Remedy{700, false, false}, true, 600, true);
+  ASSERT_TRUE(capped);
+  EXPECT_EQ(capped->height, 600);
+  EXPECT_FALSE(next_shape(at300, Remedy{800, false, false}, true, 600, true));
+  EXPECT_FALSE(next_shape(Shape{600, false}, Remedy{700, false, false}, true, 600, true));
+  EXPECT_FALSE(next_shape(Shape{460, true}, Remedy{460, true, false}, true, 600, true));
+  EXPECT_FALSE(next_shape(at300, Remedy{}, true, 600, true));  // no remedy
+  // O at the interior point alone, at any height the config fixes, before growing.
+  const Remedy deeper{520, false, true};
+  for (bool height_auto : {false, true}) {
+    const auto moved = next_shape(at300, deeper, height_auto, 600, true);
+    ASSERT_TRUE(moved);
+    EXPECT_EQ(moved->height, 300);
+    EXPECT_TRUE(moved->interior);
+  }
+  EXPECT_FALSE(next_shape(at300, deeper, false, 600, false));  // O was given
+  const auto then = next_shape(Shape{300, true}, deeper, true, 600, true);
+  ASSERT_TRUE(then);
+  EXPECT_EQ(then->height, 520);
+  EXPECT_TRUE(then->interior);
+}
+
 }  // namespace
 }  // namespace sherd

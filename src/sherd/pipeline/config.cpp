@@ -53,7 +53,16 @@ std::vector<ConfigKey> make_keys() {
       {"output", "", "Output folder; default out/NAME. Relative to the current directory.", text()},
       {"mesh.up", "z", "Up axis of the input: x, y or z (scans often come y-up).",
        choice({"x", "y", "z", "+x", "+y", "+z"})},
-      {"mesh.height", 300.0, "Height the artefact is scaled to, in mm (paper: 300); at most 3000.",
+      {"mesh.height", kAuto,
+       "Height the artefact is scaled to, in mm (paper: 300), at most 3000; \"auto\": 300, "
+       "grown (up to mesh.max_height) when at 300 mm no count of pieces can be 50.8 mm across "
+       "(search.min_size_across) or find magnet room on the core; a number is kept as given.",
+       number(0, 3000, true, " mm", {"auto"})},
+      // 600 mm: a slim figure at twice the paper's height still prints its pieces and core
+      // sections on the default 250 x 210 x 210 mm bed (man at 460 mm: 5 pieces); taller,
+      // a piece of 3 to 5 of a figure's limbs outgrows the bed, and the puzzle a table.
+      {"mesh.max_height", 600.0,
+       "With mesh.height \"auto\": the tallest height in mm the build grows a slim figure to.",
        number(0, 3000, true, " mm")},
       {"mesh.centre", kAuto,
        "Sphere centre O: \"auto\" (bounding-box centre; for a solidified scan the interior point "

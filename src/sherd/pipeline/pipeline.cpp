@@ -170,7 +170,7 @@ std::string core_too_thin_at_box_centre(const Config& c, double to_surface) {
 FrameOptions frame_options(const Config& c) {
   FrameOptions f;
   f.up = parse_axis(c.at("mesh.up").get<std::string>());
-  f.height = c.at("mesh.height").get<double>();
+  f.height = mesh_height(c);
   const json& centre = c.at("mesh.centre");
   if (centre.is_array())
     f.centre = Vec3{centre[0].get<double>(), centre[1].get<double>(), centre[2].get<double>()};
@@ -178,6 +178,11 @@ FrameOptions frame_options(const Config& c) {
 }
 
 }  // namespace
+
+double mesh_height(const Config& c) {
+  const json& h = c.at("mesh.height");
+  return h.is_number() ? h.get<double>() : kAutoHeight;
+}
 
 void run_prepare(const Config& c, const RunFlags& flags) {
   auto t0 = std::chrono::steady_clock::now();
@@ -344,6 +349,8 @@ void run_prepare(const Config& c, const RunFlags& flags) {
               {"scale", framed.scale},
               {"centre_in_scaled_input", {framed.centre.x, framed.centre.y, framed.centre.z}},
               {"centre_note", centre_note},
+              {"height_mm", mesh_height(c)},
+              {"shape_note", flags.shape_note},
               {"volume_mm3", signed_volume(framed.mesh)},
               {"size_mm", {box.size().x, box.size().y, box.size().z}}};
   write_json(out.mesh_report(), rep);
@@ -936,13 +943,64 @@ bool run_build(const Config& c, const RunFlags& build_flags) {
 
 namespace {
 
+bool pattern_stages(const Config& config, RunFlags& flags, WorkerPool& workers,
+                    LastGoodOutput& last_good);
+
+// Prepare, then the stages after it. When the search finds that no count of pieces passes
+// and names a remedy (NoCountPasses), the artefact is prepared again with it where the
+// configuration lets the build choose: mesh.height "auto" grows up to mesh.max_height, and a
+// mesh.centre "auto" that kept the box centre takes the interior point when that would give
+// the core room for magnets (next_shape). Three prepares at most: a slim figure needs one
+// more for the size rule and may need one for its core's magnets.
 bool build_stages(const Config& config, RunFlags& flags, WorkerPool& workers,
                   LastGoodOutput& last_good) {
-  run_prepare(config, flags);
-  // A searched pattern is measured on a grid; the rendered pieces are the
-  // truth. When they fail verify (a chip the grid could not see), the next
-  // candidate is tried, twice at most; when all three handed loose parts to
-  // neighbours (pattern.adopt), two more whose pieces are one part as cut.
+  constexpr int kMostPrepares = 3;
+  Config c = config;
+  const bool height_auto = !c.at("mesh.height").is_number();
+  const bool centre_auto = c.at("mesh.centre") == "auto";
+  const double cap = c.at("mesh.max_height").get<double>();
+  if (height_auto) {
+    c.values["mesh"]["height"] = kAutoHeight;  // puzzle.json records the height built
+    flags.max_height = std::max(cap, kAutoHeight);
+  }
+  Shape now{mesh_height(c), c.at("mesh.centre") == "interior"};
+  for (int prepares = 1;; ++prepares) {
+    run_prepare(c, flags);
+    try {
+      return pattern_stages(c, flags, workers, last_good);
+    } catch (const NoCountPasses& e) {
+      const std::optional<Shape> next =
+          prepares < kMostPrepares
+              ? next_shape(now, e.remedy(), height_auto, flags.max_height, centre_auto)
+              : std::nullopt;
+      if (!next) throw;
+      std::vector<std::string> what;
+      if (next->height > now.height)
+        what.push_back(fmt::format("growing to {:g} mm (mesh.height \"auto\", at most {:g})",
+                                   next->height, flags.max_height));
+      if (next->interior && !now.interior)
+        what.push_back(next->height > now.height
+                           ? "with O at the interior point farthest from the surface"
+                           : "moving O to the interior point farthest from the surface, where "
+                             "the core is thicker (mesh.centre \"auto\")");
+      flags.shape_note =
+          fmt::format("at {:g} mm {}; {}", now.height, e.cause(), fmt::join(what, " "));
+      say(flags, "prepare: " + flags.shape_note);
+      now = *next;
+      c.values["mesh"]["height"] = now.height;
+      if (now.interior) c.values["mesh"]["centre"] = "interior";
+      flags.rejected_candidates.clear();
+      flags.settled_pieces = 0;
+    }
+  }
+}
+
+// The stages after prepare. A searched pattern is measured on a grid; the rendered pieces are
+// the truth. When they fail verify (a chip the grid could not see), the next candidate is
+// tried, twice at most; when all three handed loose parts to neighbours (pattern.adopt), two
+// more whose pieces are one part as cut.
+bool pattern_stages(const Config& config, RunFlags& flags, WorkerPool& workers,
+                    LastGoodOutput& last_good) {
   Config c = config;
   const bool searched = c.at("pattern.seed") == "auto";
   int last_attempt = 2;

@@ -6,7 +6,9 @@
 #include <utility>
 #include <vector>
 
+#include "sherd/base/errors.h"
 #include "sherd/pipeline/config.h"
+#include "sherd/search/size_bound.h"
 
 namespace sherd {
 
@@ -27,7 +29,33 @@ struct RunFlags {
   //! The piece count an earlier attempt settled on (search.fewer_pieces), 0 = none: a retry
   //! searches that count straight away.
   int settled_pieces = 0;
+  //! mesh.height "auto" in `sherd build`: the search's verdicts name heights up to this one as
+  //! the build's to try (mesh.max_height); 0: the height is fixed.
+  double max_height = 0;
+  //! Why the build prepared at this height and centre (mesh.height "auto" grew it, or O moved
+  //! for magnet room), for mesh/report.json; "" for the first prepare.
+  std::string shape_note;
 };
+
+//! The search's verdict that no count of pieces passes at this height and centre, and what
+//! would change it; what() is the one line for the user. `sherd build` prepares again at the
+//! remedy's height or centre when the configuration lets it (next_shape).
+class NoCountPasses : public ConfigError {
+ public:
+  NoCountPasses(const std::string& what, Remedy remedy, std::string cause)
+      : ConfigError(what), remedy_(remedy), cause_(std::move(cause)) {}
+  const Remedy& remedy() const { return remedy_; }
+  //! The cause in a few words ("the shape is too small for 50.8 mm pieces"), for the log.
+  const std::string& cause() const { return cause_; }
+
+ private:
+  Remedy remedy_;
+  std::string cause_;
+};
+
+//! mesh.height as a number: "auto" starts at kAutoHeight.
+inline constexpr double kAutoHeight = 300;
+double mesh_height(const Config& config);
 
 //! The pattern the configuration asks for, with a fixed seed (not "auto").
 struct Pattern;

@@ -208,12 +208,55 @@ std::string deeper_centre(const Config& c) {
                      deepest, here);
 }
 
+// Whether O left the box centre for the interior point farthest from the surface (mesh.centre
+// "auto": the box centre lay outside the solid or too near its surface): taller, the box
+// centre may be deep enough for that rule but not for magnets on the thin core around it (a
+// leg's), so a remedy with a larger height keeps O where it is now.
+bool centre_moved(const Config& c) {
+  const Layout out(c.output());
+  return c.at("mesh.centre") == "auto" && fs::exists(out.mesh_report()) &&
+         !stage::read_json(out.mesh_report(), "prepare").value("centre_note", "").empty();
+}
+
+// The shell's thickness and clearance: how far inside the outer surface the core lies.
+double core_inset(const Config& c) {
+  return c.at("shell.thickness").get<double>() + c.at("shell.clearance").get<double>();
+}
+
+// The least side of the core's bounding box, mm (0: no core).
+double core_width(const Vec3& core_size) {
+  return std::min({core_size.x, core_size.y, core_size.z});
+}
+
+// The height at which the core O sees would have room for magnets (0: no core, or no height
+// the config takes).
+double height_for_magnets(const Config& c, double height, const Vec3& core_size) {
+  const MagnetOptions m = magnet_options(c);
+  const double taller =
+      height_for_core(height, core_width(core_size),
+                      core_width_for_magnets(m.diameter, m.edge_margin), core_inset(c));
+  return taller <= 3000 ? taller : 0;
+}
+
+// "--height N", and, when mesh.height "auto" let the build try heights up to a cap below N,
+// why it did not: its cap.
+std::string taller_flag(double taller, bool interior, const RunFlags& flags) {
+  return fmt::format(
+      "--height {:g}{}{}", taller, interior ? " --centre interior" : "",
+      flags.max_height > 0 && taller > flags.max_height
+          ? fmt::format(" (mesh.height \"auto\" stops at mesh.max_height {:g})", flags.max_height)
+          : "");
+}
+
 // Why no count of pieces has room for magnets, and what would: the core O sees is
 // small or thin (a thin figure), so every piece's inner face on it is; the best pattern's
 // shortfall says what magnet size or edge margin would give its pieces room (a
-// different magnet is a different part to buy, so it is named, never changed).
-std::string magnet_room_fix(const Config& c, const SearchResult& r, const Vec3& core_size,
-                            const std::pair<int, std::string>& fewest) {
+// different magnet is a different part to buy, so it is named, never changed). *remedy gets
+// the height at which the core would be wide enough, and whether O at the interior point
+// alone would do.
+std::string magnet_room_fix(const Config& c, const RunFlags& flags, const SearchResult& r,
+                            const Vec3& core_size, const std::pair<int, std::string>& fewest,
+                            Remedy* remedy) {
   const MagnetOptions m = magnet_options(c);
   // The candidate nearest to having room: the least, over candidates, of its largest shortfall.
   double short_by = 0;
@@ -227,6 +270,12 @@ std::string magnet_room_fix(const Config& c, const SearchResult& r, const Vec3& 
     if (worst > 0 && (short_by == 0 || worst < short_by)) short_by = worst;
   }
   std::string fix = deeper_centre(c);
+  const double height = mesh_height(c);
+  const double taller = height_for_magnets(c, height, core_size);
+  *remedy = Remedy{taller > height ? taller : 0, centre_moved(c), !fix.empty()};
+  if (taller > height)
+    fix += fmt::format("; try {} (a core {:.0f} mm wide)", taller_flag(taller, false, flags),
+                       core_width_for_magnets(m.diameter, m.edge_margin));
   const double diameter = std::floor(m.diameter - 2 * short_by);
   if (short_by > 0 && diameter >= 2)
     fix += fmt::format("; Ø{:.0f} mm magnets (magnets.diameter) fit the nearest pattern", diameter);
@@ -241,9 +290,11 @@ std::string magnet_room_fix(const Config& c, const SearchResult& r, const Vec3& 
 // when no pattern of the asked count passes, a sample of the fewest pieces the search falls
 // back to (3) says whether any count can meet the rule, before the other counts are searched.
 // Throws with the height at which they would; returns when the fewest pieces are wide enough
-// (the search for fewer pieces goes on).
+// (the search for fewer pieces goes on). That height also gives the core room for magnets
+// when the core, grown with it, would still be far too thin for them (a slim figure's: the
+// core grows faster than the height, but from little).
 void check_size_rule(const Config& c, const RunFlags& flags, const TriMesh& shell, const Bvh& bvh,
-                     const SearchOptions& opt, const SearchResult& first) {
+                     const SearchOptions& opt, const SearchResult& first, const Vec3& core_size) {
   const int pieces = c.at("pattern.pieces").get<int>();
   const int fewest = 3;
   const double need = opt.metrics.min_size_across;
@@ -257,23 +308,23 @@ void check_size_rule(const Config& c, const RunFlags& flags, const TriMesh& shel
   double widest_first = 0;
   for (const Candidate& cand : first.candidates)
     widest_first = std::max(widest_first, cand.metrics.min_size_across);
-  const double height = c.at("mesh.height").get<double>();
-  const double taller = height_that_fits(height, b.widest, need, kHeightMargin);
+  const double height = mesh_height(c);
+  double taller = height_that_fits(height, b.widest, need, kHeightMargin);
   if (taller > 3000) return;  // no height the config takes: the search says what else fails
-  // O moved to the interior point farthest from the surface (the box centre was too near it):
-  // taller, the box centre would be deep enough for that rule but not for magnets on the thin
-  // core around it (a leg's), and the sizes measured here were seen from the interior point.
-  const Layout out(c.output());
-  const bool moved =
-      c.at("mesh.centre") == "auto" && fs::exists(out.mesh_report()) &&
-      !stage::read_json(out.mesh_report(), "prepare").value("centre_note", "").empty();
-  throw ConfigError(fmt::format(
-      "search: no count of pieces passes: at {:g} mm tall the shape is too small: even at {} "
-      "pieces the widest narrowest piece is {:.1f} mm (need {:g}); try --height {:g}{} ({} is "
-      "the fewest the search uses, more are narrower; at {} pieces: {:.0f} mm; {} candidates of "
-      "each)",
-      height, fewest, b.widest, need, taller, moved ? " --centre interior" : "", fewest, pieces,
-      widest_first, b.sampled));
+  const double inset = core_inset(c), width = core_width(core_size);
+  const MagnetOptions m = magnet_options(c);
+  if (width > 0 && (width + 2 * inset) * taller / height - 2 * inset <
+                       kCoreTooThin * core_width_for_magnets(m.diameter, m.edge_margin))
+    taller = std::max(taller, height_for_magnets(c, height, core_size));
+  const bool moved = centre_moved(c);
+  throw NoCountPasses(
+      fmt::format("search: no count of pieces passes: at {:g} mm tall the shape is too small: "
+                  "even at {} pieces the widest narrowest piece is {:.1f} mm (need {:g}); try {} "
+                  "({} is the fewest the search uses, more are narrower; at {} pieces: {:.0f} mm; "
+                  "{} candidates of each)",
+                  height, fewest, b.widest, need, taller_flag(taller, moved, flags), fewest, pieces,
+                  widest_first, b.sampled),
+      Remedy{taller, moved, false}, fmt::format("the shape is too small for {:g} mm pieces", need));
 }
 
 // The search at c's count of pieces; `known`: candidates the descent evaluated at that count.
@@ -349,7 +400,7 @@ Pattern search_count(const Config& c, const RunFlags& flags, const std::vector<C
   for (const auto& note : r.verify_notes) say("search: " + note);
   say(fmt::format("search: {}", (dir / "contact_sheet.svg").string()));
   if (r.chosen < 0) {
-    check_size_rule(c, flags, shell, bvh, opt, r);
+    check_size_rule(c, flags, shell, bvh, opt, r, core_size);
     // The two commonest reasons, and what would work: the most pieces that pass.
     std::vector<std::pair<int, std::string>> common;
     for (const auto& [why, n] : reasons) common.emplace_back(n, why);
@@ -393,42 +444,52 @@ Pattern search_count(const Config& c, const RunFlags& flags, const std::vector<C
       if (k.pieces >= 4 && (!four || k.pieces < four->pieces)) four = &k;
     const bool too_small =
         need > 0 && four && four->estimated == 0 && four->narrowest > 0 && four->narrowest < need;
-    const double height = c.at("mesh.height").get<double>();
+    const double height = mesh_height(c);
     const double taller =
         too_small ? 10 * std::ceil(height * 1.3 * need / four->narrowest / 10) : height;
-    std::string fix =
-        fits > 0 ? fmt::format("{} pieces pass: use --pieces {}", fits, fits)
-        : too_small && taller <= 3000
-            ? fmt::format(
-                  "no count of pieces passes: at {:g} mm tall the shape is too small: at {} pieces "
-                  "the widest narrowest piece is {:.0f} mm (need {:g}) and no fewer pass; try "
-                  "--height {:g}",
-                  height, four->pieces, four->narrowest, need, taller)
-        : seen.locks > 0 && seen.locks >= seen.magnets
-            ? fmt::format(
-                  "no count of pieces passes: a piece wraps around part of the core and cannot be "
-                  "pulled off it; {}",
-                  c.at("core.star_shaped").get<bool>()
-                      ? fmt::format("try core.max_slope below {:g} degrees (a smaller core that "
-                                    "pieces slide off)",
-                                    c.at("core.max_slope").get<double>())
-                      : std::string("try core.star_shaped = true (a core cut to what O sees)"))
-        : commonest.find("separate parts") != std::string::npos ||
-                commonest.find("loose chip") != std::string::npos
-            ? "no count of pieces passes: sectors from one centre O cut this shape's limbs into "
-              "separate parts; "
-              "try another mesh.centre [x, y, z], or search.require_one_component = false"
-        : commonest.find("magnets") != std::string::npos || seen.magnets > 0
-            ? magnet_room_fix(c, r, core_size, seen.fewest)
-            : "no count of pieces passes: relax search.min_size_across";
+    Remedy remedy;      // what the build may prepare at instead
+    std::string cause;  // for the build's log when it does
+    std::string fix;
+    if (fits > 0) {
+      fix = fmt::format("{} pieces pass: use --pieces {}", fits, fits);
+    } else if (too_small && taller <= 3000) {
+      const bool moved = centre_moved(c);
+      remedy = Remedy{taller, moved, false};
+      cause = fmt::format("the shape is too small for {:g} mm pieces", need);
+      fix = fmt::format(
+          "no count of pieces passes: at {:g} mm tall the shape is too small: at {} pieces the "
+          "widest narrowest piece is {:.0f} mm (need {:g}) and no fewer pass; try {}",
+          height, four->pieces, four->narrowest, need, taller_flag(taller, moved, flags));
+    } else if (seen.locks > 0 && seen.locks >= seen.magnets) {
+      fix = fmt::format(
+          "no count of pieces passes: a piece wraps around part of the core and cannot be "
+          "pulled off it; {}",
+          c.at("core.star_shaped").get<bool>()
+              ? fmt::format("try core.max_slope below {:g} degrees (a smaller core that "
+                            "pieces slide off)",
+                            c.at("core.max_slope").get<double>())
+              : std::string("try core.star_shaped = true (a core cut to what O sees)"));
+    } else if (commonest.find("separate parts") != std::string::npos ||
+               commonest.find("loose chip") != std::string::npos) {
+      fix =
+          "no count of pieces passes: sectors from one centre O cut this shape's limbs into "
+          "separate parts; try another mesh.centre [x, y, z], or search.require_one_component = "
+          "false";
+    } else if (commonest.find("magnets") != std::string::npos || seen.magnets > 0) {
+      fix = magnet_room_fix(c, flags, r, core_size, seen.fewest, &remedy);
+      cause = "the core O sees has no room for magnets";
+    } else {
+      fix = "no count of pieces passes: relax search.min_size_across";
+    }
     const Candidate& best = r.candidates[static_cast<std::size_t>(r.ranking.front())];
     // The cause and the fix first: a long line is cut at its end.
     const std::string none = "no count of pieces passes: ";
     if (fix.rfind(none, 0) == 0)
-      throw ConfigError(fmt::format(
-          "search: {} (none of {} candidates of {} pieces passed; at best the narrowest piece "
-          "is {:.0f} mm across; {})",
-          fix, r.candidates.size(), pieces, best.metrics.min_size_across, why));
+      throw NoCountPasses(
+          fmt::format("search: {} (none of {} candidates of {} pieces passed; at best the "
+                      "narrowest piece is {:.0f} mm across; {})",
+                      fix, r.candidates.size(), pieces, best.metrics.min_size_across, why),
+          remedy, cause);
     throw ConfigError(fmt::format(
         "search: none of {} candidates of {} pieces passed; {} (at best the narrowest piece "
         "is {:.0f} mm across; {})",

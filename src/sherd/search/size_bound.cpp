@@ -14,6 +14,27 @@ double size_rule_that_fits(double widest, double margin) {
   return widest > 0 && margin > 0 ? std::floor(widest / margin) : 0;
 }
 
+double core_width_for_magnets(double diameter, double edge_margin) {
+  return 45 * (diameter + 2 * edge_margin) / (6 + 2 * 4);
+}
+
+double height_for_core(double height, double core_width, double need, double inset) {
+  if (core_width <= 0 || height <= 0) return 0;
+  if (core_width >= need) return height;
+  return 10 * std::ceil(height * (need + 2 * inset) / (core_width + 2 * inset) / 10 - 1e-9);
+}
+
+std::optional<Shape> next_shape(const Shape& now, const Remedy& r, bool height_auto,
+                                double max_height, bool centre_auto) {
+  if (r.interior_here && centre_auto && !now.interior) return Shape{now.height, true};
+  if (!height_auto || r.height <= now.height) return std::nullopt;
+  const double height = r.height <= max_height                   ? r.height
+                        : r.height <= max_height * kHeightMargin ? max_height
+                                                                 : 0;
+  if (height <= now.height) return std::nullopt;
+  return Shape{height, now.interior || (r.interior && centre_auto)};
+}
+
 SizeBound size_bound(const PatternFactory& factory, const TriMesh& shell, const Bvh& bvh,
                      SearchOptions o, int pieces, int sample) {
   o.candidates = sample;

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <optional>
+
 #include "sherd/mesh/mesh.h"
 #include "sherd/mesh/raycast.h"
 #include "sherd/search/search.h"
@@ -38,6 +40,47 @@ double size_rule_that_fits(double widest, double margin);
 //! at 1.3, man, homer thinned to 76 x 44 mm, two statuettes and a rod all pass with 4 to 7
 //! pieces; at 1.2 a statuette fails (only 2 pieces pass) and homer gets 3.
 inline constexpr double kHeightMargin = 1.3;
+
+//! The smallest core width (the least side of its bounding box, mm) on which a pattern of
+//! the fewest pieces found room for magnets of `diameter` with `edge_margin` around them,
+//! measured on slim figures with the defaults (Ø6 mm, 4 mm margin): cores 44 to 50 mm wide
+//! passed, 19 to 34 mm failed (homer thinned to 76 x 44 mm: 34 mm around the box centre, no
+//! room at any count; 45 mm around its interior point, 5 pieces). Scaled with the magnet's
+//! footprint (its diameter and two margins) for other magnets.
+double core_width_for_magnets(double diameter, double edge_margin);
+
+//! A core grown with the height to less than this share of core_width_for_magnets had no
+//! room for magnets in every build measured (34 mm of 45 and less), so the height named for
+//! the size rule grows further for its magnets at once.
+inline constexpr double kCoreTooThin = 0.78;
+
+//! The height (mm, rounded up to 10 mm) at which a core `core_width` wide at `height` would
+//! be `need` wide: the outer surface scales with the height, the shell's thickness and the
+//! clearance (`inset`: the core lies that far inside the outer surface) do not, so the core
+//! grows faster than the height. 0 when the width is not positive.
+double height_for_core(double height, double core_width, double need, double inset);
+
+//! What a verdict that no count of pieces passes says would change it.
+struct Remedy {
+  double height = 0;           //!< the height (mm) at which a count would pass; 0: none known
+  bool interior = false;       //!< with that height, O at the interior point farthest from the
+                               //!< surface (where O was at this height)
+  bool interior_here = false;  //!< O at the interior point would give room at this height
+};
+
+//! The height and centre of one prepare.
+struct Shape {
+  double height = 0;      //!< mm
+  bool interior = false;  //!< O at the interior point farthest from the surface
+};
+
+//! Where `sherd build` prepares next after a verdict with remedy `r` at `now`, or none (the
+//! verdict stands). O moves to the interior point first when that alone would give room and
+//! mesh.centre is "auto" (`centre_auto`); the height grows only when it is "auto"
+//! (`height_auto`), up to `max_height`: a remedy above it is tried at `max_height` when it is
+//! at most kHeightMargin above (the margin is a guess's, the cap may do), else not.
+std::optional<Shape> next_shape(const Shape& now, const Remedy& r, bool height_auto,
+                                double max_height, bool centre_auto);
 
 //! Samples `sample` candidates of `pieces` pieces (factory: a pattern of that many for a
 //! seed) on the shell with the options' gates (estimate only, no exact check).
