@@ -197,15 +197,16 @@ add_test(NAME e2e.thin-core-centre-moves-o
          COMMAND bash ${CLI}/thin_core_centre.sh ${SHERD} ${CMAKE_CURRENT_BINARY_DIR}/thin-core-centre ${PROJECT_SOURCE_DIR})
 set_tests_properties(e2e.thin-core-centre-moves-o PROPERTIES PASS_REGULAR_EXPRESSION "thin-core-centre-ok" TIMEOUT 900 RUN_SERIAL TRUE)
 
-# A rod 50 mm across: too small at 300 mm for pieces 50.8 mm across with magnets; one line says
-# so and names a larger mesh.height, at which the search then finds a pattern.
+# A rod 50 mm across: too small at a fixed 300 mm for pieces 50.8 mm across with magnets; one
+# line says so and names a larger mesh.height, at which the search then finds a pattern.
 add_test(NAME cli.thin-rod-names-a-larger-height
          COMMAND bash ${CLI}/thin_rod.sh ${SHERD} ${CMAKE_CURRENT_BINARY_DIR}/thin-rod ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.thin-rod-names-a-larger-height PROPERTIES PASS_REGULAR_EXPRESSION "thin-rod-ok" TIMEOUT 600)
 
-# Slim figures (statuettes 60 mm across): too small at 300 mm even at 3 pieces; a sample of 3
-# pieces says so in one line at once and names a fix (a mesh.height, and --centre interior when O
-# moved) with which the search finds a pattern.
-add_test(NAME cli.slim-figure-names-a-height-that-works
+# Slim figures (statuettes 60 mm across): too small at 300 mm even at 3 pieces. With the
+# defaults (mesh.height "auto") the build says so, grows the height (keeping O at the interior
+# point when it moved) and gives a puzzle that passes the independent checker; with
+# --height 300 a sample of 3 pieces says so in one line at once and names the same height.
+add_test(NAME cli.slim-figure-grows-to-a-height-that-works
          COMMAND bash ${CLI}/slim_figure.sh ${SHERD} ${CMAKE_CURRENT_BINARY_DIR}/slim-figure ${PROJECT_SOURCE_DIR})
-set_tests_properties(cli.slim-figure-names-a-height-that-works PROPERTIES PASS_REGULAR_EXPRESSION "slim-figure-ok" TIMEOUT 900)
+set_tests_properties(cli.slim-figure-grows-to-a-height-that-works PROPERTIES PASS_REGULAR_EXPRESSION "slim-figure-ok" TIMEOUT 900)

@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # Slim figures 60 mm across and 300 mm tall (statuettes of revolution: a base, legs, a torso, a
 # neck and a head): even at 3 pieces, the fewest the search falls back to, every pattern has a
-# piece narrower than 50.8 mm. `sherd build` with the defaults says so in one line, from a sample
-# of 3 pieces right after the first count fails (no search of the counts between), and names a
-# fix: a larger mesh.height, and --centre interior when O had to leave the box centre (the
-# statuette's lies in its legs). With that fix, word for word, the search finds a pattern that
-# passes its gates.
+# piece narrower than 50.8 mm at 300 mm. With the defaults (mesh.height "auto") `sherd build`
+# says so in one log line, prepares again at the height that works (with O kept at the interior
+# point when it had to leave the box centre: the statuette's lies in its legs) and gives a
+# puzzle whose STLs pass the independent checker; puzzle.json and mesh/report.json record that
+# height. With the height fixed (--height 300) the build fails fast instead, in one line from a
+# sample of 3 pieces (no search of the counts between), naming the same height as the fix.
 #   slim_figure.sh SHERD WORKDIR SHERD_ROOT
 set -euo pipefail
 sherd=$1 work=$2 root=$3
@@ -17,41 +18,62 @@ figure() {
   mkdir -p "$dir"
   python3 "$root/tests/cli/revolved_stl.py" "$dir/figure.stl" "$profile" 150 64
   cat > "$dir/puzzle.json" <<JSON
-{ "name": "$name", "input": "$dir/figure.stl", "output": "$dir/out" }
+{ "name": "$name", "input": "$dir/figure.stl", "output": "$dir/out", "viewer": { "enabled": false } }
 JSON
+  # The defaults: the build grows the height itself.
   local status=0
-  SHERD_ROOT="$root" "$sherd" build "$dir/puzzle.json" > "$dir/build.log" 2> "$dir/stderr.txt" || status=$?
-  cat "$dir/stderr.txt"
-  [ "$status" != 0 ] || { echo "$name: expected a non-zero exit"; exit 1; }
+  SHERD_ROOT="$root" "$sherd" build "$dir/puzzle.json" > "$dir/build.log" 2>&1 || status=$?
+  grep -v '^\[' "$dir/build.log" | grep -E '^prepare: (at|centre)|^search: 3 pieces|verify: PASS|error' | cut -c1-300 || true
+  [ "$status" = 0 ] || { echo "$name: sherd build exited $status"; exit 1; }
+  local re='^prepare: at 300 mm the shape is too small for 50.8 mm pieces; growing to ([0-9]+) mm \(mesh.height "auto", at most 600\)( with O at the interior point farthest from the surface)?$'
+  local grew
+  grew=$(grep -E '^prepare: at [0-9]+ mm ' "$dir/build.log" | head -1)
+  [[ "$grew" =~ $re ]] || { echo "$name: no line says the build grew the height"; exit 1; }
+  local height=${BASH_REMATCH[1]} interior=${BASH_REMATCH[2]}
+  [ "$height" -gt 300 ] && [ "$height" -le 600 ] || { echo "$name: grew to $height mm"; exit 1; }
+  if [ "$moved" = 1 ]; then
+    [ -n "$interior" ] || { echo "$name: O moved at 300 mm, but not at $height mm"; exit 1; }
+  else
+    [ -z "$interior" ] || { echo "$name: O is the box centre, but the growth moves it"; exit 1; }
+  fi
+  grep -q "verify: PASS" "$dir/build.log" || { echo "$name: verify did not pass"; exit 1; }
+  python3 "$root/scripts/scan-corpus/check_stls.py" "$dir/out" --quiet || { echo "$name: the independent checker failed"; exit 1; }
+  python3 - "$dir/out" "$height" <<'PY' || { echo "$name: the height built is not recorded"; exit 1; }
+import json, sys
+out, height = sys.argv[1], float(sys.argv[2])
+config = json.load(open(f"{out}/puzzle.json"))
+report = json.load(open(f"{out}/mesh/report.json"))
+assert config["mesh"]["height"] == height, config["mesh"]["height"]
+assert report["height_mm"] == height, report["height_mm"]
+assert abs(report["size_mm"][2] - height) < 0.5, report["size_mm"]
+assert "growing to" in report["shape_note"], report["shape_note"]
+PY
+  echo "$name: grew to $height mm${interior:+ (O at the interior point)}, verify PASS, checker PASS"
+
+  # A fixed height is kept: one line, right after the sample of 3 pieces, naming the same fix.
+  status=0
+  SHERD_ROOT="$root" "$sherd" build "$dir/puzzle.json" -o "$dir/fixed" --height 300 > "$dir/fixed.log" 2> "$dir/stderr.txt" || status=$?
+  [ "$status" != 0 ] || { echo "$name: --height 300 passed"; exit 1; }
   [ "$(grep -c 'sherd: error:' "$dir/stderr.txt")" = 1 ] || { echo "$name: expected one error line"; exit 1; }
   local line
   line=$(grep 'sherd: error:' "$dir/stderr.txt" | sed 's/ (whole message: [^)]*)$//')
   [ "${#line}" -le 300 ] || { echo "$name: the error line has ${#line} characters, more than 300"; exit 1; }
-  local re='search: no count of pieces passes: at 300 mm tall the shape is too small: even at 3 pieces the widest narrowest piece is ([0-9.]+) mm \(need 50.8\); try (--height ([0-9]+)( --centre interior)?) \('
-  [[ "$line" =~ $re ]] || { echo "$name: the error does not say the figure is too small at 300 mm"; exit 1; }
-  local narrowest=${BASH_REMATCH[1]} fix=${BASH_REMATCH[2]} height=${BASH_REMATCH[3]}
+  re='search: no count of pieces passes: at 300 mm tall the shape is too small: even at 3 pieces the widest narrowest piece is ([0-9.]+) mm \(need 50.8\); try (--height ([0-9]+)( --centre interior)?) \('
+  [[ "$line" =~ $re ]] || { echo "$name: the error does not say the figure is too small at 300 mm: $line"; exit 1; }
+  local narrowest=${BASH_REMATCH[1]} fix=${BASH_REMATCH[2]} named=${BASH_REMATCH[3]}
   python3 -c "import sys; sys.exit(not 0 < $narrowest < 50.8)" || { echo "$name: $narrowest mm is no reason"; exit 1; }
-  [ "$height" -gt 300 ] && [ "$height" -le 3000 ] || { echo "$name: --height $height is no fix"; exit 1; }
+  [ "$named" = "$height" ] || { echo "$name: --height 300 names $named mm, the build grew to $height"; exit 1; }
   if [ "$moved" = 1 ]; then
-    grep -q '^prepare: centre O moved' "$dir/stderr.txt" || { echo "$name: O stayed at the box centre"; exit 1; }
     [[ "$fix" == *"--centre interior" ]] || { echo "$name: O moved, but the fix does not keep it there"; exit 1; }
   else
     [[ "$fix" != *"--centre"* ]] || { echo "$name: O is the box centre, but the fix moves it"; exit 1; }
   fi
-  # The verdict came from the sample of 3 pieces, without a search of the counts between.
   grep -q '^search: 3 pieces: the widest narrowest piece of [0-9]* candidates' "$dir/stderr.txt" ||
     { echo "$name: no sample of 3 pieces in the log"; exit 1; }
   ! grep -qE '^search: [0-9]+ pieces: [0-9]+ of [0-9]+ candidates pass the estimate' "$dir/stderr.txt" ||
     { echo "$name: the counts between were searched before the verdict"; exit 1; }
-  # The fix works: with it the search finds a pattern that passes its gates.
-  # shellcheck disable=SC2086
-  SHERD_ROOT="$root" "$sherd" prepare "$dir/puzzle.json" -o "$dir/fixed" $fix > "$dir/fixed.log" 2>&1 ||
-    { echo "$name: prepare with $fix failed"; tail -3 "$dir/fixed.log"; exit 1; }
-  # shellcheck disable=SC2086
-  SHERD_ROOT="$root" "$sherd" search "$dir/puzzle.json" -o "$dir/fixed" $fix >> "$dir/fixed.log" 2>&1 ||
-    { echo "$name: the search with $fix found nothing"; tail -3 "$dir/fixed.log"; exit 1; }
-  grep -q "search: chosen seed" "$dir/fixed.log" || { echo "$name: no pattern chosen with $fix"; exit 1; }
-  echo "$name: $fix works"
+  ! grep -q '^prepare: at ' "$dir/stderr.txt" || { echo "$name: a fixed height grew"; exit 1; }
+  echo "$name: --height 300 fails in one line naming $fix"
 }
 
 # A torso around the box centre: O stays there.

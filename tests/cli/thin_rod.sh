@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # A rod 50 mm across and 300 mm tall: even at 3 pieces (the fewest the search falls back to)
 # every pattern has a piece narrower than 50.8 mm, which a sample of them says at once.
-# `sherd build` with the defaults fails with one line that names the real cause (too small at
-# this height, not a piece locked onto the core) and a larger mesh.height; at that height the
-# search finds a pattern that passes its gates (the fix works).
+# `sherd build` with the height fixed at 300 mm (mesh.height "auto" would grow it: see
+# slim_figure.sh) fails with one line that names the real cause (too small at this height, not
+# a piece locked onto the core) and a larger mesh.height; at that height the search finds a
+# pattern that passes its gates (the fix works).
 #   thin_rod.sh SHERD WORKDIR SHERD_ROOT
 set -euo pipefail
 sherd=$1 work=$2 root=$3
@@ -12,7 +13,7 @@ rm -rf "$work"; mkdir -p "$work"
 python3 "$root/tests/cli/revolved_stl.py" "$work/rod.stl" \
   "sqrt(max(0, 25 ** 2 - (25 - min(z, 300 - z)) ** 2)) if min(z, 300 - z) < 25 else 25" 120 48
 cat > "$work/puzzle.json" <<JSON
-{ "name": "rod", "input": "$work/rod.stl", "output": "$work/out" }
+{ "name": "rod", "input": "$work/rod.stl", "output": "$work/out", "mesh": { "height": 300 } }
 JSON
 status=0
 SHERD_ROOT="$root" "$sherd" build "$work/puzzle.json" > "$work/build.log" 2> "$work/stderr.txt" || status=$?

@@ -58,9 +58,11 @@ std::vector<ConfigKey> make_keys() {
        "grown (up to mesh.max_height) when at 300 mm no count of pieces can be 50.8 mm across "
        "(search.min_size_across) or find magnet room on the core; a number is kept as given.",
        number(0, 3000, true, " mm", {"auto"})},
-      // 600 mm: a slim figure at twice the paper's height still prints its pieces and core
-      // sections on the default 250 x 210 x 210 mm bed (man at 460 mm: 5 pieces); taller,
-      // a piece of 3 to 5 of a figure's limbs outgrows the bed, and the puzzle a table.
+      // 600 mm, twice the paper's height: the slim figures measured got a puzzle at 400 to
+      // 510 mm (statuettes 400 and 430, man 460, homer thinned to 44 mm 510); taller, a
+      // figure is no longer a table-top puzzle. The cap does not keep pieces on a print bed:
+      // a slim figure's 4 or 5 pieces outgrow the default 250 x 210 x 210 mm bed already at
+      // 400 mm (a 276 mm piece; man at 460: 400 mm), which `sherd print` names.
       {"mesh.max_height", 600.0,
        "With mesh.height \"auto\": the tallest height in mm the build grows a slim figure to.",
        number(0, 3000, true, " mm")},
