@@ -75,6 +75,14 @@ TEST(Config, OutOfRangeValuesNameTheFieldAndTheFix) {
             std::string::npos);
   EXPECT_NE(error_of(json{{"input", "a.stl"}, {"mesh", {{"height", -5}}}}).find("mesh.height"),
             std::string::npos);
+  // "auto" or a number: a fixed height stays binding, any other word is refused by name.
+  EXPECT_EQ(error_of(json{{"input", "a.stl"}, {"mesh", {{"height", "auto"}}}}), "");
+  EXPECT_EQ(error_of(json{{"input", "a.stl"}, {"mesh", {{"height", 420}}}}), "");
+  EXPECT_NE(error_of(json{{"input", "a.stl"}, {"mesh", {{"height", "tall"}}}}).find("mesh.height"),
+            std::string::npos);
+  EXPECT_NE(
+      error_of(json{{"input", "a.stl"}, {"mesh", {{"max_height", 0}}}}).find("mesh.max_height"),
+      std::string::npos);
   EXPECT_NE(error_of(json{{"input", "a.stl"}, {"mesh", {{"up", "w"}}}}).find("mesh.up"),
             std::string::npos);
   EXPECT_NE(

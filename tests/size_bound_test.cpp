@@ -145,10 +145,10 @@ TEST(SizeBound, TheNextShapeGrowsOnlyWhatTheConfigLeavesToTheBuild) {
   ASSERT_TRUE(kept);
   EXPECT_FALSE(kept->interior);
   // Above the cap: the cap when within the margin, else the verdict stands.
-  const auto capped = next_shape(at300, Remedy{700, false, false}, true, 600, true);
+  const auto capped = next_shape(at300, Remedy{650, false, false}, true, 600, true);
   ASSERT_TRUE(capped);
   EXPECT_EQ(capped->height, 600);
-  EXPECT_FALSE(next_shape(at300, Remedy{800, false, false}, true, 600, true));
+  EXPECT_FALSE(next_shape(at300, Remedy{700, false, false}, true, 600, true));
   EXPECT_FALSE(next_shape(Shape{600, false}, Remedy{700, false, false}, true, 600, true));
   EXPECT_FALSE(next_shape(Shape{460, true}, Remedy{460, true, false}, true, 600, true));
   EXPECT_FALSE(next_shape(at300, Remedy{}, true, 600, true));  // no remedy

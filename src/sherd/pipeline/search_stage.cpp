@@ -241,11 +241,10 @@ double height_for_magnets(const Config& c, double height, const Vec3& core_size)
 // "--height N", and, when mesh.height "auto" let the build try heights up to a cap below N,
 // why it did not: its cap.
 std::string taller_flag(double taller, bool interior, const RunFlags& flags) {
-  return fmt::format(
-      "--height {:g}{}{}", taller, interior ? " --centre interior" : "",
-      flags.max_height > 0 && taller > flags.max_height
-          ? fmt::format(" (mesh.height \"auto\" stops at mesh.max_height {:g})", flags.max_height)
-          : "");
+  return fmt::format("--height {:g}{}{}", taller, interior ? " --centre interior" : "",
+                     flags.max_height > 0 && taller > flags.max_height
+                         ? fmt::format(" (over mesh.max_height {:g})", flags.max_height)
+                         : "");
 }
 
 // Why no count of pieces has room for magnets, and what would: the core O sees is

@@ -28,9 +28,9 @@ std::optional<Shape> next_shape(const Shape& now, const Remedy& r, bool height_a
                                 double max_height, bool centre_auto) {
   if (r.interior_here && centre_auto && !now.interior) return Shape{now.height, true};
   if (!height_auto || r.height <= now.height) return std::nullopt;
-  const double height = r.height <= max_height                   ? r.height
-                        : r.height <= max_height * kHeightMargin ? max_height
-                                                                 : 0;
+  const double height = r.height <= max_height               ? r.height
+                        : r.height <= max_height * kCapSlack ? max_height
+                                                             : 0;
   if (height <= now.height) return std::nullopt;
   return Shape{height, now.interior || (r.interior && centre_auto)};
 }

@@ -60,6 +60,11 @@ inline constexpr double kCoreTooThin = 0.78;
 //! grows faster than the height. 0 when the width is not positive.
 double height_for_core(double height, double core_width, double need, double inset);
 
+//! How far above mesh.max_height a remedy may lie and still be tried at the cap: a statuette
+//! 31 mm across named 760 mm (the rule's margin 1.3) and at 600 mm (1.03) failed after 116 s,
+//! where at 300 mm the verdict takes 15 s; at 1.2 a statuette got only 2 pieces.
+inline constexpr double kCapSlack = 1.1;
+
 //! What a verdict that no count of pieces passes says would change it.
 struct Remedy {
   double height = 0;           //!< the height (mm) at which a count would pass; 0: none known
@@ -78,7 +83,7 @@ struct Shape {
 //! verdict stands). O moves to the interior point first when that alone would give room and
 //! mesh.centre is "auto" (`centre_auto`); the height grows only when it is "auto"
 //! (`height_auto`), up to `max_height`: a remedy above it is tried at `max_height` when it is
-//! at most kHeightMargin above (the margin is a guess's, the cap may do), else not.
+//! at most kCapSlack above (its margin over the rule is then still 1.3 / 1.1), else not.
 std::optional<Shape> next_shape(const Shape& now, const Remedy& r, bool height_auto,
                                 double max_height, bool centre_auto);
 
