@@ -983,9 +983,11 @@ bool build_stages(const Config& config, RunFlags& flags, WorkerPool& workers,
                            ? "with O at the interior point farthest from the surface"
                            : "moving O to the interior point farthest from the surface, where "
                              "the core is thicker (mesh.centre \"auto\")");
-      flags.shape_note =
+      const std::string note =
           fmt::format("at {:g} mm {}; {}", now.height, e.cause(), fmt::join(what, " "));
-      say(flags, "prepare: " + flags.shape_note);
+      say(flags, "prepare: " + note);
+      flags.shape_note =
+          flags.shape_note.empty() ? note : fmt::format("{}; then {}", flags.shape_note, note);
       now = *next;
       c.values["mesh"]["height"] = now.height;
       if (now.interior) c.values["mesh"]["centre"] = "interior";
