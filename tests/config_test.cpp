@@ -29,7 +29,8 @@ std::string error_of(const json& user,
 TEST(Config, DefaultsFillEveryKey) {
   Config c = resolve_config(json{{"input", "urn.stl"}}, "/data", "puzzle.json");
   EXPECT_EQ(c.at("pattern.pieces"), 16);
-  EXPECT_EQ(c.at("mesh.height"), 300.0);
+  EXPECT_EQ(c.at("mesh.height"), "auto");
+  EXPECT_EQ(c.at("mesh.max_height"), 600.0);
   EXPECT_EQ(c.name(), "urn");
   EXPECT_EQ(c.input(), std::filesystem::path("/data/urn.stl"));
   EXPECT_EQ(c.at("output"), "out/urn");
@@ -74,6 +75,14 @@ TEST(Config, OutOfRangeValuesNameTheFieldAndTheFix) {
             std::string::npos);
   EXPECT_NE(error_of(json{{"input", "a.stl"}, {"mesh", {{"height", -5}}}}).find("mesh.height"),
             std::string::npos);
+  // "auto" or a number: a fixed height stays binding, any other word is refused by name.
+  EXPECT_EQ(error_of(json{{"input", "a.stl"}, {"mesh", {{"height", "auto"}}}}), "");
+  EXPECT_EQ(error_of(json{{"input", "a.stl"}, {"mesh", {{"height", 420}}}}), "");
+  EXPECT_NE(error_of(json{{"input", "a.stl"}, {"mesh", {{"height", "tall"}}}}).find("mesh.height"),
+            std::string::npos);
+  EXPECT_NE(
+      error_of(json{{"input", "a.stl"}, {"mesh", {{"max_height", 0}}}}).find("mesh.max_height"),
+      std::string::npos);
   EXPECT_NE(error_of(json{{"input", "a.stl"}, {"mesh", {{"up", "w"}}}}).find("mesh.up"),
             std::string::npos);
   EXPECT_NE(
