@@ -3,12 +3,16 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 #include <numbers>
+#include <optional>
 
 #include "sherd/fracture/sphere.h"
 #include "sherd/fracture/spherical_polygon.h"
 #include "sherd/fracture/voronoi.h"
 #include "sherd/mesh/measure.h"
+#include "sherd/mesh/topology.h"
+#include "sherd/mesh/weld.h"
 
 namespace sherd {
 namespace {
@@ -220,6 +224,78 @@ TEST(Metrics, NotchedFragmentCutsARingInTwo) {
   EXPECT_EQ(std::count_if(adopted.reasons.begin(), adopted.reasons.end(),
                           [](const std::string& r) { return r.find("part") != std::string::npos; }),
             0);
+}
+
+// A prism: convex quads in the (x, z) plane that share whole edges, extruded from
+// y = -h to y = h into one closed solid, faces outward.
+TriMesh extruded_quads(const std::vector<std::array<std::pair<double, double>, 4>>& quads,
+                       double h) {
+  TriMesh m;
+  auto add = [&](Vec3 a, Vec3 b, Vec3 c, const Vec3& out) {
+    if (dot(cross(b - a, c - a), out) < 0) std::swap(b, c);
+    const auto i = static_cast<std::uint32_t>(m.vertices.size());
+    m.vertices.insert(m.vertices.end(), {a, b, c});
+    m.triangles.push_back({i, i + 1, i + 2});
+  };
+  std::map<std::pair<std::pair<double, double>, std::pair<double, double>>, int> uses;
+  for (const auto& q : quads)
+    for (int k = 0; k < 4; ++k) ++uses[std::minmax(q[k], q[(k + 1) % 4])];
+  for (const auto& q : quads) {
+    auto at = [&](int k, double y) { return Vec3{q[k].first, y, q[k].second}; };
+    for (double y : {-h, h}) {
+      add(at(0, y), at(1, y), at(2, y), {0, y, 0});
+      add(at(0, y), at(2, y), at(3, y), {0, y, 0});
+    }
+    const double cx = (q[0].first + q[2].first) / 2, cz = (q[0].second + q[2].second) / 2;
+    for (int k = 0; k < 4; ++k) {
+      const int l = (k + 1) % 4;
+      if (uses[std::minmax(q[k], q[l])] > 1) continue;  // inside the profile
+      const Vec3 out{(q[k].first + q[l].first) / 2 - cx, 0, (q[k].second + q[l].second) / 2 - cz};
+      add(at(k, -h), at(l, -h), at(l, h), out);
+      add(at(k, -h), at(l, h), at(k, h), out);
+    }
+  }
+  return weld(m);
+}
+
+// The cow's tail: a slab (x 80 to 90) and, 3 mm behind it, a tail (x 93 to 100) joined to
+// it by a bridge above the equator only. The southern piece holds the slab's lower half and
+// the tail's, apart: two parts, though on a grid coarser than the gap their rays' intervals
+// lie within a cell of each other. The exact measure must say so, as the rendered STL does.
+TEST(Metrics, ExactCheckSeesATailApartFromItsBody) {
+  using Q = std::array<std::pair<double, double>, 4>;
+  const std::vector<Q> profile = {
+      Q{{{80, -60}, {90, -60}, {90, 30}, {80, 30}}},    // slab, below the bridge
+      Q{{{80, 30}, {90, 30}, {90, 40}, {80, 40}}},      // slab, beside the bridge
+      Q{{{80, 40}, {90, 40}, {90, 60}, {80, 60}}},      // slab, above it
+      Q{{{90, 30}, {93, 30}, {93, 40}, {90, 40}}},      // the bridge
+      Q{{{93, -50}, {100, -50}, {100, 30}, {93, 30}}},  // the tail
+      Q{{{93, 30}, {100, 30}, {100, 40}, {93, 40}}}};   // the tail's root
+  TriMesh solid = extruded_quads(profile, 10);
+  ASSERT_EQ(split_components(solid).size(), 1u);
+  ASSERT_GT(signed_volume(solid), 0);
+  Bvh bvh = build_bvh(solid);
+  ShellGrid grid = make_shell_grid(solid, bvh, 24);  // cells of about 6 mm at 95 mm
+  MetricOptions opt;
+  opt.require_magnets = false;
+  opt.min_size_across = 1;
+  PuzzleMetrics m = measure_metrics(hemispheres(), solid, bvh, grid, opt);
+  ASSERT_EQ(m.pieces.size(), 2u);
+  EXPECT_EQ(m.pieces[0].components, 1);  // north: slab, bridge and the tail's root
+  EXPECT_EQ(m.pieces[1].components, 2);  // south: slab and tail, 3 mm apart
+  EXPECT_FALSE(m.pass);
+  EXPECT_NE(std::find(m.reasons.begin(), m.reasons.end(), "piece_02: 2 separate parts"),
+            m.reasons.end());
+  // The same count straight from the cut; with pattern.adopt the tail is no rejection.
+  const Pattern halves = hemispheres();
+  const std::vector<Vec3>& south = halves.fragments[1].outline;
+  EXPECT_EQ(exact_parts(solid, south, opt), std::optional(std::pair{2, 0}));
+  opt.adopt_loose = true;
+  EXPECT_EQ(exact_parts(solid, south, opt), std::optional(std::pair{1, 0}));
+  // A ragged (non-convex) outline has no cut of its own: the grid's count stands.
+  const std::vector<Vec3> notched{
+      {1, 0, 0}, {0, 1, 0}, {-1, 0, 0}, {0, -1, 0}, normalized(Vec3{0.5, -0.5, 0.5})};
+  EXPECT_EQ(exact_parts(solid, notched, opt), std::nullopt);
 }
 
 // `n` pieces that pass every gate: 80 mm across, one part, one magnet.

@@ -67,9 +67,11 @@ std::string commonest_reason(const SearchResult& r) {
 
 // Where a search's time went (for the log: a user sees progress, a developer the budget).
 std::string cost(const SearchResult& r) {
-  return fmt::format("{} estimated in {:.1f} s, {} checked exactly in {:.1f} s, grid {:.1f} s",
-                     r.candidates.size(), r.evaluate_seconds, r.checked, r.verify_seconds,
-                     r.grid_seconds);
+  return fmt::format(
+      "{} estimated in {:.1f} s, {} checked exactly{} in {:.1f} s, grid {:.1f} s",
+      r.candidates.size(), r.evaluate_seconds, r.checked,
+      r.in_parts > 0 ? fmt::format(" ({} of them a piece in parts as cut)", r.in_parts) : "",
+      r.verify_seconds, r.grid_seconds);
 }
 
 // What the search for fewer pieces saw: the counts it tried, best first by count.

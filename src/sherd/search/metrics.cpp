@@ -7,13 +7,16 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <thread>
 
 #include "sherd/base/errors.h"
 #include "sherd/fracture/sphere.h"
 #include "sherd/fracture/spherical_polygon.h"
+#include "sherd/mesh/measure.h"
 #include "sherd/mesh/topology.h"
 #include "sherd/puzzle/cap_triangulation.h"
+#include "sherd/puzzle/chunks.h"
 #include "sherd/puzzle/magnets.h"
 
 namespace sherd {
@@ -387,6 +390,42 @@ double pull_off_share(const std::vector<Vec3>& points, const Bvh& core, double m
   return least;
 }
 
+std::optional<std::pair<int, int>> exact_parts(const TriMesh& shell,
+                                               const std::vector<Vec3>& outline,
+                                               const MetricOptions& opt) {
+  if (outline.size() < 3 || !is_convex_outline(outline)) return std::nullopt;
+  // A convex outline's cone is the intersection of the half-spaces of its walls.
+  std::vector<HalfSpace> walls;
+  for (std::size_t k = 0; k < outline.size(); ++k) {
+    const Vec3 n = cross(outline[k], outline[(k + 1) % outline.size()]);
+    if (norm(n) <= 0) return std::nullopt;
+    // Corners on one great circle (a hemisphere's) share a wall: cut it once.
+    if (walls.empty() || dot(walls.back().normal, normalized(n)) < 1 - 1e-12)
+      walls.push_back({normalized(n), 0});
+  }
+  TriMesh solid;
+  try {
+    solid = cut_chunk(shell, walls);
+  } catch (const GeometryError&) {
+    return std::nullopt;  // an open shell: the grid's count stands
+  }
+  std::vector<double> volumes;
+  double total = 0;
+  for (const TriMesh& part : split_components(solid))
+    if (const double v = signed_volume(part); v > 0) volumes.push_back(v), total += v;
+  // A surface with negative volume is a cavity's, inside one of the parts.
+  std::sort(volumes.begin(), volumes.end(), std::greater<>());
+  if (volumes.empty()) return std::pair{0, 0};
+  if (opt.adopt_loose) return std::pair{1, 0};  // render hands the rest to the neighbours
+  int components = 0, crumbs = 0;
+  for (double v : volumes)
+    if (v >= opt.min_component_share * total)
+      ++components;
+    else if (v >= opt.min_chip_volume)
+      ++crumbs;
+  return std::pair{components, crumbs};
+}
+
 PuzzleMetrics measure_metrics(const Pattern& pattern, const TriMesh& shell, const Bvh& bvh,
                               const ShellGrid& grid, const MetricOptions& opt, const Bvh* core,
                               int threads) {
@@ -435,6 +474,29 @@ PuzzleMetrics measure_metrics(const Pattern& pattern, const TriMesh& shell, cons
     p.size_across = e.width;
     p.length = e.length;
     p.empty = pts[f].empty();
+  }
+  if (opt.require_one_component) {
+    // The grid joins parts whose rays' intervals lie within a cell of each other (a tail
+    // hanging 3 mm behind the rump); the piece's solid, cut from the shell by its walls,
+    // says how many parts render makes.
+    std::atomic<std::size_t> next{0};
+    auto count = [&] {
+      for (std::size_t f = next++; f < nf; f = next++)
+        if (!out.pieces[f].empty)
+          if (const auto parts = exact_parts(shell, pattern.fragments[f].outline, opt))
+            out.pieces[f].components = parts->first, out.pieces[f].crumbs = parts->second;
+    };
+    std::vector<std::thread> pool;
+    for (int t = 1; t < std::max(1, threads); ++t) pool.emplace_back(count);
+    count();
+    for (auto& th : pool) th.join();
+    // A piece in parts rejects the pattern: the costly figures would change nothing.
+    for (const auto& p : out.pieces)
+      out.parts_only = out.parts_only || p.components > 1 || p.crumbs > 0;
+    if (out.parts_only) {
+      judge(out, opt);
+      return out;
+    }
   }
   if (opt.require_pull_off && core) {
     std::atomic<std::size_t> next{0};

@@ -3,6 +3,7 @@
 #include <array>
 #include <cstdint>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -47,8 +48,9 @@ namespace sherd {
 //   spike_width / 2 from every disc of diameter spike_width that fits in the
 //   fragment (a morphological opening on the search grid): the area in parts
 //   narrower than spike_width, i.e. spikes, necks and slivers.
-// - *Components*: parts of the piece connected through material, on the
-//   search grid (radial intervals of neighbouring grid rays that overlap);
+// - *Components*: parts of the piece connected through material: in the
+//   estimate on the search grid (radial intervals of neighbouring grid rays that
+//   overlap), in the exact measure those of the shell cut by the piece's walls;
 //   parts with less than min_component_share of the piece's volume are crumbs,
 //   counted separately. With adopt_loose only the largest part counts: the
 //   shell is one solid, so every other part touches a neighbouring piece across
@@ -109,6 +111,8 @@ struct PuzzleMetrics {
   double min_width = 0, max_elongation = 0;  //!< the slivers' gates: narrowest width, longest
   double outer_area = 0;                     //!< sum over pieces, mm²
   bool pass = false;
+  //! The exact check stopped at a piece in parts (exact_parts): pull-off and magnets not measured.
+  bool parts_only = false;
   std::vector<std::string>
       reasons;  //!< why rejected, one line each ("piece_03: 41.2 mm across, need 50.8")
   double score = 0;
@@ -201,11 +205,19 @@ PuzzleMetrics grid_metrics(const Pattern& base, const std::vector<int>& labels,
                            const Mat3& rotation, const ShellGrid& grid, const MetricOptions& opt);
 
 //! Exact figures for one pattern: areas, centres and size across from the
-//! shell's triangles clipped to every fragment's cone; components, roundness
+//! shell's triangles clipped to every fragment's cone; components from the shell cut
+//! by each convex fragment's walls (exact_parts), else from the grid; roundness
 //! and spikes from the grid; magnets by place_magnets (core may be null) on `threads` threads.
 PuzzleMetrics measure_metrics(const Pattern& pattern, const TriMesh& shell, const Bvh& bvh,
                               const ShellGrid& grid, const MetricOptions& opt,
                               const Bvh* core = nullptr, int threads = 1);
+
+//! The parts of the shell inside a convex outline's cone (the piece as render cuts it, kerf
+//! 0), as (components, crumbs) by the definitions above (with adopt_loose: 1 and 0 for any
+//! material); nothing for a non-convex outline or a shell the walls cannot cut (not closed).
+std::optional<std::pair<int, int>> exact_parts(const TriMesh& shell,
+                                               const std::vector<Vec3>& outline,
+                                               const MetricOptions& opt);
 
 //! Area, centre, size across, length, width, elongation and components
 //! (split_components) of a rendered piece (kerf 0), by the definitions above,

@@ -327,6 +327,7 @@ SearchResult search_patterns(const PatternFactory& factory, const TriMesh& shell
   // rotation order) and measures the best exactly, up to `limit` not checked before, until
   // one passes.
   std::vector<char> checked(static_cast<std::size_t>(o.candidates), 0);
+  int parts_checks_used = 0;  // over both rounds of a grown search
   auto rank_and_check = [&](int limit) {
     auto t = std::chrono::steady_clock::now();
     res.ranking.resize(res.candidates.size());
@@ -345,16 +346,24 @@ SearchResult search_patterns(const PatternFactory& factory, const TriMesh& shell
       if (checked[idx] || std::find(o.rejected.begin(), o.rejected.end(),
                                     std::make_pair(c.seed, c.rotation_index)) != o.rejected.end())
         continue;
-      if (tried++ >= limit) break;
+      if (tried >= limit) break;
       checked[idx] = 1;
       Pattern p = rotated(factory(c.seed), c.rotation);
       ++res.checked;
       PuzzleMetrics exact = measure_metrics(p, shell, bvh, grid, o.metrics, o.core, o.threads);
+      if (exact.parts_only && parts_checks_used < o.part_checks)
+        ++parts_checks_used;
+      else
+        ++tried;
       if (exact.pass) {
         res.chosen = idx;
         res.chosen_exact = std::move(exact);
         res.chosen_pattern = std::move(p);
         break;
+      }
+      if (exact.parts_only) {
+        ++res.in_parts;  // summed, not a note each: there can be dozens
+        continue;
       }
       res.verify_notes.push_back(
           fmt::format("seed {} rotation {}: passed the estimate, not the exact check: {}", c.seed,

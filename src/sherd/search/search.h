@@ -26,6 +26,11 @@ struct SearchOptions {
   int rotations_per_seed = 10;   //!< with rotate: candidates per seed (rotation 0 included)
   int threads = 2;               //!< worker threads; the result does not depend on it
   int verify = 5;                //!< best candidates re-measured exactly before one is chosen
+  //! Beyond `verify` (and grow_verify), candidates whose exact check found a piece in parts
+  //! (PuzzleMetrics::parts_only: a cut of the shell, no magnets or pull-off measured): the
+  //! grid joins parts less than a cell apart, so on a shape with limbs most of the estimate's
+  //! passers can fall in parts, and checking a few would say nothing of the rest.
+  int part_checks = 40;
   MetricOptions metrics;
   const Bvh* core = nullptr;  //!< core mesh for the exact magnet check; null: clearance rule
   //! Candidates (seed, rotation index) not to choose: their rendered pieces failed verify.
@@ -73,6 +78,7 @@ struct SearchResult {
   int sample_passed =
       0;  //!< with a sample (grow or give_up_below): its candidates that passed the estimate
   int checked = 0;     //!< candidates measured exactly (measure_metrics)
+  int in_parts = 0;    //!< of those, rejected for a piece in parts (not in verify_notes)
   double seconds = 0;  //!< wall time of the whole search
   double grid_seconds = 0, evaluate_seconds = 0, verify_seconds = 0;  //!< its parts
 };
