@@ -17,6 +17,7 @@
 #include "sherd/mesh/topology.h"
 #include "sherd/puzzle/cap_triangulation.h"
 #include "sherd/puzzle/chunks.h"
+#include "sherd/puzzle/handover.h"
 #include "sherd/puzzle/magnets.h"
 
 namespace sherd {
@@ -390,9 +391,7 @@ double pull_off_share(const std::vector<Vec3>& points, const Bvh& core, double m
   return least;
 }
 
-std::optional<std::pair<int, int>> exact_parts(const TriMesh& shell,
-                                               const std::vector<Vec3>& outline,
-                                               const MetricOptions& opt) {
+std::optional<TriMesh> exact_cut(const TriMesh& shell, const std::vector<Vec3>& outline) {
   if (outline.size() < 3 || !is_convex_outline(outline)) return std::nullopt;
   // A convex outline's cone is the intersection of the half-spaces of its walls.
   std::vector<HalfSpace> walls;
@@ -403,28 +402,83 @@ std::optional<std::pair<int, int>> exact_parts(const TriMesh& shell,
     if (walls.empty() || dot(walls.back().normal, normalized(n)) < 1 - 1e-12)
       walls.push_back({normalized(n), 0});
   }
-  TriMesh solid;
   try {
-    solid = cut_chunk(shell, walls);
+    return cut_chunk(shell, walls);
   } catch (const GeometryError&) {
     return std::nullopt;  // an open shell: the grid's count stands
   }
+}
+
+namespace {
+
+// The volumes of a cut's solid parts, largest first (a surface of negative volume is a
+// cavity's, inside one of them).
+std::vector<double> part_volumes(const TriMesh& cut) {
   std::vector<double> volumes;
-  double total = 0;
-  for (const TriMesh& part : split_components(solid))
-    if (const double v = signed_volume(part); v > 0) volumes.push_back(v), total += v;
-  // A surface with negative volume is a cavity's, inside one of the parts.
+  for (const TriMesh& part : split_components(cut))
+    if (const double v = signed_volume(part); v > 0) volumes.push_back(v);
   std::sort(volumes.begin(), volumes.end(), std::greater<>());
-  if (volumes.empty()) return std::pair{0, 0};
-  if (opt.adopt_loose) return std::pair{1, 0};  // render hands the rest to the neighbours
+  return volumes;
+}
+
+// (components, crumbs) of parts of these volumes, by the definitions in metrics.h.
+std::pair<int, int> count_parts(const std::vector<double>& volumes, const MetricOptions& opt) {
+  double total = 0;
+  for (double v : volumes) total += v;
   int components = 0, crumbs = 0;
   for (double v : volumes)
     if (v >= opt.min_component_share * total)
       ++components;
     else if (v >= opt.min_chip_volume)
       ++crumbs;
-  return std::pair{components, crumbs};
+  return {components, crumbs};
 }
+
+}  // namespace
+
+std::optional<std::pair<int, int>> exact_parts(const TriMesh& shell,
+                                               const std::vector<Vec3>& outline,
+                                               const MetricOptions& opt) {
+  const std::optional<TriMesh> cut = exact_cut(shell, outline);
+  if (!cut) return std::nullopt;
+  const std::vector<double> volumes = part_volumes(*cut);
+  if (volumes.empty()) return std::pair{0, 0};
+  if (opt.adopt_loose) return std::pair{1, 0};  // render hands the rest to the neighbours
+  return count_parts(volumes, opt);
+}
+
+namespace {
+
+// With adopt_loose: a loose part counts (as one more component) when render would not hand it
+// to a neighbour (find_handovers on the cut pieces: it touches no neighbour's main body, or no
+// box or grown region cuts it from the rest of its piece). Needs every piece's cut.
+void adopted_parts(const Pattern& pattern, const std::vector<std::optional<TriMesh>>& cuts,
+                   const std::vector<std::vector<double>>& volumes, const MetricOptions& opt,
+                   PuzzleMetrics& out) {
+  const std::size_t nf = pattern.fragments.size();
+  std::vector<int> loose(nf, 0);
+  bool any = false;
+  for (std::size_t f = 0; f < nf; ++f) {
+    if (out.pieces[f].empty) continue;
+    if (!cuts[f]) return;  // a ragged fragment: no neighbours to judge by
+    for (std::size_t k = 1; k < volumes[f].size(); ++k)
+      loose[f] += volumes[f][k] >= opt.min_chip_volume;
+    any = any || loose[f] > 0;
+  }
+  if (!any) return;
+  std::vector<std::vector<Vec3>> outlines;
+  std::vector<TriMesh> pieces;
+  for (std::size_t f = 0; f < nf; ++f) {
+    outlines.push_back(pattern.fragments[f].outline);
+    pieces.push_back(cuts[f] ? *cuts[f] : TriMesh{});
+  }
+  for (const Handover& h : find_handovers(outlines, pieces, opt.min_chip_volume))
+    --loose[static_cast<std::size_t>(h.from)];
+  for (std::size_t f = 0; f < nf; ++f)
+    if (!out.pieces[f].empty && loose[f] > 0) out.pieces[f].components = 1 + loose[f];
+}
+
+}  // namespace
 
 PuzzleMetrics measure_metrics(const Pattern& pattern, const TriMesh& shell, const Bvh& bvh,
                               const ShellGrid& grid, const MetricOptions& opt, const Bvh* core,
@@ -479,17 +533,24 @@ PuzzleMetrics measure_metrics(const Pattern& pattern, const TriMesh& shell, cons
     // The grid joins parts whose rays' intervals lie within a cell of each other (a tail
     // hanging 3 mm behind the rump); the piece's solid, cut from the shell by its walls,
     // says how many parts render makes.
+    std::vector<std::optional<TriMesh>> cuts(nf);
+    std::vector<std::vector<double>> volumes(nf);
     std::atomic<std::size_t> next{0};
     auto count = [&] {
-      for (std::size_t f = next++; f < nf; f = next++)
-        if (!out.pieces[f].empty)
-          if (const auto parts = exact_parts(shell, pattern.fragments[f].outline, opt))
-            out.pieces[f].components = parts->first, out.pieces[f].crumbs = parts->second;
+      for (std::size_t f = next++; f < nf; f = next++) {
+        if (out.pieces[f].empty) continue;
+        cuts[f] = exact_cut(shell, pattern.fragments[f].outline);
+        if (!cuts[f]) continue;
+        volumes[f] = part_volumes(*cuts[f]);
+        if (!opt.adopt_loose)
+          std::tie(out.pieces[f].components, out.pieces[f].crumbs) = count_parts(volumes[f], opt);
+      }
     };
     std::vector<std::thread> pool;
     for (int t = 1; t < std::max(1, threads); ++t) pool.emplace_back(count);
     count();
     for (auto& th : pool) th.join();
+    if (opt.adopt_loose) adopted_parts(pattern, cuts, volumes, opt, out);
     // A piece in parts rejects the pattern: the costly figures would change nothing.
     for (const auto& p : out.pieces)
       out.parts_only = out.parts_only || p.components > 1 || p.crumbs > 0;

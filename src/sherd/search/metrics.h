@@ -212,6 +212,11 @@ PuzzleMetrics measure_metrics(const Pattern& pattern, const TriMesh& shell, cons
                               const ShellGrid& grid, const MetricOptions& opt,
                               const Bvh* core = nullptr, int threads = 1);
 
+//! The shell inside a convex outline's cone (cut by the planes of its walls): the piece as
+//! render cuts it (kerf 0, no magnet holes); nothing for a non-convex outline or a shell the
+//! walls cannot cut (not closed).
+std::optional<TriMesh> exact_cut(const TriMesh& shell, const std::vector<Vec3>& outline);
+
 //! The parts of the shell inside a convex outline's cone (the piece as render cuts it, kerf
 //! 0), as (components, crumbs) by the definitions above (with adopt_loose: 1 and 0 for any
 //! material); nothing for a non-convex outline or a shell the walls cannot cut (not closed).
