@@ -939,24 +939,24 @@ namespace {
 bool build_stages(const Config& config, RunFlags& flags, WorkerPool& workers,
                   LastGoodOutput& last_good) {
   run_prepare(config, flags);
-  // A searched pattern is measured on a grid; the rendered pieces are the
-  // truth. When they fail verify (a chip the grid could not see), the next
-  // candidate is tried, twice at most; when all three handed loose parts to
-  // neighbours (pattern.adopt), two more whose pieces are one part as cut.
+  // A searched pattern is measured on the shell (its pieces cut by their walls); the
+  // rendered pieces are the truth. When they fail verify, the next candidate is tried, twice
+  // at most. A pattern whose loose parts went to neighbours (pattern.adopt) and still failed
+  // says that handing parts over does not work on this shape (the cow's tail, legs pressed
+  // together): the next two tries are patterns whose pieces are each one part as cut, which
+  // the search checks exactly.
   Config c = config;
   const bool searched = c.at("pattern.seed") == "auto";
   int last_attempt = 2;
+  bool adopting = c.at("pattern.adopt").get<bool>();
   for (int attempt = 0;; ++attempt) {
     run_pattern(c, flags);
     run_plan(c, flags);
     run_scad(c, flags);
     bool rendered = run_render(c, flags);
-    // After the third, a pattern whose loose parts went to neighbours gets two more tries
-    // without adoption.
-    const bool unadopt = searched && rendered && attempt == 2 && last_attempt == 2 &&
-                         c.at("pattern.adopt").get<bool>() &&
-                         !read_plan(Layout(c.output())).handovers.empty();
-    if (unadopt) last_attempt = 4;
+    const bool unadopt =
+        searched && rendered && adopting && !read_plan(Layout(c.output())).handovers.empty();
+    if (unadopt) last_attempt = attempt + 2, adopting = false;
     const bool last = !searched || !rendered || attempt == last_attempt;
     if (last) workers.stop();             // their memory, before verify
     cancel::throw_if_cancelled("build");  // no verify after a stop
@@ -981,7 +981,7 @@ bool build_stages(const Config& config, RunFlags& flags, WorkerPool& workers,
                            flags.rejected_candidates.back().second));
     if (unadopt) {
       say(flags,
-          "build: 3 patterns whose loose parts went to their neighbours failed verify; searching "
+          "build: a pattern whose loose parts went to their neighbours failed verify; searching "
           "for one whose pieces are each one part as cut (pattern.adopt = false)");
       c.values["pattern"]["adopt"] = false;
       flags.settled_pieces = 0;
