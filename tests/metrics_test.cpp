@@ -3,16 +3,15 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <map>
 #include <numbers>
 #include <optional>
 
+#include "mesh_fixtures.h"
 #include "sherd/fracture/sphere.h"
 #include "sherd/fracture/spherical_polygon.h"
 #include "sherd/fracture/voronoi.h"
 #include "sherd/mesh/measure.h"
 #include "sherd/mesh/topology.h"
-#include "sherd/mesh/weld.h"
 
 namespace sherd {
 namespace {
@@ -226,52 +225,12 @@ TEST(Metrics, NotchedFragmentCutsARingInTwo) {
             0);
 }
 
-// A prism: convex quads in the (x, z) plane that share whole edges, extruded from
-// y = -h to y = h into one closed solid, faces outward.
-TriMesh extruded_quads(const std::vector<std::array<std::pair<double, double>, 4>>& quads,
-                       double h) {
-  TriMesh m;
-  auto add = [&](Vec3 a, Vec3 b, Vec3 c, const Vec3& out) {
-    if (dot(cross(b - a, c - a), out) < 0) std::swap(b, c);
-    const auto i = static_cast<std::uint32_t>(m.vertices.size());
-    m.vertices.insert(m.vertices.end(), {a, b, c});
-    m.triangles.push_back({i, i + 1, i + 2});
-  };
-  std::map<std::pair<std::pair<double, double>, std::pair<double, double>>, int> uses;
-  for (const auto& q : quads)
-    for (int k = 0; k < 4; ++k) ++uses[std::minmax(q[k], q[(k + 1) % 4])];
-  for (const auto& q : quads) {
-    auto at = [&](int k, double y) { return Vec3{q[k].first, y, q[k].second}; };
-    for (double y : {-h, h}) {
-      add(at(0, y), at(1, y), at(2, y), {0, y, 0});
-      add(at(0, y), at(2, y), at(3, y), {0, y, 0});
-    }
-    const double cx = (q[0].first + q[2].first) / 2, cz = (q[0].second + q[2].second) / 2;
-    for (int k = 0; k < 4; ++k) {
-      const int l = (k + 1) % 4;
-      if (uses[std::minmax(q[k], q[l])] > 1) continue;  // inside the profile
-      const Vec3 out{(q[k].first + q[l].first) / 2 - cx, 0, (q[k].second + q[l].second) / 2 - cz};
-      add(at(k, -h), at(l, -h), at(l, h), out);
-      add(at(k, -h), at(l, h), at(k, h), out);
-    }
-  }
-  return weld(m);
-}
-
 // The cow's tail: a slab (x 80 to 90) and, 3 mm behind it, a tail (x 93 to 100) joined to
 // it by a bridge above the equator only. The southern piece holds the slab's lower half and
 // the tail's, apart: two parts, though on a grid coarser than the gap their rays' intervals
 // lie within a cell of each other. The exact measure must say so, as the rendered STL does.
 TEST(Metrics, ExactCheckSeesATailApartFromItsBody) {
-  using Q = std::array<std::pair<double, double>, 4>;
-  const std::vector<Q> profile = {
-      Q{{{80, -60}, {90, -60}, {90, 30}, {80, 30}}},    // slab, below the bridge
-      Q{{{80, 30}, {90, 30}, {90, 40}, {80, 40}}},      // slab, beside the bridge
-      Q{{{80, 40}, {90, 40}, {90, 60}, {80, 60}}},      // slab, above it
-      Q{{{90, 30}, {93, 30}, {93, 40}, {90, 40}}},      // the bridge
-      Q{{{93, -50}, {100, -50}, {100, 30}, {93, 30}}},  // the tail
-      Q{{{93, 30}, {100, 30}, {100, 40}, {93, 40}}}};   // the tail's root
-  TriMesh solid = extruded_quads(profile, 10);
+  TriMesh solid = test::tail_behind_slab();
   ASSERT_EQ(split_components(solid).size(), 1u);
   ASSERT_GT(signed_volume(solid), 0);
   Bvh bvh = build_bvh(solid);
@@ -292,6 +251,11 @@ TEST(Metrics, ExactCheckSeesATailApartFromItsBody) {
   EXPECT_EQ(exact_parts(solid, south, opt), std::optional(std::pair{2, 0}));
   opt.adopt_loose = true;
   EXPECT_EQ(exact_parts(solid, south, opt), std::optional(std::pair{1, 0}));
+  // The tail's lower half touches the northern piece's main body across the equator: render
+  // hands it over, and the pattern passes.
+  PuzzleMetrics adopted = measure_metrics(hemispheres(), solid, bvh, grid, opt);
+  EXPECT_EQ(adopted.pieces[1].components, 1);
+  EXPECT_TRUE(adopted.pass) << adopted.reasons.front();
   // A ragged (non-convex) outline has no cut of its own: the grid's count stands.
   const std::vector<Vec3> notched{
       {1, 0, 0}, {0, 1, 0}, {-1, 0, 0}, {0, -1, 0}, normalized(Vec3{0.5, -0.5, 0.5})};

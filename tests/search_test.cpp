@@ -9,6 +9,7 @@
 #include <set>
 #include <string>
 
+#include "mesh_fixtures.h"
 #include "sherd/fracture/hierarchical.h"
 #include "sherd/fracture/sphere.h"
 #include "sherd/fracture/spherical_polygon.h"
@@ -229,6 +230,58 @@ TEST(Search, GrowsOnlyWhenEverySampledPasserFailedTheExactCheck) {
   EXPECT_TRUE(found.grown);
   ASSERT_GE(found.chosen, 8);
   EXPECT_TRUE(found.chosen_exact.pass);
+}
+
+// A slab with a tail behind it (mesh_fixtures.h): every seed's pattern splits it at the
+// equator for the estimate, which cannot tell the tail's lower half from the slab (3 mm
+// apart, cells of 6 mm): all pass it. For the exact check, seeds in `loose` split it there
+// again (the tail's lower half loose), the others at y = 0 (two halves of one part each).
+PatternFactory tail_cuts(std::set<std::uint64_t> loose) {
+  auto seen = std::make_shared<std::set<std::uint64_t>>();
+  auto lock = std::make_shared<std::mutex>();
+  return [loose, seen, lock](std::uint64_t seed) {
+    bool again = false;
+    {
+      std::lock_guard<std::mutex> hold(*lock);
+      again = !seen->insert(seed).second;
+    }
+    const Vec3 pole = again && !loose.count(seed) ? Vec3{0, 1, 0} : Vec3{0, 0, 1};
+    const auto [e1, e2] = disc_frame(pole);
+    Fragment one{{e1, e2, -e1, -e2}, pole, {1}};
+    Pattern p;
+    p.kind = "test";
+    p.fragments = {one, Fragment{reversed(one.outline), -pole, {0}}};
+    return p;
+  };
+}
+
+// The exact check cuts the pieces: candidates whose pieces fall in parts are rejected, and up
+// to part_checks of them are checked beyond `verify` (cheaply: no magnets, no pull-off).
+TEST(Search, ChecksPastPatternsWhosePiecesFallInParts) {
+  TriMesh s = test::tail_behind_slab();
+  Bvh bvh = build_bvh(s);
+  SearchOptions o;
+  o.candidates = 5;
+  o.rotate = false;
+  o.verify = 1;
+  o.metrics.grid = 24;
+  o.metrics.min_size_across = 1;
+  o.metrics.require_magnets = false;
+  SearchResult all = search_patterns(tail_cuts({}), s, bvh, o);
+  for (const auto& c : all.candidates) ASSERT_TRUE(c.metrics.pass) << c.metrics.reasons.front();
+  // Seeds 1 to 3 fall in parts as cut, 4 and 5 do not: the fourth check passes.
+  SearchResult r = search_patterns(tail_cuts({1, 2, 3}), s, bvh, o);
+  ASSERT_GE(r.chosen, 0);
+  EXPECT_EQ(r.candidates[static_cast<std::size_t>(r.chosen)].seed, 4u);
+  EXPECT_EQ(r.checked, 4);
+  EXPECT_EQ(r.in_parts, 3);
+  EXPECT_TRUE(r.verify_notes.empty());  // counted, not a note each
+  // Without those extra checks the one check `verify` allows is spent on seed 1.
+  o.part_checks = 0;
+  SearchResult strict = search_patterns(tail_cuts({1, 2, 3}), s, bvh, o);
+  EXPECT_EQ(strict.chosen, -1);
+  EXPECT_EQ(strict.checked, 1);
+  EXPECT_EQ(strict.in_parts, 1);
 }
 
 // known: the candidates of an earlier search are copied, not evaluated (their seeds' patterns
