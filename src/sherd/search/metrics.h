@@ -54,7 +54,8 @@ namespace sherd {
 //   parts with less than min_component_share of the piece's volume are crumbs,
 //   counted separately. With adopt_loose only the largest part counts: the
 //   shell is one solid, so every other part touches a neighbouring piece across
-//   a wall, and render hands it to that neighbour (pattern.adopt).
+//   a wall, and render hands it to that neighbour (pattern.adopt); the exact
+//   measure also counts the parts find_handovers could not hand over.
 // - *Area balance*: the coefficient of variation (standard deviation / mean)
 //   of the outer areas of the non-empty pieces.
 
