@@ -936,6 +936,24 @@ bool run_build(const Config& c, const RunFlags& build_flags) {
 
 namespace {
 
+// The last line of a build whose every try failed verify: how many, and what the last
+// one's first failing pieces were (the rest in manifest.json).
+std::string tried_and_failed(const Layout& out, int tries) {
+  std::vector<std::string> why;
+  if (fs::exists(out.manifest()))
+    for (const auto& p : read_json(out.manifest(), "build").value("pieces", json::array())) {
+      const json problems = p.value("problems", json::array());
+      if (!p.value("ok", true) && why.size() < 2 && !problems.empty() && problems[0].is_string()) {
+        const std::string what = problems[0].get<std::string>();  // the fact, not its advice
+        why.push_back(fmt::format("{} {}", p.value("name", std::string()),
+                                  what.substr(0, std::min<std::size_t>(what.find(": "), 70))));
+      }
+    }
+  return fmt::format("build: FAIL: {} patterns passed the search but not verify{}{}; {}", tries,
+                     why.empty() ? "" : "; the last: ", fmt::join(why, "; "),
+                     "try --pieces with fewer pieces or another mesh.centre");
+}
+
 bool build_stages(const Config& config, RunFlags& flags, WorkerPool& workers,
                   LastGoodOutput& last_good) {
   run_prepare(config, flags);
@@ -963,6 +981,8 @@ bool build_stages(const Config& config, RunFlags& flags, WorkerPool& workers,
     bool verified = run_verify(c, flags);
     if (verified || last) {
       workers.stop();
+      if (rendered && !verified && searched && attempt > 0)
+        say(flags, tried_and_failed(Layout(c.output()), attempt + 1));
       if (rendered && verified) last_good.commit();  // the viewer and print stages add to it
       if (rendered && verified && c.at("viewer.enabled").get<bool>()) run_viewer_stage(c, flags);
       if (rendered && verified && c.at("print.enabled").get<bool>()) run_print_stage(c, flags);
