@@ -472,10 +472,28 @@ void adopted_parts(const Pattern& pattern, const std::vector<std::optional<TriMe
     outlines.push_back(pattern.fragments[f].outline);
     pieces.push_back(cuts[f] ? *cuts[f] : TriMesh{});
   }
-  for (const Handover& h : find_handovers(outlines, pieces, opt.min_chip_volume))
+  std::vector<char> gives(nf, 0);
+  for (const Handover& h : find_handovers(outlines, pieces, opt.min_chip_volume)) {
     --loose[static_cast<std::size_t>(h.from)];
-  for (std::size_t f = 0; f < nf; ++f)
-    if (!out.pieces[f].empty && loose[f] > 0) out.pieces[f].components = 1 + loose[f];
+    gives[static_cast<std::size_t>(h.from)] = 1;
+  }
+  for (std::size_t f = 0; f < nf; ++f) {
+    PieceMetrics& p = out.pieces[f];
+    if (p.empty) continue;
+    if (loose[f] > 0) p.components = 1 + loose[f];
+    if (!gives[f]) continue;
+    // A piece that gives parts away is printed as its main body: its size is that body's
+    // (camel: a piece of 9 gave two slices of a leg and kept 40 mm across).
+    std::vector<TriMesh> parts = split_components(pieces[f]);
+    const auto main = std::max_element(
+        parts.begin(), parts.end(),
+        [](const auto& a, const auto& b) { return signed_volume(a) < signed_volume(b); });
+    if (main == parts.end()) continue;
+    const PieceMetrics body = measure_piece_stl(*main, pattern.fragments[f], opt);
+    p.size_across = body.size_across;
+    p.length = body.length;
+    p.centre = body.centre;
+  }
 }
 
 }  // namespace
