@@ -54,17 +54,17 @@ inline TriMesh extruded_quads(const std::vector<std::array<std::pair<double, dou
   return weld(m);
 }
 
-// A slab (x 80 to 90, z -60 to 60) and, 3 mm behind it, a tail (x 93 to 100, z -50 to 40)
-// joined to it by a bridge at z 30 to 40 only; 20 mm deep (y -10 to 10). One closed solid.
-inline TriMesh tail_behind_slab() {
+// A slab (x 80 to 90, z -60 to 60) and, 3 mm behind it, a tail (x 93 to 100, z `bottom` to
+// 40) joined to it by a bridge at z 30 to 40 only; y from -depth to depth. One closed solid.
+inline TriMesh tail_behind_slab(double depth = 10, double bottom = -50) {
   using Q = std::array<std::pair<double, double>, 4>;
-  return extruded_quads({Q{{{80, -60}, {90, -60}, {90, 30}, {80, 30}}},    // slab, below the bridge
-                         Q{{{80, 30}, {90, 30}, {90, 40}, {80, 40}}},      // slab, beside it
-                         Q{{{80, 40}, {90, 40}, {90, 60}, {80, 60}}},      // slab, above it
-                         Q{{{90, 30}, {93, 30}, {93, 40}, {90, 40}}},      // the bridge
-                         Q{{{93, -50}, {100, -50}, {100, 30}, {93, 30}}},  // the tail
-                         Q{{{93, 30}, {100, 30}, {100, 40}, {93, 40}}}},   // the tail's root
-                        10);
+  return extruded_quads({Q{{{80, -60}, {90, -60}, {90, 30}, {80, 30}}},  // slab, below the bridge
+                         Q{{{80, 30}, {90, 30}, {90, 40}, {80, 40}}},    // slab, beside it
+                         Q{{{80, 40}, {90, 40}, {90, 60}, {80, 60}}},    // slab, above it
+                         Q{{{90, 30}, {93, 30}, {93, 40}, {90, 40}}},    // the bridge
+                         Q{{{93, bottom}, {100, bottom}, {100, 30}, {93, 30}}},  // the tail
+                         Q{{{93, 30}, {100, 30}, {100, 40}, {93, 40}}}},         // the tail's root
+                        depth);
 }
 
 }  // namespace sherd::test

@@ -256,6 +256,25 @@ TEST(Metrics, ExactCheckSeesATailApartFromItsBody) {
   PuzzleMetrics adopted = measure_metrics(hemispheres(), solid, bvh, grid, opt);
   EXPECT_EQ(adopted.pieces[1].components, 1);
   EXPECT_TRUE(adopted.pass) << adopted.reasons.front();
+  // A piece that gives a part away is measured as the body it keeps: a tail reaching 20 mm
+  // below the slab, on a solid 80 mm deep, makes the southern piece about 20 mm longer than
+  // its body, which is what is printed.
+  TriMesh deep = test::tail_behind_slab(40, -80);
+  Bvh deep_bvh = build_bvh(deep);
+  ShellGrid deep_grid = make_shell_grid(deep, deep_bvh, 24);
+  MetricOptions as_cut = opt;
+  as_cut.adopt_loose = false;
+  as_cut.require_one_component = false;  // the figures of the whole cut
+  const PieceMetrics whole = measure_metrics(halves, deep, deep_bvh, deep_grid, as_cut).pieces[1];
+  const PieceMetrics body = measure_metrics(halves, deep, deep_bvh, deep_grid, opt).pieces[1];
+  EXPECT_EQ(body.components, 1);
+  EXPECT_LT(body.size_across, whole.size_across - 10);
+  const std::vector<TriMesh> south_parts = split_components(*exact_cut(deep, south));
+  ASSERT_EQ(south_parts.size(), 2u);
+  const TriMesh& slab = signed_volume(south_parts[0]) > signed_volume(south_parts[1])
+                            ? south_parts[0]
+                            : south_parts[1];
+  EXPECT_NEAR(body.size_across, measure_piece_stl(slab, halves.fragments[1]).size_across, 1e-9);
   // A ragged (non-convex) outline has no cut of its own: the grid's count stands.
   const std::vector<Vec3> notched{
       {1, 0, 0}, {0, 1, 0}, {-1, 0, 0}, {0, -1, 0}, normalized(Vec3{0.5, -0.5, 0.5})};
