@@ -282,6 +282,12 @@ TEST(Search, ChecksPastPatternsWhosePiecesFallInParts) {
   EXPECT_EQ(strict.chosen, -1);
   EXPECT_EQ(strict.checked, 1);
   EXPECT_EQ(strict.in_parts, 1);
+  // A candidate that passed before (the descent's) is checked first: chosen with one check.
+  o.check_first = std::pair<std::uint64_t, int>{4, 0};
+  SearchResult again = search_patterns(tail_cuts({1, 2, 3}), s, bvh, o);
+  ASSERT_GE(again.chosen, 0);
+  EXPECT_EQ(again.candidates[static_cast<std::size_t>(again.chosen)].seed, 4u);
+  EXPECT_EQ(again.checked, 1);
 }
 
 // known: the candidates of an earlier search are copied, not evaluated (their seeds' patterns

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <limits>
 #include <map>
+#include <optional>
 
 #include "sherd/base/cancel.h"
 #include "sherd/base/errors.h"
@@ -90,6 +91,7 @@ struct Descent {
   std::vector<int> tried;                     //!< the counts searched, in order
   std::vector<Candidate>
       found;  //!< the candidates of the count that passed (the search there reuses them)
+  std::optional<std::pair<std::uint64_t, int>> chosen;  //!< the one of them that passed
 };
 
 bool locks_onto_core(const std::string& note) {
@@ -180,6 +182,8 @@ int most_pieces_that_pass(const Config& c, const RunFlags& flags, const TriMesh&
     seen->locks += k.locks;
     seen->magnets += k.magnets;
     if (r.chosen >= 0) {
+      seen->chosen = std::pair{r.candidates[static_cast<std::size_t>(r.chosen)].seed,
+                               r.candidates[static_cast<std::size_t>(r.chosen)].rotation_index};
       seen->found = std::move(r.candidates);
       return n;
     }
@@ -279,7 +283,8 @@ void check_size_rule(const Config& c, const RunFlags& flags, const TriMesh& shel
 }
 
 // The search at c's count of pieces; `known`: candidates the descent evaluated at that count.
-Pattern search_count(const Config& c, const RunFlags& flags, const std::vector<Candidate>* known) {
+Pattern search_count(const Config& c, const RunFlags& flags, const std::vector<Candidate>* known,
+                     std::optional<std::pair<std::uint64_t, int>> passed = std::nullopt) {
   auto say = [&](const std::string& line) { stage::say(flags, line); };
   Layout out(c.output());
   if (flags.settled_pieces > 0 && flags.settled_pieces < c.at("pattern.pieces").get<int>()) {
@@ -304,6 +309,7 @@ Pattern search_count(const Config& c, const RunFlags& flags, const std::vector<C
   opt.core = core ? &*core : nullptr;
   opt.rejected = flags.rejected_candidates;
   opt.known = known;
+  opt.check_first = passed;  // the descent's pattern that passed: checked first, not lost
   opt.metrics.require_magnets =
       opt.metrics.require_magnets && core;     // no core, no magnets (see plan)
   opt.metrics.allow_empty = faces_mouth(out);  // a sector over an open mouth has nothing to cut
@@ -380,7 +386,7 @@ Pattern search_count(const Config& c, const RunFlags& flags, const std::vector<C
       Config fewer = c;
       fewer.values["pattern"]["pieces"] = fits;
       fewer.values["search"]["fewer_pieces"] = false;
-      return search_count(fewer, flags, &seen.found);
+      return search_count(fewer, flags, &seen.found, seen.chosen);
     }
     const std::string& commonest = common.empty() ? std::string() : common.front().second;
     // Too small: at 4 pieces or more (the fewest tried) every piece is narrower than

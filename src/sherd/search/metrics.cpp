@@ -452,20 +452,21 @@ namespace {
 // With adopt_loose: a loose part counts (as one more component) when render would not hand it
 // to a neighbour (find_handovers on the cut pieces: it touches no neighbour's main body, or no
 // box or grown region cuts it from the rest of its piece). Needs every piece's cut.
-void adopted_parts(const Pattern& pattern, const std::vector<std::optional<TriMesh>>& cuts,
-                   const std::vector<std::vector<double>>& volumes, const MetricOptions& opt,
-                   PuzzleMetrics& out) {
+std::vector<Handover> adopted_parts(const Pattern& pattern,
+                                    const std::vector<std::optional<TriMesh>>& cuts,
+                                    const std::vector<std::vector<double>>& volumes,
+                                    const MetricOptions& opt, PuzzleMetrics& out) {
   const std::size_t nf = pattern.fragments.size();
   std::vector<int> loose(nf, 0);
   bool any = false;
   for (std::size_t f = 0; f < nf; ++f) {
     if (out.pieces[f].empty) continue;
-    if (!cuts[f]) return;  // a ragged fragment: no neighbours to judge by
+    if (!cuts[f]) return {};  // a ragged fragment: no neighbours to judge by
     for (std::size_t k = 1; k < volumes[f].size(); ++k)
       loose[f] += volumes[f][k] >= opt.min_chip_volume;
     any = any || loose[f] > 0;
   }
-  if (!any) return;
+  if (!any) return {};
   std::vector<std::vector<Vec3>> outlines;
   std::vector<TriMesh> pieces;
   for (std::size_t f = 0; f < nf; ++f) {
@@ -473,7 +474,8 @@ void adopted_parts(const Pattern& pattern, const std::vector<std::optional<TriMe
     pieces.push_back(cuts[f] ? *cuts[f] : TriMesh{});
   }
   std::vector<char> gives(nf, 0);
-  for (const Handover& h : find_handovers(outlines, pieces, opt.min_chip_volume)) {
+  std::vector<Handover> handovers = find_handovers(outlines, pieces, opt.min_chip_volume);
+  for (const Handover& h : handovers) {
     --loose[static_cast<std::size_t>(h.from)];
     gives[static_cast<std::size_t>(h.from)] = 1;
   }
@@ -494,6 +496,7 @@ void adopted_parts(const Pattern& pattern, const std::vector<std::optional<TriMe
     p.length = body.length;
     p.centre = body.centre;
   }
+  return handovers;
 }
 
 }  // namespace
@@ -547,6 +550,7 @@ PuzzleMetrics measure_metrics(const Pattern& pattern, const TriMesh& shell, cons
     p.length = e.length;
     p.empty = pts[f].empty();
   }
+  std::vector<Handover> handovers;  // with adopt_loose: the loose parts render would hand over
   if (opt.require_one_component) {
     // The grid joins parts whose rays' intervals lie within a cell of each other (a tail
     // hanging 3 mm behind the rump); the piece's solid, cut from the shell by its walls,
@@ -568,7 +572,7 @@ PuzzleMetrics measure_metrics(const Pattern& pattern, const TriMesh& shell, cons
     for (int t = 1; t < std::max(1, threads); ++t) pool.emplace_back(count);
     count();
     for (auto& th : pool) th.join();
-    if (opt.adopt_loose) adopted_parts(pattern, cuts, volumes, opt, out);
+    if (opt.adopt_loose) handovers = adopted_parts(pattern, cuts, volumes, opt, out);
     // A piece in parts rejects the pattern: the costly figures would change nothing.
     for (const auto& p : out.pieces)
       out.parts_only = out.parts_only || p.components > 1 || p.crumbs > 0;
@@ -590,6 +594,10 @@ PuzzleMetrics measure_metrics(const Pattern& pattern, const TriMesh& shell, cons
     for (auto& th : pool) th.join();
   }
   if (opt.require_magnets) {
+    std::vector<std::optional<Bvh>> regions;
+    for (const Handover& h : handovers)
+      regions.push_back(h.region_mesh.triangles.empty() ? std::nullopt
+                                                        : std::optional(build_bvh(h.region_mesh)));
     std::atomic<std::size_t> next{0};
     auto place = [&] {
       for (std::size_t f = next++; f < nf; f = next++) {
@@ -597,6 +605,12 @@ PuzzleMetrics measure_metrics(const Pattern& pattern, const TriMesh& shell, cons
         if (p.empty) continue;
         MagnetPlacement mp =
             place_magnets(pattern.fragments[f].outline, bvh, core, opt.magnets, opt.kerf);
+        // A magnet in a part the piece gives away leaves with it (render leaves it out).
+        for (std::size_t k = 0; k < handovers.size(); ++k)
+          if (handovers[k].from == static_cast<int>(f))
+            std::erase_if(mp.magnets, [&](const Magnet& m) {
+              return hands_over_magnet(handovers[k], m, regions[k] ? &*regions[k] : nullptr);
+            });
         p.magnets_fit = std::min<int>(static_cast<int>(mp.magnets.size()), opt.magnets.k_min);
         double best = -1e300;
         for (const auto& m : mp.magnets)

@@ -340,7 +340,15 @@ SearchResult search_patterns(const PatternFactory& factory, const TriMesh& shell
     for (std::size_t r = 0; r < res.ranking.size(); ++r)
       res.candidates[res.ranking[r]].rank = static_cast<int>(r) + 1;
     int tried = 0;
-    for (int idx : res.ranking) {
+    std::vector<int> order = res.ranking;
+    if (o.check_first) {
+      auto first = std::find_if(order.begin(), order.end(), [&](int i) {
+        return res.candidates[i].seed == o.check_first->first &&
+               res.candidates[i].rotation_index == o.check_first->second;
+      });
+      if (first != order.end()) std::rotate(order.begin(), first, first + 1);
+    }
+    for (int idx : order) {
       const Candidate& c = res.candidates[idx];
       if (!c.metrics.pass) break;
       if (checked[idx] || std::find(o.rejected.begin(), o.rejected.end(),

@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <functional>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,9 @@ struct SearchOptions {
   //! grid joins parts less than a cell apart, so on a shape with limbs most of the estimate's
   //! passers can fall in parts, and checking a few would say nothing of the rest.
   int part_checks = 40;
+  //! A candidate (seed, rotation index) to check exactly before the ranking's best: one that
+  //! passed an earlier search's exact check with the same factory and metrics (the descent's).
+  std::optional<std::pair<std::uint64_t, int>> check_first;
   MetricOptions metrics;
   const Bvh* core = nullptr;  //!< core mesh for the exact magnet check; null: clearance rule
   //! Candidates (seed, rotation index) not to choose: their rendered pieces failed verify.
