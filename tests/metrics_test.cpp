@@ -4,11 +4,14 @@
 
 #include <cmath>
 #include <numbers>
+#include <optional>
 
+#include "mesh_fixtures.h"
 #include "sherd/fracture/sphere.h"
 #include "sherd/fracture/spherical_polygon.h"
 #include "sherd/fracture/voronoi.h"
 #include "sherd/mesh/measure.h"
+#include "sherd/mesh/topology.h"
 
 namespace sherd {
 namespace {
@@ -220,6 +223,62 @@ TEST(Metrics, NotchedFragmentCutsARingInTwo) {
   EXPECT_EQ(std::count_if(adopted.reasons.begin(), adopted.reasons.end(),
                           [](const std::string& r) { return r.find("part") != std::string::npos; }),
             0);
+}
+
+// The cow's tail: a slab (x 80 to 90) and, 3 mm behind it, a tail (x 93 to 100) joined to
+// it by a bridge above the equator only. The southern piece holds the slab's lower half and
+// the tail's, apart: two parts, though on a grid coarser than the gap their rays' intervals
+// lie within a cell of each other. The exact measure must say so, as the rendered STL does.
+TEST(Metrics, ExactCheckSeesATailApartFromItsBody) {
+  TriMesh solid = test::tail_behind_slab();
+  ASSERT_EQ(split_components(solid).size(), 1u);
+  ASSERT_GT(signed_volume(solid), 0);
+  Bvh bvh = build_bvh(solid);
+  ShellGrid grid = make_shell_grid(solid, bvh, 24);  // cells of about 6 mm at 95 mm
+  MetricOptions opt;
+  opt.require_magnets = false;
+  opt.min_size_across = 1;
+  PuzzleMetrics m = measure_metrics(hemispheres(), solid, bvh, grid, opt);
+  ASSERT_EQ(m.pieces.size(), 2u);
+  EXPECT_EQ(m.pieces[0].components, 1);  // north: slab, bridge and the tail's root
+  EXPECT_EQ(m.pieces[1].components, 2);  // south: slab and tail, 3 mm apart
+  EXPECT_FALSE(m.pass);
+  EXPECT_NE(std::find(m.reasons.begin(), m.reasons.end(), "piece_02: 2 separate parts"),
+            m.reasons.end());
+  // The same count straight from the cut; with pattern.adopt the tail is no rejection.
+  const Pattern halves = hemispheres();
+  const std::vector<Vec3>& south = halves.fragments[1].outline;
+  EXPECT_EQ(exact_parts(solid, south, opt), std::optional(std::pair{2, 0}));
+  opt.adopt_loose = true;
+  EXPECT_EQ(exact_parts(solid, south, opt), std::optional(std::pair{1, 0}));
+  // The tail's lower half touches the northern piece's main body across the equator: render
+  // hands it over, and the pattern passes.
+  PuzzleMetrics adopted = measure_metrics(hemispheres(), solid, bvh, grid, opt);
+  EXPECT_EQ(adopted.pieces[1].components, 1);
+  EXPECT_TRUE(adopted.pass) << adopted.reasons.front();
+  // A piece that gives a part away is measured as the body it keeps: a tail reaching 20 mm
+  // below the slab, on a solid 80 mm deep, makes the southern piece about 20 mm longer than
+  // its body, which is what is printed.
+  TriMesh deep = test::tail_behind_slab(40, -80);
+  Bvh deep_bvh = build_bvh(deep);
+  ShellGrid deep_grid = make_shell_grid(deep, deep_bvh, 24);
+  MetricOptions as_cut = opt;
+  as_cut.adopt_loose = false;
+  as_cut.require_one_component = false;  // the figures of the whole cut
+  const PieceMetrics whole = measure_metrics(halves, deep, deep_bvh, deep_grid, as_cut).pieces[1];
+  const PieceMetrics body = measure_metrics(halves, deep, deep_bvh, deep_grid, opt).pieces[1];
+  EXPECT_EQ(body.components, 1);
+  EXPECT_LT(body.size_across, whole.size_across - 10);
+  const std::vector<TriMesh> south_parts = split_components(*exact_cut(deep, south));
+  ASSERT_EQ(south_parts.size(), 2u);
+  const TriMesh& slab = signed_volume(south_parts[0]) > signed_volume(south_parts[1])
+                            ? south_parts[0]
+                            : south_parts[1];
+  EXPECT_NEAR(body.size_across, measure_piece_stl(slab, halves.fragments[1]).size_across, 1e-9);
+  // A ragged (non-convex) outline has no cut of its own: the grid's count stands.
+  const std::vector<Vec3> notched{
+      {1, 0, 0}, {0, 1, 0}, {-1, 0, 0}, {0, -1, 0}, normalized(Vec3{0.5, -0.5, 0.5})};
+  EXPECT_EQ(exact_parts(solid, notched, opt), std::nullopt);
 }
 
 // `n` pieces that pass every gate: 80 mm across, one part, one magnet.

@@ -1038,6 +1038,24 @@ bool run_build(const Config& c, const RunFlags& build_flags) {
 
 namespace {
 
+// The last line of a build whose every try failed verify: how many, and what the last
+// one's first failing pieces were (the rest in manifest.json).
+std::string tried_and_failed(const Layout& out, int tries) {
+  std::vector<std::string> why;
+  if (fs::exists(out.manifest()))
+    for (const auto& p : read_json(out.manifest(), "build").value("pieces", json::array())) {
+      const json problems = p.value("problems", json::array());
+      if (!p.value("ok", true) && why.size() < 2 && !problems.empty() && problems[0].is_string()) {
+        const std::string what = problems[0].get<std::string>();  // the fact, not its advice
+        why.push_back(fmt::format("{} {}", p.value("name", std::string()),
+                                  what.substr(0, std::min<std::size_t>(what.find(": "), 70))));
+      }
+    }
+  return fmt::format("build: FAIL: {} patterns passed the search but not verify{}{}; {}", tries,
+                     why.empty() ? "" : "; the last: ", fmt::join(why, "; "),
+                     "try --pieces with fewer pieces or another mesh.centre");
+}
+
 bool pattern_stages(const Config& config, RunFlags& flags, WorkerPool& workers,
                     LastGoodOutput& last_good);
 
@@ -1092,32 +1110,34 @@ bool build_stages(const Config& config, RunFlags& flags, WorkerPool& workers,
   }
 }
 
-// The stages after prepare. A searched pattern is measured on a grid; the rendered pieces are
-// the truth. When they fail verify (a chip the grid could not see), the next candidate is
-// tried, twice at most; when all three handed loose parts to neighbours (pattern.adopt), two
-// more whose pieces are one part as cut.
+// The stages after prepare. A searched pattern is measured on the shell (its pieces cut by their
+// walls); the rendered pieces are the truth. When they fail verify, the next candidate is tried,
+// twice at most. A pattern whose loose parts went to neighbours (pattern.adopt) and still failed
+// says that handing parts over does not work on this shape (the cow's tail, legs pressed together):
+// the next two tries are patterns whose pieces are each one part as cut, which the search checks
+// exactly.
 bool pattern_stages(const Config& config, RunFlags& flags, WorkerPool& workers,
                     LastGoodOutput& last_good) {
   Config c = config;
   const bool searched = c.at("pattern.seed") == "auto";
   int last_attempt = 2;
+  bool adopting = c.at("pattern.adopt").get<bool>();
   for (int attempt = 0;; ++attempt) {
     run_pattern(c, flags);
     run_plan(c, flags);
     run_scad(c, flags);
     bool rendered = run_render(c, flags);
-    // After the third, a pattern whose loose parts went to neighbours gets two more tries
-    // without adoption.
-    const bool unadopt = searched && rendered && attempt == 2 && last_attempt == 2 &&
-                         c.at("pattern.adopt").get<bool>() &&
-                         !read_plan(Layout(c.output())).handovers.empty();
-    if (unadopt) last_attempt = 4;
+    const bool unadopt =
+        searched && rendered && adopting && !read_plan(Layout(c.output())).handovers.empty();
+    if (unadopt) last_attempt = attempt + 2, adopting = false;
     const bool last = !searched || !rendered || attempt == last_attempt;
     if (last) workers.stop();             // their memory, before verify
     cancel::throw_if_cancelled("build");  // no verify after a stop
     bool verified = run_verify(c, flags);
     if (verified || last) {
       workers.stop();
+      if (rendered && !verified && searched && attempt > 0)
+        say(flags, tried_and_failed(Layout(c.output()), attempt + 1));
       if (rendered && verified) last_good.commit();  // the viewer and print stages add to it
       if (rendered && verified && c.at("viewer.enabled").get<bool>()) run_viewer_stage(c, flags);
       if (rendered && verified && c.at("print.enabled").get<bool>()) run_print_stage(c, flags);
@@ -1136,7 +1156,7 @@ bool pattern_stages(const Config& config, RunFlags& flags, WorkerPool& workers,
                            flags.rejected_candidates.back().second));
     if (unadopt) {
       say(flags,
-          "build: 3 patterns whose loose parts went to their neighbours failed verify; searching "
+          "build: a pattern whose loose parts went to their neighbours failed verify; searching "
           "for one whose pieces are each one part as cut (pattern.adopt = false)");
       c.values["pattern"]["adopt"] = false;
       flags.settled_pieces = 0;

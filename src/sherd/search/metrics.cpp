@@ -7,13 +7,17 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <thread>
 
 #include "sherd/base/errors.h"
 #include "sherd/fracture/sphere.h"
 #include "sherd/fracture/spherical_polygon.h"
+#include "sherd/mesh/measure.h"
 #include "sherd/mesh/topology.h"
 #include "sherd/puzzle/cap_triangulation.h"
+#include "sherd/puzzle/chunks.h"
+#include "sherd/puzzle/handover.h"
 #include "sherd/puzzle/magnets.h"
 
 namespace sherd {
@@ -387,6 +391,116 @@ double pull_off_share(const std::vector<Vec3>& points, const Bvh& core, double m
   return least;
 }
 
+std::optional<TriMesh> exact_cut(const TriMesh& shell, const std::vector<Vec3>& outline) {
+  if (outline.size() < 3 || !is_convex_outline(outline)) return std::nullopt;
+  // A convex outline's cone is the intersection of the half-spaces of its walls.
+  std::vector<HalfSpace> walls;
+  for (std::size_t k = 0; k < outline.size(); ++k) {
+    const Vec3 n = cross(outline[k], outline[(k + 1) % outline.size()]);
+    if (norm(n) <= 0) return std::nullopt;
+    // Corners on one great circle (a hemisphere's) share a wall: cut it once.
+    if (walls.empty() || dot(walls.back().normal, normalized(n)) < 1 - 1e-12)
+      walls.push_back({normalized(n), 0});
+  }
+  try {
+    return cut_chunk(shell, walls);
+  } catch (const GeometryError&) {
+    return std::nullopt;  // an open shell: the grid's count stands
+  }
+}
+
+namespace {
+
+// The volumes of a cut's solid parts, largest first (a surface of negative volume is a
+// cavity's, inside one of them).
+std::vector<double> part_volumes(const TriMesh& cut) {
+  std::vector<double> volumes;
+  for (const TriMesh& part : split_components(cut))
+    if (const double v = signed_volume(part); v > 0) volumes.push_back(v);
+  std::sort(volumes.begin(), volumes.end(), std::greater<>());
+  return volumes;
+}
+
+// (components, crumbs) of parts of these volumes, by the definitions in metrics.h.
+std::pair<int, int> count_parts(const std::vector<double>& volumes, const MetricOptions& opt) {
+  double total = 0;
+  for (double v : volumes) total += v;
+  int components = 0, crumbs = 0;
+  for (double v : volumes)
+    if (v >= opt.min_component_share * total)
+      ++components;
+    else if (v >= opt.min_chip_volume)
+      ++crumbs;
+  return {components, crumbs};
+}
+
+}  // namespace
+
+std::optional<std::pair<int, int>> exact_parts(const TriMesh& shell,
+                                               const std::vector<Vec3>& outline,
+                                               const MetricOptions& opt) {
+  const std::optional<TriMesh> cut = exact_cut(shell, outline);
+  if (!cut) return std::nullopt;
+  const std::vector<double> volumes = part_volumes(*cut);
+  if (volumes.empty()) return std::pair{0, 0};
+  if (opt.adopt_loose) return std::pair{1, 0};  // render hands the rest to the neighbours
+  return count_parts(volumes, opt);
+}
+
+namespace {
+
+// With adopt_loose: a loose part counts (as one more component) when render would not hand it
+// to a neighbour (find_handovers on the cut pieces: it touches no neighbour's main body, or no
+// box or grown region cuts it from the rest of its piece). Needs every piece's cut.
+std::vector<Handover> adopted_parts(const Pattern& pattern,
+                                    const std::vector<std::optional<TriMesh>>& cuts,
+                                    const std::vector<std::vector<double>>& volumes,
+                                    const MetricOptions& opt, PuzzleMetrics& out) {
+  const std::size_t nf = pattern.fragments.size();
+  std::vector<int> loose(nf, 0);
+  bool any = false;
+  for (std::size_t f = 0; f < nf; ++f) {
+    if (out.pieces[f].empty) continue;
+    if (!cuts[f]) return {};  // a ragged fragment: no neighbours to judge by
+    for (std::size_t k = 1; k < volumes[f].size(); ++k)
+      loose[f] += volumes[f][k] >= opt.min_chip_volume;
+    any = any || loose[f] > 0;
+  }
+  if (!any) return {};
+  std::vector<std::vector<Vec3>> outlines;
+  std::vector<TriMesh> pieces;
+  for (std::size_t f = 0; f < nf; ++f) {
+    outlines.push_back(pattern.fragments[f].outline);
+    pieces.push_back(cuts[f] ? *cuts[f] : TriMesh{});
+  }
+  std::vector<char> gives(nf, 0);
+  std::vector<Handover> handovers = find_handovers(outlines, pieces, opt.min_chip_volume);
+  for (const Handover& h : handovers) {
+    --loose[static_cast<std::size_t>(h.from)];
+    gives[static_cast<std::size_t>(h.from)] = 1;
+  }
+  for (std::size_t f = 0; f < nf; ++f) {
+    PieceMetrics& p = out.pieces[f];
+    if (p.empty) continue;
+    if (loose[f] > 0) p.components = 1 + loose[f];
+    if (!gives[f]) continue;
+    // A piece that gives parts away is printed as its main body: its size is that body's
+    // (camel: a piece of 9 gave two slices of a leg and kept 40 mm across).
+    std::vector<TriMesh> parts = split_components(pieces[f]);
+    const auto main = std::max_element(
+        parts.begin(), parts.end(),
+        [](const auto& a, const auto& b) { return signed_volume(a) < signed_volume(b); });
+    if (main == parts.end()) continue;
+    const PieceMetrics body = measure_piece_stl(*main, pattern.fragments[f], opt);
+    p.size_across = body.size_across;
+    p.length = body.length;
+    p.centre = body.centre;
+  }
+  return handovers;
+}
+
+}  // namespace
+
 PuzzleMetrics measure_metrics(const Pattern& pattern, const TriMesh& shell, const Bvh& bvh,
                               const ShellGrid& grid, const MetricOptions& opt, const Bvh* core,
                               int threads) {
@@ -436,6 +550,37 @@ PuzzleMetrics measure_metrics(const Pattern& pattern, const TriMesh& shell, cons
     p.length = e.length;
     p.empty = pts[f].empty();
   }
+  std::vector<Handover> handovers;  // with adopt_loose: the loose parts render would hand over
+  if (opt.require_one_component) {
+    // The grid joins parts whose rays' intervals lie within a cell of each other (a tail
+    // hanging 3 mm behind the rump); the piece's solid, cut from the shell by its walls,
+    // says how many parts render makes.
+    std::vector<std::optional<TriMesh>> cuts(nf);
+    std::vector<std::vector<double>> volumes(nf);
+    std::atomic<std::size_t> next{0};
+    auto count = [&] {
+      for (std::size_t f = next++; f < nf; f = next++) {
+        if (out.pieces[f].empty) continue;
+        cuts[f] = exact_cut(shell, pattern.fragments[f].outline);
+        if (!cuts[f]) continue;
+        volumes[f] = part_volumes(*cuts[f]);
+        if (!opt.adopt_loose)
+          std::tie(out.pieces[f].components, out.pieces[f].crumbs) = count_parts(volumes[f], opt);
+      }
+    };
+    std::vector<std::thread> pool;
+    for (int t = 1; t < std::max(1, threads); ++t) pool.emplace_back(count);
+    count();
+    for (auto& th : pool) th.join();
+    if (opt.adopt_loose) handovers = adopted_parts(pattern, cuts, volumes, opt, out);
+    // A piece in parts rejects the pattern: the costly figures would change nothing.
+    for (const auto& p : out.pieces)
+      out.parts_only = out.parts_only || p.components > 1 || p.crumbs > 0;
+    if (out.parts_only) {
+      judge(out, opt);
+      return out;
+    }
+  }
   if (opt.require_pull_off && core) {
     std::atomic<std::size_t> next{0};
     auto pull = [&] {
@@ -449,6 +594,10 @@ PuzzleMetrics measure_metrics(const Pattern& pattern, const TriMesh& shell, cons
     for (auto& th : pool) th.join();
   }
   if (opt.require_magnets) {
+    std::vector<std::optional<Bvh>> regions;
+    for (const Handover& h : handovers)
+      regions.push_back(h.region_mesh.triangles.empty() ? std::nullopt
+                                                        : std::optional(build_bvh(h.region_mesh)));
     std::atomic<std::size_t> next{0};
     auto place = [&] {
       for (std::size_t f = next++; f < nf; f = next++) {
@@ -456,6 +605,12 @@ PuzzleMetrics measure_metrics(const Pattern& pattern, const TriMesh& shell, cons
         if (p.empty) continue;
         MagnetPlacement mp =
             place_magnets(pattern.fragments[f].outline, bvh, core, opt.magnets, opt.kerf);
+        // A magnet in a part the piece gives away leaves with it (render leaves it out).
+        for (std::size_t k = 0; k < handovers.size(); ++k)
+          if (handovers[k].from == static_cast<int>(f))
+            std::erase_if(mp.magnets, [&](const Magnet& m) {
+              return hands_over_magnet(handovers[k], m, regions[k] ? &*regions[k] : nullptr);
+            });
         p.magnets_fit = std::min<int>(static_cast<int>(mp.magnets.size()), opt.magnets.k_min);
         double best = -1e300;
         for (const auto& m : mp.magnets)
