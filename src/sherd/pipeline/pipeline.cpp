@@ -93,10 +93,7 @@ TriMesh surface_of_points(const Config& c, const fs::path& in, const std::vector
   ShellOptions so;
   so.thickness = c.at("shell.thickness").get<double>();
   if (c.at("shell.voxel").is_number()) so.voxel = c.at("shell.voxel").get<double>();
-  TriMesh box;  // shell_voxel() reads the size of a mesh
-  box.vertices = {blo * scale, bhi * scale};
-  box.triangles = {{0, 1, 1}};
-  const double voxel = shell_voxel(box, so);
+  const double voxel = shell_voxel(norm(bhi - blo) * scale, so);
   po.voxel = voxel / scale;
   po.max_radius = std::max(so.thickness, 0.04 * frame.height) / scale;
   PointsSurface s = surface_from_points(points, po);

@@ -251,10 +251,13 @@ TriMesh capped_copy(const TriMesh& mesh) {
   return out;
 }
 
-double shell_voxel(const TriMesh& scan_outer, const ShellOptions& opt) {
+double shell_voxel(double diagonal, const ShellOptions& opt) {
   if (opt.voxel > 0) return opt.voxel;
-  double diagonal = norm(bounding_box(scan_outer).size());
   return std::max(std::min(opt.thickness / 10, diagonal / 150), diagonal / 1500);
+}
+
+double shell_voxel(const TriMesh& scan_outer, const ShellOptions& opt) {
+  return shell_voxel(norm(bounding_box(scan_outer).size()), opt);
 }
 
 namespace {

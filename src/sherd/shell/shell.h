@@ -72,6 +72,8 @@ TriMesh capped_copy(const TriMesh& mesh);
 
 //! The voxel make_shell_surfaces uses for this mesh and options.
 double shell_voxel(const TriMesh& scan_outer, const ShellOptions& opt);
+//! The same for a model whose bounding box has this diagonal (mm).
+double shell_voxel(double diagonal, const ShellOptions& opt);
 
 //! Solidifies a scan's outer surface: closed, or open along exactly one loop
 //! (the mouth; fill scanning holes first with repair_scan). The cavity is the
