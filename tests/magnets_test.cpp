@@ -11,6 +11,7 @@
 #include "sherd/base/errors.h"
 #include "sherd/fracture/spherical_polygon.h"
 #include "sherd/mesh/raycast.h"
+#include "sherd/puzzle/handover.h"
 #include "sherd/verify/magnet_check.h"
 #include "temp_dir.h"
 
@@ -255,6 +256,35 @@ TEST_F(SphereShell, APieceThatTookALoosePartMayLieOnItsDonorsWalls) {
   const MagnetCheck adopted = check_magnets("piece_02", piece, *shell_, own, 0, {}, {}, {}, co);
   EXPECT_EQ(adopted.unexplained_vertices, 0u);
   EXPECT_TRUE(adopted.ok());
+}
+
+TEST_F(SphereShell, ADonorMayLieOnTheWallsOfTheBoxItGaveAway) {
+  // Piece 0 around +x gave a loose part in a small box around +x to piece 1 (pattern.adopt):
+  // the donor's faces where the box cut it lie on the box's walls, far from its own sector's.
+  auto n = [](double x, double y, double z) { return normalized(Vec3{x, y, z}); };
+  const std::vector<Vec3> own{n(1, -1, -1), n(1, 1, -1), n(1, 1, 1), n(1, -1, 1)},
+      taker{n(1, 1, -1), n(-1, 1, -1), n(-1, 1, 1), n(1, 1, 1)},
+      box{n(1, -0.1, -0.1), n(1, 0.1, -0.1), n(1, 0.1, 0.1), n(1, -0.1, 0.1)};
+  Handover h;
+  h.from = 0;
+  h.to = 1;
+  h.boxes.push_back({box, 100, 110});
+  const std::vector<Handover> handovers{h};
+  const std::vector<std::vector<Vec3>> outlines{own, taker, {}};
+  // A triangle inside the shell's material on the box's wall y = 0.1 x.
+  TriMesh piece;
+  piece.vertices = {{104.5, 10.45, 0}, {104, 10.4, 1}, {104, 10.4, -1}};
+  piece.triangles = {{0, 1, 2}};
+  MagnetCheckOptions co;
+  EXPECT_EQ(check_magnets("piece_01", piece, *shell_, own, 0, {}, {}, {}, co).unexplained_vertices,
+            3u);
+  co.also_in = walls_after_handovers(handovers, outlines, 0);
+  const MagnetCheck donor = check_magnets("piece_01", piece, *shell_, own, 0, {}, {}, {}, co);
+  EXPECT_EQ(donor.unexplained_vertices, 0u);
+  EXPECT_TRUE(donor.ok());
+  // The taker's walls: the donor's sector and the box; a piece in no handover: none.
+  EXPECT_EQ(walls_after_handovers(handovers, outlines, 1).size(), 2u);
+  EXPECT_TRUE(walls_after_handovers(handovers, outlines, 2).empty());
 }
 
 TEST(MagnetPoints, ReadsThreeNumbersALineAndNamesBadLines) {

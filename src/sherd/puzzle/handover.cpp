@@ -161,6 +161,18 @@ std::optional<TriMesh> grown_part(const TriMesh& part, double by) {
   return out;
 }
 
+std::vector<std::vector<Vec3>> walls_after_handovers(const std::vector<Handover>& handovers,
+                                                     const std::vector<std::vector<Vec3>>& outlines,
+                                                     int i) {
+  std::vector<std::vector<Vec3>> out;
+  for (const Handover& h : handovers) {
+    if (h.from != i && h.to != i) continue;
+    if (h.to == i) out.push_back(outlines.at(static_cast<std::size_t>(h.from)));
+    for (const HandoverBox& b : h.boxes) out.push_back(b.outline);
+  }
+  return out;
+}
+
 SectorGeometry box_geometry(const HandoverBox& box) {
   SectorOptions so;
   so.r_near = box.r0;

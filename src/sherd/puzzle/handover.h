@@ -79,6 +79,14 @@ std::vector<Handover> find_handovers(const std::vector<std::vector<Vec3>>& outli
                                      std::vector<std::string>* notes = nullptr,
                                      const std::vector<bool>& may_give = {});
 
+//! The outlines whose walls may bound piece `i`'s rendered faces after the handovers, beside its
+//! own: the sector of every donor it took a part from, and every box it gave or took (the
+//! donor's faces where a box cut it, the receiver's where its part ends). `outlines[j]` is
+//! piece j's fragment outline.
+std::vector<std::vector<Vec3>> walls_after_handovers(const std::vector<Handover>& handovers,
+                                                     const std::vector<std::vector<Vec3>>& outlines,
+                                                     int i);
+
 //! A box as a sector geometry (its outline triangulated as find_handovers did).
 SectorGeometry box_geometry(const HandoverBox& box);
 

@@ -87,6 +87,8 @@ PuzzleCheck check_puzzle(const Plan& plan, const Pattern& pattern, const TriMesh
   std::vector<PieceCheck> checks(n);
   PuzzleCheck out;
   out.pieces.resize(n);
+  std::vector<std::vector<Vec3>> outlines;
+  for (const PlannedPiece& p : plan.pieces) outlines.push_back(p.outline);
   parallel_for(n, 0, [&](std::size_t i) {
     const PlannedPiece& p = plan.pieces[i];
     PieceSpec spec{p.name, stl_of(p.name), p.outline, p.holds_material};
@@ -110,7 +112,7 @@ PuzzleCheck check_puzzle(const Plan& plan, const Pattern& pattern, const TriMesh
         MagnetCheckOptions mco;
         mco.shell_clearance_at_origin = shell_clearance;
         mco.shell_vertices = &shell_vertices;
-        mco.also_in = spec.also_in;
+        mco.also_in = walls_after_handovers(plan.handovers, outlines, static_cast<int>(i));
         if (!p.engraving.empty())
           mco.allowed.push_back({p.engraving_centre, p.engraving_radius + 0.01});
         MagnetCheck mc = check_magnets(p.name, *mesh, shell_bvh, p.outline, plan.kerf,
