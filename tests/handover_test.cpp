@@ -39,6 +39,31 @@ void add_box(TriMesh& m, Vec3 lo, Vec3 hi) {
   }
 }
 
+// A hexahedron with corners c[k] in add_box's order (bit 0: x, bit 1: y, bit 2: z high), in
+// world coordinates, appended to m (outward when x, y, z go that way).
+void add_world_hex(TriMesh& m, const std::array<Vec3, 8>& c) {
+  const auto base = static_cast<std::uint32_t>(m.vertices.size());
+  for (const Vec3& p : c) m.vertices.push_back(p);
+  const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
+                           {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  for (const auto& q : quads) {
+    m.triangles.push_back({base + q[0], base + q[1], base + q[2]});
+    m.triangles.push_back({base + q[0], base + q[2], base + q[3]});
+  }
+}
+
+// A world box [lo, hi] whose x-low (x_low_on_wall) or x-high face is cut to the wall x = y.
+std::array<Vec3, 8> world_bar(Vec3 lo, Vec3 hi, bool x_low_on_wall) {
+  std::array<Vec3, 8> c;
+  for (int k = 0; k < 8; ++k) {
+    const double y = k & 2 ? hi.y : lo.y, z = k & 4 ? hi.z : lo.z;
+    const bool high = k & 1;
+    const double x = high == x_low_on_wall ? (high ? hi.x : lo.x) : y;
+    c[k] = {x, y, z};
+  }
+  return c;
+}
+
 bool in_box(const Handover& h, const Vec3& p) {
   const double r = norm(p);
   return std::any_of(h.boxes.begin(), h.boxes.end(), [&](const HandoverBox& b) {
@@ -124,6 +149,33 @@ TEST(Handover, APartThatMeetsOnlyTheNeighboursOwnLoosePartStays) {
   const auto h = find_handovers(outlines(), pieces, 50);
   ASSERT_EQ(h.size(), 1u);
   EXPECT_EQ(h[0].to, 1);
+}
+
+TEST(Handover, ABoxHoldsNoneOfTheBodyNearOAlongThePartsRays) {
+  // World frame: fragment 0 is x >= |y|, its wall to fragment 1 the plane x = y. The loose
+  // part is a bar at y 50-56 from the wall out to x = 155: its rays run from 45 degrees
+  // (at 70 mm) round to 18 (at 163 mm). The main body lies at 66-91 mm on rays of the bar's
+  // far end (y 22-42): 8 mm from the bar, outside the bar's bounding box grown by 5 mm. A
+  // box over all the bar's rays from its least radius would take a corner of the body with
+  // it, printed as a chip of the piece that receives the bar (man at 460 mm).
+  std::vector<TriMesh> pieces(2);
+  std::array<Vec3, 8> body;  // the main body, a plain box
+  for (int k = 0; k < 8; ++k)
+    body[k] = {k & 1 ? 85.0 : 62.0, k & 2 ? 42.0 : 22.0, k & 4 ? 12.0 : -12.0};
+  add_world_hex(pieces[0], body);
+  add_world_hex(pieces[0], world_bar({50, 50, -5}, {155, 56, 5}, true));  // the loose part
+  add_world_hex(pieces[1], world_bar({44, 50, -5}, {56, 56, 5}, false));  // across the wall
+  ASSERT_GT(signed_volume(pieces[0]), 0);
+  ASSERT_GT(signed_volume(pieces[1]), 0);
+  std::vector<std::string> notes;
+  const auto h = find_handovers(outlines(), pieces, 50, &notes);
+  ASSERT_EQ(h.size(), 1u) << (notes.empty() ? "" : notes.front());
+  for (std::size_t v = 0; v < 8; ++v)
+    EXPECT_FALSE(in_box(h[0], pieces[0].vertices[v])) << "body corner " << v;
+  EXPECT_FALSE(in_box(h[0], {72, 38, 0}));
+  for (std::size_t v = 8; v < 16; ++v)
+    EXPECT_TRUE(in_box(h[0], pieces[0].vertices[v])) << "bar corner " << v;
+  EXPECT_TRUE(in_box(h[0], {100, 53, 0}));  // the bar's middle
 }
 
 TEST(Handover, APartBesideTheMainBodyIsCutFromItByNarrowerBoxes) {

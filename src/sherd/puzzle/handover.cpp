@@ -305,10 +305,26 @@ std::vector<Handover> find_handovers(const std::vector<std::vector<Vec3>>& outli
       for (const Vec3& v : part.vertices)
         for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], v[k]), hi[k] = std::max(hi[k], v[k]);
       std::vector<Vec3> mine = dense_samples(part, kSampleSpacing, lo, hi), others;
+      // "Near" is near any box the part may get: a box runs along the rays of a column from
+      // its least radius, so it reaches in towards O beyond the part's own box (a part that
+      // slants outward: at the near end of a column the part is on one side, the rest of the
+      // piece may lie on the other, far from the part). Each vertex pulled in to the part's
+      // least radius (less the margin) spans that; the columns widen by the margin at each.
+      Vec3 near_lo = lo, near_hi = hi;
+      const double r_in = 0.9 * std::max(rmin - kBoxMargin, 0.0);  // 0.9: the flat near cap
+      for (const Vec3& v : part.vertices) {
+        const double r = norm(v);
+        if (r <= 0) continue;
+        const Vec3 in = v * (r_in / r);
+        for (int k = 0; k < 3; ++k)
+          near_lo[k] = std::min(near_lo[k], in[k]), near_hi[k] = std::max(near_hi[k], in[k]);
+      }
+      const double grow = 5 + kBoxMargin * rmax / std::max(rmin, 1e-3);
       for (std::size_t k = 0; k < parts.size(); ++k)
         if (k != l) {
           std::vector<Vec3> s =
-              dense_samples(parts[k], kSampleSpacing, lo - Vec3{5, 5, 5}, hi + Vec3{5, 5, 5});
+              dense_samples(parts[k], kSampleSpacing, near_lo - Vec3{grow, grow, grow},
+                            near_hi + Vec3{grow, grow, grow});
           others.insert(others.end(), s.begin(), s.end());
         }
       // Boxes over columns of a quadtree on the part's directions (gnomonic, around c):
