@@ -12,7 +12,7 @@
 
 #include "sherd/base/errors.h"
 #include "sherd/mesh/measure.h"
-#include "sherd/mesh/winding.h"
+#include "sherd/mesh/winding_band.h"
 #include "sherd/shell/vdb_module.h"
 
 namespace sherd {
@@ -122,9 +122,9 @@ LevelSetOffsets winding_level_set_offsets(const TriMesh& soup, double voxel,
   double deepest_wanted = 0;
   for (double d : depths) deepest_wanted = std::max(deepest_wanted, d);
   const float band = static_cast<float>(deepest_wanted / voxel + 3.0);
-  const WindingNumber winding(soup);
-  const std::function<bool(const Vec3&)> inside = [&winding](const Vec3& p) {
-    return winding(p) > 0.5;
+  const BandSign inside = [&soup, voxel](const std::vector<BandPoint>& points,
+                                         std::vector<char>* in) {
+    *in = winding_band_inside(soup, points, voxel).inside;
   };
   std::vector<double> isovalues;
   for (double d : depths) isovalues.push_back(-d);

@@ -362,6 +362,10 @@ ShellSurfaces deeper_winding_surfaces(const TriMesh& repaired, const TriMesh* as
 
 }  // namespace
 
+bool goes_by_winding_number(const TriMesh& scan_outer, const ShellOptions& opt) {
+  return opt.by_winding_number || analyze(scan_outer).non_manifold_edges > 0;
+}
+
 ShellSurfaces make_shell_surfaces(const TriMesh& scan_outer, const ShellOptions& opt,
                                   const TriMesh* as_scanned) {
   check_options(opt);

@@ -91,6 +91,11 @@ double shell_voxel(double diagonal, const ShellOptions& opt);
 ShellSurfaces make_shell_surfaces(const TriMesh& scan_outer, const ShellOptions& opt,
                                   const TriMesh* as_scanned = nullptr);
 
+//! Whether make_shell_surfaces tells this scan's inside by its winding number from the start
+//! (non-manifold edges, or opt.by_winding_number): its surfaces then come at the scan's voxel
+//! whatever opt.offset_voxel says.
+bool goes_by_winding_number(const TriMesh& scan_outer, const ShellOptions& opt);
+
 //! make_shell_surfaces with the core cut to what O sees (the origin; star_shaped_core with rays
 //! 2 voxels apart and `max_slope_deg`): a core part O does not see directly (a limb, an ear,
 //! an overhang a piece would wrap around) or a flank steeper than max_slope_deg becomes shell,

@@ -32,7 +32,9 @@ ShellSurfaces star_shell_surfaces(const TriMesh& scan_outer, const ShellOptions&
     if (first.offset_voxel > 0) try {
         return make_shell_surfaces(scan_outer, first, as_scanned);
       } catch (const GeometryError&) {
-        // Too thin for a core at 2 voxels: the fine voxel says so, or finds one.
+        // Too thin for a core at 2 voxels: the fine voxel says so, or finds one. A scan told by
+        // its winding number had its offsets at the fine voxel already: the same again.
+        if (goes_by_winding_number(scan_outer, first)) throw;
       }
     first.offset_voxel = 0;
     return make_shell_surfaces(scan_outer, first, as_scanned);

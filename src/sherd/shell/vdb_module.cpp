@@ -49,7 +49,7 @@ openvdb::FloatGrid::Ptr signed_distance(const TriMesh& mesh, double voxel, float
 }
 
 openvdb::FloatGrid::Ptr winding_distance(const TriMesh& mesh, double voxel, float band,
-                                         const std::function<bool(const Vec3&)>& inside) {
+                                         const BandSign& inside) {
   init_openvdb();
   auto xform = openvdb::math::Transform::createLinearTransform(voxel);
   VdbMesh m = vdb_mesh(mesh);
@@ -57,16 +57,34 @@ openvdb::FloatGrid::Ptr winding_distance(const TriMesh& mesh, double voxel, floa
       *xform, m.points, m.tris, m.quads, band);
   std::vector<openvdb::Coord> coords;
   for (auto it = grid->cbeginValueOn(); it; ++it) coords.push_back(it.getCoord());
-  std::vector<char> in(coords.size(), 0);
+  // Each band voxel's index, so the sign can follow neighbours within the band.
+  auto index = openvdb::Int32Grid::create(-1);
+  auto index_acc = index->getAccessor();
+  for (std::size_t i = 0; i < coords.size(); ++i)
+    index_acc.setValue(coords[i], static_cast<std::int32_t>(i));
+  std::vector<BandPoint> points(coords.size());
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, coords.size(), 4096), [&](const auto& r) {
+    auto acc = grid->getConstAccessor();  // one per task: accessors cache, so are not shared
+    auto idx = index->getConstAccessor();
     for (std::size_t i = r.begin(); i != r.end(); ++i) {
       const openvdb::Vec3d w = grid->indexToWorld(coords[i]);
-      in[i] = inside(Vec3{w.x(), w.y(), w.z()});
+      BandPoint& p = points[i];
+      p.p = Vec3{w.x(), w.y(), w.z()};
+      p.distance = acc.getValue(coords[i]);
+      for (int k = 0; k < 3; ++k) {
+        openvdb::Coord c = coords[i];
+        c[k] += 1;
+        std::int32_t j = -1;
+        if (idx.probeValue(c, j)) p.next[k] = j;
+      }
     }
   });
-  auto acc = grid->getAccessor();
+  index.reset();
+  std::vector<char> in;
+  inside(points, &in);
+  auto write = grid->getAccessor();
   for (std::size_t i = 0; i < coords.size(); ++i)
-    if (in[i]) acc.setValue(coords[i], -acc.getValue(coords[i]));
+    if (in[i]) write.setValue(coords[i], -write.getValue(coords[i]));
   openvdb::tools::signedFloodFill(grid->tree());
   grid->setGridClass(openvdb::GRID_LEVEL_SET);
   return grid;
@@ -143,10 +161,9 @@ extern "C" __attribute__((visibility("default"))) bool sherd_vdb_level_sets(
 }
 
 extern "C" __attribute__((visibility("default"))) bool sherd_vdb_winding_level_sets(
-    const sherd::TriMesh* mesh, double voxel, float band,
-    const std::function<bool(const sherd::Vec3&)>* inside, const double* isovalues,
-    std::size_t levels, double adaptivity, std::vector<sherd::TriMesh>* out, double* most_negative,
-    std::string* error) {
+    const sherd::TriMesh* mesh, double voxel, float band, const sherd::BandSign* inside,
+    const double* isovalues, std::size_t levels, double adaptivity,
+    std::vector<sherd::TriMesh>* out, double* most_negative, std::string* error) {
   return sherd::mesh_levels([&] { return sherd::winding_distance(*mesh, voxel, band, *inside); },
                             isovalues, levels, adaptivity, out, most_negative, error);
 }

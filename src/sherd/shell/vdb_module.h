@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "sherd/mesh/mesh.h"
+#include "sherd/mesh/winding_band.h"
 
 namespace sherd {
 
@@ -23,15 +24,17 @@ using VdbLevelSets = bool (*)(const TriMesh* mesh, double voxel, float band, flo
 //! The symbol the module exports.
 inline constexpr const char* kVdbLevelSetsSymbol = "sherd_vdb_level_sets";
 
-//! The same, but the sign comes from `inside` (a point in mm -> true when it
-//! lies inside; called from several threads at once), not from OpenVDB's
-//! flood fill: the unsigned distance within `band` voxels of the triangles,
-//! negated where inside, then the sign flood-filled beyond the band. For
+//! Which points of a band lie inside (one char per point, written into the vector).
+using BandSign = std::function<void(const std::vector<BandPoint>& band, std::vector<char>* inside)>;
+
+//! The same, but the sign comes from `inside`, not from OpenVDB's flood fill:
+//! the unsigned distance within `band` voxels of the triangles, negated at the
+//! band points `inside` marks, then the sign flood-filled beyond the band. For
 //! triangle soups whose inside a flood fill cannot find (gaps, overlapping
 //! and self-intersecting parts), with a generalized winding number.
 using VdbWindingLevelSets = bool (*)(const TriMesh* mesh, double voxel, float band,
-                                     const std::function<bool(const Vec3&)>* inside,
-                                     const double* isovalues, std::size_t levels, double adaptivity,
+                                     const BandSign* inside, const double* isovalues,
+                                     std::size_t levels, double adaptivity,
                                      std::vector<TriMesh>* out, double* most_negative,
                                      std::string* error);
 inline constexpr const char* kVdbWindingLevelSetsSymbol = "sherd_vdb_winding_level_sets";
