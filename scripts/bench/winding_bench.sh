@@ -4,8 +4,8 @@
 # wall and CPU seconds and the outcome (ok, or the error's first words). Bar (issue 12): a scan
 # that fails, fails in under 10 s with one line. Prints figures; not a test.
 #   bash scripts/bench/winding_bench.sh OLD_SHERD NEW_SHERD
-# The scans: the corpus' bunny-through-bunny (collect.py), CGAL's bones.off and blobby_3cc.off
-# (libcgal-demo), and two constructed balls meeting at a point.
+# The scans: the corpus' bunny-through-bunny (collect.py), CGAL's bones.off (libcgal-demo), and
+# constructed pairs of balls: meeting at a point, 3 units apart, through each other.
 set -euo pipefail
 old=$1 new=$2
 root="$(cd "$(dirname "$0")/../.." && pwd)"
@@ -13,11 +13,15 @@ work="${WORK:-/tmp/sherd-winding-bench}"
 rm -rf "$work"; mkdir -p "$work/scans"
 python3 "$root/scripts/scan-corpus/collect.py" --out "$work/corpus" --only bunny-through-bunny >/dev/null
 cp "$work/corpus/scans/bunny-through-bunny.off" "$work/scans/"
-tar xzf /usr/share/doc/libcgal-dev/data.tar.gz -C "$work" data/meshes/bones.off data/meshes/blobby_3cc.off
-cp "$work/data/meshes/bones.off" "$work/data/meshes/blobby_3cc.off" "$work/scans/"
-python3 - "$work/scans/balls-at-a-point.obj" <<'PY'
+tar xzf /usr/share/doc/libcgal-dev/data.tar.gz -C "$work" data/meshes/bones.off
+cp "$work/data/meshes/bones.off" "$work/scans/"
+for gap in 0 3 -20; do
+python3 - "$work/scans" "$gap" <<'PY'
 import math, sys
-# Two balls (60 and 50 mm across) meeting at one point: a statuette's halves on its axis.
+# Two balls (radius 30 and 25) `gap` apart: 0 meeting at one point (a statuette's halves on its
+# axis), 3 separate, -20 through each other (a limb through a body).
+gap = float(sys.argv[2])
+name = {0: "balls-at-a-point", 3: "balls-apart"}.get(gap, "balls-through")
 out, base = [], 1
 def ball(r, cz, rings=48, segs=96):
     global base
@@ -37,12 +41,13 @@ def ball(r, cz, rings=48, segs=96):
             out.append("f %d %d %d" % (base + a, base + b, base + d))
             out.append("f %d %d %d" % (base + a, base + d, base + c))
     base += len(vs)
-ball(30, -30)
-ball(25, 25)
-open(sys.argv[1], "w").write("\n".join(out) + "\n")
+ball(30, -30 - gap / 2)
+ball(25, 25 + gap / 2)
+open(f"{sys.argv[1]}/{name}.obj", "w").write("\n".join(out) + "\n")
 PY
+done
 printf '%-22s %-4s %8s %8s  %s\n' scan sherd wall_s cpu_s outcome
-for scan in bunny-through-bunny.off bones.off blobby_3cc.off balls-at-a-point.obj; do
+for scan in bunny-through-bunny.off bones.off balls-at-a-point.obj balls-apart.obj balls-through.obj; do
   name=${scan%.*}
   up=z; [ "$name" = bunny-through-bunny ] && up=y
   printf '{ "input": "scans/%s", "mesh": { "up": "%s" } }\n' "$scan" "$up" > "$work/$name.json"

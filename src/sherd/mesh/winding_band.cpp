@@ -137,11 +137,12 @@ BandInside winding_band_inside(const TriMesh& soup, const std::vector<BandPoint>
   }
 
   // Neighbours are joined unless the segment between them meets a triangle; it can only when
-  // both lie within a spacing of one (the crossing is on the segment), with a margin for the
-  // band's single-precision distances.
+  // both lie within a spacing of one (the crossing is on the segment). The margin is wide:
+  // the band's distances are single precision, and a level set's far band voxels may be
+  // measured to nearby triangles only; testing a segment too many costs little.
   const Bvh bvh = build_bvh(soup);
   const double eps = 1e-4 * spacing;
-  const auto near = static_cast<float>(1.01 * spacing + eps);
+  const auto near = static_cast<float>(1.5 * spacing);
   std::vector<std::uint8_t> joined(n, 0);
   chunked(n, [&](std::size_t i) {
     std::uint8_t bits = 0;
