@@ -159,6 +159,27 @@ TEST(WindingBand, ChainsCloseAcrossSplitVerticesAndNonManifoldEdges) {
   fin.vertices.push_back(fin.vertices[t[0]] * 1.3);
   fin.triangles.push_back({t[0], t[1], static_cast<std::uint32_t>(fin.vertices.size() - 1)});
   EXPECT_FALSE(closed_as_chain(fin));
+  // ... that closes when the fin is set apart, unlike a hole.
+  const auto loose = loose_triangles(fin);
+  ASSERT_TRUE(loose);
+  EXPECT_EQ(std::count(loose->begin(), loose->end(), 1), 1);
+  EXPECT_TRUE(loose->back());
+  TriMesh holed = ball;
+  holed.triangles.erase(holed.triangles.begin() + 7);
+  EXPECT_FALSE(loose_triangles(holed));
+}
+
+TEST(WindingBand, AFinIsAddedAtEveryPointAndTheRestToldByRegion) {
+  // A ball with a fin hanging on one edge, as a repair can leave a non-manifold scan.
+  TriMesh soup = uv_sphere(20, 16, 32);
+  const auto t = soup.triangles[40];
+  soup.vertices.push_back(soup.vertices[t[0]] * 1.4);
+  soup.triangles.push_back({t[0], t[1], static_cast<std::uint32_t>(soup.vertices.size() - 1)});
+  ASSERT_FALSE(closed_as_chain(soup));
+  const std::vector<BandPoint> band = band_of(soup, 1.0, 3.0);
+  const BandInside got = winding_band_inside(soup, band, 1.0);
+  expect_as_every_point(soup, band, got);
+  EXPECT_LT(got.evaluations, band.size() / 20) << got.regions << " regions";
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <numeric>
+#include <optional>
 #include <unordered_map>
 
 #include "sherd/base/parallel.h"
@@ -88,7 +89,7 @@ void chunked(std::size_t n, Fn&& fn) {
 
 }  // namespace
 
-bool closed_as_chain(const TriMesh& soup) {
+std::optional<std::vector<char>> loose_triangles(const TriMesh& soup) {
   struct Hash {
     std::size_t operator()(const Vec3& v) const {
       std::size_t h = std::hash<double>{}(v.x);
@@ -105,15 +106,47 @@ bool closed_as_chain(const TriMesh& soup) {
   std::vector<std::uint32_t> id(soup.vertices.size());
   for (std::size_t i = 0; i < soup.vertices.size(); ++i)
     id[i] = ids.emplace(soup.vertices[i], static_cast<std::uint32_t>(ids.size())).first->second;
+  // Each edge's uses, one direction counted +1 and the other -1.
   std::unordered_map<std::uint64_t, int> uses;
-  for (const auto& t : soup.triangles)
+  auto edges = [&](const std::array<std::uint32_t, 3>& t, auto&& fn) {
     for (int k = 0; k < 3; ++k) {
-      const std::uint32_t a = id[t[k]], b = id[t[(k + 1) % 3]];
+      const std::uint32_t a = id[t[static_cast<std::size_t>(k)]],
+                          b = id[t[static_cast<std::size_t>((k + 1) % 3)]];
       if (a == b) continue;
-      const auto key = (static_cast<std::uint64_t>(std::min(a, b)) << 32) | std::max(a, b);
-      uses[key] += a < b ? 1 : -1;
+      fn((static_cast<std::uint64_t>(std::min(a, b)) << 32) | std::max(a, b), a < b ? 1 : -1);
     }
-  return std::all_of(uses.begin(), uses.end(), [](const auto& u) { return u.second == 0; });
+  };
+  for (const auto& t : soup.triangles) edges(t, [&](std::uint64_t key, int c) { uses[key] += c; });
+  std::size_t open = 0;
+  for (const auto& u : uses) open += u.second != 0;
+  std::vector<char> loose(soup.triangles.size(), 0);
+  // A triangle every edge of which is used more in its own direction than in the other (a fin
+  // hanging on an edge: its free edges and the one it hangs on) is set apart; never one whose
+  // removal would open an edge (the rim of a hole: that would unravel the surface).
+  for (bool changed = open > 0; changed && open > 0;) {
+    changed = false;
+    for (std::size_t i = 0; i < soup.triangles.size(); ++i) {
+      if (loose[i]) continue;
+      bool hangs = true, any = false;
+      edges(soup.triangles[i], [&](std::uint64_t key, int c) {
+        any = true;
+        if (uses[key] * c <= 0) hangs = false;
+      });
+      if (!hangs || !any) continue;
+      loose[i] = 1;
+      changed = true;
+      edges(soup.triangles[i], [&](std::uint64_t key, int c) {
+        if ((uses[key] -= c) == 0) --open;
+      });
+    }
+  }
+  if (open > 0) return std::nullopt;
+  return loose;
+}
+
+bool closed_as_chain(const TriMesh& soup) {
+  auto loose = loose_triangles(soup);
+  return loose && std::none_of(loose->begin(), loose->end(), [](char c) { return c != 0; });
 }
 
 BandInside winding_band_inside(const TriMesh& soup, const std::vector<BandPoint>& band,
@@ -122,25 +155,37 @@ BandInside winding_band_inside(const TriMesh& soup, const std::vector<BandPoint>
   const std::size_t n = band.size();
   out.inside.assign(n, 0);
   if (n == 0 || soup.triangles.empty()) return out;
-  const WindingNumber winding(soup);
+  const std::optional<std::vector<char>> loose = loose_triangles(soup);
+  if (!loose) {
+    const WindingNumber winding(soup);
+    chunked(n, [&](std::size_t i) { out.inside[i] = winding(band[i].p) > 0.5; });
+    out.evaluations = n;
+    return out;
+  }
+  // The closed part's winding number is an integer, constant between its triangles; the loose
+  // triangles' (a few fins) is added at every point, from a tree of their own.
+  TriMesh closed, hanging;
+  closed.vertices = hanging.vertices = soup.vertices;
+  for (std::size_t i = 0; i < soup.triangles.size(); ++i)
+    ((*loose)[i] ? hanging : closed).triangles.push_back(soup.triangles[i]);
+  std::vector<double> extra(n, 0);
+  if (!hanging.triangles.empty()) {
+    const WindingNumber fins(hanging);
+    chunked(n, [&](std::size_t i) { extra[i] = fins(band[i].p); });
+  }
+  const WindingNumber winding(closed);
   std::vector<double> value(n, 0);
   auto evaluate_all = [&](const std::vector<std::uint32_t>& which) {
     chunked(which.size(), [&](std::size_t i) { value[which[i]] = winding(band[which[i]].p); });
-    for (std::uint32_t i : which) out.inside[i] = value[i] > 0.5;
+    for (std::uint32_t i : which) out.inside[i] = value[i] + extra[i] > 0.5;
     out.evaluations += which.size();
   };
-  if (!closed_as_chain(soup)) {
-    std::vector<std::uint32_t> all(n);
-    std::iota(all.begin(), all.end(), 0u);
-    evaluate_all(all);
-    return out;
-  }
 
   // Neighbours are joined unless the segment between them meets a triangle; it can only when
   // both lie within a spacing of one (the crossing is on the segment). The margin is wide:
   // the band's distances are single precision, and a level set's far band voxels may be
   // measured to nearby triangles only; testing a segment too many costs little.
-  const Bvh bvh = build_bvh(soup);
+  const Bvh bvh = build_bvh(closed);
   const double eps = 1e-4 * spacing;
   const auto near = static_cast<float>(1.5 * spacing);
   std::vector<std::uint8_t> joined(n, 0);
@@ -192,17 +237,17 @@ BandInside winding_band_inside(const TriMesh& soup, const std::vector<BandPoint>
   evaluate_all(sampled);
   // A region agrees when its samples round to one integer, each within a quarter of it.
   std::vector<char> agrees(samples.size(), 1);
-  std::vector<char> region_inside(samples.size(), 0);
+  std::vector<double> region_winding(samples.size(), 0);
   for (std::size_t r = 0; r < samples.size(); ++r) {
     const double first = std::round(value[samples[r][0]]);
     for (std::uint32_t i : samples[r])
       if (std::round(value[i]) != first || std::abs(value[i] - first) > 0.25) agrees[r] = 0;
-    region_inside[r] = first >= 1;
+    region_winding[r] = first;
   }
   std::vector<std::uint32_t> rest;
   for (std::size_t i = 0; i < n; ++i) {
     if (agrees[region[i]])
-      out.inside[i] = region_inside[region[i]];
+      out.inside[i] = region_winding[region[i]] + extra[i] > 0.5;
     else if (std::find(samples[region[i]].begin(), samples[region[i]].end(), i) ==
              samples[region[i]].end())
       rest.push_back(static_cast<std::uint32_t>(i));

@@ -2,6 +2,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "sherd/base/vec3.h"
@@ -31,9 +32,16 @@ struct BandInside {
 //! number is an integer, constant between triangles: neighbouring points joined
 //! by a segment that meets no triangle share it, so it is evaluated at a few
 //! points of each such region, and point by point in a region whose samples
-//! disagree. An open soup is evaluated point by point.
+//! disagree. Loose triangles (loose_triangles: fins) add theirs at every point,
+//! from a tree of their own. Any other open soup is evaluated point by point.
 BandInside winding_band_inside(const TriMesh& soup, const std::vector<BandPoint>& band,
                                double spacing);
+
+//! The triangles to set apart so that the rest of `soup` closes as a chain
+//! (closed_as_chain): those hanging on an edge, like a fin a repair left, each
+//! of whose edges its removal closes further; none when it closes already;
+//! nullopt when that does not close it (a hole, an open surface).
+std::optional<std::vector<char>> loose_triangles(const TriMesh& soup);
 
 //! Whether every edge of `soup` is closed as a chain: vertices welded by exact
 //! position, its uses in one direction as many as in the other.
