@@ -353,12 +353,20 @@ void run_prepare(const Config& c, const RunFlags& flags) {
     // closed. A solid's sectors meet at O, so O must lie in it: "auto" keeps
     // the box centre only when it does (a figurine's box centre may lie
     // between its legs).
-    TriMesh solid = capped_copy(framed.mesh);
+    // A scan of separate parts is solidified from its largest alone: O must lie in that one
+    // (a spider's box centre inside a leg or the head, not in the body kept: the core there
+    // is not around O and cannot be cut to what O sees, and pieces lock onto it).
+    const std::optional<TriMesh> part =
+        mode == "solidify" ? part_solidified(c, framed.mesh) : std::nullopt;
+    TriMesh solid = capped_copy(part ? *part : framed.mesh);
     Bvh bvh = build_bvh(solid);
     std::string why;
     if (centre == "auto")
-      why = !is_inside(bvh, Vec3{}) ? ": the box centre lies outside the solid"
-                                    : core_too_thin_at_box_centre(c, distance_to_surface(bvh, {}));
+      why = !is_inside(bvh, Vec3{})
+                ? (part ? ": the box centre lies outside the scan's largest part, the one "
+                          "solidified (repair.keep_all_components keeps every part)"
+                        : ": the box centre lies outside the solid")
+                : core_too_thin_at_box_centre(c, distance_to_surface(bvh, {}));
     if (centre == "interior" || !why.empty()) {
       Vec3 o = farthest_interior_point(solid, bvh);
       for (auto& v : framed.mesh.vertices) v -= o;

@@ -209,15 +209,37 @@ std::vector<std::string> write_core_inputs(const Config& c, const ShellSurfaces&
   return targets;
 }
 
+namespace {
+
+RepairOptions repair_options(const Config& c) {
+  RepairOptions repair;
+  repair.keep_all_components = c.at("repair.keep_all_components").get<bool>();
+  repair.max_hole_size = c.at("repair.max_hole_size").get<double>();
+  repair.min_largest_share = c.at("repair.min_largest_share").get<double>();
+  return repair;
+}
+
+}  // namespace
+
+std::optional<TriMesh> part_solidified(const Config& c, const TriMesh& scan) {
+  RepairOptions repair = repair_options(c);
+  repair.intersection_samples = 1;  // only which part is kept matters here
+  ScanReport report;
+  try {
+    TriMesh kept = repair_scan(scan, repair, &report);
+    if (report.components_kept < report.components_found) return kept;
+  } catch (const GeometryError&) {
+    // Nothing usable: solidify says so.
+  }
+  return std::nullopt;
+}
+
 Solidified solidify(const Config& c, const TriMesh& scan, const Layout& out,
                     const RunFlags& flags) {
   auto say = [&](const std::string& line) { stage::say(flags, line); };
   Solidified result;
 
-  RepairOptions repair;
-  repair.keep_all_components = c.at("repair.keep_all_components").get<bool>();
-  repair.max_hole_size = c.at("repair.max_hole_size").get<double>();
-  repair.min_largest_share = c.at("repair.min_largest_share").get<double>();
+  const RepairOptions repair = repair_options(c);
   ScanReport scan_report;
   TriMesh repaired = repair_scan(scan, repair, &scan_report);
   cancel::throw_if_cancelled("prepare");

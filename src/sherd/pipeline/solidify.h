@@ -1,6 +1,7 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,11 @@ struct Solidified {
   double shell_volume = 0;         //!< of the rendered mesh/shell.stl, mm³
   std::vector<std::string> notes;  //!< what the scan repair did
 };
+
+//! The part of `scan` that solidify makes the shell of, when its repair keeps only the largest
+//! of several parts (repair.keep_all_components false), else nothing: where O must lie (a
+//! model of separate parts, such as a spider's body, head and legs, keeps one of them).
+std::optional<TriMesh> part_solidified(const Config& config, const TriMesh& scan);
 
 //! Paper step 1 for a raw scan (already in the puzzle frame): repairs it,
 //! computes the offset surfaces (mesh/outer, inner, core_surface.stl), writes
