@@ -204,6 +204,12 @@ add_test(NAME e2e.thin-core-centre-moves-o
          COMMAND bash ${CLI}/thin_core_centre.sh ${SHERD} ${CMAKE_CURRENT_BINARY_DIR}/thin-core-centre ${PROJECT_SOURCE_DIR})
 set_tests_properties(e2e.thin-core-centre-moves-o PROPERTIES PASS_REGULAR_EXPRESSION "thin-core-centre-ok" TIMEOUT 900 RUN_SERIAL TRUE)
 
+# A model of separate parts (the spider of assimp-testmodels) whose box centre lies in a part
+# that solidify drops: prepare moves O into the part it keeps, and the search finds a pattern.
+add_test(NAME cli.parts-centre-in-kept-part
+         COMMAND bash ${CLI}/parts_centre.sh ${SHERD} ${CMAKE_CURRENT_BINARY_DIR}/parts-centre ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.parts-centre-in-kept-part PROPERTIES PASS_REGULAR_EXPRESSION "parts-centre-ok" TIMEOUT 600)
+
 # A rod 50 mm across: too small at a fixed 300 mm for pieces 50.8 mm across with magnets; one
 # line says so and names a larger mesh.height, at which the search then finds a pattern.
 add_test(NAME cli.thin-rod-names-a-larger-height
