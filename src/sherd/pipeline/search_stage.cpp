@@ -179,7 +179,9 @@ int most_pieces_that_pass(const Config& c, const RunFlags& flags, const TriMesh&
                            n, k.estimated, r.candidates.size(), grown, k.locks,
                            r.verify_notes.size(), r.chosen >= 0 ? "; one passes" : "", cost(r)));
     seen->counts.push_back(k);
-    seen->locks += k.locks;
+    // Locks at 2 pieces (a count the build does not fall back to) do not make the verdict: a
+    // figure whose limbs every count of 3 or more cuts into parts locks at 2 (sydney).
+    if (n >= 3) seen->locks += k.locks;
     seen->magnets += k.magnets;
     if (r.chosen >= 0) {
       seen->chosen = std::pair{r.candidates[static_cast<std::size_t>(r.chosen)].seed,
@@ -212,6 +214,20 @@ std::string deeper_centre(const Config& c) {
   if (deepest < 1.2 * here) return "";
   return fmt::format("; try --centre interior (O {:.0f} mm deep, not {:.0f}: a thicker core)",
                      deepest, here);
+}
+
+// Whether prepare kept the core whole because O lies outside it (core.star_shaped could not
+// cut it to what O sees: pieces lock onto its parts hidden from O).
+bool core_not_around_o(const Config& c) {
+  const Layout out(c.output());
+  if (!fs::exists(out.mesh_report())) return false;
+  const json report = stage::read_json(out.mesh_report(), "prepare");
+  const json solid = report.value("solidify", json::object());
+  for (const auto& note : solid.value("repairs", json::array()))
+    if (note.is_string() &&
+        note.get<std::string>().find("O does not lie inside it") != std::string::npos)
+      return true;
+  return false;
 }
 
 // Whether O left the box centre for the interior point farthest from the surface (mesh.centre
@@ -467,6 +483,14 @@ Pattern search_count(const Config& c, const RunFlags& flags, const std::vector<C
           "no count of pieces passes: at {:g} mm tall the shape is too small: at {} pieces the "
           "widest narrowest piece is {:.0f} mm (need {:g}) and no fewer pass; try {}",
           height, four->pieces, four->narrowest, need, taller_flag(taller, moved, flags));
+    } else if (seen.locks > 0 && seen.locks >= seen.magnets && core_not_around_o(c)) {
+      // The core was kept whole (O outside it): a lower core.max_slope changes nothing.
+      remedy = Remedy{0, false, c.at("mesh.centre") != "interior"};
+      cause = "the core is not around O, so pieces lock onto it";
+      fix =
+          "no count of pieces passes: a piece wraps around part of the core and cannot be "
+          "pulled off it: O lies outside the core, so the core could not be cut to what O "
+          "sees; try --centre interior (O at the interior point farthest from the surface)";
     } else if (seen.locks > 0 && seen.locks >= seen.magnets) {
       fix = fmt::format(
           "no count of pieces passes: a piece wraps around part of the core and cannot be "
