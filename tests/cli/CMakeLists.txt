@@ -205,7 +205,8 @@ add_test(NAME e2e.thin-core-centre-moves-o
 set_tests_properties(e2e.thin-core-centre-moves-o PROPERTIES PASS_REGULAR_EXPRESSION "thin-core-centre-ok" TIMEOUT 900 RUN_SERIAL TRUE)
 
 # A model of separate parts (the spider of assimp-testmodels) whose box centre lies in a part
-# that solidify drops: prepare moves O into the part it keeps, and the search finds a pattern.
+# that solidify drops: prepare moves O into the part it keeps, and the search finds a pattern;
+# with O set outside the core, the lock verdict names --centre interior, not core.max_slope.
 add_test(NAME cli.parts-centre-in-kept-part
          COMMAND bash ${CLI}/parts_centre.sh ${SHERD} ${CMAKE_CURRENT_BINARY_DIR}/parts-centre ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.parts-centre-in-kept-part PROPERTIES PASS_REGULAR_EXPRESSION "parts-centre-ok" TIMEOUT 600)

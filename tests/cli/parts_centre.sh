@@ -55,4 +55,19 @@ SHERD_ROOT="$root" "$sherd" search "$work/puzzle.json" > "$work/search.log" 2>&1
 grep -v "passed the estimate, not" "$work/search.log" | cut -c1-400 | tail -5
 [ "$status" = 0 ] || { echo "sherd search exited $status"; exit 1; }
 grep -q "search: chosen seed" "$work/search.log" || { echo "no pattern chosen"; exit 1; }
+# O set at the box centre (outside the ball): the core cannot be cut to what O sees, pieces
+# lock onto it, and the verdict names what works (O at the interior point), not core.max_slope.
+cat > "$work/boxcentre.json" <<JSON
+{ "name": "parts", "input": "$work/parts.stl", "output": "$work/out-box",
+  "mesh": { "height": 160, "centre": [-5, 0, 0] }, "pattern": { "pieces": 4 } }
+JSON
+SHERD_ROOT="$root" "$sherd" prepare "$work/boxcentre.json" > "$work/prepare-box.log" 2>&1 ||
+  { cut -c1-400 "$work/prepare-box.log"; echo "sherd prepare (O at the box centre) failed"; exit 1; }
+status=0
+SHERD_ROOT="$root" "$sherd" search "$work/boxcentre.json" > "$work/search-box.log" 2>&1 || status=$?
+grep -v "passed the estimate, not" "$work/search-box.log" | cut -c1-400 | tail -3
+[ "$status" != 0 ] || { echo "a pattern passed with O outside the core"; exit 1; }
+grep -q "O lies outside the core.*try --centre interior" "$work/search-box.log" ||
+  { echo "the verdict does not name --centre interior"; exit 1; }
+if grep -q "try core.max_slope" "$work/search-box.log"; then echo "the verdict names core.max_slope"; exit 1; fi
 echo parts-centre-ok
