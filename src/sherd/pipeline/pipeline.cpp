@@ -1127,13 +1127,41 @@ bool pattern_stages(const Config& config, RunFlags& flags, WorkerPool& workers,
   const bool searched = c.at("pattern.seed") == "auto";
   int last_attempt = 2;
   bool adopting = c.at("pattern.adopt").get<bool>();
+  bool unadopted = false;  // adopting was given up after a pattern with handovers failed verify
+  bool readopted = false;  // and taken up again: no pattern of one-part pieces passed
+  int adopted_pieces = 0;  // the count the adopted pattern had settled on
+  auto record_adopt = [&](bool adopt) {
+    c.values["pattern"]["adopt"] = adopt;
+    // The output's configuration records it, so that a re-run makes the same puzzle.
+    const fs::path resolved = Layout(c.output()).config();
+    if (fs::exists(resolved)) {
+      json j = read_json(resolved, "build");
+      j["pattern"]["adopt"] = adopt;
+      write_text_atomic(resolved, j.dump(2) + "\n");
+    }
+  };
   for (int attempt = 0;; ++attempt) {
-    run_pattern(c, flags);
+    try {
+      run_pattern(c, flags);
+    } catch (const ConfigError&) {
+      if (!unadopted) throw;
+      // No count of one-part pieces passes (sydney: every count cuts an arm into parts), but
+      // the adopted pattern's count has candidates left: the next of them, handovers and all.
+      say(flags, fmt::format("build: no pattern whose pieces are each one part as cut passes; "
+                             "trying the next pattern of {} pieces whose loose parts go to "
+                             "their neighbours (pattern.adopt = true)",
+                             adopted_pieces));
+      unadopted = false;
+      readopted = adopting = true;
+      record_adopt(true);
+      flags.settled_pieces = adopted_pieces;
+      run_pattern(c, flags);
+    }
     run_plan(c, flags);
     run_scad(c, flags);
     bool rendered = run_render(c, flags);
-    const bool unadopt =
-        searched && rendered && adopting && !read_plan(Layout(c.output())).handovers.empty();
+    const bool unadopt = searched && rendered && adopting && !readopted &&
+                         !read_plan(Layout(c.output())).handovers.empty();
     if (unadopt) last_attempt = attempt + 2, adopting = false;
     const bool last = !searched || !rendered || attempt == last_attempt;
     if (last) workers.stop();             // their memory, before verify
@@ -1163,15 +1191,10 @@ bool pattern_stages(const Config& config, RunFlags& flags, WorkerPool& workers,
       say(flags,
           "build: a pattern whose loose parts went to their neighbours failed verify; searching "
           "for one whose pieces are each one part as cut (pattern.adopt = false)");
-      c.values["pattern"]["adopt"] = false;
+      unadopted = true;
+      adopted_pieces = flags.settled_pieces;
       flags.settled_pieces = 0;
-      // The output's configuration records it, so that a re-run makes the same puzzle.
-      const fs::path resolved = Layout(c.output()).config();
-      if (fs::exists(resolved)) {
-        json j = read_json(resolved, "build");
-        j["pattern"]["adopt"] = false;
-        write_text_atomic(resolved, j.dump(2) + "\n");
-      }
+      record_adopt(false);
     }
   }
 }
