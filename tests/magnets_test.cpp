@@ -257,6 +257,25 @@ TEST_F(SphereShell, APieceThatTookALoosePartMayLieOnItsDonorsWalls) {
   EXPECT_TRUE(adopted.ok());
 }
 
+TEST_F(SphereShell, AVertexOnAHandoverBoxFaceIsExplainedOneInsideItIsNot) {
+  // The piece around +x gave a loose part away in a box (pattern.adopt) whose corner touches
+  // its main body: that corner is a vertex of the piece, on no shell face and no wall of its
+  // own (sydney's donor piece failed verify on one such vertex). The box's middle is not.
+  auto n = [](double x, double y, double z) { return normalized(Vec3{x, y, z}); };
+  const std::vector<Vec3> own{n(1, -1, -1), n(1, 1, -1), n(1, 1, 1), n(1, -1, 1)};
+  MagnetCheckOptions::Box box{
+      {n(1, -0.1, -0.1), n(1, 0.1, -0.1), n(1, 0.1, 0.1), n(1, -0.1, 0.1)}, 104, 106};
+  TriMesh piece;
+  piece.vertices = {n(1, 0.1, 0.1) * 104, n(1, 0.1, -0.1) * 106, n(1, 0, 0) * 105};
+  piece.triangles = {{0, 1, 2}};
+  MagnetCheckOptions co;
+  const MagnetCheck alone = check_magnets("piece_06", piece, *shell_, own, 0, {}, {}, {}, co);
+  EXPECT_EQ(alone.unexplained_vertices, 3u);
+  co.boxes = {box};
+  const MagnetCheck gave = check_magnets("piece_06", piece, *shell_, own, 0, {}, {}, {}, co);
+  EXPECT_EQ(gave.unexplained_vertices, 1u);  // the box's middle
+}
+
 TEST(MagnetPoints, ReadsThreeNumbersALineAndNamesBadLines) {
   const test::TempDir tmp("magnet-points");
   const auto path = tmp / "points.txt";

@@ -126,6 +126,28 @@ HoleVolumes measure_hole(const Bvh& before, const Bvh& after, const HoleCylinder
   return v;
 }
 
+namespace {
+
+// Whether v lies on a face of a handover box: inside it (within `wall` of its walls, `radial`
+// of its radii) and that near one of its faces.
+bool on_box(const MagnetCheckOptions::Box& box, const Vec3& v, double wall, double radial) {
+  const std::size_t n = box.outline.size();
+  if (n < 3) return false;
+  const double r = norm(v);
+  if (r < box.r0 - radial || r > box.r1 + radial) return false;
+  bool near = std::abs(r - box.r0) <= radial || std::abs(r - box.r1) <= radial;
+  for (std::size_t k = 0; k < n; ++k) {
+    const Vec3 w = cross(box.outline[k], box.outline[(k + 1) % n]);
+    if (norm(w) <= 0) continue;
+    const double d = dot(normalized(w), v);
+    if (d < -wall) return false;
+    near = near || d <= wall;
+  }
+  return near;
+}
+
+}  // namespace
+
 MagnetCheck check_magnets(const std::string& name, const TriMesh& piece, const Bvh& shell,
                           const std::vector<Vec3>& outline, double kerf,
                           const std::vector<HoleCylinder>& holes,
@@ -236,6 +258,8 @@ MagnetCheck check_magnets(const std::string& name, const TriMesh& piece, const B
     if (!ok && distance_to_walls(outline, v) <= wall) ok = true;
     for (const auto& other : check.also_in)
       if (!ok && distance_to_walls(other, v) <= wall) ok = true;
+    for (const auto& box : check.boxes)
+      if (!ok) ok = on_box(box, v, wall, check.surface_tolerance);
     if (!ok && check.shell_vertices && check.shell_vertices->contains(v)) ok = true;  // distance 0
     if (!ok && distance_to_surface(shell, v) <= check.surface_tolerance) ok = true;
     if (!ok) ++out.unexplained_vertices;

@@ -70,6 +70,15 @@ struct MagnetCheckOptions {
   //! Outlines of the sectors whose loose parts the piece took (pattern.adopt):
   //! their fracture walls bound it too.
   std::vector<std::vector<Vec3>> also_in;
+  //! A box of a loose part handed over (pattern.adopt): its outline (unit vectors,
+  //! counter-clockwise seen from outside) between radii r0 and r1 from O.
+  struct Box {
+    std::vector<Vec3> outline;
+    double r0 = 0, r1 = 0;
+  };
+  //! The boxes of the parts the piece gave or took: the donor is cut by their faces, and a
+  //! corner of one may touch its main body.
+  std::vector<Box> boxes;
 };
 
 //! Hole volumes measured by line integrals parallel to the hole's axis.

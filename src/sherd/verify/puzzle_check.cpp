@@ -111,6 +111,9 @@ PuzzleCheck check_puzzle(const Plan& plan, const Pattern& pattern, const TriMesh
         mco.shell_clearance_at_origin = shell_clearance;
         mco.shell_vertices = &shell_vertices;
         mco.also_in = spec.also_in;
+        for (const Handover& h : plan.handovers)
+          if (h.from == static_cast<int>(i) || h.to == static_cast<int>(i))
+            for (const HandoverBox& b : h.boxes) mco.boxes.push_back({b.outline, b.r0, b.r1});
         if (!p.engraving.empty())
           mco.allowed.push_back({p.engraving_centre, p.engraving_radius + 0.01});
         MagnetCheck mc = check_magnets(p.name, *mesh, shell_bvh, p.outline, plan.kerf,
