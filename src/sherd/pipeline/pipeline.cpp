@@ -356,8 +356,9 @@ void run_prepare(const Config& c, const RunFlags& flags) {
     // A scan of separate parts is solidified from its largest alone: O must lie in that one
     // (a spider's box centre inside a leg or the head, not in the body kept: the core there
     // is not around O and cannot be cut to what O sees, and pieces lock onto it).
-    const std::optional<TriMesh> part =
-        mode == "solidify" ? part_solidified(c, framed.mesh) : std::nullopt;
+    const std::optional<TriMesh> part = mode == "solidify" && report.components > 1
+                                            ? part_solidified(c, framed.mesh)
+                                            : std::nullopt;
     TriMesh solid = capped_copy(part ? *part : framed.mesh);
     Bvh bvh = build_bvh(solid);
     std::string why;
