@@ -11,7 +11,6 @@
 #include "sherd/base/errors.h"
 #include "sherd/fracture/spherical_polygon.h"
 #include "sherd/mesh/raycast.h"
-#include "sherd/puzzle/handover.h"
 #include "sherd/verify/magnet_check.h"
 #include "temp_dir.h"
 
@@ -258,33 +257,23 @@ TEST_F(SphereShell, APieceThatTookALoosePartMayLieOnItsDonorsWalls) {
   EXPECT_TRUE(adopted.ok());
 }
 
-TEST_F(SphereShell, ADonorMayLieOnTheWallsOfTheBoxItGaveAway) {
-  // Piece 0 around +x gave a loose part in a small box around +x to piece 1 (pattern.adopt):
-  // the donor's faces where the box cut it lie on the box's walls, far from its own sector's.
+TEST_F(SphereShell, AVertexOnAHandoverBoxFaceIsExplainedOneInsideItIsNot) {
+  // The piece around +x gave a loose part away in a box (pattern.adopt) whose corner touches
+  // its main body: that corner is a vertex of the piece, on no shell face and no wall of its
+  // own (sydney's donor piece failed verify on one such vertex). The box's middle is not.
   auto n = [](double x, double y, double z) { return normalized(Vec3{x, y, z}); };
-  const std::vector<Vec3> own{n(1, -1, -1), n(1, 1, -1), n(1, 1, 1), n(1, -1, 1)},
-      taker{n(1, 1, -1), n(-1, 1, -1), n(-1, 1, 1), n(1, 1, 1)},
-      box{n(1, -0.1, -0.1), n(1, 0.1, -0.1), n(1, 0.1, 0.1), n(1, -0.1, 0.1)};
-  Handover h;
-  h.from = 0;
-  h.to = 1;
-  h.boxes.push_back({box, 100, 110});
-  const std::vector<Handover> handovers{h};
-  const std::vector<std::vector<Vec3>> outlines{own, taker, {}};
-  // A triangle inside the shell's material on the box's wall y = 0.1 x.
+  const std::vector<Vec3> own{n(1, -1, -1), n(1, 1, -1), n(1, 1, 1), n(1, -1, 1)};
+  MagnetCheckOptions::Box box{
+      {n(1, -0.1, -0.1), n(1, 0.1, -0.1), n(1, 0.1, 0.1), n(1, -0.1, 0.1)}, 104, 106};
   TriMesh piece;
-  piece.vertices = {{104.5, 10.45, 0}, {104, 10.4, 1}, {104, 10.4, -1}};
+  piece.vertices = {n(1, 0.1, 0.1) * 104, n(1, 0.1, -0.1) * 106, n(1, 0, 0) * 105};
   piece.triangles = {{0, 1, 2}};
   MagnetCheckOptions co;
-  EXPECT_EQ(check_magnets("piece_01", piece, *shell_, own, 0, {}, {}, {}, co).unexplained_vertices,
-            3u);
-  co.also_in = walls_after_handovers(handovers, outlines, 0);
-  const MagnetCheck donor = check_magnets("piece_01", piece, *shell_, own, 0, {}, {}, {}, co);
-  EXPECT_EQ(donor.unexplained_vertices, 0u);
-  EXPECT_TRUE(donor.ok());
-  // The taker's walls: the donor's sector and the box; a piece in no handover: none.
-  EXPECT_EQ(walls_after_handovers(handovers, outlines, 1).size(), 2u);
-  EXPECT_TRUE(walls_after_handovers(handovers, outlines, 2).empty());
+  const MagnetCheck alone = check_magnets("piece_06", piece, *shell_, own, 0, {}, {}, {}, co);
+  EXPECT_EQ(alone.unexplained_vertices, 3u);
+  co.boxes = {box};
+  const MagnetCheck gave = check_magnets("piece_06", piece, *shell_, own, 0, {}, {}, {}, co);
+  EXPECT_EQ(gave.unexplained_vertices, 1u);  // the box's middle
 }
 
 TEST(MagnetPoints, ReadsThreeNumbersALineAndNamesBadLines) {

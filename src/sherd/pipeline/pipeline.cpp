@@ -353,12 +353,21 @@ void run_prepare(const Config& c, const RunFlags& flags) {
     // closed. A solid's sectors meet at O, so O must lie in it: "auto" keeps
     // the box centre only when it does (a figurine's box centre may lie
     // between its legs).
-    TriMesh solid = capped_copy(framed.mesh);
+    // A scan of separate parts is solidified from its largest alone: O must lie in that one
+    // (a spider's box centre inside a leg or the head, not in the body kept: the core there
+    // is not around O and cannot be cut to what O sees, and pieces lock onto it).
+    const std::optional<TriMesh> part = mode == "solidify" && report.components > 1
+                                            ? part_solidified(c, framed.mesh)
+                                            : std::nullopt;
+    TriMesh solid = capped_copy(part ? *part : framed.mesh);
     Bvh bvh = build_bvh(solid);
     std::string why;
     if (centre == "auto")
-      why = !is_inside(bvh, Vec3{}) ? ": the box centre lies outside the solid"
-                                    : core_too_thin_at_box_centre(c, distance_to_surface(bvh, {}));
+      why = !is_inside(bvh, Vec3{})
+                ? (part ? ": the box centre lies outside the scan's largest part, the one "
+                          "solidified (repair.keep_all_components keeps every part)"
+                        : ": the box centre lies outside the solid")
+                : core_too_thin_at_box_centre(c, distance_to_surface(bvh, {}));
     if (centre == "interior" || !why.empty()) {
       Vec3 o = farthest_interior_point(solid, bvh);
       for (auto& v : framed.mesh.vertices) v -= o;
@@ -1119,13 +1128,41 @@ bool pattern_stages(const Config& config, RunFlags& flags, WorkerPool& workers,
   const bool searched = c.at("pattern.seed") == "auto";
   int last_attempt = 2;
   bool adopting = c.at("pattern.adopt").get<bool>();
+  bool unadopted = false;  // adopting was given up after a pattern with handovers failed verify
+  bool readopted = false;  // and taken up again: no pattern of one-part pieces passed
+  int adopted_pieces = 0;  // the count the adopted pattern had settled on
+  auto record_adopt = [&](bool adopt) {
+    c.values["pattern"]["adopt"] = adopt;
+    // The output's configuration records it, so that a re-run makes the same puzzle.
+    const fs::path resolved = Layout(c.output()).config();
+    if (fs::exists(resolved)) {
+      json j = read_json(resolved, "build");
+      j["pattern"]["adopt"] = adopt;
+      write_text_atomic(resolved, j.dump(2) + "\n");
+    }
+  };
   for (int attempt = 0;; ++attempt) {
-    run_pattern(c, flags);
+    try {
+      run_pattern(c, flags);
+    } catch (const ConfigError&) {
+      if (!unadopted) throw;
+      // No count of one-part pieces passes (sydney: every count cuts an arm into parts), but
+      // the adopted pattern's count has candidates left: the next of them, handovers and all.
+      say(flags, fmt::format("build: no pattern whose pieces are each one part as cut passes; "
+                             "trying the next pattern of {} pieces whose loose parts go to "
+                             "their neighbours (pattern.adopt = true)",
+                             adopted_pieces));
+      unadopted = false;
+      readopted = adopting = true;
+      record_adopt(true);
+      flags.settled_pieces = adopted_pieces;
+      run_pattern(c, flags);
+    }
     run_plan(c, flags);
     run_scad(c, flags);
     bool rendered = run_render(c, flags);
-    const bool unadopt =
-        searched && rendered && adopting && !read_plan(Layout(c.output())).handovers.empty();
+    const bool unadopt = searched && rendered && adopting && !readopted &&
+                         !read_plan(Layout(c.output())).handovers.empty();
     if (unadopt) last_attempt = attempt + 2, adopting = false;
     const bool last = !searched || !rendered || attempt == last_attempt;
     if (last) workers.stop();             // their memory, before verify
@@ -1155,15 +1192,10 @@ bool pattern_stages(const Config& config, RunFlags& flags, WorkerPool& workers,
       say(flags,
           "build: a pattern whose loose parts went to their neighbours failed verify; searching "
           "for one whose pieces are each one part as cut (pattern.adopt = false)");
-      c.values["pattern"]["adopt"] = false;
+      unadopted = true;
+      adopted_pieces = flags.settled_pieces;
       flags.settled_pieces = 0;
-      // The output's configuration records it, so that a re-run makes the same puzzle.
-      const fs::path resolved = Layout(c.output()).config();
-      if (fs::exists(resolved)) {
-        json j = read_json(resolved, "build");
-        j["pattern"]["adopt"] = false;
-        write_text_atomic(resolved, j.dump(2) + "\n");
-      }
+      record_adopt(false);
     }
   }
 }

@@ -87,8 +87,6 @@ PuzzleCheck check_puzzle(const Plan& plan, const Pattern& pattern, const TriMesh
   std::vector<PieceCheck> checks(n);
   PuzzleCheck out;
   out.pieces.resize(n);
-  std::vector<std::vector<Vec3>> outlines;
-  for (const PlannedPiece& p : plan.pieces) outlines.push_back(p.outline);
   parallel_for(n, 0, [&](std::size_t i) {
     const PlannedPiece& p = plan.pieces[i];
     PieceSpec spec{p.name, stl_of(p.name), p.outline, p.holds_material};
@@ -112,7 +110,10 @@ PuzzleCheck check_puzzle(const Plan& plan, const Pattern& pattern, const TriMesh
         MagnetCheckOptions mco;
         mco.shell_clearance_at_origin = shell_clearance;
         mco.shell_vertices = &shell_vertices;
-        mco.also_in = walls_after_handovers(plan.handovers, outlines, static_cast<int>(i));
+        mco.also_in = spec.also_in;
+        for (const Handover& h : plan.handovers)
+          if (h.from == static_cast<int>(i) || h.to == static_cast<int>(i))
+            for (const HandoverBox& b : h.boxes) mco.boxes.push_back({b.outline, b.r0, b.r1});
         if (!p.engraving.empty())
           mco.allowed.push_back({p.engraving_centre, p.engraving_radius + 0.01});
         MagnetCheck mc = check_magnets(p.name, *mesh, shell_bvh, p.outline, plan.kerf,
