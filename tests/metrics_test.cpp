@@ -104,6 +104,27 @@ TEST(Metrics, HemisphereOfASphereShell) {
   EXPECT_TRUE(m.pass) << m.reasons.front();
 }
 
+TEST(Metrics, ExactCheckRejectsAPieceLargerThanThePrintBed) {
+  // Each half of a 200 mm sphere lies on its flat face, 200 x 200 x 100 mm.
+  TriMesh shell = sphere_shell();
+  Bvh bvh = build_bvh(shell);
+  ShellGrid grid = make_shell_grid(shell, bvh, 32);
+  MetricOptions opt;
+  opt.bed = Bed{150, 150, 150};
+  PuzzleMetrics m = measure_metrics(hemispheres(), shell, bvh, grid, opt);
+  EXPECT_FALSE(m.pass);
+  EXPECT_TRUE(m.too_large);
+  ASSERT_FALSE(m.reasons.empty());
+  EXPECT_NE(m.reasons[0].find("larger than print.bed 150 x 150 x 150 mm"), std::string::npos)
+      << m.reasons[0];
+  opt.bed = Bed{300, 300, 300};
+  m = measure_metrics(hemispheres(), shell, bvh, grid, opt);
+  EXPECT_TRUE(m.pass) << m.reasons.front();
+  ASSERT_TRUE(m.pieces[0].bed_fit);
+  EXPECT_NEAR(m.pieces[0].bed_fit->width, 200, 1);
+  EXPECT_NEAR(m.pieces[0].bed_fit->height, 100, 1);
+}
+
 TEST(Metrics, VoronoiAreasAddUpAndMatchSolidAngles) {
   TriMesh shell = sphere_shell();
   Bvh bvh = build_bvh(shell);

@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <optional>
 
 #include "shell_fixtures.h"
 #include "sherd/mesh/raycast.h"
@@ -157,6 +159,54 @@ std::vector<Vec3> sphere_points(double r, double z_above) {
   for (const Vec3& d : testing::sphere_directions(3000))
     if (r * d.z > z_above) out.push_back(d * r);
   return out;
+}
+
+// A puzzle of one octant piece (and a core section) checked against print.bed.
+PuzzleCheck check_on_bed(const TriMesh& piece, const TriMesh& section, std::optional<Bed> bed) {
+  const test::TempDir tmp("verify-bed");
+  write_stl(piece, tmp / "piece_01.stl");
+  write_stl(section, tmp / "core_section_1.stl");
+  Plan plan;
+  PlannedPiece p;
+  p.name = "piece_01";
+  p.outline = kOctant;
+  plan.pieces.push_back(p);
+  Pattern pattern;
+  pattern.fragments.push_back({kOctant, normalized(Vec3{1, 1, 1}), {}});
+  PuzzleCheckOptions opt;
+  opt.magnets_enabled = false;
+  opt.bed = bed;
+  return check_puzzle(
+      plan, pattern, piece, [&](const std::string& name) { return tmp / (name + ".stl"); },
+      {"core_section_1"}, opt);
+}
+
+bool names_bed(const std::vector<std::string>& problems) {
+  return std::any_of(problems.begin(), problems.end(), [](const std::string& p) {
+    return p.find("does not fit print.bed") != std::string::npos;
+  });
+}
+
+TEST(Verify, PartLargerThanThePrintBedFails) {
+  // 390 mm long: longer than the default bed's diagonal, in no orientation on it.
+  const TriMesh long_piece = tetrahedron({400, 5, 5}, {5, 60, 5}, {5, 5, 60}, {100, 60, 60});
+  const TriMesh short_piece = tetrahedron({200, 5, 5}, {5, 60, 5}, {5, 5, 60}, {100, 60, 60});
+  PuzzleCheck c = check_on_bed(long_piece, short_piece, Bed{});
+  ASSERT_EQ(c.pieces.size(), 1u);
+  EXPECT_TRUE(names_bed(c.pieces[0].problems));
+  ASSERT_TRUE(c.pieces[0].bed_fit);
+  EXPECT_GT(c.pieces[0].bed_fit->width, 300);
+  ASSERT_EQ(c.core.size(), 1u);
+  EXPECT_FALSE(names_bed(c.core[0].problems));
+  EXPECT_FALSE(c.ok());
+  // A core section too long fails the same way; a bed large enough takes both.
+  c = check_on_bed(short_piece, long_piece, Bed{});
+  EXPECT_FALSE(names_bed(c.pieces[0].problems));
+  EXPECT_TRUE(names_bed(c.core[0].problems))
+      << (c.core[0].problems.empty() ? "" : c.core[0].problems[0]);
+  c = check_on_bed(long_piece, long_piece, Bed{450, 450, 450});
+  EXPECT_FALSE(names_bed(c.pieces[0].problems));
+  EXPECT_FALSE(names_bed(c.core[0].problems));
 }
 
 TEST(PullOff, ACapComesOffAndASleeveDoesNot) {

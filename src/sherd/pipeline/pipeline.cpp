@@ -1056,6 +1056,26 @@ std::string tried_and_failed(const Layout& out, int tries) {
 bool pattern_stages(const Config& config, RunFlags& flags, WorkerPool& workers,
                     LastGoodOutput& last_good);
 
+// mesh.height "auto" grows no further than print.bed allows: the shell's longest run straight
+// out from O (a part of one piece, whatever the pattern) grows with the height, and a piece
+// holding a run longer than the bed's diagonal fits it in no orientation.
+void check_growth(const Config& c, double height, double taller) {
+  const Layout out(c.output());
+  if (!fs::exists(out.shell())) return;
+  const TriMesh shell = read_mesh(out.shell());
+  const double run = longest_radial_run(shell, build_bvh(shell)) * taller / height;
+  const PrintOptions print = print_options(c);
+  const double reach = longest_on_bed(print.bed, print.margin);
+  if (run <= reach) return;
+  throw ConfigError(fmt::format(
+      "build: at {:g} mm (the height its pieces need to be {:g} mm across) one piece holds a run "
+      "of about {:.0f} mm straight out from O, more than the {:g} x {:g} x {:g} mm print.bed takes "
+      "({:.0f} mm corner to corner): set print.bed to your printer's, or a smaller "
+      "search.min_size_across",
+      taller, c.at("search.min_size_across").get<double>(), run, print.bed.x, print.bed.y,
+      print.bed.z, reach));
+}
+
 // Prepare, then the stages after it. When the search finds that no count of pieces passes
 // and names a remedy (NoCountPasses), the artefact is prepared again with it where the
 // configuration lets the build choose: mesh.height "auto" grows up to mesh.max_height, and a
@@ -1084,6 +1104,7 @@ bool build_stages(const Config& config, RunFlags& flags, WorkerPool& workers,
               ? next_shape(now, e.remedy(), height_auto, flags.max_height, centre_auto)
               : std::nullopt;
       if (!next) throw;
+      if (next->height > now.height) check_growth(c, now.height, next->height);
       std::vector<std::string> what;
       if (next->height > now.height)
         what.push_back(fmt::format("growing to {:g} mm (mesh.height \"auto\", at most {:g})",

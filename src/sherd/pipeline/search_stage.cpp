@@ -50,6 +50,9 @@ SearchOptions search_options(const Config& c) {
   o.metrics.spike_width = c.at("search.spike_width").get<double>();
   o.metrics.magnets = magnet_options(c);
   o.metrics.kerf = c.at("sector.kerf").get<double>();
+  const PrintOptions print = print_options(c);
+  o.metrics.bed = print.bed;
+  o.metrics.bed_margin = print.margin;
   return o;
 }
 
@@ -86,6 +89,7 @@ struct Descent {
   std::vector<Count> counts;
   std::pair<int, std::string> fewest{0, ""};  //!< the smallest count tried, its commonest reason
   int locks = 0, magnets = 0, checked = 0;    //!< over every exact check of the descent
+  int too_large = 0;                          //!< of them, a piece larger than print.bed
   int estimated = 0;                          //!< candidates estimated over the descent
   double seconds = 0;                         //!< wall time of the descent's searches
   std::vector<int> tried;                     //!< the counts searched, in order
@@ -99,6 +103,9 @@ bool locks_onto_core(const std::string& note) {
 }
 bool lacks_magnet_room(const std::string& note) {
   return note.find("magnets (") != std::string::npos;
+}
+bool too_large_for_bed(const std::string& note) {
+  return note.find("larger than print.bed") != std::string::npos;
 }
 
 // Each candidate: the configured pattern of `pieces` pieces with another seed, unrotated (the
@@ -165,6 +172,7 @@ int most_pieces_that_pass(const Config& c, const RunFlags& flags, const TriMesh&
     for (const auto& note : r.verify_notes) {
       k.locks += locks_onto_core(note);
       k.magnets += lacks_magnet_room(note);
+      seen->too_large += too_large_for_bed(note);
     }
     seen->tried.push_back(n);
     seen->estimated += static_cast<int>(r.candidates.size());
@@ -332,6 +340,23 @@ void check_size_rule(const Config& c, const RunFlags& flags, const TriMesh& shel
       Remedy{taller, moved, false}, fmt::format("the shape is too small for {:g} mm pieces", need));
 }
 
+// Stops at once when a run of the shell straight out from O is longer than any part that fits
+// print.bed: whatever the pattern, the piece holding it does not fit.
+void check_reach(const Config& c, const RunFlags& flags, const TriMesh& shell, const Bvh& bvh) {
+  const PrintOptions print = print_options(c);
+  const double run = longest_radial_run(shell, bvh);
+  const double reach = longest_on_bed(print.bed, print.margin);
+  stage::say(flags, fmt::format("search: the shell's longest run straight out from O is {:.0f} mm "
+                                "(print.bed takes {:.0f} mm corner to corner)",
+                                run, reach));
+  if (run <= reach) return;
+  throw ConfigError(fmt::format(
+      "search: at {:g} mm tall the shell runs {:.0f} mm straight out from O, one piece whatever "
+      "the pattern, longer than the {:g} x {:g} x {:g} mm print.bed takes corner to corner ({:.0f} "
+      "mm); set print.bed to your printer's, or a lower mesh.height",
+      mesh_height(c), run, print.bed.x, print.bed.y, print.bed.z, reach));
+}
+
 // The search at c's count of pieces; `known`: candidates the descent evaluated at that count.
 Pattern search_count(const Config& c, const RunFlags& flags, const std::vector<Candidate>* known,
                      std::optional<std::pair<std::uint64_t, int>> passed = std::nullopt) {
@@ -348,6 +373,7 @@ Pattern search_count(const Config& c, const RunFlags& flags, const std::vector<C
     throw InputError(fmt::format("{} is missing: run `sherd prepare` first", out.shell().string()));
   TriMesh shell = read_mesh(out.shell());
   Bvh bvh = build_bvh(shell);
+  check_reach(c, flags, shell, bvh);
   std::optional<Bvh> core;
   Vec3 core_size{0, 0, 0};  // the core's bounding box, mm
   if (fs::exists(out.mesh_dir() / "core_surface.stl")) {
@@ -426,6 +452,7 @@ Pattern search_count(const Config& c, const RunFlags& flags, const std::vector<C
     for (const auto& note : r.verify_notes) {
       seen.locks += locks_onto_core(note);
       seen.magnets += lacks_magnet_room(note);
+      seen.too_large += too_large_for_bed(note);
       ++seen.checked;
     }
     if (c.at("search.fewer_pieces").get<bool>() && fits >= std::min(pieces, 3)) {
@@ -457,8 +484,17 @@ Pattern search_count(const Config& c, const RunFlags& flags, const std::vector<C
     Remedy remedy;      // what the build may prepare at instead
     std::string cause;  // for the build's log when it does
     std::string fix;
+    const PrintOptions print = print_options(c);
     if (fits > 0) {
       fix = fmt::format("{} pieces pass: use --pieces {}", fits, fits);
+    } else if (seen.too_large > 0 && seen.too_large >= seen.locks + seen.magnets) {
+      // Taller makes it worse, and fewer pieces are larger: the verdict stands.
+      fix = fmt::format(
+          "no count of pieces passes: at {:g} mm tall the patterns wide enough have a piece "
+          "larger than the {:g} x {:g} x {:g} mm print.bed (a slim figure's pieces from O to its "
+          "ends are long at any count); set print.bed to your printer's, or a lower mesh.height "
+          "with a smaller search.min_size_across",
+          height, print.bed.x, print.bed.y, print.bed.z);
     } else if (too_small && taller <= 3000) {
       const bool moved = centre_moved(c);
       remedy = Remedy{taller, moved, false};

@@ -11,6 +11,7 @@
 #include "sherd/base/checksum.h"
 #include "sherd/fracture/pattern_io.h"
 #include "sherd/mesh/read_mesh.h"
+#include "sherd/pipeline/options.h"
 #include "sherd/pipeline/stage_util.h"
 #include "sherd/report/assembly_svg.h"
 #include "sherd/verify/puzzle_check.h"
@@ -44,6 +45,9 @@ json magnets_json(const PieceMagnets& m) {
   return j;
 }
 
+// A part's size lying its best way on the print bed: footprint and height.
+json bed_json(const BedFit& f) { return json::array({f.width, f.depth, f.height}); }
+
 json core_json(const CoreCheck& c) {
   json entry = {{"name", c.name}, {"stl", (fs::path("stl") / (c.name + ".stl")).string()}};
   if (!c.present) {
@@ -58,6 +62,7 @@ json core_json(const CoreCheck& c) {
                 {"volume_mm3", r.volume},
                 {"triangles", r.triangles},
                 {"components", r.components}});
+  if (c.bed_fit) entry["on_bed_mm"] = bed_json(*c.bed_fit);
   if (!c.ok()) entry["problems"] = c.problems;
   return entry;
 }
@@ -215,6 +220,9 @@ bool run_verify(const Config& c, const RunFlags& flags) {
   opt.core_surface = out.mesh_dir() / "core_surface.stl";
   opt.star_shaped_core = c.at("core.star_shaped").get<bool>();
   opt.require_pull_off = pull_off_required(c);
+  const PrintOptions print = print_options(c);
+  opt.bed = print.bed;  // printed or not, a puzzle is made to be printed on it
+  opt.bed_margin = print.margin;
   std::vector<std::vector<std::string>> outline_problems;
   const Plan as_edited = with_edited_outlines(out, plan, outline_problems);
   const PuzzleCheck check = check_puzzle(
@@ -256,6 +264,7 @@ bool run_verify(const Config& c, const RunFlags& flags) {
     pm["magnets"] = magnets_json(v.magnets);
     pm["print"] = v.print;
     if (v.pull_off_share >= 0) pm["pull_off_share"] = v.pull_off_share;
+    if (v.bed_fit) pm["on_bed_mm"] = bed_json(*v.bed_fit);
     for (const auto& w : v.warnings) {
       pm["warnings"].push_back(w);
       say(flags, fmt::format("verify: warning: {}: {}", pm["name"].get<std::string>(), w));

@@ -1,7 +1,6 @@
 #include "sherd/print/orient.h"
 
 #include <fmt/format.h>
-#include <libqhull_r/qhull_ra.h>
 
 #include <algorithm>
 #include <cmath>
@@ -13,72 +12,6 @@
 #include "sherd/base/errors.h"
 
 namespace sherd {
-namespace {
-
-struct HullFace {
-  Vec3 normal;
-  double area = 0;
-};
-
-// Faces of the convex hull of the vertices (coplanar facets merged by Qhull's
-// defaults), or none when Qhull cannot build it (a flat or tiny part).
-std::vector<HullFace> hull_faces(const std::vector<Vec3>& points) {
-  std::vector<HullFace> faces;
-  if (points.size() < 4) return faces;
-  std::vector<coordT> coords;
-  coords.reserve(3 * points.size());
-  for (const Vec3& p : points) coords.insert(coords.end(), {p.x, p.y, p.z});
-  char* text = nullptr;
-  std::size_t text_size = 0;
-  FILE* messages = open_memstream(&text, &text_size);
-  qhT qh_storage;
-  qhT* qh = &qh_storage;
-  qh_zero(qh, messages);
-  char command[] = "qhull";
-  const int status = qh_new_qhull(qh, 3, static_cast<int>(points.size()), coords.data(), False,
-                                  command, nullptr, messages);
-  if (status == 0) {
-    qh_getarea(qh, qh->facet_list);
-    facetT* facet;
-    FORALLfacets {
-      faces.push_back(
-          {normalized(Vec3{facet->normal[0], facet->normal[1], facet->normal[2]}), facet->f.area});
-    }
-  }
-  qh_freeqhull(qh, !qh_ALL);
-  int curlong = 0, totlong = 0;
-  qh_memfreeshort(qh, &curlong, &totlong);
-  std::fclose(messages);
-  std::free(text);
-  return faces;
-}
-
-}  // namespace
-
-Mat3 rotation_down(const Vec3& d_in) {
-  const Vec3 d = normalized(d_in);
-  const Vec3 t{0, 0, -1};
-  const double c = dot(d, t);
-  Mat3 r;
-  if (c > 1 - 1e-12) return r;
-  if (c < -1 + 1e-12) {  // d = +z: half a turn about x
-    r.m[1][1] = -1;
-    r.m[2][2] = -1;
-    return r;
-  }
-  // Rodrigues: rotation about k = d × t by the angle between them.
-  const Vec3 v = cross(d, t);
-  const double k = 1 / (1 + c);
-  const double vx[3][3] = {{0, -v.z, v.y}, {v.z, 0, -v.x}, {-v.y, v.x, 0}};
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) {
-      double vv = 0;
-      for (int l = 0; l < 3; ++l) vv += vx[i][l] * vx[l][j];
-      r.m[i][j] = (i == j ? 1.0 : 0.0) + vx[i][j] + k * vv;
-    }
-  return r;
-}
-
 Mat3 rotation_z(double angle) {
   Mat3 r;
   r.m[0][0] = std::cos(angle);
@@ -123,24 +56,6 @@ Overhang measure_overhang(const TriMesh& mesh, const Mat3& r, const std::vector<
   return o;
 }
 
-std::vector<Vec3> candidate_directions(const TriMesh& mesh, const std::vector<Vec3>& extra,
-                                       int hull_count) {
-  std::vector<Vec3> dirs = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
-  for (const Vec3& e : extra)
-    if (norm(e) > 0) dirs.push_back(normalized(e));
-  std::vector<HullFace> faces = hull_faces(mesh.vertices);
-  std::sort(faces.begin(), faces.end(),
-            [](const HullFace& a, const HullFace& b) { return a.area > b.area; });
-  for (const HullFace& f : faces) {
-    if (static_cast<int>(dirs.size()) >= 6 + static_cast<int>(extra.size()) + hull_count) break;
-    // Nearly the same direction as one already tried (within about 3°): skip.
-    bool near = std::any_of(dirs.begin(), dirs.end(),
-                            [&](const Vec3& d) { return dot(d, f.normal) > 0.9986; });
-    if (!near) dirs.push_back(f.normal);
-  }
-  return dirs;
-}
-
 Orientation choose_orientation(const TriMesh& mesh, const std::vector<bool>& outer,
                                const std::vector<Vec3>& extra, const OrientOptions& opt,
                                const Misfit& misfit) {
@@ -150,7 +65,7 @@ Orientation choose_orientation(const TriMesh& mesh, const std::vector<bool>& out
     Overhang o;
   };
   std::vector<Tried> tried;
-  const std::vector<Vec3> dirs = candidate_directions(mesh, extra, opt.hull_candidates);
+  const std::vector<Vec3> dirs = candidate_directions(mesh.vertices, extra, opt.hull_candidates);
   double least_misfit = 1e300;
   for (const Vec3& d : dirs) {
     Mat3 r = rotation_down(d);

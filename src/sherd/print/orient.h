@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "sherd/base/vec3.h"
+#include "sherd/mesh/bed_fit.h"
 #include "sherd/mesh/mesh.h"
 
 namespace sherd {
@@ -40,9 +41,6 @@ struct Orientation {
   int candidates = 0;    //!< orientations tried
 };
 
-//! A rotation that takes unit vector `d` to -Z (the least rotation doing so).
-Mat3 rotation_down(const Vec3& d);
-
 //! Rotation by `angle` radians about Z.
 Mat3 rotation_z(double angle);
 
@@ -50,11 +48,6 @@ Mat3 rotation_z(double angle);
 //! the outer face (may be empty: no outer face).
 Overhang measure_overhang(const TriMesh& mesh, const Mat3& r, const std::vector<bool>& outer,
                           const OrientOptions& opt);
-
-//! The candidate down directions: ±x, ±y, ±z, the normals of the largest
-//! faces of the convex hull, and `extra` (e.g. a piece's radial direction).
-std::vector<Vec3> candidate_directions(const TriMesh& mesh, const std::vector<Vec3>& extra,
-                                       int hull_faces);
 
 //! How much too large a part is in one orientation (rotation): <= 1 fits the bed.
 using Misfit = std::function<double(const Mat3&)>;

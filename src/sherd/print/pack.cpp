@@ -11,73 +11,11 @@
 namespace sherd {
 namespace {
 
-struct P2 {
-  double x, y;
-};
-
-double cross2(const P2& o, const P2& a, const P2& b) {
-  return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
-}
-
-// Andrew's monotone chain.
-std::vector<P2> convex_hull_2d(std::vector<P2> p) {
-  std::sort(p.begin(), p.end(),
-            [](const P2& a, const P2& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
-  p.erase(std::unique(p.begin(), p.end(),
-                      [](const P2& a, const P2& b) { return a.x == b.x && a.y == b.y; }),
-          p.end());
-  if (p.size() < 3) return p;
-  std::vector<P2> h(2 * p.size());
-  std::size_t k = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    while (k >= 2 && cross2(h[k - 2], h[k - 1], p[i]) <= 0) --k;
-    h[k++] = p[i];
-  }
-  for (std::size_t i = p.size() - 1, t = k + 1; i > 0; --i) {
-    while (k >= t && cross2(h[k - 2], h[k - 1], p[i - 1]) <= 0) --k;
-    h[k++] = p[i - 1];
-  }
-  h.resize(k - 1);
-  return h;
-}
-
 bool fits(double w, double d, const Bed& bed, double margin) {
   return w <= bed.x - 2 * margin && d <= bed.y - 2 * margin;
 }
 
 }  // namespace
-
-Footprint min_area_footprint(const std::vector<Vec3>& points) {
-  std::vector<P2> pts;
-  pts.reserve(points.size());
-  for (const Vec3& v : points) pts.push_back({v.x, v.y});
-  std::vector<P2> hull = convex_hull_2d(std::move(pts));
-  Footprint best;
-  double best_area = 1e300;
-  auto try_angle = [&](double a) {
-    const double c = std::cos(a), s = std::sin(a);
-    double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
-    for (const P2& p : hull) {
-      const double x = c * p.x - s * p.y, y = s * p.x + c * p.y;
-      x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
-    }
-    if ((x1 - x0) * (y1 - y0) < best_area - 1e-9) {
-      best_area = (x1 - x0) * (y1 - y0);
-      best = {a, x1 - x0, y1 - y0};
-    }
-  };
-  try_angle(0);
-  for (std::size_t i = 0; i < hull.size(); ++i) {
-    const P2& a = hull[i];
-    const P2& b = hull[(i + 1) % hull.size()];
-    try_angle(-std::atan2(b.y - a.y, b.x - a.x));  // this edge along X
-  }
-  if (best.depth > best.width) {
-    best.angle += std::acos(0.0);
-    std::swap(best.width, best.depth);
-  }
-  return best;
-}
 
 std::string fit_problem(const PackItem& item, const Bed& bed, double margin) {
   if (item.height <= bed.z &&

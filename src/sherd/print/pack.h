@@ -3,26 +3,9 @@
 #include <string>
 #include <vector>
 
-#include "sherd/base/vec3.h"
-#include "sherd/mesh/mesh.h"
+#include "sherd/mesh/bed_fit.h"
 
 namespace sherd {
-
-//! A printer's build volume, mm.
-struct Bed {
-  double x = 250, y = 210, z = 210;
-};
-
-//! The smallest rectangle around a part's footprint (its vertices seen from above).
-struct Footprint {
-  double angle = 0;  //!< rotation about Z (radians) that makes the rectangle axis-aligned
-  double width = 0;  //!< along X after that rotation (the longer side)
-  double depth = 0;  //!< along Y
-};
-
-//! Least-area bounding rectangle of the XY projection of `points` (each edge
-//! of their 2D convex hull tried as a side), turned so that width >= depth.
-Footprint min_area_footprint(const std::vector<Vec3>& points);
 
 //! One part to place: its footprint after orientation, and its height.
 struct PackItem {

@@ -157,7 +157,6 @@ PrintSummary run_print(const fs::path& out, const PrintOptions& opt,
                                  manifest_path.string()));
 
   // Orientation and footprint of each part, on threads of their own.
-  const double wx = opt.bed.x - 2 * opt.margin, wy = opt.bed.y - 2 * opt.margin;
   OrientOptions oo;
   oo.overhang_deg = opt.overhang_deg;
   oo.outer_slack = opt.outer_slack;
@@ -169,19 +168,10 @@ PrintSummary run_print(const fs::path& out, const PrintOptions& opt,
     TriMesh mesh = read_mesh(stl);
     const bool piece = p.kind == "piece";
     std::vector<bool> outer = piece ? outer_faces(mesh) : std::vector<bool>{};
-    Vec3 radial;
-    for (const Vec3& v : mesh.vertices) radial += v;
-    std::vector<Vec3> extra;
-    if (piece && !mesh.vertices.empty()) extra = {normalized(radial), -normalized(radial)};
-    Misfit misfit = [&](const Mat3& r) {
-      std::vector<Vec3> pts = rotated(mesh.vertices, r);
-      double z0 = 1e300, z1 = -1e300;
-      for (const Vec3& q : pts) z0 = std::min(z0, q.z), z1 = std::max(z1, q.z);
-      Footprint f = min_area_footprint(pts);
-      const double flat =
-          std::min(std::max(f.width / wx, f.depth / wy), std::max(f.depth / wx, f.width / wy));
-      return std::max((z1 - z0) / opt.bed.z, flat);
-    };
+    const std::vector<Vec3> extra = piece ? radial_directions(mesh.vertices) : std::vector<Vec3>{};
+    // On the hull's vertices: the same footprints and heights, for fewer points.
+    const std::vector<Vec3> hull = hull_vertices(mesh.vertices);
+    Misfit misfit = [&](const Mat3& r) { return bed_misfit(hull, r, opt.bed, opt.margin); };
     try {
       p.orient = choose_orientation(mesh, outer, extra, oo, misfit);
     } catch (const GeometryError& e) {

@@ -550,6 +550,28 @@ PuzzleMetrics measure_metrics(const Pattern& pattern, const TriMesh& shell, cons
     p.length = e.length;
     p.empty = pts[f].empty();
   }
+  if (opt.bed) {
+    // The piece's hull is that of its shell surface inside the cone (the walls' faces end on
+    // it): the bed test of sherd print on it, first, since a piece too large for the bed
+    // rejects the pattern whatever else it measures (a slim figure's piece from O to its feet).
+    std::atomic<std::size_t> next{0};
+    auto fit = [&] {
+      for (std::size_t f = next++; f < nf; f = next++)
+        if (!out.pieces[f].empty)
+          out.pieces[f].bed_fit =
+              best_bed_fit(pts[f], radial_directions(pts[f]), *opt.bed, opt.bed_margin);
+    };
+    std::vector<std::thread> pool;
+    for (int t = 1; t < std::max(1, threads); ++t) pool.emplace_back(fit);
+    fit();
+    for (auto& th : pool) th.join();
+    for (const auto& p : out.pieces)
+      out.too_large = out.too_large || (p.bed_fit && p.bed_fit->misfit > 1);
+    if (out.too_large) {
+      judge(out, opt);
+      return out;
+    }
+  }
   std::vector<Handover> handovers;  // with adopt_loose: the loose parts render would hand over
   if (opt.require_one_component) {
     // The grid joins parts whose rays' intervals lie within a cell of each other (a tail
@@ -701,6 +723,12 @@ void judge(PuzzleMetrics& pm, const MetricOptions& opt) {
       pm.reasons.push_back(
           fmt::format("{}: a sliver, {:.1f} times as long as a round piece of its area, at most {}",
                       name, p.elongation, opt.max_elongation));
+    if (opt.bed && p.bed_fit && p.bed_fit->misfit > 1)
+      pm.reasons.push_back(fmt::format(
+          "{}: {:.0f} x {:.0f} x {:.0f} mm lying its best way, larger than print.bed {:g} x {:g} x "
+          "{:g} mm",
+          name, p.bed_fit->width, p.bed_fit->depth, p.bed_fit->height, opt.bed->x, opt.bed->y,
+          opt.bed->z));
     if (opt.require_pull_off && p.pull_off_share >= kPullOffSearchTolerance)
       pm.reasons.push_back(fmt::format("{}: cannot be pulled off the core ({:.0f} % runs into it)",
                                        name, 100 * p.pull_off_share));

@@ -9,6 +9,7 @@
 
 #include "sherd/base/vec3.h"
 #include "sherd/fracture/pattern.h"
+#include "sherd/mesh/bed_fit.h"
 #include "sherd/mesh/mesh.h"
 #include "sherd/mesh/raycast.h"
 #include "sherd/puzzle/magnets.h"
@@ -67,11 +68,15 @@ struct MetricOptions {
   //! Parts of a piece other than its largest are not counted: render hands them to
   //! the neighbours they touch (pattern.adopt).
   bool adopt_loose = false;
-  bool require_magnets = true;        //!< hard: k_min magnets fit in every piece
-  bool require_pull_off = true;       //!< hard (exact check, with a core): every piece comes off it
-  bool allow_empty = false;           //!< a sector with no material is not a rejection
-  MagnetOptions magnets;              //!< k_min, sizes and margins of the fit test
-  double kerf = 0;                    //!< mm, as sector.kerf
+  bool require_magnets = true;   //!< hard: k_min magnets fit in every piece
+  bool require_pull_off = true;  //!< hard (exact check, with a core): every piece comes off it
+  bool allow_empty = false;      //!< a sector with no material is not a rejection
+  MagnetOptions magnets;         //!< k_min, sizes and margins of the fit test
+  double kerf = 0;               //!< mm, as sector.kerf
+  //! hard (exact check): every piece fits this print bed as `sherd print` lays it (bed_fit.h);
+  //! none: not checked.
+  std::optional<Bed> bed;
+  double bed_margin = 5;              //!< print.margin
   double facing_cosine = 0.02;        //!< outer / inner / side face split (see above)
   double spike_width = 15;            //!< mm: parts narrower than this are spikes
   double min_component_share = 0.02;  //!< smaller parts are crumbs, not components
@@ -98,11 +103,12 @@ struct PieceMetrics {
       0;  //!< best room left beyond edge_margin for a hole, mm (negative: none fits)
   std::string magnet_problem;  //!< why no hole fits at all (the placement's first problem)
   double inscribed_radius = 0, roundness = 0, spike_fraction = 0;
-  double length = 0;          //!< largest caliper width of the projected hull, mm
-  bool convex = true;         //!< the fragment's outline is convex (a Voronoi cell)
-  double width = 0;           //!< across in its narrowest direction, mm (see above)
-  double elongation = 0;      //!< fragment diameter / the diameter of a cap of its area
-  double pull_off_share = 0;  //!< exact check only: pull_off_share of its shell surface points
+  double length = 0;              //!< largest caliper width of the projected hull, mm
+  bool convex = true;             //!< the fragment's outline is convex (a Voronoi cell)
+  double width = 0;               //!< across in its narrowest direction, mm (see above)
+  double elongation = 0;          //!< fragment diameter / the diameter of a cap of its area
+  double pull_off_share = 0;      //!< exact check only: pull_off_share of its shell surface points
+  std::optional<BedFit> bed_fit;  //!< exact check with a bed only: how it lies best on it
 };
 
 //! A whole candidate: its pieces, the puzzle figures, the verdict and the score.
@@ -114,6 +120,8 @@ struct PuzzleMetrics {
   bool pass = false;
   //! The exact check stopped at a piece in parts (exact_parts): pull-off and magnets not measured.
   bool parts_only = false;
+  //! The exact check stopped at a piece too large for MetricOptions::bed: nothing else measured.
+  bool too_large = false;
   std::vector<std::string>
       reasons;  //!< why rejected, one line each ("piece_03: 41.2 mm across, need 50.8")
   double score = 0;

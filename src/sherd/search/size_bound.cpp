@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
+#include <vector>
 
 namespace sherd {
 
@@ -33,6 +35,41 @@ std::optional<Shape> next_shape(const Shape& now, const Remedy& r, bool height_a
                                                              : 0;
   if (height <= now.height) return std::nullopt;
   return Shape{height, now.interior || (r.interior && centre_auto)};
+}
+
+double longest_radial_run(const TriMesh& shell, const Bvh& bvh, int samples) {
+  std::vector<std::size_t> order(shell.vertices.size());
+  std::iota(order.begin(), order.end(), 0);
+  const std::size_t half = std::min(order.size(), static_cast<std::size_t>(samples / 2));
+  std::partial_sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(half), order.end(),
+                    [&](std::size_t a, std::size_t b) {
+                      return norm(shell.vertices[a]) > norm(shell.vertices[b]);
+                    });
+  std::vector<std::size_t> rays(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(half));
+  const std::size_t rest = order.size() - half;
+  const std::size_t stride =
+      std::max<std::size_t>(1, rest / std::max(1, samples - static_cast<int>(half)));
+  for (std::size_t i = half; i < order.size(); i += stride) rays.push_back(order[i]);
+  double longest = 0;
+  for (std::size_t i : rays) {
+    const Vec3& v = shell.vertices[i];
+    if (norm(v) == 0) continue;
+    // Entries and exits alternate along the whole line: the hits behind O say whether O is in
+    // the material.
+    const std::vector<double> hits = line_hits(bvh, Vec3{0, 0, 0}, normalized(v));
+    bool inside = false;
+    double from = 0;
+    for (double t : hits) {
+      if (t <= 0) {
+        inside = !inside;
+        continue;
+      }
+      if (inside) longest = std::max(longest, t - from);
+      inside = !inside;
+      from = t;
+    }
+  }
+  return longest;
 }
 
 SizeBound size_bound(const PatternFactory& factory, const TriMesh& shell, const Bvh& bvh,

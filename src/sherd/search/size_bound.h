@@ -87,6 +87,12 @@ struct Shape {
 std::optional<Shape> next_shape(const Shape& now, const Remedy& r, bool height_auto,
                                 double max_height, bool centre_auto);
 
+//! The longest stretch (mm) of shell material along one ray from O, over the rays to `samples`
+//! of the shell's vertices (the farthest half of them first): a ray from O lies in one sector,
+//! so some piece holds it whatever the pattern. It grows with mesh.height in proportion (but for
+//! the shell's thickness).
+double longest_radial_run(const TriMesh& shell, const Bvh& bvh, int samples = 2000);
+
 //! Samples `sample` candidates of `pieces` pieces (factory: a pattern of that many for a
 //! seed) on the shell with the options' gates (estimate only, no exact check).
 SizeBound size_bound(const PatternFactory& factory, const TriMesh& shell, const Bvh& bvh,

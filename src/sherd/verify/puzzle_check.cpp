@@ -17,7 +17,8 @@
 namespace sherd {
 namespace {
 
-CoreCheck check_core_stl(const std::string& name, const std::filesystem::path& stl) {
+CoreCheck check_core_stl(const std::string& name, const std::filesystem::path& stl,
+                         const PuzzleCheckOptions& opt, bool printed) {
   CoreCheck c;
   c.name = name;
   if (!std::filesystem::exists(stl)) {
@@ -25,10 +26,18 @@ CoreCheck check_core_stl(const std::string& name, const std::filesystem::path& s
     return c;
   }
   c.present = true;
-  c.topology = analyze(read_mesh(stl));
+  const TriMesh mesh = read_mesh(stl);
+  c.topology = analyze(mesh);
   const TopologyReport& r = c.topology;
   if (!(r.closed() && r.consistently_oriented && r.volume > 0 && r.flat_triangles == 0))
     c.problems = {r.summary()};
+  if (printed && opt.bed && !mesh.vertices.empty()) {
+    c.bed_fit = best_bed_fit(mesh.vertices, {}, *opt.bed, opt.bed_margin);
+    if (std::string p = bed_problem(*c.bed_fit, *opt.bed, opt.bed_margin,
+                                    "more core.sections, or core.tiers \"auto\"");
+        !p.empty())
+      c.problems.push_back(p);
+  }
   return c;
 }
 
@@ -45,6 +54,15 @@ std::optional<std::string> out_of_date(const std::filesystem::path& stl,
 }
 
 }  // namespace
+
+std::string bed_problem(const BedFit& fit, const Bed& bed, double margin, const std::string& fix) {
+  if (fit.misfit <= 1) return "";
+  return fmt::format(
+      "does not fit print.bed: {:.0f} x {:.0f} x {:.0f} mm lying its best way, the bed {:g} x {:g} "
+      "x {:g} mm less {:g} mm margins (print.margin); set print.bed to your printer's if it is "
+      "larger, or {}",
+      fit.width, fit.depth, fit.height, bed.x, bed.y, bed.z, margin, fix);
+}
 
 bool PuzzleCheck::ok() const {
   if (!report.ok() || !core_hole_problems.empty()) return false;
@@ -123,6 +141,9 @@ PuzzleCheck check_puzzle(const Plan& plan, const Pattern& pattern, const TriMesh
       const bool printed = !(p.base && opt.fused_base) && p.holds_material;
       if (core_bvh && printed && !mesh->vertices.empty())
         v.pull_off_share = pull_off_share(mesh->vertices, *core_bvh);
+      if (opt.bed && printed && !mesh->vertices.empty())
+        v.bed_fit = best_bed_fit(mesh->vertices, radial_directions(mesh->vertices), *opt.bed,
+                                 opt.bed_margin);
       v.metrics = measure_piece_stl(*mesh, pattern.fragments.at(static_cast<std::size_t>(p.index)));
     }
     specs[i] = std::move(spec);
@@ -149,6 +170,12 @@ PuzzleCheck check_puzzle(const Plan& plan, const Pattern& pattern, const TriMesh
               100 * v.pull_off_share,
               opt.star_shaped_core ? "try another pattern.seed or fewer pattern.pieces"
                                    : "core.star_shaped = true cuts such core parts away"));
+    if (v.print && v.bed_fit)
+      if (std::string p = bed_problem(*v.bed_fit, *opt.bed, opt.bed_margin,
+                                      "a lower mesh.height (a slim figure's pieces from O to its "
+                                      "ends are long at any count), or more pattern.pieces");
+          !p.empty())
+        v.problems.push_back(p);
     PieceGates gates;
     gates.printed = v.print;
     gates.needs_magnets = has_core && opt.magnets_enabled && !planned.base;
@@ -165,8 +192,13 @@ PuzzleCheck check_puzzle(const Plan& plan, const Pattern& pattern, const TriMesh
       v.problems.push_back(problem);
   }
   // Core and sections: printable solids too, though in no sector.
+  // `sherd print` prints the sections, or the whole core when it is not cut into any.
+  const bool sections = std::any_of(core_targets.begin(), core_targets.end(), [](const auto& t) {
+    return t.find("section") != std::string::npos;
+  });
   for (const auto& t : core_targets) {
-    out.core.push_back(check_core_stl(t, stl_of(t)));
+    const bool printed = !sections || t.find("section") != std::string::npos;
+    out.core.push_back(check_core_stl(t, stl_of(t), opt, printed));
     if (opt.scad_of && out.core.back().present)
       if (auto stale = out_of_date(stl_of(t), opt.scad_of(t)))
         out.core.back().problems.push_back(*stale);

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "sherd/fracture/pattern.h"
+#include "sherd/mesh/bed_fit.h"
 #include "sherd/mesh/mesh.h"
 #include "sherd/mesh/raycast.h"
 #include "sherd/mesh/topology.h"
@@ -38,6 +39,8 @@ struct PieceVerdict {
   //! The least share of the piece's points that run into the core when it is
   //! pulled straight off (pull_off_share); negative when not measured (no core).
   double pull_off_share = -1;
+  //! How it lies best on the print bed (bed_fit.h); none when not measured (no bed, not printed).
+  std::optional<BedFit> bed_fit;
   std::vector<std::string>
       warnings;  //!< reported, not failing (a locked piece without verify.pull_off)
   std::vector<std::string>
@@ -49,6 +52,7 @@ struct CoreCheck {
   std::string name;
   bool present = false;
   TopologyReport topology;
+  std::optional<BedFit> bed_fit;  //!< how it lies best on the print bed, when it is printed
   std::vector<std::string> problems;
   bool ok() const { return present && problems.empty(); }
 };
@@ -83,7 +87,15 @@ struct PuzzleCheckOptions {
   bool star_shaped_core = true;
   //! verify.pull_off: a piece that cannot be pulled off the core fails (else a warning).
   bool require_pull_off = false;
+  //! print.bed: every printed part (a piece, a core section, or the core when it is not cut
+  //! into sections) must fit it as `sherd print` lays it; none: not checked.
+  std::optional<Bed> bed;
+  double bed_margin = 5;  //!< print.margin
 };
+
+//! Why a part this large does not fit `bed` with `margin` ("" when it fits), one line with
+//! the fix: `fix` ("a lower mesh.height, or more pattern.pieces").
+std::string bed_problem(const BedFit& fit, const Bed& bed, double margin, const std::string& fix);
 
 //! Checks the STLs of a puzzle: each piece (its file `stl_of(name)`) for shape,
 //! sector, magnet holes and the quality gates, on its own thread; the volume
