@@ -210,6 +210,13 @@ add_test(NAME cli.thin-rod-names-a-larger-height
          COMMAND bash ${CLI}/thin_rod.sh ${SHERD} ${CMAKE_CURRENT_BINARY_DIR}/thin-rod ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.thin-rod-names-a-larger-height PROPERTIES PASS_REGULAR_EXPRESSION "thin-rod-ok" TIMEOUT 600)
 
+# A slim statuette on a print bed too small for its pieces: with mesh.height "auto" the build
+# stops before it grows past the bed, in one line naming both numbers; with the height fixed
+# the search stops at once.
+add_test(NAME cli.bed-gate-stops-a-figure-too-long-for-the-bed
+         COMMAND bash ${CLI}/bed_gate.sh ${SHERD} ${CMAKE_CURRENT_BINARY_DIR}/bed-gate ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.bed-gate-stops-a-figure-too-long-for-the-bed PROPERTIES PASS_REGULAR_EXPRESSION "bed-gate-ok" TIMEOUT 300)
+
 # Slim figures (statuettes 60 mm across): too small at 300 mm even at 3 pieces. With the
 # defaults (mesh.height "auto") the build says so, grows the height (keeping O at the interior
 # point when it moved) and gives a puzzle that passes the independent checker; with

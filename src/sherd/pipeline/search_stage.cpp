@@ -9,6 +9,7 @@
 #include <limits>
 #include <map>
 #include <optional>
+#include <regex>
 
 #include "sherd/base/cancel.h"
 #include "sherd/base/errors.h"
@@ -78,6 +79,8 @@ std::string cost(const SearchResult& r) {
       r.verify_seconds, r.grid_seconds);
 }
 
+double too_large_length(const std::string& note);
+
 // What the search for fewer pieces saw: the counts it tried, best first by count.
 struct Descent {
   struct Count {
@@ -90,12 +93,20 @@ struct Descent {
   std::pair<int, std::string> fewest{0, ""};  //!< the smallest count tried, its commonest reason
   int locks = 0, magnets = 0, checked = 0;    //!< over every exact check of the descent
   int too_large = 0;                          //!< of them, a piece larger than print.bed
-  int estimated = 0;                          //!< candidates estimated over the descent
-  double seconds = 0;                         //!< wall time of the descent's searches
-  std::vector<int> tried;                     //!< the counts searched, in order
+  double shortest_too_large = 0;  //!< the least, over them, of the largest piece's longest side
+  int estimated = 0;              //!< candidates estimated over the descent
+  double seconds = 0;             //!< wall time of the descent's searches
+  std::vector<int> tried;         //!< the counts searched, in order
   std::vector<Candidate>
       found;  //!< the candidates of the count that passed (the search there reuses them)
   std::optional<std::pair<std::uint64_t, int>> chosen;  //!< the one of them that passed
+  //! Counts an exact check's note that names a piece too large for the bed.
+  void add_too_large(const std::string& note) {
+    const double length = too_large_length(note);
+    if (length <= 0) return;
+    ++too_large;
+    shortest_too_large = shortest_too_large > 0 ? std::min(shortest_too_large, length) : length;
+  }
 };
 
 bool locks_onto_core(const std::string& note) {
@@ -104,8 +115,15 @@ bool locks_onto_core(const std::string& note) {
 bool lacks_magnet_room(const std::string& note) {
   return note.find("magnets (") != std::string::npos;
 }
-bool too_large_for_bed(const std::string& note) {
-  return note.find("larger than print.bed") != std::string::npos;
+// The longest side of the largest piece a note names too large for the bed ("piece_03: 400 x
+// 120 x 90 mm lying its best way, larger than print.bed ..."), 0 for none.
+double too_large_length(const std::string& note) {
+  static const std::regex size(R"(: ([0-9.]+) x ([0-9.]+) x ([0-9.]+) mm lying its best way)");
+  double longest = 0;
+  for (auto it = std::sregex_iterator(note.begin(), note.end(), size); it != std::sregex_iterator();
+       ++it)
+    for (int k = 1; k <= 3; ++k) longest = std::max(longest, std::stod((*it)[k].str()));
+  return longest;
 }
 
 // Each candidate: the configured pattern of `pieces` pieces with another seed, unrotated (the
@@ -172,7 +190,7 @@ int most_pieces_that_pass(const Config& c, const RunFlags& flags, const TriMesh&
     for (const auto& note : r.verify_notes) {
       k.locks += locks_onto_core(note);
       k.magnets += lacks_magnet_room(note);
-      seen->too_large += too_large_for_bed(note);
+      seen->add_too_large(note);
     }
     seen->tried.push_back(n);
     seen->estimated += static_cast<int>(r.candidates.size());
@@ -452,7 +470,7 @@ Pattern search_count(const Config& c, const RunFlags& flags, const std::vector<C
     for (const auto& note : r.verify_notes) {
       seen.locks += locks_onto_core(note);
       seen.magnets += lacks_magnet_room(note);
-      seen.too_large += too_large_for_bed(note);
+      seen.add_too_large(note);
       ++seen.checked;
     }
     if (c.at("search.fewer_pieces").get<bool>() && fits >= std::min(pieces, 3)) {
@@ -490,11 +508,10 @@ Pattern search_count(const Config& c, const RunFlags& flags, const std::vector<C
     } else if (seen.too_large > 0 && seen.too_large >= seen.locks + seen.magnets) {
       // Taller makes it worse, and fewer pieces are larger: the verdict stands.
       fix = fmt::format(
-          "no count of pieces passes: at {:g} mm tall the patterns wide enough have a piece "
-          "larger than the {:g} x {:g} x {:g} mm print.bed (a slim figure's pieces from O to its "
-          "ends are long at any count); set print.bed to your printer's, or a lower mesh.height "
-          "with a smaller search.min_size_across",
-          height, print.bed.x, print.bed.y, print.bed.z);
+          "no count of pieces passes: at {:g} mm tall the patterns wide enough have a piece {:.0f} "
+          "mm long or more, larger than the {:g} x {:g} x {:g} mm print.bed; set print.bed to "
+          "your printer's, or a smaller search.min_size_across and mesh.height",
+          height, seen.shortest_too_large, print.bed.x, print.bed.y, print.bed.z);
     } else if (too_small && taller <= 3000) {
       const bool moved = centre_moved(c);
       remedy = Remedy{taller, moved, false};

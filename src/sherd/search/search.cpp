@@ -359,7 +359,7 @@ SearchResult search_patterns(const PatternFactory& factory, const TriMesh& shell
       Pattern p = rotated(factory(c.seed), c.rotation);
       ++res.checked;
       PuzzleMetrics exact = measure_metrics(p, shell, bvh, grid, o.metrics, o.core, o.threads);
-      if (exact.parts_only && parts_checks_used < o.part_checks)
+      if ((exact.parts_only || exact.too_large) && parts_checks_used < o.part_checks)
         ++parts_checks_used;
       else
         ++tried;

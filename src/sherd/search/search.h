@@ -30,7 +30,8 @@ struct SearchOptions {
   //! Beyond `verify` (and grow_verify), candidates whose exact check found a piece in parts
   //! (PuzzleMetrics::parts_only: a cut of the shell, no magnets or pull-off measured): the
   //! grid joins parts less than a cell apart, so on a shape with limbs most of the estimate's
-  //! passers can fall in parts, and checking a few would say nothing of the rest.
+  //! passers can fall in parts, and checking a few would say nothing of the rest. The same for
+  //! a piece too large for the print bed (PuzzleMetrics::too_large), which the grid does not see.
   int part_checks = 40;
   //! A candidate (seed, rotation index) to check exactly before the ranking's best: one that
   //! passed an earlier search's exact check with the same factory and metrics (the descent's).
