@@ -7,6 +7,8 @@
 # puzzle whose STLs pass the independent checker; puzzle.json and mesh/report.json record that
 # height. With the height fixed (--height 300) the build fails fast instead, in one line from a
 # sample of 3 pieces (no search of the counts between), naming the same height as the fix.
+# A print bed of 400 mm: grown, a slim figure's pieces are longer than the default bed (see
+# bed_gate.sh); this test is about the height.
 #   slim_figure.sh SHERD WORKDIR SHERD_ROOT
 set -euo pipefail
 sherd=$1 work=$2 root=$3
@@ -18,7 +20,8 @@ figure() {
   mkdir -p "$dir"
   python3 "$root/tests/cli/revolved_stl.py" "$dir/figure.stl" "$profile" 150 64
   cat > "$dir/puzzle.json" <<JSON
-{ "name": "$name", "input": "$dir/figure.stl", "output": "$dir/out", "viewer": { "enabled": false } }
+{ "name": "$name", "input": "$dir/figure.stl", "output": "$dir/out", "viewer": { "enabled": false },
+  "print": { "bed": [400, 400, 400] } }
 JSON
   # The defaults: the build grows the height itself.
   local status=0

@@ -506,12 +506,18 @@ Pattern search_count(const Config& c, const RunFlags& flags, const std::vector<C
     if (fits > 0) {
       fix = fmt::format("{} pieces pass: use --pieces {}", fits, fits);
     } else if (seen.too_large > 0 && seen.too_large >= seen.locks + seen.magnets) {
-      // Taller makes it worse, and fewer pieces are larger: the verdict stands.
-      fix = fmt::format(
-          "no count of pieces passes: at {:g} mm tall the patterns wide enough have a piece {:.0f} "
-          "mm long or more, larger than the {:g} x {:g} x {:g} mm print.bed; set print.bed to "
-          "your printer's, or a smaller search.min_size_across and mesh.height",
-          height, seen.shortest_too_large, print.bed.x, print.bed.y, print.bed.z);
+      // Taller makes it worse, and fewer pieces are larger: the verdict stands (short: a long
+      // line is cut).
+      throw NoCountPasses(
+          fmt::format("search: at {:g} mm tall{} every pattern wide enough has a piece {:.0f} mm "
+                      "long or more, larger than the {:g} x {:g} x {:g} mm print.bed: set "
+                      "print.bed to your printer's, or a smaller search.min_size_across",
+                      height,
+                      flags.shape_note.empty()
+                          ? ""
+                          : fmt::format(" (grown for {:g} mm pieces)", opt.metrics.min_size_across),
+                      seen.shortest_too_large, print.bed.x, print.bed.y, print.bed.z),
+          Remedy{}, "its pieces are larger than print.bed");
     } else if (too_small && taller <= 3000) {
       const bool moved = centre_moved(c);
       remedy = Remedy{taller, moved, false};
