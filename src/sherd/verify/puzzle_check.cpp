@@ -172,8 +172,7 @@ PuzzleCheck check_puzzle(const Plan& plan, const Pattern& pattern, const TriMesh
                                    : "core.star_shaped = true cuts such core parts away"));
     if (v.print && v.bed_fit)
       if (std::string p = bed_problem(*v.bed_fit, *opt.bed, opt.bed_margin,
-                                      "a lower mesh.height (a slim figure's pieces from O to its "
-                                      "ends are long at any count), or more pattern.pieces");
+                                      "a lower mesh.height, or more pattern.pieces");
           !p.empty())
         v.problems.push_back(p);
     PieceGates gates;
