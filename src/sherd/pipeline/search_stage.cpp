@@ -187,10 +187,12 @@ int most_pieces_that_pass(const Config& c, const RunFlags& flags, const TriMesh&
     SearchResult r = search_patterns(factory, shell, bvh, opt);
     Descent::Count k{n, widest(r), 0, 0, 0};
     for (const auto& cand : r.candidates) k.estimated += cand.metrics.pass;
+    std::size_t too_large = 0;  // exact checks that found a piece larger than print.bed
     for (const auto& note : r.verify_notes) {
       k.locks += locks_onto_core(note);
       k.magnets += lacks_magnet_room(note);
       seen->add_too_large(note);
+      too_large += too_large_length(note) > 0;
     }
     seen->tried.push_back(n);
     seen->estimated += static_cast<int>(r.candidates.size());
@@ -212,6 +214,15 @@ int most_pieces_that_pass(const Config& c, const RunFlags& flags, const TriMesh&
                                r.candidates[static_cast<std::size_t>(r.chosen)].rotation_index};
       seen->found = std::move(r.candidates);
       return n;
+    }
+    // Fewer pieces are larger: when every pattern checked here has a piece too large for the
+    // bed, fewer pieces would not fit it either (man at 460 mm: 87 checks, 129 s, none fit).
+    if (too_large > 0 && too_large == r.verify_notes.size()) {
+      stage::say(flags, fmt::format("search: {} pieces: each of the {} checked exactly has a piece "
+                                    "larger than print.bed; fewer pieces are larger still",
+                                    n, too_large));
+      seen->fewest = {n, commonest_reason(r)};
+      break;
     }
     seen->fewest = {n, commonest_reason(r)};
     next = largest_fitting(r, n);
