@@ -8,7 +8,9 @@ rm -rf "$work"; mkdir -p "$work"
 # CGAL is slow on the core's level-set surface: a coarser one, in two sections, without
 # the guide-line grooves (hundreds of small differences; on by default).
 extra=""
-[ "$engine" = cgal ] && extra=', "shell": { "voxel": 3 }, "core": { "sections": 2 }, "finish": { "guide_lines": false }'
+# Each of 4 pieces of the 300 mm urn is larger than the default print bed (about 250 x 200 x
+# 215 mm: the bed gate rejects them, see bed_gate.sh); this test is about the engine.
+[ "$engine" = cgal ] && extra=', "shell": { "voxel": 3 }, "core": { "sections": 2 }, "finish": { "guide_lines": false }, "print": { "bed": [400, 400, 400] }'
 # The seed is searched (the default): a fixed one may cut a piece in two, which verify rejects.
 cat > "$work/puzzle.json" <<JSON
 { "name": "e2e", "input": "$root/examples/saltdean-urn/profile.json", "output": "$work/out",

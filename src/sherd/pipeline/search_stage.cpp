@@ -79,7 +79,7 @@ std::string cost(const SearchResult& r) {
       r.verify_seconds, r.grid_seconds);
 }
 
-double too_large_length(const std::string& note);
+std::pair<double, std::string> too_large_piece(const std::string& note);
 
 // What the search for fewer pieces saw: the counts it tried, best first by count.
 struct Descent {
@@ -93,19 +93,20 @@ struct Descent {
   std::pair<int, std::string> fewest{0, ""};  //!< the smallest count tried, its commonest reason
   int locks = 0, magnets = 0, checked = 0;    //!< over every exact check of the descent
   int too_large = 0;                          //!< of them, a piece larger than print.bed
-  double shortest_too_large = 0;  //!< the least, over them, of the largest piece's longest side
-  int estimated = 0;              //!< candidates estimated over the descent
-  double seconds = 0;             //!< wall time of the descent's searches
-  std::vector<int> tried;         //!< the counts searched, in order
+  //! The least, over them, of the largest piece's longest side, and its size ("W x D x H mm").
+  std::pair<double, std::string> least_too_large{0, ""};
+  int estimated = 0;       //!< candidates estimated over the descent
+  double seconds = 0;      //!< wall time of the descent's searches
+  std::vector<int> tried;  //!< the counts searched, in order
   std::vector<Candidate>
       found;  //!< the candidates of the count that passed (the search there reuses them)
   std::optional<std::pair<std::uint64_t, int>> chosen;  //!< the one of them that passed
   //! Counts an exact check's note that names a piece too large for the bed.
   void add_too_large(const std::string& note) {
-    const double length = too_large_length(note);
-    if (length <= 0) return;
+    const auto piece = too_large_piece(note);
+    if (piece.first <= 0) return;
     ++too_large;
-    shortest_too_large = shortest_too_large > 0 ? std::min(shortest_too_large, length) : length;
+    if (least_too_large.first == 0 || piece.first < least_too_large.first) least_too_large = piece;
   }
 };
 
@@ -115,15 +116,19 @@ bool locks_onto_core(const std::string& note) {
 bool lacks_magnet_room(const std::string& note) {
   return note.find("magnets (") != std::string::npos;
 }
-// The longest side of the largest piece a note names too large for the bed ("piece_03: 400 x
-// 120 x 90 mm lying its best way, larger than print.bed ..."), 0 for none.
-double too_large_length(const std::string& note) {
-  static const std::regex size(R"(: ([0-9.]+) x ([0-9.]+) x ([0-9.]+) mm lying its best way)");
-  double longest = 0;
+// The size lying its best way ("W x D x H mm") of the largest piece a note names too large for
+// the bed ("piece_03: 400 x 120 x 90 mm lying its best way, larger than print.bed ..."), with
+// its longest side; 0 and "" for none.
+std::pair<double, std::string> too_large_piece(const std::string& note) {
+  static const std::regex size(R"(: (([0-9.]+) x ([0-9.]+) x ([0-9.]+) mm) lying its best way)");
+  std::pair<double, std::string> largest{0, ""};
   for (auto it = std::sregex_iterator(note.begin(), note.end(), size); it != std::sregex_iterator();
-       ++it)
-    for (int k = 1; k <= 3; ++k) longest = std::max(longest, std::stod((*it)[k].str()));
-  return longest;
+       ++it) {
+    double longest = 0;
+    for (int k = 2; k <= 4; ++k) longest = std::max(longest, std::stod((*it)[k].str()));
+    if (longest > largest.first) largest = {longest, (*it)[1].str()};
+  }
+  return largest;
 }
 
 // Each candidate: the configured pattern of `pieces` pieces with another seed, unrotated (the
@@ -192,7 +197,7 @@ int most_pieces_that_pass(const Config& c, const RunFlags& flags, const TriMesh&
       k.locks += locks_onto_core(note);
       k.magnets += lacks_magnet_room(note);
       seen->add_too_large(note);
-      too_large += too_large_length(note) > 0;
+      too_large += too_large_piece(note).first > 0;
     }
     seen->tried.push_back(n);
     seen->estimated += static_cast<int>(r.candidates.size());
@@ -520,14 +525,14 @@ Pattern search_count(const Config& c, const RunFlags& flags, const std::vector<C
       // Taller makes it worse, and fewer pieces are larger: the verdict stands (short: a long
       // line is cut).
       throw NoCountPasses(
-          fmt::format("search: at {:g} mm tall{} every pattern wide enough has a piece {:.0f} mm "
-                      "long or more, larger than the {:g} x {:g} x {:g} mm print.bed: set "
-                      "print.bed to your printer's, or a smaller search.min_size_across",
+          fmt::format("search: at {:g} mm tall{} every pattern wide enough has a piece too large "
+                      "for the {:g} x {:g} x {:g} mm print.bed (at best {} lying its best way): "
+                      "set print.bed to your printer's, or a smaller search.min_size_across",
                       height,
                       flags.shape_note.empty()
                           ? ""
                           : fmt::format(" (grown for {:g} mm pieces)", opt.metrics.min_size_across),
-                      seen.shortest_too_large, print.bed.x, print.bed.y, print.bed.z),
+                      print.bed.x, print.bed.y, print.bed.z, seen.least_too_large.second),
           Remedy{}, "its pieces are larger than print.bed");
     } else if (too_small && taller <= 3000) {
       const bool moved = centre_moved(c);
