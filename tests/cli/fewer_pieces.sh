@@ -7,7 +7,8 @@ set -u
 sherd=$1 good=$2 work=$3
 rm -rf "$work"; mkdir -p "$(dirname "$work")"; cp -a "$good" "$work"
 before=$(ls "$work/stl" | grep -c '^piece_')
-"$sherd" build "$work" -n 4 --seed 1 > "$work.log" 2>&1 || { echo "the build with 4 pieces failed"; tail "$work.log"; exit 1; }
+# A 400 mm bed: a quarter of the 300 mm urn is larger than the default one (bed_gate.sh).
+"$sherd" build "$work" -n 4 --seed 1 --set 'print.bed=[400, 400, 400]' > "$work.log" 2>&1 || { echo "the build with 4 pieces failed"; tail "$work.log"; exit 1; }
 python3 - "$work" "$before" <<'PY'
 import json, os, sys
 out, before = sys.argv[1], int(sys.argv[2])
