@@ -12,7 +12,8 @@ coll=$work/collection
 # Small and quick: 150 mm tall, 3 mm voxels, 2 core sections (the urn keeps its 300 mm).
 # This tests the batch, not the puzzles: quarters of a bunny wrap around its core, which
 # verify.pull_off rightly refuses (its own tests are StarCore.*, PullOff.*), so it only warns.
-small='{"mesh": {"height": 150}, "shell": {"voxel": 3}, "core": {"sections": 2}, "verify": {"pull_off": false}}'
+# A 400 mm print bed: a quarter of the 300 mm urn is larger than the default one (bed_gate.sh).
+small='{"mesh": {"height": 150}, "shell": {"voxel": 3}, "core": {"sections": 2}, "verify": {"pull_off": false}, "print": {"bed": [400, 400, 400]}}'
 fail() { echo "FAIL: $*"; for f in "$work"/run*.log; do echo "== $f"; tail -8 "$f"; done; exit 1; }
 python3 "$root/scripts/batch/make_collection.py" "$coll" --scans bunny,head --broken kitten-520-points \
   --urn 1500 --sherd "$sherd" --variants 4 --candidates 40 --defaults "$small" || fail "cannot make the collection"
