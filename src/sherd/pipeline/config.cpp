@@ -62,7 +62,7 @@ std::vector<ConfigKey> make_keys() {
       // 510 mm (statuettes 400 and 430, man 460, homer thinned to 44 mm 510); taller, a
       // figure is no longer a table-top puzzle. The cap does not keep pieces on a print bed:
       // a slim figure's 4 or 5 pieces outgrow the default 250 x 210 x 210 mm bed already at
-      // 400 mm (a 276 mm piece; man at 460: 400 mm), which `sherd print` names.
+      // 400 mm (a 276 mm piece; man at 460: 400 mm); the bed gate (print.bed) does.
       {"mesh.max_height", 600.0,
        "With mesh.height \"auto\": the tallest height in mm the build grows a slim figure to.",
        number(0, 3000, true, " mm")},
@@ -304,7 +304,9 @@ std::vector<ConfigKey> make_keys() {
        whole(1000, 300000)},
       {"print.enabled", false,
        "`sherd build` also plans the print (`sherd print`): plates, slicing, bill.", flag()},
-      {"print.bed", json::array({250, 210, 210}), "Printer build volume [x, y, z], mm.",
+      {"print.bed", json::array({250, 210, 210}),
+       "Printer build volume [x, y, z], mm: every printed part must fit it in some "
+       "orientation (with print.margin), or verify fails and the search rejects the pattern.",
        custom(
            [](const json& v) {
              return is_vector3(v) && std::all_of(v.begin(), v.end(),
