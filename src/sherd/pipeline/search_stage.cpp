@@ -9,6 +9,7 @@
 #include <limits>
 #include <map>
 #include <optional>
+#include <regex>
 
 #include "sherd/base/cancel.h"
 #include "sherd/base/errors.h"
@@ -50,6 +51,9 @@ SearchOptions search_options(const Config& c) {
   o.metrics.spike_width = c.at("search.spike_width").get<double>();
   o.metrics.magnets = magnet_options(c);
   o.metrics.kerf = c.at("sector.kerf").get<double>();
+  const PrintOptions print = print_options(c);
+  o.metrics.bed = print.bed;
+  o.metrics.bed_margin = print.margin;
   return o;
 }
 
@@ -75,6 +79,8 @@ std::string cost(const SearchResult& r) {
       r.verify_seconds, r.grid_seconds);
 }
 
+std::pair<double, std::string> too_large_piece(const std::string& note);
+
 // What the search for fewer pieces saw: the counts it tried, best first by count.
 struct Descent {
   struct Count {
@@ -86,12 +92,22 @@ struct Descent {
   std::vector<Count> counts;
   std::pair<int, std::string> fewest{0, ""};  //!< the smallest count tried, its commonest reason
   int locks = 0, magnets = 0, checked = 0;    //!< over every exact check of the descent
-  int estimated = 0;                          //!< candidates estimated over the descent
-  double seconds = 0;                         //!< wall time of the descent's searches
-  std::vector<int> tried;                     //!< the counts searched, in order
+  int too_large = 0;                          //!< of them, a piece larger than print.bed
+  //! The least, over them, of the largest piece's longest side, and its size ("W x D x H mm").
+  std::pair<double, std::string> least_too_large{0, ""};
+  int estimated = 0;       //!< candidates estimated over the descent
+  double seconds = 0;      //!< wall time of the descent's searches
+  std::vector<int> tried;  //!< the counts searched, in order
   std::vector<Candidate>
       found;  //!< the candidates of the count that passed (the search there reuses them)
   std::optional<std::pair<std::uint64_t, int>> chosen;  //!< the one of them that passed
+  //! Counts an exact check's note that names a piece too large for the bed.
+  void add_too_large(const std::string& note) {
+    const auto piece = too_large_piece(note);
+    if (piece.first <= 0) return;
+    ++too_large;
+    if (least_too_large.first == 0 || piece.first < least_too_large.first) least_too_large = piece;
+  }
 };
 
 bool locks_onto_core(const std::string& note) {
@@ -99,6 +115,20 @@ bool locks_onto_core(const std::string& note) {
 }
 bool lacks_magnet_room(const std::string& note) {
   return note.find("magnets (") != std::string::npos;
+}
+// The size lying its best way ("W x D x H mm") of the largest piece a note names too large for
+// the bed ("piece_03: 400 x 120 x 90 mm lying its best way, larger than print.bed ..."), with
+// its longest side; 0 and "" for none.
+std::pair<double, std::string> too_large_piece(const std::string& note) {
+  static const std::regex size(R"(: (([0-9.]+) x ([0-9.]+) x ([0-9.]+) mm) lying its best way)");
+  std::pair<double, std::string> largest{0, ""};
+  for (auto it = std::sregex_iterator(note.begin(), note.end(), size); it != std::sregex_iterator();
+       ++it) {
+    double longest = 0;
+    for (int k = 2; k <= 4; ++k) longest = std::max(longest, std::stod((*it)[k].str()));
+    if (longest > largest.first) largest = {longest, (*it)[1].str()};
+  }
+  return largest;
 }
 
 // Each candidate: the configured pattern of `pieces` pieces with another seed, unrotated (the
@@ -162,9 +192,12 @@ int most_pieces_that_pass(const Config& c, const RunFlags& flags, const TriMesh&
     SearchResult r = search_patterns(factory, shell, bvh, opt);
     Descent::Count k{n, widest(r), 0, 0, 0};
     for (const auto& cand : r.candidates) k.estimated += cand.metrics.pass;
+    std::size_t too_large = 0;  // exact checks that found a piece larger than print.bed
     for (const auto& note : r.verify_notes) {
       k.locks += locks_onto_core(note);
       k.magnets += lacks_magnet_room(note);
+      seen->add_too_large(note);
+      too_large += too_large_piece(note).first > 0;
     }
     seen->tried.push_back(n);
     seen->estimated += static_cast<int>(r.candidates.size());
@@ -188,6 +221,15 @@ int most_pieces_that_pass(const Config& c, const RunFlags& flags, const TriMesh&
                                r.candidates[static_cast<std::size_t>(r.chosen)].rotation_index};
       seen->found = std::move(r.candidates);
       return n;
+    }
+    // Fewer pieces are larger: when every pattern checked here has a piece too large for the
+    // bed, fewer pieces would not fit it either (man at 460 mm: 87 checks, 129 s, none fit).
+    if (too_large > 0 && too_large == r.verify_notes.size()) {
+      stage::say(flags, fmt::format("search: {} pieces: each of the {} checked exactly has a piece "
+                                    "larger than print.bed; fewer pieces are larger still",
+                                    n, too_large));
+      seen->fewest = {n, commonest_reason(r)};
+      break;
     }
     seen->fewest = {n, commonest_reason(r)};
     next = largest_fitting(r, n);
@@ -348,6 +390,23 @@ void check_size_rule(const Config& c, const RunFlags& flags, const TriMesh& shel
       Remedy{taller, moved, false}, fmt::format("the shape is too small for {:g} mm pieces", need));
 }
 
+// Stops at once when a run of the shell straight out from O is longer than any part that fits
+// print.bed: whatever the pattern, the piece holding it does not fit.
+void check_reach(const Config& c, const RunFlags& flags, const TriMesh& shell, const Bvh& bvh) {
+  const PrintOptions print = print_options(c);
+  const double run = longest_radial_run(shell, bvh);
+  const double reach = longest_on_bed(print.bed, print.margin);
+  stage::say(flags, fmt::format("search: the shell's longest run straight out from O is {:.0f} mm "
+                                "(print.bed takes {:.0f} mm corner to corner)",
+                                run, reach));
+  if (run <= reach) return;
+  throw ConfigError(fmt::format(
+      "search: at {:g} mm tall the shell runs {:.0f} mm straight out from O, one piece whatever "
+      "the pattern, longer than the {:g} x {:g} x {:g} mm print.bed takes corner to corner ({:.0f} "
+      "mm); set print.bed to your printer's, or a lower mesh.height",
+      mesh_height(c), run, print.bed.x, print.bed.y, print.bed.z, reach));
+}
+
 // The search at c's count of pieces; `known`: candidates the descent evaluated at that count.
 Pattern search_count(const Config& c, const RunFlags& flags, const std::vector<Candidate>* known,
                      std::optional<std::pair<std::uint64_t, int>> passed = std::nullopt) {
@@ -364,6 +423,7 @@ Pattern search_count(const Config& c, const RunFlags& flags, const std::vector<C
     throw InputError(fmt::format("{} is missing: run `sherd prepare` first", out.shell().string()));
   TriMesh shell = read_mesh(out.shell());
   Bvh bvh = build_bvh(shell);
+  check_reach(c, flags, shell, bvh);
   std::optional<Bvh> core;
   Vec3 core_size{0, 0, 0};  // the core's bounding box, mm
   if (fs::exists(out.mesh_dir() / "core_surface.stl")) {
@@ -442,6 +502,7 @@ Pattern search_count(const Config& c, const RunFlags& flags, const std::vector<C
     for (const auto& note : r.verify_notes) {
       seen.locks += locks_onto_core(note);
       seen.magnets += lacks_magnet_room(note);
+      seen.add_too_large(note);
       ++seen.checked;
     }
     if (c.at("search.fewer_pieces").get<bool>() && fits >= std::min(pieces, 3)) {
@@ -473,8 +534,22 @@ Pattern search_count(const Config& c, const RunFlags& flags, const std::vector<C
     Remedy remedy;      // what the build may prepare at instead
     std::string cause;  // for the build's log when it does
     std::string fix;
+    const PrintOptions print = print_options(c);
     if (fits > 0) {
       fix = fmt::format("{} pieces pass: use --pieces {}", fits, fits);
+    } else if (seen.too_large > 0 && seen.too_large >= seen.locks + seen.magnets) {
+      // Taller makes it worse, and fewer pieces are larger: the verdict stands (short: a long
+      // line is cut).
+      throw NoCountPasses(
+          fmt::format("search: at {:g} mm tall{} every pattern wide enough has a piece too large "
+                      "for the {:g} x {:g} x {:g} mm print.bed (at best {} lying its best way): "
+                      "set print.bed to your printer's, or a smaller search.min_size_across",
+                      height,
+                      flags.shape_note.empty()
+                          ? ""
+                          : fmt::format(" (grown for {:g} mm pieces)", opt.metrics.min_size_across),
+                      print.bed.x, print.bed.y, print.bed.z, seen.least_too_large.second),
+          Remedy{}, "its pieces are larger than print.bed");
     } else if (too_small && taller <= 3000) {
       const bool moved = centre_moved(c);
       remedy = Remedy{taller, moved, false};
