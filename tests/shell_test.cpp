@@ -101,6 +101,22 @@ TEST(Shell, FinThinnerThanTwiceTheWallStaysSolid) {
   EXPECT_NEAR(signed_volume(s.inner), 40.0 * 40 * 40, 0.02 * 40 * 40 * 40);
 }
 
+TEST(Shell, AMouthWoundTheWrongWayStillFacesOutOfTheSolid) {
+  // A scan of mixed orientation can wind its mouth loop against the rest (a range scan with a
+  // hole in its side); a normal into the solid would clip the whole core away.
+  UrnProfile profile = read_urn_profile(SHERD_SOURCE_DIR "/examples/saltdean-urn/profile.json");
+  TriMesh scan = urn_outer_surface(profile, 48, 3);
+  auto loops = boundary_loops(scan);
+  ASSERT_EQ(loops.size(), 1u);
+  EXPECT_NEAR(describe_mouth(scan, loops[0]).normal.z, 1, 1e-9);
+  for (auto& t : scan.triangles) std::swap(t[1], t[2]);  // every face, so the loop, turned
+  loops = boundary_loops(scan);
+  ASSERT_EQ(loops.size(), 1u);
+  const MouthLoop m = describe_mouth(scan, loops[0]);
+  EXPECT_NEAR(m.normal.z, 1, 1e-9);
+  EXPECT_NEAR(m.centre.z, profile.height(), 1e-9);
+}
+
 TEST(Shell, OpenUrnKeepsItsMouthOpen) {
   UrnProfile profile = read_urn_profile(SHERD_SOURCE_DIR "/examples/saltdean-urn/profile.json");
   TriMesh scan = urn_outer_surface(profile, 96, 3);

@@ -166,6 +166,10 @@ CoreLayout core_layout(const ShellSurfaces& surfaces, const CoreOptions& opt) {
     layout.sites.push_back(
         face_sites(bvh, box, 2 * std::numbers::pi * j / opt.sections, opt, surfaces.mouth, j));
   std::tie(layout.z_min, layout.z_max) = kept_z_range(surfaces.core, opt, surfaces.mouth);
+  if (!(layout.z_min < layout.z_max))
+    throw GeometryError(
+        "the core lies wholly beyond the scan's mouth plane (or below core.flat_bottom), so "
+        "nothing of it is kept; check the scan's open boundary in a mesh editor");
   layout.tiers = opt.tiers;
   if (layout.tiers == 0) {
     layout.tiers = fitting_tiers(surfaces.core, opt, surfaces.mouth);

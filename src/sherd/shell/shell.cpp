@@ -67,27 +67,6 @@ void cap_loop(TriMesh& mesh, const std::vector<std::uint32_t>& loop) {
   add_fan(mesh, loop, centre / static_cast<double>(loop.size()));
 }
 
-MouthLoop describe_mouth(const TriMesh& mesh, const std::vector<std::uint32_t>& loop) {
-  MouthLoop m;
-  for (std::uint32_t v : loop) {
-    m.points.push_back(mesh.vertices[v]);
-    m.centre += mesh.vertices[v];
-  }
-  m.centre = m.centre / static_cast<double>(loop.size());
-  Vec3 n;
-  for (std::size_t i = 0; i < loop.size(); ++i) {
-    Vec3 a = mesh.vertices[loop[i]] - m.centre,
-         b = mesh.vertices[loop[(i + 1) % loop.size()]] - m.centre;
-    n += cross(b, a);  // the cap's winding, so the normal points out of the solid
-  }
-  if (norm(n) == 0)
-    throw GeometryError(
-        "the scan's open boundary loop (the mouth) is degenerate: it encloses no area");
-  m.normal = normalized(n);
-  for (const Vec3& p : m.points) m.radius = std::max(m.radius, distance(p, m.centre));
-  return m;
-}
-
 // The capped solid extended through the mouth by a prism of height h along the mouth normal.
 TriMesh extend_through_mouth(const TriMesh& scan, const std::vector<std::uint32_t>& loop,
                              const MouthLoop& mouth, double h) {
@@ -140,6 +119,34 @@ TriMesh faces_towards_origin(const TriMesh& shell) {
 }
 
 }  // namespace
+
+MouthLoop describe_mouth(const TriMesh& mesh, const std::vector<std::uint32_t>& loop) {
+  MouthLoop m;
+  for (std::uint32_t v : loop) {
+    m.points.push_back(mesh.vertices[v]);
+    m.centre += mesh.vertices[v];
+  }
+  m.centre = m.centre / static_cast<double>(loop.size());
+  Vec3 n;
+  for (std::size_t i = 0; i < loop.size(); ++i) {
+    Vec3 a = mesh.vertices[loop[i]] - m.centre,
+         b = mesh.vertices[loop[(i + 1) % loop.size()]] - m.centre;
+    n += cross(b, a);  // the cap's winding, so the normal points out of the solid
+  }
+  if (norm(n) == 0)
+    throw GeometryError(
+        "the scan's open boundary loop (the mouth) is degenerate: it encloses no area");
+  m.normal = normalized(n);
+  // The winding says "out" only where the scan around the loop is oriented as the rest: a scan
+  // of mixed orientation can wind its mouth the other way round (a range scan of a figure, its
+  // mouth a hole in its side), and a normal into the solid clips the whole core away. The
+  // solid lies behind its mouth: most of the scan is on the side the normal does not face.
+  std::size_t ahead = 0;
+  for (const Vec3& p : mesh.vertices) ahead += dot(p - m.centre, m.normal) > 0;
+  if (2 * ahead > mesh.vertices.size()) m.normal = -m.normal;
+  for (const Vec3& p : m.points) m.radius = std::max(m.radius, distance(p, m.centre));
+  return m;
+}
 
 TriMesh largest_part(const TriMesh& mesh) {
   auto parts = split_components(mesh);

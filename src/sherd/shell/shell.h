@@ -39,6 +39,10 @@ struct MouthLoop {
   double radius = 0;         //!< largest distance of a loop point from the centre
 };
 
+//! The mouth around `loop` (a boundary loop of `mesh`, in its half-edge order), its normal out
+//! of the solid: from the loop's winding, turned when most of the mesh lies on the side it faces.
+MouthLoop describe_mouth(const TriMesh& mesh, const std::vector<std::uint32_t>& loop);
+
 //! Offset surfaces from which OpenSCAD makes shell and core.
 struct ShellSurfaces {
   TriMesh outer;  //!< closed outer solid at scan resolution; an open mouth capped by a fan
