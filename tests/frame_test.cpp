@@ -26,9 +26,9 @@ double det(const Mat3& r) {
 }
 
 TEST(Frame, UpRotationsAreProperAndMapUpToZ) {
-  const Vec3 axes[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
-  const Axis up[3] = {Axis::X, Axis::Y, Axis::Z};
-  for (int i = 0; i < 3; ++i) {
+  const Vec3 axes[6] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {-1, 0, 0}, {0, -1, 0}, {0, 0, -1}};
+  const Axis up[6] = {Axis::X, Axis::Y, Axis::Z, Axis::NegX, Axis::NegY, Axis::NegZ};
+  for (int i = 0; i < 6; ++i) {
     Mat3 r = up_rotation(up[i]);
     EXPECT_NEAR(det(r), 1.0, 1e-15);
     Vec3 z = r * axes[i];
@@ -106,7 +106,10 @@ TEST(Frame, ParseAxis) {
   EXPECT_EQ(parse_axis("Z"), Axis::Z);
   EXPECT_THROW(parse_axis("w"), ConfigError);
   EXPECT_THROW(parse_axis(""), ConfigError);
-  EXPECT_THROW(parse_axis("-z"), ConfigError);
+  EXPECT_EQ(parse_axis("-z"), Axis::NegZ);
+  EXPECT_EQ(parse_axis("-X"), Axis::NegX);
+  EXPECT_THROW(parse_axis("-"), ConfigError);
+  EXPECT_THROW(parse_axis("--y"), ConfigError);
   try {
     parse_axis("up");
   } catch (const ConfigError& e) {

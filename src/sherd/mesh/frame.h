@@ -8,7 +8,8 @@
 namespace sherd {
 
 //! A coordinate axis of the input scan.
-enum class Axis { X, Y, Z };
+//! The scan's up direction: an axis, or its opposite (a scan that came upside down).
+enum class Axis { X, Y, Z, NegX, NegY, NegZ };
 
 //! How to place a scan in the puzzle frame.
 struct FrameOptions {
@@ -33,7 +34,8 @@ Mat3 up_rotation(Axis up);
 //! Throws ConfigError for height <= 0, GeometryError for a flat mesh.
 Framed put_in_frame(const TriMesh& mesh, const FrameOptions& opt);
 
-//! Parses "x", "y", "z", "+x", "+y", "+z" (any case); ConfigError for others (field mesh.up).
+//! Parses "x", "y", "z", "+x", "+y", "+z", "-x", "-y", "-z" (any case); ConfigError for others
+//! (field mesh.up).
 Axis parse_axis(std::string text);
 
 }  // namespace sherd

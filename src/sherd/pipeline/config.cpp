@@ -51,8 +51,10 @@ std::vector<ConfigKey> make_keys() {
        "(procedural artefact). Relative to the config file.",
        text()},
       {"output", "", "Output folder; default out/NAME. Relative to the current directory.", text()},
-      {"mesh.up", "z", "Up axis of the input: x, y or z (scans often come y-up).",
-       choice({"x", "y", "z", "+x", "+y", "+z"})},
+      {"mesh.up", "z",
+       "Up axis of the input: x, y or z (scans often come y-up); -x, -y or -z when the scan "
+       "came upside down.",
+       choice({"x", "y", "z", "+x", "+y", "+z", "-x", "-y", "-z"})},
       {"mesh.height", kAuto,
        "Height the artefact is scaled to, in mm (paper: 300), at most 3000; \"auto\": 300, "
        "grown (up to mesh.max_height) when at 300 mm no count of pieces can be 50.8 mm across "
