@@ -173,20 +173,37 @@ std::vector<Vec3> candidate_directions(const std::vector<Vec3>& points,
   return directions(convex_hull(points).faces, extra, hull_count);
 }
 
-double bed_misfit(const std::vector<Vec3>& points, const Mat3& r, const Bed& bed, double margin) {
-  std::vector<Vec3> pts;
-  pts.reserve(points.size());
+namespace {
+
+// The points turned by r: their least-area footprint and their height.
+struct Laid {
+  Footprint footprint;
+  double height = 0;
+};
+Laid lay(const std::vector<Vec3>& points, const Mat3& r) {
+  std::vector<Vec3> turned;
+  turned.reserve(points.size());
   double z0 = 1e300, z1 = -1e300;
   for (const Vec3& p : points) {
-    pts.push_back(r * p);
-    z0 = std::min(z0, pts.back().z), z1 = std::max(z1, pts.back().z);
+    turned.push_back(r * p);
+    z0 = std::min(z0, turned.back().z), z1 = std::max(z1, turned.back().z);
   }
-  if (pts.empty()) return 0;
-  const Footprint f = min_area_footprint(pts);
+  return {min_area_footprint(turned), z1 - z0};
+}
+
+double misfit_of(const Laid& l, const Bed& bed, double margin) {
+  const Footprint& f = l.footprint;
   const double wx = bed.x - 2 * margin, wy = bed.y - 2 * margin;
   const double flat =
       std::min(std::max(f.width / wx, f.depth / wy), std::max(f.depth / wx, f.width / wy));
-  return std::max((z1 - z0) / bed.z, flat);
+  return std::max(l.height / bed.z, flat);
+}
+
+}  // namespace
+
+double bed_misfit(const std::vector<Vec3>& points, const Mat3& r, const Bed& bed, double margin) {
+  if (points.empty()) return 0;
+  return misfit_of(lay(points, r), bed, margin);
 }
 
 BedFit best_bed_fit(const std::vector<Vec3>& points, const std::vector<Vec3>& extra, const Bed& bed,
@@ -195,19 +212,11 @@ BedFit best_bed_fit(const std::vector<Vec3>& points, const std::vector<Vec3>& ex
   const std::vector<Vec3>& pts = hull.vertices.empty() ? points : hull.vertices;
   BedFit best;
   best.misfit = 1e300;
+  if (pts.empty()) return {0, 0, 0, 0, {}};
   for (const Vec3& d : directions(hull.faces, extra, hull_count)) {
-    const Mat3 r = rotation_down(d);
-    const double m = bed_misfit(pts, r, bed, margin);
-    if (m >= best.misfit) continue;
-    std::vector<Vec3> turned;
-    turned.reserve(pts.size());
-    double z0 = 1e300, z1 = -1e300;
-    for (const Vec3& p : pts) {
-      turned.push_back(r * p);
-      z0 = std::min(z0, turned.back().z), z1 = std::max(z1, turned.back().z);
-    }
-    const Footprint f = min_area_footprint(turned);
-    best = {m, f.width, f.depth, z1 - z0, d};
+    const Laid l = lay(pts, rotation_down(d));
+    const double m = misfit_of(l, bed, margin);
+    if (m < best.misfit) best = {m, l.footprint.width, l.footprint.depth, l.height, d};
   }
   if (best.misfit == 1e300) best.misfit = 0;  // no points
   return best;
