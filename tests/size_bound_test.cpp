@@ -168,4 +168,19 @@ TEST(SizeBound, TheNextShapeGrowsOnlyWhatTheConfigLeavesToTheBuild) {
 }
 
 }  // namespace
+// Pieces too large for print.bed at the height "auto" starts at: a lower height, "auto" only.
+TEST(SizeBound, TheNextShapeIsLowerForTheBedOnlyWhenTheHeightIsTheBuilds) {
+  const Shape at300{300, true};
+  Remedy lower{280, false, false, true};
+  const auto lowered = next_shape(at300, lower, true, 600, true);
+  ASSERT_TRUE(lowered);
+  EXPECT_EQ(lowered->height, 280);
+  EXPECT_TRUE(lowered->interior);                            // O stays where it was
+  EXPECT_FALSE(next_shape(at300, lower, false, 600, true));  // a fixed height stays
+  lower.height = 300;
+  EXPECT_FALSE(next_shape(at300, lower, true, 600, true));  // not lower
+  lower.height = 0;
+  EXPECT_FALSE(next_shape(at300, lower, true, 600, true));  // no height known
+}
+
 }  // namespace sherd

@@ -224,6 +224,12 @@ add_test(NAME cli.bed-gate-stops-a-figure-too-long-for-the-bed
          COMMAND bash ${CLI}/bed_gate.sh ${SHERD} ${CMAKE_CURRENT_BINARY_DIR}/bed-gate ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.bed-gate-stops-a-figure-too-long-for-the-bed PROPERTIES PASS_REGULAR_EXPRESSION "bed-gate-ok" TIMEOUT 300)
 
+# The bundled urn on a bed a little smaller than its largest piece: mesh.height "auto" lowers
+# it to a height whose pieces fit; a fixed height stops on the bed's line.
+add_test(NAME cli.bed-lowers-an-auto-height-whose-pieces-outgrow-it
+         COMMAND bash ${CLI}/bed_lower.sh ${SHERD} ${CMAKE_CURRENT_BINARY_DIR}/bed-lower ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.bed-lowers-an-auto-height-whose-pieces-outgrow-it PROPERTIES PASS_REGULAR_EXPRESSION "bed-lower-ok" TIMEOUT 900)
+
 # Slim figures (statuettes 60 mm across): too small at 300 mm even at 3 pieces. With the
 # defaults (mesh.height "auto") the build says so, grows the height (keeping O at the interior
 # point when it moved) and gives a puzzle that passes the independent checker; with

@@ -1103,6 +1103,7 @@ bool build_stages(const Config& config, RunFlags& flags, WorkerPool& workers,
     flags.max_height = std::max(cap, kAutoHeight);
   }
   Shape now{mesh_height(c), c.at("mesh.centre") == "interior"};
+  double lowered = 0;  // the height lowered from to fit print.bed, if it was
   for (int prepares = 1;; ++prepares) {
     run_prepare(c, flags);
     try {
@@ -1113,11 +1114,24 @@ bool build_stages(const Config& config, RunFlags& flags, WorkerPool& workers,
               ? next_shape(now, e.remedy(), height_auto, flags.max_height, centre_auto)
               : std::nullopt;
       if (!next) throw;
+      // Lowered to fit the bed, then too small for the size rule (or the core's magnets): no
+      // height does both.
+      if (lowered && next->height > now.height)
+        throw NoCountPasses(
+            fmt::format("no height fits both: at {:g} mm its pieces are larger than print.bed, "
+                        "and at {:g} mm {}; set print.bed to your printer's, or a smaller "
+                        "search.min_size_across",
+                        lowered, now.height, e.cause()),
+            Remedy{}, e.cause());
       if (next->height > now.height) check_growth(c, now.height, next->height);
       std::vector<std::string> what;
       if (next->height > now.height)
         what.push_back(fmt::format("growing to {:g} mm (mesh.height \"auto\", at most {:g})",
                                    next->height, flags.max_height));
+      if (next->height < now.height) {
+        what.push_back(fmt::format("lowering it to {:g} mm (mesh.height \"auto\")", next->height));
+        lowered = now.height;
+      }
       if (next->interior && !now.interior)
         what.push_back(next->height > now.height
                            ? "with O at the interior point farthest from the surface"

@@ -131,6 +131,16 @@ std::pair<double, std::string> too_large_piece(const std::string& note) {
   return largest;
 }
 
+// How much too large a piece of this size lying its best way ("244 x 139 x 202 mm", width >=
+// depth) is for print.bed less its margins (as bed_misfit): <= 1 fits; 0 when unreadable.
+double best_misfit(const std::string& size, const PrintOptions& print) {
+  double w = 0, d = 0, h = 0;
+  if (std::sscanf(size.c_str(), "%lf x %lf x %lf", &w, &d, &h) != 3) return 0;
+  const double wx = print.bed.x - 2 * print.margin, wy = print.bed.y - 2 * print.margin;
+  if (!(wx > 0 && wy > 0 && print.bed.z > 0)) return 0;
+  return std::max(h / print.bed.z, std::min(std::max(w / wx, d / wy), std::max(d / wx, w / wy)));
+}
+
 // Each candidate: the configured pattern of `pieces` pieces with another seed, unrotated (the
 // search rotates).
 PatternFactory candidate_factory(const Config& c, int pieces) {
@@ -540,16 +550,27 @@ Pattern search_count(const Config& c, const RunFlags& flags, const std::vector<C
     } else if (seen.too_large > 0 && seen.too_large >= seen.locks + seen.magnets) {
       // Taller makes it worse, and fewer pieces are larger: the verdict stands (short: a long
       // line is cut).
+      // At the height "auto" starts at (not grown for the size rule), a lower one may fit:
+      // sizes scale with the height, so the best piece's misfit says how much lower, less 3 %
+      // (O and the core move), in whole 10 mm.
+      Remedy lower;
+      if (flags.max_height > 0 && height == kAutoHeight) {
+        const double misfit = best_misfit(seen.least_too_large.second, print);
+        if (misfit > 1) {
+          lower.height = 10 * std::floor(height / misfit * 0.97 / 10);
+          lower.lower = true;
+        }
+      }
       throw NoCountPasses(
           fmt::format("search: at {:g} mm tall{} every pattern wide enough has a piece too large "
                       "for the {:g} x {:g} x {:g} mm print.bed (at best {} lying its best way): "
                       "set print.bed to your printer's, or a smaller search.min_size_across",
                       height,
-                      flags.shape_note.empty()
-                          ? ""
-                          : fmt::format(" (grown for {:g} mm pieces)", opt.metrics.min_size_across),
+                      height > kAutoHeight && flags.max_height > 0
+                          ? fmt::format(" (grown for {:g} mm pieces)", opt.metrics.min_size_across)
+                          : "",
                       print.bed.x, print.bed.y, print.bed.z, seen.least_too_large.second),
-          Remedy{}, "its pieces are larger than print.bed");
+          lower, "its pieces are larger than print.bed");
     } else if (too_small && taller <= 3000) {
       const bool moved = centre_moved(c);
       remedy = Remedy{taller, moved, false};

@@ -29,6 +29,10 @@ double height_for_core(double height, double core_width, double need, double ins
 std::optional<Shape> next_shape(const Shape& now, const Remedy& r, bool height_auto,
                                 double max_height, bool centre_auto) {
   if (r.interior_here && centre_auto && !now.interior) return Shape{now.height, true};
+  if (r.lower)
+    return height_auto && r.height > 0 && r.height < now.height
+               ? std::optional<Shape>(Shape{r.height, now.interior})
+               : std::nullopt;
   if (!height_auto || r.height <= now.height) return std::nullopt;
   const double height = r.height <= max_height               ? r.height
                         : r.height <= max_height * kCapSlack ? max_height

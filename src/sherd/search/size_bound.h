@@ -71,6 +71,9 @@ struct Remedy {
   bool interior = false;       //!< with that height, O at the interior point farthest from the
                                //!< surface (where O was at this height)
   bool interior_here = false;  //!< O at the interior point would give room at this height
+  //! `height` is lower: the pieces are too large for print.bed at this height, and would fit
+  //! there (tried only at the height "auto" starts at, before any growth).
+  bool lower = false;
 };
 
 //! The height and centre of one prepare.
