@@ -583,10 +583,10 @@ Pattern search_count(const Config& c, const RunFlags& flags, const std::vector<C
       // The core was kept whole (O outside it): a lower core.max_slope changes nothing.
       remedy = Remedy{0, false, c.at("mesh.centre") != "interior"};
       cause = "the core is not around O, so pieces lock onto it";
+      // The cause and the fix first: a long line is cut (at ~190 characters with a long path).
       fix =
-          "no count of pieces passes: a piece wraps around part of the core and cannot be "
-          "pulled off it: O lies outside the core, so the core could not be cut to what O "
-          "sees; try --centre interior (O at the interior point farthest from the surface)";
+          "no count of pieces passes: O lies outside the core, so pieces wrap around it; try "
+          "--centre interior (O at the interior point farthest from the surface)";
     } else if (seen.locks > 0 && seen.locks >= seen.magnets) {
       fix = fmt::format(
           "no count of pieces passes: a piece wraps around part of the core and cannot be "
