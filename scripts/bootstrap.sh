@@ -8,7 +8,8 @@ set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 
 # PACKAGES (Debian 12 names; add to this list, one per word)
-# libcgal-demo: CGAL's data set (real scans for tests/corpus/corpus.json, `make scan-corpus`).
+# libcgal-demo: CGAL's data set (real scans for tests/corpus/corpus.json, `make scan-corpus`);
+# assimp-testmodels: assimp's test models (the corpus's modelled spider and sydney).
 # clang-format: `make format-check` (CI) against the committed .clang-format.
 # prusa-slicer: slices the plates of `sherd print` (headless CLI); libzip-dev: writes their 3MF.
 # chromium: headless, for the pictures of the assembly sheet and the viewer's browser test
@@ -22,7 +23,7 @@ packages=(
   libopenvdb-dev libboost-dev libtbb-dev libmeshoptimizer-dev
   openscad nodejs npm
   python3 bc time librsvg2-bin
-  libcgal-demo
+  libcgal-demo assimp-testmodels
   prusa-slicer libzip-dev
   chromium
   slurm-wlm munge

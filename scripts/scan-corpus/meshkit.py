@@ -166,6 +166,26 @@ def read_stl_bytes(data):
     return verts, tris
 
 
+def read_md2_bytes(data):
+    """A Quake II model (MD2): its first frame's vertices (bytes scaled and translated) and its
+    triangles, indices as stored."""
+    head = struct.unpack_from("<4s16i", data, 0)
+    if head[0] != b"IDP2" or head[1] != 8:
+        raise ValueError("not an MD2 (version 8) file")
+    nverts, ntris, nframes = head[6], head[8], head[10]
+    ofs_tris, ofs_frames = head[13], head[14]
+    if nframes < 1:
+        raise ValueError("MD2 file without frames")
+    scale = struct.unpack_from("<3f", data, ofs_frames)
+    move = struct.unpack_from("<3f", data, ofs_frames + 12)
+    verts = []
+    for i in range(nverts):
+        b = struct.unpack_from("<3B", data, ofs_frames + 40 + 4 * i)
+        verts.append(tuple(b[k] * scale[k] + move[k] for k in range(3)))
+    tris = [struct.unpack_from("<3H", data, ofs_tris + 12 * i) for i in range(ntris)]
+    return verts, tris
+
+
 def read_mesh(path, data=None):
     if data is None:
         with open(path, "rb") as f:
@@ -182,6 +202,8 @@ def read_mesh(path, data=None):
         return read_obj_text(data.decode("ascii", "replace"))
     if ext == "stl":
         return read_stl_bytes(data)
+    if ext == "md2":
+        return read_md2_bytes(data)
     raise ValueError("unknown mesh format: " + path)
 
 
