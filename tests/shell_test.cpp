@@ -190,12 +190,15 @@ TEST(StarShell, TheCoreKeepsItsClearanceFromTheInnerFaceAllOver) {
   const std::vector<double> out = gaps(s.core, s.inner, true), back = gaps(s.inner, s.core, false);
   ASSERT_GT(out.size(), 1000u);
   ASSERT_GT(back.size(), 1000u);
+  // The inner face grown along the core's rays is the clearance away at every ray: a level set
+  // of the core at 1 mm voxels, simplified, came as near as 0.1 mm at the core's sharp bottom
+  // edge, and 0.02 mm short of the clearance in the median.
   for (const auto* d : {&out, &back}) {
-    EXPECT_NEAR(at(*d, 0.5), opt.clearance, 0.05) << "the median gap";
-    EXPECT_GT(at(*d, 0.01), 0.6 * opt.clearance) << "the gap at the 1 % narrowest";
+    EXPECT_NEAR(at(*d, 0.5), opt.clearance, 0.01) << "the median gap";
+    EXPECT_GT(at(*d, 0.01), 0.8 * opt.clearance) << "the gap at the 1 % narrowest";
     EXPECT_LT(at(*d, 0.99), 1.3 * opt.clearance) << "the gap at the 1 % widest";
   }
-  EXPECT_GT(out.front(), 0.1 * opt.clearance) << "the narrowest gap (a sharp edge of the core)";
+  EXPECT_GT(out.front(), 0.5 * opt.clearance) << "the narrowest gap (a sharp edge of the core)";
 }
 
 TEST(Shell, TooThickSaysTheLargestThatWorks) {

@@ -12,3 +12,6 @@ target_link_libraries(search_bench PRIVATE sherd_search sherd_puzzle sherd_mesh 
 add_executable(sherd_shell_bench shell_bench.cpp)
 target_include_directories(sherd_shell_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(sherd_shell_bench PRIVATE sherd_shell sherd_warnings)
+# Distance between two surfaces (plain program): sherd_mesh_distance A.stl B.stl
+add_executable(sherd_mesh_distance mesh_distance.cpp)
+target_link_libraries(sherd_mesh_distance PRIVATE sherd_mesh sherd_warnings)

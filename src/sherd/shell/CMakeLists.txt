@@ -26,9 +26,9 @@ target_include_directories(sherd_vdb PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(sherd_vdb PRIVATE OpenVDB::openvdb TBB::tbb sherd_warnings)
 
 sherd_stage(shell
-  SOURCES offset.cpp shell.cpp star_core.cpp star_shell.cpp core_layout.cpp repair.cpp self_intersection.cpp lod.cpp
+  SOURCES offset.cpp shell.cpp star_core.cpp radial_offset.cpp star_shell.cpp core_layout.cpp repair.cpp self_intersection.cpp lod.cpp
     decimate.cpp points_surface.cpp
-  TESTS shell_test.cpp star_core_test.cpp repair_test.cpp lod_test.cpp decimate_test.cpp points_surface_test.cpp
+  TESTS shell_test.cpp star_core_test.cpp radial_offset_test.cpp repair_test.cpp lod_test.cpp decimate_test.cpp points_surface_test.cpp
   DEPS sherd_mesh meshoptimizer::meshoptimizer fmt::fmt ${CMAKE_DL_LIBS})
 target_compile_definitions(sherd_shell PRIVATE SHERD_VDB_MODULE_PATH="$<TARGET_FILE:sherd_vdb>")
 add_dependencies(sherd_shell sherd_vdb)

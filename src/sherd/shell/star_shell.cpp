@@ -8,10 +8,18 @@
 #include "sherd/mesh/measure.h"
 #include "sherd/shell/decimate.h"
 #include "sherd/shell/offset.h"
+#include "sherd/shell/radial_offset.h"
 #include "sherd/shell/shell.h"
 #include "sherd/shell/star_core.h"
 
 namespace sherd {
+namespace {
+
+// The steepest core.max_slope (degrees from the rays) for which the inner face is grown along
+// the rays: the distance to the core then grows along each ray by at least cos(60°) = 0.5.
+constexpr double kRadialOffsetSlope = 60;
+
+}  // namespace
 
 // A piece cut by a cone from O locks onto a core part that O does not see
 // directly (a limb, an ear, an overhang: the ray from O leaves the core and
@@ -65,12 +73,22 @@ ShellSurfaces star_shell_surfaces(const TriMesh& scan_outer, const ShellOptions&
   }
   const double cut = star->hidden_volume + star->lowered_volume;
   if (cut <= 0.002 * volume) return keep();
-  // The inner face is the core as printed (simplified) grown by the clearance.
+  // The inner face is the core as printed (simplified) grown by the clearance: along the cut
+  // core's own rays where its flanks lean little enough for the distance to grow along them
+  // (the level set of the whole core at `voxel`, simplified again, cost 3 times as much), else
+  // as a level set.
+  const TriMesh rays = star->core;  // one vertex a ray
   simplify(star->core);
   cancel::throw_if_cancelled("prepare");
-  LevelSetOffsets grown = level_set_offsets(star->core, voxel, {-opt.clearance}, opt.adaptivity);
-  if (grown.surfaces.empty() || grown.surfaces[0].triangles.empty()) return keep();
-  s.inner = largest_part(grown.surfaces[0]);
+  std::optional<TriMesh> grown;
+  if (max_slope > 0 && max_slope <= kRadialOffsetSlope)
+    grown = radial_offset(rays, star->core, opt.clearance);
+  if (!grown) {
+    LevelSetOffsets sets = level_set_offsets(star->core, voxel, {-opt.clearance}, opt.adaptivity);
+    if (sets.surfaces.empty() || sets.surfaces[0].triangles.empty()) return keep();
+    grown = largest_part(sets.surfaces[0]);
+  }
+  s.inner = std::move(*grown);
   s.core = std::move(star->core);
   s.voxel = voxel;
   simplify(s.inner);
