@@ -12,7 +12,7 @@
 
 namespace {
 
-// Largest and mean distance of a's vertices and centroids from b.
+// Largest, mean and least distance of a's vertices and centroids from b.
 void one_side(const sherd::TriMesh& a, const sherd::TriMesh& b, const char* label) {
   const sherd::Bvh bvh = sherd::build_bvh(b);
   double most = 0, least = 1e300, sum = 0;
