@@ -85,6 +85,12 @@ add_test(NAME cli.thin-hollow-solidifies-its-outer-side
          COMMAND bash ${CLI}/thin_hollow.sh ${SHERD} ${CMAKE_CURRENT_BINARY_DIR}/thin-hollow ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.thin-hollow-solidifies-its-outer-side PROPERTIES PASS_REGULAR_EXPRESSION "thin-hollow-ok" TIMEOUT 600)
 
+# A vessel with a 6 mm wall (inside and out) and two handles as separate shells: built 10 mm in
+# from its outer wall, with the handles, to a passing puzzle.
+add_test(NAME cli.thin-vessel-builds-from-its-outer-wall
+         COMMAND bash ${CLI}/thin_vessel.sh ${SHERD} ${CMAKE_CURRENT_BINARY_DIR}/thin-vessel ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.thin-vessel-builds-from-its-outer-wall PROPERTIES PASS_REGULAR_EXPRESSION "thin-vessel-ok" TIMEOUT 300)
+
 # pattern.seed "auto": search, record the choice, and the estimates agree with the STLs within 2 %.
 add_test(NAME e2e.search-auto-seed-estimates-match-stls
          COMMAND bash ${CLI}/e2e_search.sh ${SHERD} ${CMAKE_CURRENT_BINARY_DIR}/e2e-search)

@@ -48,6 +48,7 @@
 #include "sherd/shell/lod.h"
 #include "sherd/shell/points_surface.h"
 #include "sherd/shell/shell.h"
+#include "sherd/shell/thin_vessel.h"
 #include "sherd/verify/magnet_check.h"
 #include "sherd/verify/verify.h"
 
@@ -216,24 +217,11 @@ bool faces_mouth(const Layout& out) {
 
 namespace {
 
-// A closed shell whose wall is thinner than half the shell a puzzle needs,
-// around a cavity that holds O (a hollowed bust open at its base, a pot
-// scanned inside and out): kept, it has no room for magnets. Its outer side,
-// an open scan of the outer wall, is what the paper solidifies. Nothing for a
-// solid (O in the material), a thick-walled vessel or a relief.
-std::optional<TriMesh> thin_hollow_outer_side(const TriMesh& mesh, double thickness, double& wall) {
-  TriMesh closed = capped_copy(mesh);
-  const double volume = signed_volume(closed), area = surface_area(closed);
-  if (volume <= 0 || area <= 0 || 2 * volume / area >= 0.5 * thickness) return std::nullopt;
-  Bvh bvh = build_bvh(closed);
-  if (is_inside(bvh, Vec3{}) || enclosure(bvh, Vec3{}) < 0.6) return std::nullopt;
-  std::optional<TriMesh> side = outer_side(closed);
-  if (!side) return std::nullopt;
-  TriMesh solid = capped_copy(*side);
-  if (2 * signed_volume(solid) / surface_area(solid) < 1.5 * thickness) return std::nullopt;
-  wall = 2 * volume / area;
-  return side;
-}
+// A closed vessel modelled inside and out whose wall is thinner than this share of
+// shell.thickness (a pot's 3-8 mm wall at 300 mm) has no room for the shell a puzzle needs:
+// its outer wall is solidified instead. The bundled urn's 10 mm wall (mean 2V/A 9.6 mm) is
+// kept as the shell.
+constexpr double kThinWallShare = 0.9;
 
 // A solidified core around O starts t + clearance below the surface nearest O; the core is
 // then lowered wherever it leans more than core.max_slope from the rays (its radius may grow by
@@ -317,6 +305,25 @@ void run_prepare(const Config& c, const RunFlags& flags) {
   };
   std::optional<std::pair<std::optional<ShellSurfaces>, double>> cavity;
   if (mode == "auto") {
+    // A closed vessel whose wall is too thin for the shell (scanned inside and out): the
+    // paper's solidified outer wall, its mouth open, the inner face dropped.
+    const double thickness = c.at("shell.thickness").get<double>();
+    if (auto vessel =
+            thin_vessel_outer_wall(framed.mesh, kThinWallShare * thickness, 1.5 * thickness)) {
+      say(flags,
+          fmt::format("prepare: the wall is {:.1f} mm thick (mean, a closed vessel scanned inside "
+                      "and out), too thin for a {} mm shell: the shell is built {} mm in from "
+                      "its outer wall ({} triangles, open at the mouth{}), the inner face "
+                      "dropped (shell.mode=given keeps the thin wall)",
+                      vessel->wall, thickness, thickness, vessel->outer_faces,
+                      vessel->other_parts > 0
+                          ? fmt::format("; {} other parts kept whole", vessel->other_parts)
+                          : ""));
+      framed.mesh = std::move(vessel->outer);
+      mode = "solidify";
+    }
+  }
+  if (mode == "auto") {
     ShellChoice choice =
         choose_shell_mode(framed.mesh, report, c.at("shell.thickness").get<double>());
     mode = choice.mode;
@@ -329,21 +336,6 @@ void run_prepare(const Config& c, const RunFlags& flags) {
         say(flags,
             "prepare: no cavity around O for a core: hollowing it as a closed solid instead");
       }
-    }
-  }
-  if (c.at("shell.mode").get<std::string>() == "auto") {
-    double wall = 0;
-    const double thickness = c.at("shell.thickness").get<double>();
-    if (auto side = thin_hollow_outer_side(framed.mesh, thickness, wall)) {
-      say(flags,
-          fmt::format("prepare: the mesh is a thin-walled hollow shell (mean wall {:.1f} mm, "
-                      "too thin for magnets) around O: its outer side, {} triangles open at "
-                      "its mouth, is solidified into a {} mm shell and a core "
-                      "(shell.mode=given keeps the thin wall)",
-                      wall, side->triangles.size(), thickness));
-      framed.mesh = std::move(*side);
-      mode = "solidify";
-      cavity.reset();
     }
   }
   const json& centre = c.at("mesh.centre");

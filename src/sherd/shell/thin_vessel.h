@@ -1,0 +1,30 @@
+#pragma once
+
+#include <cstddef>
+#include <optional>
+
+#include "sherd/mesh/mesh.h"
+
+namespace sherd {
+
+//! The outer wall of a closed vessel modelled inside and out whose wall is thinner than the
+//! shell a puzzle needs (a pot scanned inside and out, a hollowed bust open at its base).
+struct ThinVessel {
+  //! The vessel's outer wall, open at its mouth, and its other parts (handles) whole.
+  TriMesh outer;
+  double wall = 0;              //!< the vessel's mean wall thickness 2V/A, mm
+  std::size_t outer_faces = 0;  //!< triangles of the vessel's outer wall in `outer`
+  std::size_t other_parts = 0;  //!< parts beside the vessel kept whole (handles, a foot ring)
+};
+
+//! The vessel is the part of `mesh` with the largest area; it must be closed around O (the
+//! origin in its cavity, O seeing it in most directions) with a mean wall 2V/A under
+//! `max_wall`. Its outer wall is outer_side (the faces looking away from O, open at the mouth);
+//! its inner face is dropped. Every other part (a handle modelled as a separate shell) is kept
+//! whole, for the solid to be their union. Nothing for a solid (O in the material), a wall as
+//! thick as `max_wall` or more, a relief, or an outer wall whose solid (mouth closed) has a
+//! mean thickness under `min_solid` (no room for the shell inside it).
+std::optional<ThinVessel> thin_vessel_outer_wall(const TriMesh& mesh, double max_wall,
+                                                 double min_solid);
+
+}  // namespace sherd
