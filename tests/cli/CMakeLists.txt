@@ -91,6 +91,14 @@ add_test(NAME cli.thin-vessel-builds-from-its-outer-wall
          COMMAND bash ${CLI}/thin_vessel.sh ${SHERD} ${CMAKE_CURRENT_BINARY_DIR}/thin-vessel ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.thin-vessel-builds-from-its-outer-wall PROPERTIES PASS_REGULAR_EXPRESSION "thin-vessel-ok" TIMEOUT 300)
 
+# No room for a puzzle, said at once in prepare (the search took minutes to say less): a 3 mm wall
+# kept as the shell (shell.mode given) has no room for a magnet; a closed bent slab 8 mm thick
+# (a relief) none for a 10 mm shell and a core.
+sherd_cli_error(thin-wall-kept-has-no-room-for-magnets "the shell.s wall is 2.9 mm thick \\(mean\\), thinner than a magnet hole and its skin \\(5.8 mm.*shell.mode=auto"
+                ${SHERD} prepare ${CLI}/data/thin_wall_given.json -o ${CMAKE_CURRENT_BINARY_DIR}/out-thin-wall-given)
+sherd_cli_error(thin-slab-has-no-room-for-a-shell "the scan is a thin surface, about 8.0 mm thick at its thickest .*too thin for a 10 mm shell and a core"
+                ${SHERD} prepare ${CLI}/data/thin_slab.json -o ${CMAKE_CURRENT_BINARY_DIR}/out-thin-slab)
+
 # pattern.seed "auto": search, record the choice, and the estimates agree with the STLs within 2 %.
 add_test(NAME e2e.search-auto-seed-estimates-match-stls
          COMMAND bash ${CLI}/e2e_search.sh ${SHERD} ${CMAKE_CURRENT_BINARY_DIR}/e2e-search)

@@ -17,7 +17,7 @@ cat > "$work/puzzle.json" <<JSON
 JSON
 "$sherd" prepare "$work/puzzle.json" > "$work/prepare.log" 2>&1 || { cat "$work/prepare.log"; exit 1; }
 cat "$work/prepare.log"
-grep -q "thin-walled hollow shell (mean wall 3.0 mm" "$work/prepare.log" ||
+grep -q "^prepare: the wall is 3.0 mm thick" "$work/prepare.log" ||
   { echo "the 3 mm wall was not taken as a thin-walled hollow shell"; exit 1; }
 python3 - "$src/scripts/scan-corpus" "$work/out/mesh" <<'PY'
 import sys

@@ -219,7 +219,7 @@ namespace {
 
 // A closed vessel modelled inside and out whose wall is thinner than this share of
 // shell.thickness (a pot's 3-8 mm wall at 300 mm) has no room for the shell a puzzle needs:
-// its outer wall is solidified instead. The bundled urn's 10 mm wall (mean 2V/A 9.6 mm) is
+// its outer wall is solidified instead. The bundled urn's 10 mm wall (mean 2V/A 9.8 mm) is
 // kept as the shell.
 constexpr double kThinWallShare = 0.9;
 
@@ -241,6 +241,39 @@ std::string core_too_thin_at_box_centre(const Config& c, double to_surface) {
       "for magnets (it needs {:.1f} mm: shell.thickness + shell.clearance + a core magnet hole "
       "and its skin; mesh.centre [x, y, z] sets O)",
       to_surface, need);
+}
+
+// Stops at once, in one line, when the shell can hold no puzzle, rather than after minutes of
+// level sets or of a search through every count of pieces: a shell kept as given whose wall is
+// thinner than a magnet hole and its skin (a thin wall kept with shell.mode=given), or a closed
+// scan to be solidified (`closed_solid`) that is nowhere thick enough for a shell and a core (a
+// relief, a thin shell with no cavity around O): its thickest, twice the depth of the interior
+// point found farthest from the surface (a point no deeper than the deepest), is under the
+// shell and its clearance.
+void check_room(const Config& c, const TriMesh& mesh, const std::string& mode, bool closed_solid) {
+  const double thickness = c.at("shell.thickness").get<double>();
+  if (mode == "given" && c.at("magnets.enabled").get<bool>()) {
+    const MagnetOptions m = magnet_options(c);
+    const double need = m.height + m.depth_clearance + m.skin;
+    const double area = surface_area(mesh);
+    const double wall = area > 0 ? 2 * signed_volume(mesh) / area : 0;
+    if (wall < need)
+      throw GeometryError(fmt::format(
+          "the shell's wall is {:.1f} mm thick (mean), thinner than a magnet hole and its skin "
+          "({:.1f} mm: magnets.height + depth_clearance + skin): no piece has room for a magnet; "
+          "shell.mode=auto builds a {} mm shell in from the outer wall, or set "
+          "magnets.enabled=false",
+          wall, need, thickness));
+  }
+  if (mode != "solidify" || !closed_solid) return;
+  const Bvh bvh = build_bvh(mesh);
+  const double thickest = 2 * distance_to_surface(bvh, farthest_interior_point(mesh, bvh));
+  if (thickest < thickness + c.at("shell.clearance").get<double>())
+    throw GeometryError(fmt::format(
+        "the scan is a thin surface, about {:.1f} mm thick at its thickest (a thin-walled shell "
+        "or a relief), too thin for a {} mm shell and a core: it needs a scan of the closed "
+        "solid, or a vessel's cavity around O (mesh.centre [x, y, z] sets O)",
+        thickest, thickness));
 }
 
 FrameOptions frame_options(const Config& c) {
@@ -304,6 +337,7 @@ void run_prepare(const Config& c, const RunFlags& flags) {
         cavity_core_surfaces(framed.mesh, c.at("shell.clearance").get<double>(), voxel), voxel);
   };
   std::optional<std::pair<std::optional<ShellSurfaces>, double>> cavity;
+  bool outer_wall_only = false;  // framed.mesh is a thin vessel's outer wall, open at its mouth
   if (mode == "auto") {
     // A closed vessel whose wall is too thin for the shell (scanned inside and out): the
     // paper's solidified outer wall, its mouth open, the inner face dropped.
@@ -321,6 +355,7 @@ void run_prepare(const Config& c, const RunFlags& flags) {
                           : ""));
       framed.mesh = std::move(vessel->outer);
       mode = "solidify";
+      outer_wall_only = true;
     }
   }
   if (mode == "auto") {
@@ -371,6 +406,9 @@ void run_prepare(const Config& c, const RunFlags& flags) {
       say(flags, "prepare: " + centre_note);
     }
   }
+  check_room(c, framed.mesh, mode,
+             !outer_wall_only && report.closed() && report.consistently_oriented &&
+                 report.components == 1);
   cancel::throw_if_cancelled("prepare");
   write_stl(framed.mesh, out.artefact());
   json solid = json::object();
