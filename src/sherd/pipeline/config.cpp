@@ -90,7 +90,8 @@ std::vector<ConfigKey> make_keys() {
        "\"solidify\": the input is a scan's outer surface: make the shell and the core; "
        "\"auto\": given for a closed hollow shell (its core then fills the cavity around O), else "
        "solidify "
-       "(an open scan, or a closed solid such as a figurine).",
+       "(an open scan, or a closed solid such as a figurine); a vessel whose wall is thinner than "
+       "0.9 shell.thickness is solidified from its outer wall.",
        choice({"auto", "given", "solidify"})},
       {"shell.thickness", 10.0, "Wall thickness t of the shell, mm (paper: 10).", positive(" mm")},
       {"shell.clearance", 0.5, "Gap between the shell's inner face and the core, mm.",

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
@@ -341,9 +342,13 @@ void run_prepare(const Config& c, const RunFlags& flags) {
   if (mode == "auto") {
     // A closed vessel whose wall is too thin for the shell (scanned inside and out): the
     // paper's solidified outer wall, its mouth open, the inner face dropped.
+    // Thinner than a magnet hole and its skin, kept it would have no room for magnets either.
     const double thickness = c.at("shell.thickness").get<double>();
-    if (auto vessel =
-            thin_vessel_outer_wall(framed.mesh, kThinWallShare * thickness, 1.5 * thickness)) {
+    const MagnetOptions m = magnet_options(c);
+    const double thin =
+        std::max(kThinWallShare * thickness,
+                 c.at("magnets.enabled").get<bool>() ? m.height + m.depth_clearance + m.skin : 0.0);
+    if (auto vessel = thin_vessel_outer_wall(framed.mesh, thin, 1.5 * thickness)) {
       say(flags,
           fmt::format("prepare: the wall is {:.1f} mm thick (mean, a closed vessel scanned inside "
                       "and out), too thin for a {} mm shell: the shell is built {} mm in from "
