@@ -350,7 +350,7 @@ void run_prepare(const Config& c, const RunFlags& flags) {
                  c.at("magnets.enabled").get<bool>() ? m.height + m.depth_clearance + m.skin : 0.0);
     if (auto vessel = thin_vessel_outer_wall(framed.mesh, thin, 1.5 * thickness)) {
       say(flags,
-          fmt::format("prepare: the wall is {:.1f} mm thick (mean, a closed vessel scanned inside "
+          fmt::format("prepare: the wall is {:.1f} mm thick (mean, a vessel modelled inside "
                       "and out), too thin for a {} mm shell: the shell is built {} mm in from "
                       "its outer wall ({} triangles, open at the mouth{}), the inner face "
                       "dropped (shell.mode=given keeps the thin wall)",
