@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
@@ -48,6 +49,7 @@
 #include "sherd/shell/lod.h"
 #include "sherd/shell/points_surface.h"
 #include "sherd/shell/shell.h"
+#include "sherd/shell/thin_vessel.h"
 #include "sherd/verify/magnet_check.h"
 #include "sherd/verify/verify.h"
 
@@ -216,24 +218,11 @@ bool faces_mouth(const Layout& out) {
 
 namespace {
 
-// A closed shell whose wall is thinner than half the shell a puzzle needs,
-// around a cavity that holds O (a hollowed bust open at its base, a pot
-// scanned inside and out): kept, it has no room for magnets. Its outer side,
-// an open scan of the outer wall, is what the paper solidifies. Nothing for a
-// solid (O in the material), a thick-walled vessel or a relief.
-std::optional<TriMesh> thin_hollow_outer_side(const TriMesh& mesh, double thickness, double& wall) {
-  TriMesh closed = capped_copy(mesh);
-  const double volume = signed_volume(closed), area = surface_area(closed);
-  if (volume <= 0 || area <= 0 || 2 * volume / area >= 0.5 * thickness) return std::nullopt;
-  Bvh bvh = build_bvh(closed);
-  if (is_inside(bvh, Vec3{}) || enclosure(bvh, Vec3{}) < 0.6) return std::nullopt;
-  std::optional<TriMesh> side = outer_side(closed);
-  if (!side) return std::nullopt;
-  TriMesh solid = capped_copy(*side);
-  if (2 * signed_volume(solid) / surface_area(solid) < 1.5 * thickness) return std::nullopt;
-  wall = 2 * volume / area;
-  return side;
-}
+// A closed vessel modelled inside and out whose wall is thinner than this share of
+// shell.thickness (a pot's 3-8 mm wall at 300 mm) has no room for the shell a puzzle needs:
+// its outer wall is solidified instead. The bundled urn's 10 mm wall (mean 2V/A 9.8 mm) is
+// kept as the shell.
+constexpr double kThinWallShare = 0.9;
 
 // A solidified core around O starts t + clearance below the surface nearest O; the core is
 // then lowered wherever it leans more than core.max_slope from the rays (its radius may grow by
@@ -253,6 +242,39 @@ std::string core_too_thin_at_box_centre(const Config& c, double to_surface) {
       "for magnets (it needs {:.1f} mm: shell.thickness + shell.clearance + a core magnet hole "
       "and its skin; mesh.centre [x, y, z] sets O)",
       to_surface, need);
+}
+
+// Stops at once, in one line, when the shell can hold no puzzle, rather than after minutes of
+// level sets or of a search through every count of pieces: a shell kept as given whose wall is
+// thinner than a magnet hole and its skin (a thin wall kept with shell.mode=given), or a closed
+// scan to be solidified (`closed_solid`) that is nowhere thick enough for a shell and a core (a
+// relief, a thin shell with no cavity around O): its thickest, twice the depth of the interior
+// point found farthest from the surface (a point no deeper than the deepest), is under the
+// shell and its clearance.
+void check_room(const Config& c, const TriMesh& mesh, const std::string& mode, bool closed_solid) {
+  const double thickness = c.at("shell.thickness").get<double>();
+  if (mode == "given" && c.at("magnets.enabled").get<bool>()) {
+    const MagnetOptions m = magnet_options(c);
+    const double need = m.height + m.depth_clearance + m.skin;
+    const double area = surface_area(mesh);
+    const double wall = area > 0 ? 2 * signed_volume(mesh) / area : 0;
+    if (wall < need)
+      throw GeometryError(fmt::format(
+          "the shell's wall is {:.1f} mm thick (mean), thinner than a magnet hole and its skin "
+          "({:.1f} mm: magnets.height + depth_clearance + skin): no piece has room for a magnet; "
+          "shell.mode=auto builds a {} mm shell in from the outer wall, or set "
+          "magnets.enabled=false",
+          wall, need, thickness));
+  }
+  if (mode != "solidify" || !closed_solid) return;
+  const Bvh bvh = build_bvh(mesh);
+  const double thickest = 2 * distance_to_surface(bvh, farthest_interior_point(mesh, bvh));
+  if (thickest < thickness + c.at("shell.clearance").get<double>())
+    throw GeometryError(fmt::format(
+        "the scan is a thin surface, about {:.1f} mm thick at its thickest (a thin-walled shell "
+        "or a relief), too thin for a {} mm shell and a core: it needs a scan of the closed "
+        "solid, or a vessel's cavity around O (mesh.centre [x, y, z] sets O)",
+        thickest, thickness));
 }
 
 FrameOptions frame_options(const Config& c) {
@@ -316,6 +338,31 @@ void run_prepare(const Config& c, const RunFlags& flags) {
         cavity_core_surfaces(framed.mesh, c.at("shell.clearance").get<double>(), voxel), voxel);
   };
   std::optional<std::pair<std::optional<ShellSurfaces>, double>> cavity;
+  bool outer_wall_only = false;  // framed.mesh is a thin vessel's outer wall, open at its mouth
+  if (mode == "auto") {
+    // A closed vessel whose wall is too thin for the shell (scanned inside and out): the
+    // paper's solidified outer wall, its mouth open, the inner face dropped.
+    // Thinner than a magnet hole and its skin, kept it would have no room for magnets either.
+    const double thickness = c.at("shell.thickness").get<double>();
+    const MagnetOptions m = magnet_options(c);
+    const double thin =
+        std::max(kThinWallShare * thickness,
+                 c.at("magnets.enabled").get<bool>() ? m.height + m.depth_clearance + m.skin : 0.0);
+    if (auto vessel = thin_vessel_outer_wall(framed.mesh, thin, 1.5 * thickness)) {
+      say(flags,
+          fmt::format("prepare: the wall is {:.1f} mm thick (mean, a vessel modelled inside "
+                      "and out), too thin for a {} mm shell: the shell is built {} mm in from "
+                      "its outer wall ({} triangles, open at the mouth{}), the inner face "
+                      "dropped (shell.mode=given keeps the thin wall)",
+                      vessel->wall, thickness, thickness, vessel->outer_faces,
+                      vessel->other_parts > 0
+                          ? fmt::format("; {} other parts kept whole", vessel->other_parts)
+                          : ""));
+      framed.mesh = std::move(vessel->outer);
+      mode = "solidify";
+      outer_wall_only = true;
+    }
+  }
   if (mode == "auto") {
     ShellChoice choice =
         choose_shell_mode(framed.mesh, report, c.at("shell.thickness").get<double>());
@@ -329,21 +376,6 @@ void run_prepare(const Config& c, const RunFlags& flags) {
         say(flags,
             "prepare: no cavity around O for a core: hollowing it as a closed solid instead");
       }
-    }
-  }
-  if (c.at("shell.mode").get<std::string>() == "auto") {
-    double wall = 0;
-    const double thickness = c.at("shell.thickness").get<double>();
-    if (auto side = thin_hollow_outer_side(framed.mesh, thickness, wall)) {
-      say(flags,
-          fmt::format("prepare: the mesh is a thin-walled hollow shell (mean wall {:.1f} mm, "
-                      "too thin for magnets) around O: its outer side, {} triangles open at "
-                      "its mouth, is solidified into a {} mm shell and a core "
-                      "(shell.mode=given keeps the thin wall)",
-                      wall, side->triangles.size(), thickness));
-      framed.mesh = std::move(*side);
-      mode = "solidify";
-      cavity.reset();
     }
   }
   const json& centre = c.at("mesh.centre");
@@ -379,6 +411,9 @@ void run_prepare(const Config& c, const RunFlags& flags) {
       say(flags, "prepare: " + centre_note);
     }
   }
+  check_room(c, framed.mesh, mode,
+             !outer_wall_only && report.closed() && report.consistently_oriented &&
+                 report.components == 1);
   cancel::throw_if_cancelled("prepare");
   write_stl(framed.mesh, out.artefact());
   json solid = json::object();
