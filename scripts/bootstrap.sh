@@ -22,7 +22,7 @@ packages=(
   libopenvdb-dev libboost-dev libtbb-dev libmeshoptimizer-dev
   openscad nodejs npm
   python3 bc time librsvg2-bin
-  libcgal-demo
+  libcgal-dev libcgal-demo
   prusa-slicer libzip-dev
   chromium
   slurm-wlm munge

@@ -46,6 +46,7 @@
 #include "sherd/search/metrics.h"
 #include "sherd/shell/decimate.h"
 #include "sherd/shell/lod.h"
+#include "sherd/shell/open_points_surface.h"
 #include "sherd/shell/points_surface.h"
 #include "sherd/shell/shell.h"
 #include "sherd/verify/magnet_check.h"
@@ -59,6 +60,25 @@ using namespace stage;
 namespace fs = std::filesystem;
 
 FrameOptions frame_options(const Config& c);
+
+// The side of an object a partial view of points saw, as one open sheet (the points
+// themselves its vertices, no edge longer than the gaps the balls would close), or nothing
+// when its largest part holds less than a third of the area: no one surface to recognise.
+std::optional<TriMesh> open_side_of_points(const std::vector<Vec3>& points, double spacing,
+                                           double max_edge, double scale, const RunFlags& flags) {
+  OpenPointsOptions oo;
+  oo.max_edge = max_edge;
+  OpenPointsSurface open = open_surface_from_points(points, spacing, oo);
+  if (open.mesh.triangles.size() < 100 || open.kept_share < 1.0 / 3) return std::nullopt;
+  say(flags,
+      fmt::format("prepare: points only ({} points, spacing {:.2g} mm) that do not close (a "
+                  "single view?): meshed the side they show as an open surface ({} triangles, "
+                  "edges up to {:.1f} mm, the largest of {} parts: {:.0f} % of the area; {} "
+                  "open edges)",
+                  points.size(), spacing * scale, open.mesh.triangles.size(), open.max_edge * scale,
+                  open.parts, 100 * open.kept_share, open.boundary));
+  return std::move(open.mesh);
+}
 
 // A closed surface from a file of points alone (a point cloud), in the file's units: balls
 // around the points at the shell's voxel, once scaled to mesh.height (shell/points_surface.h).
@@ -110,6 +130,11 @@ TriMesh surface_of_points(const Config& c, const fs::path& in, const std::vector
                       "surface ({} points {:.2g} mm apart at mesh.height {:g} mm); {}",
                       in.string(), s.points, spacing, frame.height, fix));
     case PointsFailure::OpenGap:
+      // Dense points that do not close: most often a single view (a lidar or depth camera saw
+      // one side). The side seen, meshed as an open surface, is solidified like an open scan.
+      if (std::optional<TriMesh> open =
+              open_side_of_points(points, s.spacing, 2 * po.max_radius, scale, flags))
+        return std::move(*open);
       throw InputError(
           fmt::format("{}: holds points but no faces, around a hole wider than {:.0f} "
                       "mm (a part the scanner did not see?) that balls of {:.0f} mm "
