@@ -2,6 +2,7 @@
 
 #include <CGAL/Advancing_front_surface_reconstruction.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Random.h>
 
 #include <algorithm>
 #include <array>
@@ -33,12 +34,49 @@ struct EdgeBound {
   }
 };
 
+// The sheet with its normals away from its centroid on the whole (the side a view bulging
+// towards the camera shows), vertices sorted by position and triangles by their corners: the
+// advancing front's orientation and order vary from run to run, the surface does not.
+TriMesh canonical(const TriMesh& m) {
+  Vec3 c{0, 0, 0};
+  for (const Vec3& v : m.vertices) c = c + v;
+  c = c / static_cast<double>(m.vertices.size());
+  double outward = 0;
+  for (const auto& t : m.triangles) {
+    const Vec3 a = m.vertices[t[0]], b = m.vertices[t[1]], d = m.vertices[t[2]];
+    outward += dot(cross(b - a, d - a), (a + b + d) / 3.0 - c);
+  }
+  std::vector<std::uint32_t> order(m.vertices.size()), rank(m.vertices.size());
+  for (std::uint32_t i = 0; i < order.size(); ++i) order[i] = i;
+  auto key = [&](std::uint32_t i) {
+    return std::array<double, 3>{m.vertices[i].x, m.vertices[i].y, m.vertices[i].z};
+  };
+  std::sort(order.begin(), order.end(),
+            [&](std::uint32_t a, std::uint32_t b) { return key(a) < key(b); });
+  TriMesh out;
+  for (std::uint32_t i = 0; i < order.size(); ++i) {
+    rank[order[i]] = i;
+    out.vertices.push_back(m.vertices[order[i]]);
+  }
+  for (const auto& t : m.triangles) {
+    std::array<std::uint32_t, 3> r{rank[t[0]], rank[t[1]], rank[t[2]]};
+    if (outward < 0) std::swap(r[1], r[2]);
+    std::rotate(r.begin(), std::min_element(r.begin(), r.end()), r.end());
+    out.triangles.push_back(r);
+  }
+  std::sort(out.triangles.begin(), out.triangles.end());
+  return out;
+}
+
 // The largest part of the advancing front through the points with edges up to `bound`.
 OpenPointsSurface mesh_once(const std::vector<Vec3>& points,
                             const std::vector<Kernel::Point_3>& pts, double bound) {
   OpenPointsSurface out;
   out.max_edge = bound;
   std::vector<std::array<std::size_t, 3>> facets;
+  // The Delaunay triangulation inserts the points in a spatial sort shuffled by CGAL's default
+  // random, seeded from the clock: seeded here, the same points give the same surface.
+  CGAL::get_default_random() = CGAL::Random(0);
   CGAL::advancing_front_surface_reconstruction(pts.begin(), pts.end(), std::back_inserter(facets),
                                                EdgeBound{bound});
   TriMesh all;
@@ -58,7 +96,7 @@ OpenPointsSurface mesh_once(const std::vector<Vec3>& points,
   }
   if (!(best > 0)) return out;
   out.kept_share = best / total;
-  out.mesh = std::move(parts[kept]);
+  out.mesh = canonical(parts[kept]);
   out.boundary = analyze(out.mesh).boundary_edges;
   return out;
 }
