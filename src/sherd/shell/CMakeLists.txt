@@ -28,7 +28,7 @@ target_link_libraries(sherd_vdb PRIVATE OpenVDB::openvdb TBB::tbb sherd_warnings
 sherd_stage(shell
   SOURCES offset.cpp shell.cpp star_core.cpp star_shell.cpp core_layout.cpp repair.cpp self_intersection.cpp lod.cpp
     decimate.cpp points_surface.cpp open_points_surface.cpp
-  TESTS shell_test.cpp star_core_test.cpp repair_test.cpp lod_test.cpp decimate_test.cpp points_surface_test.cpp
+  TESTS shell_test.cpp star_core_test.cpp repair_test.cpp lod_test.cpp decimate_test.cpp points_surface_test.cpp open_points_surface_test.cpp
   DEPS sherd_mesh meshoptimizer::meshoptimizer fmt::fmt ${CMAKE_DL_LIBS})
 # CGAL (header-only, Debian libcgal-dev): the advancing front that meshes a partial view of
 # points (open_points_surface.cpp); private, so its flags stay in this library.
