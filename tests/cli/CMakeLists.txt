@@ -77,6 +77,10 @@ set_tests_properties(cli.thin-solid-gets-a-core PROPERTIES PASS_REGULAR_EXPRESSI
 add_test(NAME cli.point-cloud-is-reconstructed
          COMMAND bash ${CLI}/point_cloud.sh ${SHERD} ${CMAKE_CURRENT_BINARY_DIR}/point-cloud)
 set_tests_properties(cli.point-cloud-is-reconstructed PROPERTIES PASS_REGULAR_EXPRESSION "point-cloud-ok" TIMEOUT 300)
+# A single view of points (one side of a pebble) is meshed open and solidified: a puzzle.
+add_test(NAME cli.partial-view-points-become-an-open-scan
+         COMMAND bash ${CLI}/partial_view.sh ${SHERD} ${CMAKE_CURRENT_BINARY_DIR}/partial-view)
+set_tests_properties(cli.partial-view-points-become-an-open-scan PROPERTIES PASS_REGULAR_EXPRESSION "partial-view-ok" TIMEOUT 300)
 sherd_cli_error(too-few-points "few.xyz: holds 3 points and no faces: too few to reconstruct a surface from \\(at least 1000\\); reconstruct a surface first \\(MeshLab"
                 ${SHERD} prepare ${CLI}/data/few_points.json -o ${CMAKE_CURRENT_BINARY_DIR}/out-few-points)
 

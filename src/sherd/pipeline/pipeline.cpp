@@ -125,6 +125,12 @@ TriMesh surface_of_points(const Config& c, const fs::path& in, const std::vector
                       "surface from (at least {}); {}",
                       in.string(), s.points, po.min_points, fix));
     case PointsFailure::TooSparse:
+      // Too sparse for balls that keep the shape, yet points no further apart than the shell
+      // is thick still mesh a view of one side (a coarse depth camera).
+      if (spacing <= so.thickness)
+        if (std::optional<TriMesh> open =
+                open_side_of_points(points, s.spacing, 2 * po.max_radius, scale, flags))
+          return std::move(*open);
       throw InputError(
           fmt::format("{}: holds points but no faces, too sparse to close into a "
                       "surface ({} points {:.2g} mm apart at mesh.height {:g} mm); {}",
