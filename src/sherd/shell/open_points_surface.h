@@ -19,6 +19,7 @@ struct OpenPointsOptions {
 struct OpenPointsSurface {
   TriMesh mesh;              //!< the largest part, vertices the points themselves; empty if none
   double kept_share = 0;     //!< its share of the area of every part meshed
+  double area = 0;           //!< its area
   std::size_t parts = 0;     //!< parts meshed
   double max_edge = 0;       //!< the edge bound that made it
   std::size_t boundary = 0;  //!< its boundary edges
@@ -26,10 +27,11 @@ struct OpenPointsSurface {
 
 //! The surface the points sample, left open where they stop: CGAL's advancing front
 //! (Delaunay facets added from the smallest, keeping an oriented manifold) with no triangle
-//! edge longer than a bound, so that gaps wider than it stay open. The bound grows from
-//! edge_factor spacings to max_edge while the largest part holds less than one_share of the
-//! area (a depth step between near and far parts of a view); keeps the largest part of the
-//! try that gave the largest share. `spacing` is point_spacing().
+//! edge longer than edge_factor spacings, so that gaps wider than that stay open. When its
+//! largest part holds less than one_share of the area (a view's depth steps part it), the
+//! points are also meshed as height fields along two guesses at a single view's camera axis,
+//! the edge bound grown to max_edge while the share stays short; the try whose largest part
+//! holds the most points gives that part. `spacing` is point_spacing().
 OpenPointsSurface open_surface_from_points(const std::vector<Vec3>& points, double spacing,
                                            const OpenPointsOptions& opt = {});
 
