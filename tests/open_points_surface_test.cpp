@@ -146,6 +146,34 @@ TEST(OpenPointsSurface, GrowsTheEdgeBoundUpToMaxEdgeToBridgeANarrowGap) {
   EXPECT_LE(longest_edge(s.mesh), 14 + 1e-9);
 }
 
+TEST(OpenPointsSurface, ADepthStepOfAViewIsJoinedWithoutFolds) {
+  // A terrace 12 mm above the rest (six spacings: a depth step, with no points on its wall,
+  // as a camera above sees it). Edges up to 20 mm join the two sides into one sheet that
+  // faces the camera everywhere: no triangle turned over (a fold).
+  std::vector<Vec3> points = terrain_points(100, 2);
+  for (Vec3& p : points)
+    if (p.x > 50) p.z += 12;
+  OpenPointsOptions opt;
+  opt.max_edge = 20;
+  const OpenPointsSurface s = open_surface_from_points(points, point_spacing(points), opt);
+  EXPECT_GT(s.kept_share, 0.99);
+  const TopologyReport r = analyze(s.mesh);
+  EXPECT_EQ(r.components, 1u);
+  EXPECT_TRUE(r.consistently_oriented);
+  EXPECT_GE(s.mesh.vertices.size(), points.size() * 99 / 100);
+  // Up to sign: count the triangles that face against the rest by more than a wall's tilt
+  // (the wall's slivers stand on edge).
+  std::size_t up = 0, down = 0;
+  for (const auto& t : s.mesh.triangles) {
+    const Vec3 n = cross(s.mesh.vertices[t[1]] - s.mesh.vertices[t[0]],
+                         s.mesh.vertices[t[2]] - s.mesh.vertices[t[0]]);
+    const double nz = n.z / norm(n);
+    if (nz > 0.1) ++up;
+    if (nz < -0.1) ++down;
+  }
+  EXPECT_EQ(std::min(up, down), 0u) << up << " triangles face up, " << down << " down";
+}
+
 TEST(OpenPointsSurface, SamePointsGiveTheSameSheet) {
   const std::vector<Vec3> points = dome_points(3000, 30, 0.1);
   const double spacing = point_spacing(points);
