@@ -23,7 +23,7 @@ packages=(
   libopenvdb-dev libboost-dev libtbb-dev libmeshoptimizer-dev
   openscad nodejs npm
   python3 bc time librsvg2-bin
-  libcgal-demo assimp-testmodels
+  libcgal-dev libcgal-demo assimp-testmodels
   prusa-slicer libzip-dev
   chromium
   slurm-wlm munge
