@@ -334,6 +334,11 @@ def topology(verts, tris):
     }
 
 
+def surface_area(verts, tris):
+    """The summed area of the triangles."""
+    return sum(0.5 * math.sqrt(_area2(verts, t)) for t in tris)
+
+
 def _area2(verts, t):
     a, b, c = (verts[i] for i in t)
     n = _normal_raw(a, b, c)

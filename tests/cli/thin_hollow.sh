@@ -27,13 +27,7 @@ art = m.read_mesh(d + "/artefact.stl"); shell = m.read_mesh(d + "/shell.stl"); c
 for name, (v, f) in (("shell", shell), ("core", core)):
     t = m.topology(v, f)
     assert t["boundary_edges"] == 0 and t["nonmanifold_edges"] == 0, (name, t)
-def area(v, f):
-    s = 0.0
-    for a, b, c in f:
-        u = [v[b][k] - v[a][k] for k in range(3)]; w = [v[c][k] - v[a][k] for k in range(3)]
-        n = (u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0])
-        s += 0.5 * sum(x * x for x in n) ** 0.5
-    return s
+area = m.surface_area
 # artefact.stl is now the outer side; the shell is 10 mm of it, not the 3 mm wall.
 outer, sv, cv = area(*art), m.signed_volume(*shell), m.signed_volume(*core)
 assert sv > 7.5 * outer, ("shell no thicker than the thin wall", sv / outer)

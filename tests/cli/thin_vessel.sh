@@ -48,13 +48,7 @@ shell = m.read_mesh(d + "/shell.stl"); art = m.read_mesh(d + "/artefact.stl"); b
 assert shi[0] - slo[0] > bhi[0] - blo[0] + 100, ("the handles are not in the shell", slo, shi)
 # The 6 mm wall (both faces) holds 2V/A = 6 mm; the shell, 10 mm in from the outer wall, more.
 v, f = shell
-def area(v, f):
-    s = 0.0
-    for a, b, c in f:
-        u = [v[b][k] - v[a][k] for k in range(3)]; w = [v[c][k] - v[a][k] for k in range(3)]
-        n = (u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0])
-        s += 0.5 * sum(x * x for x in n) ** 0.5
-    return s
+area = m.surface_area
 wall = 2 * m.signed_volume(v, f) / area(v, f)
 assert wall > 8, ("the shell is no thicker than the thin wall", wall)
 print(f"shell mean wall {wall:.1f} mm, {shi[0] - slo[0]:.0f} mm wide with its handles")
