@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "shell_fixtures.h"
+#include "sherd/mesh/append.h"
 #include "sherd/mesh/measure.h"
 #include "sherd/mesh/raycast.h"
 #include "sherd/mesh/topology.h"
@@ -36,12 +37,6 @@ TriMesh torus(Vec3 centre, double big, double small, int nu = 48, int nv = 16) {
   if (signed_volume(m) < 0)
     for (auto& t : m.triangles) std::swap(t[1], t[2]);
   return m;
-}
-
-void append(TriMesh& mesh, const TriMesh& part) {
-  const auto base = static_cast<std::uint32_t>(mesh.vertices.size());
-  mesh.vertices.insert(mesh.vertices.end(), part.vertices.begin(), part.vertices.end());
-  for (auto t : part.triangles) mesh.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
 }
 
 struct Vessel {
@@ -106,8 +101,8 @@ TEST(ThinVessel, HandlesStayWholeAndThickWallsOrSolidsAreNone) {
   Vessel urn = urn_with_wall(3);
   TriMesh with_handles = urn.two_walled;
   const double mid = bounding_box(urn.two_walled).centre().z + 26;
-  append(with_handles, torus({180, 0, mid}, 36, 7));
-  append(with_handles, torus({-180, 0, mid}, 36, 7));
+  append_part(with_handles, torus({180, 0, mid}, 36, 7));
+  append_part(with_handles, torus({-180, 0, mid}, 36, 7));
   auto vessel = thin_vessel_outer_wall(with_handles, 9, 15);
   ASSERT_TRUE(vessel);
   EXPECT_EQ(vessel->other_parts, 2u);

@@ -21,6 +21,7 @@
 #include "sherd/fracture/pattern_io.h"
 #include "sherd/fracture/sphere.h"
 #include "sherd/fracture/voronoi.h"
+#include "sherd/mesh/append.h"
 #include "sherd/mesh/frame.h"
 #include "sherd/mesh/measure.h"
 #include "sherd/mesh/raycast.h"
@@ -194,13 +195,6 @@ TriMesh load_artefact(const Config& c, const RunFlags& flags) {
       fmt::format("prepare: read {} ({} vertices welded to {}, {} degenerate triangles dropped)",
                   in.string(), stats.vertices_in, stats.vertices_out, stats.degenerate_dropped));
   return mesh;
-}
-
-// Appends a part (its own vertex list) to a mesh.
-void append_part(TriMesh& mesh, const TriMesh& part) {
-  const auto base = static_cast<std::uint32_t>(mesh.vertices.size());
-  mesh.vertices.insert(mesh.vertices.end(), part.vertices.begin(), part.vertices.end());
-  for (auto t : part.triangles) mesh.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
 }
 
 struct ShellChoice {

@@ -4,22 +4,13 @@
 #include <cstdint>
 #include <vector>
 
+#include "sherd/mesh/append.h"
 #include "sherd/mesh/measure.h"
 #include "sherd/mesh/raycast.h"
 #include "sherd/mesh/topology.h"
 #include "sherd/shell/shell.h"
 
 namespace sherd {
-
-namespace {
-
-void append_part(TriMesh& mesh, const TriMesh& part) {
-  const auto base = static_cast<std::uint32_t>(mesh.vertices.size());
-  mesh.vertices.insert(mesh.vertices.end(), part.vertices.begin(), part.vertices.end());
-  for (auto t : part.triangles) mesh.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
-}
-
-}  // namespace
 
 std::optional<ThinVessel> thin_vessel_outer_wall(const TriMesh& mesh, double max_wall,
                                                  double min_solid) {
