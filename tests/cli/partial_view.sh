@@ -35,9 +35,10 @@ grep -Eq "^prepare: points only \([0-9]+ points, spacing [0-9.]+ mm\) that do no
   { echo "no open-surface line"; exit 1; }
 grep -q "the scan is open: solidifying it into a shell and a core" "$work/build.log" || { echo "not solidified as an open scan"; exit 1; }
 python3 "$root/scripts/scan-corpus/check_stls.py" "$work/out" | tail -1
-python3 - "$work/out" <<'PY'
-import json, math, os, struct, sys
+python3 - "$work/out" "$root/scripts/scan-corpus" <<'PY'
+import json, os, struct, sys
 out = sys.argv[1]
+sys.path.insert(0, sys.argv[2]); import meshkit
 m = json.load(open(os.path.join(out, "manifest.json")))
 assert m["ok"], m["problems"]
 def verts(path):
@@ -48,12 +49,8 @@ sheet, shell = verts(os.path.join(out, "mesh/artefact.stl")), verts(os.path.join
 # The side seen is the shell's outer wall: the shell reaches as far towards the camera as the
 # sheet (not grown past it), and holds about the sheet's area times the 10 mm shell.thickness.
 def area(path):
-    data, a = open(path, "rb").read(), 0.0
-    for t in range(struct.unpack("<I", data[80:84])[0]):
-        f = struct.unpack("<12f", data[84 + 50 * t:132 + 50 * t])
-        u = [f[6 + i] - f[3 + i] for i in range(3)]; v = [f[9 + i] - f[3 + i] for i in range(3)]
-        a += 0.5 * math.sqrt((u[1] * v[2] - u[2] * v[1]) ** 2 + (u[2] * v[0] - u[0] * v[2]) ** 2 + (u[0] * v[1] - u[1] * v[0]) ** 2)
-    return a
+    verts, tris = meshkit.read_mesh(path)
+    return meshkit.surface_area(verts, tris)
 front = lambda vs: max(v[1] for v in vs)
 ratio = m["shell_volume_mm3"] / (10 * area(os.path.join(out, "mesh/artefact.stl")))
 print("sheet front %.1f mm, shell front %.1f mm; shell volume / (sheet area x 10 mm) = %.2f" % (front(sheet), front(shell), ratio))
