@@ -204,6 +204,31 @@ TEST_F(SphereShell, CoreHolesAvoidSpindleAndSectionCuts) {
       << problems[0];
 }
 
+// An open vessel's core is cut at its mouth plane (here x = 96: the sphere's cap beyond it is
+// gone): a fragment over that plane gets magnets only where the core hole stays below it.
+TEST_F(SphereShell, CoreHolesStayBelowTheMouthTheCoreIsCutAt) {
+  MagnetOptions opt;
+  opt.sections = 0;
+  const auto outline = ragged_fragment({1, 0.05, 0.02}, 0.45);
+  auto beyond = [&](const MagnetPlacement& p) {
+    int n = 0;
+    for (const Magnet& m : p.magnets) {
+      HoleCylinder h = core_hole(m, opt);
+      h.r1 = m.core_face_r;
+      double most = -1e9;
+      for (const Vec3& q : hole_prism_points(h, opt.sides)) most = std::max(most, q.x - 96);
+      n += most > -opt.skin;
+    }
+    return n;
+  };
+  const MagnetPlacement uncut = place_magnets(outline, *shell_, core_, opt, 0);
+  ASSERT_GT(beyond(uncut), 0) << "the fragment must have holes beyond the plane without the cut";
+  opt.core_cut = CutPlane{{96, 0, 0}, {1, 0, 0}};
+  const MagnetPlacement cut = place_magnets(outline, *shell_, core_, opt, 0);
+  EXPECT_EQ(beyond(cut), 0);
+  EXPECT_FALSE(cut.magnets.empty()) << "the fragment's rim below the plane still holds magnets";
+}
+
 TEST_F(SphereShell, GivenPointsAreCheckedAndFailuresNamed) {
   const auto outline = ragged_fragment({1, 0.2, 0.3}, 0.4);
   const Vec3 centre = interior_point(outline);

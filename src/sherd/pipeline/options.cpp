@@ -1,5 +1,7 @@
 #include "sherd/pipeline/options.h"
 
+#include "sherd/pipeline/solidify.h"
+
 namespace sherd {
 
 MagnetOptions magnet_options(const Config& c) {
@@ -36,6 +38,7 @@ PlanOptions plan_options(const Config& c) {
   o.base.fuse_to_core = c.at("base.fuse").get<bool>();
   o.magnets = c.at("magnets.enabled").get<bool>();
   o.magnet = magnet_options(c);
+  o.magnet.core_cut = core_mouth_cut(Layout(c.output()));
   const std::string points = c.at("magnets.points").get<std::string>();
   if (!points.empty()) o.magnet_points_file = (c.base_dir / points).string();
   o.engrave = c.at("finish.engrave").get<bool>();

@@ -20,6 +20,7 @@
 #include "sherd/pipeline/layout.h"
 #include "sherd/pipeline/options.h"
 #include "sherd/pipeline/pipeline.h"
+#include "sherd/pipeline/solidify.h"
 #include "sherd/pipeline/stage_util.h"
 #include "sherd/puzzle/plan.h"
 #include "sherd/report/contact_sheet.h"
@@ -50,6 +51,7 @@ SearchOptions search_options(const Config& c) {
       c.at("search.require_magnets").get<bool>() && c.at("magnets.enabled").get<bool>();
   o.metrics.spike_width = c.at("search.spike_width").get<double>();
   o.metrics.magnets = magnet_options(c);
+  o.metrics.magnets.core_cut = core_mouth_cut(Layout(c.output()));
   o.metrics.kerf = c.at("sector.kerf").get<double>();
   const PrintOptions print = print_options(c);
   o.metrics.bed = print.bed;

@@ -137,6 +137,13 @@ std::vector<std::string> section_names(const CoreOptions& core, int tiers) {
 
 }  // namespace
 
+std::optional<CutPlane> core_mouth_cut(const Layout& out) {
+  if (!std::filesystem::exists(layout_file(out))) return std::nullopt;
+  const CoreLayout l = read_core_layout(out);
+  if (!l.mouth) return std::nullopt;
+  return CutPlane{l.mouth->centre, l.mouth->normal};
+}
+
 std::vector<std::string> write_core_scad(const Config& c, const Layout& out, const Plan& plan,
                                          std::vector<std::string>* notes) {
   CoreOptions core = core_options(c);

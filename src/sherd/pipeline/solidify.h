@@ -9,6 +9,7 @@
 #include "sherd/pipeline/config.h"
 #include "sherd/pipeline/layout.h"
 #include "sherd/pipeline/pipeline.h"
+#include "sherd/puzzle/magnets.h"
 
 namespace sherd {
 
@@ -40,6 +41,10 @@ struct ShellSurfaces;
 //! `notes` receives what could not be done as asked (pins without room).
 std::vector<std::string> write_core_inputs(const Config& config, const ShellSurfaces& surfaces,
                                            const Layout& out, std::vector<std::string>& notes);
+
+//! The plane the core is cut at, from mesh/core_layout.json: an open vessel's mouth, its normal
+//! out of the core; none when the core is not cut there (or not prepared yet).
+std::optional<CutPlane> core_mouth_cut(const Layout& out);
 
 //! scad/core.scad and scad/core_section_K.scad, with the core's magnet holes,
 //! fused base pieces and guide-line grooves of the plan, and the tier cuts clear of

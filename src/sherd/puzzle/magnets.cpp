@@ -242,6 +242,17 @@ Candidate evaluate(const Vec3& d, const std::vector<Vec3>& outline, const Bvh& s
       }
     }
   }
+  // An open vessel's core is cut at its mouth: the hole, from its bottom to the core's face,
+  // keeps skin below that plane (beyond it the core surface is cut away with the hole).
+  if (opt.core_cut) {
+    HoleCylinder in_core = ch;
+    in_core.r1 = m.core_face_r;
+    for (const Vec3& q : hole_prism_points(in_core, opt.sides))
+      if (dot(q - opt.core_cut->point, opt.core_cut->normal) > -opt.skin) {
+        c.failure = "the core hole would cross the plane the core is cut at (the mouth)";
+        return c;
+      }
+  }
   return c;
 }
 

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -8,6 +9,12 @@
 #include "sherd/mesh/raycast.h"
 
 namespace sherd {
+
+//! A plane a part is cut at: what lies on the side `normal` points to is cut away.
+struct CutPlane {
+  Vec3 point;   //!< a point of the plane
+  Vec3 normal;  //!< unit normal, pointing to the side cut away
+};
 
 //! Disc magnets in blind holes: sizes, clearances, where holes may go, how many.
 struct MagnetOptions {
@@ -28,6 +35,8 @@ struct MagnetOptions {
   int sides = 32;          //!< sides of the hole prism (it circumscribes the hole circle)
   double spindle_diameter = 20;  //!< core holes keep skin from this hole along z; 0 = none
   int sections = 4;  //!< core holes keep skin from the cut planes at 360 k / sections deg; 0 = none
+  //! The plane the core is cut at (an open vessel's mouth): core holes keep skin below it.
+  std::optional<CutPlane> core_cut;
 };
 
 //! One magnet pair: a piece hole and a core hole on the same radial line.
