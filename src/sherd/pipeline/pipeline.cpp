@@ -376,12 +376,18 @@ void run_prepare(const Config& c, const RunFlags& flags) {
     if (auto vessel = thin_vessel_outer_wall(framed.mesh, thin, 1.5 * thickness)) {
       say(flags,
           fmt::format("prepare: the wall is {:.1f} mm thick (mean, a vessel modelled inside "
-                      "and out), too thin for a {} mm shell: the shell is built {} mm in from "
-                      "its outer wall ({} triangles, open at the mouth{}), the inner face "
+                      "and out{}), too thin for a {} mm shell: the shell is built {} mm in from "
+                      "its outer wall ({} triangles, open at the mouth{}{}), the inner face "
                       "dropped (shell.mode=given keeps the thin wall)",
-                      vessel->wall, thickness, thickness, vessel->outer_faces,
+                      vessel->wall, vessel->open_sheets ? ", its faces apart at the rim" : "",
+                      thickness, thickness, vessel->outer_faces,
                       vessel->other_parts > 0
                           ? fmt::format("; {} other parts kept whole", vessel->other_parts)
+                          : "",
+                      vessel->inside_parts > 0
+                          ? fmt::format("; {} parts inside the vessel dropped (a lid in the "
+                                        "mouth: the outer wall's solid holds them)",
+                                        vessel->inside_parts)
                           : ""));
       framed.mesh = std::move(vessel->outer);
       mode = "solidify";

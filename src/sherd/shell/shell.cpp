@@ -199,11 +199,18 @@ std::optional<ShellSurfaces> cavity_core_surfaces(const TriMesh& shell, double c
 }
 
 std::optional<TriMesh> outer_side(const TriMesh& shell) {
+  // The inner face is what O sees: a face looking towards O behind another (a handle's side
+  // facing the body, the underside of a foot ring fused to it) is the outer side's.
+  const Bvh bvh = build_bvh(shell);
   TriMesh away;
   away.vertices = shell.vertices;
   for (const auto& t : shell.triangles) {
     const Vec3 &a = shell.vertices[t[0]], &b = shell.vertices[t[1]], &c = shell.vertices[t[2]];
-    if (dot(cross(b - a, c - a), a + b + c) > 0) away.triangles.push_back(t);
+    const Vec3 centroid = (a + b + c) / 3.0;
+    const double d = norm(centroid);
+    const bool away_from_o = dot(cross(b - a, c - a), centroid) > 0;
+    if (away_from_o || (d > 0 && first_hit(bvh, Vec3{}, centroid / d) < d * (1 - 1e-4)))
+      away.triangles.push_back(t);
   }
   if (away.triangles.empty()) return std::nullopt;
   TriMesh side = widest_part(away);

@@ -123,7 +123,9 @@ std::optional<ShellSurfaces> cavity_core_surfaces(const TriMesh& shell, double c
 
 //! The outer side of a closed thin-walled hollow shell seen from O in its
 //! cavity (a hollowed bust open at its base, a pot scanned inside and out):
-//! the largest part of the faces that look away from O, every open loop but
+//! the largest part of the faces but those O sees (the inner face: a face
+//! looking towards O behind another, a handle's side facing the body, stays),
+//! every open loop but
 //! the longest (the mouth, where the outer side meets the rim) capped. An open
 //! scan of the outer wall, as the paper solidifies. Nothing when those faces
 //! have no mouth (O in the material: a relief, a solid) or, capped, do not

@@ -1,6 +1,7 @@
 #include "sherd/shell/thin_vessel.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -11,6 +12,34 @@
 #include "sherd/shell/shell.h"
 
 namespace sherd {
+namespace {
+
+// A sheet that faces another across a wall: at least this share of its area.
+constexpr double kTwinShare = 1.0 / 3;
+
+// The area-weighted mean distance from the faces of `sheet` to the surface in `to`.
+double mean_distance(const TriMesh& sheet, const Bvh& to) {
+  double sum = 0, area = 0;
+  for (const auto& t : sheet.triangles) {
+    const Vec3 &a = sheet.vertices[t[0]], &b = sheet.vertices[t[1]], &c = sheet.vertices[t[2]];
+    const double w = 0.5 * norm(cross(b - a, c - a));
+    sum += w * distance_to_surface(to, (a + b + c) / 3.0);
+    area += w;
+  }
+  return area > 0 ? sum / area : 0;
+}
+
+// Whether every vertex of `part`, drawn a little towards its centre (a lid sunk level with the
+// rim touches the mouth's cap), lies inside the closed `solid`.
+bool wholly_inside(const TriMesh& part, const Bvh& solid) {
+  Vec3 centre;
+  for (const Vec3& p : part.vertices) centre += p;
+  centre = centre / static_cast<double>(std::max<std::size_t>(1, part.vertices.size()));
+  return std::all_of(part.vertices.begin(), part.vertices.end(),
+                     [&](const Vec3& p) { return is_inside(solid, p + (centre - p) * 0.02); });
+}
+
+}  // namespace
 
 std::optional<ThinVessel> thin_vessel_outer_wall(const TriMesh& mesh, double max_wall,
                                                  double min_solid) {
@@ -20,21 +49,53 @@ std::optional<ThinVessel> thin_vessel_outer_wall(const TriMesh& mesh, double max
   for (const TriMesh& p : parts) areas.push_back(surface_area(p));
   const auto vessel =
       static_cast<std::size_t>(std::max_element(areas.begin(), areas.end()) - areas.begin());
-  TriMesh closed = capped_copy(parts[vessel]);
-  const double volume = signed_volume(closed), area = surface_area(closed);
-  if (volume <= 0 || area <= 0 || 2 * volume / area >= max_wall) return std::nullopt;
-  Bvh bvh = build_bvh(closed);
-  if (is_inside(bvh, Vec3{}) || enclosure(bvh, Vec3{}) < 0.6) return std::nullopt;
-  std::optional<TriMesh> side = outer_side(closed);
+  ThinVessel out;
+  std::optional<TriMesh> side;
+  std::size_t twin = parts.size();  // the other sheet of a wall open at the rim
+  if (boundary_loops(parts[vessel]).empty()) {
+    TriMesh closed = capped_copy(parts[vessel]);
+    const double volume = signed_volume(closed), area = surface_area(closed);
+    if (volume <= 0 || area <= 0 || 2 * volume / area >= max_wall) return std::nullopt;
+    Bvh bvh = build_bvh(closed);
+    if (is_inside(bvh, Vec3{}) || enclosure(bvh, Vec3{}) < 0.6) return std::nullopt;
+    out.wall = 2 * volume / area;
+    side = outer_side(closed);
+  } else {
+    const Bvh sheet = build_bvh(parts[vessel]);
+    double best = -1;
+    for (std::size_t i = 0; i < parts.size(); ++i) {
+      if (i == vessel || areas[i] < kTwinShare * areas[vessel] || areas[i] <= best) continue;
+      if (boundary_loops(parts[i]).empty()) continue;
+      if (const double d = mean_distance(parts[i], sheet); d < max_wall) twin = i, best = areas[i];
+    }
+    if (twin == parts.size()) return std::nullopt;
+    TriMesh a = capped_copy(parts[vessel]), b = capped_copy(parts[twin]);
+    const bool vessel_outside = std::abs(signed_volume(a)) >= std::abs(signed_volume(b));
+    const TriMesh& cavity = vessel_outside ? b : a;
+    if (!is_inside(build_bvh(cavity), Vec3{})) return std::nullopt;
+    TriMesh both = parts[vessel];
+    append_part(both, parts[twin]);
+    if (enclosure(build_bvh(both), Vec3{}) < 0.6) return std::nullopt;
+    out.wall = mean_distance(parts[vessel_outside ? twin : vessel],
+                             vessel_outside ? sheet : build_bvh(parts[twin]));
+    side = parts[vessel_outside ? vessel : twin];
+    if (signed_volume(vessel_outside ? a : b) < 0)  // a sheet scanned facing in
+      for (auto& t : side->triangles) std::swap(t[1], t[2]);
+    out.open_sheets = true;
+  }
   if (!side) return std::nullopt;
   TriMesh solid = capped_copy(*side);
-  if (2 * signed_volume(solid) / surface_area(solid) < min_solid) return std::nullopt;
-  ThinVessel out;
-  out.wall = 2 * volume / area;
+  if (signed_volume(solid) <= 0 || 2 * signed_volume(solid) / surface_area(solid) < min_solid)
+    return std::nullopt;
   out.outer_faces = side->triangles.size();
   out.outer = std::move(*side);
+  const Bvh inside = build_bvh(solid);
   for (std::size_t i = 0; i < parts.size(); ++i) {
-    if (i == vessel) continue;
+    if (i == vessel || i == twin) continue;
+    if (wholly_inside(parts[i], inside)) {
+      ++out.inside_parts;
+      continue;
+    }
     append_part(out.outer, parts[i]);
     ++out.other_parts;
   }
