@@ -94,6 +94,9 @@ set_tests_properties(cli.thin-hollow-solidifies-its-outer-side PROPERTIES PASS_R
 add_test(NAME cli.thin-vessel-builds-from-its-outer-wall
          COMMAND bash ${CLI}/thin_vessel.sh ${SHERD} ${CMAKE_CURRENT_BINARY_DIR}/thin-vessel ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.thin-vessel-builds-from-its-outer-wall PROPERTIES PASS_REGULAR_EXPRESSION "thin-vessel-ok" TIMEOUT 300)
+add_test(NAME cli.thin-open-jar-in-parts-builds-from-its-outer-sheet
+         COMMAND bash ${CLI}/open_jar_in_parts.sh ${SHERD} ${CMAKE_CURRENT_BINARY_DIR}/open-jar ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.thin-open-jar-in-parts-builds-from-its-outer-sheet PROPERTIES PASS_REGULAR_EXPRESSION "open-jar-ok" TIMEOUT 300)
 
 # No room for a puzzle, said at once in prepare (the search took minutes to say less): a 3 mm wall
 # kept as the shell (shell.mode given) has no room for a magnet; a closed bent slab 8 mm thick

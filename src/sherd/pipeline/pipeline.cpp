@@ -385,9 +385,12 @@ void run_prepare(const Config& c, const RunFlags& flags) {
                           ? fmt::format("; {} other parts kept whole", vessel->other_parts)
                           : "",
                       vessel->inside_parts > 0
-                          ? fmt::format("; {} parts inside the vessel dropped (a lid in the "
-                                        "mouth: the outer wall's solid holds them)",
-                                        vessel->inside_parts)
+                          ? fmt::format("; {} inside the vessel dropped (a lid sunk in its "
+                                        "mouth: the outer wall's solid holds {})",
+                                        vessel->inside_parts == 1
+                                            ? std::string("1 part")
+                                            : fmt::format("{} parts", vessel->inside_parts),
+                                        vessel->inside_parts == 1 ? "it" : "them")
                           : ""));
       framed.mesh = std::move(vessel->outer);
       mode = "solidify";
