@@ -256,6 +256,12 @@ TEST(ThinVessel, FacesHiddenFromOBehindTheWallStayInTheOuterWall) {
   const double rim = 32 * std::sin(2 * std::numbers::pi / 64) *
                      (110 * 110 - (110 - wall) * (110 - wall));  // a 64-gon's annulus
   EXPECT_NEAR(surface_area(vessel->outer), surface_area(outer) + rim, 1e-6 * surface_area(outer));
+
+  TriMesh holed = jar;  // a scan's hole in the body: still one vessel of both faces
+  holed.triangles.erase(holed.triangles.begin() + 64 * 10, holed.triangles.begin() + 64 * 10 + 6);
+  auto scanned = thin_vessel_outer_wall(holed, 9, 15);
+  ASSERT_TRUE(scanned) << "a hole in the wall";
+  EXPECT_FALSE(scanned->open_sheets);
 }
 
 // Handles modelled as separate closed shells stay with the outer wall, whole, for the solid

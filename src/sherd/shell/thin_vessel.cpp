@@ -52,15 +52,15 @@ std::optional<ThinVessel> thin_vessel_outer_wall(const TriMesh& mesh, double max
   ThinVessel out;
   std::optional<TriMesh> side;
   std::size_t twin = parts.size();  // the other sheet of a wall open at the rim
-  if (boundary_loops(parts[vessel]).empty()) {
-    TriMesh closed = capped_copy(parts[vessel]);
-    const double volume = signed_volume(closed), area = surface_area(closed);
-    if (volume <= 0 || area <= 0 || 2 * volume / area >= max_wall) return std::nullopt;
+  // Both faces in one part, closed or with a scan's holes; else, open, perhaps one of two sheets.
+  TriMesh closed = capped_copy(parts[vessel]);
+  const double volume = signed_volume(closed), area = surface_area(closed);
+  if (volume > 0 && area > 0 && 2 * volume / area < max_wall) {
     Bvh bvh = build_bvh(closed);
     if (is_inside(bvh, Vec3{}) || enclosure(bvh, Vec3{}) < 0.6) return std::nullopt;
     out.wall = 2 * volume / area;
     side = outer_side(closed);
-  } else {
+  } else if (!boundary_loops(parts[vessel]).empty()) {
     const Bvh sheet = build_bvh(parts[vessel]);
     double best = -1;
     for (std::size_t i = 0; i < parts.size(); ++i) {
@@ -69,7 +69,8 @@ std::optional<ThinVessel> thin_vessel_outer_wall(const TriMesh& mesh, double max
       if (const double d = mean_distance(parts[i], sheet); d < max_wall) twin = i, best = areas[i];
     }
     if (twin == parts.size()) return std::nullopt;
-    TriMesh a = capped_copy(parts[vessel]), b = capped_copy(parts[twin]);
+    const TriMesh& a = closed;
+    const TriMesh b = capped_copy(parts[twin]);
     const bool vessel_outside = std::abs(signed_volume(a)) >= std::abs(signed_volume(b));
     const TriMesh& cavity = vessel_outside ? b : a;
     if (!is_inside(build_bvh(cavity), Vec3{})) return std::nullopt;
@@ -82,6 +83,8 @@ std::optional<ThinVessel> thin_vessel_outer_wall(const TriMesh& mesh, double max
     if (signed_volume(vessel_outside ? a : b) < 0)  // a sheet scanned facing in
       for (auto& t : side->triangles) std::swap(t[1], t[2]);
     out.open_sheets = true;
+  } else {
+    return std::nullopt;
   }
   if (!side) return std::nullopt;
   TriMesh solid = capped_copy(*side);
