@@ -185,6 +185,18 @@ TEST(ThinVessel, AnOpenTwoSheetWallKeepsItsOuterSheetAndItsPartsOutside) {
   ASSERT_TRUE(covered);
   EXPECT_EQ(covered->other_parts, 1u) << "a lid on the rim is kept";
   EXPECT_EQ(covered->inside_parts, 0u);
+  EXPECT_EQ(covered->apart_parts, 0u);
+
+  TriMesh lifted = inner;  // a lid modelled 2 mm off the rim, a knob on it: a loose solid
+  append_part(lifted, outer);
+  append_part(lifted, cylinder(jar_radius(150) + 4, 152, 160));
+  append_part(lifted, cylinder(14, 160, 176, 16));
+  append_part(lifted, torus({jar_radius(50) + 20, 0, 50}, 30, 7));
+  auto off = thin_vessel_outer_wall(lifted, 0.9 * t, 1.5 * t);
+  ASSERT_TRUE(off);
+  EXPECT_EQ(off->apart_parts, 2u) << "the lid off the rim and its knob";
+  EXPECT_EQ(off->other_parts, 1u) << "the handle";
+  EXPECT_EQ(split_components(off->outer).size(), 2u);
 
   ShellOptions opt;
   opt.thickness = t;

@@ -154,6 +154,8 @@ CASES = {
     "jar-joined-wall-2": ("jar", 2, True, ["foot"]),
     "jar-joined-wall-6": ("jar", 6, True, ["handles-touch"]),
     "jar-two-sheet-handles-foot-lid-in": ("jar", 4, False, ["handles-touch", "foot", "lid-in"]),
+    "jar-joined-lid-gap": ("jar", 4, True, ["lid-gap", "knob-gap"]),
+    "jar-joined-handles-gap": ("jar", 4, True, ["handles-gap"]),
     "mug-two-sheet-handle": ("mug", 5, False, ["mug-handle"]),
     "mug-joined-handle": ("mug", 5, True, ["mug-handle"]),
 }
@@ -169,6 +171,10 @@ def build(name, fine):
     for p in parts:
         if p == "lid-on":  # a disc on the rim, a little wider than the mouth
             b.cylinder(r_rim + 4, 300, 308, nu)
+        elif p == "lid-gap":  # a lid modelled 1.5 mm above the rim
+            b.cylinder(r_rim + 4, 301.5, 309.5, nu)
+        elif p == "knob-gap":  # a knob 1 mm above that lid
+            b.cylinder(14, 310.5, 328.5, small)
         elif p == "knob":  # on the lid
             b.cylinder(14, 308, 326, small)
         elif p == "lid-in":  # a plug in the neck, its top at the rim, clear of the wall
@@ -178,6 +184,11 @@ def build(name, fine):
             r = jar_profile(z)
             for s in (1, -1):
                 b.torus((s * (r + 35), 0, z), 30, 7, nu=max(24, nu // 2), nv=max(10, nu // 12))
+        elif p == "handles-gap":  # rings 1 mm clear of the shoulder
+            z = 200
+            r = jar_profile(z)
+            for s in (1, -1):
+                b.torus((s * (r + 38), 0, z), 30, 7, nu=max(24, nu // 2), nv=max(10, nu // 12))
         elif p == "handles-through":  # rings whose inner side passes through the wall
             z = 200
             r = jar_profile(z)

@@ -377,7 +377,7 @@ void run_prepare(const Config& c, const RunFlags& flags) {
       say(flags,
           fmt::format("prepare: the wall is {:.1f} mm thick (mean, a vessel modelled inside "
                       "and out{}), too thin for a {} mm shell: the shell is built {} mm in from "
-                      "its outer wall ({} triangles, open at the mouth{}{}), the inner face "
+                      "its outer wall ({} triangles, open at the mouth{}{}{}), the inner face "
                       "dropped (shell.mode=given keeps the thin wall)",
                       vessel->wall, vessel->open_sheets ? ", its faces apart at the rim" : "",
                       thickness, thickness, vessel->outer_faces,
@@ -391,6 +391,15 @@ void run_prepare(const Config& c, const RunFlags& flags) {
                                             ? std::string("1 part")
                                             : fmt::format("{} parts", vessel->inside_parts),
                                         vessel->inside_parts == 1 ? "it" : "them")
+                          : "",
+                      vessel->apart_parts > 0
+                          ? fmt::format("; {} apart from it dropped (a lid off its rim: a "
+                                        "puzzle is one solid; move {} to touch it to keep {})",
+                                        vessel->apart_parts == 1
+                                            ? std::string("1 part")
+                                            : fmt::format("{} parts", vessel->apart_parts),
+                                        vessel->apart_parts == 1 ? "it" : "them",
+                                        vessel->apart_parts == 1 ? "it" : "them")
                           : ""));
       framed.mesh = std::move(vessel->outer);
       mode = "solidify";

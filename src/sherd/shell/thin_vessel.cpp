@@ -16,6 +16,8 @@ namespace {
 
 // A sheet that faces another across a wall: at least this share of its area.
 constexpr double kTwinShare = 1.0 / 3;
+// Parts closer than this share of the model's diagonal touch (0.4 mm at 300 mm).
+constexpr double kTouchShare = 1e-3;
 
 // The area-weighted mean distance from the faces of `sheet` to the surface in `to`.
 double mean_distance(const TriMesh& sheet, const Bvh& to) {
@@ -37,6 +39,17 @@ bool wholly_inside(const TriMesh& part, const Bvh& solid) {
   centre = centre / static_cast<double>(std::max<std::size_t>(1, part.vertices.size()));
   return std::all_of(part.vertices.begin(), part.vertices.end(),
                      [&](const Vec3& p) { return is_inside(solid, p + (centre - p) * 0.02); });
+}
+
+// Whether two closed parts touch or overlap: a vertex of one within `gap` of the other or
+// inside it.
+bool touching(const TriMesh& a, const Bvh& a_bvh, const TriMesh& b, const Bvh& b_bvh, double gap) {
+  auto near = [gap](const TriMesh& from, const Bvh& to) {
+    return std::any_of(from.vertices.begin(), from.vertices.end(), [&](const Vec3& p) {
+      return distance_to_surface(to, p) <= gap || is_inside(to, p);
+    });
+  };
+  return near(a, b_bvh) || near(b, a_bvh);
 }
 
 }  // namespace
@@ -93,15 +106,40 @@ std::optional<ThinVessel> thin_vessel_outer_wall(const TriMesh& mesh, double max
   out.outer_faces = side->triangles.size();
   out.outer = std::move(*side);
   const Bvh inside = build_bvh(solid);
+  // Parts that touch the vessel, or a part that does (a knob on a lid on the rim), are joined
+  // to it; a part apart (a lid modelled off its rim) would be a loose solid of its own.
+  const double touch = kTouchShare * norm(bounding_box(mesh).size());
+  std::vector<std::size_t> outside;
   for (std::size_t i = 0; i < parts.size(); ++i) {
     if (i == vessel || i == twin) continue;
-    if (wholly_inside(parts[i], inside)) {
+    if (wholly_inside(parts[i], inside))
       ++out.inside_parts;
-      continue;
-    }
-    append_part(out.outer, parts[i]);
-    ++out.other_parts;
+    else
+      outside.push_back(i);
   }
+  std::vector<TriMesh> joined{solid};
+  std::vector<Bvh> joined_bvh;
+  joined_bvh.push_back(build_bvh(solid));
+  for (bool grew = true; grew;) {
+    grew = false;
+    for (auto it = outside.begin(); it != outside.end();) {
+      const Bvh part = build_bvh(parts[*it]);
+      bool touches = false;
+      for (std::size_t k = 0; k < joined.size() && !touches; ++k)
+        touches = touching(parts[*it], part, joined[k], joined_bvh[k], touch);
+      if (!touches) {
+        ++it;
+        continue;
+      }
+      append_part(out.outer, parts[*it]);
+      ++out.other_parts;
+      joined.push_back(parts[*it]);
+      joined_bvh.push_back(part);
+      it = outside.erase(it);
+      grew = true;
+    }
+  }
+  out.apart_parts = outside.size();
   return out;
 }
 

@@ -18,6 +18,9 @@ struct ThinVessel {
   //! Parts wholly inside the vessel (a lid sunk in its mouth, a loose part in it), dropped:
   //! the solid of the outer wall holds them already.
   std::size_t inside_parts = 0;
+  //! Parts touching neither the vessel nor a part kept (a lid modelled off its rim), dropped:
+  //! a puzzle is one solid.
+  std::size_t apart_parts = 0;
   bool open_sheets = false;  //!< the two faces are separate sheets, not joined at the rim
 };
 
@@ -28,8 +31,9 @@ struct ThinVessel {
 //! outside): the largest part and an open part of at least a third of its area whose faces lie
 //! under `max_wall` from it on average (the wall); the sheet whose solid (mouth closed) holds
 //! the other's is the outer wall, the other dropped. A part wholly inside the outer wall's solid
-//! is dropped; every other part (a handle modelled as a separate shell, a lid on the mouth) is
-//! kept whole, for the solid to be their union. Nothing for a solid (O in the material), a wall
+//! is dropped, and so is a part apart from it (touching neither it nor a part kept); every other
+//! part (a handle modelled as a separate shell, a lid on the mouth) is kept whole, for the
+//! solid to be their union. Nothing for a solid (O in the material), a wall
 //! as thick as `max_wall` or more, a relief, a single open sheet, or an outer wall whose solid
 //! has a mean thickness under `min_solid` (no room for the shell inside it).
 std::optional<ThinVessel> thin_vessel_outer_wall(const TriMesh& mesh, double max_wall,
