@@ -197,6 +197,9 @@ TEST(ThinVessel, AnOpenTwoSheetWallKeepsItsOuterSheetAndItsPartsOutside) {
   EXPECT_EQ(off->apart_parts, 2u) << "the lid off the rim and its knob";
   EXPECT_EQ(off->other_parts, 1u) << "the handle";
   EXPECT_EQ(split_components(off->outer).size(), 2u);
+  auto bridged = thin_vessel_outer_wall(lifted, 0.9 * t, 1.5 * t, 3);
+  ASSERT_TRUE(bridged);
+  EXPECT_EQ(bridged->apart_parts, 0u) << "a gap of 2 mm is under the 3 mm asked";
 
   ShellOptions opt;
   opt.thickness = t;

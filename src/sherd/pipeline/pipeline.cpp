@@ -373,7 +373,11 @@ void run_prepare(const Config& c, const RunFlags& flags) {
     const double thin =
         std::max(kThinWallShare * thickness,
                  c.at("magnets.enabled").get<bool>() ? m.height + m.depth_clearance + m.skin : 0.0);
-    if (auto vessel = thin_vessel_outer_wall(framed.mesh, thin, 1.5 * thickness)) {
+    ShellOptions so;  // parts closer than the level set's voxel are joined by it
+    so.thickness = thickness;
+    if (c.at("shell.voxel").is_number()) so.voxel = c.at("shell.voxel").get<double>();
+    if (auto vessel = thin_vessel_outer_wall(framed.mesh, thin, 1.5 * thickness,
+                                             shell_voxel(framed.mesh, so))) {
       say(flags,
           fmt::format("prepare: the wall is {:.1f} mm thick (mean, a vessel modelled inside "
                       "and out{}), too thin for a {} mm shell: the shell is built {} mm in from "

@@ -16,8 +16,8 @@ namespace {
 
 // A sheet that faces another across a wall: at least this share of its area.
 constexpr double kTwinShare = 1.0 / 3;
-// Parts closer than this share of the model's diagonal touch (0.4 mm at 300 mm).
-constexpr double kTouchShare = 1e-3;
+// Parts this share of the model's diagonal farther apart than the gap asked still touch.
+constexpr double kTouchShare = 1e-6;
 
 // The area-weighted mean distance from the faces of `sheet` to the surface in `to`.
 double mean_distance(const TriMesh& sheet, const Bvh& to) {
@@ -55,7 +55,7 @@ bool touching(const TriMesh& a, const Bvh& a_bvh, const TriMesh& b, const Bvh& b
 }  // namespace
 
 std::optional<ThinVessel> thin_vessel_outer_wall(const TriMesh& mesh, double max_wall,
-                                                 double min_solid) {
+                                                 double min_solid, double gap) {
   std::vector<TriMesh> parts = split_components(mesh);
   if (parts.empty()) return std::nullopt;
   std::vector<double> areas;
@@ -106,9 +106,9 @@ std::optional<ThinVessel> thin_vessel_outer_wall(const TriMesh& mesh, double max
   out.outer_faces = side->triangles.size();
   out.outer = std::move(*side);
   const Bvh inside = build_bvh(solid);
-  // Parts that touch the vessel, or a part that does (a knob on a lid on the rim), are joined
-  // to it; a part apart (a lid modelled off its rim) would be a loose solid of its own.
-  const double touch = kTouchShare * norm(bounding_box(mesh).size());
+  // Parts that touch the vessel, or a part that does (a knob on a lid on the rim), within `gap`
+  // are joined to it; a part apart (a lid modelled off its rim) would be a loose solid.
+  const double touch = gap + kTouchShare * norm(bounding_box(mesh).size());
   std::vector<std::size_t> outside;
   for (std::size_t i = 0; i < parts.size(); ++i) {
     if (i == vessel || i == twin) continue;

@@ -31,12 +31,13 @@ struct ThinVessel {
 //! outside): the largest part and an open part of at least a third of its area whose faces lie
 //! under `max_wall` from it on average (the wall); the sheet whose solid (mouth closed) holds
 //! the other's is the outer wall, the other dropped. A part wholly inside the outer wall's solid
-//! is dropped, and so is a part apart from it (touching neither it nor a part kept); every other
+//! is dropped, and so is a part apart from it (more than `gap` from it and from every part kept:
+//! the level set at the shell's voxel joins what is closer); every other
 //! part (a handle modelled as a separate shell, a lid on the mouth) is kept whole, for the
 //! solid to be their union. Nothing for a solid (O in the material), a wall
 //! as thick as `max_wall` or more, a relief, a single open sheet, or an outer wall whose solid
 //! has a mean thickness under `min_solid` (no room for the shell inside it).
 std::optional<ThinVessel> thin_vessel_outer_wall(const TriMesh& mesh, double max_wall,
-                                                 double min_solid);
+                                                 double min_solid, double gap = 0);
 
 }  // namespace sherd
