@@ -373,15 +373,37 @@ void run_prepare(const Config& c, const RunFlags& flags) {
     const double thin =
         std::max(kThinWallShare * thickness,
                  c.at("magnets.enabled").get<bool>() ? m.height + m.depth_clearance + m.skin : 0.0);
-    if (auto vessel = thin_vessel_outer_wall(framed.mesh, thin, 1.5 * thickness)) {
+    ShellOptions so;  // parts closer than the level set's voxel are joined by it
+    so.thickness = thickness;
+    if (c.at("shell.voxel").is_number()) so.voxel = c.at("shell.voxel").get<double>();
+    if (auto vessel = thin_vessel_outer_wall(framed.mesh, thin, 1.5 * thickness,
+                                             shell_voxel(framed.mesh, so))) {
       say(flags,
           fmt::format("prepare: the wall is {:.1f} mm thick (mean, a vessel modelled inside "
-                      "and out), too thin for a {} mm shell: the shell is built {} mm in from "
-                      "its outer wall ({} triangles, open at the mouth{}), the inner face "
+                      "and out{}), too thin for a {} mm shell: the shell is built {} mm in from "
+                      "its outer wall ({} triangles, open at the mouth{}{}{}), the inner face "
                       "dropped (shell.mode=given keeps the thin wall)",
-                      vessel->wall, thickness, thickness, vessel->outer_faces,
+                      vessel->wall, vessel->open_sheets ? ", its faces apart at the rim" : "",
+                      thickness, thickness, vessel->outer_faces,
                       vessel->other_parts > 0
                           ? fmt::format("; {} other parts kept whole", vessel->other_parts)
+                          : "",
+                      vessel->inside_parts > 0
+                          ? fmt::format("; {} inside the vessel dropped (a lid sunk in its "
+                                        "mouth: the outer wall's solid holds {})",
+                                        vessel->inside_parts == 1
+                                            ? std::string("1 part")
+                                            : fmt::format("{} parts", vessel->inside_parts),
+                                        vessel->inside_parts == 1 ? "it" : "them")
+                          : "",
+                      vessel->apart_parts > 0
+                          ? fmt::format("; {} apart from it dropped (a lid off its rim: a "
+                                        "puzzle is one solid; move {} to touch it to keep {})",
+                                        vessel->apart_parts == 1
+                                            ? std::string("1 part")
+                                            : fmt::format("{} parts", vessel->apart_parts),
+                                        vessel->apart_parts == 1 ? "it" : "them",
+                                        vessel->apart_parts == 1 ? "it" : "them")
                           : ""));
       framed.mesh = std::move(vessel->outer);
       mode = "solidify";
