@@ -81,7 +81,11 @@ set_tests_properties(cli.point-cloud-is-reconstructed PROPERTIES PASS_REGULAR_EX
 add_test(NAME cli.partial-view-points-become-an-open-scan
          COMMAND bash ${CLI}/partial_view.sh ${SHERD} ${CMAKE_CURRENT_BINARY_DIR}/partial-view)
 set_tests_properties(cli.partial-view-points-become-an-open-scan PROPERTIES PASS_REGULAR_EXPRESSION "partial-view-ok" TIMEOUT 300)
-sherd_cli_error(too-few-points "few.xyz: holds 3 points and no faces: too few to reconstruct a surface from \\(at least 1000\\); reconstruct a surface first \\(MeshLab"
+# A sparse cloud all round an object (1500 points) is meshed closed through its points: a puzzle.
+add_test(NAME cli.sparse-points-close-into-a-puzzle
+         COMMAND bash ${CLI}/sparse_cloud.sh ${SHERD} ${CMAKE_CURRENT_BINARY_DIR}/sparse-cloud)
+set_tests_properties(cli.sparse-points-close-into-a-puzzle PROPERTIES PASS_REGULAR_EXPRESSION "sparse-cloud-ok" TIMEOUT 300)
+sherd_cli_error(too-few-points "few.xyz: holds 3 points and no faces: too few to reconstruct a surface from \\(at least 100\\); reconstruct a surface first \\(MeshLab"
                 ${SHERD} prepare ${CLI}/data/few_points.json -o ${CMAKE_CURRENT_BINARY_DIR}/out-few-points)
 
 # A closed thin-walled hollow shell (3 mm walls) is solidified from its outer side: a 10 mm shell and a core.

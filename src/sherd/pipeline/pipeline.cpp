@@ -46,6 +46,7 @@
 #include "sherd/scad/emit.h"
 #include "sherd/scad/makefile.h"
 #include "sherd/search/metrics.h"
+#include "sherd/shell/closed_points_surface.h"
 #include "sherd/shell/decimate.h"
 #include "sherd/shell/lod.h"
 #include "sherd/shell/open_points_surface.h"
@@ -67,11 +68,14 @@ FrameOptions frame_options(const Config& c);
 // The side of an object a partial view of points saw, as one open sheet (the points
 // themselves its vertices, no edge longer than the gaps the balls would close), or nothing
 // when its largest part holds less than a third of the area: no one surface to recognise.
+// `share` gets the share of the points its largest part holds.
 std::optional<TriMesh> open_side_of_points(const std::vector<Vec3>& points, double spacing,
-                                           double max_edge, double scale, const RunFlags& flags) {
+                                           double max_edge, double scale, const RunFlags& flags,
+                                           double* share) {
   OpenPointsOptions oo;
   oo.max_edge = max_edge;
   OpenPointsSurface open = open_surface_from_points(points, spacing, oo);
+  *share = static_cast<double>(open.mesh.vertices.size()) / static_cast<double>(points.size());
   if (open.mesh.triangles.size() < 100 || open.kept_share < 1.0 / 3) return std::nullopt;
   say(flags,
       fmt::format("prepare: points only ({} points, spacing {:.2g} mm) that do not close (a "
@@ -102,11 +106,13 @@ TriMesh surface_of_points(const Config& c, const fs::path& in, const std::vector
   PointsSurfaceOptions po;
   const std::string count =
       points.size() == 1 ? "1 point" : fmt::format("{} points", points.size());
-  if (points.size() < po.min_points)
+  // Fewer points than this mesh no surface worth a puzzle.
+  const std::size_t fewest = 100;
+  if (points.size() < fewest)
     throw InputError(
         fmt::format("{}: holds {} and no faces: too few to reconstruct a surface "
                     "from (at least {}); {}",
-                    in.string(), count, po.min_points, fix));
+                    in.string(), count, fewest, fix));
   if (!(hi > lo))
     throw InputError(
         fmt::format("{}: holds {} and no faces, with no height along the up axis "
@@ -119,30 +125,64 @@ TriMesh surface_of_points(const Config& c, const fs::path& in, const std::vector
   const double voxel = shell_voxel(norm(bhi - blo) * scale, so);
   po.voxel = voxel / scale;
   po.max_radius = std::max(so.thickness, 0.04 * frame.height) / scale;
-  PointsSurface s = surface_from_points(points, po);
+  // Too few points for balls: sparse, whatever their spacing.
+  PointsSurface s;
+  if (points.size() < po.min_points) {
+    s.failure = PointsFailure::TooSparse;
+    s.points = points.size();
+    s.spacing = point_spacing(points);
+  } else {
+    s = surface_from_points(points, po);
+  }
   const double spacing = s.spacing * scale, radius = s.radius * scale;
+  const double simplify = c.at("shell.simplify_error").get<double>() / scale;
+  // Points the balls leave open, sparse or around gaps: meshed through the points themselves,
+  // closed when they are all round the object (the result tells), else open.
+  ClosedPointsSurface closed;
+  if (s.failure == PointsFailure::TooSparse || s.failure == PointsFailure::OpenGap) {
+    ClosedPointsOptions co;
+    co.voxel = po.voxel;
+    closed = closed_surface_from_points(points, s.spacing, co);
+    if (!closed.mesh.triangles.empty()) {
+      TriMesh mesh = simplify_closed(closed.mesh, simplify);
+      say(flags, fmt::format("prepare: points only ({} points, spacing {:.2g} mm) too sparse "
+                             "for balls: meshed through them closed ({} triangles, {:.0f} % of "
+                             "the points; {} holes up to {:.0f} mm wide filled), smoothed",
+                             s.points, spacing, mesh.triangles.size(), 100 * closed.point_share,
+                             closed.holes, closed.widest_hole * scale));
+      return mesh;
+    }
+  }
+  double open_share = 0;
   switch (s.failure) {
     case PointsFailure::TooFew:
       throw InputError(
           fmt::format("{}: holds {} points and no faces: too few to reconstruct a "
                       "surface from (at least {}); {}",
                       in.string(), s.points, po.min_points, fix));
-    case PointsFailure::TooSparse:
+    case PointsFailure::TooSparse: {
       // Too sparse for balls that keep the shape, yet points no further apart than the shell
       // is thick still mesh a view of one side (a coarse depth camera).
       if (spacing <= so.thickness)
-        if (std::optional<TriMesh> open =
-                open_side_of_points(points, s.spacing, 2 * po.max_radius, scale, flags))
+        if (std::optional<TriMesh> open = open_side_of_points(points, s.spacing, 2 * po.max_radius,
+                                                              scale, flags, &open_share))
           return std::move(*open);
-      throw InputError(
-          fmt::format("{}: holds points but no faces, too sparse to close into a "
-                      "surface ({} points {:.2g} mm apart at mesh.height {:g} mm); {}",
-                      in.string(), s.points, spacing, frame.height, fix));
+      const double share = std::max(closed.point_share, open_share);
+      throw InputError(fmt::format(
+          "{}: holds points but no faces, too sparse to close into a surface ({} points "
+          "{:.2g} mm apart at mesh.height {:g} mm): meshed closed{}, the largest part holds "
+          "{:.0f} % of them{}; a denser scan, or the mesh the scanner made",
+          in.string(), s.points, spacing, frame.height, spacing <= so.thickness ? " and open" : "",
+          100 * share,
+          closed.point_share >= 0.9
+              ? fmt::format(" around a hole {:.0f} mm wide", closed.widest_hole * scale)
+              : ""));
+    }
     case PointsFailure::OpenGap:
       // Dense points that do not close: most often a single view (a lidar or depth camera saw
       // one side). The side seen, meshed as an open surface, is solidified like an open scan.
       if (std::optional<TriMesh> open =
-              open_side_of_points(points, s.spacing, 2 * po.max_radius, scale, flags))
+              open_side_of_points(points, s.spacing, 2 * po.max_radius, scale, flags, &open_share))
         return std::move(*open);
       throw InputError(
           fmt::format("{}: holds points but no faces, around a hole wider than {:.0f} "
@@ -160,7 +200,7 @@ TriMesh surface_of_points(const Config& c, const fs::path& in, const std::vector
   }
   // A level set has two triangles a voxel face; the scan needs no more than the other
   // level sets keep (shell.simplify_error).
-  s.mesh = simplify_closed(s.mesh, c.at("shell.simplify_error").get<double>() / scale);
+  s.mesh = simplify_closed(s.mesh, simplify);
   say(flags, fmt::format("prepare: points only ({} points, spacing {:.2g} mm): reconstructed a "
                          "closed surface ({} triangles, radius {:.1f} mm, gaps up to {:.1f} mm "
                          "closed)",

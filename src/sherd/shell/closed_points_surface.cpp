@@ -1,0 +1,111 @@
+#include "sherd/shell/closed_points_surface.h"
+
+#include <CGAL/Advancing_front_surface_reconstruction.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Random.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/subdivision_method_3.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <iterator>
+#include <utility>
+
+#include "sherd/mesh/measure.h"
+#include "sherd/mesh/topology.h"
+#include "sherd/shell/offset.h"
+#include "sherd/shell/shell.h"
+
+namespace sherd {
+namespace {
+
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
+
+// The advancing front through every point, with its default priority and bounds.
+TriMesh advancing_front(const std::vector<Vec3>& points) {
+  std::vector<Kernel::Point_3> pts;
+  pts.reserve(points.size());
+  for (const Vec3& p : points) pts.emplace_back(p.x, p.y, p.z);
+  std::vector<std::array<std::size_t, 3>> facets;
+  // Seeded: the Delaunay triangulation's spatial sort shuffles with CGAL's default random.
+  CGAL::get_default_random() = CGAL::Random(0);
+  CGAL::advancing_front_surface_reconstruction(pts.begin(), pts.end(), std::back_inserter(facets));
+  TriMesh all;
+  all.vertices = points;
+  all.triangles.reserve(facets.size());
+  for (const auto& f : facets)
+    all.triangles.push_back({static_cast<std::uint32_t>(f[0]), static_cast<std::uint32_t>(f[1]),
+                             static_cast<std::uint32_t>(f[2])});
+  return all;
+}
+
+// `rounds` Loop subdivisions of an oriented manifold (its boundary kept by Loop's border mask).
+TriMesh loop_subdivided(const TriMesh& m, int rounds) {
+  if (rounds <= 0) return m;
+  Mesh sm;
+  std::vector<Mesh::Vertex_index> v;
+  v.reserve(m.vertices.size());
+  for (const Vec3& p : m.vertices) v.push_back(sm.add_vertex(Kernel::Point_3(p.x, p.y, p.z)));
+  for (const auto& t : m.triangles) sm.add_face(v[t[0]], v[t[1]], v[t[2]]);
+  CGAL::Subdivision_method_3::Loop_subdivision(
+      sm, CGAL::parameters::number_of_iterations(static_cast<unsigned>(rounds)));
+  TriMesh out;
+  std::vector<std::uint32_t> index(sm.number_of_vertices());
+  for (Mesh::Vertex_index i : sm.vertices()) {
+    index[i] = static_cast<std::uint32_t>(out.vertices.size());
+    const auto& p = sm.point(i);
+    out.vertices.push_back({p.x(), p.y(), p.z()});
+  }
+  for (Mesh::Face_index f : sm.faces()) {
+    std::array<std::uint32_t, 3> t{};
+    int k = 0;
+    for (Mesh::Vertex_index i : sm.vertices_around_face(sm.halfedge(f)))
+      if (k < 3) t[k++] = index[i];
+    if (k == 3) out.triangles.push_back(t);
+  }
+  return out;
+}
+
+}  // namespace
+
+ClosedPointsSurface closed_surface_from_points(const std::vector<Vec3>& points, double spacing,
+                                               const ClosedPointsOptions& opt) {
+  ClosedPointsSurface out;
+  out.points = points.size();
+  if (points.size() < 4 || !(spacing > 0)) return out;
+  std::vector<TriMesh> parts = split_components(advancing_front(points));
+  out.parts = parts.size();
+  if (parts.empty()) return out;
+  std::size_t kept = 0;
+  for (std::size_t i = 1; i < parts.size(); ++i)
+    if (parts[i].vertices.size() > parts[kept].vertices.size()) kept = i;
+  TriMesh part = std::move(parts[kept]);
+  out.point_share = static_cast<double>(part.vertices.size()) / static_cast<double>(points.size());
+  // A hole's width: the square root of the area of a fan from its centroid across it (a
+  // slit between two sheets is long and narrow: closable; a view's outline is wide).
+  for (const auto& loop : boundary_loops(part)) {
+    Vec3 c{0, 0, 0};
+    for (std::uint32_t i : loop) c = c + part.vertices[i];
+    c = c / static_cast<double>(loop.size());
+    double area = 0;
+    for (std::size_t i = 0; i < loop.size(); ++i)
+      area += 0.5 * norm(cross(part.vertices[loop[i]] - c,
+                               part.vertices[loop[(i + 1) % loop.size()]] - c));
+    out.widest_hole = std::max(out.widest_hole, std::sqrt(area));
+    ++out.holes;
+  }
+                 out.parts, out.point_share, out.holes, out.widest_hole / spacing);
+                 if (out.point_share < opt.min_share || out.widest_hole > opt.max_hole * spacing)
+                   return out;
+                 if (signed_volume(part) < 0)
+                   for (auto& t : part.triangles) std::swap(t[1], t[2]);
+                 const TriMesh smooth = loop_subdivided(part, opt.subdivisions);
+                 LevelSetOffsets solid = winding_level_set_offsets(smooth, opt.voxel, {0}, 0);
+                 out.mesh = largest_part(solid.surfaces[0]);
+                 return out;
+}
+
+}  // namespace sherd

@@ -1,0 +1,102 @@
+#include "sherd/shell/closed_points_surface.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include "sherd/mesh/measure.h"
+#include "sherd/mesh/topology.h"
+#include "sherd/shell/points_surface.h"
+
+namespace sherd {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+// Points uniform by area on a sphere of radius r about the origin, with Gaussian noise.
+std::vector<Vec3> sphere_points(std::size_t n, double r, double noise = 0, unsigned seed = 1) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> g;
+  std::vector<Vec3> out;
+  while (out.size() < n) {
+    Vec3 d{g(rng), g(rng), g(rng)};
+    if (norm(d) < 1e-9) continue;
+    out.push_back(d * (r / norm(d)) + Vec3{g(rng), g(rng), g(rng)} * noise);
+  }
+  return out;
+}
+
+// Points uniform by area on a torus about the z axis (tube radius r about a circle of radius R).
+std::vector<Vec3> torus_points(std::size_t n, double big, double r, unsigned seed = 2) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::vector<Vec3> out;
+  while (out.size() < n) {
+    const double a = 2 * kPi * u(rng), v = 2 * kPi * u(rng);
+    if (u(rng) > (big + r * std::cos(v)) / (big + r)) continue;
+    const double w = big + r * std::cos(v);
+    out.push_back({w * std::cos(a), w * std::sin(a), r * std::sin(v)});
+  }
+  return out;
+}
+
+long euler_characteristic(const TriMesh& m) {
+  return static_cast<long>(m.vertices.size()) - static_cast<long>(m.triangles.size()) / 2;
+}
+
+void expect_one_closed_part(const TriMesh& m) {
+  const TopologyReport r = analyze(m);
+  EXPECT_TRUE(r.closed()) << r.summary();
+  EXPECT_TRUE(r.consistently_oriented) << r.summary();
+  EXPECT_EQ(r.components, 1u) << r.summary();
+  EXPECT_GT(r.volume, 0);
+}
+
+TEST(ClosedPointsSurface, SparseNoisySphereClosesOnTheTrueOne) {
+  // 1500 points 40 mm round lie about 3.6 mm apart: too sparse for balls that keep the shape.
+  const std::vector<Vec3> points = sphere_points(1500, 40, 0.1);
+  ClosedPointsOptions opt;
+  opt.voxel = 0.5;
+  const ClosedPointsSurface s = closed_surface_from_points(points, point_spacing(points), opt);
+  ASSERT_FALSE(s.mesh.triangles.empty());
+  expect_one_closed_part(s.mesh);
+  EXPECT_GT(s.point_share, 0.99);
+  EXPECT_NEAR(signed_volume(s.mesh) / (4.0 / 3.0 * kPi * 40 * 40 * 40), 1.0, 0.04);
+  // Smooth: every vertex within 1 mm of the sphere (a flat facet's middle lies 0.3 mm in).
+  double worst = 0;
+  for (const Vec3& v : s.mesh.vertices) worst = std::max(worst, std::abs(norm(v) - 40));
+  EXPECT_LT(worst, 1.0);
+}
+
+TEST(ClosedPointsSurface, SparseTorusKeepsItsHole) {
+  const std::vector<Vec3> points = torus_points(1500, 30, 12);
+  ClosedPointsOptions opt;
+  opt.voxel = 0.5;
+  const ClosedPointsSurface s = closed_surface_from_points(points, point_spacing(points), opt);
+  ASSERT_FALSE(s.mesh.triangles.empty());
+  expect_one_closed_part(s.mesh);
+  EXPECT_EQ(euler_characteristic(s.mesh), 0);  // genus 1: the hole stays open
+  EXPECT_NEAR(signed_volume(s.mesh) / (2 * kPi * kPi * 30 * 12 * 12), 1.0, 0.06);
+}
+
+TEST(ClosedPointsSurface, OneSideOfAnObjectDoesNotClose) {
+  // A hemisphere (the side a single view sees) leaves a hole as wide as the object.
+  std::vector<Vec3> points;
+  for (const Vec3& p : sphere_points(3000, 40))
+    if (p.z > 0) points.push_back(p);
+  const ClosedPointsSurface s = closed_surface_from_points(points, point_spacing(points));
+  EXPECT_TRUE(s.mesh.triangles.empty());
+  EXPECT_GT(s.widest_hole, 40);
+}
+
+TEST(ClosedPointsSurface, TooFewPointsForTheShapeDoNotClose) {
+  // 120 points on a torus whose tube is thin for them (points 9 mm apart on a 4 mm tube).
+  const std::vector<Vec3> points = torus_points(120, 30, 4);
+  const ClosedPointsSurface s = closed_surface_from_points(points, point_spacing(points));
+  EXPECT_TRUE(s.mesh.triangles.empty());
+}
+
+}  // namespace
+}  // namespace sherd
