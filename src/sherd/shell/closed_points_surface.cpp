@@ -97,15 +97,15 @@ ClosedPointsSurface closed_surface_from_points(const std::vector<Vec3>& points, 
     out.widest_hole = std::max(out.widest_hole, std::sqrt(area));
     ++out.holes;
   }
-                 out.parts, out.point_share, out.holes, out.widest_hole / spacing);
-                 if (out.point_share < opt.min_share || out.widest_hole > opt.max_hole * spacing)
-                   return out;
-                 if (signed_volume(part) < 0)
-                   for (auto& t : part.triangles) std::swap(t[1], t[2]);
-                 const TriMesh smooth = loop_subdivided(part, opt.subdivisions);
-                 LevelSetOffsets solid = winding_level_set_offsets(smooth, opt.voxel, {0}, 0);
-                 out.mesh = largest_part(solid.surfaces[0]);
-                 return out;
+  if (out.point_share < opt.min_share || out.widest_hole > opt.max_hole * spacing) return out;
+  if (signed_volume(part) < 0)
+    for (auto& t : part.triangles) std::swap(t[1], t[2]);
+  // Each hole capped by a fan first: the winding number's sign changes only within a few
+  // voxels of the surface, so a hole wider than that would stay open in the level set.
+  const TriMesh smooth = loop_subdivided(capped_copy(part), opt.subdivisions);
+  LevelSetOffsets solid = winding_level_set_offsets(smooth, opt.voxel, {0}, 0);
+  out.mesh = largest_part(solid.surfaces[0]);
+  return out;
 }
 
 }  // namespace sherd

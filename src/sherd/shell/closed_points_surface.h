@@ -28,10 +28,10 @@ struct ClosedPointsSurface {
 //! The surface a cloud of points all round an object samples, closed: CGAL's advancing front
 //! with its own bounds only (no edge bound: any spacing), whose largest part must hold
 //! min_share of the points and no hole wider than max_hole spacings (the square root of the
-//! area of a fan across it: a single view or a cloud too sparse for its shape leaves wide ones);
-//! then Loop-subdivided (the facets of a sparse cloud rounded off; the surface shrinks by a
-//! fraction of a spacing) and made a closed solid by its generalized winding number at `voxel` (its
-//! small holes filled). `spacing` is point_spacing().
+//! area of a fan across it: a single view, or a cloud too sparse for its shape, leaves wide
+//! ones); then its holes capped, Loop-subdivided (the facets of a sparse cloud rounded off;
+//! the surface shrinks by a fraction of a spacing) and made a closed solid by its
+//! generalized winding number at `voxel`. `spacing` is point_spacing().
 ClosedPointsSurface closed_surface_from_points(const std::vector<Vec3>& points, double spacing,
                                                const ClosedPointsOptions& opt = {});
 
