@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # A scan of points alone (a point cloud, here a binary PLY with normals, as scanners write
 # it) is reconstructed into a closed surface and hollowed like any closed solid; one too
-# sparse for its size fails in one line that says why and what to do.
+# sparse for its shape fails in one line that says what was tried and what to do.
 #   point_cloud.sh SHERD WORKDIR
 set -euo pipefail
 sherd=$1 work=$2
@@ -28,7 +28,16 @@ def cloud(path, n, seed):
         f.write(b"end_header\n")
         for p in pts: f.write(struct.pack("<6f", *p))
 cloud(sys.argv[1] + "/pebble.ply", 8000, 1)
-cloud(sys.argv[1] + "/sparse.ply", 1200, 2)
+# 150 points on a ring 106 mm round with a 6 mm thick tube: too few for its shape.
+rnd, ring = random.Random(2), []
+while len(ring) < 150:
+    a, v = rnd.uniform(0, 2 * math.pi), rnd.uniform(0, 2 * math.pi)
+    w = 50 + 3 * math.cos(v)
+    ring.append((3 * math.sin(v), w * math.cos(a), w * math.sin(a)))
+with open(sys.argv[1] + "/sparse.ply", "w") as f:
+    f.write("ply\nformat ascii 1.0\nelement vertex %d\n" % len(ring))
+    f.write("property float x\nproperty float y\nproperty float z\nend_header\n")
+    for p in ring: f.write("%.4f %.4f %.4f\n" % p)
 PY
 cat > "$work/puzzle.json" <<JSON
 { "name": "pebble", "input": "$work/pebble.ply", "output": "$work/out", "mesh": { "height": 60 },
@@ -60,11 +69,11 @@ assert open_edges == 0, open_edges
 assert abs(vol / want - 1) < 0.04, vol / want
 PY
 test -s "$work/out/mesh/core_surface.stl" || { echo "no core"; exit 1; }
-# 1200 points over 300 mm lie too far apart for any ball that keeps the shape.
+# The ring's points, meshed closed and open, give no surface: one line says so.
 err=$("$sherd" prepare "$work/puzzle.json" --input "$work/sparse.ply" --height 300 -o "$work/sparse" 2>&1 >/dev/null) &&
   { echo "the sparse cloud did not fail"; exit 1; }
 echo "$err"
 [ "$(printf '%s\n' "$err" | wc -l)" -eq 1 ] || { echo "not one line"; exit 1; }
 [ "${#err}" -le 320 ] || { echo "longer than 300 characters: ${#err}"; exit 1; }
-printf '%s\n' "$err" | grep -Eq "sparse.ply: holds points but no faces, too sparse .*MeshLab" || { echo "wrong reason"; exit 1; }
+printf '%s\n' "$err" | grep -Eq "sparse.ply: holds points but no faces, too sparse .*meshed closed and open, the largest part holds [0-9]+ % of them; a denser scan" || { echo "wrong reason"; exit 1; }
 echo point-cloud-ok
