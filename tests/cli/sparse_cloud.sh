@@ -29,7 +29,7 @@ with open(sys.argv[1], "w") as f:
 PY
 cat > "$work/puzzle.json" <<JSON
 { "name": "cloud", "input": "$work/cloud.ply", "output": "$work/out", "mesh": { "up": "z", "height": 200 },
-  "shell": { "voxel": 2 }, "pattern": { "pieces": 4, "seed": 3 }, "render": { "jobs": 2 } }
+  "shell": { "voxel": 2 }, "pattern": { "pieces": 8, "seed": 3 }, "render": { "jobs": 2 } }
 JSON
 "$sherd" build "$work/puzzle.json" > "$work/build.log" 2>&1 || { cat "$work/build.log"; exit 1; }
 grep -E "^prepare: points only|closed solid|^verify: " "$work/build.log"
