@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <optional>
@@ -123,6 +124,50 @@ TEST(Metrics, ExactCheckRejectsAPieceLargerThanThePrintBed) {
   ASSERT_TRUE(m.pieces[0].bed_fit);
   EXPECT_NEAR(m.pieces[0].bed_fit->width, 200, 1);
   EXPECT_NEAR(m.pieces[0].bed_fit->height, 100, 1);
+}
+
+TEST(Metrics, LocatorFindsEveryTriangleNearAWideCap) {
+  VoronoiOptions v;
+  v.cells = 16;
+  const Pattern p = voronoi_pattern(v, 3);
+  const PatternLocator loc(p, 4);
+  std::vector<int> near;
+  for (int k = 0; k < 40; ++k) {
+    const Vec3 d = normalized(Vec3{std::sin(1.7 * k), std::cos(2.3 * k), std::sin(0.9 * k + 1)});
+    const double radius = 0.05 + 0.04 * k;  // 3 to 93 degrees
+    const double cr = std::cos(radius), sr = std::sin(radius);
+    loc.near(d, cr, &near);
+    ASSERT_TRUE(std::is_sorted(near.begin(), near.end()));
+    for (int t = 0; t < static_cast<int>(loc.triangles().size()); ++t) {
+      const auto& tri = loc.triangles()[static_cast<std::size_t>(t)];
+      const double ct = tri.cos_radius, st = std::sqrt(std::max(0.0, 1 - ct * ct));
+      if (dot(d, tri.centre) < cr * ct - sr * st + 1e-9) continue;  // the caps do not touch
+      EXPECT_TRUE(std::binary_search(near.begin(), near.end(), t))
+          << "triangle " << t << " of a cap of " << radius << " rad";
+    }
+  }
+}
+
+TEST(Metrics, ExactCheckClipsTrianglesWideAsSeenFromO) {
+  // A coarse shell (the faerie's simplified faces span up to 84 degrees from O): every
+  // triangle is clipped by every piece it crosses, so the areas add up to the surface's.
+  TriMesh shell;
+  add_sphere(shell, 100, false, 4, 6);
+  add_sphere(shell, 90, true, 4, 6);
+  Bvh bvh = build_bvh(shell);
+  ShellGrid grid = make_shell_grid(shell, bvh, 32);
+  VoronoiOptions v;
+  v.cells = 12;
+  const Pattern p = voronoi_pattern(v, 5);
+  MetricOptions opt;
+  const PuzzleMetrics m = measure_metrics(p, shell, bvh, grid, opt);
+  TriMesh outer, inner;
+  add_sphere(outer, 100, false, 4, 6);
+  add_sphere(inner, 90, true, 4, 6);
+  double out_area = 0, in_area = 0;
+  for (const auto& piece : m.pieces) out_area += piece.outer_area, in_area += piece.inner_area;
+  EXPECT_NEAR(out_area, surface_area(outer), 1e-6 * out_area);
+  EXPECT_NEAR(in_area, surface_area(inner), 1e-6 * in_area);
 }
 
 TEST(Metrics, VoronoiAreasAddUpAndMatchSolidAngles) {

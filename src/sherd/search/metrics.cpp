@@ -137,9 +137,12 @@ PatternLocator::PatternLocator(const Pattern& pattern, double max_edge_deg, doub
   // by a flood from the square of the triangle's centre.
   const int nb = 6 * m_ * m_;
   buckets_.resize(nb);
-  std::vector<Vec3> centre(nb);
+  std::vector<Vec3>& centre = bucket_centre_;
+  centre.resize(nb);
+  bucket_cos_.resize(nb);
   std::vector<double> cos_r(nb), sin_r(nb);
-  std::vector<std::array<int, 4>> adjacent(nb);
+  std::vector<std::array<int, 4>>& adjacent = adjacent_;
+  adjacent.resize(nb);
   const double ci = std::cos(inflate), si = std::sin(inflate);
   for (int f = 0; f < 6; ++f)
     for (int j = 0; j < m_; ++j)
@@ -152,6 +155,7 @@ PatternLocator::PatternLocator(const Pattern& pattern, double max_edge_deg, doub
         cb = std::max(-1.0, cb - 1e-9);
         double sb = std::sqrt(std::max(0.0, 1 - cb * cb));
         centre[b] = c;
+        bucket_cos_[b] = cb;
         cos_r[b] = cb * ci - sb * si;  // cos(rb + inflate)
         sin_r[b] = std::sqrt(std::max(0.0, 1 - cos_r[b] * cos_r[b]));
         adjacent[b] = {cube_cell(cube_dir(f, i + 1.5, j + 0.5, m_), m_),
@@ -181,6 +185,29 @@ PatternLocator::PatternLocator(const Pattern& pattern, double max_edge_deg, doub
 int PatternLocator::bucket_of(const Vec3& d) const { return cube_cell(d, m_); }
 
 const std::vector<int>& PatternLocator::near(const Vec3& d) const { return buckets_[bucket_of(d)]; }
+
+void PatternLocator::near(const Vec3& d, double cos_radius, std::vector<int>* out) const {
+  // A triangle touching the cap shares a point with it, and the bucket holding that point
+  // lists the triangle: the buckets whose own caps touch this one (a flood from d's) hold them
+  // all.
+  out->clear();
+  const double sr = std::sqrt(std::max(0.0, 1 - cos_radius * cos_radius));
+  const int nb = static_cast<int>(buckets_.size());
+  std::vector<char> seen(static_cast<std::size_t>(nb), 0);
+  std::vector<int> queue{bucket_of(d)};
+  seen[static_cast<std::size_t>(queue[0])] = 1;
+  for (std::size_t h = 0; h < queue.size(); ++h) {
+    const int b = queue[h];
+    const double cb = bucket_cos_[b], sb = std::sqrt(std::max(0.0, 1 - cb * cb));
+    if (h > 0 && dot(bucket_centre_[b], d) < cb * cos_radius - sb * sr - 1e-9) continue;
+    out->insert(out->end(), buckets_[b].begin(), buckets_[b].end());
+    for (int a : adjacent_[b])
+      if (!seen[static_cast<std::size_t>(a)])
+        seen[static_cast<std::size_t>(a)] = 1, queue.push_back(a);
+  }
+  std::sort(out->begin(), out->end());
+  out->erase(std::unique(out->begin(), out->end()), out->end());
+}
 
 int PatternLocator::locate(const Vec3& d) const { return locate(d, nullptr); }
 
@@ -504,6 +531,11 @@ std::vector<Handover> adopted_parts(const Pattern& pattern,
 PuzzleMetrics measure_metrics(const Pattern& pattern, const TriMesh& shell, const Bvh& bvh,
                               const ShellGrid& grid, const MetricOptions& opt, const Bvh* core,
                               int threads) {
+  // The locator's buckets are widened by the angle the shell's triangles span seen from O, up
+  // to kMostInflate: a few long triangles near O (a simplified flat face of a slim figure, 84
+  // degrees on the faerie) would put every triangle of the pattern in every bucket, and each
+  // check would take minutes; the wider triangles gather theirs from every bucket they touch.
+  constexpr double kMostInflate = 0.1;  // radians
   double inflate = 0;
   for (const auto& t : shell.triangles) {
     Vec3 c = shell.vertices[t[0]] + shell.vertices[t[1]] + shell.vertices[t[2]];
@@ -514,7 +546,9 @@ PuzzleMetrics measure_metrics(const Pattern& pattern, const TriMesh& shell, cons
         inflate = std::max(
             inflate, std::acos(std::clamp(dot(c, normalized(shell.vertices[t[k]])), -1.0, 1.0)));
   }
-  PatternLocator loc(pattern, opt.locator_edge_deg, inflate + 1e-6);
+  const double widened = std::min(inflate, kMostInflate);
+  PatternLocator loc(pattern, opt.locator_edge_deg, widened + 1e-6);
+  std::vector<int> wide;  // the pattern's triangles near a triangle wider than `widened`
   std::vector<int> labels(grid.dir.size());
   for (std::size_t c = 0; c < grid.dir.size(); ++c) labels[c] = loc.locate(grid.dir[c]);
   PuzzleMetrics out = grid_metrics(pattern, labels, Mat3{}, grid, opt);
@@ -531,7 +565,9 @@ PuzzleMetrics measure_metrics(const Pattern& pattern, const TriMesh& shell, cons
     for (const auto& v : tri)
       if (norm(v) > 0) cs = std::min(cs, dot(c, normalized(v)));
     double ss = std::sqrt(std::max(0.0, 1 - cs * cs));
-    for (int ti : loc.near(c)) {
+    const bool narrow = cs >= std::cos(widened);
+    if (!narrow) loc.near(c, cs, &wide);
+    for (int ti : narrow ? loc.near(c) : wide) {
       const auto& st = loc.triangles()[ti];
       double ct = st.cos_radius, sn = std::sqrt(std::max(0.0, 1 - ct * ct));
       if (dot(c, st.centre) < cs * ct - ss * sn - 1e-9) continue;

@@ -166,6 +166,9 @@ class PatternLocator {
   };
   //! Triangles possibly touching a cap of radius `inflate` around d.
   const std::vector<int>& near(const Vec3& d) const;
+  //! Triangles possibly touching the cap of cosine `cos_radius` around unit d, however wide
+  //! (wider than `inflate`): the buckets that cap touches, ascending, into *out.
+  void near(const Vec3& d, double cos_radius, std::vector<int>* out) const;
   const std::vector<Tri>& triangles() const { return tris_; }
 
  private:
@@ -173,6 +176,11 @@ class PatternLocator {
   int m_ = 32;
   std::vector<Tri> tris_;
   std::vector<std::vector<int>> buckets_;
+  //! Per bucket: its own bounding cap (centre, cosine of its radius, without `inflate`) and
+  //! its four neighbours on the cube map.
+  std::vector<Vec3> bucket_centre_;
+  std::vector<double> bucket_cos_;
+  std::vector<std::array<int, 4>> adjacent_;
 };
 
 //! A piece comes off the core by a straight pull in some direction within
