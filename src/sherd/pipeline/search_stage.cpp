@@ -192,7 +192,14 @@ int most_pieces_that_pass(const Config& c, const RunFlags& flags, const TriMesh&
     return static_cast<int>(std::floor(2 * n * (narrowest / need) * (narrowest / need)));
   };
   int next = std::min(pieces - 1, largest_fitting(first, pieces));
-  for (int n = next; n >= 2; n = std::min(n - step, next)) {
+  // 3 pieces, the fewest the build falls back to, is never stepped over: the scaling's guess
+  // from a count above it can be wrong (the faerie at 300 mm: 4 pieces were 30 mm across, the
+  // guess 2 pieces, yet 3 were 55 mm).
+  auto after = [&](int n) {
+    const int m = std::min(n - step, next);
+    return n > 3 && m < 3 ? 3 : m;
+  };
+  for (int n = next; n >= 2; n = after(n)) {
     cancel::throw_if_cancelled("search");
     PatternFactory factory = candidate_factory(c, n);
     // Counts of 3 or more (what search.fewer_pieces takes) grow to every candidate when the
@@ -359,6 +366,82 @@ std::string magnet_room_fix(const Config& c, const RunFlags& flags, const Search
       fewest.first > 0 ? fmt::format("; at {} pieces: {}", fewest.first, fewest.second) : "");
 }
 
+// The height a remedy of `taller` mm has the build prepare at (next_shape): that one with a fixed
+// height (the line names it), up to mesh.max_height with "auto"; 0 for none.
+double grown_height(const RunFlags& flags, double taller) {
+  if (flags.max_height <= 0 || taller <= flags.max_height) return taller;
+  return taller <= flags.max_height * kCapSlack ? flags.max_height : 0;
+}
+
+// How much larger than print.bed a piece must be, measured at a height below the one the build
+// would grow to, to say it would not fit there: O and the core move with the height, the outer
+// surface scales with it.
+constexpr double kGrownBedSlack = 1.03;
+
+// Before the build grows a shape too small for the size rule (`pieces` of it at best `widest`
+// mm across at this height) to `grown` mm: whether a pattern wide enough there would fit
+// print.bed. Sizes scale with the height, so a search here with the size rule and the bed scaled
+// by height / grown says so without a prepare there (a slim figure whose piece from O to its feet
+// is longer than the bed: the faerie, grown to 480 mm, checked 31 patterns, all too large, in
+// 10 minutes). The most pieces wide enough there are tried first, since fewer are larger. Throws
+// when every pattern checked has a piece too large; returns when one fits or something else
+// decides (a piece in parts, none wide enough).
+void check_bed_when_grown(const Config& c, const RunFlags& flags, const TriMesh& shell,
+                          const Bvh& bvh, SearchOptions opt, int pieces, double widest,
+                          double height, double grown) {
+  if (!opt.metrics.bed || grown <= height || widest <= 0) return;
+  const PrintOptions print = print_options(c);
+  // A run out from O longer than the bed at that height: check_growth says so in its own line.
+  if (longest_radial_run(shell, bvh) * grown / height > longest_on_bed(print.bed, print.margin))
+    return;
+  const double shrink = height / grown, need = opt.metrics.min_size_across;
+  opt.metrics.min_size_across = need * shrink;
+  opt.metrics.bed =
+      Bed{print.bed.x * shrink / kGrownBedSlack, print.bed.y * shrink / kGrownBedSlack,
+          print.bed.z * shrink / kGrownBedSlack};
+  opt.metrics.bed_margin = print.margin * shrink / kGrownBedSlack;
+  opt.metrics.require_magnets = false;  // the core does not scale with the height
+  opt.metrics.require_pull_off = false;
+  opt.core = nullptr;
+  opt.candidates = opt.sample_candidates;
+  opt.give_up_below = 0;
+  opt.grow = false;
+  opt.known = nullptr;
+  opt.check_first = std::nullopt;
+  opt.rejected.clear();
+  opt.verify = 5;
+  opt.part_checks = 10;
+  const double there = widest / shrink;  // the widest narrowest piece there, mm
+  const int most =
+      std::max(pieces, static_cast<int>(std::floor(pieces * (there / need) * (there / need))));
+  for (int n = most + 1; n >= pieces; --n) {
+    cancel::throw_if_cancelled("search");
+    const SearchResult r = search_patterns(candidate_factory(c, n), shell, bvh, opt);
+    if (r.chosen >= 0 || r.in_parts > 0) return;
+    if (r.verify_notes.empty()) continue;  // none wide enough: fewer pieces are wider
+    std::pair<double, std::string> least{0, ""};
+    for (const auto& note : r.verify_notes) {
+      const auto piece = too_large_piece(note);
+      if (piece.first <= 0) return;  // another gate failed: not this verdict
+      if (least.first == 0 || piece.first < least.first) least = piece;
+    }
+    double w = 0, d = 0, h = 0;
+    std::sscanf(least.second.c_str(), "%lf x %lf x %lf", &w, &d, &h);
+    stage::say(flags, fmt::format("search: at {:g} mm, {} pieces would be {:g} mm across; each of "
+                                  "the {} wide enough checked here has a piece too large for "
+                                  "print.bed there ({:.1f} s)",
+                                  grown, n, need, r.verify_notes.size(), r.seconds));
+    throw NoCountPasses(
+        fmt::format("search: at {:g} mm tall the shape is too small for {:g} mm pieces, and at "
+                    "{:g} mm, where {} would be, each has a piece too large for the {:g} x {:g} x "
+                    "{:g} mm print.bed (at best {:.0f} x {:.0f} x {:.0f} mm): set print.bed to "
+                    "your printer's, or a smaller search.min_size_across",
+                    height, need, grown, n, print.bed.x, print.bed.y, print.bed.z, w / shrink,
+                    d / shrink, h / shrink),
+        Remedy{}, "its pieces would be larger than print.bed");
+  }
+}
+
 // The fast verdict on a shape too small for the size rule at this height (a slim figure):
 // when no pattern of the asked count passes, a sample of the fewest pieces the search falls
 // back to (3) says whether any count can meet the rule, before the other counts are searched.
@@ -389,6 +472,8 @@ void check_size_rule(const Config& c, const RunFlags& flags, const TriMesh& shel
   if (width > 0 && (width + 2 * inset) * taller / height - 2 * inset <
                        kCoreTooThin * core_width_for_magnets(m.diameter, m.edge_margin))
     taller = std::max(taller, height_for_magnets(c, height, core_size));
+  check_bed_when_grown(c, flags, shell, bvh, opt, fewest, b.widest, height,
+                       grown_height(flags, taller));
   const bool moved = centre_moved(c);
   throw NoCountPasses(
       fmt::format("search: no count of pieces passes: at {:g} mm tall the shape is too small: "
@@ -572,6 +657,8 @@ Pattern search_count(const Config& c, const RunFlags& flags, const std::vector<C
                       print.bed.x, print.bed.y, print.bed.z, seen.least_too_large.second),
           lower, "its pieces are larger than print.bed");
     } else if (too_small && taller <= 3000) {
+      check_bed_when_grown(c, flags, shell, bvh, opt, four->pieces, four->narrowest, height,
+                           grown_height(flags, taller));
       const bool moved = centre_moved(c);
       remedy = Remedy{taller, moved, false};
       cause = fmt::format("the shape is too small for {:g} mm pieces", need);

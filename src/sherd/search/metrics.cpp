@@ -189,24 +189,29 @@ const std::vector<int>& PatternLocator::near(const Vec3& d) const { return bucke
 void PatternLocator::near(const Vec3& d, double cos_radius, std::vector<int>* out) const {
   // A triangle touching the cap shares a point with it, and the bucket holding that point
   // lists the triangle: the buckets whose own caps touch this one (a flood from d's) hold them
-  // all.
+  // all. Only those whose bounding caps touch the cap are kept, each once.
   out->clear();
   const double sr = std::sqrt(std::max(0.0, 1 - cos_radius * cos_radius));
   const int nb = static_cast<int>(buckets_.size());
-  std::vector<char> seen(static_cast<std::size_t>(nb), 0);
+  std::vector<char> seen(static_cast<std::size_t>(nb), 0), taken(tris_.size(), 0);
   std::vector<int> queue{bucket_of(d)};
   seen[static_cast<std::size_t>(queue[0])] = 1;
   for (std::size_t h = 0; h < queue.size(); ++h) {
     const int b = queue[h];
     const double cb = bucket_cos_[b], sb = std::sqrt(std::max(0.0, 1 - cb * cb));
     if (h > 0 && dot(bucket_centre_[b], d) < cb * cos_radius - sb * sr - 1e-9) continue;
-    out->insert(out->end(), buckets_[b].begin(), buckets_[b].end());
+    for (int t : buckets_[b]) {
+      if (taken[static_cast<std::size_t>(t)]) continue;
+      taken[static_cast<std::size_t>(t)] = 1;
+      const Tri& tri = tris_[static_cast<std::size_t>(t)];
+      const double ct = tri.cos_radius, st = std::sqrt(std::max(0.0, 1 - ct * ct));
+      if (dot(d, tri.centre) >= cos_radius * ct - sr * st - 1e-9) out->push_back(t);
+    }
     for (int a : adjacent_[b])
       if (!seen[static_cast<std::size_t>(a)])
         seen[static_cast<std::size_t>(a)] = 1, queue.push_back(a);
   }
   std::sort(out->begin(), out->end());
-  out->erase(std::unique(out->begin(), out->end()), out->end());
 }
 
 int PatternLocator::locate(const Vec3& d) const { return locate(d, nullptr); }

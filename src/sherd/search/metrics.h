@@ -166,8 +166,8 @@ class PatternLocator {
   };
   //! Triangles possibly touching a cap of radius `inflate` around d.
   const std::vector<int>& near(const Vec3& d) const;
-  //! Triangles possibly touching the cap of cosine `cos_radius` around unit d, however wide
-  //! (wider than `inflate`): the buckets that cap touches, ascending, into *out.
+  //! The triangles whose bounding caps touch the cap of cosine `cos_radius` around unit d,
+  //! however wide (wider than `inflate`), ascending, into *out.
   void near(const Vec3& d, double cos_radius, std::vector<int>* out) const;
   const std::vector<Tri>& triangles() const { return tris_; }
 
