@@ -15,3 +15,6 @@ target_link_libraries(sherd_shell_bench PRIVATE sherd_shell sherd_warnings)
 # Distance between two surfaces (plain program): sherd_mesh_distance A.stl B.stl
 add_executable(sherd_mesh_distance mesh_distance.cpp)
 target_link_libraries(sherd_mesh_distance PRIVATE sherd_mesh sherd_warnings)
+# The search's exact check on a prepared shell (plain program): check_bench SHELL.stl [pieces] [checks]
+add_executable(check_bench check_bench.cpp)
+target_link_libraries(check_bench PRIVATE sherd_search sherd_mesh sherd_fracture sherd_warnings)

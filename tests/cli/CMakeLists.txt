@@ -229,6 +229,13 @@ add_test(NAME cli.parts-centre-in-kept-part
          COMMAND bash ${CLI}/parts_centre.sh ${SHERD} ${CMAKE_CURRENT_BINARY_DIR}/parts-centre ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.parts-centre-in-kept-part PROPERTIES PASS_REGULAR_EXPRESSION "parts-centre-ok" TIMEOUT 600)
 
+# A scarecrow of 4 separate parts, its box centre outside them: grown for the size rule its pieces
+# outgrow the default bed; the build says so in one line at 300 mm, without preparing again and
+# with a few dozen exact checks (it used to grow and check for minutes).
+add_test(NAME cli.stick-scarecrow-ends-at-the-first-height
+         COMMAND bash ${CLI}/stick_scarecrow.sh ${SHERD} ${CMAKE_CURRENT_BINARY_DIR}/stick-scarecrow ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.stick-scarecrow-ends-at-the-first-height PROPERTIES PASS_REGULAR_EXPRESSION "stick-scarecrow-ok" TIMEOUT 600)
+
 # A rod 50 mm across: too small at a fixed 300 mm for pieces 50.8 mm across with magnets; one
 # line says so and names a larger mesh.height, at which the search then finds a pattern.
 add_test(NAME cli.thin-rod-names-a-larger-height

@@ -153,6 +153,10 @@ PatternFactory candidate_factory(const Config& c, int pieces) {
   };
 }
 
+// Exact checks the search for fewer pieces makes at most, over all its counts: each count
+// checks up to 47 (grown), and a slim figure's can take seconds each.
+constexpr int kDescentChecks = 150;
+
 // The largest number of pieces below `pieces` for which a short search finds a
 // passing pattern, or 0: what to suggest when none at `pieces` passes (`first`:
 // the search at `pieces`). *seen gets what each count tried gave.
@@ -250,6 +254,14 @@ int most_pieces_that_pass(const Config& c, const RunFlags& flags, const TriMesh&
     }
     seen->fewest = {n, commonest_reason(r)};
     next = largest_fitting(r, n);
+    // A budget of exact checks, counted, not timed (the same verdict on any machine): the
+    // counts tried so far say what fails.
+    if (seen->checked >= kDescentChecks && after(n) >= 2) {
+      stage::say(flags, fmt::format("search: fewer pieces: {} exact checks over counts {} found "
+                                    "none that passes; fewer are not tried (a budget of {})",
+                                    seen->checked, fmt::join(seen->tried, ", "), kDescentChecks));
+      break;
+    }
   }
   return 0;
 }
@@ -432,12 +444,13 @@ void check_bed_when_grown(const Config& c, const RunFlags& flags, const TriMesh&
                                   "print.bed there ({:.1f} s)",
                                   grown, n, need, r.verify_notes.size(), r.seconds));
     throw NoCountPasses(
-        fmt::format("search: at {:g} mm tall the shape is too small for {:g} mm pieces, and at "
-                    "{:g} mm, where {} would be, each has a piece too large for the {:g} x {:g} x "
-                    "{:g} mm print.bed (at best {:.0f} x {:.0f} x {:.0f} mm): set print.bed to "
-                    "your printer's, or a smaller search.min_size_across",
-                    height, need, grown, n, print.bed.x, print.bed.y, print.bed.z, w / shrink,
-                    d / shrink, h / shrink),
+        fmt::format(
+            "search: at {:g} mm tall the shape is too small for {:g} mm pieces, and at "
+            "{:g} mm, where {} pieces would be, each has a piece too large for the {:g} x {:g} x "
+            "{:g} mm print.bed (at best {:.0f} x {:.0f} x {:.0f} mm): set print.bed to "
+            "your printer's, or a smaller search.min_size_across",
+            height, need, grown, n, print.bed.x, print.bed.y, print.bed.z, w / shrink, d / shrink,
+            h / shrink),
         Remedy{}, "its pieces would be larger than print.bed");
   }
 }

@@ -540,7 +540,7 @@ PuzzleMetrics measure_metrics(const Pattern& pattern, const TriMesh& shell, cons
   // to kMostInflate: a few long triangles near O (a simplified flat face of a slim figure, 84
   // degrees on the faerie) would put every triangle of the pattern in every bucket, and each
   // check would take minutes; the wider triangles gather theirs from every bucket they touch.
-  constexpr double kMostInflate = 0.1;  // radians
+  constexpr double kMostInflate = 0.2;  // radians
   double inflate = 0;
   for (const auto& t : shell.triangles) {
     Vec3 c = shell.vertices[t[0]] + shell.vertices[t[1]] + shell.vertices[t[2]];
