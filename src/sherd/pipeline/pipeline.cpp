@@ -30,6 +30,7 @@
 #include "sherd/mesh/topology.h"
 #include "sherd/mesh/urn.h"
 #include "sherd/mesh/weld.h"
+#include "sherd/pipeline/auto_height.h"
 #include "sherd/pipeline/last_good.h"
 #include "sherd/pipeline/layout.h"
 #include "sherd/pipeline/options.h"
@@ -312,6 +313,9 @@ FrameOptions frame_options(const Config& c) {
   return f;
 }
 
+void prepare_loaded(const Config& c, const RunFlags& flags, TriMesh raw,
+                    std::chrono::steady_clock::time_point t0);
+
 }  // namespace
 
 double mesh_height(const Config& c) {
@@ -320,11 +324,15 @@ double mesh_height(const Config& c) {
 }
 
 void run_prepare(const Config& c, const RunFlags& flags) {
-  auto t0 = std::chrono::steady_clock::now();
+  prepare_loaded(c, flags, load_artefact(c, flags), std::chrono::steady_clock::now());
+}
+
+namespace {
+
+void prepare_loaded(const Config& c, const RunFlags& flags, TriMesh raw,
+                    std::chrono::steady_clock::time_point t0) {
   Layout out(c.output());
   fs::create_directories(out.mesh_dir());
-  cancel::throw_if_cancelled("prepare");
-  TriMesh raw = load_artefact(c, flags);
   cancel::throw_if_cancelled("prepare");
   TopologyReport report = analyze(raw);
   if (report.components > 1) {
@@ -520,6 +528,8 @@ void run_prepare(const Config& c, const RunFlags& flags) {
                   box.size().x, box.size().y, box.size().z, framed.scale, out.mesh_dir().string(),
                   seconds_since(t0)));
 }
+
+}  // namespace
 
 Pattern make_pattern(const Config& c) {
   auto seed = c.at("pattern.seed").get<std::uint64_t>();
@@ -1162,10 +1172,24 @@ bool build_stages(const Config& config, RunFlags& flags, WorkerPool& workers,
     c.values["mesh"]["height"] = kAutoHeight;  // puzzle.json records the height built
     flags.max_height = std::max(cap, kAutoHeight);
   }
-  Shape now{mesh_height(c), c.at("mesh.centre") == "interior"};
+  // Loaded once; before the first prepare, a sample of patterns on it says which height fits
+  // print.bed.
+  const auto t0 = std::chrono::steady_clock::now();
+  const TriMesh raw = load_artefact(c, flags);
   double lowered = 0;  // the height lowered from to fit print.bed, if it was
+  if (const double fits =
+          height_for_print_bed(c, flags, put_in_frame(raw, frame_options(c)).mesh, height_auto);
+      fits < mesh_height(c)) {
+    lowered = mesh_height(c);
+    flags.shape_note = fmt::format(
+        "at {:g} mm its pieces are larger than print.bed; lowered to "
+        "{:g} mm before the search (mesh.height \"auto\")",
+        lowered, fits);
+    c.values["mesh"]["height"] = fits;
+  }
+  Shape now{mesh_height(c), c.at("mesh.centre") == "interior"};
   for (int prepares = 1;; ++prepares) {
-    run_prepare(c, flags);
+    prepare_loaded(c, flags, raw, prepares == 1 ? t0 : std::chrono::steady_clock::now());
     try {
       return pattern_stages(c, flags, workers, last_good);
     } catch (const NoCountPasses& e) {

@@ -554,7 +554,7 @@ Pattern search_count(const Config& c, const RunFlags& flags, const std::vector<C
       // sizes scale with the height, so the best piece's misfit says how much lower, less 3 %
       // (O and the core move), in whole 10 mm.
       Remedy lower;
-      if (flags.max_height > 0 && height == kAutoHeight) {
+      if (flags.max_height > 0 && height <= kAutoHeight) {
         const double misfit = best_misfit(seen.least_too_large.second, print);
         if (misfit > 1) {
           lower.height = 10 * std::floor(height / misfit * 0.97 / 10);
