@@ -2,10 +2,16 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <optional>
+
+#include "sherd/mesh/measure.h"
 #include "sherd/mesh/raycast.h"
+#include "sherd/mesh/topology.h"
 #include "sherd/pipeline/options.h"
 #include "sherd/pipeline/stage_util.h"
 #include "sherd/search/bed_height.h"
+#include "sherd/search/metrics.h"
 
 namespace sherd {
 namespace {
@@ -31,15 +37,54 @@ double height_for_print_bed(const Config& c, const RunFlags& flags, const TriMes
   rule.height_auto = height_auto;
   rule.max_height = std::max(c.at("mesh.max_height").get<double>(), kAutoHeight);
   // O as prepare puts it: the box centre, or for a closed solid whose box centre lies outside it
-  // (a figure between its legs), the interior point farthest from its surface.
+  // (a figure between its legs) or so near its surface that the core there has no room for
+  // magnets, the interior point farthest from its surface.
   TriMesh mesh = framed;
   const nlohmann::json& centre = c.at("mesh.centre");
-  if (!centre.is_array()) {
-    const Bvh bvh = build_bvh(mesh);
-    if (centre == "interior" || !is_inside(bvh, Vec3{0, 0, 0})) {
-      const Vec3 o = farthest_interior_point(mesh, bvh);
+  const TopologyReport topology = analyze(mesh);
+  // Closed but for a few gaps (open edges under 1 % of its edges) or non-manifold edges (a
+  // modelled figure's): rays from O still
+  // enter and leave it in turn.
+  const bool closed =
+      topology.volume > 0 && topology.boundary_edges * 200 <= 3 * topology.triangles;
+  std::optional<Bvh> bvh;
+  if (!centre.is_array() && closed) {
+    bvh = build_bvh(mesh);
+    const MagnetOptions m = magnet_options(c);
+    const double room = rule.thickness + c.at("shell.clearance").get<double>() + m.height +
+                        m.depth_clearance + m.skin;
+    if (centre == "interior" || !is_inside(*bvh, Vec3{0, 0, 0}) ||
+        (c.at("magnets.enabled").get<bool>() && distance_to_surface(*bvh, Vec3{0, 0, 0}) < room)) {
+      const Vec3 o = farthest_interior_point(mesh, *bvh);
       for (Vec3& v : mesh.vertices) v -= o;
+      bvh = build_bvh(mesh);
     }
+  }
+  // A closed artefact's outer surface is the shell's: the search's estimate of a piece's size
+  // across on it is the search's on the shell.
+  std::optional<ShellGrid> grid;
+  if (bvh) grid = make_shell_grid(mesh, *bvh, MetricOptions{}.grid, 0.02, 2);
+  rule.grid = grid ? &*grid : nullptr;
+  if (grid) {
+    // The core O sees ends, along every ray, the inset inside where the ray first leaves the
+    // artefact.
+    const MagnetOptions m = magnet_options(c);
+    rule.inset = rule.thickness + c.at("shell.clearance").get<double>();
+    if (c.at("magnets.enabled").get<bool>())
+      rule.magnet_core_width = core_width_for_magnets(m.diameter, m.edge_margin);
+    Box core;
+    for (std::size_t i = 0; i < grid->dir.size(); ++i)
+      if (grid->first[i] < grid->first[i + 1]) {
+        const double out = grid->intervals[static_cast<std::size_t>(grid->first[i])].second;
+        if (out > rule.inset) {
+          const Vec3 p = normalized(grid->dir[i]) * (out - rule.inset);
+          core.min = {std::min(core.min.x, p.x), std::min(core.min.y, p.y),
+                      std::min(core.min.z, p.z)};
+          core.max = {std::max(core.max.x, p.x), std::max(core.max.y, p.y),
+                      std::max(core.max.z, p.z)};
+        }
+      }
+    if (!core.empty()) rule.core_width = std::min({core.size().x, core.size().y, core.size().z});
   }
   const CountFactory factory = [&c](int pieces, std::uint64_t seed) {
     Config copy = c;
@@ -54,10 +99,18 @@ double height_for_print_bed(const Config& c, const RunFlags& flags, const TriMes
   const std::string sampled =
       fmt::format("{} patterns sampled on the surface in {:.1f} s", h.sampled, h.seconds);
   if (h.height == height) {
-    if (height_auto)
+    if (height_auto && h.grown > 0)
+      stage::say(flags, fmt::format("prepare: mesh.height \"auto\": {:g} mm for now; too small "
+                                    "there for {:g} mm pieces, it may grow to {:g} mm, where the "
+                                    "best pattern of {} pieces wide enough has a piece of about {} "
+                                    "lying its best way (the {}; {})",
+                                    height, rule.need, h.grown, h.pieces,
+                                    lying(h.largest, h.grown / height), bed, sampled));
+    else if (height_auto)
       stage::say(flags, fmt::format("prepare: mesh.height \"auto\": {:g} mm: a pattern of {} "
-                                    "pieces fits the {} ({})",
-                                    height, h.pieces, bed, sampled));
+                                    "pieces fits the {} (its largest piece about {} lying its best "
+                                    "way; {})",
+                                    height, h.pieces, bed, lying(h.largest, 1), sampled));
     return height;
   }
   if (h.height > 0) {

@@ -63,7 +63,8 @@ double size_across(const std::vector<Vec3>& points) {
 }  // namespace
 
 BedCount sample_bed_fit(const std::vector<Vec3>& points, const PatternFactory& factory, int pieces,
-                        int sample, const Bed& bed, double margin, double thickness) {
+                        int sample, const Bed& bed, double margin, double thickness,
+                        const ShellGrid* grid) {
   const auto t0 = std::chrono::steady_clock::now();
   BedCount out;
   out.pieces = pieces;
@@ -92,6 +93,12 @@ BedCount sample_bed_fit(const std::vector<Vec3>& points, const PatternFactory& f
       const BedFit fit = best_bed_fit(hull, radial_directions(piece), bed, margin, kHullFaces);
       if (fit.misfit > s.misfit) s.misfit = fit.misfit, s.largest = fit;
       s.narrowest = std::min(s.narrowest, size_across(piece));
+    }
+    if (grid) {
+      MetricOptions opt;
+      opt.require_magnets = false;
+      opt.allow_empty = true;
+      s.narrowest = estimate_metrics(base, locator, q, *grid, opt).min_size_across;
     }
     if (s.misfit > 0) out.samples.push_back(s);
   }
@@ -172,7 +179,15 @@ HeightForBed height_for_bed(const std::vector<Vec3>& points, double height,
     if (fewest.samples[i].narrowest > widest)
       widest = fewest.samples[i].narrowest, wide = static_cast<int>(i);
   if (widest > 0 && widest < rule.need) {
-    const double taller = height_that_fits(height, widest, rule.need, kHeightMargin);
+    double taller = height_that_fits(height, widest, rule.need, kHeightMargin);
+    // And for the core's magnets when the core, grown with it, would still be far too thin for
+    // them (as the search's verdict names it).
+    const double inset = rule.inset, core = rule.core_width;
+    if (core > 0 && rule.magnet_core_width > 0 &&
+        (core + 2 * inset) * taller / height - 2 * inset < kCoreTooThin * rule.magnet_core_width) {
+      const double magnets = height_for_core(height, core, rule.magnet_core_width, inset);
+      if (magnets <= 3000) taller = std::max(taller, magnets);
+    }
     if (taller > rule.max_height * kCapSlack) return done(height, fewest, wide);  // not grown
     const double g = std::min(taller, rule.max_height) / height;
     const BedCount* at = &fewest;

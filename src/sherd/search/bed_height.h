@@ -40,8 +40,12 @@ std::vector<Vec3> surface_points(const TriMesh& mesh, int count = 2000);
 //! Samples `sample` patterns of `pieces` (factory: the unrotated pattern of a seed; seeds 1, 2,
 //! ... with 4 rotations each, as the search draws them) on `points` (O at the origin). Each
 //! piece holds its points and the same points `thickness` closer to O (the shell's inner face).
+//! With `grid` (a closed artefact's, from O) the narrowest piece is the search's estimate on it
+//! (its outline on the grid: the same as on the shell, whose outer surface it is); else the size
+//! across of its points.
 BedCount sample_bed_fit(const std::vector<Vec3>& points, const PatternFactory& factory, int pieces,
-                        int sample, const Bed& bed, double margin, double thickness);
+                        int sample, const Bed& bed, double margin, double thickness,
+                        const ShellGrid* grid = nullptr);
 
 //! The largest scale (of the sampled height) at most `most` at which some sampled pattern's
 //! pieces fit the bed with `fit_margin` (its misfit times the scale at most fit_margin) and are
@@ -57,15 +61,20 @@ using CountFactory = std::function<Pattern(int pieces, std::uint64_t seed)>;
 
 //! What height_for_bed weighs.
 struct HeightRule {
-  Bed bed;                  //!< print.bed
-  double margin = 5;        //!< print.margin
-  double thickness = 10;    //!< shell.thickness: the inner face lies this far in
-  double need = 50.8;       //!< search.min_size_across
-  int pieces = 16;          //!< pattern.pieces
-  int fewest = 3;           //!< the fewest pieces the search falls back to
-  int sample = 16;          //!< patterns sampled per count
-  bool height_auto = true;  //!< mesh.height "auto": the height may be lowered (or grown)
-  double max_height = 600;  //!< with height_auto: the tallest the build grows to
+  Bed bed;                          //!< print.bed
+  double margin = 5;                //!< print.margin
+  double thickness = 10;            //!< shell.thickness: the inner face lies this far in
+  double need = 50.8;               //!< search.min_size_across
+  int pieces = 16;                  //!< pattern.pieces
+  int fewest = 3;                   //!< the fewest pieces the search falls back to
+  int sample = 16;                  //!< patterns sampled per count
+  bool height_auto = true;          //!< mesh.height "auto": the height may be lowered (or grown)
+  double max_height = 600;          //!< with height_auto: the tallest the build grows to
+  const ShellGrid* grid = nullptr;  //!< a closed artefact's grid (see sample_bed_fit)
+  //! The least side of the core O sees at the sampled height (estimated; 0: unknown), how far
+  //! inside the outer surface it lies, and the width it needs for magnets (0: no magnets): the
+  //! build grows a slim figure further for its core's magnets (size_bound.h).
+  double core_width = 0, inset = 10.5, magnet_core_width = 0;
 };
 
 //! The sampled pattern's largest piece in fits less than this times too large may still fit when
