@@ -255,3 +255,10 @@ set_tests_properties(cli.bed-lowers-an-auto-height-whose-pieces-outgrow-it PROPE
 add_test(NAME cli.slim-figure-grows-to-a-height-that-works
          COMMAND bash ${CLI}/slim_figure.sh ${SHERD} ${CMAKE_CURRENT_BINARY_DIR}/slim-figure ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.slim-figure-grows-to-a-height-that-works PROPERTIES PASS_REGULAR_EXPRESSION "slim-figure-ok" TIMEOUT 900)
+
+# A bowl twice as wide as tall with the defaults: mesh.height "auto" lowers it before the first
+# prepare to a height whose pieces fit print.bed, and the puzzle passes verify and the checker;
+# a slim rod that no height fits both for the bed and the size rule stops in one line at once.
+add_test(NAME cli.wide-bowl-lowered-before-the-search
+         COMMAND bash ${CLI}/wide_bowl.sh ${SHERD} ${CMAKE_CURRENT_BINARY_DIR}/wide-bowl ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.wide-bowl-lowered-before-the-search PROPERTIES PASS_REGULAR_EXPRESSION "wide-bowl-ok" TIMEOUT 600)

@@ -88,6 +88,12 @@ double height_for_print_bed(const Config& c, const RunFlags& flags, const TriMes
       }
     if (!core.empty()) rule.core_width = std::min({core.size().x, core.size().y, core.size().z});
   }
+  if (c.at("core.sections").is_number() && c.at("core.sections").get<int>() == 4) {
+    const Box box = bounding_box(mesh);
+    rule.core_scale = core_section_scale(
+        std::max(-box.min.x, box.max.x), std::max(-box.min.y, box.max.y),
+        rule.thickness + c.at("shell.clearance").get<double>(), rule.bed, rule.margin);
+  }
   const CountFactory factory = [&c](int pieces, std::uint64_t seed) {
     Config copy = c;
     copy.values["pattern"]["seed"] = seed;

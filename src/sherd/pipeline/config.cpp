@@ -57,8 +57,10 @@ std::vector<ConfigKey> make_keys() {
        choice({"x", "y", "z", "+x", "+y", "+z", "-x", "-y", "-z"})},
       {"mesh.height", kAuto,
        "Height the artefact is scaled to, in mm (paper: 300), at most 3000; \"auto\": 300, "
-       "grown (up to mesh.max_height) when at 300 mm no count of pieces can be 50.8 mm across "
-       "(search.min_size_across) or find magnet room on the core; a number is kept as given.",
+       "lowered first when a sample of patterns has every piece larger than print.bed there (a "
+       "wide bowl), grown (up to mesh.max_height) when at 300 mm no count of pieces can be 50.8 "
+       "mm across (search.min_size_across) or find magnet room on the core; a number is kept as "
+       "given.",
        number(0, 3000, true, " mm", {"auto"})},
       // 600 mm, twice the paper's height: the slim figures measured got a puzzle at 400 to
       // 510 mm (statuettes 400 and 430, man 460, homer thinned to 44 mm 510); taller, a

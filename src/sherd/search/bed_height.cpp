@@ -130,6 +130,15 @@ int least_misfit(const BedCount& count) {
   return best;
 }
 
+double core_section_scale(double reach_x, double reach_y, double inset, const Bed& bed,
+                          double margin) {
+  const double long_side = std::max(bed.x, bed.y) - 2 * margin;
+  const double short_side = std::min(bed.x, bed.y) - 2 * margin;
+  const double a = std::max(reach_x, reach_y), b = std::min(reach_x, reach_y);
+  if (!(a > 0) || !(b > 0) || !(short_side > 0)) return 0;
+  return std::min((long_side + inset) / a, (short_side + inset) / b);
+}
+
 HeightForBed height_for_bed(const std::vector<Vec3>& points, double height,
                             const CountFactory& factory, const HeightRule& rule) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -150,6 +159,8 @@ HeightForBed height_for_bed(const std::vector<Vec3>& points, double height,
   if (const int half = (rule.pieces + rule.fewest) / 2; half > rule.fewest && half < rule.pieces)
     counts.push_back(half);
   if (rule.pieces > rule.fewest) counts.push_back(rule.fewest);
+  // The core's sections must fit too (1e300: not known).
+  const double core = rule.core_scale > 0 ? kBedFitMargin * rule.core_scale : 1e300;
   std::vector<BedCount> seen;
   for (int n : counts) {
     auto of_count = [&](std::uint64_t seed) { return factory(n, seed); };
@@ -164,9 +175,14 @@ HeightForBed height_for_bed(const std::vector<Vec3>& points, double height,
       const double misfit = count.samples[static_cast<std::size_t>(best)].misfit;
       return done(misfit > kBedTolerance ? 0 : height, count, best);
     }
+    // A pattern that may fit here (within kBedTolerance): the search decides, exactly.
+    const int least = least_misfit(count);
+    if (least >= 0 && count.samples[static_cast<std::size_t>(least)].misfit <= kBedTolerance &&
+        !(core < 1))
+      return done(height, count, least);
     int best = -1;
-    const double scale = fitting_scale(count, rule.need * kBedSizeMargin, kBedFitMargin, 1, &best);
-    if (scale >= 1) return done(height, count, best);
+    const double scale =
+        fitting_scale(count, rule.need * kBedSizeMargin, kBedFitMargin, std::min(1.0, core), &best);
     if (scale > 0 && lowered(scale) > 0) return done(lowered(scale), count, best);
   }
   // No count fits at this height or lower. Too small for the size rule even at the fewest
@@ -182,10 +198,11 @@ HeightForBed height_for_bed(const std::vector<Vec3>& points, double height,
     double taller = height_that_fits(height, widest, rule.need, kHeightMargin);
     // And for the core's magnets when the core, grown with it, would still be far too thin for
     // them (as the search's verdict names it).
-    const double inset = rule.inset, core = rule.core_width;
-    if (core > 0 && rule.magnet_core_width > 0 &&
-        (core + 2 * inset) * taller / height - 2 * inset < kCoreTooThin * rule.magnet_core_width) {
-      const double magnets = height_for_core(height, core, rule.magnet_core_width, inset);
+    const double inset = rule.inset, core_width = rule.core_width;
+    if (core_width > 0 && rule.magnet_core_width > 0 &&
+        (core_width + 2 * inset) * taller / height - 2 * inset <
+            kCoreTooThin * rule.magnet_core_width) {
+      const double magnets = height_for_core(height, core_width, rule.magnet_core_width, inset);
       if (magnets <= 3000) taller = std::max(taller, magnets);
     }
     if (taller > rule.max_height * kCapSlack) return done(height, fewest, wide);  // not grown

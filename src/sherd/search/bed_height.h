@@ -75,7 +75,16 @@ struct HeightRule {
   //! inside the outer surface it lies, and the width it needs for magnets (0: no magnets): the
   //! build grows a slim figure further for its core's magnets (size_bound.h).
   double core_width = 0, inset = 10.5, magnet_core_width = 0;
+  //! The largest scale at which the core's sections fit the bed lying flat (0: not known): a wide
+  //! bowl's core is as wide as the bowl, less the inset.
+  double core_scale = 0;
 };
+
+//! The largest scale at which each of 4 core sections (quarters cut through O, up to `reach_x`
+//! and `reach_y` mm from it at the sampled height, less `inset`) fits `bed` with `margin` lying
+//! flat (core.tiers cuts them across for its height).
+double core_section_scale(double reach_x, double reach_y, double inset, const Bed& bed,
+                          double margin);
 
 //! The sampled pattern's largest piece in fits less than this times too large may still fit when
 //! cut from the shell (the sample's points are the surface's, the inner face is moved along the
@@ -104,10 +113,12 @@ struct HeightForBed {
 
 //! Samples patterns of rule.pieces, and of fewer down to rule.fewest, on `points` (the
 //! artefact's surface at `height` mm tall, O at the origin) and says where to prepare. The
-//! sampled height is kept when a pattern of some count fits there, or when the size rule would
-//! grow the shape to a height where one may (the build finds out); it is lowered when only
-//! lower heights fit; 0 when no height fits both (with kBedTolerance; after a growth, at the
-//! height the build would grow to), or a fixed height's pieces are too large.
+//! sampled height is kept when a pattern of some count may fit the bed there (within
+//! kBedTolerance: the search checks it exactly), or when the size rule would grow the shape to
+//! a height where one may (the build finds out); it is lowered when every sampled pattern is
+//! clearly too large there and a lower height fits one that is wide enough; 0 when no height
+//! fits both (with kBedTolerance; after a growth, at the height the build would grow to), or a
+//! fixed height's pieces are too large.
 HeightForBed height_for_bed(const std::vector<Vec3>& points, double height,
                             const CountFactory& factory, const HeightRule& rule);
 
