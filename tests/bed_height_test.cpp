@@ -2,8 +2,6 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdio>
-
 #include "sherd/fracture/voronoi.h"
 #include "sherd/mesh/measure.h"
 #include "sherd/mesh/urn.h"
@@ -67,9 +65,6 @@ TEST(BedHeight, ASlimRodFitsNoHeight) {
   const TriMesh rod = pot({{17, 0}, {17, 150}, {17, 300}}, 300);
   HeightRule rule;
   const HeightForBed h = height_for_bed(surface_points(rod), 300, kVoronoi, rule);
-  std::printf("rod: height %g, grown %g, pieces %d, largest %g x %g x %g (misfit %g), %.1f s\n",
-              h.height, h.grown, h.pieces, h.largest.width, h.largest.depth, h.largest.height,
-              h.largest.misfit, h.seconds);
   EXPECT_EQ(h.height, 0);
   EXPECT_GT(h.grown, 300);
   // On a bed large enough for the grown pieces, the build grows it instead.

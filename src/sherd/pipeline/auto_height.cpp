@@ -62,11 +62,9 @@ double height_for_print_bed(const Config& c, const RunFlags& flags, const TriMes
       bvh = build_bvh(mesh);
     }
   }
-  // A closed artefact's outer surface is the shell's: the search's estimate of a piece's size
-  // across on it is the search's on the shell.
+  // A closed solid's rays from O, for the width of the core O sees.
   std::optional<ShellGrid> grid;
   if (bvh) grid = make_shell_grid(mesh, *bvh, MetricOptions{}.grid, 0.02, 2);
-  rule.grid = grid ? &*grid : nullptr;
   if (grid) {
     // The core O sees ends, along every ray, the inset inside where the ray first leaves the
     // artefact.

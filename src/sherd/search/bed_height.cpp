@@ -175,11 +175,20 @@ HeightForBed height_for_bed(const std::vector<Vec3>& points, double height,
       const double misfit = count.samples[static_cast<std::size_t>(best)].misfit;
       return done(misfit > kBedTolerance ? 0 : height, count, best);
     }
-    // A pattern that may fit here (within kBedTolerance): the search decides, exactly.
+    // A pattern wide enough that may fit here (within kBedTolerance): the search decides,
+    // exactly.
+    int fits = -1;
+    for (std::size_t i = 0; i < count.samples.size(); ++i) {
+      const BedSample& s = count.samples[i];
+      if (s.misfit <= kBedTolerance && s.narrowest >= rule.need &&
+          (fits < 0 || s.misfit < count.samples[static_cast<std::size_t>(fits)].misfit))
+        fits = static_cast<int>(i);
+    }
+    if (fits >= 0 && !(core < 1)) return done(height, count, fits);
+    // Every pattern fits the bed but is too narrow: fewer pieces, or a growth, may do.
     const int least = least_misfit(count);
-    if (least >= 0 && count.samples[static_cast<std::size_t>(least)].misfit <= kBedTolerance &&
-        !(core < 1))
-      return done(height, count, least);
+    if (least < 0 || count.samples[static_cast<std::size_t>(least)].misfit <= kBedTolerance)
+      continue;
     int best = -1;
     const double scale =
         fitting_scale(count, rule.need * kBedSizeMargin, kBedFitMargin, std::min(1.0, core), &best);

@@ -61,16 +61,15 @@ using CountFactory = std::function<Pattern(int pieces, std::uint64_t seed)>;
 
 //! What height_for_bed weighs.
 struct HeightRule {
-  Bed bed;                          //!< print.bed
-  double margin = 5;                //!< print.margin
-  double thickness = 10;            //!< shell.thickness: the inner face lies this far in
-  double need = 50.8;               //!< search.min_size_across
-  int pieces = 16;                  //!< pattern.pieces
-  int fewest = 3;                   //!< the fewest pieces the search falls back to
-  int sample = 16;                  //!< patterns sampled per count
-  bool height_auto = true;          //!< mesh.height "auto": the height may be lowered (or grown)
-  double max_height = 600;          //!< with height_auto: the tallest the build grows to
-  const ShellGrid* grid = nullptr;  //!< a closed artefact's grid (see sample_bed_fit)
+  Bed bed;                  //!< print.bed
+  double margin = 5;        //!< print.margin
+  double thickness = 10;    //!< shell.thickness: the inner face lies this far in
+  double need = 50.8;       //!< search.min_size_across
+  int pieces = 16;          //!< pattern.pieces
+  int fewest = 3;           //!< the fewest pieces the search falls back to
+  int sample = 16;          //!< patterns sampled per count
+  bool height_auto = true;  //!< mesh.height "auto": the height may be lowered (or grown)
+  double max_height = 600;  //!< with height_auto: the tallest the build grows to
   //! The least side of the core O sees at the sampled height (estimated; 0: unknown), how far
   //! inside the outer surface it lies, and the width it needs for magnets (0: no magnets): the
   //! build grows a slim figure further for its core's magnets (size_bound.h).
