@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # A slim statuette (the torso of slim_figure.sh, 60 mm across, 300 mm tall) and a print bed too
-# small for its pieces. With mesh.height "auto" the size rule needs it taller, where the shell's
-# run straight out from O (a part of one piece whatever the pattern) is longer than the bed's
-# diagonal: `sherd build` stops before it prepares again, in one line naming both numbers and the
+# small for its pieces. With mesh.height "auto" the size rule needs it taller, where a sample of
+# patterns has every piece wide enough larger than the bed: `sherd build` stops before it
+# prepares again (before it prepares at all), in one line naming the height, the piece and the
 # fixes. With the height fixed and a bed smaller still, the search stops at once the same way.
 #   bed_gate.sh SHERD WORKDIR SHERD_ROOT
 set -euo pipefail
@@ -30,12 +30,12 @@ status=0
 SHERD_ROOT="$root" "$sherd" build "$work/grow.json" > "$work/grow.log" 2>&1 || status=$?
 [ "$status" != 0 ] || { echo "the build passed with pieces larger than the bed"; exit 1; }
 line=$(one_line "$work/grow.log")
-re='at ([0-9]+) mm \(the height its pieces need to be 50.8 mm across\) one piece holds a run of about ([0-9]+) mm straight out from O, more than the 90 x 90 x 90 mm print.bed takes \(([0-9]+) mm corner to corner\): set print.bed to your printer'
+re='no height fits both: at ([0-9]+) mm, where 3 pieces would be 50.8 mm across, the best pattern has a piece of about ([0-9]+) x ([0-9]+) x ([0-9]+) mm lying its best way, larger than the 90 x 90 x 90 mm print.bed; set print.bed to your printer'
 [[ "$line" =~ $re ]] || { echo "the error does not say the pieces outgrow the bed: $line"; exit 1; }
-height=${BASH_REMATCH[1]} run=${BASH_REMATCH[2]} reach=${BASH_REMATCH[3]}
-[ "$height" -gt 300 ] && [ "$run" -gt "$reach" ] || { echo "no reason: $line"; exit 1; }
+height=${BASH_REMATCH[1]} long=${BASH_REMATCH[4]}
+[ "$height" -gt 300 ] && [ "$long" -gt 90 ] || { echo "no reason: $line"; exit 1; }
 ! grep -q 'growing to' "$work/grow.log" || { echo "the build grew past the bed"; exit 1; }
-echo "auto height: stops before growing to $height mm (a run of $run mm, the bed takes $reach)"
+echo "auto height: stops before growing to $height mm (a piece $long mm long on a 90 mm bed)"
 
 # At a fixed 300 mm on a bed whose diagonal is 110 mm: the search stops before it searches.
 status=0

@@ -228,7 +228,14 @@ HeightForBed height_for_bed(const std::vector<Vec3>& points, double height,
     out.grown = std::min(taller, rule.max_height);
     return done(least * g <= kBedTolerance ? height : 0, *at, best);
   }
-  // Wide enough at this height: a verdict when no pattern of any count is both at any height.
+  // Wide enough at this height: lower, without the margins, to where a pattern is both; keep
+  // it when one may be higher only within kBedTolerance; a verdict when none is at any height.
+  for (const BedCount& count : seen) {
+    int best = -1;
+    const double scale = fitting_scale(count, rule.need, kBedFitMargin, std::min(1.0, core), &best);
+    if (scale > 0 && lowered(scale) > 0 && lowered(scale) < height)
+      return done(lowered(scale), count, best);
+  }
   for (const BedCount& count : seen)
     if (fitting_scale(count, rule.need, kBedTolerance, 1e300) > 0)
       return done(height, count, least_misfit(count));
