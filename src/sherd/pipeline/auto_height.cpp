@@ -43,12 +43,12 @@ double height_for_print_bed(const Config& c, const RunFlags& flags, const TriMes
   const nlohmann::json& centre = c.at("mesh.centre");
   const TopologyReport topology = analyze(mesh);
   // A solid closed but for a few gaps (open edges under 1 % of its edges) or non-manifold edges
-  // (a modelled figure's), not a thin-walled vessel (its mean wall 2 V / A, as prepare tells
-  // them apart): its outer surface is the shell's, and rays from O enter and leave it in turn.
+  // (a modelled figure's), not a thin-walled vessel (its mean wall 2 V / A under 0.9 times the
+  // shell, as prepare tells them apart): rays from O enter and leave it in turn.
   const double area = surface_area(mesh);
   const bool closed = topology.volume > 0 &&
                       topology.boundary_edges * 200 <= 3 * topology.triangles && area > 0 &&
-                      2 * topology.volume / area > 1.5 * rule.thickness;
+                      2 * topology.volume / area > 0.9 * rule.thickness;
   std::optional<Bvh> bvh;
   if (!centre.is_array() && closed) {
     bvh = build_bvh(mesh);
