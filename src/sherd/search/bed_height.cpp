@@ -162,6 +162,7 @@ HeightForBed height_for_bed(const std::vector<Vec3>& points, double height,
   // The core's sections must fit too (1e300: not known).
   const double core = rule.core_scale > 0 ? kBedFitMargin * rule.core_scale : 1e300;
   std::vector<BedCount> seen;
+  bool fitted = false;  // a pattern of a count tried fits the bed here, but is too narrow
   for (int n : counts) {
     auto of_count = [&](std::uint64_t seed) { return factory(n, seed); };
     seen.push_back(
@@ -185,10 +186,14 @@ HeightForBed height_for_bed(const std::vector<Vec3>& points, double height,
         fits = static_cast<int>(i);
     }
     if (fits >= 0 && !(core < 1)) return done(height, count, fits);
-    // Every pattern fits the bed but is too narrow: fewer pieces, or a growth, may do.
+    // A pattern fits the bed but is too narrow: fewer pieces, or a growth, may do; lower would
+    // be narrower still (the search decides: its estimate is not the sample's).
     const int least = least_misfit(count);
-    if (least < 0 || count.samples[static_cast<std::size_t>(least)].misfit <= kBedTolerance)
+    if (least < 0 || count.samples[static_cast<std::size_t>(least)].misfit <= kBedTolerance) {
+      fitted = true;
       continue;
+    }
+    if (fitted) continue;
     int best = -1;
     const double scale =
         fitting_scale(count, rule.need * kBedSizeMargin, kBedFitMargin, std::min(1.0, core), &best);
@@ -231,6 +236,7 @@ HeightForBed height_for_bed(const std::vector<Vec3>& points, double height,
   // Wide enough at this height: lower, without the margins, to where a pattern is both; keep
   // it when one may be higher only within kBedTolerance; a verdict when none is at any height.
   for (const BedCount& count : seen) {
+    if (fitted) break;
     int best = -1;
     const double scale = fitting_scale(count, rule.need, kBedFitMargin, std::min(1.0, core), &best);
     if (scale > 0 && lowered(scale) > 0 && lowered(scale) < height)
