@@ -6,6 +6,7 @@
 #include <numbers>
 #include <random>
 
+#include "point_fixtures.h"
 #include "sherd/mesh/measure.h"
 #include "sherd/mesh/topology.h"
 #include "sherd/shell/points_surface.h"
@@ -28,31 +29,9 @@ std::vector<Vec3> sphere_points(std::size_t n, double r, double noise = 0, unsig
   return out;
 }
 
-// Points uniform by area on a torus about the z axis (tube radius r about a circle of radius R).
-std::vector<Vec3> torus_points(std::size_t n, double big, double r, unsigned seed = 2) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(0, 1);
-  std::vector<Vec3> out;
-  while (out.size() < n) {
-    const double a = 2 * kPi * u(rng), v = 2 * kPi * u(rng);
-    if (u(rng) > (big + r * std::cos(v)) / (big + r)) continue;
-    const double w = big + r * std::cos(v);
-    out.push_back({w * std::cos(a), w * std::sin(a), r * std::sin(v)});
-  }
-  return out;
-}
-
-long euler_characteristic(const TriMesh& m) {
-  return static_cast<long>(m.vertices.size()) - static_cast<long>(m.triangles.size()) / 2;
-}
-
-void expect_one_closed_part(const TriMesh& m) {
-  const TopologyReport r = analyze(m);
-  EXPECT_TRUE(r.closed()) << r.summary();
-  EXPECT_TRUE(r.consistently_oriented) << r.summary();
-  EXPECT_EQ(r.components, 1u) << r.summary();
-  EXPECT_GT(r.volume, 0);
-}
+using testing::euler_characteristic;
+using testing::expect_one_closed_part;
+using testing::torus_points;
 
 TEST(ClosedPointsSurface, SparseNoisySphereClosesOnTheTrueOne) {
   // 1500 points 40 mm round lie about 3.6 mm apart: too sparse for balls that keep the shape.

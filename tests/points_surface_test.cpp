@@ -6,6 +6,7 @@
 #include <numbers>
 #include <random>
 
+#include "point_fixtures.h"
 #include "sherd/mesh/measure.h"
 #include "sherd/mesh/topology.h"
 
@@ -27,33 +28,9 @@ std::vector<Vec3> sphere_points(std::size_t n, double r, Vec3 c = {}, unsigned s
   return out;
 }
 
-// Points uniform by area on a torus about the z axis (tube radius r about a circle of radius R):
-// a point's angle around the tube is kept with probability (R + r cos v) / (R + r).
-std::vector<Vec3> torus_points(std::size_t n, double big, double r, unsigned seed = 2) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(0, 1);
-  std::vector<Vec3> out;
-  while (out.size() < n) {
-    const double a = 2 * kPi * u(rng), v = 2 * kPi * u(rng);
-    if (u(rng) > (big + r * std::cos(v)) / (big + r)) continue;
-    const double w = big + r * std::cos(v);
-    out.push_back({w * std::cos(a), w * std::sin(a), r * std::sin(v)});
-  }
-  return out;
-}
-
-// V - E + F of a closed triangle mesh: 2 - 2 genus per part.
-long euler_characteristic(const TriMesh& m) {
-  return static_cast<long>(m.vertices.size()) - static_cast<long>(m.triangles.size()) / 2;
-}
-
-void expect_one_closed_part(const TriMesh& m) {
-  const TopologyReport r = analyze(m);
-  EXPECT_TRUE(r.closed()) << r.summary();
-  EXPECT_TRUE(r.consistently_oriented) << r.summary();
-  EXPECT_EQ(r.components, 1u) << r.summary();
-  EXPECT_GT(r.volume, 0);
-}
+using testing::euler_characteristic;
+using testing::expect_one_closed_part;
+using testing::torus_points;
 
 TEST(PointSpacing, IsTheGridStepOfAGridOfPoints) {
   for (double h : {0.1, 1.0, 7.0}) {
