@@ -37,13 +37,13 @@ height=${BASH_REMATCH[1]} long=${BASH_REMATCH[4]}
 ! grep -q 'growing to' "$work/grow.log" || { echo "the build grew past the bed"; exit 1; }
 echo "auto height: stops before growing to $height mm (a piece $long mm long on a 90 mm bed)"
 
-# At a fixed 300 mm on a 70 mm bed: the sample stops it before it prepares or searches.
+# At a fixed 300 mm on a bed whose diagonal is 110 mm: the search stops before it searches.
 status=0
 SHERD_ROOT="$root" "$sherd" build "$work/grow.json" -o "$work/fixed" --height 300 \
   --set 'print.bed=[70, 70, 70]' > "$work/fixed.log" 2>&1 || status=$?
 [ "$status" != 0 ] || { echo "--height 300 passed on a 70 mm bed"; exit 1; }
 line=$(one_line "$work/fixed.log")
-re='at 300 mm tall every pattern sampled has a piece too large for the 70 x 70 x 70 mm print.bed \(at best about [0-9]+ x [0-9]+ x [0-9]+ mm lying its best way; fewer pieces are larger\): set print.bed to your printer'
+re='at 300 mm tall the shell runs ([0-9]+) mm straight out from O, one piece whatever the pattern, longer than the 70 x 70 x 70 mm print.bed takes corner to corner'
 [[ "$line" =~ $re ]] || { echo "the error does not say the pieces outgrow the bed: $line"; exit 1; }
 ! grep -q 'candidates of' "$work/fixed.log" || { echo "the search ran before the verdict"; exit 1; }
 echo "fixed height: $line"

@@ -29,6 +29,10 @@ std::string lying(const BedFit& fit, double scale) {
 double height_for_print_bed(const Config& c, const RunFlags& flags, const TriMesh& framed,
                             bool height_auto) {
   const double height = mesh_height(c);
+  // A height given is kept: the sample is rough (a fixed pattern.seed or the print stage's layout
+  // may fit where the sampled patterns do not: the 6-piece closed urn), so the search and verify
+  // decide.
+  if (!height_auto) return height;
   const PrintOptions print = print_options(c);
   HeightRule rule;
   rule.bed = print.bed;
@@ -147,13 +151,6 @@ double height_for_print_bed(const Config& c, const RunFlags& flags, const TriMes
                           h.height, height, h.pieces, lying(h.largest, 1), bed, h.height, sampled));
     return h.height;
   }
-  if (!height_auto)
-    throw NoCountPasses(
-        fmt::format("prepare: at {:g} mm tall every pattern sampled has a piece too large for the "
-                    "{} (at best about {} lying its best way; fewer pieces are larger): set "
-                    "print.bed to your printer's, or a lower mesh.height (\"auto\" picks one)",
-                    height, bed, lying(h.largest, 1)),
-        Remedy{}, "its pieces are larger than print.bed");
   if (h.grown > 0)
     throw NoCountPasses(
         fmt::format("prepare: no height fits both: at {:g} mm, where {} pieces would be {:g} mm "

@@ -13,8 +13,9 @@ namespace sherd {
 //! The height to prepare at first: mesh_height(c) (mesh.height "auto": 300 mm) when a sampled
 //! pattern's pieces fit the bed there, or the build may grow the shape to a height where they may;
 //! with mesh.height "auto", a lower one at which they fit and are wide enough. Says why in the
-//! log. Throws NoCountPasses when no height fits both (auto) or the given height's pieces are too
-//! large for the bed (a fixed one). `framed`: the artefact at mesh_height(c), O at the origin.
+//! log. Throws NoCountPasses when no height fits both (auto). A fixed height is returned as given,
+//! unsampled (the search and verify decide). `framed`: the artefact at mesh_height(c), O at the
+//! origin.
 double height_for_print_bed(const Config& c, const RunFlags& flags, const TriMesh& framed,
                             bool height_auto);
 
