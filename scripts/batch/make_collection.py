@@ -8,8 +8,8 @@ given, and one variant per piece count.
         [--variants 4,6,9] [--candidates 60] [--broken kitten-520-points] [--defaults JSON]
 
 --urn N: also urn.stl, the bundled urn at N triangles (made with `sherd urn`).
---broken NAME: a corpus scan expected to fail (e.g. kitten-520-points, too few points for a surface), kept as
-it is: the batch must record its one-line reason and go on.
+--broken NAME: a corpus scan made to fail: a point cloud (e.g. kitten-520-points) cut to its first 50
+points, too few for any surface; the batch must record its one-line reason and go on.
 """
 import argparse
 import json
@@ -20,6 +20,20 @@ import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.abspath(os.path.join(HERE, "..", ".."))
+
+
+def cut_points(path, keep):
+    """Rewrites the points-only OFF file at path with its first `keep` points (sherd needs 100)."""
+    with open(path) as f:
+        words = [w for line in f for w in line.split("#")[0].split()]
+    if not words or words[0] != "OFF" or int(words[2]) != 0:
+        sys.exit("make_collection: --broken %s: not a points-only OFF file" % path)
+    n = min(int(words[1]), keep)
+    xyz = words[4:4 + 3 * n]
+    with open(path, "w") as f:
+        f.write("OFF\n%d 0 0\n" % n)
+        for i in range(n):
+            f.write(" ".join(xyz[3 * i:3 * i + 3]) + "\n")
 
 
 def main():
@@ -47,9 +61,13 @@ def main():
         with open(os.path.join(work, "scans", "index.json")) as f:
             made = json.load(f)
     scans = {}
+    broken = [n for n in a.broken.split(",") if n]
     for n in names:
-        shutil.copy2(os.path.join(work, "scans", made[n]["file"]), os.path.join(a.dir, made[n]["file"]))
+        dest = os.path.join(a.dir, made[n]["file"])
+        shutil.copy2(os.path.join(work, "scans", made[n]["file"]), dest)
         scans[n] = corpus[n]["puzzle"]
+        if n in broken:
+            cut_points(dest, 50)
     if a.urn:
         scans["urn"] = {"mesh": {"height": 300}}  # its 10 mm wall, kept as the shell: full size
         subprocess.run([a.sherd, "urn", os.path.join(ROOT, "examples", "saltdean-urn", "profile.json"),
