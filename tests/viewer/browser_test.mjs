@@ -146,6 +146,14 @@ try {
     await page.screenshot({ path: join(shots, "viewer-play-moves.png") });
   }
   check("no console error after playing", errors.length === 0, errors.join(" | "));
+
+  // The assembly sheet's exploded picture (scripts/viewer-pictures.mjs) shows every part whole.
+  await page.evaluate(() => sherd.picture("exploded"));
+  await sleep(200);
+  const seen = await page.evaluate(() => sherd.outOfView());
+  await page.screenshot({ path: join(shots, "picture-exploded.png") });
+  check("the exploded picture frames every part", seen.all > 0 && seen.out === 0,
+        `${seen.out} of ${seen.all} vertices out of view`);
   writeFileSync(join(shots, "browser.json"), JSON.stringify({ load_ms: loadMs, ...facts, canvas: s }, null, 2));
 } catch (e) {
   check("the browser test ran to its end", false, String(e && e.stack || e));
