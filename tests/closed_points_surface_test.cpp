@@ -16,21 +16,9 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-// Points uniform by area on a sphere of radius r about the origin, with Gaussian noise.
-std::vector<Vec3> sphere_points(std::size_t n, double r, double noise = 0, unsigned seed = 1) {
-  std::mt19937 rng(seed);
-  std::normal_distribution<double> g;
-  std::vector<Vec3> out;
-  while (out.size() < n) {
-    Vec3 d{g(rng), g(rng), g(rng)};
-    if (norm(d) < 1e-9) continue;
-    out.push_back(d * (r / norm(d)) + Vec3{g(rng), g(rng), g(rng)} * noise);
-  }
-  return out;
-}
-
 using testing::euler_characteristic;
 using testing::expect_one_closed_part;
+using testing::sphere_points;
 using testing::torus_points;
 
 TEST(ClosedPointsSurface, SparseNoisySphereClosesOnTheTrueOne) {

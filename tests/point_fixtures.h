@@ -29,6 +29,20 @@ inline std::vector<Vec3> torus_points(std::size_t n, double big, double r, unsig
   return out;
 }
 
+//! Points uniform by area on a sphere of radius r about the origin, with Gaussian noise.
+inline std::vector<Vec3> sphere_points(std::size_t n, double r, double noise = 0,
+                                       unsigned seed = 1) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> g;
+  std::vector<Vec3> out;
+  while (out.size() < n) {
+    Vec3 d{g(rng), g(rng), g(rng)};
+    if (norm(d) < 1e-9) continue;
+    out.push_back(d * (r / norm(d)) + Vec3{g(rng), g(rng), g(rng)} * noise);
+  }
+  return out;
+}
+
 //! V - E + F of a closed triangle mesh: 2 - 2 genus per part.
 inline long euler_characteristic(const TriMesh& m) {
   return static_cast<long>(m.vertices.size()) - static_cast<long>(m.triangles.size()) / 2;

@@ -3,12 +3,17 @@
 
     python3 scripts/scan-corpus/sample_points.py MESH OUT.{off,ply} --points 1600
         [--how uniform|decimate] [--normals] [--noise 0.002] [--seed 1]
+        [--cap 0.1 [--cap-dir 0,0,-1]] [--density 3]
 
 uniform: points uniform on the surface (area-weighted triangles, uniform in each);
 decimate: the vertices of a decimated mesh (vertex clustering on a grid sized to give about
---points cells: one averaged vertex per cell). --normals writes a normal per point (NOFF, or
+--points cells: one averaged vertex per cell); vertices: the mesh's own vertices (a random
+subset when there are more; a scan's holes stay unsampled). --normals writes a normal per point (NOFF, or
 PLY nx ny nz); --noise moves every point by a Gaussian of that fraction of the box diagonal.
-Deterministic for a seed. Dev cases for sherd's points path (whole-object clouds).
+--cap drops the points of a cap of that share of the points (those furthest along --cap-dir,
+random for the seed unless given): a region the scanner never saw. --density R keeps a point
+with a probability falling linearly from 1 to 1/R along x: uneven density. Uniform samples
+draw more first so that --points are left. Deterministic for a seed. Dev cases for sherd's points path (whole-object clouds).
 """
 import argparse
 import math
@@ -87,15 +92,42 @@ def main():
     ap.add_argument("mesh")
     ap.add_argument("out")
     ap.add_argument("--points", type=int, default=1600)
-    ap.add_argument("--how", choices=["uniform", "decimate"], default="uniform")
+    ap.add_argument("--how", choices=["uniform", "decimate", "vertices"], default="uniform")
     ap.add_argument("--normals", action="store_true")
     ap.add_argument("--noise", type=float, default=0.0)
     ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--cap", type=float, default=0.0)
+    ap.add_argument("--cap-dir", default="")
+    ap.add_argument("--density", type=float, default=1.0)
     a = ap.parse_args()
     verts, tris = meshkit.read_mesh(a.mesh)
     rng = random.Random(a.seed)
-    pts = uniform(verts, tris, a.points, rng) if a.how == "uniform" else decimate(verts, tris, a.points)
     lo, hi = meshkit.bbox(verts)
+    # Uniform: draw enough that the cap and the thinning leave about --points.
+    keep = (1 - a.cap) * (0.5 + 0.5 / a.density)
+    n = int(round(a.points / keep))
+    if a.how == "uniform":
+        pts = uniform(verts, tris, n, rng)
+    elif a.how == "decimate":
+        pts = decimate(verts, tris, a.points)
+    else:
+        pts = [(v, (0.0, 0.0, 1.0)) for v in verts]
+        rng.shuffle(pts)
+        pts = pts[:n]
+    if a.density > 1:
+        def kept(p):
+            t = (p[0] - lo[0]) / max(hi[0] - lo[0], 1e-12)
+            return rng.random() < 1 - t * (1 - 1 / a.density)
+        pts = [(p, nn) for p, nn in pts if kept(p)]
+    if a.cap > 0:
+        if a.cap_dir:
+            d = unit(tuple(float(x) for x in a.cap_dir.split(",")))
+        else:
+            d = unit((rng.gauss(0, 1), rng.gauss(0, 1), rng.gauss(0, 1)))
+        c = tuple(sum(p[k] for p, _ in pts) / len(pts) for k in range(3))
+        along = sorted(sum((p[k] - c[k]) * d[k] for k in range(3)) for p, _ in pts)
+        cut = along[int((1 - a.cap) * (len(along) - 1))]
+        pts = [(p, nn) for p, nn in pts if sum((p[k] - c[k]) * d[k] for k in range(3)) < cut]
     sigma = a.noise * math.sqrt(sum((hi[k] - lo[k]) ** 2 for k in range(3)))
     if sigma > 0:
         pts = [(tuple(p[k] + rng.gauss(0, sigma) for k in range(3)), n) for p, n in pts]
@@ -113,8 +145,8 @@ def main():
             if a.normals:
                 f.write(" %.4f %.4f %.4f" % n)
             f.write("\n")
-    print("sample_points: %s: %d points (%s%s, noise %g)" % (
-        a.out, len(pts), a.how, ", normals" if a.normals else "", a.noise))
+    print("sample_points: %s: %d points (%s%s, noise %g, cap %g, density %g:1)" % (
+        a.out, len(pts), a.how, ", normals" if a.normals else "", a.noise, a.cap, a.density))
 
 
 if __name__ == "__main__":

@@ -54,6 +54,7 @@
 #include "sherd/shell/points_surface.h"
 #include "sherd/shell/shell.h"
 #include "sherd/shell/thin_vessel.h"
+#include "sherd/shell/wrapped_points_surface.h"
 #include "sherd/verify/magnet_check.h"
 #include "sherd/verify/verify.h"
 
@@ -140,6 +141,7 @@ TriMesh surface_of_points(const Config& c, const fs::path& in, const std::vector
   // Points the balls leave open, sparse or around gaps: meshed through the points themselves,
   // closed when they are all round the object (the result tells), else open.
   ClosedPointsSurface closed;
+  WrappedPointsSurface wrapped;
   if (s.failure == PointsFailure::TooSparse || s.failure == PointsFailure::OpenGap) {
     ClosedPointsOptions co;
     co.voxel = po.voxel;
@@ -151,6 +153,23 @@ TriMesh surface_of_points(const Config& c, const fs::path& in, const std::vector
                              "the points; {} holes up to {:.0f} mm wide filled), smoothed",
                              s.points, spacing, mesh.triangles.size(), 100 * closed.point_share,
                              closed.holes, closed.widest_hole * scale));
+      return mesh;
+    }
+    // Regions the scanner never saw (a base, between limbs) or uneven density: wrapped, and
+    // kept when it is a solid lying on the points (a single view's wrap is a slab: refused).
+    WrappedPointsOptions wo;
+    wo.voxel = po.voxel;
+    wrapped = wrapped_surface_from_points(points, s.spacing, wo);
+    if (!wrapped.mesh.triangles.empty()) {
+      TriMesh mesh = simplify_closed(wrapped.mesh, simplify);
+      say(flags, fmt::format("prepare: points only ({} points, spacing {:.2g} mm) with regions "
+                             "no point samples: wrapped them closed (alpha wrap, alpha {:.0f} "
+                             "mm; {} triangles, {:.0f} % of the area spans unsampled regions; "
+                             "the points lie a median {:.1f} mm from it, 95 % within {:.1f} "
+                             "mm), smoothed",
+                             s.points, spacing, wrapped.alpha * spacing, mesh.triangles.size(),
+                             100 * wrapped.bridged, wrapped.median_distance * spacing,
+                             wrapped.p95_distance * spacing));
       return mesh;
     }
   }
@@ -172,12 +191,15 @@ TriMesh surface_of_points(const Config& c, const fs::path& in, const std::vector
       throw InputError(fmt::format(
           "{}: holds points but no faces, too sparse to close into a surface ({} points "
           "{:.2g} mm apart at mesh.height {:g} mm): meshed closed{}, the largest part holds "
-          "{:.0f} % of them{}; a denser scan, or the mesh the scanner made",
+          "{:.0f} % of them{}; wrapped, {}; a denser scan, or the mesh the scanner made",
           in.string(), s.points, spacing, frame.height, spacing <= so.thickness ? " and open" : "",
           100 * share,
           closed.point_share >= 0.9
               ? fmt::format(" around a hole {:.0f} mm wide", closed.widest_hole * scale)
-              : ""));
+              : "",
+          wrapped.alpha == 0
+              ? "a sheet (one side seen, or too thin)"
+              : fmt::format("{:.0f} % away from the points", 100 * wrapped.bridged)));
     }
     case PointsFailure::OpenGap:
       // Dense points that do not close: most often a single view (a lidar or depth camera saw
