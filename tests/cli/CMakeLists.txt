@@ -85,6 +85,10 @@ set_tests_properties(cli.partial-view-points-become-an-open-scan PROPERTIES PASS
 add_test(NAME cli.sparse-points-close-into-a-puzzle
          COMMAND bash ${CLI}/sparse_cloud.sh ${SHERD} ${CMAKE_CURRENT_BINARY_DIR}/sparse-cloud)
 set_tests_properties(cli.sparse-points-close-into-a-puzzle PROPERTIES PASS_REGULAR_EXPRESSION "sparse-cloud-ok" TIMEOUT 300)
+# The same with a cap of it unsampled (1600 points left; no front closes them): wrapped, a puzzle.
+add_test(NAME cli.sparse-points-with-an-unsampled-cap-are-wrapped
+         COMMAND bash ${CLI}/sparse_cloud.sh ${SHERD} ${CMAKE_CURRENT_BINARY_DIR}/sparse-cloud-cap 24)
+set_tests_properties(cli.sparse-points-with-an-unsampled-cap-are-wrapped PROPERTIES PASS_REGULAR_EXPRESSION "sparse-cloud-ok" TIMEOUT 300)
 sherd_cli_error(too-few-points "few.xyz: holds 3 points and no faces: too few to reconstruct a surface from \\(at least 100\\); reconstruct a surface first \\(MeshLab"
                 ${SHERD} prepare ${CLI}/data/few_points.json -o ${CMAKE_CURRENT_BINARY_DIR}/out-few-points)
 
