@@ -75,5 +75,5 @@ err=$("$sherd" prepare "$work/puzzle.json" --input "$work/sparse.ply" --height 3
 echo "$err"
 [ "$(printf '%s\n' "$err" | wc -l)" -eq 1 ] || { echo "not one line"; exit 1; }
 [ "${#err}" -le 320 ] || { echo "longer than 300 characters: ${#err}"; exit 1; }
-printf '%s\n' "$err" | grep -Eq "sparse.ply: holds points but no faces, too sparse .*meshed closed and open, the largest part holds [0-9]+ % of them; wrapped, [^;]+; a denser scan" || { echo "wrong reason"; exit 1; }
+printf '%s\n' "$err" | grep -Eq "sparse.ply: holds points but no faces, too sparse .*meshed closed and open, the largest part holds [0-9]+ % of them; wrapped: [^;]+; a denser scan" || { echo "wrong reason"; exit 1; }
 echo point-cloud-ok

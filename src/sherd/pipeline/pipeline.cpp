@@ -158,7 +158,7 @@ TriMesh surface_of_points(const Config& c, const fs::path& in, const std::vector
     // Regions the scanner never saw (a base, between limbs) or uneven density: wrapped, and
     // kept when it is a solid lying on the points (a single view's wrap is a slab: refused).
     WrappedPointsOptions wo;
-    wo.voxel = po.voxel;
+    wo.voxel = std::max(po.voxel, s.spacing / 4);  // finer than the points say nothing
     wrapped = wrapped_surface_from_points(points, s.spacing, wo);
     if (!wrapped.mesh.triangles.empty()) {
       TriMesh mesh = simplify_closed(wrapped.mesh, simplify);
@@ -191,15 +191,13 @@ TriMesh surface_of_points(const Config& c, const fs::path& in, const std::vector
       throw InputError(fmt::format(
           "{}: holds points but no faces, too sparse to close into a surface ({} points "
           "{:.2g} mm apart at mesh.height {:g} mm): meshed closed{}, the largest part holds "
-          "{:.0f} % of them{}; wrapped, {}; a denser scan, or the mesh the scanner made",
+          "{:.0f} % of them{}; wrapped: {}; a denser scan, or the mesh the scanner made",
           in.string(), s.points, spacing, frame.height, spacing <= so.thickness ? " and open" : "",
           100 * share,
           closed.point_share >= 0.9
               ? fmt::format(" around a hole {:.0f} mm wide", closed.widest_hole * scale)
               : "",
-          wrapped.alpha == 0
-              ? "a sheet (one side seen, or too thin)"
-              : fmt::format("{:.0f} % away from the points", 100 * wrapped.bridged)));
+          wrapped.alpha == 0 ? "a sheet" : "off the points"));
     }
     case PointsFailure::OpenGap:
       // Dense points that do not close: most often a single view (a lidar or depth camera saw
