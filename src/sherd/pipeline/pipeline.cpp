@@ -189,7 +189,7 @@ TriMesh surface_of_points(const Config& c, const fs::path& in, const std::vector
           return std::move(*open);
       const double share = std::max(closed.point_share, open_share);
       throw InputError(fmt::format(
-          "{}: holds points but no faces, too sparse to close into a surface ({} points "
+          "{}: holds points but no faces, too sparse to close ({} points "
           "{:.2g} mm apart at mesh.height {:g} mm): meshed closed{}, the largest part holds "
           "{:.0f} % of them{}; wrapped: {}; a denser scan, or the mesh the scanner made",
           in.string(), s.points, spacing, frame.height, spacing <= so.thickness ? " and open" : "",
