@@ -8,6 +8,7 @@
 #include <condition_variable>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <mutex>
 #include <optional>
 #include <stop_token>
@@ -30,6 +31,7 @@
 #include "sherd/mesh/topology.h"
 #include "sherd/mesh/urn.h"
 #include "sherd/mesh/weld.h"
+#include "sherd/mesh/winding.h"
 #include "sherd/pipeline/auto_height.h"
 #include "sherd/pipeline/last_good.h"
 #include "sherd/pipeline/layout.h"
@@ -47,6 +49,7 @@
 #include "sherd/scad/emit.h"
 #include "sherd/scad/makefile.h"
 #include "sherd/search/metrics.h"
+#include "sherd/shell/closed_kind.h"
 #include "sherd/shell/closed_points_surface.h"
 #include "sherd/shell/decimate.h"
 #include "sherd/shell/lod.h"
@@ -248,9 +251,11 @@ struct ShellChoice {
 // urn: kept) or a solid (a figurine, or a scan the scanning software closed:
 // hollowed like an open scan, so that the puzzle has a core). The mean wall
 // thickness 2V/A tells them apart: a thin-walled shell counts both faces in
-// A, so 2V/A is its wall; a ball of radius R gives 2R/3.
-ShellChoice choose_shell_mode(const TriMesh& framed, const TopologyReport& report,
-                              double thickness) {
+// A, so 2V/A is its wall; a ball of radius R gives 2R/3. A shell is kept only when O lies in
+// its cavity (`cavity_at_o`, closed_kind.h): a slim solid (a figure of thin overlapping parts,
+// a cylinder of radius 1.5 t) has a mean wall as thin and no cavity.
+ShellChoice choose_shell_mode(const TriMesh& framed, const TopologyReport& report, double thickness,
+                              bool cavity_at_o) {
   if (!report.closed() && report.boundary_edges == 0)
     return {"solidify",
             "the scan has no open edges but is not manifold: repairing and solidifying it into a "
@@ -262,6 +267,15 @@ ShellChoice choose_shell_mode(const TriMesh& framed, const TopologyReport& repor
     return {"solidify",
             "the mesh is closed but not oriented outward: repairing and solidifying it"};
   double wall = 2 * volume / area;
+  if (wall <= 1.5 * thickness && !cavity_at_o)
+    return {"solidify",
+            fmt::format("the mesh is a closed solid (mean thickness {:.1f} mm, but O lies in no "
+                        "cavity of it{}): hollowing it into a {} mm shell and a core",
+                        wall,
+                        report.components > 1
+                            ? fmt::format("; its {} parts are united", report.components)
+                            : "",
+                        thickness)};
   if (wall <= 1.5 * thickness)
     return {"given",
             fmt::format(
@@ -412,6 +426,24 @@ void prepare_loaded(const Config& c, const RunFlags& flags, TriMesh raw,
   };
   std::optional<std::pair<std::optional<ShellSurfaces>, double>> cavity;
   bool outer_wall_only = false;  // framed.mesh is a thin vessel's outer wall, open at its mouth
+  // A closed mesh is a vessel when O lies in its cavity, else a solid (closed_kind.h); a box
+  // centre in a vessel's wall (a thick cup with a handle) moves into the cavity.
+  std::optional<ClosedKind> kind;
+  std::string cavity_note;
+  if (mode == "auto" && report.closed() && report.consistently_oriented) {
+    kind = classify_closed(framed.mesh, c.at("mesh.centre") == "auto",
+                           c.at("shell.thickness").get<double>());
+    if (kind->moved) {
+      const Vec3 o = kind->cavity;
+      for (auto& v : framed.mesh.vertices) v -= o;
+      framed.centre += o;
+      cavity_note = fmt::format(
+          "centre O moved by [{:.1f}, {:.1f}, {:.1f}] mm into the vessel's cavity ({:.0f} % "
+          "enclosed, {:.1f} mm from its wall): the box centre lies in its wall",
+          o.x, o.y, o.z, 100 * kind->enclosure, distance_to_surface(build_bvh(framed.mesh), {}));
+      say(flags, "prepare: " + cavity_note);
+    }
+  }
   if (mode == "auto") {
     // A closed vessel whose wall is too thin for the shell (scanned inside and out): the
     // paper's solidified outer wall, its mouth open, the inner face dropped.
@@ -424,15 +456,32 @@ void prepare_loaded(const Config& c, const RunFlags& flags, TriMesh raw,
     ShellOptions so;  // parts closer than the level set's voxel are joined by it
     so.thickness = thickness;
     if (c.at("shell.voxel").is_number()) so.voxel = c.at("shell.voxel").get<double>();
-    if (auto vessel = thin_vessel_outer_wall(framed.mesh, thin, 1.5 * thickness,
-                                             shell_voxel(framed.mesh, so))) {
-      say(flags,
-          fmt::format("prepare: the wall is {:.1f} mm thick (mean, a vessel modelled inside "
-                      "and out{}), too thin for a {} mm shell: the shell is built {} mm in from "
-                      "its outer wall ({} triangles, open at the mouth{}{}{}), the inner face "
-                      "dropped (shell.mode=given keeps the thin wall)",
+    const double gap = shell_voxel(framed.mesh, so);
+    auto vessel = thin_vessel_outer_wall(framed.mesh, thin, 1.5 * thickness, gap);
+    // A closed vessel with a wall thicker than a shell kept whole (a thick cup, O in its
+    // cavity): the same outer wall, the core filling the cavity and the wall's inner part.
+    bool thick = false;
+    if (!vessel && kind && kind->vessel) {
+      vessel = thin_vessel_outer_wall(framed.mesh, std::numeric_limits<double>::infinity(),
+                                      1.5 * thickness, gap, 1.5 * thickness);
+      thick = vessel.has_value();
+    }
+    if (vessel) {
+      const std::string head =
+          thick ? fmt::format(
+                      "a closed vessel, O in its cavity, its wall {:.1f} mm thick "
+                      "(mean), thicker than a kept shell ({:.0f} mm)",
+                      vessel->wall, 1.5 * thickness)
+                : fmt::format(
+                      "the wall is {:.1f} mm thick (mean, a vessel modelled inside "
+                      "and out{}), too thin for a {} mm shell",
                       vessel->wall, vessel->open_sheets ? ", its faces apart at the rim" : "",
-                      thickness, thickness, vessel->outer_faces,
+                      thickness);
+      say(flags,
+          fmt::format("prepare: {}: the shell is built {} mm in from "
+                      "its outer wall ({} triangles, open at the mouth{}{}{}), the inner face "
+                      "dropped (shell.mode=given keeps the {} wall)",
+                      head, thickness, vessel->outer_faces,
                       vessel->other_parts > 0
                           ? fmt::format("; {} other parts kept whole", vessel->other_parts)
                           : "",
@@ -452,15 +501,16 @@ void prepare_loaded(const Config& c, const RunFlags& flags, TriMesh raw,
                                             : fmt::format("{} parts", vessel->apart_parts),
                                         vessel->apart_parts == 1 ? "it" : "them",
                                         vessel->apart_parts == 1 ? "it" : "them")
-                          : ""));
+                          : "",
+                      thick ? "whole" : "thin"));
       framed.mesh = std::move(vessel->outer);
       mode = "solidify";
       outer_wall_only = true;
     }
   }
   if (mode == "auto") {
-    ShellChoice choice =
-        choose_shell_mode(framed.mesh, report, c.at("shell.thickness").get<double>());
+    ShellChoice choice = choose_shell_mode(
+        framed.mesh, report, c.at("shell.thickness").get<double>(), !kind || kind->vessel);
     mode = choice.mode;
     say(flags, "prepare: " + choice.reason);
     if (mode == "given") {
@@ -474,7 +524,7 @@ void prepare_loaded(const Config& c, const RunFlags& flags, TriMesh raw,
     }
   }
   const json& centre = c.at("mesh.centre");
-  std::string centre_note;  // why O is not the box centre, for mesh/report.json
+  std::string centre_note = cavity_note;  // why O is not the box centre, for mesh/report.json
   if (centre == "interior" || (centre == "auto" && mode == "solidify")) {
     // An open scan's interior is that of the solid it bounds with its mouth
     // closed. A solid's sectors meet at O, so O must lie in it: "auto" keeps
@@ -489,12 +539,15 @@ void prepare_loaded(const Config& c, const RunFlags& flags, TriMesh raw,
     TriMesh solid = capped_copy(part ? *part : framed.mesh);
     Bvh bvh = build_bvh(solid);
     std::string why;
+    // Overlapping parts kept together are one solid by their winding number: O where two
+    // overlap (crossings of even parity) lies inside it.
+    const bool inside = part || report.components == 1 ? is_inside(bvh, Vec3{})
+                                                       : WindingNumber(solid)(Vec3{}) >= 0.5;
     if (centre == "auto")
-      why = !is_inside(bvh, Vec3{})
-                ? (part ? ": the box centre lies outside the scan's largest part, the one "
-                          "solidified (repair.keep_all_components keeps every part)"
-                        : ": the box centre lies outside the solid")
-                : core_too_thin_at_box_centre(c, distance_to_surface(bvh, {}));
+      why = !inside ? (part ? ": the box centre lies outside the scan's largest part, the one "
+                              "solidified (repair.keep_all_components keeps every part)"
+                            : ": the box centre lies outside the solid")
+                    : core_too_thin_at_box_centre(c, distance_to_surface(bvh, {}));
     if (centre == "interior" || !why.empty()) {
       Vec3 o = farthest_interior_point(solid, bvh);
       for (auto& v : framed.mesh.vertices) v -= o;

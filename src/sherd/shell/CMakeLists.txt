@@ -28,7 +28,8 @@ target_link_libraries(sherd_vdb PRIVATE OpenVDB::openvdb TBB::tbb sherd_warnings
 sherd_stage(shell
   SOURCES offset.cpp shell.cpp star_core.cpp radial_offset.cpp star_shell.cpp core_layout.cpp repair.cpp self_intersection.cpp lod.cpp
     decimate.cpp points_surface.cpp open_points_surface.cpp closed_points_surface.cpp thin_vessel.cpp
-  TESTS shell_test.cpp thin_vessel_test.cpp star_core_test.cpp radial_offset_test.cpp repair_test.cpp lod_test.cpp decimate_test.cpp points_surface_test.cpp open_points_surface_test.cpp closed_points_surface_test.cpp
+    closed_kind.cpp
+  TESTS shell_test.cpp thin_vessel_test.cpp closed_kind_test.cpp star_core_test.cpp radial_offset_test.cpp repair_test.cpp lod_test.cpp decimate_test.cpp points_surface_test.cpp open_points_surface_test.cpp closed_points_surface_test.cpp
   DEPS sherd_mesh meshoptimizer::meshoptimizer fmt::fmt ${CMAKE_DL_LIBS})
 # CGAL (header-only, Debian libcgal-dev): the advancing front that meshes a partial view of
 # points (open_points_surface.cpp); private, so its flags stay in this library.

@@ -162,6 +162,8 @@ TriMesh largest_part(const TriMesh& mesh) {
 
 std::optional<ShellSurfaces> cavity_core_surfaces(const TriMesh& shell, double clearance,
                                                   double voxel) {
+  // A cavity lies outside every part: where parts overlap (winding number 2) is material.
+  if (WindingNumber(shell)(Vec3{}) >= 0.5) return std::nullopt;
   TriMesh facing = faces_towards_origin(shell);
   if (facing.triangles.empty()) return std::nullopt;
   TriMesh wall = widest_part(facing);

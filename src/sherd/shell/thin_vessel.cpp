@@ -9,6 +9,7 @@
 #include "sherd/mesh/measure.h"
 #include "sherd/mesh/raycast.h"
 #include "sherd/mesh/topology.h"
+#include "sherd/mesh/winding.h"
 #include "sherd/shell/shell.h"
 
 namespace sherd {
@@ -55,7 +56,7 @@ bool touching(const TriMesh& a, const Bvh& a_bvh, const TriMesh& b, const Bvh& b
 }  // namespace
 
 std::optional<ThinVessel> thin_vessel_outer_wall(const TriMesh& mesh, double max_wall,
-                                                 double min_solid, double gap) {
+                                                 double min_solid, double gap, double min_wall) {
   std::vector<TriMesh> parts = split_components(mesh);
   if (parts.empty()) return std::nullopt;
   std::vector<double> areas;
@@ -69,11 +70,15 @@ std::optional<ThinVessel> thin_vessel_outer_wall(const TriMesh& mesh, double max
   TriMesh closed = capped_copy(parts[vessel]);
   const double volume = signed_volume(closed), area = surface_area(closed);
   if (volume > 0 && area > 0 && 2 * volume / area < max_wall) {
+    if (2 * volume / area < min_wall) return std::nullopt;
+    // O inside any part (the parts' winding number 1/2 or more: a pole through a coat) is in
+    // the material, however hollow the largest part.
+    if (WindingNumber(mesh)(Vec3{}) >= 0.5) return std::nullopt;
     Bvh bvh = build_bvh(closed);
     if (is_inside(bvh, Vec3{}) || enclosure(bvh, Vec3{}) < 0.6) return std::nullopt;
     out.wall = 2 * volume / area;
     side = outer_side(closed);
-  } else if (!boundary_loops(parts[vessel]).empty()) {
+  } else if (min_wall <= 0 && !boundary_loops(parts[vessel]).empty()) {
     const Bvh sheet = build_bvh(parts[vessel]);
     double best = -1;
     for (std::size_t i = 0; i < parts.size(); ++i) {

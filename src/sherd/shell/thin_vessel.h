@@ -36,8 +36,13 @@ struct ThinVessel {
 //! part (a handle modelled as a separate shell, a lid on the mouth) is kept whole, for the
 //! solid to be their union. Nothing for a solid (O in the material), a wall
 //! as thick as `max_wall` or more, a relief, a single open sheet, or an outer wall whose solid
-//! has a mean thickness under `min_solid` (no room for the shell inside it).
+//! has a mean thickness under `min_solid` (no room for the shell inside it). Nothing either
+//! when O lies inside any part (the winding number of all the parts at O 1/2 or more: a
+//! figure's overlapping parts, a pole through a coat), nor for a closed vessel whose wall is
+//! thinner than `min_wall` (a thick-walled cup is taken with `min_wall` 1.5 t and no
+//! `max_wall`; the urn's wall between the two is kept as the shell).
 std::optional<ThinVessel> thin_vessel_outer_wall(const TriMesh& mesh, double max_wall,
-                                                 double min_solid, double gap = 0);
+                                                 double min_solid, double gap = 0,
+                                                 double min_wall = 0);
 
 }  // namespace sherd
