@@ -107,10 +107,10 @@ def cup(wall, h, shape, handle, nu):
         profile = bowl_profile(h, 0.9 * h)
     nz = max(4, nu // 3)
     vessel(b, profile, wall, nu, nz, True, top=h)
-    if handle:  # a ring in the xz plane, its inner side through the wall
+    if handle:  # a ring in the xz plane, its inner side 3 mm into the wall
         r = profile(0.55 * h)
         big, small = 0.22 * h, max(5.0, 0.045 * h)
-        b.torus((r + big - small - 2, 0, 0.55 * h), big, small, nu=max(12, nu), nv=max(8, nu // 2))
+        b.torus((r + big + small - 3, 0, 0.55 * h), big, small, nu=max(12, nu), nv=max(8, nu // 2))
     return b
 
 

@@ -459,19 +459,25 @@ void prepare_loaded(const Config& c, const RunFlags& flags, TriMesh raw,
     const double gap = shell_voxel(framed.mesh, so);
     auto vessel = thin_vessel_outer_wall(framed.mesh, thin, 1.5 * thickness, gap);
     // A closed vessel with a wall thicker than a shell kept whole (a thick cup, O in its
-    // cavity): the same outer wall, the core filling the cavity and the wall's inner part.
+    // cavity), or in parts (a handle through its wall: kept, the pieces would be cut in
+    // parts): the same outer wall, the parts united, the core filling the cavity and the
+    // wall's inner part.
     bool thick = false;
     if (!vessel && kind && kind->vessel) {
       vessel = thin_vessel_outer_wall(framed.mesh, std::numeric_limits<double>::infinity(),
-                                      1.5 * thickness, gap, 1.5 * thickness);
+                                      1.5 * thickness, gap,
+                                      report.components > 1 ? 0.0 : 1.5 * thickness);
       thick = vessel.has_value();
     }
     if (vessel) {
       const std::string head =
           thick ? fmt::format(
                       "a closed vessel, O in its cavity, its wall {:.1f} mm thick "
-                      "(mean), thicker than a kept shell ({:.0f} mm)",
-                      vessel->wall, 1.5 * thickness)
+                      "(mean){}",
+                      vessel->wall,
+                      vessel->wall > 1.5 * thickness
+                          ? fmt::format(", thicker than a kept shell ({:.0f} mm)", 1.5 * thickness)
+                          : fmt::format(", in {} parts", report.components))
                 : fmt::format(
                       "the wall is {:.1f} mm thick (mean, a vessel modelled inside "
                       "and out{}), too thin for a {} mm shell",
