@@ -98,6 +98,10 @@ set_tests_properties(cli.thin-hollow-solidifies-its-outer-side PROPERTIES PASS_R
 add_test(NAME cli.thin-vessel-builds-from-its-outer-wall
          COMMAND bash ${CLI}/thin_vessel.sh ${SHERD} ${CMAKE_CURRENT_BINARY_DIR}/thin-vessel ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.thin-vessel-builds-from-its-outer-wall PROPERTIES PASS_REGULAR_EXPRESSION "thin-vessel-ok" TIMEOUT 300)
+# A closed low-poly cup with a 20 mm wall and a handle: a vessel (O in its cavity), not a solid.
+add_test(NAME cli.closed-thick-cup-is-a-vessel
+         COMMAND bash ${CLI}/thick_cup.sh ${SHERD} ${CMAKE_CURRENT_BINARY_DIR}/thick-cup ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.closed-thick-cup-is-a-vessel PROPERTIES PASS_REGULAR_EXPRESSION "thick-cup-ok" TIMEOUT 300)
 add_test(NAME cli.thin-open-jar-in-parts-builds-from-its-outer-sheet
          COMMAND bash ${CLI}/open_jar_in_parts.sh ${SHERD} ${CMAKE_CURRENT_BINARY_DIR}/open-jar ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.thin-open-jar-in-parts-builds-from-its-outer-sheet PROPERTIES PASS_REGULAR_EXPRESSION "open-jar-ok" TIMEOUT 300)
