@@ -29,8 +29,9 @@ cat > "$work/puzzle.json" <<JSON
 JSON
 "$sherd" prepare "$work/puzzle.json" > "$work/prepare.log" 2>&1 || { cat "$work/prepare.log"; exit 1; }
 cat "$work/prepare.log"
-grep -q "already a hollow shell" "$work/prepare.log" || { echo "the ball did not look thin on average"; exit 1; }
-grep -q "no cavity around O for a core: hollowing it as a closed solid" "$work/prepare.log" || { echo "not hollowed"; exit 1; }
+# Thin on average, but O lies in no cavity: a solid, hollowed (not kept as a shell first).
+grep -q "closed solid (mean thickness [0-9.]* mm, but O lies in no cavity of it): hollowing it" "$work/prepare.log" || { echo "not hollowed as a solid thin on average"; exit 1; }
+! grep -q "already a hollow shell" "$work/prepare.log" || { echo "the ball was read as a hollow shell"; exit 1; }
 test -s "$work/out/mesh/core_surface.stl" || { echo "no core surface"; exit 1; }
 test -s "$work/out/mesh/inner.stl" || { echo "no inner surface"; exit 1; }
 echo thin-solid-ok
