@@ -357,6 +357,22 @@ void check_room(const Config& c, const TriMesh& mesh, const std::string& mode, b
         thickest, thickness));
 }
 
+// The faces of closed parts that lie on the surface of their union: a face whose outer side
+// (a hair off its centre) lies inside another part (winding number 1/2 or more) is dropped.
+TriMesh union_surface(const TriMesh& parts) {
+  const WindingNumber winding(parts);
+  const double eps = 1e-5 * norm(bounding_box(parts).size());
+  TriMesh out;
+  out.vertices = parts.vertices;
+  for (const auto& t : parts.triangles) {
+    const Vec3 &a = parts.vertices[t[0]], &b = parts.vertices[t[1]], &c = parts.vertices[t[2]];
+    const Vec3 n = cross(b - a, c - a);
+    const double len = norm(n);
+    if (len == 0 || winding((a + b + c) / 3.0 + n * (eps / len)) < 0.5) out.triangles.push_back(t);
+  }
+  return out.triangles.empty() ? parts : out;
+}
+
 FrameOptions frame_options(const Config& c) {
   FrameOptions f;
   f.up = parse_axis(c.at("mesh.up").get<std::string>());
@@ -543,12 +559,15 @@ void prepare_loaded(const Config& c, const RunFlags& flags, TriMesh raw,
                                             ? part_solidified(c, framed.mesh)
                                             : std::nullopt;
     TriMesh solid = capped_copy(part ? *part : framed.mesh);
+    // Overlapping parts kept together are one solid by their winding number: O where two
+    // overlap (crossings of even parity) lies inside it, and its depth is to their union's
+    // surface, not to a pole's buried in the coat it runs through.
+    const bool united = !part && report.components > 1;
+    const bool inside_union = united && WindingNumber(solid)(Vec3{}) >= 0.5;
+    if (united) solid = union_surface(solid);
     Bvh bvh = build_bvh(solid);
     std::string why;
-    // Overlapping parts kept together are one solid by their winding number: O where two
-    // overlap (crossings of even parity) lies inside it.
-    const bool inside = part || report.components == 1 ? is_inside(bvh, Vec3{})
-                                                       : WindingNumber(solid)(Vec3{}) >= 0.5;
+    const bool inside = united ? inside_union : is_inside(bvh, Vec3{});
     if (centre == "auto")
       why = !inside ? (part ? ": the box centre lies outside the scan's largest part, the one "
                               "solidified (repair.keep_all_components keeps every part)"
