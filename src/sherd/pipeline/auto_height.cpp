@@ -9,6 +9,7 @@
 #include "sherd/mesh/raycast.h"
 #include "sherd/mesh/topology.h"
 #include "sherd/pipeline/options.h"
+#include "sherd/pipeline/solidify.h"
 #include "sherd/pipeline/stage_util.h"
 #include "sherd/search/bed_height.h"
 #include "sherd/search/metrics.h"
@@ -16,8 +17,29 @@
 namespace sherd {
 namespace {
 
-// The share of the surface the largest part of an artefact holds for its pieces to be sampled.
-constexpr double kLargestPartShare = 0.9;
+// The sample's points (surface_points) on closed parts joined into one solid: each part's share
+// of them by its area, less those inside another part (the union's surface is what is cut).
+std::vector<Vec3> outer_points(const std::vector<TriMesh>& parts) {
+  double whole = 0;
+  std::vector<double> area;
+  std::vector<Bvh> bvh;
+  for (const TriMesh& part : parts) {
+    area.push_back(surface_area(part));
+    whole += area.back();
+    bvh.push_back(build_bvh(part));
+  }
+  std::vector<Vec3> points;
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    const int count = std::max(50, static_cast<int>(2000 * area[i] / std::max(whole, 1e-300)));
+    for (const Vec3& p : surface_points(parts[i], count)) {
+      bool inside = false;
+      for (std::size_t j = 0; j < parts.size() && !inside; ++j)
+        inside = j != i && is_inside(bvh[j], p);
+      if (!inside) points.push_back(p);
+    }
+  }
+  return points;
+}
 
 std::string lying(const BedFit& fit, double scale) {
   return fmt::format("{:.0f} x {:.0f} x {:.0f} mm", fit.width * scale, fit.depth * scale,
@@ -47,21 +69,20 @@ double height_for_print_bed(const Config& c, const RunFlags& flags, const TriMes
   // (a figure between its legs) or so near its surface that the core there has no room for
   // magnets, the interior point farthest from its surface.
   TriMesh mesh = framed;
-  // A model of separate parts whose largest holds under 90 % of the surface (a spider's legs):
-  // prepare may keep only one of them, so a sample on all says nothing of the pieces; the search
-  // decides (it lowers the height itself when its pieces are too large for the bed).
-  {
-    const double whole = surface_area(mesh);
-    double largest = 0;
-    for (const TriMesh& part : split_components(mesh))
-      largest = std::max(largest, surface_area(part));
-    if (whole > 0 && largest < kLargestPartShare * whole) {
-      stage::say(flags,
-                 fmt::format("prepare: mesh.height \"auto\": {:g} mm: the artefact's largest "
-                             "part holds {:.0f} % of its surface; no sample of its pieces before "
-                             "the search",
-                             height, 100 * largest / whole));
-      return height;
+  // A model of separate parts: the solid prepare keeps is sampled (the pieces are its). Its
+  // repair keeps the largest part alone (a spider's body: the sample on all its legs lowered it to
+  // 150 mm, 7 pieces), or all of them when they are closed, joined by their winding number (a
+  // figure of overlapping parts): then the points of a part inside another are not its surface.
+  bool joined = false;  // closed parts joined into one solid
+  if (split_components(mesh).size() > 1) {
+    if (std::optional<TriMesh> part = part_solidified(c, mesh)) {
+      const double whole = surface_area(mesh);
+      stage::say(flags, fmt::format("prepare: mesh.height \"auto\": its pieces sampled on the part "
+                                    "prepare keeps, {:.0f} % of its surface",
+                                    whole > 0 ? 100 * surface_area(*part) / whole : 0.0));
+      mesh = std::move(*part);
+    } else {
+      joined = true;
     }
   }
   const nlohmann::json& centre = c.at("mesh.centre");
@@ -123,7 +144,8 @@ double height_for_print_bed(const Config& c, const RunFlags& flags, const TriMes
     copy.values["pattern"]["rotation"] = "none";
     return make_pattern(copy);
   };
-  const HeightForBed h = height_for_bed(surface_points(mesh), height, factory, rule);
+  const HeightForBed h = height_for_bed(
+      joined ? outer_points(split_components(mesh)) : surface_points(mesh), height, factory, rule);
   const std::string bed =
       fmt::format("{:g} x {:g} x {:g} mm print.bed", print.bed.x, print.bed.y, print.bed.z);
   const std::string sampled =
