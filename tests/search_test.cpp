@@ -290,6 +290,46 @@ TEST(Search, ChecksPastPatternsWhosePiecesFallInParts) {
   EXPECT_EQ(again.checked, 1);
 }
 
+// parts_in_a_row: the exact checks stop once that many in a row found a piece in parts, and a
+// grown search does not grow then (the rest of its candidates are not estimated).
+TEST(Search, StopsCheckingAfterPiecesInPartsInARow) {
+  TriMesh s = test::tail_behind_slab();
+  Bvh bvh = build_bvh(s);
+  SearchOptions o;
+  o.candidates = 5;
+  o.rotate = false;
+  o.verify = 1;
+  o.metrics.grid = 24;
+  o.metrics.min_size_across = 1;
+  o.metrics.require_magnets = false;
+  o.parts_in_a_row = 2;
+  // Seeds 1 to 3 fall in parts: two checks, then none more (seed 4 would pass).
+  SearchResult r = search_patterns(tail_cuts({1, 2, 3}), s, bvh, o);
+  EXPECT_EQ(r.chosen, -1);
+  EXPECT_EQ(r.checked, 2);
+  EXPECT_EQ(r.in_parts, 2);
+  EXPECT_TRUE(r.parts_stopped);
+  // A check between that is not in parts starts the count again: seed 2 passes.
+  SearchResult between = search_patterns(tail_cuts({1, 3}), s, bvh, o);
+  ASSERT_GE(between.chosen, 0);
+  EXPECT_EQ(between.candidates[static_cast<std::size_t>(between.chosen)].seed, 2u);
+  EXPECT_FALSE(between.parts_stopped);
+  // Grown: a sample of 2 seeds whose passers all fall in parts stops; the other seeds are not
+  // estimated.
+  o.grow = true;
+  o.sample_candidates = 2;
+  SearchResult grown = search_patterns(tail_cuts({1, 2, 3, 4, 5}), s, bvh, o);
+  EXPECT_TRUE(grown.parts_stopped);
+  EXPECT_FALSE(grown.grown);
+  EXPECT_EQ(grown.candidates.size(), 2u);
+  EXPECT_EQ(grown.checked, 2);
+  // Without the budget it grows and checks every candidate.
+  o.parts_in_a_row = 0;
+  SearchResult all = search_patterns(tail_cuts({1, 2, 3, 4, 5}), s, bvh, o);
+  EXPECT_TRUE(all.grown);
+  EXPECT_EQ(all.checked, 5);
+}
+
 // known: the candidates of an earlier search are copied, not evaluated (their seeds' patterns
 // are not made again), and the result is that of a search without them.
 TEST(Search, ReusesKnownCandidates) {

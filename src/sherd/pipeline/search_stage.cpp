@@ -160,6 +160,13 @@ PatternFactory candidate_factory(const Config& c, int pieces) {
 // checks up to 47 (grown), and a slim figure's can take seconds each.
 constexpr int kDescentChecks = 150;
 
+// Exact checks in a row that find a piece in parts as cut after which the search for fewer
+// pieces stops checking a count (SearchOptions::parts_in_a_row): the estimate joins what the
+// shell does not, again and again (a figure of overlapping parts: 44 of 45 checks at 4 pieces in
+// parts, 139 s). Of the passes seen over the dev scans' logs, none came after more than 8 checks
+// in parts.
+constexpr int kDescentPartsInARow = 12;
+
 // The largest number of pieces below `pieces` for which a short search finds a
 // passing pattern, or 0: what to suggest when none at `pieces` passes (`first`:
 // the search at `pieces`). *seen gets what each count tried gave.
@@ -180,6 +187,7 @@ int most_pieces_that_pass(const Config& c, const RunFlags& flags, const TriMesh&
   opt.give_up_below = 0;
   opt.verify = 2;
   opt.grow_verify = 5;
+  opt.parts_in_a_row = kDescentPartsInARow;
   const int step = std::max(1, pieces / 8);
   // The counts whose pieces are too small for min_size_across even at twice the size's
   // scaling are skipped: a piece's size goes as 1 / sqrt(count), so at count m the best
@@ -227,9 +235,12 @@ int most_pieces_that_pass(const Config& c, const RunFlags& flags, const TriMesh&
     seen->estimated += static_cast<int>(r.candidates.size());
     seen->checked += r.checked;
     seen->seconds += r.seconds;
-    const std::string grown = r.grown ? fmt::format(" (the first {} had {}, each checked)",
-                                                    opt.sample_candidates, r.sample_passed)
-                                      : std::string();
+    const std::string grown =
+        r.grown ? fmt::format(" (the first {} had {}, each checked)", opt.sample_candidates,
+                              r.sample_passed)
+        : r.parts_stopped ? fmt::format(" (checks stopped after {} in a row fell in parts as cut)",
+                                        opt.parts_in_a_row)
+                          : std::string();
     stage::say(flags,
                fmt::format("search: {} pieces: {} of {} candidates pass the estimate{}, {} "
                            "of {} checked exactly lock onto the core{} ({})",

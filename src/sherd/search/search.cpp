@@ -328,6 +328,7 @@ SearchResult search_patterns(const PatternFactory& factory, const TriMesh& shell
   // one passes.
   std::vector<char> checked(static_cast<std::size_t>(o.candidates), 0);
   int parts_checks_used = 0;  // over both rounds of a grown search
+  int in_a_row = 0;           // the last exact checks that found a piece in parts, in a row
   auto rank_and_check = [&](int limit) {
     auto t = std::chrono::steady_clock::now();
     res.ranking.resize(res.candidates.size());
@@ -350,7 +351,7 @@ SearchResult search_patterns(const PatternFactory& factory, const TriMesh& shell
     }
     for (int idx : order) {
       const Candidate& c = res.candidates[idx];
-      if (!c.metrics.pass) break;
+      if (!c.metrics.pass || res.parts_stopped) break;
       if (checked[idx] || std::find(o.rejected.begin(), o.rejected.end(),
                                     std::make_pair(c.seed, c.rotation_index)) != o.rejected.end())
         continue;
@@ -371,8 +372,10 @@ SearchResult search_patterns(const PatternFactory& factory, const TriMesh& shell
       }
       if (exact.parts_only) {
         ++res.in_parts;  // summed, not a note each: there can be dozens
+        res.parts_stopped = o.parts_in_a_row > 0 && ++in_a_row >= o.parts_in_a_row;
         continue;
       }
+      in_a_row = 0;
       res.verify_notes.push_back(
           fmt::format("seed {} rotation {}: passed the estimate, not the exact check: {}", c.seed,
                       c.rotation_index, fmt::join(exact.reasons, "; ")));
@@ -407,7 +410,7 @@ SearchResult search_patterns(const PatternFactory& factory, const TriMesh& shell
                                std::make_pair(c.seed, c.rotation_index)) == o.rejected.end();
       }
       decided = true;
-      if (res.chosen < 0 && res.sample_passed > 0 && unchecked == 0) {
+      if (res.chosen < 0 && res.sample_passed > 0 && unchecked == 0 && !res.parts_stopped) {
         res.grown = true;
         res.candidates.resize(o.candidates);
         next = sample_seeds;

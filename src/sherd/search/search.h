@@ -33,6 +33,11 @@ struct SearchOptions {
   //! passers can fall in parts, and checking a few would say nothing of the rest. The same for
   //! a piece too large for the print bed (PuzzleMetrics::too_large), which the grid does not see.
   int part_checks = 40;
+  //! > 0: the exact checks stop when this many in a row found a piece in parts (none passed
+  //! between; SearchResult::parts_stopped), so that a count whose pieces the estimate joins and
+  //! the shell does not (a figure's limbs, a cell apart) is not checked over and over; a grown
+  //! search does not grow then.
+  int parts_in_a_row = 0;
   //! A candidate (seed, rotation index) to check exactly before the ranking's best: one that
   //! passed an earlier search's exact check with the same factory and metrics (the descent's).
   std::optional<std::pair<std::uint64_t, int>> check_first;
@@ -82,9 +87,10 @@ struct SearchResult {
   bool grown = false;    //!< SearchOptions::grow: the sample did not decide, all were evaluated
   int sample_passed =
       0;  //!< with a sample (grow or give_up_below): its candidates that passed the estimate
-  int checked = 0;     //!< candidates measured exactly (measure_metrics)
-  int in_parts = 0;    //!< of those, rejected for a piece in parts (not in verify_notes)
-  double seconds = 0;  //!< wall time of the whole search
+  int checked = 0;             //!< candidates measured exactly (measure_metrics)
+  int in_parts = 0;            //!< of those, rejected for a piece in parts (not in verify_notes)
+  bool parts_stopped = false;  //!< the checks stopped at SearchOptions::parts_in_a_row
+  double seconds = 0;          //!< wall time of the whole search
   double grid_seconds = 0, evaluate_seconds = 0, verify_seconds = 0;  //!< its parts
 };
 
