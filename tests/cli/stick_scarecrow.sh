@@ -23,8 +23,8 @@ grep -E '^prepare: at|^search: at|sherd: error' "$work/all.log" | cut -c1-300 ||
 [ "$(grep -c 'sherd: error:' "$work/stderr.txt")" = 1 ] || { echo "expected one error line"; exit 1; }
 line=$(grep 'sherd: error:' "$work/stderr.txt" | sed 's/ (whole message: [^)]*)$//')
 [ "${#line}" -le 300 ] || { echo "the error line has ${#line} characters: $line"; exit 1; }
-# Either verdict before growing: the sample of patterns before prepare, or the search after it with
-# the bed and the size rule scaled (exact checks).
+# Either verdict before growing: a sample of patterns (before prepare, or on the shell after it) or
+# the search with the bed and the size rule scaled (exact checks).
 re='at 300 mm tall the shape is too small for 50.8 mm pieces, and at ([0-9]+) mm, where [0-9]+ pieces would be, each has a piece too large for the 250 x 210 x 210 mm print.bed \(at best [0-9]+ x [0-9]+ x [0-9]+ mm\): set print.bed to your printer'
 sample='no height fits both: at ([0-9]+) mm, where 3 pieces would be 50.8 mm across, the best pattern has a piece of about [0-9]+ x [0-9]+ x [0-9]+ mm lying its best way, larger than the 250 x 210 x 210 mm print.bed; set print.bed to your printer'
 [[ "$line" =~ $re || "$line" =~ $sample ]] || { echo "the error does not say the grown pieces outgrow the bed: $line"; exit 1; }

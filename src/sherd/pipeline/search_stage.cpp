@@ -25,6 +25,7 @@
 #include "sherd/puzzle/plan.h"
 #include "sherd/report/contact_sheet.h"
 #include "sherd/scad/emit.h"
+#include "sherd/search/bed_height.h"
 #include "sherd/search/search.h"
 #include "sherd/search/size_bound.h"
 
@@ -452,10 +453,10 @@ void check_bed_when_grown(const Config& c, const RunFlags& flags, const TriMesh&
     }
     double w = 0, d = 0, h = 0;
     std::sscanf(least.second.c_str(), "%lf x %lf x %lf", &w, &d, &h);
-    stage::say(flags, fmt::format("search: at {:g} mm, {} pieces would be {:g} mm across; each of "
-                                  "the {} wide enough checked here has a piece too large for "
-                                  "print.bed there ({:.1f} s)",
-                                  grown, n, need, r.verify_notes.size(), r.seconds));
+    stage::say(flags, fmt::format("search: at {:g} mm, {} pieces would be {:g} mm across; of "
+                                  "those wide enough, {} checked exactly, each has a piece too "
+                                  "large for print.bed there ({:.1f} s)",
+                                  grown, n, need, r.checked, r.seconds));
     throw NoCountPasses(
         fmt::format(
             "search: at {:g} mm tall the shape is too small for {:g} mm pieces, and at "
@@ -466,6 +467,45 @@ void check_bed_when_grown(const Config& c, const RunFlags& flags, const TriMesh&
             h / shrink),
         Remedy{}, "its pieces would be larger than print.bed");
   }
+}
+
+// Grown to `grown` mm for the size rule (mesh.height "auto"), would any pattern's pieces be wide
+// enough and fit print.bed? A sample of the fewest pieces (the widest) and of the asked count on
+// the shell, scaled by the growth, says so before the shape is prepared and searched again:
+// when none would, the build stops here in one line (a slim figure: man grown to 460 mm, every
+// pattern checked there had a piece too large, 85 s in).
+void check_grown_bed(const Config& c, const RunFlags& flags, const TriMesh& shell, const Bvh& bvh,
+                     const SearchOptions& opt, double height, double grown) {
+  const PrintOptions print = print_options(c);
+  const ShellGrid grid =
+      make_shell_grid(shell, bvh, opt.metrics.grid, opt.metrics.facing_cosine, opt.threads);
+  const std::vector<Vec3> points = surface_points(shell);
+  const double g = grown / height, need = opt.metrics.min_size_across;
+  const int pieces = c.at("pattern.pieces").get<int>();
+  double least = 0;
+  BedFit best;
+  int sampled = 0;
+  for (int n : {3, (3 + pieces) / 2}) {
+    const BedCount count =
+        sample_bed_fit(points, candidate_factory(c, n), n, 16, print.bed, print.margin, 0, &grid);
+    sampled += static_cast<int>(count.samples.size());
+    for (const BedSample& s : count.samples)
+      if (s.narrowest * g >= need && (least == 0 || s.misfit < least))
+        least = s.misfit, best = s.largest;
+  }
+  stage::say(flags, fmt::format("search: grown to {:g} mm, the best of {} patterns sampled whose "
+                                "pieces would be wide enough has a piece of about {:.0f} x {:.0f} "
+                                "x {:.0f} mm lying its best way",
+                                grown, sampled, best.width * g, best.depth * g, best.height * g));
+  if (least == 0 || least * g <= kBedTolerance) return;
+  throw NoCountPasses(
+      fmt::format("search: no height fits both: at {:g} mm, where 3 pieces would be {:g} mm "
+                  "across, the best pattern has a piece of about {:.0f} x {:.0f} x {:.0f} mm lying "
+                  "its best way, larger than the {:g} x {:g} x {:g} mm print.bed; set print.bed to "
+                  "your printer's, or a smaller search.min_size_across",
+                  grown, need, best.width * g, best.depth * g, best.height * g, print.bed.x,
+                  print.bed.y, print.bed.z),
+      Remedy{}, "its pieces are larger than print.bed");
 }
 
 // The fast verdict on a shape too small for the size rule at this height (a slim figure):
@@ -498,13 +538,16 @@ void check_size_rule(const Config& c, const RunFlags& flags, const TriMesh& shel
   if (width > 0 && (width + 2 * inset) * taller / height - 2 * inset <
                        kCoreTooThin * core_width_for_magnets(m.diameter, m.edge_margin))
     taller = std::max(taller, height_for_magnets(c, height, core_size));
-  // The height the build would grow to (next_shape): its pieces must fit print.bed there. A
-  // search with the bed and the size rule scaled says so with exact checks: the one bed verdict
-  // before growing (a sample of patterns on the shell's points ran before it, and said the same
-  // for the scarecrow and sydney in 2.6 and 5.3 s where the search took 12 and 15; the search
-  // alone stops the faerie, after the search for fewer pieces).
-  check_bed_when_grown(c, flags, shell, bvh, opt, fewest, b.widest, height,
-                       grown_height(flags, taller));
+  // The height the build would grow to (next_shape): its pieces must fit print.bed there. One
+  // verdict says so: with mesh.height "auto" a sample of patterns on the shell's points (the
+  // search with the bed and the size rule scaled said the same for the scarecrow and sydney, in
+  // 12 and 15 s where the sample took 2.6 and 5.3, when both ran one after the other); with a
+  // fixed height that search (the line names the height, no cap).
+  if (flags.max_height > 0 && taller <= flags.max_height * kCapSlack)
+    check_grown_bed(c, flags, shell, bvh, opt, height, std::min(taller, flags.max_height));
+  else
+    check_bed_when_grown(c, flags, shell, bvh, opt, fewest, b.widest, height,
+                         grown_height(flags, taller));
   const bool moved = centre_moved(c);
   throw NoCountPasses(
       fmt::format("search: no count of pieces passes: at {:g} mm tall the shape is too small: "
