@@ -17,6 +17,9 @@
 namespace sherd {
 namespace {
 
+// The most parts whose points outer_points tests against each other.
+constexpr std::size_t kMostJoinedParts = 16;
+
 // The sample's points (surface_points) on closed parts joined into one solid: each part's share
 // of them by its area, less those inside another part (the union's surface is what is cut).
 std::vector<Vec3> outer_points(const std::vector<TriMesh>& parts) {
@@ -144,8 +147,13 @@ double height_for_print_bed(const Config& c, const RunFlags& flags, const TriMes
     copy.values["pattern"]["rotation"] = "none";
     return make_pattern(copy);
   };
-  const HeightForBed h = height_for_bed(
-      joined ? outer_points(split_components(mesh)) : surface_points(mesh), height, factory, rule);
+  // Each point is tested against every other part: a few parts (a figure's), not a scan's
+  // hundreds of specks kept (repair.keep_all_components).
+  std::vector<TriMesh> parts = joined ? split_components(mesh) : std::vector<TriMesh>{};
+  const HeightForBed h =
+      height_for_bed(parts.size() > 1 && parts.size() <= kMostJoinedParts ? outer_points(parts)
+                                                                          : surface_points(mesh),
+                     height, factory, rule);
   const std::string bed =
       fmt::format("{:g} x {:g} x {:g} mm print.bed", print.bed.x, print.bed.y, print.bed.z);
   const std::string sampled =
