@@ -160,6 +160,13 @@ PatternFactory candidate_factory(const Config& c, int pieces) {
 // checks up to 47 (grown), and a slim figure's can take seconds each.
 constexpr int kDescentChecks = 150;
 
+// Exact checks in a row that find a piece in parts as cut after which the search for fewer
+// pieces stops checking a count (SearchOptions::parts_in_a_row): the estimate joins what the
+// shell does not, again and again (a figure of overlapping parts: 44 of 45 checks at 4 pieces in
+// parts, 139 s). Of the passes seen over the dev scans' logs, none came after more than 8 checks
+// in parts.
+constexpr int kDescentPartsInARow = 12;
+
 // The largest number of pieces below `pieces` for which a short search finds a
 // passing pattern, or 0: what to suggest when none at `pieces` passes (`first`:
 // the search at `pieces`). *seen gets what each count tried gave.
@@ -180,6 +187,7 @@ int most_pieces_that_pass(const Config& c, const RunFlags& flags, const TriMesh&
   opt.give_up_below = 0;
   opt.verify = 2;
   opt.grow_verify = 5;
+  opt.parts_in_a_row = kDescentPartsInARow;
   const int step = std::max(1, pieces / 8);
   // The counts whose pieces are too small for min_size_across even at twice the size's
   // scaling are skipped: a piece's size goes as 1 / sqrt(count), so at count m the best
@@ -227,9 +235,12 @@ int most_pieces_that_pass(const Config& c, const RunFlags& flags, const TriMesh&
     seen->estimated += static_cast<int>(r.candidates.size());
     seen->checked += r.checked;
     seen->seconds += r.seconds;
-    const std::string grown = r.grown ? fmt::format(" (the first {} had {}, each checked)",
-                                                    opt.sample_candidates, r.sample_passed)
-                                      : std::string();
+    const std::string grown =
+        r.grown ? fmt::format(" (the first {} had {}, each checked)", opt.sample_candidates,
+                              r.sample_passed)
+        : r.parts_stopped ? fmt::format(" (checks stopped after {} in a row fell in parts as cut)",
+                                        opt.parts_in_a_row)
+                          : std::string();
     stage::say(flags,
                fmt::format("search: {} pieces: {} of {} candidates pass the estimate{}, {} "
                            "of {} checked exactly lock onto the core{} ({})",
@@ -442,10 +453,10 @@ void check_bed_when_grown(const Config& c, const RunFlags& flags, const TriMesh&
     }
     double w = 0, d = 0, h = 0;
     std::sscanf(least.second.c_str(), "%lf x %lf x %lf", &w, &d, &h);
-    stage::say(flags, fmt::format("search: at {:g} mm, {} pieces would be {:g} mm across; each of "
-                                  "the {} wide enough checked here has a piece too large for "
-                                  "print.bed there ({:.1f} s)",
-                                  grown, n, need, r.verify_notes.size(), r.seconds));
+    stage::say(flags, fmt::format("search: at {:g} mm, {} pieces would be {:g} mm across; of "
+                                  "those wide enough, {} checked exactly, each has a piece too "
+                                  "large for print.bed there ({:.1f} s)",
+                                  grown, n, need, r.checked, r.seconds));
     throw NoCountPasses(
         fmt::format(
             "search: at {:g} mm tall the shape is too small for {:g} mm pieces, and at "
@@ -527,12 +538,16 @@ void check_size_rule(const Config& c, const RunFlags& flags, const TriMesh& shel
   if (width > 0 && (width + 2 * inset) * taller / height - 2 * inset <
                        kCoreTooThin * core_width_for_magnets(m.diameter, m.edge_margin))
     taller = std::max(taller, height_for_magnets(c, height, core_size));
-  // The height the build would grow to (next_shape): its pieces must fit print.bed there. A
-  // sample first (fast), then a search with the bed and the size rule scaled (exact checks).
+  // The height the build would grow to (next_shape): its pieces must fit print.bed there. One
+  // verdict says so: with mesh.height "auto" a sample of patterns on the shell's points (the
+  // search with the bed and the size rule scaled said the same for the scarecrow and sydney, in
+  // 12 and 15 s where the sample took 2.6 and 5.3, when both ran one after the other); with a
+  // fixed height that search (the line names the height, no cap).
   if (flags.max_height > 0 && taller <= flags.max_height * kCapSlack)
     check_grown_bed(c, flags, shell, bvh, opt, height, std::min(taller, flags.max_height));
-  check_bed_when_grown(c, flags, shell, bvh, opt, fewest, b.widest, height,
-                       grown_height(flags, taller));
+  else
+    check_bed_when_grown(c, flags, shell, bvh, opt, fewest, b.widest, height,
+                         grown_height(flags, taller));
   const bool moved = centre_moved(c);
   throw NoCountPasses(
       fmt::format("search: no count of pieces passes: at {:g} mm tall the shape is too small: "
