@@ -19,6 +19,7 @@
 #include "sherd/shell/loop_subdivision.h"
 #include "sherd/shell/offset.h"
 #include "sherd/shell/shell.h"
+#include "sherd/shell/surface_mesh.h"
 
 namespace sherd {
 namespace {
@@ -34,20 +35,7 @@ Point point_of(const Vec3& p) { return {p.x, p.y, p.z}; }
 TriMesh wrap(const std::vector<Point>& points, double alpha, double offset) {
   Mesh w;
   CGAL::alpha_wrap_3(points, alpha, offset, w);
-  TriMesh out;
-  std::vector<std::uint32_t> index(w.number_of_vertices());
-  for (Mesh::Vertex_index i : w.vertices()) {
-    index[i] = static_cast<std::uint32_t>(out.vertices.size());
-    const Point& p = w.point(i);
-    out.vertices.push_back({p.x(), p.y(), p.z()});
-  }
-  for (Mesh::Face_index f : w.faces()) {
-    std::array<std::uint32_t, 3> t{};
-    int k = 0;
-    for (Mesh::Vertex_index i : w.vertices_around_face(w.halfedge(f)))
-      if (k < 3) t[k++] = index[i];
-    if (k == 3) out.triangles.push_back(t);
-  }
+  TriMesh out = from_surface_mesh(w);
   if (signed_volume(out) < 0)
     for (auto& t : out.triangles) std::swap(t[1], t[2]);
   return out;
