@@ -255,11 +255,8 @@ PatternFactory tail_cuts(std::set<std::uint64_t> loose) {
   };
 }
 
-// The exact check cuts the pieces: candidates whose pieces fall in parts are rejected, and up
-// to part_checks of them are checked beyond `verify` (cheaply: no magnets, no pull-off).
-TEST(Search, ChecksPastPatternsWhosePiecesFallInParts) {
-  TriMesh s = test::tail_behind_slab();
-  Bvh bvh = build_bvh(s);
+// The tail tests' search: 5 candidates, no rotation, one exact check, no size or magnet rule.
+SearchOptions tail_options() {
   SearchOptions o;
   o.candidates = 5;
   o.rotate = false;
@@ -267,6 +264,15 @@ TEST(Search, ChecksPastPatternsWhosePiecesFallInParts) {
   o.metrics.grid = 24;
   o.metrics.min_size_across = 1;
   o.metrics.require_magnets = false;
+  return o;
+}
+
+// The exact check cuts the pieces: candidates whose pieces fall in parts are rejected, and up
+// to part_checks of them are checked beyond `verify` (cheaply: no magnets, no pull-off).
+TEST(Search, ChecksPastPatternsWhosePiecesFallInParts) {
+  TriMesh s = test::tail_behind_slab();
+  Bvh bvh = build_bvh(s);
+  SearchOptions o = tail_options();
   SearchResult all = search_patterns(tail_cuts({}), s, bvh, o);
   for (const auto& c : all.candidates) ASSERT_TRUE(c.metrics.pass) << c.metrics.reasons.front();
   // Seeds 1 to 3 fall in parts as cut, 4 and 5 do not: the fourth check passes.
@@ -295,13 +301,7 @@ TEST(Search, ChecksPastPatternsWhosePiecesFallInParts) {
 TEST(Search, StopsCheckingAfterPiecesInPartsInARow) {
   TriMesh s = test::tail_behind_slab();
   Bvh bvh = build_bvh(s);
-  SearchOptions o;
-  o.candidates = 5;
-  o.rotate = false;
-  o.verify = 1;
-  o.metrics.grid = 24;
-  o.metrics.min_size_across = 1;
-  o.metrics.require_magnets = false;
+  SearchOptions o = tail_options();
   o.parts_in_a_row = 2;
   // Seeds 1 to 3 fall in parts: two checks, then none more (seed 4 would pass).
   SearchResult r = search_patterns(tail_cuts({1, 2, 3}), s, bvh, o);
